@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(hoikit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(HOIKIT_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O3
+# (GCC bug 105329); they are not ours and would break -Werror.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
+if(HOIKIT_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco dnn videoio)
+find_package(Ceres REQUIRED)
+find_package(TBB REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
+
+enable_testing()
+include(cmake/hoikit.cmake)
+
+add_subdirectory(src/hoikit)
+add_subdirectory(apps/hoikit)
+add_subdirectory(bench)

@@ -1,0 +1,12 @@
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
+
+add_executable(hoikit
+  main.cc common.cc version.cc simulate.cc)
+target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(hoikit PRIVATE hoikit_core CLI11::CLI11)
+
+add_test(NAME cli.help COMMAND hoikit --help)
+add_test(NAME cli.unknown_command COMMAND hoikit frobnicate)
+set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.version COMMAND hoikit version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "hoikit [0-9]+\\.[0-9]+")

@@ -1,0 +1,49 @@
+#include "common.h"
+
+#include <cstdio>
+#include <exception>
+
+#include "hoikit/core/error.h"
+#include "hoikit/core/logging.h"
+#include "hoikit/core/parallel.h"
+
+namespace hoikit::cli {
+
+void AddCommonFlags(CLI::App& app, CommonFlags* flags) {
+  app.add_option("--threads", flags->threads, "Worker threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("-q,--quiet", flags->quiet, "Only warnings and errors; no progress bars");
+  app.add_flag("-v,--verbose", flags->verbose, "Debug messages");
+}
+
+void ApplyCommonFlags(const CommonFlags& flags) {
+  InitLogging(flags.quiet     ? Verbosity::kQuiet
+              : flags.verbose ? Verbosity::kVerbose
+                              : Verbosity::kNormal);
+  SetNumThreads(flags.threads);
+}
+
+int RunGuarded(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  const std::string name = app.get_name();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s\n\n%s", name.c_str(), e.what(), app.help().c_str());
+    return 2;
+  }
+  try {
+    return body();
+  } catch (const Error& e) {
+    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", name.c_str(), e.what());
+    return 1;
+  }
+}
+
+}  // namespace hoikit::cli

@@ -1,0 +1,53 @@
+// hoikit: measuring hands and objects with cameras. `hoikit <command> --help` for each.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include "commands.h"
+
+namespace hoikit::cli {
+namespace {
+
+// One row per subcommand group, in pipeline order (DESIGN.md).
+constexpr Command kCommands[] = {
+    {"simulate", RunSimulate, "Write a synthetic capture session with ground truth"},
+    {"version", RunVersion, "Print the version"},
+};
+
+void PrintUsage(FILE* out) {
+  std::fprintf(out,
+               "hoikit - measure hands and objects with cameras\n\n"
+               "Usage: hoikit <command> [options]   (hoikit <command> --help)\n\n"
+               "Commands:\n");
+  for (const Command& c : kCommands) {
+    std::fprintf(out, "  %-12.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
+                 static_cast<int>(c.summary.size()), c.summary.data());
+  }
+  std::fprintf(out,
+               "\nExit codes: 0 ok, 1 internal error, 2 usage, 3 bad input, "
+               "4 device or I/O error.\n");
+}
+
+}  // namespace
+}  // namespace hoikit::cli
+
+int main(int argc, char** argv) {
+  using namespace hoikit::cli;
+  if (argc < 2) {
+    PrintUsage(stderr);
+    return 2;
+  }
+  const std::string_view name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    PrintUsage(stdout);
+    return 0;
+  }
+  if (name == "--version") return RunVersion(argc - 1, argv + 1);
+  for (const Command& c : kCommands) {
+    if (c.name == name) return c.run(argc - 1, argv + 1);
+  }
+  std::fprintf(stderr, "hoikit: unknown command '%s'\n\n", argv[1]);
+  PrintUsage(stderr);
+  return 2;
+}

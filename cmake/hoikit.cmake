@@ -1,0 +1,44 @@
+# hoikit_library(NAME LAYER N SOURCES ... DEPS ... [EXTERNAL ...])
+#   One library per folder under src/hoikit/. DEPS are other hoikit libraries (short
+#   names, e.g. "geometry"); each must sit on a strictly lower layer, so the build
+#   itself keeps the layering of DESIGN.md honest. EXTERNAL are third-party targets.
+# hoikit_test(NAME SOURCES ... DEPS ...)
+#   A GoogleTest executable registered with CTest.
+
+function(hoikit_library name)
+  cmake_parse_arguments(ARG "" "LAYER" "SOURCES;DEPS;EXTERNAL" ${ARGN})
+  set(target hoikit_${name})
+  add_library(${target} STATIC ${ARG_SOURCES})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  set_property(GLOBAL PROPERTY HOIKIT_LAYER_${name} ${ARG_LAYER})
+  foreach(dep ${ARG_DEPS})
+    get_property(dep_layer GLOBAL PROPERTY HOIKIT_LAYER_${dep})
+    if("${dep_layer}" STREQUAL "")
+      message(FATAL_ERROR "hoikit_${name}: dependency '${dep}' is not defined yet "
+                          "(add_subdirectory order follows the layers)")
+    endif()
+    if(NOT dep_layer LESS ARG_LAYER)
+      message(FATAL_ERROR "hoikit_${name} (layer ${ARG_LAYER}) may not link "
+                          "hoikit_${dep} (layer ${dep_layer}): layers link downwards only")
+    endif()
+    target_link_libraries(${target} PUBLIC hoikit_${dep})
+  endforeach()
+  if(ARG_EXTERNAL)
+    target_link_libraries(${target} PUBLIC ${ARG_EXTERNAL})
+  endif()
+  add_library(hoikit::${name} ALIAS ${target})
+endfunction()
+
+function(hoikit_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  set(target hoikit_${name}_test)
+  add_executable(${target} ${ARG_SOURCES})
+  foreach(dep ${ARG_DEPS})
+    target_link_libraries(${target} PRIVATE hoikit_${dep})
+  endforeach()
+  target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  include(GoogleTest)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "HOIKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()

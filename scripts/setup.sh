@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the Debian packages hoikit needs (only those missing), then configures and
+# builds hoikit with CMake and Ninja into build/. Idempotent: a second run installs
+# nothing and only rebuilds what changed. Nothing is downloaded from outside the
+# distribution's package registry.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev libopencv-dev libceres-dev libtbb-dev libnanoflann-dev
+  libserialport-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+BUILD_DIR=${BUILD_DIR:-build}
+BUILD_TYPE=${BUILD_TYPE:-Release}
+WERROR=OFF
+[ -n "${CI:-}" ] && WERROR=ON
+if [ ! -f "$BUILD_DIR/build.ninja" ]; then
+  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DHOIKIT_WERROR="$WERROR"
+fi
+cmake --build "$BUILD_DIR"

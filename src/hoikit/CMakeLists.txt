@@ -1,0 +1,7 @@
+# Layers bottom to top (DESIGN.md). A folder may link only folders on a lower layer,
+# added before it; hoikit_library() checks this.
+add_subdirectory(core)      # 0
+add_subdirectory(geometry)  # 1
+add_subdirectory(camera)    # 2
+# 3: markers, hand/skeleton   4: calib, tracking, hand, ranging, interaction, physics, metrics
+# 5: io, sim, acquisition, detect   6: pipeline, report

@@ -1,0 +1,9 @@
+hoikit_library(camera LAYER 2
+  SOURCES camera_models.cc camera.cc rig.cc
+  DEPS geometry
+  EXTERNAL Ceres::ceres)
+
+hoikit_test(camera
+  SOURCES camera_test.cc
+  DEPS camera)
+target_link_libraries(hoikit_camera_test PRIVATE ${OpenCV_LIBS})

@@ -1,0 +1,7 @@
+hoikit_library(core LAYER 0
+  SOURCES error.cc logging.cc progress.cc parallel.cc atomic_file.cc
+  EXTERNAL spdlog::spdlog fmt::fmt TBB::tbb)
+
+hoikit_test(core
+  SOURCES error_test.cc parallel_test.cc atomic_file_test.cc
+  DEPS core)
