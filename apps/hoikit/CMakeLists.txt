@@ -1,7 +1,7 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 
 add_executable(hoikit
-  main.cc common.cc version.cc simulate.cc)
+  main.cc common.cc version.cc simulate.cc simulate_box.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_core CLI11::CLI11)
 

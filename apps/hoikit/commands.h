@@ -3,7 +3,12 @@
 // prints, and returns an exit code (0 ok, 2 usage, 3 bad input, 4 device/IO, 1 internal).
 #pragma once
 
+#include <functional>
 #include <string_view>
+
+namespace CLI {
+class App;
+}
 
 namespace hoikit::cli {
 
@@ -17,5 +22,14 @@ struct Command {
 
 int RunVersion(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
+
+// A group with sub-subcommands (hoikit simulate box, hoikit simulate hands-mono): each
+// lives in its own file and adds itself to the group's CLI::App, setting `action` to
+// what runs when it is chosen. Options live in the closure (heap), not in globals.
+using SubcommandAction = std::function<int()>;
+using AddSubcommandFn = void (*)(CLI::App& group, SubcommandAction* action);
+
+void AddSimulateBox(CLI::App& group, SubcommandAction* action);
+inline constexpr AddSubcommandFn kSimulateWorlds[] = {AddSimulateBox};
 
 }  // namespace hoikit::cli

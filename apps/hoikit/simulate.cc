@@ -1,3 +1,5 @@
+// hoikit simulate <world>: synthetic capture sessions with exact ground truth. Each
+// world registers its own subcommand from its own file (simulate_<world>.cc).
 #include "commands.h"
 #include "common.h"
 
@@ -7,7 +9,14 @@ int RunSimulate(int argc, char** argv) {
   CLI::App app("Write a synthetic capture session with exact ground truth",
                "hoikit simulate");
   app.require_subcommand(1);
-  return RunGuarded(app, argc, argv, [] { return 0; });
+  CommonFlags flags;
+  AddCommonFlags(app, &flags);
+  SubcommandAction action;
+  for (const AddSubcommandFn add : kSimulateWorlds) add(app, &action);
+  return RunGuarded(app, argc, argv, [&] {
+    ApplyCommonFlags(flags);
+    return action();
+  });
 }
 
 }  // namespace hoikit::cli
