@@ -1,0 +1,7 @@
+hoikit_library(markers LAYER 3
+  SOURCES marker_map.cc
+  DEPS camera)
+
+hoikit_test(markers
+  SOURCES marker_map_test.cc
+  DEPS markers)
