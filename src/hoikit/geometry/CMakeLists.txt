@@ -1,8 +1,8 @@
 hoikit_library(geometry LAYER 1
-  SOURCES rigid3.cc
+  SOURCES rigid3.cc rotation.cc procrustes.cc triangulation.cc
   DEPS core
-  EXTERNAL Eigen3::Eigen)
+  EXTERNAL Eigen3::Eigen Ceres::ceres)
 
 hoikit_test(geometry
-  SOURCES rigid3_test.cc
+  SOURCES rigid3_test.cc rotation_test.cc procrustes_test.cc triangulation_test.cc
   DEPS geometry)

@@ -1,0 +1,3 @@
+#include "hoikit/geometry/procrustes.h"
+
+#include <gtest/gtest.h>

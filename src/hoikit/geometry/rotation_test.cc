@@ -1,0 +1,3 @@
+#include "hoikit/geometry/rotation.h"
+
+#include <gtest/gtest.h>

@@ -1,0 +1,178 @@
+#include "hoikit/geometry/triangulation.h"
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "hoikit/core/check.h"
+#include "hoikit/core/error.h"
+
+namespace hoikit {
+namespace {
+
+using Matrix34d = Eigen::Matrix<double, 3, 4>;
+
+// Relative thresholds of the linear solve, on the conditioned problem (camera centres
+// centred and scaled to unit RMS distance, rows of the DLT system of unit norm):
+// a homogeneous coordinate w below this means the point is further away than ~1e10
+// baselines, i.e. the rays are parallel to within double rounding.
+constexpr double kMinHomogeneousW = 1e-10;
+// A second-smallest singular value below this fraction of the largest means the null
+// space is 2-D (e.g. two views along one and the same ray).
+constexpr double kNullSpaceTolerance = 1e-10;
+// Camera centres whose RMS spread is below this (relative to their distance from the
+// origin, plus 1 m) coincide.
+constexpr double kMinBaseline = 1e-12;
+
+}  // namespace
+
+std::string_view ToString(TriangulationStatus status) {
+  switch (status) {
+    case TriangulationStatus::kSuccess:
+      return "success";
+    case TriangulationStatus::kTooFewViews:
+      return "too few views";
+    case TriangulationStatus::kInvalidInput:
+      return "non-finite input";
+    case TriangulationStatus::kDegenerate:
+      return "degenerate geometry";
+    case TriangulationStatus::kSmallRayAngle:
+      return "ray angle too small";
+    case TriangulationStatus::kBehindCamera:
+      return "behind a camera";
+  }
+  return "unknown";
+}
+
+void TriangulationOptions::Check() const {
+  HOIKIT_CHECK_OPTION(TriangulationOptions, min_depth, min_depth >= 0.0);
+  HOIKIT_CHECK_OPTION(TriangulationOptions, min_ray_angle,
+                      min_ray_angle >= 0.0 && min_ray_angle < std::numbers::pi);
+}
+
+Eigen::Vector3d CameraCenterInWorld(const Matrix34d& cam_from_world) {
+  return -cam_from_world.leftCols<3>().transpose() * cam_from_world.col(3);
+}
+
+double RayAngle(const Eigen::Vector3d& direction_a, const Eigen::Vector3d& direction_b) {
+  return std::atan2(direction_a.cross(direction_b).norm(), direction_a.dot(direction_b));
+}
+
+double TriangulationAngle(const Eigen::Vector3d& center_a_in_world,
+                          const Eigen::Vector3d& center_b_in_world,
+                          const Eigen::Vector3d& point_in_world) {
+  return RayAngle(center_a_in_world - point_in_world, center_b_in_world - point_in_world);
+}
+
+TriangulationResult TriangulatePoint(std::span<const Matrix34d> cams_from_world,
+                                     std::span<const Eigen::Vector2d> points_normalised,
+                                     const TriangulationOptions& options) {
+  options.Check();
+  if (cams_from_world.size() != points_normalised.size()) {
+    throw Error(ErrorKind::kInternal,
+                "TriangulatePoint: " + std::to_string(cams_from_world.size()) +
+                    " cameras but " + std::to_string(points_normalised.size()) +
+                    " observations");
+  }
+  TriangulationResult result;
+  const size_t n = cams_from_world.size();
+  if (n < 2) {
+    result.status = TriangulationStatus::kTooFewViews;
+    return result;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (!cams_from_world[i].allFinite() || !points_normalised[i].allFinite()) {
+      result.status = TriangulationStatus::kInvalidInput;
+      return result;
+    }
+  }
+
+  // Conditioning (H&Z §4.4): x_in_world = centroid + spread * x', so that the camera
+  // centres have zero mean and unit RMS distance in the conditioned frame.
+  std::vector<Eigen::Vector3d> centers(n);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    centers[i] = CameraCenterInWorld(cams_from_world[i]);
+    centroid += centers[i];
+  }
+  centroid /= static_cast<double>(n);
+  double spread2 = 0.0;
+  for (const Eigen::Vector3d& c : centers) spread2 += (c - centroid).squaredNorm();
+  const double spread = std::sqrt(spread2 / static_cast<double>(n));
+  if (!(spread > kMinBaseline * (1.0 + centroid.norm()))) {
+    result.status = TriangulationStatus::kDegenerate;
+    return result;
+  }
+
+  // H&Z Eq. 12.1, per view: u p3^T - p1^T and v p3^T - p2^T, with P' = P diag(s I, 1)
+  // shifted by the centroid; each row scaled to unit norm.
+  Eigen::MatrixXd a(2 * n, 4);
+  for (size_t i = 0; i < n; ++i) {
+    Matrix34d p;
+    p.leftCols<3>() = cams_from_world[i].leftCols<3>() * spread;
+    p.col(3) = cams_from_world[i].leftCols<3>() * centroid + cams_from_world[i].col(3);
+    const Eigen::Vector2d& x = points_normalised[i];
+    a.row(2 * i) = x.x() * p.row(2) - p.row(0);
+    a.row(2 * i + 1) = x.y() * p.row(2) - p.row(1);
+  }
+  for (Eigen::Index r = 0; r < a.rows(); ++r) {
+    const double norm = a.row(r).norm();
+    if (norm > 0.0) a.row(r) /= norm;
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  if (!(sv(2) > kNullSpaceTolerance * sv(0))) {
+    result.status = TriangulationStatus::kDegenerate;
+    return result;
+  }
+  const Eigen::Vector4d h = svd.matrixV().col(3);
+  if (!(std::abs(h(3)) > kMinHomogeneousW * h.head<3>().norm())) {
+    result.status = TriangulationStatus::kDegenerate;  // point at infinity
+    return result;
+  }
+  const Eigen::Vector3d point = centroid + spread * (h.head<3>() / h(3));
+  if (!point.allFinite()) {
+    result.status = TriangulationStatus::kDegenerate;
+    return result;
+  }
+
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = i + 1; j < n; ++j) {
+      result.max_ray_angle = std::max(result.max_ray_angle,
+                                      TriangulationAngle(centers[i], centers[j], point));
+    }
+  }
+  double sum2 = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d x_in_cam =
+        cams_from_world[i].leftCols<3>() * point + cams_from_world[i].col(3);
+    if (!(x_in_cam.z() > options.min_depth)) {
+      result.status = TriangulationStatus::kBehindCamera;
+      return result;
+    }
+    sum2 += (x_in_cam.head<2>() / x_in_cam.z() - points_normalised[i]).squaredNorm();
+  }
+  if (result.max_ray_angle < options.min_ray_angle) {
+    result.status = TriangulationStatus::kSmallRayAngle;
+    return result;
+  }
+  result.status = TriangulationStatus::kSuccess;
+  result.point_in_world = point;
+  result.rms_reprojection_error = std::sqrt(sum2 / static_cast<double>(n));
+  return result;
+}
+
+TriangulationResult TriangulatePoint(std::span<const Rigid3d> cams_from_world,
+                                     std::span<const Eigen::Vector2d> points_normalised,
+                                     const TriangulationOptions& options) {
+  std::vector<Matrix34d> matrices;
+  matrices.reserve(cams_from_world.size());
+  for (const Rigid3d& cam_from_world : cams_from_world) {
+    matrices.push_back(cam_from_world.ToMatrix4().topRows<3>());
+  }
+  return TriangulatePoint(matrices, points_normalised, options);
+}
+
+}  // namespace hoikit

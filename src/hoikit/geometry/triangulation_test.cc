@@ -1,0 +1,3 @@
+#include "hoikit/geometry/triangulation.h"
+
+#include <gtest/gtest.h>
