@@ -4,5 +4,5 @@ hoikit_library(geometry LAYER 1
   EXTERNAL Eigen3::Eigen Ceres::ceres)
 
 hoikit_test(geometry
-  SOURCES rigid3_test.cc rotation_test.cc procrustes_test.cc triangulation_test.cc
+  SOURCES rigid3_test.cc rotation_test.cc rotation_autodiff_test.cc procrustes_test.cc triangulation_test.cc
   DEPS geometry)

@@ -1,6 +1,7 @@
 #include "hoikit/geometry/rotation.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace hoikit {
 namespace {
@@ -22,6 +23,12 @@ Eigen::Matrix3d Rz(double a) {
   return r;
 }
 
+// atan2 in (-pi, pi]: atan2 gives -pi for (-0.0, x < 0), the same angle as +pi.
+double Atan2HalfOpen(double y, double x) {
+  const double a = std::atan2(y, x);
+  return a == -std::numbers::pi ? std::numbers::pi : a;
+}
+
 }  // namespace
 
 Eigen::Matrix3d RotationFromEuler(const EulerIntrinsicZYX& euler) {
@@ -40,14 +47,14 @@ EulerIntrinsicZYX EulerIntrinsicZYXFromRotation(const Eigen::Matrix3d& r) {
   EulerIntrinsicZYX e;
   const double cos_pitch = std::hypot(r(2, 1), r(2, 2));
   e.pitch = std::atan2(-r(2, 0), cos_pitch);  // in [-pi/2, pi/2] since cos_pitch >= 0
-  e.roll = cos_pitch < kGimbalLockCosPitch ? 0.0 : std::atan2(r(2, 1), r(2, 2));
+  e.roll = cos_pitch < kGimbalLockCosPitch ? 0.0 : Atan2HalfOpen(r(2, 1), r(2, 2));
   // Yaw from R Rx(roll)^T = Rz(y) Ry(p), whose second column is (-sin y, cos y, 0)^T:
   // well conditioned for every pitch, so yaw absorbs whatever roll cannot resolve near
   // the lock and the matrix round trip stays exact.
   const double cr = std::cos(e.roll), sr = std::sin(e.roll);
   const double m01 = r(0, 1) * cr - r(0, 2) * sr;
   const double m11 = r(1, 1) * cr - r(1, 2) * sr;
-  e.yaw = std::atan2(-m01, m11);
+  e.yaw = Atan2HalfOpen(-m01, m11);
   return e;
 }
 
