@@ -4,4 +4,6 @@ add_subdirectory(core)      # 0
 add_subdirectory(geometry)  # 1
 add_subdirectory(camera)    # 2
 # 3: markers, hand/skeleton   4: calib, tracking, hand, ranging, interaction, physics, metrics
+add_subdirectory(markers)   # 3
 # 5: io, sim, acquisition, detect   6: pipeline, report
+add_subdirectory(io)        # 5

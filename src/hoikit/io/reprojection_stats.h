@@ -16,11 +16,11 @@ struct ReprojectionStats {
   double median_px = 0.0;  // median(e)
   double std_px = 0.0;     // population standard deviation of e
   double max_px = 0.0;     // max(e)
-  int num_points = 0;      // number of corners the figures are over
+  int num_corners = 0;     // number of corners (points) the figures are over
   int num_markers = 0;     // number of marker observations (0 for chessboards)
 };
 
-// Summary of `errors_px` (all finite, >= 0). Zeros with num_points = 0 when empty.
+// Summary of `errors_px` (all finite, >= 0). Zeros with num_corners = 0 when empty.
 ReprojectionStats ComputeReprojectionStats(std::vector<double> errors_px);
 
 // One calibration view (image) of one camera.
