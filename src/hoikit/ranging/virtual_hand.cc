@@ -1,0 +1,149 @@
+#include "hoikit/ranging/virtual_hand.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hoikit/core/check.h"
+#include "hoikit/core/error.h"
+
+namespace hoikit {
+
+std::optional<PalmTriangle> PixelTriangle(const PalmObservation& obs) {
+  const auto a = obs.PixelDistance(kIndexMcp, kPinkyMcp);
+  const auto b = obs.PixelDistance(kWrist, kPinkyMcp);
+  const auto c = obs.PixelDistance(kWrist, kIndexMcp);
+  if (!a || !b || !c || *a <= 0 || *b <= 0 || *c <= 0) return std::nullopt;
+  return PalmTriangle{*a, *b, *c};
+}
+
+void CalibrationSelectionOptions::Check() const {
+  HOIKIT_CHECK_OPTION(CalibrationSelectionOptions, min_hand_score,
+                      min_hand_score >= 0 && min_hand_score <= 1);
+  HOIKIT_CHECK_OPTION(CalibrationSelectionOptions, max_centre_offset,
+                      max_centre_offset > 0);
+}
+
+bool IsCalibrationFrame(const HandDetection& detection, int image_width, int image_height,
+                        const CalibrationSelectionOptions& options) {
+  if (!(detection.score > options.min_hand_score)) return false;
+  // The anchor box: the bounding box of the confidently detected keypoints.
+  Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  int n = 0;
+  for (const Keypoint2D& k : detection.keypoints) {
+    if (!(k.score >= 0.5) || !k.pixel.allFinite()) continue;
+    lo = lo.cwiseMin(k.pixel);
+    hi = hi.cwiseMax(k.pixel);
+    ++n;
+  }
+  if (n < kNumHandKeypoints / 2) return false;
+  for (int i : kPalmKeypoints) {
+    if (!(detection.keypoints[i].score >= 0.5)) return false;
+  }
+  const Eigen::Vector2d centre(0.5 * (image_width - 1), 0.5 * (image_height - 1));
+  const double diagonal = std::hypot(image_width, image_height);
+  return (0.5 * (lo + hi) - centre).norm() <= options.max_centre_offset * diagonal;
+}
+
+PalmCalibration CalibratePalm(const std::vector<HandDetection>& sequence,
+                              const Camera& camera, double distance,
+                              const CalibrationSelectionOptions& options) {
+  options.Check();
+  if (!(distance > 0) || !std::isfinite(distance)) {
+    ThrowUsage("calibration distance must be a positive number of metres");
+  }
+  // Per recorded frame: each palm keypoint back-projected onto the frontal plane at the
+  // calibration distance (metres), plus the world landmarks' relative depth.
+  std::array<Eigen::Vector3d, 5> sum;
+  for (auto& s : sum) s.setZero();
+  PalmCalibration cal;
+  int depth_frames = 0;
+  std::array<double, 5> depth_sum{};
+  for (const HandDetection& det : sequence) {
+    if (!IsCalibrationFrame(det, camera.width, camera.height, options)) continue;
+    const PalmObservation obs = ObservePalm(det, camera);
+    if (obs.NumUsablePalmKeypoints() < 5) continue;
+    cal.side = det.side;
+    std::array<Eigen::Vector3d, 5> p;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int j = 0; j < 5; ++j) {
+      const Eigen::Vector2d& n = obs.normalized[kPalmKeypoints[j]];
+      p[j] = Eigen::Vector3d(n.x(), n.y(), 1.0) * distance;
+      centroid += p[j] / 5.0;
+    }
+    for (int j = 0; j < 5; ++j) sum[j] += p[j] - centroid;
+    if (det.world) {
+      Eigen::Vector3d wc = Eigen::Vector3d::Zero();
+      for (int i : kPalmKeypoints) wc += (*det.world)[i] / 5.0;
+      for (int j = 0; j < 5; ++j)
+        depth_sum[j] += (*det.world)[kPalmKeypoints[j]].z() - wc.z();
+      ++depth_frames;
+    }
+    ++cal.frames;
+  }
+  if (cal.frames == 0) {
+    ThrowBadInput("hand pose calibration: no frame has a confident (> " +
+                      std::to_string(options.min_hand_score) +
+                      "), centred, fully detected palm",
+                  {}, "hold the hand frontal in the middle of the image");
+  }
+  // Camera frame (x right, y down, z forward) → palm frame of a right hand seen palm-on
+  // (x towards the thumb = image right, y distal = image up, z palmar = towards the
+  // camera); a left hand has x mirrored (see hand_model.h).
+  const double mirror = cal.side == HandSide::kLeft ? -1.0 : 1.0;
+  for (int j = 0; j < 5; ++j) {
+    const Eigen::Vector3d m = sum[j] / cal.frames;
+    const double depth = depth_frames > 0 ? depth_sum[j] / depth_frames : 0.0;
+    cal.layout[j] = {mirror * m.x(), -m.y(), -depth};
+  }
+  const auto edge = [&](int a, int b) { return (cal.layout[a] - cal.layout[b]).norm(); };
+  cal.triangle = {edge(1, 4), edge(0, 4), edge(0, 1)};  // σ, μ, η
+  cal.distance = distance;
+  return cal;
+}
+
+VirtualHand CompensateVirtualHand(const PalmTriangle& px, const PalmTriangle& phys,
+                                  const VirtualHandOptions& options) {
+  const double l_max = std::max({phys.sigma, phys.mu, phys.eta});  // Eq. 15
+  double e1, e2, e3;
+  if (options.literal_eq15) {
+    e1 = px.sigma * phys.sigma / l_max;
+    e2 = px.mu * phys.mu / l_max;
+    e3 = px.eta * phys.eta / l_max;
+  } else {
+    e1 = px.sigma * l_max / phys.sigma;
+    e2 = px.mu * l_max / phys.mu;
+    e3 = px.eta * l_max / phys.eta;
+  }
+  VirtualHand v;
+  double ref_length = 0.0, non_ref = 0.0;
+  if (e1 >= e2 && e1 >= e3) {  // Case 1, Eq. 16-18
+    v.reference = 1;
+    v.edges.sigma = px.sigma;
+    v.edges.mu = v.edges.sigma * phys.mu / phys.sigma;
+    v.edges.eta = v.edges.sigma * phys.eta / phys.sigma;
+    v.omega = phys.sigma * 0.5 * (v.edges.mu / px.mu + v.edges.eta / px.eta);
+    ref_length = phys.sigma;
+    non_ref = v.edges.mu + v.edges.eta;
+  } else if (e2 >= e3) {  // Case 2, Eq. 19-21
+    v.reference = 2;
+    v.edges.mu = px.mu;
+    v.edges.sigma = v.edges.mu * phys.sigma / phys.mu;
+    v.edges.eta = v.edges.mu * phys.eta / phys.mu;
+    v.omega = phys.mu * 0.5 * (v.edges.sigma / px.sigma + v.edges.eta / px.eta);
+    ref_length = phys.mu;
+    non_ref = v.edges.sigma + v.edges.eta;
+  } else {  // Case 3, Eq. 22-24
+    v.reference = 3;
+    v.edges.eta = px.eta;
+    v.edges.sigma = v.edges.eta * phys.sigma / phys.eta;
+    v.edges.mu = v.edges.eta * phys.mu / phys.eta;
+    v.omega = phys.eta * 0.5 * (v.edges.sigma / px.sigma + v.edges.mu / px.mu);
+    ref_length = phys.eta;
+    non_ref = v.edges.sigma + v.edges.mu;
+  }
+  const double w = non_ref / (v.edges.sigma + v.edges.mu + v.edges.eta);
+  v.factor = 1.0 - w * (1.0 - ref_length / v.omega);
+  return v;
+}
+
+}  // namespace hoikit
