@@ -6,6 +6,7 @@ add_subdirectory(camera)    # 2
 add_subdirectory(hand)      # 3 (hoikit_hand: skeleton and synthetic hand)
 # 3: markers, hand/skeleton   4: calib, tracking, hand, ranging, interaction, physics, metrics
 add_subdirectory(markers)   # 3
+add_subdirectory(calib)     # 4
 add_subdirectory(ranging)   # 4
 # 5: io, sim, acquisition, detect   6: pipeline, report
 add_subdirectory(io)        # 5

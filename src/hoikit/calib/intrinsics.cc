@@ -1,0 +1,234 @@
+#include "hoikit/calib/intrinsics.h"
+
+#include <ceres/loss_function.h>
+#include <ceres/manifold.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "hoikit/calib/intrinsics_init.h"
+#include "hoikit/calib/pose_block.h"
+#include "hoikit/calib/reprojection_cost.h"
+#include "hoikit/core/check.h"
+#include "hoikit/core/error.h"
+
+namespace hoikit {
+namespace {
+
+// Fewer points than this cannot constrain a view's 6-DoF pose and the camera.
+constexpr int kMinPointsPerView = 6;
+
+void CheckViews(const std::vector<CalibrationView>& views) {
+  for (const CalibrationView& view : views) {
+    if (view.pixels.size() != view.points_in_board.size()) {
+      ThrowBadInput("view has " + std::to_string(view.pixels.size()) + " pixels but " +
+                        std::to_string(view.points_in_board.size()) + " board points",
+                    {view.name});
+    }
+    for (std::size_t i = 0; i < view.pixels.size(); ++i) {
+      if (!view.pixels[i].allFinite() || !view.points_in_board[i].allFinite()) {
+        ThrowBadInput("non-finite corner " + std::to_string(i), {view.name});
+      }
+    }
+  }
+}
+
+std::vector<double> ViewErrors(const Camera& camera, const CalibrationView& view,
+                               const Rigid3d& cam_from_board) {
+  std::vector<double> errors;
+  errors.reserve(view.pixels.size());
+  for (std::size_t i = 0; i < view.pixels.size(); ++i) {
+    const Eigen::Vector3d x_in_cam = cam_from_board * view.points_in_board[i];
+    errors.push_back(
+        x_in_cam.z() > 0 ? (camera.ImgFromCam(x_in_cam) - view.pixels[i]).norm() : 1e6);
+  }
+  return errors;
+}
+
+double Rms(const std::vector<double>& errors) {
+  double sum_sq = 0.0;
+  for (double e : errors) sum_sq += e * e;
+  return errors.empty() ? 0.0 : std::sqrt(sum_sq / errors.size());
+}
+
+// Bundle adjustment of the camera and the poses of the used views.
+ceres::Solver::Summary Refine(const std::vector<CalibrationView>& views,
+                              const std::vector<ViewResult>& results,
+                              const IntrinsicsOptions& options, Camera* camera,
+                              std::vector<PoseBlock>* poses) {
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  ceres::HuberLoss loss(options.huber_px);
+  ceres::EigenQuaternionManifold quaternion_manifold;
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    if (!results[v].used) continue;
+    PoseBlock& pose = (*poses)[v];
+    for (std::size_t i = 0; i < views[v].pixels.size(); ++i) {
+      problem.AddResidualBlock(CreateReprojectionCost(camera->model, views[v].pixels[i],
+                                                      views[v].points_in_board[i]),
+                               &loss, camera->params.data(), pose.q, pose.t);
+    }
+    problem.SetManifold(pose.q, &quaternion_manifold);
+  }
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_SCHUR;
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.num_threads = options.num_threads;
+  solver_options.function_tolerance = 1e-12;
+  solver_options.gradient_tolerance = 1e-14;
+  solver_options.parameter_tolerance = 1e-12;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+  return summary;
+}
+
+double MedianOf(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+}  // namespace
+
+void IntrinsicsOptions::Check() const {
+  HOIKIT_CHECK_OPTION(IntrinsicsOptions, min_views, min_views >= 3);
+  HOIKIT_CHECK_OPTION(IntrinsicsOptions, huber_px, huber_px > 0.0);
+  HOIKIT_CHECK_OPTION(IntrinsicsOptions, outlier_view_factor, outlier_view_factor > 1.0);
+  HOIKIT_CHECK_OPTION(IntrinsicsOptions, outlier_view_min_rms_px,
+                      outlier_view_min_rms_px >= 0.0);
+  HOIKIT_CHECK_OPTION(IntrinsicsOptions, max_rejection_rounds, max_rejection_rounds >= 0);
+  HOIKIT_CHECK_OPTION(IntrinsicsOptions, max_iterations, max_iterations > 0);
+  HOIKIT_CHECK_OPTION(IntrinsicsOptions, num_threads, num_threads >= 1);
+  coverage.Check();
+}
+
+std::string IntrinsicsSummary::BriefReport() const {
+  std::ostringstream out;
+  out.precision(4);
+  out << CameraModelName(camera.model) << ": rms " << stats.rms_px << " px over "
+      << stats.count << " corners, " << views_used << " views used, " << views_rejected
+      << " rejected; fx " << camera.fx() << " fy " << camera.fy() << " cx " << camera.cx()
+      << " cy " << camera.cy();
+  return out.str();
+}
+
+IntrinsicsSummary CalibrateIntrinsics(const std::vector<CalibrationView>& views,
+                                      int width, int height,
+                                      const IntrinsicsOptions& options) {
+  options.Check();
+  CheckViews(views);
+  IntrinsicsSummary summary;
+  summary.views.resize(views.size());
+  std::vector<CalibrationView> candidates;
+  std::vector<std::size_t> candidate_index;
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    ViewResult& result = summary.views[v];
+    result.name = views[v].name;
+    result.num_points = static_cast<int>(views[v].pixels.size());
+    result.used = result.num_points >= kMinPointsPerView;
+    if (!result.used) {
+      result.reject_reason = "only " + std::to_string(result.num_points) + " points";
+      continue;
+    }
+    candidates.push_back(views[v]);
+    candidate_index.push_back(v);
+  }
+  auto too_few = [&](int usable) {
+    std::ostringstream what;
+    what << "only " << usable << " usable calibration views of " << views.size()
+         << "; at least " << options.min_views << " are needed";
+    ThrowBadInput(what.str(), {},
+                  "capture more views of the whole board at varied distances and tilts");
+  };
+  if (static_cast<int>(candidates.size()) < options.min_views) {
+    too_few(static_cast<int>(candidates.size()));
+  }
+
+  const IntrinsicsInit init =
+      InitializeIntrinsics(candidates, width, height, options.model);
+  summary.init_rms_px = init.rms_px;
+  summary.init_method = init.method;
+  Camera camera = init.camera;
+  std::vector<PoseBlock> poses(views.size());
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const std::size_t v = candidate_index[c];
+    poses[v] = PoseBlock(init.cam_from_board[c]);
+    // A pose that puts the board behind the camera cannot be refined from.
+    const std::vector<double> errors =
+        ViewErrors(camera, views[v], init.cam_from_board[c]);
+    const auto behind = std::count(errors.begin(), errors.end(), 1e6);
+    if (behind > 0) {
+      summary.views[v].used = false;
+      summary.views[v].reject_reason = "initial pose puts the board behind the camera";
+    }
+  }
+
+  for (int round = 0;; ++round) {
+    const ceres::Solver::Summary solve =
+        Refine(views, summary.views, options, &camera, &poses);
+    summary.iterations += static_cast<int>(solve.iterations.size());
+    summary.converged = solve.termination_type == ceres::CONVERGENCE;
+    std::vector<double> used_rms;
+    for (std::size_t v = 0; v < views.size(); ++v) {
+      if (!summary.views[v].used) continue;
+      summary.views[v].rms_px = Rms(ViewErrors(camera, views[v], poses[v].ToRigid3d()));
+      used_rms.push_back(summary.views[v].rms_px);
+    }
+    if (static_cast<int>(used_rms.size()) < options.min_views) {
+      too_few(static_cast<int>(used_rms.size()));
+    }
+    const double median = MedianOf(used_rms);
+    const double threshold =
+        std::max(options.outlier_view_factor * median, options.outlier_view_min_rms_px);
+    int rejected_now = 0;
+    for (ViewResult& result : summary.views) {
+      if (!result.used || result.rms_px <= threshold) continue;
+      result.used = false;
+      std::ostringstream reason;
+      reason.precision(3);
+      reason << "RMS " << result.rms_px << " px > " << threshold << " px (max of "
+             << options.outlier_view_factor << " x median view RMS " << median
+             << " px and " << options.outlier_view_min_rms_px << " px)";
+      result.reject_reason = reason.str();
+      ++rejected_now;
+    }
+    if (rejected_now == 0 || round >= options.max_rejection_rounds) break;
+  }
+
+  summary.camera = camera;
+  std::vector<double> all_errors;
+  std::vector<Eigen::Vector2d> used_pixels;
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    ViewResult& result = summary.views[v];
+    result.cam_from_board = poses[v].ToRigid3d();
+    if (result.num_points < kMinPointsPerView) {
+      ++summary.views_rejected;
+      continue;
+    }
+    const std::vector<double> errors =
+        ViewErrors(camera, views[v], result.cam_from_board);
+    result.rms_px = Rms(errors);
+    if (!result.used) {
+      ++summary.views_rejected;
+      continue;
+    }
+    ++summary.views_used;
+    all_errors.insert(all_errors.end(), errors.begin(), errors.end());
+    used_pixels.insert(used_pixels.end(), views[v].pixels.begin(), views[v].pixels.end());
+  }
+  if (summary.views_used < options.min_views) too_few(summary.views_used);
+  summary.stats = ComputeErrorStats(std::move(all_errors));
+  summary.coverage = ComputeCoverage(used_pixels, width, height, options.coverage);
+  if (!summary.coverage.warning.empty())
+    summary.warnings.push_back(summary.coverage.warning);
+  if (!summary.converged) {
+    summary.warnings.push_back("the refinement stopped before converging");
+  }
+  return summary;
+}
+
+}  // namespace hoikit

@@ -1,0 +1,15 @@
+// A square fiducial marker detected in one image: its id and its corners in pixels,
+// in ArUco order (top-left, top-right, bottom-right, bottom-left as seen facing it).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+namespace hoikit {
+
+struct MarkerDetection {
+  int id = -1;
+  std::array<Eigen::Vector2d, 4> corners_px;  // OpenCV pixel convention
+};
+
+}  // namespace hoikit
