@@ -1,5 +1,6 @@
 #include "hoikit/geometry/procrustes.h"
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
 #include <string>

@@ -50,6 +50,8 @@ void TriangulationOptions::Check() const {
   HOIKIT_CHECK_OPTION(TriangulationOptions, min_depth, min_depth >= 0.0);
   HOIKIT_CHECK_OPTION(TriangulationOptions, min_ray_angle,
                       min_ray_angle >= 0.0 && min_ray_angle < std::numbers::pi);
+  HOIKIT_CHECK_OPTION(TriangulationOptions, reweighting_iterations,
+                      reweighting_iterations >= 0);
 }
 
 Eigen::Vector3d CameraCenterInWorld(const Matrix34d& cam_from_world) {
@@ -106,17 +108,20 @@ TriangulationResult TriangulatePoint(std::span<const Matrix34d> cams_from_world,
     return result;
   }
 
-  // H&Z Eq. 12.1, per view: u p3^T - p1^T and v p3^T - p2^T, with P' = P diag(s I, 1)
-  // shifted by the centroid; each row scaled to unit norm.
-  Eigen::MatrixXd a(2 * n, 4);
+  // H&Z Eq. 12.1, per view: u p3^T - p1^T and v p3^T - p2^T, with P' = P [s I, c; 0 1]
+  // in the conditioned frame. A row times (x', 1) is depth * (reprojection error).
+  std::vector<Matrix34d> conditioned(n);
+  Eigen::MatrixXd rows(2 * n, 4);
   for (size_t i = 0; i < n; ++i) {
-    Matrix34d p;
+    Matrix34d& p = conditioned[i];
     p.leftCols<3>() = cams_from_world[i].leftCols<3>() * spread;
     p.col(3) = cams_from_world[i].leftCols<3>() * centroid + cams_from_world[i].col(3);
     const Eigen::Vector2d& x = points_normalised[i];
-    a.row(2 * i) = x.x() * p.row(2) - p.row(0);
-    a.row(2 * i + 1) = x.y() * p.row(2) - p.row(1);
+    rows.row(2 * i) = x.x() * p.row(2) - p.row(0);
+    rows.row(2 * i + 1) = x.y() * p.row(2) - p.row(1);
   }
+  // First solve with rows of unit norm (the depths are not known yet).
+  Eigen::MatrixXd a = rows;
   for (Eigen::Index r = 0; r < a.rows(); ++r) {
     const double norm = a.row(r).norm();
     if (norm > 0.0) a.row(r) /= norm;
@@ -127,12 +132,29 @@ TriangulationResult TriangulatePoint(std::span<const Matrix34d> cams_from_world,
     result.status = TriangulationStatus::kDegenerate;
     return result;
   }
-  const Eigen::Vector4d h = svd.matrixV().col(3);
+  Eigen::Vector4d h = svd.matrixV().col(3);
   if (!(std::abs(h(3)) > kMinHomogeneousW * h.head<3>().norm())) {
     result.status = TriangulationStatus::kDegenerate;  // point at infinity
     return result;
   }
-  const Eigen::Vector3d point = centroid + spread * (h.head<3>() / h(3));
+  h /= h(3);
+  // Iterative-linear refinement (Hartley & Sturm 1997, §5.2): dividing each view's rows
+  // by its depth at the current estimate turns the algebraic error into the
+  // reprojection error, so the solution approaches the maximum-likelihood point.
+  for (int iteration = 0; iteration < options.reweighting_iterations; ++iteration) {
+    bool in_front = true;
+    for (size_t i = 0; i < n && in_front; ++i) {
+      const double depth = conditioned[i].row(2).dot(h);
+      in_front = depth > 0.0;
+      a.middleRows(2 * i, 2) = rows.middleRows(2 * i, 2) / depth;
+    }
+    if (!in_front) break;  // the cheirality check below reports it
+    svd.compute(a, Eigen::ComputeFullV);
+    const Eigen::Vector4d refined = svd.matrixV().col(3);
+    if (!(std::abs(refined(3)) > kMinHomogeneousW * refined.head<3>().norm())) break;
+    h = refined / refined(3);
+  }
+  const Eigen::Vector3d point = centroid + spread * h.head<3>();
   if (!point.allFinite()) {
     result.status = TriangulationStatus::kDegenerate;
     return result;

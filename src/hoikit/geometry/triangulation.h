@@ -5,7 +5,8 @@
 // metres) and the point's undistorted normalised image coordinates (x/z, y/z in the
 // OpenCV camera frame: x right, y down, z forward). Reference: Hartley & Zisserman,
 // "Multiple View Geometry", 2nd ed., §12.2 (the homogeneous method, Eq. 12.1 stacked
-// over N views) with the 3D conditioning of §4.4.
+// over N views) with the 3D conditioning of §4.4, then Hartley & Sturm, "Triangulation"
+// (CVIU 1997) §5.2, iterative-linear reweighting by depth.
 //
 // As GTSAM does, the result carries the reason when triangulation fails; a failed result
 // never holds a NaN and its point is zero.
@@ -40,8 +41,14 @@ struct TriangulationOptions {
   // between the directions to two camera centres. 0 accepts any finite point; callers
   // that need depth accuracy use 1-2 degrees (COLMAP's default is 1.5 degrees).
   double min_ray_angle = 0.0;
+  // Re-solves of the linear system with each view weighted by 1 / depth (Hartley &
+  // Sturm's iterative-linear method), which brings the DLT point to within a few
+  // percent of the maximum-likelihood one in mean squared error; 0 gives the plain DLT,
+  // which weights far views by depth^2 and loses ~30 % on wide rigs.
+  int reweighting_iterations = 3;
 
-  // Throws hoikit::Error (kUsage): min_depth >= 0, 0 <= min_ray_angle < pi.
+  // Throws hoikit::Error (kUsage): min_depth >= 0, 0 <= min_ray_angle < pi,
+  // reweighting_iterations >= 0.
   void Check() const;
 };
 
