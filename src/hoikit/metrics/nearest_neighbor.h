@@ -1,0 +1,44 @@
+// Nearest-neighbour distances between point sets through a nanoflann KD-tree. Every
+// metric that needs "the closest point of set B to each point of set A" (F-score,
+// ADD-S, interaction fields, contact) goes through this one index, and its tests
+// compare it against brute force.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+namespace hoikit::metrics {
+
+// A KD-tree over a fixed 3D point set (copied in). Queries are thread-safe.
+class PointIndex {
+ public:
+  explicit PointIndex(const Eigen::Matrix3Xd& points);
+  ~PointIndex();
+  PointIndex(const PointIndex&) = delete;
+  PointIndex& operator=(const PointIndex&) = delete;
+
+  int size() const;
+
+  // Euclidean distance from `query` to its nearest indexed point, and that point's
+  // index (-1 and +inf when the set is empty).
+  double NearestDistance(const Eigen::Vector3d& query, int* index = nullptr) const;
+
+  // The nearest distance if it is strictly below `bound`, otherwise +inf. Faster than
+  // NearestDistance when only "closer than bound" matters (F-score, contact): the
+  // search never descends into cells farther than `bound`.
+  double NearestDistanceBelow(const Eigen::Vector3d& query, double bound) const;
+
+  // NearestDistance for every column of `queries`.
+  Eigen::VectorXd NearestDistances(const Eigen::Matrix3Xd& queries) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Brute-force reference: distance from each column of `queries` to the nearest column
+// of `points` (+inf when `points` is empty). O(n m); for tests and tiny sets.
+Eigen::VectorXd BruteForceNearestDistances(const Eigen::Matrix3Xd& queries,
+                                           const Eigen::Matrix3Xd& points);
+
+}  // namespace hoikit::metrics
