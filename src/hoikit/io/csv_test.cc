@@ -30,6 +30,18 @@ TEST(CsvTable, SkipsBlankLinesAndCommentsAndCountsLines) {
   EXPECT_EQ(t.ColumnIndex("nope"), -1);
 }
 
+TEST(CsvTable, NumberForms) {
+  const CsvTable t = CsvTable::Parse("v\n.5\n1.\n+2\n1E3\n-0\n 7 \n", "n.csv");
+  EXPECT_EQ(t.Double(0, "v"), 0.5);
+  EXPECT_EQ(t.Double(1, "v"), 1.0);
+  EXPECT_EQ(t.Double(2, "v"), 2.0);
+  EXPECT_EQ(t.Double(3, "v"), 1000.0);
+  EXPECT_EQ(t.Double(4, "v"), 0.0);
+  EXPECT_EQ(t.Int(5, "v"), 7);
+  EXPECT_EQ(t.Int(2, "v"), 2);
+  EXPECT_EQ(ErrorMessage([&] { t.Int(0, "v"); }), "n.csv:2: v: not an integer: '.5'");
+}
+
 TEST(CsvTable, QuotedQuotes) {
   const CsvTable t = CsvTable::Parse("a,b\n\"say \"\"hi\"\"\",\"\"\n", "q.csv");
   EXPECT_EQ(t.String(0, "a"), "say \"hi\"");
