@@ -9,5 +9,6 @@ add_subdirectory(markers)   # 3
 add_subdirectory(calib)     # 4
 add_subdirectory(ranging)   # 4
 add_subdirectory(metrics)   # 4
+add_subdirectory(multiview) # 4
 # 5: io, sim, acquisition, detect   6: pipeline, report
 add_subdirectory(io)        # 5
