@@ -79,6 +79,26 @@ std::vector<fs::path> SessionLayout::ListCalibImages(const std::string& camera) 
   return images;
 }
 
+std::vector<int> SessionLayout::ListSteps() const {
+  std::vector<int> steps;
+  std::error_code ec;
+  for (fs::directory_iterator it(CaptureDir(), ec), end; !ec && it != end;
+       it.increment(ec)) {
+    if (!it->is_directory(ec)) continue;
+    const std::string name = it->path().filename().string();
+    if (name.rfind("step_", 0) != 0 || name.size() > 14) continue;
+    const std::string digits = name.substr(5);
+    if (digits.empty() || !std::all_of(digits.begin(), digits.end(),
+                                       [](char c) { return c >= '0' && c <= '9'; })) {
+      continue;
+    }
+    const int step = std::stoi(digits);
+    if (StepName(step) == name) steps.push_back(step);
+  }
+  std::sort(steps.begin(), steps.end());
+  return steps;
+}
+
 void SessionSpec::Check() const {
   const auto fail = [](const std::string& what, const std::string& field) {
     ThrowBadInput(what, {"", 0, field});

@@ -75,6 +75,8 @@ struct SessionLayout {
   // The calibration images of `camera` present on disk (*.png, *.jpg, *.jpeg, *.tif,
   // *.tiff, *.bmp, any case), sorted by name; empty when the folder is missing.
   std::vector<std::filesystem::path> ListCalibImages(const std::string& camera) const;
+  // The steps whose capture/step_NNN/ folder exists, ascending.
+  std::vector<int> ListSteps() const;
 };
 
 // "NNN": the number zero-padded to three digits (more when it needs them).

@@ -75,6 +75,17 @@ TEST(SessionLayout, ListsCalibImagesSorted) {
   EXPECT_EQ(images[3].filename(), "010.png");
 }
 
+TEST(SessionLayout, ListsStepsPresentOnDisk) {
+  TempDir dir;
+  const SessionLayout s(dir.path());
+  EXPECT_TRUE(s.ListSteps().empty());
+  for (int step : {12, 0, 3}) std::filesystem::create_directories(s.StepDir(step));
+  std::filesystem::create_directories(s.CaptureDir() / "step_x");
+  std::filesystem::create_directories(s.CaptureDir() / "step_0007");
+  WriteText(s.Forces(), "step,finger,force_n\n");
+  EXPECT_EQ(s.ListSteps(), (std::vector<int>{0, 3, 12}));
+}
+
 TEST(SessionSpec, RoundTripAndSelfDocumentation) {
   TempDir dir;
   const SessionSpec spec = BoxSpec();
