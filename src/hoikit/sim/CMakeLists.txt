@@ -1,0 +1,13 @@
+# Layer 5 of DESIGN.md ("sim: may use lower layers, io"). It links io, which is also
+# on layer 5, so its number sits between 5 and 6 for the build's strict ordering.
+hoikit_library(sim LAYER 5.5
+  SOURCES scene.cc aruco_pattern.cc wide_camera.cc camera_rays.cc render.cc
+          mass_model.cc grasp_forces.cc box_panels.cc gripper.cc box_world.cc
+          visible_corners.cc
+  DEPS markers camera
+  EXTERNAL opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)
+
+hoikit_test(sim
+  SOURCES wide_camera_test.cc render_test.cc grasp_forces_test.cc
+  DEPS sim)
+target_link_libraries(hoikit_sim_test PRIVATE opencv_aruco opencv_calib3d)

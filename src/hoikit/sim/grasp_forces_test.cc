@@ -1,0 +1,89 @@
+#include "hoikit/sim/grasp_forces.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "hoikit/sim/box_world.h"
+
+namespace hoikit::sim {
+namespace {
+
+// At every step of the default world the contact forces balance gravity: the net
+// force is -m g and the net moment about the centre of mass is zero; the normal
+// forces push (the grasp never needs a finger to pull), and the readings are the
+// normal components within a few sigma of sensor noise.
+TEST(GraspForces, BalanceGravityAtEveryStep) {
+  BoxWorldOptions options;
+  options.lens.width = 320;
+  options.lens.height = 180;
+  const BoxWorld world = MakeBoxWorld(options);
+  const MassProperties& mass = world.object.mass;
+  ASSERT_EQ(world.forces.size(), 20u);
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::Vector3d g_in_object =
+        world.box_from_object[k].RotationMatrix().transpose() *
+        Eigen::Vector3d(0, 0, -options.forces.gravity);
+    Eigen::Vector3d force = mass.mass_kg * g_in_object;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (int f = 0; f < 4; ++f) {
+      const Eigen::Vector3d& fi = world.forces[k].force_in_object[f];
+      force += fi;
+      moment += (world.contacts[k][f].point_in_object - mass.com_in_object).cross(fi);
+      EXPECT_GT(world.forces[k].normal_n[f], 0.2) << "step " << k << " finger " << f;
+      EXPECT_NEAR(world.forces[k].reading_n[f], world.forces[k].normal_n[f],
+                  6 * options.forces.noise_n);
+    }
+    EXPECT_LT(force.norm(), 1e-9) << "step " << k;
+    EXPECT_LT(moment.norm(), 1e-10) << "step " << k;
+  }
+}
+
+// The squeeze is internal: doubling it changes no net force or moment, only the
+// normal forces.
+TEST(GraspForces, SqueezeIsInternal) {
+  const MassProperties mass{0.2, Eigen::Vector3d(0.01, -0.005, 0.002),
+                            Eigen::Matrix3d::Identity() * 1e-4};
+  std::vector<Contact> contacts = {
+      {"thumb", {0, 0, -0.025}, {0, 0, 1}},
+      {"index", {0.03, 0, 0.025}, {0, 0, -1}},
+      {"middle", {0, 0, 0.025}, {0, 0, -1}},
+      {"pinky", {-0.03, 0.004, 0.025}, {0, 0, -1}},
+  };
+  GraspForceOptions a, b;
+  a.noise_n = b.noise_n = 0;
+  b.squeeze_n = 2 * a.squeeze_n;
+  Rng rng(1);
+  const Eigen::Vector3d down = Eigen::Vector3d(0.3, -0.2, -1).normalized();
+  const GraspForces fa = SolveGraspForces(contacts, mass, down, a, &rng);
+  const GraspForces fb = SolveGraspForces(contacts, mass, down, b, &rng);
+  Eigen::Vector3d da = Eigen::Vector3d::Zero(), db = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 4; ++i) {
+    da += fa.force_in_object[i];
+    db += fb.force_in_object[i];
+  }
+  EXPECT_LT((da - db).norm(), 1e-12);
+  EXPECT_GT(fb.normal_n[0], fa.normal_n[0] + 1.0);
+}
+
+TEST(MassModel, CentreOfMassAndInertiaFromBars) {
+  ModularObjectOptions options;
+  options.num_bars = 0;
+  const ModularObject empty = MakeModularObject(options, 1);
+  EXPECT_DOUBLE_EQ(empty.mass.mass_kg, options.shell_mass_kg);
+  EXPECT_LT(empty.mass.com_in_object.norm(), 1e-15);
+  options.num_bars = 6;
+  const ModularObject loaded = MakeModularObject(options, 1);
+  EXPECT_EQ(loaded.filled.size(), 6u);
+  EXPECT_GT(loaded.mass.mass_kg, empty.mass.mass_kg);
+  // Inertia is symmetric positive definite and obeys the triangle inequality.
+  const Eigen::Matrix3d& i = loaded.mass.inertia_about_com;
+  EXPECT_LT((i - i.transpose()).norm(), 1e-15);
+  const Eigen::Vector3d d =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i).eigenvalues();
+  EXPECT_GT(d.minCoeff(), 0);
+  EXPECT_LE(d.maxCoeff(), d.sum() - d.maxCoeff() + 1e-15);
+}
+
+}  // namespace
+}  // namespace hoikit::sim
