@@ -10,6 +10,7 @@ add_subdirectory(calib)     # 4
 add_subdirectory(ranging)   # 4
 add_subdirectory(metrics)   # 4
 add_subdirectory(multiview) # 4
+add_subdirectory(sync)      # 4
 # 5: io, sim, acquisition, detect   6: pipeline, report
 add_subdirectory(io)        # 5
 add_subdirectory(sim)       # 5 (after io, which it uses)
