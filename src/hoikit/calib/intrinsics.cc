@@ -21,8 +21,8 @@ namespace {
 // Fewer points than this cannot constrain a view's 6-DoF pose and the camera.
 constexpr int kMinPointsPerView = 6;
 
-void CheckViews(const std::vector<CalibrationView>& views) {
-  for (const CalibrationView& view : views) {
+void CheckViews(const std::vector<BoardView>& views) {
+  for (const BoardView& view : views) {
     if (view.pixels.size() != view.points_in_board.size()) {
       ThrowBadInput("view has " + std::to_string(view.pixels.size()) + " pixels but " +
                         std::to_string(view.points_in_board.size()) + " board points",
@@ -36,7 +36,7 @@ void CheckViews(const std::vector<CalibrationView>& views) {
   }
 }
 
-std::vector<double> ViewErrors(const Camera& camera, const CalibrationView& view,
+std::vector<double> ViewErrors(const Camera& camera, const BoardView& view,
                                const Rigid3d& cam_from_board) {
   std::vector<double> errors;
   errors.reserve(view.pixels.size());
@@ -55,7 +55,7 @@ double Rms(const std::vector<double>& errors) {
 }
 
 // Bundle adjustment of the camera and the poses of the used views.
-ceres::Solver::Summary Refine(const std::vector<CalibrationView>& views,
+ceres::Solver::Summary Refine(const std::vector<BoardView>& views,
                               const std::vector<ViewResult>& results,
                               const IntrinsicsOptions& options, Camera* camera,
                               std::vector<PoseBlock>* poses) {
@@ -116,14 +116,13 @@ std::string IntrinsicsSummary::BriefReport() const {
   return out.str();
 }
 
-IntrinsicsSummary CalibrateIntrinsics(const std::vector<CalibrationView>& views,
-                                      int width, int height,
-                                      const IntrinsicsOptions& options) {
+IntrinsicsSummary CalibrateIntrinsics(const std::vector<BoardView>& views, int width,
+                                      int height, const IntrinsicsOptions& options) {
   options.Check();
   CheckViews(views);
   IntrinsicsSummary summary;
   summary.views.resize(views.size());
-  std::vector<CalibrationView> candidates;
+  std::vector<BoardView> candidates;
   std::vector<std::size_t> candidate_index;
   for (std::size_t v = 0; v < views.size(); ++v) {
     ViewResult& result = summary.views[v];

@@ -22,7 +22,7 @@
 namespace hoikit {
 
 // One view of the target: detected pixels and the matching target points.
-struct CalibrationView {
+struct BoardView {
   std::string name;                              // e.g. the image's file name
   std::vector<Eigen::Vector3d> points_in_board;  // metres, z = 0 for a planar target
   std::vector<Eigen::Vector2d> pixels;           // detections, same order and size
@@ -74,8 +74,7 @@ struct IntrinsicsSummary {
 // Calibrates a camera of `width` x `height` pixels. Throws Error(kBadInput) when fewer
 // than options.min_views views are usable or the views are malformed (sizes differ,
 // fewer than 6 points, non-finite values).
-IntrinsicsSummary CalibrateIntrinsics(const std::vector<CalibrationView>& views,
-                                      int width, int height,
-                                      const IntrinsicsOptions& options);
+IntrinsicsSummary CalibrateIntrinsics(const std::vector<BoardView>& views, int width,
+                                      int height, const IntrinsicsOptions& options);
 
 }  // namespace hoikit

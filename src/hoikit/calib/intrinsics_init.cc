@@ -24,9 +24,9 @@ struct CvViews {
   std::vector<std::vector<cv::Point2d>> image;
 };
 
-CvViews ToCv(const std::vector<CalibrationView>& views) {
+CvViews ToCv(const std::vector<BoardView>& views) {
   CvViews cv_views;
-  for (const CalibrationView& view : views) {
+  for (const BoardView& view : views) {
     auto& object = cv_views.object.emplace_back();
     auto& image = cv_views.image.emplace_back();
     for (std::size_t i = 0; i < view.pixels.size(); ++i) {
@@ -92,7 +92,7 @@ IntrinsicsInit CalibrateFisheye(const CvViews& cv_views, int width, int height) 
 
 }  // namespace
 
-IntrinsicsInit InitializeIntrinsics(const std::vector<CalibrationView>& views, int width,
+IntrinsicsInit InitializeIntrinsics(const std::vector<BoardView>& views, int width,
                                     int height, CameraModel model) {
   const CvViews cv_views = ToCv(views);
   try {

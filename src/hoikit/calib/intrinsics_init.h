@@ -18,7 +18,7 @@ struct IntrinsicsInit {
 };
 
 // Throws Error(kBadInput) when OpenCV cannot calibrate at all.
-IntrinsicsInit InitializeIntrinsics(const std::vector<CalibrationView>& views, int width,
+IntrinsicsInit InitializeIntrinsics(const std::vector<BoardView>& views, int width,
                                     int height, CameraModel model);
 
 }  // namespace hoikit

@@ -6,10 +6,9 @@
 
 namespace hoikit {
 
-std::vector<CalibrationView> MakeSyntheticViews(const Camera& camera,
-                                                const Chessboard& board,
-                                                const SyntheticViewsOptions& options,
-                                                std::vector<Rigid3d>* cam_from_board) {
+std::vector<BoardView> MakeSyntheticViews(const Camera& camera, const Chessboard& board,
+                                          const SyntheticViewsOptions& options,
+                                          std::vector<Rigid3d>* cam_from_board) {
   std::mt19937 rng(options.seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   std::normal_distribution<double> noise(0.0, options.noise_px);
@@ -17,7 +16,7 @@ std::vector<CalibrationView> MakeSyntheticViews(const Camera& camera,
   for (int i = 0; i < board.NumCorners(); ++i) corners.push_back(board.CornerInBoard(i));
   const Eigen::Vector3d centre((board.cols - 1) * board.square_m / 2,
                                (board.rows - 1) * board.square_m / 2, 0.0);
-  std::vector<CalibrationView> views;
+  std::vector<BoardView> views;
   if (cam_from_board) cam_from_board->clear();
   for (int attempt = 0;
        attempt < 100000 && static_cast<int>(views.size()) < options.num_views;
@@ -44,7 +43,7 @@ std::vector<CalibrationView> MakeSyntheticViews(const Camera& camera,
     const Eigen::Vector3d centre_in_cam =
         depth * Eigen::Vector3d(ray->x(), ray->y(), 1.0);
     const Rigid3d pose(rotation, centre_in_cam - rotation * centre);
-    CalibrationView view;
+    BoardView view;
     bool ok = true;
     for (const Eigen::Vector3d& x : corners) {
       const Eigen::Vector3d x_in_cam = pose * x;

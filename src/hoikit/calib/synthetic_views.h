@@ -24,8 +24,8 @@ struct SyntheticViewsOptions {
 };
 
 // Views named "view_000", ...; `cam_from_board` (optional) receives the true poses.
-std::vector<CalibrationView> MakeSyntheticViews(
-    const Camera& camera, const Chessboard& board, const SyntheticViewsOptions& options,
-    std::vector<Rigid3d>* cam_from_board = nullptr);
+std::vector<BoardView> MakeSyntheticViews(const Camera& camera, const Chessboard& board,
+                                          const SyntheticViewsOptions& options,
+                                          std::vector<Rigid3d>* cam_from_board = nullptr);
 
 }  // namespace hoikit

@@ -1,0 +1,274 @@
+#include "hoikit/pipeline/calibrate_stage.h"
+
+#include <algorithm>
+#include <chrono>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
+#include <sstream>
+
+#include "hoikit/core/error.h"
+#include "hoikit/core/parallel.h"
+#include "hoikit/core/progress.h"
+#include "hoikit/io/corners_csv.h"
+#include "hoikit/io/intrinsics_yaml.h"
+#include "hoikit/io/session.h"
+
+namespace hoikit {
+namespace fs = std::filesystem;
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+struct ImageDetection {
+  bool readable = false;
+  std::string problem;  // why it was not readable
+  cv::Size size;
+  std::optional<std::vector<Eigen::Vector2d>> corners;
+};
+
+ImageDetection DetectInFile(const fs::path& path, const Chessboard& board,
+                            const ChessboardDetectionOptions& options) {
+  ImageDetection detection;
+  cv::Mat gray;
+  try {
+    gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception&) {
+  }
+  if (gray.empty()) {
+    detection.problem = "cannot be decoded (corrupt, truncated or not an image)";
+    return detection;
+  }
+  detection.readable = true;
+  detection.size = gray.size();
+  detection.corners = DetectChessboard(gray, board, options);
+  return detection;
+}
+
+// When the board is never found, looks for a board of a neighbouring size in a few
+// images, so the message can say what the images show.
+std::string GuessBoardSize(const std::vector<fs::path>& images, const Chessboard& board) {
+  int tried = 0;
+  for (const fs::path& path : images) {
+    cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+    if (gray.empty()) continue;
+    const double scale = std::min(1.0, 1000.0 / gray.cols);
+    if (scale < 1.0) cv::resize(gray, gray, cv::Size(), scale, scale, cv::INTER_AREA);
+    for (int dc = -2; dc <= 2; ++dc) {
+      for (int dr = -2; dr <= 2; ++dr) {
+        const int cols = board.cols + dc, rows = board.rows + dr;
+        if ((dc == 0 && dr == 0) || cols < 3 || rows < 3) continue;
+        std::vector<cv::Point2f> corners;
+        if (cv::findChessboardCorners(gray, cv::Size(cols, rows), corners,
+                                      cv::CALIB_CB_ADAPTIVE_THRESH |
+                                          cv::CALIB_CB_NORMALIZE_IMAGE |
+                                          cv::CALIB_CB_FAST_CHECK)) {
+          return std::to_string(cols) + "x" + std::to_string(rows);
+        }
+      }
+    }
+    if (++tried == 2) break;
+  }
+  return {};
+}
+
+void Finish(const Chessboard& board, const CalibrateOptions& options,
+            const std::vector<ImageDetection>& detections,
+            CameraCalibrationResult* result) {
+  const auto start = std::chrono::steady_clock::now();
+  cv::Size size;
+  std::vector<BoardView> views;
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    const ImageDetection& d = detections[i];
+    const std::string file = result->images[i].filename().string();
+    result->corners.emplace_back();
+    if (!d.readable) {
+      result->unreadable.push_back(file + ": " + d.problem);
+      continue;
+    }
+    if (size.area() == 0) size = d.size;
+    if (d.size != size) {
+      result->unreadable.push_back(file + ": size " + std::to_string(d.size.width) + "x" +
+                                   std::to_string(d.size.height) + " differs from " +
+                                   std::to_string(size.width) + "x" +
+                                   std::to_string(size.height));
+      continue;
+    }
+    if (!d.corners) {
+      result->board_not_found.push_back(file);
+      continue;
+    }
+    result->corners.back() = *d.corners;
+    BoardView& view = views.emplace_back();
+    view.name = file;
+    view.pixels = *d.corners;
+    for (int k = 0; k < board.NumCorners(); ++k) {
+      view.points_in_board.push_back(board.CornerInBoard(k));
+    }
+  }
+  const std::string board_text =
+      std::to_string(board.cols) + "x" + std::to_string(board.rows);
+  if (size.area() == 0) {
+    result->failure = result->images.empty() ? "no images" : "no readable image";
+    return;
+  }
+  if (views.empty()) {
+    result->failure = "the " + board_text + " chessboard was not found in any of the " +
+                      std::to_string(result->images.size()) + " images";
+    const std::string guess = GuessBoardSize(result->images, board);
+    result->hint = "wrong COLSxROWS? they count inner corners (squares - 1 per side)";
+    if (!guess.empty())
+      result->hint += "; the images show a board with " + guess + " inner corners";
+    return;
+  }
+  IntrinsicsOptions intrinsics = options.intrinsics;
+  const auto model = options.model_by_camera.find(result->name);
+  if (model != options.model_by_camera.end()) intrinsics.model = model->second;
+  try {
+    result->intrinsics = CalibrateIntrinsics(views, size.width, size.height, intrinsics);
+    result->ok = true;
+  } catch (const Error& e) {
+    result->failure = e.message();
+    result->hint = e.hint();
+  }
+  result->solve_s = SecondsSince(start);
+}
+
+}  // namespace
+
+void CalibrateOptions::Check() const {
+  intrinsics.Check();
+  detection.Check();
+}
+
+int CalibrateSummary::NumFailed() const {
+  return static_cast<int>(
+      std::count_if(cameras.begin(), cameras.end(), [](const auto& c) { return !c.ok; }));
+}
+
+CalibrateSummary CalibrateCameras(
+    const std::vector<std::pair<std::string, std::vector<fs::path>>>& cameras,
+    const Chessboard& board, const CalibrateOptions& options) {
+  options.Check();
+  board.Check();
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (camera, image)
+  for (std::size_t c = 0; c < cameras.size(); ++c) {
+    for (std::size_t i = 0; i < cameras[c].second.size(); ++i) jobs.emplace_back(c, i);
+  }
+  std::vector<std::vector<ImageDetection>> detections(cameras.size());
+  for (std::size_t c = 0; c < cameras.size(); ++c) {
+    detections[c].resize(cameras[c].second.size());
+  }
+  {
+    Progress progress("chessboards", jobs.size());
+    ParallelFor(0, jobs.size(), [&](std::size_t j) {
+      const auto [c, i] = jobs[j];
+      detections[c][i] = DetectInFile(cameras[c].second[i], board, options.detection);
+      progress.Tick();
+    });
+  }
+  const double detect_s = SecondsSince(start);
+  CalibrateSummary summary;
+  summary.cameras.resize(cameras.size());
+  ParallelFor(0, cameras.size(), [&](std::size_t c) {
+    CameraCalibrationResult& result = summary.cameras[c];
+    result.name = cameras[c].first;
+    result.images = cameras[c].second;
+    result.detect_s = detect_s;
+    Finish(board, options, detections[c], &result);
+  });
+  summary.seconds = SecondsSince(start);
+  return summary;
+}
+
+CameraCalibrationResult CalibrateCameraImages(const std::string& name,
+                                              const std::vector<fs::path>& images,
+                                              const Chessboard& board,
+                                              const CalibrateOptions& options) {
+  return CalibrateCameras({{name, images}}, board, options).cameras[0];
+}
+
+std::vector<fs::path> ListImages(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    ThrowIo("image folder does not exist", {dir.string()});
+  }
+  static const std::set<std::string> kExtensions = {".png", ".jpg",  ".jpeg",
+                                                    ".tif", ".tiff", ".bmp"};
+  std::vector<fs::path> images;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    std::string ext = it->path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    if (kExtensions.count(ext)) images.push_back(it->path());
+  }
+  std::sort(images.begin(), images.end());
+  return images;
+}
+
+CalibrationStats ToCalibrationStats(const CameraCalibrationResult& result) {
+  CalibrationStats stats;
+  const ErrorStats& e = result.intrinsics.stats;
+  stats.reprojection.rms_px = e.rms_px;
+  stats.reprojection.mean_px = e.mean_px;
+  stats.reprojection.median_px = e.median_px;
+  stats.reprojection.std_px = e.std_px;
+  stats.reprojection.max_px = e.max_px;
+  stats.reprojection.num_corners = e.count;
+  stats.views_used = result.intrinsics.views_used;
+  stats.coverage = result.intrinsics.coverage.fraction;
+  std::map<std::string, const ViewResult*> by_name;
+  for (const ViewResult& v : result.intrinsics.views) by_name[v.name] = &v;
+  for (const fs::path& image : result.images) {
+    CalibrationView view;
+    view.name = image.filename().string();
+    const auto it = by_name.find(view.name);
+    if (it != by_name.end()) {
+      view.used = it->second->used;
+      view.rms_px = it->second->rms_px;
+      view.num_corners = it->second->num_points;
+      view.reject_reason = it->second->reject_reason;
+    } else {
+      view.used = false;
+      view.reject_reason = "board not found or image unreadable";
+    }
+    stats.views_rejected += !view.used;
+    stats.views.push_back(view);
+  }
+  return stats;
+}
+
+CalibrateSummary CalibrateSession(const fs::path& session,
+                                  const CalibrateOptions& options) {
+  const SessionLayout layout(session);
+  const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
+  std::vector<std::pair<std::string, std::vector<fs::path>>> cameras;
+  for (const std::string& name : spec.cameras) {
+    cameras.emplace_back(name, layout.ListCalibImages(name));
+  }
+  CalibrateSummary summary = CalibrateCameras(cameras, spec.board, options);
+  for (CameraCalibrationResult& result : summary.cameras) {
+    for (std::size_t i = 0; i < result.images.size(); ++i) {
+      if (result.corners[i].empty()) continue;
+      std::vector<BoardCornerPx> corners;
+      for (std::size_t k = 0; k < result.corners[i].size(); ++k) {
+        corners.push_back({static_cast<int>(k), result.corners[i][k]});
+      }
+      WriteBoardCornersCsv(layout.root / "results" / "calib" / result.name /
+                               (result.images[i].stem().string() + ".csv"),
+                           corners);
+    }
+    if (!result.ok) continue;
+    result.output = layout.Results().Intrinsics(result.name);
+    const CalibrationStats stats = ToCalibrationStats(result);
+    WriteIntrinsicsYaml(result.output, result.intrinsics.camera, &stats);
+  }
+  return summary;
+}
+
+}  // namespace hoikit

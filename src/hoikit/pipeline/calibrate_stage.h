@@ -1,0 +1,80 @@
+// The calibrate stage: chessboard images on disk -> intrinsics files. Two ways in
+// (issue 3 §1): a session (every camera's calib/<camera>/ images and the board of
+// session.yaml, written to results/intrinsics/<camera>.yaml), or plain image folders
+// (written to one intrinsics YAML, or a rig YAML for several cameras).
+//
+// A camera that cannot be calibrated (fewer than 5 usable views, board never found)
+// fails alone: the summary says why and the other cameras are still written.
+// Unreadable images are named and skipped; views without the board are listed.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hoikit/calib/intrinsics.h"
+#include "hoikit/io/reprojection_stats.h"
+#include "hoikit/markers/chessboard.h"
+#include "hoikit/pipeline/chessboard_detection.h"
+
+namespace hoikit {
+
+struct CalibrateOptions {
+  IntrinsicsOptions intrinsics;  // intrinsics.model is the default model
+  std::map<std::string, CameraModel> model_by_camera;  // per-camera override
+  ChessboardDetectionOptions detection;
+
+  void Check() const;
+};
+
+// One camera's images and what became of them.
+struct CameraCalibrationResult {
+  std::string name;
+  bool ok = false;
+  std::string failure;                        // why no intrinsics were written (when !ok)
+  std::string hint;                           // what to do about it, may be empty
+  IntrinsicsSummary intrinsics;               // valid when ok
+  std::vector<std::filesystem::path> images;  // every image considered, sorted
+  std::vector<std::string> unreadable;        // file names that could not be decoded
+  std::vector<std::string> board_not_found;   // file names without the board
+  // Detected corners per image (empty when not found), CornerInBoard order.
+  std::vector<std::vector<Eigen::Vector2d>> corners;
+  std::filesystem::path output;  // the file written, empty when none
+  double detect_s = 0.0;         // wall time of corner detection
+  double solve_s = 0.0;          // wall time of the calibration
+};
+
+struct CalibrateSummary {
+  std::vector<CameraCalibrationResult> cameras;  // in the order given
+  double seconds = 0.0;                          // wall time of the whole stage
+  int NumFailed() const;
+};
+
+// Detects the board in `images` and calibrates; reads files, writes nothing.
+// `width`/`height` 0 means "take the size of the first readable image".
+CameraCalibrationResult CalibrateCameraImages(
+    const std::string& name, const std::vector<std::filesystem::path>& images,
+    const Chessboard& board, const CalibrateOptions& options);
+
+// Several cameras, detection parallel over all images. Writes nothing.
+CalibrateSummary CalibrateCameras(
+    const std::vector<std::pair<std::string, std::vector<std::filesystem::path>>>&
+        cameras,
+    const Chessboard& board, const CalibrateOptions& options);
+
+// `hoikit calibrate SESSION`: every camera of session.yaml; writes
+// results/intrinsics/<camera>.yaml and the detected corners as
+// results/calib/<camera>/<image>.csv (the layout of the ground-truth corners).
+CalibrateSummary CalibrateSession(const std::filesystem::path& session,
+                                  const CalibrateOptions& options);
+
+// The images of a folder (*.png, *.jpg, *.jpeg, *.tif, *.tiff, *.bmp), sorted.
+// Error(kIo) when the folder does not exist.
+std::vector<std::filesystem::path> ListImages(const std::filesystem::path& dir);
+
+// The statistics io/ writes next to intrinsics.
+CalibrationStats ToCalibrationStats(const CameraCalibrationResult& result);
+
+}  // namespace hoikit

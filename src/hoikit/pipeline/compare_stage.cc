@@ -1,0 +1,123 @@
+#include "hoikit/pipeline/compare_stage.h"
+
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "hoikit/core/error.h"
+#include "hoikit/io/corners_csv.h"
+#include "hoikit/io/intrinsics_yaml.h"
+#include "hoikit/io/rig_yaml.h"
+#include "hoikit/io/session.h"
+
+namespace hoikit {
+namespace fs = std::filesystem;
+namespace {
+
+bool Exists(const fs::path& path) {
+  std::error_code ec;
+  return fs::exists(path, ec);
+}
+
+struct SquaredSum {
+  double sum_sq = 0.0;
+  int count = 0;
+  double Rms() const { return count > 0 ? std::sqrt(sum_sq / count) : -1.0; }
+};
+
+// Chessboard corners of every detected view against the true ones.
+SquaredSum CalibCornerError(const SessionLayout& layout, const std::string& camera) {
+  SquaredSum total;
+  const fs::path dir = layout.root / "results" / "calib" / camera;
+  if (!Exists(dir)) return total;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".csv") continue;
+    const fs::path truth_path =
+        layout.root / "ground_truth" / "calib" / camera / entry.path().filename();
+    if (!Exists(truth_path)) continue;
+    std::map<int, Eigen::Vector2d> truth;
+    for (const BoardCornerPx& c : ReadBoardCornersCsv(truth_path))
+      truth[c.index] = c.pixel;
+    for (const BoardCornerPx& c : ReadBoardCornersCsv(entry.path())) {
+      const auto it = truth.find(c.index);
+      if (it == truth.end()) continue;
+      total.sum_sq += (c.pixel - it->second).squaredNorm();
+      ++total.count;
+    }
+  }
+  return total;
+}
+
+// Marker corners of every capture image against the true ones, matched by (id, corner).
+SquaredSum MarkerCornerError(const SessionLayout& layout, const std::string& camera,
+                             int steps) {
+  SquaredSum total;
+  for (int step = 0; step < steps; ++step) {
+    const fs::path detected =
+        layout.root / "results" / "capture" / StepName(step) / (camera + ".csv");
+    const fs::path truth_path = layout.TrueCaptureCorners(step, camera);
+    if (!Exists(detected) || !Exists(truth_path)) continue;
+    std::map<std::pair<int, int>, Eigen::Vector2d> truth;
+    for (const MarkerCornerPx& c : ReadMarkerCornersCsv(truth_path)) {
+      truth[{c.id, c.corner}] = c.pixel;
+    }
+    for (const MarkerCornerPx& c : ReadMarkerCornersCsv(detected)) {
+      const auto it = truth.find({c.id, c.corner});
+      if (it == truth.end()) continue;
+      total.sum_sq += (c.pixel - it->second).squaredNorm();
+      ++total.count;
+    }
+  }
+  return total;
+}
+
+}  // namespace
+
+CompareSummary CompareSession(const fs::path& session) {
+  const SessionLayout layout(session);
+  const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
+  const SessionFiles truth = layout.GroundTruth();
+  const SessionFiles results = layout.Results();
+  if (!Exists(truth.Rig())) {
+    ThrowBadInput("the session has no ground truth", {truth.Rig().string()},
+                  "compare works on synthetic sessions (hoikit simulate box)");
+  }
+  const RigFile true_rig = ReadRigYaml(truth.Rig());
+  RigFile rig;
+  const bool have_rig = Exists(results.Rig());
+  if (have_rig) rig = ReadRigYaml(results.Rig());
+
+  CompareSummary summary;
+  for (const std::string& name : spec.cameras) {
+    CameraComparison& c = summary.cameras.emplace_back();
+    c.name = name;
+    const RigCamera* true_camera = true_rig.rig.Find(name);
+    if (true_camera == nullptr) {
+      ThrowBadInput("camera '" + name + "' is missing from the ground truth",
+                    {truth.Rig().string()});
+    }
+    if (Exists(results.Intrinsics(name))) {
+      const Intrinsics estimate = ReadIntrinsicsYaml(results.Intrinsics(name));
+      c.has_intrinsics = true;
+      c.intrinsics = CompareIntrinsics(true_camera->camera, estimate.camera);
+      if (estimate.stats) c.calib_rms_px = estimate.stats->reprojection.rms_px;
+    }
+    if (have_rig) {
+      if (const RigCamera* located = rig.rig.Find(name)) {
+        c.has_pose = true;
+        c.pose = ComparePoses(true_camera->cam_from_rig, located->cam_from_rig);
+        const auto stats = rig.locate.find(name);
+        if (stats != rig.locate.end()) c.locate_reproj_mean_px = stats->second.mean_px;
+      }
+    }
+    const SquaredSum calib = CalibCornerError(layout, name);
+    c.calib_detect_rms_px = calib.Rms();
+    c.calib_detect_count = calib.count;
+    const SquaredSum markers = MarkerCornerError(layout, name, spec.num_steps);
+    c.marker_detect_rms_px = markers.Rms();
+    c.marker_detect_count = markers.count;
+  }
+  return summary;
+}
+
+}  // namespace hoikit

@@ -1,0 +1,172 @@
+#include "hoikit/pipeline/locate_stage.h"
+
+#include <algorithm>
+#include <chrono>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+
+#include "hoikit/core/error.h"
+#include "hoikit/core/parallel.h"
+#include "hoikit/core/progress.h"
+#include "hoikit/io/corners_csv.h"
+#include "hoikit/io/intrinsics_yaml.h"
+#include "hoikit/io/marker_map_csv.h"
+#include "hoikit/io/rig_yaml.h"
+#include "hoikit/io/session.h"
+
+namespace hoikit {
+namespace fs = std::filesystem;
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Ids of the moving bodies' markers (object, fingertips), when their maps exist.
+std::set<int> OtherBodyIds(const SessionLayout& layout) {
+  std::set<int> ids;
+  for (const fs::path& path : {layout.ObjectMarkers(), layout.FingertipMarkers()}) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) continue;
+    for (const Marker& m : ReadMarkerMapCsv(path)) ids.insert(m.id);
+  }
+  return ids;
+}
+
+ReprojectionStats ToReprojectionStats(const CameraExtrinsics& e) {
+  ReprojectionStats stats;
+  stats.rms_px = e.stats.rms_px;
+  stats.mean_px = e.stats.mean_px;
+  stats.median_px = e.stats.median_px;
+  stats.std_px = e.stats.std_px;
+  stats.max_px = e.stats.max_px;
+  stats.num_corners = e.stats.count;
+  stats.num_markers = e.num_markers;
+  return stats;
+}
+
+}  // namespace
+
+void LocateOptions::Check() const {
+  extrinsics.Check();
+  aruco.Check();
+}
+
+int LocateSummary::NumFailed() const {
+  return static_cast<int>(
+      std::count_if(cameras.begin(), cameras.end(), [](const auto& c) { return !c.ok; }));
+}
+
+LocateSummary LocateSession(const fs::path& session, const LocateOptions& options_in) {
+  const auto start = std::chrono::steady_clock::now();
+  const SessionLayout layout(session);
+  const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
+  LocateOptions options = options_in;
+  options.aruco.dictionary = spec.aruco_dictionary;
+  options.Check();
+  const MarkerMap box = ReadMarkerMapCsv(layout.BoxMarkers());
+  const std::set<int> other_ids = OtherBodyIds(layout);
+
+  LocateSummary summary;
+  const std::size_t num_cameras = spec.cameras.size();
+  summary.cameras.resize(num_cameras);
+  std::vector<Intrinsics> intrinsics(num_cameras);
+  std::vector<bool> have_intrinsics(num_cameras, false);
+  for (std::size_t c = 0; c < num_cameras; ++c) {
+    summary.cameras[c].name = spec.cameras[c];
+    const fs::path path = layout.Results().Intrinsics(spec.cameras[c]);
+    std::error_code ec;
+    if (!fs::exists(path, ec)) {
+      summary.cameras[c].failure =
+          "no intrinsics (" + path.string() + "); run `hoikit calibrate` first";
+      continue;
+    }
+    intrinsics[c] = ReadIntrinsicsYaml(path);
+    have_intrinsics[c] = true;
+  }
+
+  // Detection, parallel over every (camera, step) image.
+  std::vector<CameraMarkerViews> views(num_cameras);
+  std::vector<std::vector<bool>> readable(num_cameras,
+                                          std::vector<bool>(spec.num_steps, false));
+  for (std::size_t c = 0; c < num_cameras; ++c) {
+    views[c].name = spec.cameras[c];
+    views[c].camera = intrinsics[c].camera;
+    views[c].images.resize(spec.num_steps);
+  }
+  {
+    Progress progress("markers", num_cameras * spec.num_steps);
+    ParallelFor(0, num_cameras * spec.num_steps, [&](std::size_t j) {
+      const std::size_t c = j / spec.num_steps;
+      const int step = static_cast<int>(j % spec.num_steps);
+      progress.Tick();
+      if (!have_intrinsics[c]) return;
+      cv::Mat gray;
+      try {
+        gray = cv::imread(layout.CaptureImage(step, spec.cameras[c]).string(),
+                          cv::IMREAD_GRAYSCALE);
+      } catch (const cv::Exception&) {
+      }
+      if (gray.empty()) return;
+      readable[c][step] = true;
+      views[c].images[step] = DetectArucoMarkers(gray, options.aruco);
+    });
+  }
+  summary.detect_s = SecondsSince(start);
+
+  std::vector<CameraMarkerViews> to_locate;
+  std::vector<std::size_t> index;
+  for (std::size_t c = 0; c < num_cameras; ++c) {
+    CameraLocateResult& result = summary.cameras[c];
+    for (int step = 0; step < spec.num_steps; ++step) {
+      if (!have_intrinsics[c]) break;
+      if (!readable[c][step]) {
+        result.unreadable.push_back(layout.CaptureImage(step, spec.cameras[c]).string());
+        continue;
+      }
+      std::vector<MarkerCornerPx> corners;
+      auto& detections = views[c].images[step];
+      for (const MarkerDetection& d : detections) {
+        for (int k = 0; k < 4; ++k) corners.push_back({d.id, k, d.corners_px[k]});
+      }
+      WriteMarkerCornersCsv(layout.root / "results" / "capture" / StepName(step) /
+                                (spec.cameras[c] + ".csv"),
+                            corners);
+      const auto moving =
+          std::remove_if(detections.begin(), detections.end(), [&](const auto& d) {
+            return other_ids.count(d.id) > 0 && !box.Contains(d.id);
+          });
+      result.other_body_detections += static_cast<int>(detections.end() - moving);
+      detections.erase(moving, detections.end());
+    }
+    if (!have_intrinsics[c]) continue;
+    to_locate.push_back(views[c]);
+    index.push_back(c);
+  }
+  const auto solve_start = std::chrono::steady_clock::now();
+  const ExtrinsicsSummary located = LocateCameras(to_locate, box, options.extrinsics);
+  summary.solve_s = SecondsSince(solve_start);
+
+  RigFile rig;
+  rig.frame = "box";
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    CameraLocateResult& result = summary.cameras[index[i]];
+    result.extrinsics = located.cameras[i];
+    result.ok = result.extrinsics.ok;
+    result.failure = result.extrinsics.failure;
+    if (!result.ok) continue;
+    rig.rig.cameras.push_back(
+        {result.name, intrinsics[index[i]].camera, result.extrinsics.cam_from_box});
+    if (intrinsics[index[i]].stats)
+      rig.calibration[result.name] = *intrinsics[index[i]].stats;
+    rig.locate[result.name] = ToReprojectionStats(result.extrinsics);
+  }
+  if (!rig.rig.cameras.empty()) {
+    summary.output = layout.Results().Rig();
+    WriteRigYaml(summary.output, rig);
+  }
+  summary.seconds = SecondsSince(start);
+  return summary;
+}
+
+}  // namespace hoikit

@@ -1,0 +1,49 @@
+// The locate stage (`hoikit locate SESSION`): ArUco markers in every capture image ->
+// cam_from_box of every camera, written with the intrinsics to results/rig.yaml
+// (issue 3 §2, seed 004 §5.2.1 and Table 6.2).
+//
+// Reads results/intrinsics/<camera>.yaml (from the calibrate stage), markers/box.csv
+// and capture/step_NNN/<camera>.png. Markers of the object and fingertip maps are set
+// aside (they move); any other id the box map lacks is ignored and counted. A camera
+// without intrinsics or without enough markers fails alone; the others are written.
+// Detected marker corners go to results/capture/step_NNN/<camera>.csv.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hoikit/calib/extrinsics.h"
+#include "hoikit/pipeline/aruco_detection.h"
+
+namespace hoikit {
+
+struct LocateOptions {
+  ExtrinsicsOptions extrinsics;
+  ArucoDetectionOptions aruco;  // `dictionary` is replaced by the session's
+
+  void Check() const;
+};
+
+struct CameraLocateResult {
+  std::string name;
+  bool ok = false;
+  std::string failure;                  // when !ok
+  CameraExtrinsics extrinsics;          // valid when ok
+  std::vector<std::string> unreadable;  // capture images that could not be decoded
+  int other_body_detections = 0;        // markers of the object / fingertips, set aside
+};
+
+struct LocateSummary {
+  std::vector<CameraLocateResult> cameras;  // session order
+  std::filesystem::path output;             // results/rig.yaml, empty when none written
+  double detect_s = 0.0;
+  double solve_s = 0.0;
+  double seconds = 0.0;
+  int NumFailed() const;
+};
+
+LocateSummary LocateSession(const std::filesystem::path& session,
+                            const LocateOptions& options);
+
+}  // namespace hoikit
