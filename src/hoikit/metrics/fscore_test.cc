@@ -37,7 +37,10 @@ TEST(FScores, MatchesBruteForceOnRandomData) {
   const std::vector<double> th = {0.005, 0.015};
   for (int trial = 0; trial < 30; ++trial) {
     const Eigen::Matrix3Xd gt = testing::RandomPoints(rng, 300, 0.05);
-    const Eigen::Matrix3Xd pred = testing::RandomPoints(rng, 200 + trial, 0.05);
+    // Equal sizes (every other trial) take the same-index shortcut of MANO meshes.
+    Eigen::Matrix3Xd pred =
+        testing::RandomPoints(rng, trial % 2 ? 300 : 200 + trial, 0.05);
+    if (trial % 2) pred = gt + testing::RandomPoints(rng, 300, 0.01);
     const Eigen::VectorXd d_gt = BruteForceNearestDistances(gt, pred);
     const Eigen::VectorXd d_pred = BruteForceNearestDistances(pred, gt);
     const std::vector<FScore> f = FScores(gt, pred, th);

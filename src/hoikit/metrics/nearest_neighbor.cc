@@ -52,6 +52,29 @@ class BoundedNearest {
   bool found_ = false;
 };
 
+// Stops the search at the first point whose distance is strictly below the radius.
+class AnyBelow {
+ public:
+  using DistanceType = double;
+  explicit AnyBelow(double radius)
+      : radius_(radius), bound_(radius * radius * (1.0 + 1e-12)) {}
+  std::size_t size() const { return found_ ? 1 : 0; }
+  bool full() const { return true; }
+  bool addPoint(double dist, unsigned) {
+    if (std::sqrt(dist) < radius_) {
+      found_ = true;
+      return false;
+    }
+    return true;
+  }
+  double worstDist() const { return bound_; }
+  bool found() const { return found_; }
+
+ private:
+  double radius_, bound_;
+  bool found_ = false;
+};
+
 }  // namespace
 
 struct PointIndex::Impl {
@@ -63,7 +86,7 @@ PointIndex::PointIndex(const Eigen::Matrix3Xd& points) : impl_(std::make_unique<
   impl_->cloud.points = points;
   if (points.cols() > 0) {
     impl_->tree = std::make_unique<Tree>(3, impl_->cloud,
-                                         nanoflann::KDTreeSingleIndexAdaptorParams(10));
+                                         nanoflann::KDTreeSingleIndexAdaptorParams(16));
     impl_->tree->buildIndex();
   }
 }
@@ -93,6 +116,32 @@ double PointIndex::NearestDistanceBelow(const Eigen::Vector3d& query,
   if (!result.found()) return kInf;
   const double d = std::sqrt(result.best());
   return d < bound ? d : kInf;
+}
+
+bool PointIndex::AnyWithin(const Eigen::Vector3d& query, double radius) const {
+  if (!impl_->tree || !(radius > 0.0)) return false;
+  AnyBelow result(radius);
+  impl_->tree->findNeighbors(result, query.data(), nanoflann::SearchParams());
+  return result.found();
+}
+
+std::vector<int> PointIndex::NeighborsOf(int i, int k) const {
+  const int n = size();
+  const int count = std::min(k + 1, n);
+  std::vector<unsigned> indices(count);
+  std::vector<double> dists(count);
+  if (count == 0) return {};
+  nanoflann::KNNResultSet<double, unsigned> result(count);
+  result.init(indices.data(), dists.data());
+  impl_->tree->findNeighbors(result, impl_->cloud.points.col(i).data(),
+                             nanoflann::SearchParams());
+  std::vector<int> out;
+  for (std::size_t j = 0; j < result.size(); ++j) {
+    if (static_cast<int>(indices[j]) != i && static_cast<int>(out.size()) < k) {
+      out.push_back(static_cast<int>(indices[j]));
+    }
+  }
+  return out;
 }
 
 Eigen::VectorXd PointIndex::NearestDistances(const Eigen::Matrix3Xd& queries) const {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 namespace hoikit::metrics {
 
@@ -27,6 +28,14 @@ class PointIndex {
   // NearestDistance when only "closer than bound" matters (F-score, contact): the
   // search never descends into cells farther than `bound`.
   double NearestDistanceBelow(const Eigen::Vector3d& query, double bound) const;
+
+  // True when some indexed point is strictly closer than `radius`; stops at the first
+  // one found.
+  bool AnyWithin(const Eigen::Vector3d& query, double radius) const;
+
+  // The `k` nearest indexed points to indexed point `i` other than itself (fewer when
+  // the set is smaller), nearest first.
+  std::vector<int> NeighborsOf(int i, int k) const;
 
   // NearestDistance for every column of `queries`.
   Eigen::VectorXd NearestDistances(const Eigen::Matrix3Xd& queries) const;

@@ -150,8 +150,9 @@ ObjectEvalSummary EvaluateObjects(const std::vector<PoseRecord>& gt,
       }
       // Greedy: the unmatched instance with the smallest ADD-S.
       std::size_t best = truths.size();
+      if (truths.size() == 1) best = 0;
       double best_adds = kInf;
-      for (std::size_t t = 0; t < truths.size(); ++t) {
+      for (std::size_t t = 0; t < truths.size() && truths.size() > 1; ++t) {
         if (taken[t]) continue;
         const double e = AddSError(est->pose, truths[t]->pose, model);
         if (best == truths.size() || e < best_adds) {

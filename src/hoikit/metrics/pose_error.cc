@@ -12,7 +12,36 @@
 namespace hoikit::metrics {
 
 ObjectModelPoints::ObjectModelPoints(const Eigen::Matrix3Xd& points_in_model)
-    : points_(points_in_model), index_(points_in_model) {}
+    : points_(points_in_model),
+      index_(points_in_model),
+      neighbors_(points_in_model.cols()),
+      neighbor_radius_(points_in_model.cols(), std::numeric_limits<double>::infinity()) {
+  constexpr int kNeighbors = 8;
+  ParallelFor(0, neighbors_.size(), [&](std::size_t i) {
+    neighbors_[i] = index_.NeighborsOf(static_cast<int>(i), kNeighbors);
+    if (static_cast<Eigen::Index>(neighbors_[i].size()) < points_.cols() - 1) {
+      neighbor_radius_[i] = (points_.col(neighbors_[i].back()) - points_.col(i)).norm();
+    }
+  });
+  const int n = static_cast<int>(points_.cols());
+  parent_.assign(n, -1);
+  std::vector<bool> seen(n, false);
+  for (int root = 0; root < n; ++root) {
+    if (seen[root]) continue;
+    seen[root] = true;
+    std::size_t head = order_.size();
+    order_.push_back(root);
+    while (head < order_.size()) {
+      const int at = order_[head++];
+      for (const int nb : neighbors_[at]) {
+        if (seen[nb]) continue;
+        seen[nb] = true;
+        parent_[nb] = at;
+        order_.push_back(nb);
+      }
+    }
+  }
+}
 
 double AddError(const ObjectPose& est, const ObjectPose& gt,
                 const Eigen::Matrix3Xd& points_in_model) {
@@ -32,10 +61,38 @@ double AddSError(const ObjectPose& est, const ObjectPose& gt,
   const Eigen::Matrix3d r = est.rotation.transpose() * gt.rotation;
   const Eigen::Vector3d t = est.rotation.transpose() * (gt.translation - est.translation);
   double sum = 0.0;
-  for (Eigen::Index j = 0; j < x.cols(); ++j) {
+  std::vector<int> ended(x.cols(), -1);  // where each query's walk ended
+  for (const int j : model.order()) {
     const Eigen::Vector3d q = r * x.col(j) + t;
-    // The same-index point bounds the nearest one, which prunes the search at once.
-    const double hint = (q - x.col(j)).norm();
+    // Walk downhill on the neighbour graph from the same-index point, or from where
+    // the adjacent (parent) query ended if that is closer; the best point found bounds
+    // the nearest one and prunes the exact search.
+    int at = j;
+    double best = (q - x.col(j)).squaredNorm();
+    if (const int p = model.parent(j); p >= 0) {
+      const double d2 = (q - x.col(ended[p])).squaredNorm();
+      if (d2 < best) {
+        best = d2;
+        at = ended[p];
+      }
+    }
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const int n : model.neighbors(at)) {
+        const double d2 = (q - x.col(n)).squaredNorm();
+        if (d2 < best) {
+          best = d2;
+          at = n;
+          moved = true;
+        }
+      }
+    }
+    ended[j] = at;
+    const double hint = std::sqrt(best);
+    if (2.0 * hint < model.neighbor_radius(at) * (1.0 - 1e-12)) {
+      sum += hint;
+      continue;
+    }
     const double d = model.index().NearestDistanceBelow(q, hint);
     sum += std::min(d, hint);
   }
