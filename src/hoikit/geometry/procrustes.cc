@@ -46,7 +46,9 @@ std::optional<Sim3d> AlignPoints(const Eigen::Matrix3Xd& source,
                   "drop the points that were not measured");
   }
   const Eigen::Index n = source.cols();
-  if (n < 3) return std::nullopt;
+  if (n < 3) {
+    return std::nullopt;
+  }
 
   // Umeyama Eq. 34-36, 38: means, source variance, cross-covariance.
   const Eigen::Vector3d mean_source = source.rowwise().mean();
@@ -69,9 +71,11 @@ std::optional<Sim3d> AlignPoints(const Eigen::Matrix3Xd& source,
 
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance,
                                         Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Vector3d d = svd.singularValues();  // descending, >= 0
+  const Eigen::Vector3d& d = svd.singularValues();  // descending, >= 0
   // Rank < 2 (collinear or uncorrelated sets): the rotation is not determined.
-  if (!(d(1) > kAlignmentRankTolerance * d(0))) return std::nullopt;
+  if (!(d(1) > kAlignmentRankTolerance * d(0))) {
+    return std::nullopt;
+  }
   const bool planar = d(2) <= kAlignmentRankTolerance * d(0);
 
   // Umeyama Eq. 39/43: S = diag(1, 1, -1) when a proper rotation is required and U V^T
@@ -90,7 +94,9 @@ std::optional<Sim3d> AlignPoints(const Eigen::Matrix3Xd& source,
   // Umeyama Eq. 42: s = tr(D S) / sigma_source^2.
   result.scale = options.estimate_scale ? d.dot(s) / variance_source : 1.0;
   // d0 + d1 +- d2 > 0 when rank >= 2, so this only guards against rounding.
-  if (!(result.scale > 0.0)) return std::nullopt;
+  if (!(result.scale > 0.0)) {
+    return std::nullopt;
+  }
   // Umeyama Eq. 41.
   result.translation = mean_target - result.scale * (result.rotation * mean_source);
   return result;
@@ -101,7 +107,9 @@ double AlignmentRmsError(const Sim3d& target_from_source, const Eigen::Matrix3Xd
   if (source.cols() != target.cols()) {
     throw Error(ErrorKind::kInternal, "AlignmentRmsError: point counts differ");
   }
-  if (source.cols() == 0) return 0.0;
+  if (source.cols() == 0) {
+    return 0.0;
+  }
   double sum = 0.0;
   for (Eigen::Index i = 0; i < source.cols(); ++i) {
     sum += (target.col(i) - target_from_source * Eigen::Vector3d(source.col(i)))

@@ -35,7 +35,9 @@ Sim3d RandomSim3(std::mt19937& rng) {
 Eigen::Matrix3Xd RandomPoints(std::mt19937& rng, int n) {
   Eigen::Matrix3Xd points(3, n);
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) points(k, i) = Uniform(rng, -1, 1);
+    for (int k = 0; k < 3; ++k) {
+      points(k, i) = Uniform(rng, -1, 1);
+    }
   }
   return points;
 }
@@ -135,7 +137,9 @@ TEST(AlignPoints, NoiseGivesThePredictedAccuracy) {
     const Sim3d truth = RandomSim3(rng);
     const Eigen::Matrix3Xd source = RandomPoints(rng, kPoints);
     Eigen::Matrix3Xd target = Apply(truth, source);
-    for (Eigen::Index i = 0; i < target.size(); ++i) target(i) += kSigma * noise(rng);
+    for (Eigen::Index i = 0; i < target.size(); ++i) {
+      target(i) += kSigma * noise(rng);
+    }
     const Sim3d fit = AlignPoints(source, target).value();
 
     const Eigen::Matrix3Xd centred = source.colwise() - source.rowwise().mean();
@@ -191,7 +195,9 @@ TEST(AlignPoints, PlanarSetsNeverNeedReflection) {
   std::mt19937 rng(47);
   for (int trial = 0; trial < 1000; ++trial) {
     Sim3d truth = RandomSim3(rng);
-    if (trial % 2 == 1) truth.rotation *= Eigen::Vector3d(-1, 1, 1).asDiagonal();
+    if (trial % 2 == 1) {
+      truth.rotation *= Eigen::Vector3d(-1, 1, 1).asDiagonal();
+    }
     Eigen::Matrix3Xd source = RandomPoints(rng, 6);
     source.row(2).setZero();  // in the plane z = 0
     const Eigen::Matrix3Xd target = Apply(truth, source);
@@ -216,8 +222,9 @@ TEST(AlignPoints, DegenerateSetsGiveNullopt) {
   EXPECT_FALSE(AlignPoints(same, Apply(truth, same)).has_value());
   // Collinear: the rotation about the line is free.
   Eigen::Matrix3Xd line(3, 10);
-  for (int i = 0; i < 10; ++i)
+  for (int i = 0; i < 10; ++i) {
     line.col(i) = Eigen::Vector3d(1, 2, 3) * (0.1 * i) + Eigen::Vector3d(5, 0, 0);
+  }
   EXPECT_FALSE(AlignPoints(line, Apply(truth, line)).has_value());
   EXPECT_FALSE(AlignPoints(line, Apply(truth, line),
                            {.estimate_scale = false, .allow_reflection = true})

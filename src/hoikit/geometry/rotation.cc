@@ -72,9 +72,13 @@ EulerIntrinsicZYX ToIntrinsicZYX(const EulerExtrinsicXYZ& euler) {
 
 Eigen::Vector3d AngleAxisFromQuaternion(const Eigen::Quaterniond& quaternion) {
   Eigen::Quaterniond q = quaternion.normalized();
-  if (q.w() < 0) q.coeffs() = -q.coeffs();  // angle in [0, pi]
+  if (q.w() < 0) {
+    q.coeffs() = -q.coeffs();  // angle in [0, pi]
+  }
   const double sin_half = q.vec().norm();
-  if (sin_half == 0.0) return Eigen::Vector3d::Zero();
+  if (sin_half == 0.0) {
+    return Eigen::Vector3d::Zero();
+  }
   // atan2 stays accurate at both ends, unlike acos(w) near 0 or asin(|v|) near pi.
   const double angle = 2.0 * std::atan2(sin_half, q.w());
   return q.vec() * (angle / sin_half);
@@ -82,7 +86,9 @@ Eigen::Vector3d AngleAxisFromQuaternion(const Eigen::Quaterniond& quaternion) {
 
 Eigen::Quaterniond QuaternionFromAngleAxis(const Eigen::Vector3d& angle_axis) {
   const double angle = angle_axis.norm();
-  if (angle == 0.0) return Eigen::Quaterniond::Identity();
+  if (angle == 0.0) {
+    return Eigen::Quaterniond::Identity();
+  }
   const double half = 0.5 * angle;
   const Eigen::Vector3d v = angle_axis * (std::sin(half) / angle);
   return Eigen::Quaterniond(std::cos(half), v.x(), v.y(), v.z());

@@ -21,7 +21,9 @@ using Jet3 = ceres::Jet<double, 3>;
 // Seeds a 3-vector of jets with the identity as derivative.
 Eigen::Matrix<Jet3, 3, 1> Variables(const Eigen::Vector3d& x) {
   Eigen::Matrix<Jet3, 3, 1> v;
-  for (int i = 0; i < 3; ++i) v(i) = Jet3(x(i), i);
+  for (int i = 0; i < 3; ++i) {
+    v(i) = Jet3(x(i), i);
+  }
   return v;
 }
 
@@ -55,7 +57,9 @@ TEST(RotationAutodiff, JacobianAtIdentity) {
     const Eigen::Matrix<Jet3, 3, 1> rotated =
         AngleAxisRotatePoint(Variables(Eigen::Vector3d::Zero()), p.cast<Jet3>().eval());
     Eigen::Matrix3d jacobian;
-    for (int r = 0; r < 3; ++r) jacobian.row(r) = rotated(r).v.transpose();
+    for (int r = 0; r < 3; ++r) {
+      jacobian.row(r) = rotated(r).v.transpose();
+    }
     EXPECT_LT(MaxAbsDiff(jacobian, -Skew(p)), 1e-15);
   }
 }
@@ -74,7 +78,9 @@ TEST(RotationAutodiff, JacobianMatchesNumericDifferentiation) {
            RotationFromAngleAxis(Eigen::Vector3d(aa - step))) /
           (2 * kStep);
       Eigen::Matrix3d analytic;
-      for (int e = 0; e < 9; ++e) analytic(e) = r(e).v(k);
+      for (int e = 0; e < 9; ++e) {
+        analytic(e) = r(e).v(k);
+      }
       EXPECT_LT(MaxAbsDiff(analytic, numeric), 1e-8);
     }
     const Eigen::Matrix<Jet3, 3, 1> angles = Variables(aa);
@@ -89,7 +95,9 @@ TEST(RotationAutodiff, JacobianMatchesNumericDifferentiation) {
            RotationFromEulerZYX(minus(0), minus(1), minus(2))) /
           (2 * kStep);
       Eigen::Matrix3d analytic;
-      for (int e = 0; e < 9; ++e) analytic(e) = euler(e).v(k);
+      for (int e = 0; e < 9; ++e) {
+        analytic(e) = euler(e).v(k);
+      }
       EXPECT_LT(MaxAbsDiff(analytic, numeric), 1e-8);
     }
   }

@@ -249,7 +249,7 @@ TEST(AngleAxis, TinyAngles) {
     const Eigen::Matrix3d r = RotationFromAngleAxis(aa);
     EXPECT_LT(MaxAbsDiff(r, About(aa, angle)), 4e-16);
     // The off-diagonal terms carry the angle to full relative precision.
-    EXPECT_LT((AngleAxisFromRotation(r) - aa).norm(), 1e-8 * angle + 1e-16) << angle;
+    EXPECT_LT((AngleAxisFromRotation(r) - aa).norm(), 1e-14 * angle) << angle;
   }
 }
 
@@ -260,7 +260,7 @@ TEST(AngleAxis, NearHalfTurn) {
       const Eigen::Vector3d axis = geometry_testing::RandomUnitVector(rng);
       const Eigen::Matrix3d r = About(axis, kPi - delta);
       const Eigen::Vector3d aa = AngleAxisFromRotation(r);
-      EXPECT_NEAR(aa.norm(), kPi - delta, 1e-7) << delta;
+      EXPECT_NEAR(aa.norm(), kPi - delta, 1e-14) << delta;
       // At pi the axis sign is arbitrary; the rotation is not.
       EXPECT_LT(MaxAbsDiff(RotationFromAngleAxis(aa), r), 1e-14) << delta;
       EXPECT_NEAR(std::abs(aa.normalized().dot(axis)), 1.0, 1e-12);

@@ -101,7 +101,9 @@ TriangulationResult TriangulatePoint(std::span<const Matrix34d> cams_from_world,
   }
   centroid /= static_cast<double>(n);
   double spread2 = 0.0;
-  for (const Eigen::Vector3d& c : centers) spread2 += (c - centroid).squaredNorm();
+  for (const Eigen::Vector3d& c : centers) {
+    spread2 += (c - centroid).squaredNorm();
+  }
   const double spread = std::sqrt(spread2 / static_cast<double>(n));
   if (!(spread > kMinBaseline * (1.0 + centroid.norm()))) {
     result.status = TriangulationStatus::kDegenerate;
@@ -124,7 +126,9 @@ TriangulationResult TriangulatePoint(std::span<const Matrix34d> cams_from_world,
   Eigen::MatrixXd a = rows;
   for (Eigen::Index r = 0; r < a.rows(); ++r) {
     const double norm = a.row(r).norm();
-    if (norm > 0.0) a.row(r) /= norm;
+    if (norm > 0.0) {
+      a.row(r) /= norm;
+    }
   }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
   const Eigen::VectorXd& sv = svd.singularValues();
@@ -148,10 +152,14 @@ TriangulationResult TriangulatePoint(std::span<const Matrix34d> cams_from_world,
       in_front = depth > 0.0;
       a.middleRows(2 * i, 2) = rows.middleRows(2 * i, 2) / depth;
     }
-    if (!in_front) break;  // the cheirality check below reports it
+    if (!in_front) {
+      break;  // the cheirality check below reports it
+    }
     svd.compute(a, Eigen::ComputeFullV);
     const Eigen::Vector4d refined = svd.matrixV().col(3);
-    if (!(std::abs(refined(3)) > kMinHomogeneousW * refined.head<3>().norm())) break;
+    if (!(std::abs(refined(3)) > kMinHomogeneousW * refined.head<3>().norm())) {
+      break;
+    }
     h = refined / refined(3);
   }
   const Eigen::Vector3d point = centroid + spread * h.head<3>();

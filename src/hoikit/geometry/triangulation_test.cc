@@ -26,7 +26,9 @@ Matrix34d LookAt(const Eigen::Vector3d& center, const Eigen::Vector3d& target,
                  std::mt19937& rng) {
   const Eigen::Vector3d z = (target - center).normalized();
   Eigen::Vector3d hint = RandomUnitVector(rng);
-  while (std::abs(hint.dot(z)) > 0.9) hint = RandomUnitVector(rng);
+  while (std::abs(hint.dot(z)) > 0.9) {
+    hint = RandomUnitVector(rng);
+  }
   const Eigen::Vector3d x = z.cross(hint).normalized();
   const Eigen::Vector3d y = z.cross(x);
   Matrix34d p;
@@ -56,7 +58,9 @@ Scene RandomScene(std::mt19937& rng, int n, const Eigen::Vector3d& origin,
   scene.point = origin + RandomUnitVector(rng) * Uniform(rng, 0.0, 0.2);
   for (int i = 0; i < n; ++i) {
     Eigen::Vector3d direction = RandomUnitVector(rng);
-    while (direction.z() < 0.5) direction = RandomUnitVector(rng);
+    while (direction.z() < 0.5) {
+      direction = RandomUnitVector(rng);
+    }
     const Matrix34d p = LookAt(origin + direction * Uniform(rng, 1.0, 3.0), origin, rng);
     scene.cams_from_world.push_back(p);
     scene.observations.push_back(Project(p, scene.point) +
@@ -145,7 +149,9 @@ TEST(TriangulatePoint, RigidOverloadMatches) {
   std::mt19937 rng(54);
   const Scene s = RandomScene(rng, 3, Eigen::Vector3d::Zero());
   std::vector<Rigid3d> rigids;
-  for (const Matrix34d& p : s.cams_from_world) rigids.push_back(Rigid3d::FromMatrix(p));
+  for (const Matrix34d& p : s.cams_from_world) {
+    rigids.push_back(Rigid3d::FromMatrix(p));
+  }
   const TriangulationResult r = TriangulatePoint(rigids, s.observations);
   ASSERT_TRUE(r.ok());
   EXPECT_LT((r.point_in_world - s.point).norm(), 1e-10);
