@@ -38,8 +38,8 @@ TEST(Euler, KnownQuarterTurns) {
   EXPECT_LT(MaxAbsDiff(pitch * kZ, kX), kRound);
   const Eigen::Matrix3d roll = RotationFromEuler(EulerExtrinsicXYZ{.roll = kPi / 2});
   EXPECT_LT(MaxAbsDiff(roll * kY, kZ), kRound);
-  // Intrinsic yaw 90 then pitch 90 (about the new y, which is the old -x): the body's x
-  // axis ends up along -z of the fixed frame... R = Rz(90) Ry(90) maps x -> (0,0,-1).
+  // Intrinsic yaw 90, then pitch 90 about the new y (the old -x): the body's x axis
+  // ends up along the fixed -z and its z axis along the fixed y.
   const Eigen::Matrix3d yp =
       RotationFromEuler(EulerIntrinsicZYX{.yaw = kPi / 2, .pitch = kPi / 2});
   EXPECT_LT(MaxAbsDiff(yp * kX, -kZ), kRound);
