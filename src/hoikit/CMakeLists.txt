@@ -14,4 +14,5 @@ add_subdirectory(sync)      # 4
 # 5: io, sim, acquisition, detect   6: pipeline, report
 add_subdirectory(io)        # 5
 add_subdirectory(sim)       # 5 (after io, which it uses)
+add_subdirectory(detect)    # 5 (OpenCV DNN hand detector)
 add_subdirectory(pipeline)  # 6

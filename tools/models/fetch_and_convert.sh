@@ -18,7 +18,7 @@ TARBALL=mediapipe-hands-$VERSION.tgz
 TARBALL_SHA256=bdd5be939c60cbd72a49f4b6141407683cf2a67263598e1a44757d70b3dfcb8a
 PYTHON=/usr/bin/python3
 TOOLS=tools/models
-PHOTO=tests/data/hands/right_palm_a_160x120.ppm
+PHOTO=tests/data/hands/left_palm_a_160x120.ppm
 MODELS=(hand_landmark_full hand_landmark_lite palm_detection_full palm_detection_lite)
 
 stamp_text() {

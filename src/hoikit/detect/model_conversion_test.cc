@@ -1,0 +1,107 @@
+// The converted ONNX models, run by OpenCV DNN, against the independent numpy
+// evaluation of the original TFLite graphs (tools/models/tflite_reference.py) on the
+// same inputs: a seeded image and a real hand photograph.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "hoikit/detect/model_files.h"
+#include "hoikit/detect/palm_detector.h"
+#include "hoikit/detect/testing.h"
+
+namespace hoikit::detect {
+namespace {
+
+// Reads make_reference.py's file: "HKRF", count, then (name, rank, dims, float32 data).
+std::vector<std::pair<std::string, cv::Mat>> ReadReference(
+    const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[4];
+  std::uint32_t count = 0;
+  in.read(magic, 4);
+  in.read(reinterpret_cast<char*>(&count), 4);
+  EXPECT_TRUE(in && std::memcmp(magic, "HKRF", 4) == 0) << path;
+  std::vector<std::pair<std::string, cv::Mat>> arrays;
+  for (std::uint32_t i = 0; in && i < count; ++i) {
+    std::uint32_t len = 0, rank = 0;
+    in.read(reinterpret_cast<char*>(&len), 4);
+    std::string name(len, '\0');
+    in.read(name.data(), len);
+    in.read(reinterpret_cast<char*>(&rank), 4);
+    std::vector<std::uint32_t> dims(rank);
+    in.read(reinterpret_cast<char*>(dims.data()), 4 * rank);
+    std::vector<int> sizes(dims.begin(), dims.end());
+    cv::Mat m(static_cast<int>(rank), sizes.data(), CV_32F);
+    in.read(reinterpret_cast<char*>(m.data), static_cast<std::streamsize>(m.total() * 4));
+    arrays.emplace_back(name, m);
+  }
+  EXPECT_TRUE(in) << "truncated " << path;
+  return arrays;
+}
+
+struct Case {
+  const char* model;
+  const char* input;
+  // Largest allowed |onnx - reference| per output name.
+  std::map<std::string, double> tolerance;
+};
+
+class ModelConversion : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ModelConversion, OnnxAgreesWithTheTfliteReference) {
+  HOIKIT_SKIP_WITHOUT_MODELS();
+  const Case& c = GetParam();
+  const auto dir = DefaultModelsDir();
+  const auto ref =
+      ReadReference(dir / (std::string(c.model) + ".reference_" + c.input + ".bin"));
+  ASSERT_GE(ref.size(), 3u);
+  ASSERT_EQ(ref[0].first, "input");
+  cv::dnn::Net net = LoadOnnx(dir / (std::string(c.model) + ".onnx"));
+  net.setInput(ref[0].second);
+  std::vector<cv::String> names;
+  for (std::size_t i = 1; i < ref.size(); ++i) names.push_back(ref[i].first);
+  std::vector<cv::Mat> outs;
+  net.forward(outs, names);
+  for (std::size_t i = 1; i < ref.size(); ++i) {
+    const cv::Mat got = outs[i - 1].reshape(1, 1);
+    const cv::Mat want = ref[i].second.reshape(1, 1);
+    ASSERT_EQ(got.total(), want.total()) << ref[i].first;
+    const double diff = cv::norm(got, want, cv::NORM_INF);
+    ASSERT_TRUE(c.tolerance.count(ref[i].first)) << ref[i].first;
+    EXPECT_LE(diff, c.tolerance.at(ref[i].first))
+        << c.model << " " << c.input << " " << ref[i].first;
+    RecordProperty(std::string(c.input) + "_" + ref[i].first + "_max_abs_diff",
+                   std::to_string(diff));
+  }
+}
+
+// Landmarks are in 224-pixel crop units: 1e-3 pixel is the bound. Regressors
+// are in 192-pixel detector units; scores are logits; world landmarks are metres.
+const std::map<std::string, double> kLandmarkTol = {{"landmarks", 1e-3},
+                                                    {"presence", 1e-5},
+                                                    {"handedness", 1e-5},
+                                                    {"world_landmarks", 1e-5}};
+const std::map<std::string, double> kPalmTol = {{"regressors", 1e-3}, {"scores", 1e-3}};
+
+INSTANTIATE_TEST_SUITE_P(
+    AllModels, ModelConversion,
+    ::testing::Values(Case{"hand_landmark_full", "random", kLandmarkTol},
+                      Case{"hand_landmark_full", "photo", kLandmarkTol},
+                      Case{"hand_landmark_lite", "random", kLandmarkTol},
+                      Case{"hand_landmark_lite", "photo", kLandmarkTol},
+                      Case{"palm_detection_full", "random", kPalmTol},
+                      Case{"palm_detection_full", "photo", kPalmTol},
+                      Case{"palm_detection_lite", "random", kPalmTol},
+                      Case{"palm_detection_lite", "photo", kPalmTol}),
+    [](const auto& info) {
+      return std::string(info.param.model) + "_" + info.param.input;
+    });
+
+}  // namespace
+}  // namespace hoikit::detect
