@@ -15,4 +15,5 @@ add_subdirectory(sync)      # 4
 add_subdirectory(io)        # 5
 add_subdirectory(sim)       # 5 (after io, which it uses)
 add_subdirectory(detect)    # 5 (OpenCV DNN hand detector)
+add_subdirectory(evalio)    # 5 (evaluation file readers; to merge into io/)
 add_subdirectory(pipeline)  # 6
