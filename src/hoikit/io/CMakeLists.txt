@@ -3,11 +3,16 @@ hoikit_library(io LAYER 5
           pose_check.cc pose_yaml.cc marker_map_csv.cc corners_csv.cc
           reprojection_stats.cc session.cc session_yaml.cc forces_csv.cc
           mass_properties_yaml.cc
-  DEPS markers
-  EXTERNAL opencv_core)
+          keypoints_jsonl.cc ranging_calibration_json.cc  # issue 5 (hand ranging)
+  DEPS markers ranging
+  EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
 hoikit_test(io
   SOURCES csv_test.cc intrinsics_yaml_test.cc rig_yaml_test.cc pose_yaml_test.cc
           marker_map_csv_test.cc corners_csv_test.cc session_test.cc
           reprojection_stats_test.cc forces_csv_test.cc mass_properties_yaml_test.cc
+  DEPS io)
+
+hoikit_test(io_keypoints
+  SOURCES keypoints_jsonl_test.cc
   DEPS io)

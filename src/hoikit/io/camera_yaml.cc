@@ -30,11 +30,11 @@ void WriteCalibrationStats(YamlWriter& w, const CalibrationStats& s) {
      << "[";
   for (const CalibrationView& v : s.views) {
     fs << "{";
-    fs << "name" << v.name;
+    w.String("name", v.name);
     fs << "used" << (v.used ? 1 : 0);
     w.Double("rms_px", v.rms_px);
     fs << "num_corners" << v.num_corners;
-    if (!v.reject_reason.empty()) fs << "reject_reason" << v.reject_reason;
+    if (!v.reject_reason.empty()) w.String("reject_reason", v.reject_reason);
     fs << "}";
   }
   fs << "]";

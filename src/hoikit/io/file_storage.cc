@@ -69,6 +69,35 @@ void YamlWriter::Double(const std::string& key, double value) {
   fs_ << key << value;
 }
 
+void YamlWriter::String(const std::string& key, const std::string& value) {
+  // FileStorage writes a value that starts and ends with the same quote as it is; the
+  // reader then strips the quotes and undoes these escapes.
+  std::string quoted = "\"";
+  for (char c : value) {
+    switch (c) {
+      case '"':
+        quoted += "\\\"";
+        break;
+      case '\\':
+        quoted += "\\\\";
+        break;
+      case '\n':
+        quoted += "\\n";
+        break;
+      case '\r':
+        quoted += "\\r";
+        break;
+      case '\t':
+        quoted += "\\t";
+        break;
+      default:
+        quoted += c;
+    }
+  }
+  quoted += '"';
+  fs_.write(key, quoted);
+}
+
 void YamlWriter::Commit() { WriteFileAtomic(path_, fs_.releaseAndGetString()); }
 
 YamlFile::YamlFile(const std::filesystem::path& path) : path_(path.string()) {

@@ -33,6 +33,9 @@ class YamlWriter {
   void Matrix(const std::string& key, const Eigen::MatrixXd& matrix);
   // Error(kInternal) naming the file and `key` unless `value` is finite.
   void Double(const std::string& key, double value);
+  // A string, always double-quoted and escaped, so that free text reads back exactly
+  // (`fs << key << text` would start a structure for text beginning with '[' or '{').
+  void String(const std::string& key, const std::string& value);
 
   // Writes the document to `path` atomically (WriteFileAtomic).
   void Commit();

@@ -117,6 +117,28 @@ TEST(SessionSpec, RoundTripAndSelfDocumentation) {
   EXPECT_EQ(static_cast<int>(fs["board"]["cols"]), 9);
 }
 
+TEST(SessionSpec, StringsThatLookLikeOtherThingsStayStrings) {
+  TempDir dir;
+  for (const char* text :
+       {"42", "", "-1.5e3", "[ a, b ]", "{ x: 1 }", "yes", "# not a comment", "a: b",
+        ".Nan", "tab\there", "line\\n", "'single'"}) {
+    SessionSpec spec = BoxSpec();
+    spec.description = text;
+    spec.source = text;
+    SCOPED_TRACE(text);
+    WriteSessionSpec(dir / "s.yaml", spec);
+    SessionSpec read;
+    try {
+      read = ReadSessionSpec(dir / "s.yaml");
+    } catch (const Error& e) {
+      ADD_FAILURE() << e.what() << "\n" << ReadText(dir / "s.yaml").substr(0, 300);
+      continue;
+    }
+    EXPECT_EQ(read.description, text);
+    EXPECT_EQ(read.source, text);
+  }
+}
+
 TEST(SessionSpec, BadFilesNameFileAndKey) {
   TempDir dir;
   const auto path = dir / "session.yaml";

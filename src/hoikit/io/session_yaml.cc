@@ -87,15 +87,15 @@ void WriteSessionSpec(const std::filesystem::path& path, const SessionSpec& spec
   fs << "format"
      << "hoikit-session";
   fs << "format_version" << 1;
-  fs << "description" << spec.description;
-  fs << "source" << spec.source;
+  w.String("description", spec.description);
+  w.String("source", spec.source);
   fs << "synthetic" << (spec.synthetic ? 1 : 0);
   WriteStrings(fs, "cameras", spec.cameras);
   fs << "image_width" << spec.image_width;
   fs << "image_height" << spec.image_height;
   fs << "markers"
      << "{";
-  fs << "aruco_dictionary" << spec.aruco_dictionary;
+  w.String("aruco_dictionary", spec.aruco_dictionary);
   w.Double("marker_side_m", spec.marker_side_m);
   fs << "box"
      << "markers/box.csv";
