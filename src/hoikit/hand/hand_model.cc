@@ -1,6 +1,7 @@
 #include "hoikit/hand/hand_model.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace hoikit {
@@ -30,8 +31,9 @@ HandShape AverageHandShape() {
   return shape;
 }
 
-HandShape SubjectHandShape(double size, double bone_jitter, std::mt19937_64& rng) {
-  std::normal_distribution<double> jitter(0.0, bone_jitter);
+HandShape SubjectHandShape(double size, double bone_jitter,
+                           const std::function<double()>& normal) {
+  const auto jitter = [&](const std::function<double()>& n) { return bone_jitter * n(); };
   HandShape shape = AverageHandShape();
   shape.size = size;
   for (int i = 0; i < kNumHandKeypoints; ++i) {
@@ -39,17 +41,20 @@ HandShape SubjectHandShape(double size, double bone_jitter, std::mt19937_64& rng
     const double r = shape.rest[i].norm();
     shape.rest[i] *= size;
     if (r > 0) {
-      shape.rest[i] += size * r * Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
+      const double jx = jitter(normal);  // separate statements: argument order is
+      const double jy = jitter(normal);  // unspecified, the sequence must not be
+      const double jz = jitter(normal);
+      shape.rest[i] += size * r * Eigen::Vector3d(jx, jy, jz);
     }
   }
   for (auto& finger : shape.segment) {
-    for (double& length : finger) length *= size * (1.0 + jitter(rng));
+    for (double& length : finger) length *= size * (1.0 + jitter(normal));
   }
   return shape;
 }
 
 HandArticulation PresetArticulation(HandPosePreset preset, double jitter,
-                                    std::mt19937_64& rng) {
+                                    const std::function<double()>& normal) {
   HandArticulation a;
   // Fingers fan out slightly: index towards the thumb, pinky away.
   a.abduction = {0.0, 0.12, 0.0, -0.10, -0.22};
@@ -80,10 +85,9 @@ HandArticulation PresetArticulation(HandPosePreset preset, double jitter,
                     {1.5, 1.7, 1.0}}};
       break;
   }
-  std::normal_distribution<double> n(0.0, jitter);
   for (int f = 0; f < 5; ++f) {
-    a.abduction[f] += n(rng);
-    for (double& q : a.flexion[f]) q = std::max(-0.1, q + n(rng));
+    a.abduction[f] += jitter * normal();
+    for (double& q : a.flexion[f]) q = std::max(-0.1, q + jitter * normal());
   }
   return a;
 }

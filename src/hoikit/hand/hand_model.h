@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <random>
+#include <functional>
 
 #include "hoikit/hand/skeleton.h"
 
@@ -31,8 +31,10 @@ struct HandShape {
 HandShape AverageHandShape();
 
 // A subject: the average hand scaled by `size` (e.g. 0.85-1.15 for ±15 %), each length
-// perturbed independently by a relative `bone_jitter` (standard deviation) from `rng`.
-HandShape SubjectHandShape(double size, double bone_jitter, std::mt19937_64& rng);
+// perturbed independently by a relative `bone_jitter` (standard deviation);
+// `normal` draws standard normal numbers (the caller's seeded generator).
+HandShape SubjectHandShape(double size, double bone_jitter,
+                           const std::function<double()>& normal);
 
 struct HandArticulation {
   // Per finger (0 thumb .. 4 pinky): abduction in the palm plane (radians, positive
@@ -46,7 +48,7 @@ enum class HandPosePreset { kOpen, kRelaxed, kFist, kPointing };
 
 // A preset articulation plus small random variation (radians, standard deviation).
 HandArticulation PresetArticulation(HandPosePreset preset, double jitter,
-                                    std::mt19937_64& rng);
+                                    const std::function<double()>& normal);
 
 // The 21 keypoints in the hand frame (origin at the palm centre), metres.
 std::array<Eigen::Vector3d, kNumHandKeypoints> HandKeypointsInHand(

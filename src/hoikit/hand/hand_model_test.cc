@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace hoikit {
 namespace {
 
@@ -10,7 +12,9 @@ double Dist(const std::array<Eigen::Vector3d, kNumHandKeypoints>& p, int a, int 
 }
 
 TEST(HandModel, BoneLengthsArePlausibleAndScaleWithSize) {
-  std::mt19937_64 rng(1);
+  std::mt19937_64 engine(1);
+  std::normal_distribution<double> dist;
+  const std::function<double()> rng = [&] { return dist(engine); };
   const HandShape avg = AverageHandShape();
   const auto p = HandKeypointsInHand(avg, HandArticulation{}, HandSide::kRight);
   // Wrist to middle MCP 8-10 cm, palm breadth at the MCPs 5-7 cm, middle finger 8-11 cm.
@@ -41,7 +45,9 @@ TEST(HandModel, PalmCentreIsOriginAndThumbOnPositiveX) {
 }
 
 TEST(HandModel, FlexionBendsTowardsThePalmAndKeepsLengths) {
-  std::mt19937_64 rng(2);
+  std::mt19937_64 engine(2);
+  std::normal_distribution<double> dist;
+  const std::function<double()> rng = [&] { return dist(engine); };
   const HandShape shape = AverageHandShape();
   const auto open = HandKeypointsInHand(shape, HandArticulation{}, HandSide::kRight);
   const auto fist = HandKeypointsInHand(

@@ -20,6 +20,7 @@ void MreTable::Add(const std::string& model, const FrameCondition& c,
   const std::string occ = c.occluded ? "occlusion" : "no_occlusion";
   m.by_condition[env].Add(cell);
   m.by_condition[occ].Add(cell);
+  m.by_condition[env + "+" + occ].Add(cell);  // the joint cells, e.g. indoor+occlusion
   m.by_cell[c.distance_cm][env].Add(cell);
   m.by_cell[c.distance_cm][occ].Add(cell);
 }

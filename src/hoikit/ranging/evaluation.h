@@ -36,8 +36,9 @@ inline constexpr const char* kConditionNames[4] = {"indoor", "outdoor", "no_occl
 
 struct ModelErrors {
   MreCell all;
-  std::map<int, MreCell> by_distance;                     // key: cm
-  std::map<std::string, MreCell> by_condition;            // kConditionNames
+  std::map<int, MreCell> by_distance;  // key: cm
+  std::map<std::string, MreCell>
+      by_condition;  // kConditionNames and "indoor+occlusion" etc.
   std::map<int, std::map<std::string, MreCell>> by_cell;  // cm × condition
 };
 

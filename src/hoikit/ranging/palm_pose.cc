@@ -165,6 +165,8 @@ void PalmPoseOptions::Check() const {
   HOIKIT_CHECK_OPTION(PalmPoseOptions, outlier_factor, outlier_factor > 1);
   HOIKIT_CHECK_OPTION(PalmPoseOptions, max_iterations, max_iterations >= 1);
   HOIKIT_CHECK_OPTION(PalmPoseOptions, ambiguity_ratio, ambiguity_ratio >= 1);
+  HOIKIT_CHECK_OPTION(PalmPoseOptions, zero_weight_score,
+                      zero_weight_score >= 0 && zero_weight_score < full_weight_score);
 }
 
 PalmPose SolvePalmPose(const PalmObservation& obs,
@@ -179,8 +181,15 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
     if (!obs.usable[k]) continue;
     p.x[p.n] = layout[j];
     p.m[p.n] = obs.normalized[k];
-    // Confident keypoints count fully; guessed ones (occluded) in proportion.
-    p.weight[p.n] = std::min(1.0, obs.score[k] / 0.5);
+    // Confident keypoints (score >= full_weight_score) count fully; below it the
+    // weight falls quadratically to zero at the observation's min_keypoint_score, so
+    // guessed (occluded) keypoints barely pull on the pose.
+    const double u =
+        std::clamp((obs.score[k] - options.zero_weight_score) /
+                       (options.full_weight_score - options.zero_weight_score),
+                   0.0, 1.0);
+    p.weight[p.n] = u * u;
+    if (p.weight[p.n] <= 0.0) continue;
     p.index[p.n] = j;
     ++p.n;
   }

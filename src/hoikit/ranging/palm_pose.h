@@ -39,7 +39,12 @@ struct PalmPoseOptions {
   // detectors whose error grows with the hand's size in the image (crop-space noise).
   double robust_scale_px = 3.0;
   double robust_scale_rel = 0.03;
-  double outlier_factor = 4.0;  // residual / scale above which a keypoint is dropped
+  double outlier_factor = 3.0;  // residual / scale above which a keypoint is dropped
+  // Keypoint weights from detector scores: 1 from full_weight_score up, falling
+  // quadratically to 0 at zero_weight_score (MediaPipe-style scores of visible
+  // keypoints lie above 0.7; occluded, guessed ones below 0.5).
+  double full_weight_score = 0.6;
+  double zero_weight_score = 0.25;
   int max_iterations = 12;
   double ambiguity_ratio = 1.2;
   void Check() const;

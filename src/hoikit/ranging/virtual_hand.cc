@@ -72,10 +72,20 @@ PalmCalibration CalibratePalm(const std::vector<HandDetection>& sequence,
     }
     for (int j = 0; j < 5; ++j) sum[j] += p[j] - centroid;
     if (det.world) {
+      // World landmarks are metric only up to the detector's idea of hand size: take
+      // their relative depth, rescaled by the ratio of this frame's metric palm spread
+      // (back-projected) to the world landmarks' spread in x and y.
       Eigen::Vector3d wc = Eigen::Vector3d::Zero();
       for (int i : kPalmKeypoints) wc += (*det.world)[i] / 5.0;
-      for (int j = 0; j < 5; ++j)
-        depth_sum[j] += (*det.world)[kPalmKeypoints[j]].z() - wc.z();
+      double metric = 0.0, world = 0.0;
+      for (int j = 0; j < 5; ++j) {
+        metric += (p[j] - centroid).head<2>().squaredNorm();
+        world += ((*det.world)[kPalmKeypoints[j]] - wc).head<2>().squaredNorm();
+      }
+      const double scale = world > 0 ? std::sqrt(metric / world) : 1.0;
+      for (int j = 0; j < 5; ++j) {
+        depth_sum[j] += scale * ((*det.world)[kPalmKeypoints[j]].z() - wc.z());
+      }
       ++depth_frames;
     }
     ++cal.frames;
@@ -86,14 +96,14 @@ PalmCalibration CalibratePalm(const std::vector<HandDetection>& sequence,
                       "), centred, fully detected palm",
                   {}, "hold the hand frontal in the middle of the image");
   }
-  // Camera frame (x right, y down, z forward) → palm frame of a right hand seen palm-on
-  // (x towards the thumb = image right, y distal = image up, z palmar = towards the
-  // camera); a left hand has x mirrored (see hand_model.h).
-  const double mirror = cal.side == HandSide::kLeft ? -1.0 : 1.0;
+  // Camera frame (x right, y down, z forward) → the hand's own frame (hand_model.h) for
+  // a hand seen palm-on with the fingers up: x = image right, y distal = image up,
+  // z palmar = towards the camera. For a left hand that frame is itself mirrored, so
+  // the same mapping gives its layout in its own (left-hand) convention.
   for (int j = 0; j < 5; ++j) {
     const Eigen::Vector3d m = sum[j] / cal.frames;
     const double depth = depth_frames > 0 ? depth_sum[j] / depth_frames : 0.0;
-    cal.layout[j] = {mirror * m.x(), -m.y(), -depth};
+    cal.layout[j] = {m.x(), -m.y(), -depth};
   }
   const auto edge = [&](int a, int b) { return (cal.layout[a] - cal.layout[b]).norm(); };
   cal.triangle = {edge(1, 4), edge(0, 4), edge(0, 1)};  // σ, μ, η

@@ -9,8 +9,8 @@
 //   * Algorithm 1 records keypoints while the hand is frontal and its box centred, but
 //     a monocular image has no metric scale: "a distance measurement algorithm" must
 //     know how far the hand is. hoikit asks for the calibration distance (the user
-//     holds the hand at a marked distance, e.g. 40 cm), and converts pixel lengths to
-//     metres with it: L = l · D / f.
+//     holds the frontal hand at a marked depth, e.g. 40 cm), and back-projects the
+//     keypoints onto that plane: X = D · (x_n, y_n, 1).
 //   * Eq. 15 prints A·σ / L_max. The text calls the factor a scaling "normalized by real
 //     physical lengths", and the purpose is to pick the least foreshortened edge, whose
 //     pixels-per-metre A / σ is largest. A·σ simply prefers long edges, so we implement
@@ -66,7 +66,8 @@ struct PalmCalibration {
   int frames = 0;         // frames recorded by Algorithm 1
 };
 
-// Algorithm 1 on a calibration sequence at a known lens-to-palm-centre `distance`:
+// Algorithm 1 on a calibration sequence with the frontal palm at a known `distance`
+// (metres from the lens to the palm's plane, along the optical axis):
 // averages the recorded frames' palm keypoints and scales them to metres. The layout
 // uses the world landmarks' relative depth when the detections carry them. Throws
 // Error(kBadInput) when no frame qualifies.

@@ -4,10 +4,15 @@ hoikit_library(sim LAYER 5.5
   SOURCES scene.cc aruco_pattern.cc wide_camera.cc camera_rays.cc render.cc
           mass_model.cc grasp_forces.cc box_panels.cc gripper.cc box_world.cc
           visible_corners.cc
-  DEPS markers camera
+          hands_mono.cc hands_mono_detector.cc  # issue 5 (monocular hand ranging)
+  DEPS markers camera hand ranging
   EXTERNAL opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)
 
 hoikit_test(sim
   SOURCES wide_camera_test.cc render_test.cc grasp_forces_test.cc
   DEPS sim)
 target_link_libraries(hoikit_sim_test PRIVATE opencv_aruco opencv_calib3d)
+
+hoikit_test(sim_hands_mono
+  SOURCES hands_mono_test.cc
+  DEPS sim)

@@ -1,0 +1,96 @@
+#include "hoikit/sim/hands_mono_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace hoikit::sim {
+
+DetectorModel IndoorDetector() { return DetectorModel{}; }
+
+DetectorModel OutdoorDetector() {
+  DetectorModel m;
+  m.sigma_px = 1.6;
+  m.sigma_rel = 0.008;
+  m.bias_px = 1.5;
+  m.bias_rel = 0.012;
+  m.world_sigma = 0.007;
+  m.min_score = 0.75;
+  m.max_score = 0.95;
+  return m;
+}
+
+DetectedHand DetectHand(
+    const Camera& camera,
+    const std::array<Eigen::Vector3d, kNumHandKeypoints>& points_in_cam, HandSide side,
+    double size, const DetectorModel& model, bool occluded,
+    const OcclusionModel& occlusion, Rng& rng) {
+  DetectedHand out;
+  HandDetection& det = out.detection;
+  det.side = side;
+  std::array<Eigen::Vector2d, kNumHandKeypoints> px;
+  for (int i = 0; i < kNumHandKeypoints; ++i) px[i] = camera.ImgFromCam(points_in_cam[i]);
+  const double s =
+      ((px[kIndexMcp] - px[kPinkyMcp]).norm() + (px[kWrist] - px[kPinkyMcp]).norm() +
+       (px[kWrist] - px[kIndexMcp]).norm()) /
+      3.0;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (int i : kPalmKeypoints) centroid += px[i] / 5.0;
+  const double sigma = std::hypot(model.sigma_px, model.sigma_rel * s);
+  out.noise_px = sigma;
+
+  std::vector<bool> hidden(kNumHandKeypoints, false);
+  if (occluded) {
+    const int centre = static_cast<int>(rng.Uniform() * kNumHandKeypoints);
+    const int k = occlusion.min_keypoints +
+                  static_cast<int>(rng.Uniform() * (occlusion.max_keypoints -
+                                                    occlusion.min_keypoints + 1));
+    std::array<int, kNumHandKeypoints> order;
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return (px[a] - px[centre]).squaredNorm() < (px[b] - px[centre]).squaredNorm();
+    });
+    for (int j = 0; j < k; ++j) hidden[order[j]] = true;
+  }
+  for (int i = 0; i < kNumHandKeypoints; ++i) {
+    Keypoint2D& kp = det.keypoints[i];
+    const Eigen::Vector2d offset = px[i] - centroid;
+    const double r = offset.norm();
+    Eigen::Vector2d p = px[i];
+    if (r > 1e-9) p -= (model.bias_rel * r + model.bias_px) * offset / r;
+    const double si = i == kWrist || i % 4 == 1 ? sigma : sigma * model.finger_factor;
+    const double nx = rng.Normal(), ny = rng.Normal();
+    p += si * Eigen::Vector2d(nx, ny);
+    kp.score = rng.Uniform(model.min_score, model.max_score);
+    if (hidden[i]) {
+      out.occluded.push_back(i);
+      kp.score = rng.Uniform(0.05, 0.45);
+      if (rng.Uniform() < occlusion.gross_fraction) {
+        const double angle = rng.Uniform(0.0, 2.0 * M_PI);
+        const double e = rng.Uniform(occlusion.gross_min, occlusion.gross_max) * s;
+        p += e * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      } else {
+        const double gx = rng.Normal(), gy = rng.Normal();
+        p += 2.0 * si * Eigen::Vector2d(gx, gy);
+      }
+    }
+    const Eigen::Vector2d lo(0.0, 0.0), hi(camera.width - 1.0, camera.height - 1.0);
+    const Eigen::Vector2d clamped = p.cwiseMax(lo).cwiseMin(hi);
+    if (clamped != p) kp.score = std::min(kp.score, 0.1);
+    kp.pixel = clamped;
+  }
+  det.score = occluded ? rng.Uniform(0.6, 0.85) : rng.Uniform(0.9, 0.99);
+
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int i : kPalmKeypoints) c += points_in_cam[i] / 5.0;
+  std::array<Eigen::Vector3d, kNumHandKeypoints> world;
+  for (int i = 0; i < kNumHandKeypoints; ++i) {
+    const double ws = hidden[i] ? 3.0 * model.world_sigma : model.world_sigma;
+    const double wx = rng.Normal(), wy = rng.Normal(), wz = rng.Normal();
+    world[i] = (points_in_cam[i] - c) / size + ws * Eigen::Vector3d(wx, wy, wz);
+  }
+  det.world = world;
+  return out;
+}
+
+}  // namespace hoikit::sim

@@ -1,0 +1,86 @@
+// The issue 5 "Done when" list on a reduced default session: the paper's qualitative
+// findings, hoikit against the physical limit and model4, occlusion robustness.
+#include "hoikit/sim/hands_mono.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace hoikit::sim {
+namespace {
+
+double Mre(const RangingEvaluation& e, const std::string& model,
+           const std::string& cond) {
+  return e.table.Find(model)->by_condition.at(cond).Mre();
+}
+
+class HandsMonoBenchmark : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    HandsMonoOptions options;
+    options.frames_per_sequence = 12;
+    session_ = new HandsMonoSession(SimulateHandsMono(options));
+    eval_ = new RangingEvaluation(EvaluateRanging(ToRangingDataset(*session_)));
+  }
+  static void TearDownTestSuite() {
+    delete eval_;
+    delete session_;
+  }
+  static HandsMonoSession* session_;
+  static RangingEvaluation* eval_;
+};
+HandsMonoSession* HandsMonoBenchmark::session_ = nullptr;
+RangingEvaluation* HandsMonoBenchmark::eval_ = nullptr;
+
+TEST_F(HandsMonoBenchmark, PrintsTable) {
+  for (const char* m : {"model1", "model2", "model3", "model4", "hoikit", "limit"}) {
+    const ModelErrors* e = eval_->table.Find(m);
+    ASSERT_NE(e, nullptr) << m;
+    std::printf("%-7s all %6.3f%% |", m, 100 * e->all.Mre());
+    for (const auto& [cm, cell] : e->by_distance)
+      std::printf(" %d:%5.2f", cm, 100 * cell.Mre());
+    std::printf(" |");
+    for (const char* c : kConditionNames)
+      std::printf(" %s %5.3f%%", c, 100 * e->by_condition.at(c).Mre());
+    std::printf("\n");
+  }
+}
+
+TEST_F(HandsMonoBenchmark, TruthIsExactAndDeterministic) {
+  for (const auto& f : session_->test) {
+    EXPECT_NEAR(f.truth.distance, 0.01 * f.truth.condition.distance_cm, 1e-12);
+  }
+  HandsMonoOptions options;
+  options.frames_per_sequence = 12;
+  const HandsMonoSession again = SimulateHandsMono(options);
+  ASSERT_EQ(again.test.size(), session_->test.size());
+  for (std::size_t i = 0; i < again.test.size(); i += 97) {
+    EXPECT_EQ(again.test[i].keypoints.hands[0].keypoints[5].pixel,
+              session_->test[i].keypoints.hands[0].keypoints[5].pixel);
+  }
+}
+
+TEST_F(HandsMonoBenchmark, Model1GrowsWithDistanceAndModel4BeatsItEverywhere) {
+  const ModelErrors& m1 = *eval_->table.Find("model1");
+  const ModelErrors& m4 = *eval_->table.Find("model4");
+  EXPECT_GT(m1.by_distance.at(100).Mre(), m1.by_distance.at(20).Mre());
+  for (const auto& [cm, cells] : m1.by_cell) {
+    for (const char* c : kConditionNames) {
+      EXPECT_LT(m4.by_cell.at(cm).at(c).Mre(), cells.at(c).Mre()) << cm << " cm " << c;
+    }
+  }
+}
+
+TEST_F(HandsMonoBenchmark, HoikitNearTheLimitAndBelowModel4) {
+  const double h_clean = Mre(*eval_, "hoikit", "indoor+no_occlusion");
+  const double limit_clean = Mre(*eval_, "limit", "indoor+no_occlusion");
+  EXPECT_LE(h_clean, 1.25 * limit_clean);
+  for (const char* c : kConditionNames) {
+    EXPECT_LT(Mre(*eval_, "hoikit", c), Mre(*eval_, "model4", c)) << c;
+  }
+  EXPECT_LE(Mre(*eval_, "hoikit", "occlusion"),
+            2.0 * Mre(*eval_, "hoikit", "no_occlusion"));
+}
+
+}  // namespace
+}  // namespace hoikit::sim
