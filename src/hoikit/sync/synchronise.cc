@@ -81,6 +81,7 @@ SyncResult Synchronise(std::vector<FrameTimes> streams,
                       std::to_string(reference.t.size()) + " frames",
                   {}, "a reference needs at least two frames");
   }
+  result.reference = options.reference;
   result.frame_period = MedianFramePeriod(reference);
   const double halfwidth =
       options.mode_halfwidth > 0.0 ? options.mode_halfwidth : 0.25 * options.tolerance;
