@@ -1,6 +1,7 @@
 #include "hoikit/io/pose_yaml.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "hoikit/core/error.h"
@@ -24,11 +25,56 @@ std::pair<std::string, std::string> SplitTransform(const std::string& transform)
   return {transform.substr(0, at), transform.substr(at + 6)};
 }
 
+void WriteQualityEntry(YamlWriter& w, const std::string& key, const PoseQuality& q) {
+  cv::FileStorage& fs = w.fs();
+  fs << key << "{";
+  fs << "num_cameras" << q.num_cameras;
+  fs << "num_markers" << q.num_markers;
+  w.Double("reproj_rms_px", q.reproj_rms_px);
+  fs << "}";
+}
+
+void WriteQuality(YamlWriter& w, const PoseSequence& seq) {
+  if (seq.quality.empty()) return;
+  cv::FileStorage& fs = w.fs();
+  fs << "quality"
+     << "{";
+  int open_step = -1;
+  for (const auto& [key, q] : seq.quality) {
+    if (key.second.empty()) {
+      WriteQualityEntry(w, StepName(key.first), q);
+      continue;
+    }
+    if (key.first != open_step) {
+      if (open_step >= 0) fs << "}";
+      fs << StepName(key.first) << "{";
+      open_step = key.first;
+    }
+    WriteQualityEntry(w, key.second, q);
+  }
+  if (open_step >= 0) fs << "}";
+  fs << "}";
+}
+
+PoseQuality ReadQualityEntry(const YamlNode& n) {
+  PoseQuality q;
+  q.num_cameras = n.Int("num_cameras");
+  q.num_markers = n.Int("num_markers");
+  q.reproj_rms_px = n.Double("reproj_rms_px");
+  if (q.num_cameras < 0 || q.num_markers < 0) n.Fail("", "counts must not be negative");
+  return q;
+}
+
 }  // namespace
 
 const Rigid3d* PoseSequence::Find(int step, const std::string& part) const {
   const auto it = poses.find({step, part});
   return it == poses.end() ? nullptr : &it->second;
+}
+
+const PoseQuality* PoseSequence::FindQuality(int step, const std::string& part) const {
+  const auto it = quality.find({step, part});
+  return it == quality.end() ? nullptr : &it->second;
 }
 
 std::string StepKey(int step) { return StepName(step); }
@@ -57,6 +103,15 @@ void WritePosesYaml(const std::filesystem::path& path, const PoseSequence& seq) 
       ThrowInternal(seq.parts.empty() ? "a part pose in a single-body sequence"
                                       : "a pose without a listed part",
                     path, field);
+    }
+  }
+
+  for (const auto& [key, q] : seq.quality) {
+    const std::string field =
+        "quality." + StepKey(key.first) + (key.second.empty() ? "" : "." + key.second);
+    if (!seq.poses.count(key)) ThrowInternal("quality without a pose", path, field);
+    if (q.num_cameras < 0 || q.num_markers < 0 || !std::isfinite(q.reproj_rms_px)) {
+      ThrowInternal("negative count or non-finite error", path, field);
     }
   }
 
@@ -92,6 +147,7 @@ void WritePosesYaml(const std::filesystem::path& path, const PoseSequence& seq) 
     WriteRigidMatrix(w, part, pose);
   }
   if (open_step >= 0) fs << "}";
+  WriteQuality(w, seq);
   w.Commit();
 }
 
@@ -140,6 +196,26 @@ PoseSequence ReadPosesYaml(const std::filesystem::path& path) {
         at_step.Fail(part, "part is not listed in parts");
       }
       seq.Set(step, part, ReadRigidMatrix(at_step, part));
+    }
+  }
+  if (root.Has("quality")) {
+    const YamlNode quality = root.Child("quality");
+    for (const std::string& step_key : quality.Keys()) {
+      const YamlNode at_step = quality.Child(step_key);
+      const auto add = [&](const std::string& part, const YamlNode& node) {
+        const auto it =
+            std::find_if(seq.poses.begin(), seq.poses.end(), [&](const auto& e) {
+              return StepKey(e.first.first) == step_key && e.first.second == part;
+            });
+        if (it == seq.poses.end())
+          node.Fail("", "quality for a pose the file does not hold");
+        seq.quality[it->first] = ReadQualityEntry(node);
+      };
+      if (seq.parts.empty()) {
+        add("", at_step);
+      } else {
+        for (const std::string& part : at_step.Keys()) add(part, at_step.Child(part));
+      }
     }
   }
   return seq;

@@ -20,7 +20,9 @@
 //     index: !!opencv-matrix
 //
 // A step (or a part at a step) without a pose is absent: the file never holds NaN.
-// See docs/formats.md.
+// Optionally, how each pose was obtained sits in a `quality` map with the same nesting
+// (quality.step_000 or quality.step_000.thumb: num_cameras, num_markers,
+// reproj_rms_px). See docs/formats.md.
 #pragma once
 
 #include <filesystem>
@@ -32,6 +34,13 @@
 #include "hoikit/geometry/rigid3.h"
 
 namespace hoikit {
+
+// How one pose was estimated; a tracker flags single-view poses with num_cameras = 1.
+struct PoseQuality {
+  int num_cameras = 0;         // cameras whose observations were used
+  int num_markers = 0;         // marker observations used, over all cameras
+  double reproj_rms_px = 0.0;  // RMS reprojection error of their corners, pixels
+};
 
 struct PoseSequence {
   std::string transform = "box_from_object";  // target_from_source of every pose
@@ -46,6 +55,10 @@ struct PoseSequence {
   }
   // The pose, or nullptr when the step (part) has none.
   const Rigid3d* Find(int step, const std::string& part = "") const;
+
+  // Optional, same keys as `poses` (a key here needs a pose).
+  std::map<std::pair<int, std::string>, PoseQuality> quality;
+  const PoseQuality* FindQuality(int step, const std::string& part = "") const;
 };
 
 // Key of a step, "step_007" (three digits at least).

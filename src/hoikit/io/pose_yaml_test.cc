@@ -101,6 +101,41 @@ TEST(PosesYaml, PartsPerStepRoundTrip) {
   EXPECT_EQ(m.rows, 4);
 }
 
+TEST(PosesYaml, QualityRoundTripAndValidation) {
+  TempDir dir;
+  std::mt19937_64 rng(6);
+  PoseSequence single;
+  single.num_steps = 3;
+  single.Set(0, RandomPose(rng));
+  single.Set(2, RandomPose(rng));
+  single.quality[{2, ""}] = {1, 3, 0.25 / 3.0};  // single-view
+  WritePosesYaml(dir / "s.yaml", single);
+  PoseSequence read = ReadPosesYaml(dir / "s.yaml");
+  EXPECT_EQ(read.FindQuality(0), nullptr);
+  ASSERT_NE(read.FindQuality(2), nullptr);
+  EXPECT_EQ(read.FindQuality(2)->num_cameras, 1);
+  EXPECT_EQ(read.FindQuality(2)->num_markers, 3);
+  EXPECT_EQ(read.FindQuality(2)->reproj_rms_px, 0.25 / 3.0);
+
+  PoseSequence parts;
+  parts.transform = "object_from_finger";
+  parts.num_steps = 2;
+  parts.parts = {"thumb", "index"};
+  parts.Set(1, "index", RandomPose(rng));
+  parts.Set(1, "thumb", RandomPose(rng));
+  parts.quality[{1, "thumb"}] = {2, 5, 0.4};
+  WritePosesYaml(dir / "p.yaml", parts);
+  read = ReadPosesYaml(dir / "p.yaml");
+  ASSERT_NE(read.FindQuality(1, "thumb"), nullptr);
+  EXPECT_EQ(read.FindQuality(1, "thumb")->num_markers, 5);
+  EXPECT_EQ(read.FindQuality(1, "index"), nullptr);
+
+  parts.quality[{0, "thumb"}] = {1, 1, 0.1};
+  EXPECT_EQ(
+      ErrorMessage([&] { WritePosesYaml(dir / "p.yaml", parts); }, ErrorKind::kInternal),
+      (dir / "p.yaml").string() + ": quality.step_000.thumb: quality without a pose");
+}
+
 TEST(PosesYaml, NeverWritesNaN) {
   TempDir dir;
   PoseSequence seq;
