@@ -3,3 +3,8 @@
 # at the size of HO-3D v3's evaluation set; see the comment at the top of the file.
 add_executable(hoikit_metrics_bench metrics_bench.cc)
 target_link_libraries(hoikit_metrics_bench PRIVATE hoikit_metrics)
+
+# The monocular ranging benchmark (issue 5): per-frame cost of model1-4 and hoikit.
+add_executable(hoikit_ranging_bench ranging_bench.cc)
+target_link_libraries(hoikit_ranging_bench PRIVATE hoikit_sim benchmark::benchmark)
+target_include_directories(hoikit_ranging_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

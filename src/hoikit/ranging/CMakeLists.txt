@@ -4,3 +4,8 @@ hoikit_library(ranging LAYER 4
           touch.cc evaluation.cc session_evaluation.cc
   DEPS hand geometry camera core
   EXTERNAL Eigen3::Eigen)
+
+hoikit_test(ranging
+  SOURCES paper_models_test.cc palm_pose_test.cc touch_test.cc
+  DEPS ranging)
+target_link_libraries(hoikit_ranging_test PRIVATE Ceres::ceres)

@@ -1,0 +1,157 @@
+// hoikit's palm PnP: exact on exact data, robust to a gross outlier, the same optimum
+// as Ceres on the same objective, and near the Cramér-Rao bound on noisy data.
+#include "hoikit/ranging/palm_pose.h"
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "hoikit/ranging/hoikit_ranging.h"
+#include "hoikit/ranging/ranging_bound.h"
+
+namespace hoikit {
+namespace {
+
+const Camera kCamera =
+    Camera::Pinhole(CameraModel::kOpenCV, 1280, 960, 800, 800, 639.5, 479.5);
+
+struct Scene {
+  std::array<Eigen::Vector3d, 5> layout;
+  Rigid3d cam_from_palm;
+  HandDetection det;
+};
+
+Scene MakeScene(std::mt19937& rng, double distance, double tilt, HandSide side,
+                double noise_px = 0.0) {
+  Scene s;
+  s.layout = AveragePalmLayout(side);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Eigen::Vector3d axis(u(rng), u(rng), 0.0);
+  const Eigen::Matrix3d facing = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  const Eigen::Matrix3d r =
+      facing * Eigen::AngleAxisd(tilt, axis.normalized()).toRotationMatrix();
+  const Eigen::Vector3d dir(0.2 * u(rng), 0.15 * u(rng), 1.0);
+  s.cam_from_palm = Rigid3d(r, distance * dir.normalized());
+  std::normal_distribution<double> n(0.0, noise_px);
+  s.det.side = side;
+  s.det.score = 0.95;
+  for (int j = 0; j < 5; ++j) {
+    const Eigen::Vector2d px = kCamera.ImgFromCam(s.cam_from_palm * s.layout[j]);
+    const double nx = n(rng), ny = n(rng);
+    s.det.keypoints[kPalmKeypoints[j]] = {px + Eigen::Vector2d(nx, ny), 0.9};
+  }
+  return s;
+}
+
+TEST(PalmPose, ExactOnExactDataForAnyTiltAndSide) {
+  std::mt19937 rng(3);
+  for (int i = 0; i < 200; ++i) {
+    const double tilt = 1.22 * (i % 20) / 19.0;  // up to 70°
+    const HandSide side = i % 2 ? HandSide::kLeft : HandSide::kRight;
+    const Scene s = MakeScene(rng, 0.2 + 0.8 * (i % 7) / 6.0, tilt, side);
+    const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
+    ASSERT_EQ(p.status, RangeStatus::kOk);
+    EXPECT_NEAR(p.distance, s.cam_from_palm.translation.norm(), 1e-7) << i;
+  }
+}
+
+TEST(PalmPose, RejectsAGrossOutlierAndNeedsThreeKeypoints) {
+  std::mt19937 rng(4);
+  for (int i = 0; i < 50; ++i) {
+    Scene s = MakeScene(rng, 0.5, 0.4, HandSide::kRight, 0.5);
+    s.det.keypoints[kPalmKeypoints[i % 5]].pixel += Eigen::Vector2d(25.0, -18.0);
+    const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
+    ASSERT_EQ(p.status, RangeStatus::kOk);
+    EXPECT_NEAR(p.distance / 0.5, 1.0, 0.02) << i;
+  }
+  Scene s = MakeScene(rng, 0.5, 0.4, HandSide::kRight);
+  s.det.keypoints[kIndexMcp].score = 0.1;
+  s.det.keypoints[kRingMcp].score = 0.0;
+  s.det.keypoints[kWrist].pixel.x() = NAN;
+  const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
+  EXPECT_EQ(p.status, RangeStatus::kTooFewKeypoints);
+  EXPECT_EQ(p.used, 2);
+}
+
+// The same Cauchy objective in Ceres (angle-axis + translation, autodiff).
+struct ReprojectionCost {
+  Eigen::Vector3d x;
+  Eigen::Vector2d m;
+  template <typename T>
+  bool operator()(const T* aa, const T* t, T* r) const {
+    const T p[3] = {T(x.x()), T(x.y()), T(x.z())};
+    T y[3];
+    ceres::AngleAxisRotatePoint(aa, p, y);
+    for (int k = 0; k < 3; ++k) y[k] += t[k];
+    r[0] = 800.0 * (y[0] / y[2] - m.x());
+    r[1] = 800.0 * (y[1] / y[2] - m.y());
+    return true;
+  }
+};
+
+TEST(PalmPose, SameOptimumAsCeres) {
+  std::mt19937 rng(5);
+  for (int i = 0; i < 20; ++i) {
+    const Scene s = MakeScene(rng, 0.6, 0.5, HandSide::kRight, 1.5);
+    const PalmObservation obs = ObservePalm(s.det, kCamera);
+    PalmPoseOptions options;
+    options.robust_scale_rel = 0.0;  // a fixed Cauchy scale, as in the Ceres problem
+    const PalmPose p = SolvePalmPose(obs, s.layout, options);
+    ASSERT_EQ(p.status, RangeStatus::kOk);
+    const double scale = options.robust_scale_px;
+    const Eigen::AngleAxisd aa(p.cam_from_palm.rotation);
+    const Eigen::Vector3d aa_vec = aa.angle() * aa.axis();
+    double angle_axis[3] = {aa_vec.x(), aa_vec.y(), aa_vec.z()};
+    double t[3] = {p.cam_from_palm.translation.x(), p.cam_from_palm.translation.y(),
+                   p.cam_from_palm.translation.z()};
+    ceres::Problem problem;
+    for (int j = 0; j < 5; ++j) {
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 3, 3>(
+              new ReprojectionCost{s.layout[j], obs.normalized[kPalmKeypoints[j]]}),
+          new ceres::CauchyLoss(scale), angle_axis, t);
+    }
+    ceres::Solver::Options so;
+    so.function_tolerance = 1e-15;
+    so.gradient_tolerance = 1e-15;
+    so.parameter_tolerance = 1e-15;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    EXPECT_NEAR(std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]), p.distance,
+                1e-6 * p.distance);
+  }
+}
+
+TEST(PalmPose, NearTheCramerRaoBound) {
+  std::mt19937 rng(6);
+  const double sigma = 1.0;
+  double sum2 = 0.0, crb2 = 0.0;
+  const int n = 3000;
+  for (int i = 0; i < n; ++i) {
+    const Scene s = MakeScene(rng, 0.6, 0.3, HandSide::kRight, sigma);
+    const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
+    const double d = s.cam_from_palm.translation.norm();
+    sum2 += std::pow(p.distance - d, 2);
+    std::vector<Eigen::Vector3d> pts;
+    for (const auto& x : s.layout) pts.push_back(s.cam_from_palm * x);
+    crb2 +=
+        std::pow(*DistanceCrbStd(pts, s.cam_from_palm.translation, sigma, {800, 800}), 2);
+  }
+  const double ratio = std::sqrt(sum2 / crb2);
+  EXPECT_GT(ratio, 0.9);  // nobody beats the bound (up to Monte Carlo noise)
+  EXPECT_LT(ratio, 1.15);
+  // The bound scales with the noise.
+  const Scene s = MakeScene(rng, 0.6, 0.3, HandSide::kRight);
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& x : s.layout) pts.push_back(s.cam_from_palm * x);
+  const Eigen::Vector3d c = s.cam_from_palm.translation;
+  EXPECT_NEAR(*DistanceCrbStd(pts, c, 2.0, {800, 800}),
+              2.0 * *DistanceCrbStd(pts, c, 1.0, {800, 800}), 1e-12);
+  pts.resize(2);
+  EXPECT_FALSE(DistanceCrbStd(pts, c, 1.0, {800, 800}).has_value());
+}
+
+}  // namespace
+}  // namespace hoikit
