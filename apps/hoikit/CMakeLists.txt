@@ -4,6 +4,8 @@ add_executable(hoikit
   main.cc common.cc version.cc simulate.cc simulate_box.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_core CLI11::CLI11)
+target_sources(hoikit PRIVATE calibrate.cc locate.cc compare.cc run.cc calib_report.cc)  # issue 3
+target_link_libraries(hoikit PRIVATE hoikit_pipeline nlohmann_json::nlohmann_json)  # issue 3
 
 add_test(NAME cli.help COMMAND hoikit --help)
 add_test(NAME cli.unknown_command COMMAND hoikit frobnicate)

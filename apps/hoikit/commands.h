@@ -22,6 +22,10 @@ struct Command {
 
 int RunVersion(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
+int RunCalibrate(int argc, char** argv);
+int RunLocate(int argc, char** argv);
+int RunCompare(int argc, char** argv);
+int RunRun(int argc, char** argv);
 
 // A group with sub-subcommands (hoikit simulate box, hoikit simulate hands-mono): each
 // lives in its own file and adds itself to the group's CLI::App, setting `action` to

@@ -12,6 +12,10 @@ namespace {
 // One row per subcommand group, in pipeline order (DESIGN.md).
 constexpr Command kCommands[] = {
     {"simulate", RunSimulate, "Write a synthetic capture session with ground truth"},
+    {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
+    {"locate", RunLocate, "Camera poses in the box frame from its markers"},
+    {"run", RunRun, "Run every stage on a session (calibrate, locate)"},
+    {"compare", RunCompare, "Compare a synthetic session's results with its ground truth"},
     {"version", RunVersion, "Print the version"},
 };
 

@@ -1,0 +1,103 @@
+// hoikit calibrate: camera intrinsics from chessboard views (issue 3 §1).
+//   hoikit calibrate SESSION
+//   hoikit calibrate --images NAME=DIR [--images NAME=DIR ...] --board
+//       chessboard:COLSxROWS:SQUARE_M --out FILE.yaml
+#include <cstdio>
+
+#include "calib_report.h"
+#include "commands.h"
+#include "common.h"
+#include "hoikit/core/error.h"
+#include "hoikit/io/intrinsics_yaml.h"
+
+namespace hoikit::cli {
+namespace {
+
+int WriteFolders(const CalibrateSummary& summary, const std::filesystem::path& out) {
+  if (summary.cameras.size() == 1) {
+    const CameraCalibrationResult& c = summary.cameras[0];
+    if (c.ok) {
+      const CalibrationStats stats = ToCalibrationStats(c);
+      WriteIntrinsicsYaml(out, c.intrinsics.camera, &stats);
+    }
+    return c.ok ? 0 : 3;
+  }
+  // Several cameras: one intrinsics file per camera beside `out`.
+  for (const CameraCalibrationResult& c : summary.cameras) {
+    if (!c.ok) continue;
+    const CalibrationStats stats = ToCalibrationStats(c);
+    const std::filesystem::path path =
+        out.parent_path() /
+        (out.stem().string() + "_" + c.name + out.extension().string());
+    WriteIntrinsicsYaml(path, c.intrinsics.camera, &stats);
+  }
+  return summary.NumFailed() > 0 ? 3 : 0;
+}
+
+}  // namespace
+
+int RunCalibrate(int argc, char** argv) {
+  CLI::App app("Calibrate camera intrinsics from chessboard views", "hoikit calibrate");
+  CommonFlags flags;
+  AddCommonFlags(app, &flags);
+  std::string session;
+  std::vector<std::string> images, models;
+  std::string board_text, out;
+  bool json = false;
+  app.add_option("session", session, "Session folder (calib/<camera>/ and session.yaml)");
+  app.add_option("--images", images, "NAME=DIR: a camera's folder of board images")
+      ->take_all();
+  app.add_option("--board", board_text,
+                 "chessboard:COLSxROWS:SQUARE_M (inner corners, m)");
+  app.add_option("--out", out, "Output YAML (with --images)");
+  app.add_option("--model", models,
+                 "Distortion model: opencv (default), opencv_rational, fisheye; or "
+                 "CAMERA=MODEL for one camera");
+  app.add_flag("--json", json, "Print a JSON summary on stdout");
+  return RunGuarded(app, argc, argv, [&] {
+    ApplyCommonFlags(flags);
+    CalibrateOptions options;
+    ParseModelOptions(models, &options);
+    if (session.empty() == images.empty()) {
+      ThrowUsage("give either SESSION or --images NAME=DIR (not both)",
+                 "hoikit calibrate --help");
+    }
+    CalibrateSummary summary;
+    int code = 0;
+    if (!session.empty()) {
+      summary = CalibrateSession(session, options);
+      code = summary.NumFailed() > 0 ? 3 : 0;
+    } else {
+      if (board_text.empty() || out.empty()) {
+        ThrowUsage("--images needs --board and --out",
+                   "e.g. --board chessboard:9x6:0.025 --out left.yaml");
+      }
+      const Chessboard board = Chessboard::Parse(board_text);
+      std::vector<std::pair<std::string, std::vector<std::filesystem::path>>> cameras;
+      for (const std::string& item : images) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+          ThrowUsage("--images " + item + ": expected NAME=DIR");
+        }
+        cameras.emplace_back(item.substr(0, eq), ListImages(item.substr(eq + 1)));
+      }
+      summary = CalibrateCameras(cameras, board, options);
+      code = WriteFolders(summary, out);
+    }
+    if (json) {
+      std::printf("%s\n", CalibrateJson(summary).dump(2).c_str());
+    } else {
+      PrintCalibrate(summary, stdout);
+    }
+    for (const CameraCalibrationResult& c : summary.cameras) {
+      if (!c.ok) {
+        std::fprintf(stderr, "hoikit calibrate: camera %s: %s%s\n", c.name.c_str(),
+                     c.failure.c_str(),
+                     c.hint.empty() ? "" : (" (hint: " + c.hint + ")").c_str());
+      }
+    }
+    return code;
+  });
+}
+
+}  // namespace hoikit::cli
