@@ -24,7 +24,7 @@
 #include "hoikit/core/progress.h"
 #include "hoikit/detect/draw_hands.h"
 #include "hoikit/detect/hand_tracker.h"
-#include "hoikit/detect/keypoints_json.h"
+#include "hoikit/io/keypoints_jsonl.h"
 #include "hoikit/io/session.h"
 
 namespace hoikit::cli {
@@ -102,7 +102,7 @@ void ProcessFrame(detect::HandTracker& tracker, Frame& f, const DetectArgs& args
   totals.landmark_runs += stats.landmark_runs;
   totals.hands += static_cast<long>(f.keypoints.hands.size());
   totals.frames_with_hands += !f.keypoints.hands.empty();
-  sink.Add(detect::KeypointFrameToJsonLine(f.keypoints));
+  sink.Add(KeypointFrameToJson(f.keypoints));
   if (!args.draw.empty()) {
     for (const auto& lm : tracker.last_landmarks()) detect::DrawRegion(f.bgr, lm.region);
     detect::DrawHands(f.bgr, f.keypoints.hands);

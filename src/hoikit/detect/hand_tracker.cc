@@ -88,12 +88,13 @@ std::vector<HandDetection> HandTracker::Process(const cv::Mat& bgr) {
 
   std::vector<HandDetection> hands;
   for (const HandLandmarks& lm : last_)
-    hands.push_back(ToHandDetection(lm, options_.mirrored));
+    hands.push_back(ToHandDetection(lm, options_.mirrored, bgr.size()));
   if (!options_.track) tracked_.clear();
   return hands;
 }
 
-HandDetection ToHandDetection(const HandLandmarks& lm, bool mirrored) {
+HandDetection ToHandDetection(const HandLandmarks& lm, bool mirrored,
+                              cv::Size image_size) {
   HandDetection hand;
   const bool left_in_mirror = lm.left_if_mirrored > 0.5;
   // Mirrored input: the model's label is the side. Camera input: the mirror image of
@@ -103,8 +104,12 @@ HandDetection ToHandDetection(const HandLandmarks& lm, bool mirrored) {
   hand.score = lm.presence;
   std::array<Eigen::Vector3d, kNumHandKeypoints> world;
   for (int i = 0; i < kNumHandKeypoints; ++i) {
-    hand.keypoints[i].pixel = lm.image[i].head<2>();
-    hand.keypoints[i].score = lm.presence;
+    const Eigen::Vector2d p = lm.image[i].head<2>();
+    const Eigen::Vector2d inside =
+        p.cwiseMax(Eigen::Vector2d::Zero())
+            .cwiseMin(Eigen::Vector2d(image_size.width - 1, image_size.height - 1));
+    hand.keypoints[i].pixel = inside;
+    hand.keypoints[i].score = inside == p ? lm.presence : 0.0;
     world[i] = lm.world[i];
   }
   hand.world = world;

@@ -57,8 +57,8 @@ class HandTracker {
   explicit HandTracker(const HandTrackerOptions& options);
 
   // The hands in `bgr` (8-bit, 3 channels, OpenCV's BGR order, as cv::imread gives),
-  // best first. Keypoints in image pixels with the hand's presence as their score;
-  // world landmarks in metres.
+  // best first. Keypoints in image pixels with the hand's presence as their score
+  // (0 outside the image, see ToHandDetection); world landmarks in metres.
   std::vector<HandDetection> Process(const cv::Mat& bgr);
 
   // Forgets tracked hands (the next frame is a new scene).
@@ -81,7 +81,10 @@ class HandTracker {
 };
 
 // A HandDetection (hand/keypoints.h) from landmarks: side from the model's handedness
-// (swapped unless `mirrored`), score = presence.
-HandDetection ToHandDetection(const HandLandmarks& landmarks, bool mirrored);
+// (swapped unless `mirrored`), score = presence. A keypoint that the model places
+// outside the image (a hand partly out of view) gets score 0, "not detected", and its
+// position clamped to the image, so that files hold only pixels in the image.
+HandDetection ToHandDetection(const HandLandmarks& landmarks, bool mirrored,
+                              cv::Size image_size);
 
 }  // namespace hoikit::detect

@@ -161,6 +161,28 @@ TEST(HandTracker, AHandLeavingTheFrameIsDroppedAndFoundAgain) {
   EXPECT_EQ(tracker.Process(hand).size(), 1u);
 }
 
+TEST(HandTracker, KeypointsOutOfViewStayInTheImageWithScoreZero) {
+  HOIKIT_SKIP_WITHOUT_MODELS();
+  HandTracker tracker(StaticOptions());
+  // The photograph's left 120 columns cut away: the wrist is out of view.
+  const cv::Mat img = ReadPhoto("left_palm_a.jpg");
+  const cv::Mat cut = img(cv::Rect(120, 0, img.cols - 120, img.rows)).clone();
+  const auto hands = tracker.Process(cut);
+  ASSERT_EQ(hands.size(), 1u);
+  int out_of_view = 0;
+  for (const Keypoint2D& k : hands[0].keypoints) {
+    EXPECT_GE(k.pixel.x(), 0.0);
+    EXPECT_GE(k.pixel.y(), 0.0);
+    EXPECT_LE(k.pixel.x(), cut.cols - 1.0);
+    EXPECT_LE(k.pixel.y(), cut.rows - 1.0);
+    if (k.score == 0.0) ++out_of_view;
+  }
+  EXPECT_EQ(hands[0].keypoints[kWrist].score, 0.0);
+  EXPECT_EQ(hands[0].keypoints[kWrist].pixel.x(), 0.0);
+  EXPECT_GT(hands[0].keypoints[kMiddleTip].score, 0.5);
+  EXPECT_LT(out_of_view, 6);
+}
+
 TEST(HandTrackerOptions, CheckNamesTheField) {
   HandTrackerOptions options;
   options.max_hands = 0;
