@@ -2,7 +2,7 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all setup build demo test bench format clean
+.PHONY: all setup build demo test bench format clean models
 
 all: build
 
@@ -17,6 +17,10 @@ test: build
 
 bench: build
 	./$(BUILD_DIR)/bench/hoikit_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+# The hand detector's ONNX models (fetched and converted once; setup runs this too).
+models:
+	./tools/models/fetch_and_convert.sh $(BUILD_DIR)/models
 
 format:
 	find src apps bench -name '*.h' -o -name '*.cc' | xargs clang-format -i

@@ -8,3 +8,8 @@ target_link_libraries(hoikit_metrics_bench PRIVATE hoikit_metrics)
 add_executable(hoikit_ranging_bench ranging_bench.cc)
 target_link_libraries(hoikit_ranging_bench PRIVATE hoikit_sim benchmark::benchmark)
 target_include_directories(hoikit_ranging_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# The hand detector benchmark (issue 8): full/lite, with and without tracking.
+add_executable(hoikit_detect_bench detect_bench.cc)
+target_link_libraries(hoikit_detect_bench PRIVATE hoikit_detect opencv_imgcodecs benchmark::benchmark)
+target_compile_definitions(hoikit_detect_bench PRIVATE HOIKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,7 +2,8 @@
 # Installs the Debian packages hoikit needs (only those missing), then configures and
 # builds hoikit with CMake and Ninja into build/. Idempotent: a second run installs
 # nothing and only rebuilds what changed. Nothing is downloaded from outside the
-# distribution's package registry.
+# distribution's package registry, except the hand models' npm package (pinned and
+# hash-checked by tools/models/fetch_and_convert.sh, which converts them once).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,6 +12,7 @@ PACKAGES=(
   libeigen3-dev libopencv-dev libceres-dev libtbb-dev libnanoflann-dev
   libserialport-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-flatbuffers python3-onnx python3-numpy  # tools/models: TFLite -> ONNX
 )
 
 missing=()
@@ -33,3 +35,10 @@ if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DHOIKIT_WERROR="$WERROR"
 fi
 cmake --build "$BUILD_DIR"
+
+# The hand detector's models (hoikit hands detect): MediaPipe's, fetched with npm and
+# converted to ONNX once, cached in the build tree (tools/models/README.md).
+if ! tools/models/fetch_and_convert.sh "$BUILD_DIR/models"; then
+  echo "setup: the hand models could not be made; \`make models\` retries" >&2
+  [ -z "${CI:-}" ] || exit 1
+fi
