@@ -14,6 +14,7 @@ add_subdirectory(sync)      # 4
 # 5: io, sim, acquisition, detect   6: pipeline, report
 add_subdirectory(io)        # 5
 add_subdirectory(handio)    # 5 (after io, which it uses)
+add_subdirectory(simmv)     # 5 (multi-view hands world; after handio)
 add_subdirectory(sim)       # 5 (after io, which it uses)
 add_subdirectory(detect)    # 5 (OpenCV DNN hand detector)
 add_subdirectory(evalio)    # 5 (evaluation file readers; to merge into io/)
