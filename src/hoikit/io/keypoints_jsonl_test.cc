@@ -54,7 +54,7 @@ TEST(KeypointsJsonl, RejectsBadLinesWithTheirLineNumber) {
       Replace(good, "100.25", "NaN"),            // not JSON at all
       Replace(good, "100.25", "1e400"),          // infinite
       Replace(good, "[100.25,200.5,0.9],", ""),  // 20 keypoints
-      Replace(good, "\"left\"", "\"middle\""),
+      Replace(good, "\"side\":\"left\"", "\"side\":\"middle\""),
       Replace(good, "\"frame\":12", "\"frame\":\"12\""),
   };
   for (const std::string& line : bad) {

@@ -213,6 +213,47 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
     prior = *prior_normal;
   }
   Estimate best;
+  // A gross outlier among 5 points can be absorbed by a wrong tilt, leaving no single
+  // large residual. When the all-point fit is poor, also fit every leave-one-out subset
+  // and keep the candidate with the lowest robust cost over all points; the outlier
+  // test below then removes the culprit.
+  if (p.n >= 4) {
+    std::array<Estimate, 2> refined;
+    for (int k = 0; k < 2; ++k) refined[k] = Refine(p, starts[k], options.max_iterations);
+    Estimate full = refined[0].cost <= refined[1].cost ? refined[0] : refined[1];
+    double worst = 0.0;
+    for (int i = 0; i < p.n && full.ok; ++i) {
+      const Eigen::Vector3d y = full.r * p.x[i] + full.t;
+      worst = std::max(worst, (y.head<2>() / y.z() - p.m[i]).cwiseProduct(p.f).norm());
+    }
+    if (full.ok && worst > 2.0 * p.scale) {
+      for (int leave = 0; leave < p.n; ++leave) {
+        Problem q = p;
+        q.n = 0;
+        for (int i = 0; i < p.n; ++i) {
+          if (i == leave) continue;
+          q.x[q.n] = p.x[i];
+          q.m[q.n] = p.m[i];
+          q.weight[q.n] = p.weight[i];
+          q.index[q.n] = p.index[i];
+          ++q.n;
+        }
+        std::array<Estimate, 2> sub;
+        double det_q = 0.0;
+        if (WeakPerspectiveStarts(q, &sub, &det_q) == 0) continue;
+        for (int k = 0; k < 2; ++k) {
+          const Estimate e = Refine(q, sub[k], options.max_iterations);
+          if (!e.ok) continue;
+          const double cost = Cost(p, e.r, e.t);
+          if (cost < full.cost) {
+            full = e;
+            full.cost = cost;
+            starts = {e, e};
+          }
+        }
+      }
+    }
+  }
   for (int round = 0;; ++round) {
     std::array<Estimate, 2> refined;
     for (int k = 0; k < 2; ++k) refined[k] = Refine(p, starts[k], options.max_iterations);

@@ -45,7 +45,7 @@ struct PalmPoseOptions {
   // keypoints lie above 0.7; occluded, guessed ones below 0.5).
   double full_weight_score = 0.6;
   double zero_weight_score = 0.25;
-  int max_iterations = 12;
+  int max_iterations = 20;
   double ambiguity_ratio = 1.2;
   void Check() const;
 };

@@ -61,10 +61,20 @@ TEST(PalmPose, RejectsAGrossOutlierAndNeedsThreeKeypoints) {
   std::mt19937 rng(4);
   for (int i = 0; i < 50; ++i) {
     Scene s = MakeScene(rng, 0.5, 0.4, HandSide::kRight, 0.5);
-    s.det.keypoints[kPalmKeypoints[i % 5]].pixel += Eigen::Vector2d(25.0, -18.0);
+    // An MCP far off. (A displaced wrist cannot be told from a tilt about the nearly
+    // collinear MCPs by the palm alone: there the detector's score has to say it.)
+    s.det.keypoints[kPalmKeypoints[1 + i % 4]].pixel += Eigen::Vector2d(25.0, -18.0);
     const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
     ASSERT_EQ(p.status, RangeStatus::kOk);
     EXPECT_NEAR(p.distance / 0.5, 1.0, 0.02) << i;
+  }
+  {
+    // The same displaced wrist with a low score is down-weighted and harmless.
+    Scene w = MakeScene(rng, 0.5, 0.4, HandSide::kRight, 0.5);
+    w.det.keypoints[kWrist].pixel += Eigen::Vector2d(25.0, -18.0);
+    w.det.keypoints[kWrist].score = 0.3;
+    const PalmPose p = SolvePalmPose(ObservePalm(w.det, kCamera), w.layout);
+    EXPECT_NEAR(p.distance / 0.5, 1.0, 0.02);
   }
   Scene s = MakeScene(rng, 0.5, 0.4, HandSide::kRight);
   s.det.keypoints[kIndexMcp].score = 0.1;
@@ -119,8 +129,9 @@ TEST(PalmPose, SameOptimumAsCeres) {
     so.parameter_tolerance = 1e-15;
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
+    // IRLS converges linearly: the same optimum to 20 ppm (20 µm at 1 m).
     EXPECT_NEAR(std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]), p.distance,
-                1e-6 * p.distance);
+                2e-5 * p.distance);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "hoikit/ranging/paper_models.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -13,6 +14,20 @@ std::optional<double> PalmSizePixels(const PalmObservation& obs) {
   const std::optional<PalmTriangle> t = PixelTriangle(obs);
   if (!t) return std::nullopt;
   return t->Mean();
+}
+
+double ForwardLongitudinal(double depth, const Eigen::Vector2d& image_offset,
+                           const Eigen::Vector2d& focal_xy, const CameraAngles& angles) {
+  // The palm at `depth` along the optical axis on the ray through `image_offset`, in
+  // the world frame of paper_geometry.h (camera turned by beta about y after alpha
+  // about x); its world z is the distance to the hand's frontal plane.
+  const Eigen::Vector3d ray(image_offset.x() / focal_xy.x(),
+                            image_offset.y() / focal_xy.y(), 1.0);
+  const Eigen::Matrix3d world_from_cam =
+      (Eigen::AngleAxisd(angles.beta, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(angles.alpha, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  return depth * (world_from_cam * ray).z();
 }
 
 double FuseEstimates(double shallow, double deep, double confidence,
@@ -56,7 +71,9 @@ PaperRange RangePaperModel(PaperModel model, const PalmObservation& obs,
   if (model == PaperModel::kModel1 || model == PaperModel::kModel2) {
     r.deep = PitchCorrectedDistance(palm.Mean(), size_px, obs.focal, params.angles.alpha);
   } else {
-    r.deep = CameraPoseRanging(longitudinal, r.image_offset, obs.focal_xy, params.angles)
+    r.deep = CameraPoseRanging(ForwardLongitudinal(longitudinal, r.image_offset,
+                                                   obs.focal_xy, params.angles),
+                               r.image_offset, obs.focal_xy, params.angles)
                  .distance;
     deep_sigma = params.camera_pose_rel_sigma;
   }
@@ -133,12 +150,14 @@ PaperRangingParams FitPaperRanging(const std::vector<PalmObservation>& frames,
     }
     const double longitudinal =
         SimilarTriangleDistance(population.Mean(), x[k], obs.focal);
-    cpr += std::pow(CameraPoseRanging(longitudinal, centre / n - obs.principal_point,
-                                      obs.focal_xy, angles)
-                                .distance /
-                            d -
-                        1.0,
-                    2);
+    const Eigen::Vector2d offset = centre / n - obs.principal_point;
+    cpr += std::pow(
+        CameraPoseRanging(ForwardLongitudinal(longitudinal, offset, obs.focal_xy, angles),
+                          offset, obs.focal_xy, angles)
+                    .distance /
+                d -
+            1.0,
+        2);
   }
   const double m = static_cast<double>(used.size());
   params.snn_rel_sigma = std::max(1e-4, std::sqrt(snn / m));

@@ -2,9 +2,10 @@
 //   model1: traditional similar-triangle ranging (refs [21, 22]) with [22]'s pitch
 //           correction, population palm lengths;
 //   model2: the SNN (§3.1) fused with model1's triangular ranging;
-//   model3: the SNN fused with camera-pose ranging (§3.2), whose longitudinal input is
-//           the uncorrected similar-triangle distance (the pose correction is in the
-//           offsets);
+//   model3: the SNN fused with camera-pose ranging (§3.2), whose longitudinal input H
+//           is the similar-triangle depth carried to the world forward axis with the
+//           camera pose (ForwardLongitudinal; the pose correction is in H and the
+//           offsets of Eq. 11, 14);
 //   model4: model3 with the subject's calibrated palm (Algorithm 1) in place of the
 //           population's, then the virtual-hand compensation (§3.3, Eq. 15-24).
 //
@@ -73,6 +74,11 @@ PaperRangingParams FitPaperRanging(const std::vector<PalmObservation>& frames,
 
 // The palm triangle of the average hand (hand_model.h), metres.
 PalmTriangle AveragePalmTriangle();
+
+// H of Eq. 11/14: a palm at `depth` along the optical axis, on the ray through the
+// image offset, expressed as its distance along the world forward axis.
+double ForwardLongitudinal(double depth, const Eigen::Vector2d& image_offset,
+                           const Eigen::Vector2d& focal_xy, const CameraAngles& angles);
 
 // Confidence-weighted fusion of a shallow and a deep estimate (metres).
 double FuseEstimates(double shallow, double deep, double confidence,
