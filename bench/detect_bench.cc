@@ -2,6 +2,8 @@
 // and landmark model on OpenCV DNN, full and lite, with and without tracking, on 2
 // threads. The "video" is a real photograph of one hand (tests/data/hands) moving 2 px
 // per frame, so the tracker follows it as it would a slow hand in a webcam stream.
+// "CPU" is the main thread's time; with HOIKIT_BENCH_THREADS=1 it is the whole cost of
+// a frame, which does not depend on what else the machine runs.
 //
 //   build/bench/hoikit_detect_bench [--benchmark_filter=Frame]
 //
@@ -21,7 +23,11 @@
 namespace hoikit::detect {
 namespace {
 
-constexpr int kThreads = 2;
+// OpenCV DNN threads: 2 (the machine), or $HOIKIT_BENCH_THREADS.
+int Threads() {
+  const char* env = std::getenv("HOIKIT_BENCH_THREADS");
+  return env ? std::atoi(env) : 2;
+}
 constexpr int kVideoFrames = 60;
 
 cv::Mat Photo() {
@@ -62,7 +68,7 @@ bool HaveModels(benchmark::State& state, ModelComplexity complexity) {
 }
 
 void BM_PalmDetector(benchmark::State& state) {
-  cv::setNumThreads(kThreads);
+  cv::setNumThreads(Threads());
   if (!HaveModels(state, Complexity(state))) return;
   PalmDetector detector(FindHandModels({}, Complexity(state)).palm_detector, {});
   cv::Mat rgb;
@@ -72,7 +78,7 @@ void BM_PalmDetector(benchmark::State& state) {
 }
 
 void BM_LandmarkModel(benchmark::State& state) {
-  cv::setNumThreads(kThreads);
+  cv::setNumThreads(Threads());
   if (!HaveModels(state, Complexity(state))) return;
   HandTrackerOptions options;
   options.complexity = Complexity(state);
@@ -94,7 +100,7 @@ void BM_LandmarkModel(benchmark::State& state) {
 
 // Whole frames: range(0) full/lite, range(1) tracking, range(2) max hands.
 void BM_Frame(benchmark::State& state) {
-  cv::setNumThreads(kThreads);
+  cv::setNumThreads(Threads());
   if (!HaveModels(state, Complexity(state))) return;
   HandTrackerOptions options;
   options.complexity = Complexity(state);

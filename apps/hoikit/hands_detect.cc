@@ -7,6 +7,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
@@ -117,7 +119,8 @@ void ProcessFrame(detect::HandTracker& tracker, Frame& f, const DetectArgs& args
 // capture steps per camera (tracking off too: steps are seconds apart).
 void RunImages(detect::HandTracker& tracker,
                const std::vector<std::pair<fs::path, Frame>>& items,
-               const DetectArgs& args, LineSink& sink, Totals& totals) {
+               const DetectArgs& args,
+               const std::function<LineSink&(const std::string&)>& sink, Totals& totals) {
   Progress progress("hands detect", items.size());
   for (const auto& [path, meta] : items) {
     if (g_stop) break;
@@ -130,7 +133,7 @@ void RunImages(detect::HandTracker& tracker,
       continue;
     }
     tracker.Reset();
-    ProcessFrame(tracker, f, args, sink, totals);
+    ProcessFrame(tracker, f, args, sink(f.keypoints.camera), totals);
     progress.Tick();
   }
 }
@@ -208,6 +211,9 @@ int RunDetect(const DetectArgs& args) {
   if (sources != 1) {
     ThrowUsage("give exactly one of SESSION, --image, --images, --video, --camera");
   }
+  if (!args.session.empty() && !args.out.empty()) {
+    ThrowUsage("--out is not used with SESSION (it writes SESSION/keypoints/<camera>.jsonl)");
+  }
   if (NumThreads() > 0) cv::setNumThreads(NumThreads());
   detect::HandTrackerOptions options;
   options.complexity = args.model == "lite" ? detect::ModelComplexity::kLite
@@ -221,11 +227,15 @@ int RunDetect(const DetectArgs& args) {
   options.track = stream && !args.no_track;
   options.Check();
 
-  std::string out = args.out;
-  if (out.empty() && !args.session.empty()) {
-    out = (SessionLayout(args.session).Results().dir / "keypoints_2d.jsonl").string();
-  }
-  LineSink sink(out);
+  // A session gets SESSION/keypoints/<camera>.jsonl (what `hands triangulate` reads);
+  // anything else one stream.
+  LineSink sink(args.out);
+  std::map<std::string, LineSink> per_camera;
+  auto sink_for = [&](const std::string& camera) -> LineSink& {
+    if (args.session.empty()) return sink;
+    const fs::path path = fs::path(args.session) / "keypoints" / (camera + ".jsonl");
+    return per_camera.try_emplace(camera, path.string()).first->second;
+  };
   Totals totals;
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
@@ -246,9 +256,14 @@ int RunDetect(const DetectArgs& args) {
   } else {
     const auto items = ListInputs(args);
     detect::HandTracker tracker(options);
-    RunImages(tracker, items, args, sink, totals);
+    RunImages(tracker, items, args, sink_for, totals);
   }
   sink.Finish();
+  for (const auto& [camera, camera_sink] : per_camera) camera_sink.Finish();
+  const bool lines_on_stdout = args.session.empty() && sink.to_stdout();
+  const std::string out = !args.session.empty()
+                              ? (fs::path(args.session) / "keypoints").string()
+                              : (lines_on_stdout ? "-" : args.out);
 
   const double ms = totals.frames ? 1000.0 * totals.seconds / totals.frames : 0.0;
   nlohmann::ordered_json summary = {{"frames", totals.frames},
@@ -260,12 +275,12 @@ int RunDetect(const DetectArgs& args) {
                                     {"model", args.model},
                                     {"tracking", options.track},
                                     {"ms_per_frame", ms},
-                                    {"out", sink.to_stdout() ? "-" : out}};
+                                    {"out", out}};
   // With the keypoints on stdout, the summary goes to stderr.
-  FILE* where = sink.to_stdout() ? stderr : stdout;
+  FILE* where = lines_on_stdout ? stderr : stdout;
   if (args.json) {
     std::fprintf(where, "%s\n", summary.dump().c_str());
-  } else if (!IsQuiet() || !sink.to_stdout()) {
+  } else if (!IsQuiet() || !lines_on_stdout) {
     std::fprintf(
         where,
         "hands detect: %ld frames, %ld with hands, %ld hands; %ld unreadable; palm "
@@ -285,7 +300,7 @@ void AddHandsDetect(CLI::App& group, SubcommandAction* action) {
   auto a = std::make_shared<DetectArgs>();
   sub->add_option("SESSION", a->session,
                   "Capture session: every camera's capture images; writes "
-                  "SESSION/results/keypoints_2d.jsonl unless --out");
+                  "SESSION/keypoints/<camera>.jsonl");
   sub->add_option("--image", a->image, "One image file");
   sub->add_option("--images", a->images, "A folder of images (each a separate scene)");
   sub->add_option("--video", a->video,
