@@ -2,6 +2,8 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 
 add_executable(hoikit
   main.cc common.cc version.cc simulate.cc simulate_box.cc)
+target_sources(hoikit PRIVATE eval.cc eval_hand.cc eval_object.cc eval_fields.cc)  # issue 6
+target_link_libraries(hoikit PRIVATE hoikit_evalio hoikit_metrics nlohmann_json::nlohmann_json)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_core CLI11::CLI11)
 target_sources(hoikit PRIVATE calibrate.cc locate.cc compare.cc run.cc calib_report.cc)  # issue 3
@@ -12,3 +14,4 @@ add_test(NAME cli.unknown_command COMMAND hoikit frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.version COMMAND hoikit version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "hoikit [0-9]+\\.[0-9]+")
+add_test(NAME cli.eval_help COMMAND hoikit eval --help)  # issue 6

@@ -22,6 +22,7 @@ struct Command {
 
 int RunVersion(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
+int RunEval(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
 int RunLocate(int argc, char** argv);
 int RunCompare(int argc, char** argv);
@@ -35,5 +36,12 @@ using AddSubcommandFn = void (*)(CLI::App& group, SubcommandAction* action);
 
 void AddSimulateBox(CLI::App& group, SubcommandAction* action);
 inline constexpr AddSubcommandFn kSimulateWorlds[] = {AddSimulateBox};
+
+// hoikit eval <what>: one file per target (eval_<what>.cc), issue 6.
+void AddEvalHand(CLI::App& group, SubcommandAction* action);
+void AddEvalObject(CLI::App& group, SubcommandAction* action);
+void AddEvalFields(CLI::App& group, SubcommandAction* action);
+inline constexpr AddSubcommandFn kEvalTargets[] = {AddEvalHand, AddEvalObject,
+                                                   AddEvalFields};
 
 }  // namespace hoikit::cli

@@ -16,6 +16,7 @@ constexpr Command kCommands[] = {
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},
     {"run", RunRun, "Run every stage on a session (calibrate, locate)"},
     {"compare", RunCompare, "Compare a synthetic session's results with its ground truth"},
+    {"eval", RunEval, "Benchmark metrics: FreiHAND/HO-3D/DexYCB hands, BOP/YCB-V objects"},
     {"version", RunVersion, "Print the version"},
 };
 
