@@ -1,5 +1,6 @@
 // hoikit eval hand: hand pose and shape metrics of FreiHAND, HO-3D and DexYCB.
 #include <algorithm>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>

@@ -1,10 +1,12 @@
 // hoikit eval object: 6-DoF object pose metrics of BOP and YCB-Video (ADD, ADD-S,
 // their YCB-Video AUCs, < 2 cm, ADD(-S)-0.1D, rotation and translation errors).
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "commands.h"
