@@ -11,6 +11,7 @@ add_subdirectory(ranging)   # 4
 add_subdirectory(metrics)   # 4
 add_subdirectory(multiview) # 4
 add_subdirectory(sync)      # 4
+add_subdirectory(tracking)  # 4.5 (after calib, whose marker PnP it uses)
 # 5: io, sim, acquisition, detect   6: pipeline, report
 add_subdirectory(io)        # 5
 add_subdirectory(handio)    # 5 (after io, which it uses)

@@ -1,0 +1,115 @@
+#include "hoikit/tracking/track_sequence.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hoikit/core/check.h"
+
+namespace hoikit {
+namespace {
+
+// The rigid motion of one gripper step: rotation by `angle` about the axis through
+// `point` (box frame).
+Rigid3d StepMotion(const TrackOptions& options, double angle) {
+  const Eigen::Quaterniond r(
+      Eigen::AngleAxisd(angle, options.rotation_axis_in_box.normalized()));
+  return Rigid3d(r, options.rotation_point_in_box - r * options.rotation_point_in_box);
+}
+
+}  // namespace
+
+void TrackOptions::Check() const {
+  object.Check();
+  fingertip.Check();
+  grasp.Check();
+  const double axis_norm = rotation_axis_in_box.norm();
+  HOIKIT_CHECK_OPTION(TrackOptions, axis_norm,
+                      std::isfinite(axis_norm) && axis_norm > 1e-9);
+  const double point_norm = rotation_point_in_box.norm();
+  HOIKIT_CHECK_OPTION(TrackOptions, point_norm, std::isfinite(point_norm));
+}
+
+int TrackResult::ObjectStepsTracked() const {
+  return static_cast<int>(std::count_if(steps.begin(), steps.end(),
+                                        [](const StepTrack& s) { return s.object.ok; }));
+}
+
+int TrackResult::FingerStepsTracked(std::size_t finger) const {
+  return static_cast<int>(
+      std::count_if(steps.begin(), steps.end(), [&](const StepTrack& s) {
+        return finger < s.fingers.size() && s.fingers[finger].ok;
+      }));
+}
+
+TrackResult TrackSequence(const TrackInput& input, const TrackOptions& options) {
+  options.Check();
+  TrackResult result;
+  result.steps.reserve(input.steps.size());  // `previous` points into it
+  std::vector<MarkerMap> finger_maps;
+  for (const std::string& finger : input.fingers) {
+    finger_maps.push_back(input.fingertip_markers.Part(finger));
+  }
+  const Rigid3d identity;
+  const StepTrack* previous = nullptr;
+  int previous_step = 0;
+  for (const StepDetections& detections : input.steps) {
+    StepTrack& track = result.steps.emplace_back();
+    track.step = detections.step;
+    for (std::size_t i = 0; i < input.rig.cameras.size(); ++i) {
+      if (i >= detections.cameras.size() || !detections.cameras[i].has_value()) {
+        track.missing_cameras.push_back(input.rig.cameras[i].name);
+      }
+    }
+    track.unmatched_detections = CountUnmatchedDetections(
+        detections, {&input.object_markers, &input.fingertip_markers});
+
+    // Object, Eq. 5.3 (ref = box).
+    std::vector<Rigid3d> guesses;
+    if (options.use_rotation_guess && previous != nullptr && previous->object.ok) {
+      const double angle = input.step_rotation_rad * (detections.step - previous_step);
+      guesses.push_back(StepMotion(options, angle) * previous->object.ref_from_body);
+    }
+    track.object_views =
+        MakeBodyViews(input.rig, detections, input.object_markers, identity);
+    track.object = EstimateBodyPose(track.object_views, guesses, options.object);
+
+    // Fingertips, Eq. 5.6 (ref = object), only where the object has a pose.
+    track.fingers.resize(input.fingers.size());
+    track.finger_views.resize(input.fingers.size());
+    for (std::size_t f = 0; f < input.fingers.size(); ++f) {
+      if (!track.object.ok) {
+        track.fingers[f].failure = "no object pose at this step";
+        continue;
+      }
+      track.finger_views[f] = MakeBodyViews(input.rig, detections, finger_maps[f],
+                                            track.object.ref_from_body);
+      std::vector<Rigid3d> finger_guesses;
+      if (previous != nullptr && previous->fingers[f].ok) {
+        finger_guesses.push_back(previous->fingers[f].ref_from_body);
+      }
+      track.fingers[f] =
+          EstimateBodyPose(track.finger_views[f], finger_guesses, options.fingertip);
+    }
+    if (track.object.ok) {
+      previous = &track;
+      previous_step = detections.step;
+    }
+  }
+
+  // Joint rigid-grasp solve per finger over every step.
+  std::vector<int> step_numbers;
+  for (const StepTrack& s : result.steps) step_numbers.push_back(s.step);
+  for (std::size_t f = 0; f < input.fingers.size(); ++f) {
+    std::vector<std::vector<BodyView>> views;
+    std::vector<BodyPoseResult> per_step;
+    for (const StepTrack& s : result.steps) {
+      views.push_back(s.finger_views[f]);
+      per_step.push_back(s.fingers[f]);
+    }
+    result.grasp.push_back(
+        SolveRigidGrasp(input.fingers[f], step_numbers, views, per_step, options.grasp));
+  }
+  return result;
+}
+
+}  // namespace hoikit
