@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "hoikit/metrics/test_util.h"
@@ -63,6 +64,29 @@ TEST(InsideTester, LatticeThroughVerticesMatchesAnalytic) {
         EXPECT_EQ(in_oct.Contains(p), l1 < 1.0) << p.transpose();
       }
     }
+  }
+}
+
+}  // namespace
+}  // namespace hoikit::metrics
+
+namespace hoikit::metrics {
+namespace {
+
+// A box in general position (rotated, shifted) against the solid-angle winding number.
+TEST(InsideTester, RotatedBoxMatchesGeneralizedWindingNumber) {
+  std::mt19937 rng(11);
+  TriangleMesh box = testing::Box(Eigen::Vector3d(-0.03, -0.02, -0.01),
+                                  Eigen::Vector3d(0.03, 0.02, 0.01));
+  const Eigen::Matrix3d r =
+      Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
+  box.vertices = (r * box.vertices).colwise() + Eigen::Vector3d(0.01, 0.0, 0.02);
+  const InsideTester inside(box);
+  const Eigen::Matrix3Xd q = testing::RandomPoints(rng, 3000, 0.05);
+  for (int i = 0; i < q.cols(); ++i) {
+    const double w = GeneralizedWindingNumber(box, q.col(i));
+    if (std::abs(w - 0.5) < 0.45) continue;  // on the surface, up to rounding
+    ASSERT_EQ(inside.Contains(q.col(i)), w > 0.5) << q.col(i).transpose();
   }
 }
 
