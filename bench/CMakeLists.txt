@@ -13,3 +13,8 @@ target_include_directories(hoikit_ranging_bench PRIVATE ${PROJECT_SOURCE_DIR}/sr
 add_executable(hoikit_detect_bench detect_bench.cc)
 target_link_libraries(hoikit_detect_bench PRIVATE hoikit_detect opencv_imgcodecs benchmark::benchmark)
 target_compile_definitions(hoikit_detect_bench PRIVATE HOIKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The calibration benchmark (issue 3): calibrate and locate on the default session.
+add_executable(hoikit_calib_bench calib_bench.cc)
+target_link_libraries(hoikit_calib_bench PRIVATE hoikit_pipeline hoikit_sim benchmark::benchmark)
+target_include_directories(hoikit_calib_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

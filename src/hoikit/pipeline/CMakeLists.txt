@@ -1,5 +1,10 @@
 hoikit_library(pipeline LAYER 6
   SOURCES chessboard_detection.cc aruco_detection.cc calibrate_stage.cc locate_stage.cc
           compare_stage.cc
-  DEPS calib io
+          track_stage.cc track_outputs.cc track_report.cc track_compare.cc  # issue 4
+  DEPS calib io tracking
   EXTERNAL ${OpenCV_LIBS})
+
+hoikit_test(pipeline
+  SOURCES calibrate_stage_test.cc
+  DEPS pipeline)

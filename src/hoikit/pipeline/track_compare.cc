@@ -1,0 +1,148 @@
+#include "hoikit/pipeline/track_compare.h"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "hoikit/core/error.h"
+#include "hoikit/geometry/rigid3.h"
+#include "hoikit/io/contacts_csv.h"
+#include "hoikit/io/csv.h"
+#include "hoikit/io/pose_yaml.h"
+#include "hoikit/io/session.h"
+
+namespace hoikit {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+BodyTrackComparison CompareBody(const PoseSequence& truth, const PoseSequence& estimate,
+                                const std::string& part) {
+  BodyTrackComparison c;
+  double rot_sq = 0.0, trans_sq = 0.0;
+  for (const auto& [key, true_pose] : truth.poses) {
+    if (key.second != part) continue;
+    ++c.steps_total;
+    const Rigid3d* pose = estimate.Find(key.first, part);
+    if (pose == nullptr) continue;
+    ++c.steps_tracked;
+    const double rot = RotationDistance(*pose, true_pose) * kDeg;
+    const double trans = TranslationDistance(*pose, true_pose) * 1e3;
+    c.rot_err_deg_max = std::max(c.rot_err_deg_max, rot);
+    c.trans_err_mm_max = std::max(c.trans_err_mm_max, trans);
+    rot_sq += rot * rot;
+    trans_sq += trans * trans;
+    const PoseQuality* q = estimate.FindQuality(key.first, part);
+    if (q == nullptr || q->num_cameras >= 2) {
+      ++c.steps_multiview;
+      c.rot_err_deg_max_multiview = std::max(c.rot_err_deg_max_multiview, rot);
+      c.trans_err_mm_max_multiview = std::max(c.trans_err_mm_max_multiview, trans);
+    }
+  }
+  if (c.steps_tracked > 0) {
+    c.rot_err_deg_rms = std::sqrt(rot_sq / c.steps_tracked);
+    c.trans_err_mm_rms = std::sqrt(trans_sq / c.steps_tracked);
+  }
+  return c;
+}
+
+// The simulator's true contacts (step, finger) -> point, when the file exists.
+std::map<std::pair<int, std::string>, Eigen::Vector3d> TrueContacts(
+    const fs::path& path) {
+  std::map<std::pair<int, std::string>, Eigen::Vector3d> contacts;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return contacts;
+  const CsvTable table = CsvTable::Read(path);
+  table.RequireColumns({"step", "finger", "px", "py", "pz"});
+  for (std::size_t row = 0; row < table.num_rows(); ++row) {
+    contacts[{table.Int(row, "step"), table.String(row, "finger")}] = Eigen::Vector3d(
+        table.Double(row, "px"), table.Double(row, "py"), table.Double(row, "pz"));
+  }
+  return contacts;
+}
+
+nlohmann::json BodyJson(const BodyTrackComparison& c, bool fingertip) {
+  nlohmann::json j = {{"rot_err_deg_max", c.rot_err_deg_max},
+                      {"trans_err_mm_max", c.trans_err_mm_max},
+                      {"rot_err_deg_rms", c.rot_err_deg_rms},
+                      {"trans_err_mm_rms", c.trans_err_mm_rms},
+                      {"steps_tracked", c.steps_tracked}};
+  if (c.reproj_mean_px) j["reproj_mean_px"] = *c.reproj_mean_px;
+  if (fingertip) {
+    j["steps_multiview"] = c.steps_multiview;
+    j["rot_err_deg_max_multiview"] = c.rot_err_deg_max_multiview;
+    j["trans_err_mm_max_multiview"] = c.trans_err_mm_max_multiview;
+    if (c.contact_err_mm_max) j["contact_err_mm_max"] = *c.contact_err_mm_max;
+  } else {
+    j["steps_total"] = c.steps_total;
+  }
+  return j;
+}
+
+}  // namespace
+
+TrackComparison CompareTracking(const fs::path& session) {
+  const SessionLayout layout(session);
+  TrackComparison comparison;
+  std::error_code ec;
+  if (!fs::exists(layout.Results().ObjectPoses(), ec)) return comparison;
+  comparison.has_results = true;
+  const PoseSequence true_object = ReadPosesYaml(layout.GroundTruth().ObjectPoses());
+  const PoseSequence object = ReadPosesYaml(layout.Results().ObjectPoses());
+  comparison.object = CompareBody(true_object, object, "");
+
+  nlohmann::json summary;
+  const fs::path summary_path = layout.Results().dir / "track_summary.json";
+  if (fs::exists(summary_path, ec)) {
+    try {
+      std::ifstream in(summary_path);
+      summary = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      ThrowBadInput(std::string("malformed JSON: ") + e.what(), {summary_path.string()});
+    }
+  }
+  if (summary.contains("object") && summary["object"].contains("reproj_mean_px")) {
+    comparison.object.reproj_mean_px = summary["object"]["reproj_mean_px"].get<double>();
+  }
+
+  const fs::path fingers_path = layout.Results().FingertipPoses();
+  if (!fs::exists(fingers_path, ec)) return comparison;
+  const PoseSequence true_fingers = ReadPosesYaml(layout.GroundTruth().FingertipPoses());
+  const PoseSequence fingers = ReadPosesYaml(fingers_path);
+  const auto true_contacts =
+      TrueContacts(layout.GroundTruth().dir / "contact_forces.csv");
+  std::vector<ContactRow> contacts;
+  if (fs::exists(layout.Results().Contacts(), ec)) {
+    contacts = ReadContactsCsv(layout.Results().Contacts());
+  }
+  for (const std::string& part : true_fingers.parts) {
+    BodyTrackComparison c = CompareBody(true_fingers, fingers, part);
+    if (summary.contains("fingertips") && summary["fingertips"].contains(part) &&
+        summary["fingertips"][part].contains("reproj_mean_px")) {
+      c.reproj_mean_px = summary["fingertips"][part]["reproj_mean_px"].get<double>();
+    }
+    for (const ContactRow& row : contacts) {
+      if (row.finger != part) continue;
+      const auto it = true_contacts.find({row.step, part});
+      if (it == true_contacts.end()) continue;
+      const double e = (row.point_in_object - it->second).norm() * 1e3;
+      c.contact_err_mm_max = std::max(c.contact_err_mm_max.value_or(0.0), e);
+    }
+    comparison.fingertips[part] = c;
+  }
+  return comparison;
+}
+
+nlohmann::json TrackComparisonJson(const TrackComparison& comparison) {
+  nlohmann::json j = nlohmann::json::object();
+  if (!comparison.has_results) return j;
+  j["object"] = BodyJson(comparison.object, false);
+  j["fingertips"] = nlohmann::json::object();
+  for (const auto& [finger, c] : comparison.fingertips) {
+    j["fingertips"][finger] = BodyJson(c, true);
+  }
+  return j;
+}
+
+}  // namespace hoikit

@@ -1,0 +1,41 @@
+// `hoikit compare` for the track stage (issue 4): results/object_poses.yaml and
+// results/fingertip_poses.yaml against ground_truth/, the reprojection figures of
+// results/track_summary.json, and results/contacts.csv against the simulator's
+// ground_truth/contact_forces.csv.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace hoikit {
+
+struct BodyTrackComparison {
+  int steps_tracked = 0;  // steps with a pose in results/
+  int steps_total = 0;    // steps with a true pose
+  int steps_multiview = 0;  // tracked with >= 2 cameras (from the pose quality)
+  double rot_err_deg_max = 0.0, trans_err_mm_max = 0.0;  // over every tracked step
+  double rot_err_deg_rms = 0.0, trans_err_mm_rms = 0.0;
+  // Over the steps seen by at least two cameras (the issue's fingertip criterion).
+  double rot_err_deg_max_multiview = 0.0, trans_err_mm_max_multiview = 0.0;
+  std::optional<double> reproj_mean_px;  // from results/track_summary.json
+  std::optional<double> contact_err_mm_max;  // fingertips: against the true contacts
+};
+
+struct TrackComparison {
+  bool has_results = false;  // results/object_poses.yaml present
+  BodyTrackComparison object;
+  std::map<std::string, BodyTrackComparison> fingertips;
+};
+
+// Empty (has_results = false) when the session has not been tracked. Throws
+// Error(kBadInput) when the session has no ground-truth poses.
+TrackComparison CompareTracking(const std::filesystem::path& session);
+
+// The issue-4 keys of the compare JSON: {"object": {...}, "fingertips": {...}}.
+nlohmann::json TrackComparisonJson(const TrackComparison& comparison);
+
+}  // namespace hoikit

@@ -1,0 +1,137 @@
+#include "hoikit/pipeline/track_stage.h"
+
+#include <chrono>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+
+#include "hoikit/core/error.h"
+#include "hoikit/core/parallel.h"
+#include "hoikit/core/progress.h"
+#include "hoikit/io/marker_map_csv.h"
+#include "hoikit/io/rig_yaml.h"
+#include "hoikit/io/session.h"
+#include "hoikit/pipeline/track_outputs.h"
+
+namespace hoikit {
+namespace fs = std::filesystem;
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void RefuseSharedIds(const MarkerMap& object, const MarkerMap& fingertips,
+                     const SessionLayout& layout) {
+  std::string shared;
+  for (const Marker& m : fingertips) {
+    if (object.Contains(m.id))
+      shared += (shared.empty() ? "" : ", ") + std::to_string(m.id);
+  }
+  if (!shared.empty()) {
+    ThrowBadInput("marker ids " + shared + " are used by both " +
+                      layout.ObjectMarkers().string() + " and this map",
+                  {layout.FingertipMarkers().string()},
+                  "every marker of the object and the fingertips needs its own id");
+  }
+}
+
+}  // namespace
+
+void TrackStageOptions::Check() const {
+  track.Check();
+  aruco.Check();
+  contact.Check();
+}
+
+TrackStageSummary TrackSession(const fs::path& session,
+                               const TrackStageOptions& options_in) {
+  const auto start = std::chrono::steady_clock::now();
+  const SessionLayout layout(session);
+  const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
+  TrackStageOptions options = options_in;
+  options.aruco.dictionary = spec.aruco_dictionary;
+  options.Check();
+
+  TrackStageSummary summary;
+  summary.rig = options.rig.empty() ? layout.Results().Rig() : options.rig;
+  std::error_code ec;
+  if (!fs::exists(summary.rig, ec)) {
+    ThrowBadInput("no rig file", {summary.rig.string()},
+                  "run `hoikit calibrate` and `hoikit locate` first, or pass --rig");
+  }
+  TrackInput input;
+  input.rig = ReadRigYaml(summary.rig).rig;
+  input.object_markers = ReadMarkerMapCsv(layout.ObjectMarkers());
+  input.fingertip_markers = ReadMarkerMapCsv(layout.FingertipMarkers());
+  RefuseSharedIds(input.object_markers, input.fingertip_markers, layout);
+  input.fingers =
+      spec.fingertips.empty() ? input.fingertip_markers.Parts() : spec.fingertips;
+  input.step_rotation_rad = spec.step_rotation_rad;
+  summary.cameras = input.rig.Names();
+  summary.fingers = input.fingers;
+  summary.steps_total = spec.num_steps;
+  for (const std::string& name : spec.cameras) {
+    if (input.rig.Find(name) == nullptr) summary.not_in_rig.push_back(name);
+  }
+
+  // Detection, parallel over every (step, camera) image.
+  const std::size_t num_cameras = input.rig.cameras.size();
+  const std::size_t num_steps = static_cast<std::size_t>(spec.num_steps);
+  input.steps.resize(num_steps);
+  for (std::size_t s = 0; s < num_steps; ++s) {
+    input.steps[s].step = static_cast<int>(s);
+    input.steps[s].cameras.resize(num_cameras);
+  }
+  {
+    Progress progress("track markers", num_steps * num_cameras);
+    ParallelFor(0, num_steps * num_cameras, [&](std::size_t j) {
+      const std::size_t s = j / num_cameras, c = j % num_cameras;
+      progress.Tick();
+      const fs::path path =
+          layout.CaptureImage(static_cast<int>(s), input.rig.cameras[c].name);
+      cv::Mat gray;
+      try {
+        gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+      } catch (const cv::Exception&) {
+      }
+      if (gray.empty()) return;
+      input.steps[s].cameras[c] = DetectArucoMarkers(gray, options.aruco);
+    });
+  }
+  for (std::size_t s = 0; s < num_steps; ++s) {
+    for (std::size_t c = 0; c < num_cameras; ++c) {
+      const auto& detections = input.steps[s].cameras[c];
+      if (!detections.has_value()) {
+        summary.missing_images.push_back(
+            layout.CaptureImage(static_cast<int>(s), input.rig.cameras[c].name).string());
+      } else {
+        summary.detections += static_cast<int>(detections->size());
+      }
+    }
+  }
+  summary.detect_s = SecondsSince(start);
+
+  const auto solve_start = std::chrono::steady_clock::now();
+  summary.result = TrackSequence(input, options.track);
+  summary.tables = MakeTrackTables(summary.result, summary.cameras, summary.fingers);
+  for (std::size_t f = 0; f < input.fingers.size(); ++f) {
+    const Eigen::Vector3d contact_in_finger =
+        ContactInFinger(input.fingertip_markers.Part(input.fingers[f]), options.contact);
+    for (const StepTrack& step : summary.result.steps) {
+      const Rigid3d* pose =
+          FingerPoseToWrite(summary.result, step, f, options.rigid_grasp_poses);
+      if (pose == nullptr) continue;
+      summary.contacts.push_back(MakeContact(step.step, input.fingers[f], *pose,
+                                             contact_in_finger, options.contact));
+    }
+  }
+  summary.solve_s = SecondsSince(solve_start);
+
+  const auto write_start = std::chrono::steady_clock::now();
+  WriteTrackOutputs(layout, input, options.rigid_grasp_poses, &summary);
+  summary.write_s = SecondsSince(write_start);
+  summary.seconds = SecondsSince(start);
+  return summary;
+}
+
+}  // namespace hoikit
