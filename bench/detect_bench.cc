@@ -112,7 +112,9 @@ void BM_Frame(benchmark::State& state) {
     state.SkipWithError("test photograph not found (set HOIKIT_SOURCE_DIR)");
     return;
   }
-  std::size_t i = 0;
+  // One frame before timing: the tracker's first frame always runs the palm detector.
+  tracker.Process(video[0]);
+  std::size_t i = 1;
   long palm_runs = 0, hands = 0;
   for (auto _ : state) {
     hands += static_cast<long>(tracker.Process(video[i++ % video.size()]).size());

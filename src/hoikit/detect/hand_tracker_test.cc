@@ -112,6 +112,29 @@ TEST(HandTracker, RotatedAndMirroredPhotoGivesTheCorrespondingLandmarks) {
   }
 }
 
+TEST(HandTracker, TwoHandsSideBySideAreTwoDetectionsWithTheirSides) {
+  HOIKIT_SKIP_WITHOUT_MODELS();
+  HandTracker tracker(StaticOptions());
+  // The photograph and its mirror image side by side: a left and a right hand.
+  const cv::Mat img = ReadPhoto("left_palm_a.jpg");
+  cv::Mat mirrored, both;
+  cv::flip(img, mirrored, 1);
+  cv::hconcat(mirrored, img, both);
+  const auto hands = tracker.Process(both);
+  ASSERT_EQ(hands.size(), 2u);
+  const HandDetection& a =
+      hands[0].keypoints[kMiddleMcp].pixel.x() < img.cols ? hands[0] : hands[1];
+  const HandDetection& b = &a == &hands[0] ? hands[1] : hands[0];
+  EXPECT_EQ(a.side, HandSide::kRight);  // the mirror image, on the left half
+  EXPECT_EQ(b.side, HandSide::kLeft);
+  EXPECT_GT(b.keypoints[kMiddleMcp].pixel.x(), img.cols);
+  // At most one hand when asked for one.
+  HandTrackerOptions one = StaticOptions();
+  one.max_hands = 1;
+  HandTracker single(one);
+  EXPECT_EQ(single.Process(both).size(), 1u);
+}
+
 TEST(HandTracker, NoHandInAPhotoOfABuilding) {
   HOIKIT_SKIP_WITHOUT_MODELS();
   HandTracker tracker(StaticOptions());
