@@ -18,3 +18,9 @@ target_compile_definitions(hoikit_detect_bench PRIVATE HOIKIT_SOURCE_DIR="${PROJ
 add_executable(hoikit_calib_bench calib_bench.cc)
 target_link_libraries(hoikit_calib_bench PRIVATE hoikit_pipeline hoikit_sim benchmark::benchmark)
 target_include_directories(hoikit_calib_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# hoikit_bench (issue 2): camera projection/unprojection per point, camera-ray
+# precomputation, rendering one synthetic image, PNG encoding.
+add_executable(hoikit_bench camera_bench.cc render_bench.cc)
+target_link_libraries(hoikit_bench PRIVATE hoikit_sim benchmark::benchmark)
+target_include_directories(hoikit_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

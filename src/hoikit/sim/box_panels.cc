@@ -54,12 +54,11 @@ void AddBoxPanels(const BoxWorldOptions& options, BoxWorld* world) {
   const double half = options.box_size_m / 2;
   const double pitch = options.box_size_m / 4;
   const double side = options.panel_marker_side_m;
-  // The markers are printed on one sheet covering each panel (matte white paper with
-  // a faint print texture): a darker panel around small paper squares would give the
+  // The markers are printed on one sheet covering each panel (matte white paper): a
+  // darker panel around small paper squares would give the
   // detector a second, outer square contour next to each marker's border.
   Texture sheet;
   sheet.albedo = 0.86f;
-  sheet.grain = 0.02f;
   Texture plywood;
   plywood.albedo = 0.55f;
   plywood.grain = 0.06f;

@@ -5,6 +5,7 @@
 // gives byte-identical sessions everywhere.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -19,6 +20,12 @@ inline std::uint64_t Mix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+// A standard normal value from 64 random bits by table lookup: 2^16 quantiles of
+// N(0, 1) at the midpoints of equal-probability bins (tails cut at 4.4 sigma). Sensor
+// noise needs millions of values per image; this is ~10x faster than Box-Muller and,
+// once scaled to a few grey levels and rounded, indistinguishable from it.
+double FastNormal(std::uint64_t bits);
+
 class Rng {
  public:
   explicit Rng(std::uint64_t seed, std::uint64_t stream = 0)
@@ -32,6 +39,8 @@ class Rng {
   double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
   // Uniform in [lo, hi).
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+  // Standard normal from the quantile table (see FastNormal).
+  double FastNormal() { return ::hoikit::sim::FastNormal(Next()); }
   // Standard normal (Box-Muller; the second value of each pair is kept).
   double Normal() {
     if (has_spare_) {

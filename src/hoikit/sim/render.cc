@@ -135,25 +135,33 @@ inline float Shade(const Scene& scene, const CamQuad& q, double a, double b) {
          static_cast<float>(scene.Irradiance(p, q.normal_in_world));
 }
 
-// Nearest hit among `candidates` for the ray (x, y, 1) at pixel column px; returns the
-// radiance (0 when nothing is hit).
+// Nearest hit among `candidates` (indices into quads) for the ray (x, y, 1); returns
+// the radiance (0 when nothing is hit). Lighting varies over metres, not over a
+// pixel, so the irradiance on each candidate is evaluated once per pixel (at its first
+// sub-sample hit) and cached in `irradiance` (negative = not yet computed).
 inline float CastRay(const Scene& scene, const std::vector<CamQuad>& quads,
-                     const std::vector<int>& candidates, int px, double x, double y) {
+                     const int* candidates, int num_candidates, double x, double y,
+                     float* irradiance) {
   double best = std::numeric_limits<double>::infinity(), best_a = 0, best_b = 0;
-  int best_i = -1;
-  for (const int i : candidates) {
-    const CamQuad& q = quads[i];
-    if (px < q.x0 || px > q.x1) continue;
+  int best_c = -1;
+  for (int c = 0; c < num_candidates; ++c) {
     double a = 0, b = 0;
-    const double t = HitDepth(q, x, y, &a, &b);
+    const double t = HitDepth(quads[candidates[c]], x, y, &a, &b);
     if (t < best) {
       best = t;
-      best_i = i;
+      best_c = c;
       best_a = a;
       best_b = b;
     }
   }
-  return best_i < 0 ? 0.0f : Shade(scene, quads[best_i], best_a, best_b);
+  if (best_c < 0) return 0.0f;
+  const CamQuad& q = quads[candidates[best_c]];
+  if (irradiance[best_c] < 0) {
+    const Eigen::Vector3d p =
+        q.origin_in_world + best_a * q.u_in_world + best_b * q.v_in_world;
+    irradiance[best_c] = static_cast<float>(scene.Irradiance(p, q.normal_in_world));
+  }
+  return q.quad->texture.Sample(best_a, best_b) * irradiance[best_c];
 }
 
 }  // namespace
@@ -258,13 +266,40 @@ cv::Mat RenderImage(const Scene& scene, const CameraRays& rays,
           }
           if (!edge) continue;
           ++count;
+          // Sub-samples test the quads seen at the centres of this pixel and its 8
+          // neighbours: a surface that covers part of a pixel but none of the nine
+          // centres is narrower than a pixel, below what the blur resolves anyway.
+          int candidates[9];
+          int num_candidates = 0;
+          for (int dy = -1; dy <= 1; ++dy) {
+            const int yy = std::clamp(y + dy, 0, height - 1);
+            const int* nids = hit_id.ptr<int>(yy);
+            for (int dx = -1; dx <= 1; ++dx) {
+              const int id = nids[std::clamp(x + dx, 0, width - 1)];
+              if (id < 0) continue;
+              bool seen = false;
+              for (int c = 0; c < num_candidates; ++c) seen |= candidates[c] == id;
+              if (!seen) candidates[num_candidates++] = id;
+            }
+          }
+          float irradiance[9] = {-1, -1, -1, -1, -1, -1, -1, -1, -1};
+          // Within a pixel the ray is affine in the sub-pixel offset to ~1e-5 px:
+          // central differences of the neighbouring centres give its derivatives.
+          const Eigen::Vector2f c = rays.Centre(x, y);
+          const int xl = std::max(0, x - 1), xr = std::min(width - 1, x + 1);
+          const int yu = std::max(0, y - 1), yd = std::min(height - 1, y + 1);
+          const Eigen::Vector2f gx =
+              (rays.Centre(xr, y) - rays.Centre(xl, y)) / (xr - xl);
+          const Eigen::Vector2f gy =
+              (rays.Centre(x, yd) - rays.Centre(x, yu)) / (yd - yu);
           double sum = 0.0;
           for (int sy = 0; sy < n; ++sy) {
             for (int sx = 0; sx < n; ++sx) {
-              const float px = x + (sx + 0.5f) / n - 0.5f;
-              const float py = y + (sy + 0.5f) / n - 0.5f;
-              const Eigen::Vector2f ray = rays.RayAt(px, py);
-              sum += CastRay(scene, quads, band_quads[band], x, ray.x(), ray.y());
+              const float dx = (sx + 0.5f) / n - 0.5f;
+              const float dy = (sy + 0.5f) / n - 0.5f;
+              const Eigen::Vector2f ray = c + dx * gx + dy * gy;
+              sum += CastRay(scene, quads, candidates, num_candidates, ray.x(), ray.y(),
+                             irradiance);
             }
           }
           out[x] = static_cast<float>(sum / (n * n));
@@ -288,7 +323,7 @@ cv::Mat RenderImage(const Scene& scene, const CameraRays& rays,
     for (int x = 0; x < width; ++x) {
       const double value =
           options.exposure * gain[x] * in[x] +
-          (options.noise_sigma > 0 ? options.noise_sigma * rng.Normal() : 0);
+          (options.noise_sigma > 0 ? options.noise_sigma * rng.FastNormal() : 0);
       out[x] = static_cast<std::uint8_t>(std::clamp(std::lround(value), 0L, 255L));
     }
   });

@@ -89,10 +89,10 @@ void ScoreImage(const BoxWorld& world, int step, int camera_index,
   const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_250);
   auto params = cv::aruco::DetectorParameters::create();
   params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
-  if (const char* m = std::getenv("HOIKIT_SIM_REFINE"))
-    params->cornerRefinementMethod = std::atoi(m);
-  if (const char* m = std::getenv("HOIKIT_SIM_WIN"))
-    params->cornerRefinementWinSize = std::atoi(m);
+  // Half-size images: a 7x7 window (half-width 3) spans about as many marker cells as
+  // the default 11x11 does at full resolution; larger windows reach the neighbouring
+  // bit edges of the 11 px cells here and bias the corner.
+  params->cornerRefinementWinSize = 3;
   cv::aruco::detectMarkers(image, dict, corners, ids, params, rejected);
   std::map<int, int> detected;
   for (std::size_t i = 0; i < ids.size(); ++i) detected[ids[i]] = static_cast<int>(i);

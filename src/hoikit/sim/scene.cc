@@ -4,6 +4,19 @@
 #include <cmath>
 
 namespace hoikit::sim {
+namespace {
+
+// A smooth periodic wave close to sin(x) (period 2 pi, within 0.06): a parabola per
+// half period, cheaper than std::sin in the per-pixel texture lookup.
+inline double SmoothWave(double x) {
+  const double t = x * (0.5 / M_PI);
+  const double f = t - std::floor(t);  // [0, 1)
+  const double h = f < 0.5 ? f : f - 0.5;
+  const double p = 16.0 * h * (0.5 - h);  // 0..1..0 over half a period
+  return f < 0.5 ? p : -p;
+}
+
+}  // namespace
 
 float Texture::Sample(double u, double v) const {
   for (const MarkerPatch& m : markers) {
@@ -26,8 +39,8 @@ float Texture::Sample(double u, double v) const {
   if (grain == 0.0f) return albedo;
   // Two incommensurate wavelengths (7 cm, 11 cm) give a smooth, non-repeating
   // variation much wider than any marker cell, so it never looks like an edge.
-  const double g = std::sin(u * 89.0 + 0.3 * std::sin(v * 31.0)) * 0.6 +
-                   std::sin(v * 57.0 + u * 13.0) * 0.4;
+  const double g = SmoothWave(u * 89.0 + 0.3 * SmoothWave(v * 31.0)) * 0.6 +
+                   SmoothWave(v * 57.0 + u * 13.0) * 0.4;
   return albedo * static_cast<float>(1.0 + grain * g);
 }
 
