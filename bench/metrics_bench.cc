@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -48,12 +49,16 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// Wall seconds of each repetition; `cpu` gets the process CPU seconds (all threads) of
+// each, which tells what the wall time is on idle cores when the machine is shared.
 template <class F>
-std::vector<double> Time(int repetitions, F&& f) {
+std::vector<double> Time(int repetitions, std::vector<double>* cpu, F&& f) {
   std::vector<double> seconds;
   for (int r = 0; r < repetitions; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     f();
+    cpu->push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     seconds.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
@@ -112,6 +117,7 @@ int main(int argc, char** argv) {
       frames, threads, Median(hand_times),
       *std::min_element(hand_times.begin(), hand_times.end()),
       *std::max_element(hand_times.begin(), hand_times.end()), repetitions);
+  std::printf("  CPU time: median %.3f s (all threads)\n", Median(hand_cpu));
   std::printf("  pa_mpjpe %.2f mm, pa_mpvpe %.2f mm, f@5 %.3f, f@15 %.3f\n",
               hand_summary.keypoints_pa.mean * 1e3, hand_summary.vertices_pa->mean * 1e3,
               hand_summary.fscore[0], hand_summary.fscore[1]);
@@ -140,7 +146,7 @@ int main(int argc, char** argv) {
     e.pose.translation += Eigen::Vector3d(noise(rng), noise(rng), noise(rng)) * 2.0;
   }
   hoikit::metrics::ObjectEvalSummary object_summary;
-  const std::vector<double> object_times = Time(repetitions, [&] {
+  const std::vector<double> object_times = Time(repetitions, &object_cpu, [&] {
     object_summary = hoikit::metrics::EvaluateObjects(gt_poses, est_poses, models);
   });
   std::printf(
@@ -149,6 +155,7 @@ int main(int argc, char** argv) {
       poses, threads, Median(object_times),
       *std::min_element(object_times.begin(), object_times.end()),
       *std::max_element(object_times.begin(), object_times.end()));
+  std::printf("  CPU time: median %.3f s (all threads)\n", Median(object_cpu));
   std::printf("  adds_auc %.4f, add_auc %.4f\n", object_summary.all.adds_auc,
               object_summary.all.add_auc);
   return 0;
