@@ -108,8 +108,10 @@ int main(int argc, char** argv) {
     pred[f].keypoints = perturb(gt[f].keypoints);
   }
   hoikit::metrics::HandEvalSummary hand_summary;
-  const std::vector<double> hand_times =
-      Time(repetitions, [&] { hand_summary = hoikit::metrics::EvaluateHands(gt, pred); });
+  std::vector<double> hand_cpu, object_cpu;
+  const std::vector<double> hand_times = Time(repetitions, &hand_cpu, [&] {
+    hand_summary = hoikit::metrics::EvaluateHands(gt, pred);
+  });
   std::printf(
       "hands: %d frames x (21 keypoints + 778 vertices), all metrics, F@5/F@15 "
       "before and after alignment, %d threads: median %.3f s (min %.3f, max %.3f, "
