@@ -12,7 +12,9 @@ namespace hoikit {
 template <typename T>
 void CheckOption(bool ok, const char* options_name, const char* field, const T& value,
                  const char* constraint) {
-  if (ok) return;
+  if (ok) {
+    return;
+  }
   std::ostringstream out;
   out << options_name << "::" << field << " = " << value
       << ". Violated constraint: " << constraint;
