@@ -47,6 +47,13 @@ struct Fixture {
   }
 };
 
+// Only what the models use: the palm keypoints (and the index tip, for the cursor).
+ObservationOptions PalmOnly() {
+  ObservationOptions o;
+  o.fingers = false;
+  return o;
+}
+
 const Fixture& GetFixture() {
   static const Fixture fixture;
   return fixture;
@@ -56,7 +63,7 @@ void BM_ObservePalm(benchmark::State& state) {
   const Fixture& fx = GetFixture();
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(ObservePalm(fx.hands[i], fx.camera));
+    benchmark::DoNotOptimize(ObservePalm(fx.hands[i], fx.camera, PalmOnly()));
     i = (i + 1) % fx.hands.size();
   }
 }
@@ -69,7 +76,7 @@ void BM_PaperModel(benchmark::State& state) {
   PaperRangingParams params = fx.paper;
   for (auto _ : state) {
     params.subject = fx.subjects[fx.subject[i]];
-    const PalmObservation obs = ObservePalm(fx.hands[i], fx.camera);
+    const PalmObservation obs = ObservePalm(fx.hands[i], fx.camera, PalmOnly());
     benchmark::DoNotOptimize(RangePaperModel(model, obs, params));
     i = (i + 1) % fx.hands.size();
   }
@@ -81,7 +88,7 @@ void BM_Hoikit(benchmark::State& state) {
   const Fixture& fx = GetFixture();
   std::size_t i = 0;
   for (auto _ : state) {
-    const PalmObservation obs = ObservePalm(fx.hands[i], fx.camera);
+    const PalmObservation obs = ObservePalm(fx.hands[i], fx.camera, PalmOnly());
     benchmark::DoNotOptimize(RangeHoikit(obs, &fx.subjects[fx.subject[i]]));
     i = (i + 1) % fx.hands.size();
   }
@@ -95,7 +102,7 @@ void BM_HoikitStream(benchmark::State& state) {
   TouchTracker touch;
   double t = 0.0;
   for (auto _ : state) {
-    const PalmObservation obs = ObservePalm(fx.hands[i], fx.camera);
+    const PalmObservation obs = ObservePalm(fx.hands[i], fx.camera, PalmOnly());
     const HoikitRange r = RangeHoikit(obs, &fx.subjects[fx.subject[i]]);
     t += 1.0 / 30.0;
     const double d = filter.Filter(r.distance, t);

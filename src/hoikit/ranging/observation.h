@@ -32,6 +32,10 @@ struct ObservationOptions {
   // Keypoints with a lower score are treated as not detected. 0.3: MediaPipe-style
   // scores of occluded, guessed keypoints fall below it.
   double min_keypoint_score = 0.3;
+  // Undistort the finger keypoints too. The ranging models use only the palm (and the
+  // stream the index tip for its cursor); false saves ~1.5 µs per frame and leaves the
+  // other finger keypoints unusable.
+  bool fingers = true;
   void Check() const;
 };
 

@@ -19,7 +19,18 @@ struct Problem {
   std::array<int, 5> index{};        // 0..4 into the layout
   Eigen::Vector2d f;                 // fx, fy
   double scale = 3.0;                // Cauchy scale, px
+  // Rotation prior from the world landmarks, used only when a palm keypoint is missing
+  // (4 or 3 nearly collinear MCPs leave the tilt about their line undetermined).
+  bool has_prior = false;
+  Eigen::Matrix3d r_prior = Eigen::Matrix3d::Identity();
+  double prior_weight = 0.0;  // px² per rad²
+  double PriorWeight() const { return has_prior && n < 5 ? prior_weight : 0.0; }
 };
+
+Eigen::Vector3d RotationError(const Eigen::Matrix3d& r, const Eigen::Matrix3d& prior) {
+  const Eigen::AngleAxisd aa(r * prior.transpose());
+  return aa.angle() * aa.axis();
+}
 
 struct Estimate {
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
@@ -37,6 +48,9 @@ double Cost(const Problem& p, const Eigen::Matrix3d& r, const Eigen::Vector3d& t
     if (y.z() < 1e-4) return INFINITY;
     const Eigen::Vector2d e = (y.head<2>() / y.z() - p.m[i]).cwiseProduct(p.f);
     cost += p.weight[i] * c2 * std::log1p(e.squaredNorm() / c2);
+  }
+  if (const double wp = p.PriorWeight(); wp > 0) {
+    cost += wp * RotationError(r, p.r_prior).squaredNorm();
   }
   return cost;
 }
@@ -68,6 +82,11 @@ Estimate Refine(const Problem& p, Estimate e, int max_iterations) {
       h.noalias() += w * j.transpose() * j;
       g.noalias() += w * j.transpose() * res;
     }
+    if (const double wp = p.PriorWeight(); wp > 0) {
+      // d log(exp(w) R Rp^T) / d w ≈ I near the prior.
+      h.topLeftCorner<3, 3>().diagonal().array() += wp;
+      g.head<3>() += wp * RotationError(e.r, p.r_prior);
+    }
     h.diagonal().array() += 1e-9 * h.diagonal().maxCoeff() + 1e-12;
     const Eigen::Matrix<double, 6, 1> step = -h.ldlt().solve(g);
     if (!step.allFinite()) break;
@@ -90,7 +109,12 @@ Estimate Refine(const Problem& p, Estimate e, int max_iterations) {
         break;
       }
     }
-    if (!improved || step.squaredNorm() < 1e-20) break;
+    // Converged when the step moves the palm by less than 1e-8 of its distance (10 nm
+    // at 1 m) and turns it by less than 1e-8 rad.
+    if (!improved ||
+        (step.tail<3>().norm() < 1e-8 * e.t.norm() && step.head<3>().norm() < 1e-8)) {
+      break;
+    }
   }
   e.ok = std::isfinite(e.cost);
   return e;
@@ -165,6 +189,7 @@ void PalmPoseOptions::Check() const {
   HOIKIT_CHECK_OPTION(PalmPoseOptions, outlier_factor, outlier_factor > 1);
   HOIKIT_CHECK_OPTION(PalmPoseOptions, max_iterations, max_iterations >= 1);
   HOIKIT_CHECK_OPTION(PalmPoseOptions, ambiguity_ratio, ambiguity_ratio >= 1);
+  HOIKIT_CHECK_OPTION(PalmPoseOptions, world_prior_sigma, world_prior_sigma > 0);
   HOIKIT_CHECK_OPTION(PalmPoseOptions, zero_weight_score,
                       zero_weight_score >= 0 && zero_weight_score < full_weight_score);
 }
@@ -209,6 +234,11 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
   std::optional<Eigen::Vector3d> prior;
   if (const auto rw = RotationFromWorld(obs, layout)) {
     prior = rw->col(2);
+    p.has_prior = true;
+    p.r_prior = *rw;
+    // World landmarks turn the palm to about world_prior_sigma; in the cost's pixel
+    // units that is (keypoint σ ≈ scale / 3) / world_prior_sigma per radian.
+    p.prior_weight = std::pow(p.scale / 3.0 / options.world_prior_sigma, 2);
   } else if (prior_normal != nullptr) {
     prior = *prior_normal;
   }

@@ -47,6 +47,10 @@ struct PalmPoseOptions {
   double zero_weight_score = 0.25;
   int max_iterations = 20;
   double ambiguity_ratio = 1.2;
+  // Uncertainty (radians) of the palm orientation from world landmarks; they act as a
+  // prior only when a palm keypoint is missing or rejected, so a fully visible palm is
+  // ranged from the 2D keypoints alone (and stays comparable with ranging_bound.h).
+  double world_prior_sigma = 0.15;
   void Check() const;
 };
 

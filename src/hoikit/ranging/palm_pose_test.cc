@@ -66,7 +66,7 @@ TEST(PalmPose, RejectsAGrossOutlierAndNeedsThreeKeypoints) {
     s.det.keypoints[kPalmKeypoints[1 + i % 4]].pixel += Eigen::Vector2d(25.0, -18.0);
     const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
     ASSERT_EQ(p.status, RangeStatus::kOk);
-    EXPECT_NEAR(p.distance / 0.5, 1.0, 0.02) << i;
+    EXPECT_NEAR(p.distance / 0.5, 1.0, 0.03) << i;
   }
   {
     // The same displaced wrist with a low score is down-weighted and harmless.

@@ -1,0 +1,27 @@
+// hoikit range: monocular hand ranging and floating touch (seed 000, issue 5).
+//   hoikit range --camera CAM.yaml --keypoints FILE.jsonl   stream (range_stream.cc)
+//   hoikit range calibrate ...                              subject (range_calibrate.cc)
+//   hoikit range eval DIR                                   benchmark (range_eval.cc)
+#include "commands.h"
+#include "common.h"
+
+namespace hoikit::cli {
+
+int RunRange(int argc, char** argv) {
+  CLI::App app(
+      "Monocular hand ranging and floating touch (seed 000). Without a "
+      "subcommand: stream keypoints to distances and touch events.",
+      "hoikit range");
+  app.require_subcommand(0, 1);
+  CommonFlags flags;
+  AddCommonFlags(app, &flags);
+  SubcommandAction stream, action;
+  AddRangeStream(app, &stream);
+  for (const AddSubcommandFn add : kRangeCommands) add(app, &action);
+  return RunGuarded(app, argc, argv, [&] {
+    ApplyCommonFlags(flags);
+    return action ? action() : stream();
+  });
+}
+
+}  // namespace hoikit::cli

@@ -1,0 +1,66 @@
+// hoikit simulate hands-mono: the monocular hand-ranging world of seed 000 with ground
+// truth (src/hoikit/sim/hands_mono.h; files: hands_mono_files.h).
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "common.h"
+#include "hands_mono_files.h"
+
+namespace hoikit::cli {
+
+void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
+  CLI::App* sub = group.add_subcommand(
+      "hands-mono",
+      "Hand keypoint sequences at 20-100 cm from a phone camera (seed 000)");
+  struct Flags {
+    std::string out;
+    sim::HandsMonoOptions options;
+    double indoor_sigma = -1, outdoor_sigma = -1;
+    bool json = false;
+  };
+  auto f = std::make_shared<Flags>();
+  sub->add_option("--out", f->out, "Output session folder")->required();
+  sub->add_option("--seed", f->options.seed, "Random seed (same seed, same bytes)");
+  sub->add_option("--subjects", f->options.subjects, "Test subjects")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--frames-per-distance", f->options.frames_per_sequence,
+                  "Frames per subject, distance, environment and occlusion")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--distances-cm", f->options.distances_cm, "True distances (cm)");
+  sub->add_option("--complex-fraction", f->options.complex_fraction,
+                  "Share of sequences with complex poses (tilt 45-70°, fist, pointing)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--indoor-noise-px", f->indoor_sigma,
+                  "Indoor keypoint noise floor σ (px, default 0.8)");
+  sub->add_option("--outdoor-noise-px", f->outdoor_sigma,
+                  "Outdoor keypoint noise floor σ (px, default 1.6)");
+  sub->add_option("--calibration-frames", f->options.calibration_frames,
+                  "Frames of each subject's Algorithm 1 sequence");
+  sub->add_option("--fit-frames", f->options.fit_frames, "Frames for the SNN fit");
+  sub->add_flag("--json", f->json, "Print a JSON summary");
+  sub->callback([action, f] {
+    *action = [f] {
+      if (f->indoor_sigma >= 0) f->options.indoor.sigma_px = f->indoor_sigma;
+      if (f->outdoor_sigma >= 0) f->options.outdoor.sigma_px = f->outdoor_sigma;
+      const sim::HandsMonoSession session = sim::SimulateHandsMono(f->options);
+      WriteHandsMonoSession(f->out, session, f->options);
+      if (f->json) {
+        std::printf(
+            "{\"out\": \"%s\", \"test_frames\": %zu, \"fit_frames\": %zu, "
+            "\"subjects\": %zu}\n",
+            f->out.c_str(), session.test.size(), session.fit.size(),
+            session.subjects.size());
+      } else {
+        std::printf(
+            "wrote %s: %zu test frames, %zu fit frames, %zu subjects with "
+            "calibration sequences\n",
+            f->out.c_str(), session.test.size(), session.fit.size(),
+            session.subjects.size());
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace hoikit::cli
