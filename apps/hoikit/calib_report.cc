@@ -108,6 +108,37 @@ nlohmann::json CalibrateJson(const CalibrateSummary& summary) {
   return json;
 }
 
+void PrintBoardRig(const BoardRigSummary& rig, FILE* out) {
+  std::fprintf(out, "\nShared-board extrinsics (reference %s), %d board poses\n",
+               rig.cameras.empty() ? "-" : rig.cameras[0].name.c_str(), rig.num_moments);
+  std::fprintf(out, "%-10s %10s %9s %9s %9s %9s %7s\n", "camera", "baseline_m", "x_m",
+               "y_m", "z_m", "rms_px", "shared");
+  for (const BoardRigCameraResult& c : rig.cameras) {
+    if (!c.connected) {
+      std::fprintf(out, "%-10s not connected to the reference\n", c.name.c_str());
+      continue;
+    }
+    const Eigen::Vector3d centre = c.cam_from_ref.Inverse().translation;
+    std::fprintf(out, "%-10s %10.5f %9.5f %9.5f %9.5f %9.4f %7d\n", c.name.c_str(),
+                 c.baseline_m, centre.x(), centre.y(), centre.z(), c.stats.rms_px,
+                 c.shared_views);
+  }
+}
+
+nlohmann::json BoardRigJson(const BoardRigSummary& rig) {
+  nlohmann::json json = nlohmann::json::object();
+  for (const BoardRigCameraResult& c : rig.cameras) {
+    if (!c.connected) continue;
+    nlohmann::json pose = nlohmann::json::array();
+    const Eigen::Matrix4d m = c.cam_from_ref.ToMatrix4();
+    for (int r = 0; r < 4; ++r) {
+      for (int k = 0; k < 4; ++k) pose.push_back(m(r, k));
+    }
+    json[c.name] = {{"cam_from_ref", pose}, {"baseline_m", c.baseline_m}};
+  }
+  return json;
+}
+
 void PrintLocate(const LocateSummary& summary, FILE* out) {
   std::fprintf(out,
                "Camera pose estimation - reprojection error (px), seed 004 Table 6.2\n");

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "hoikit/calib/board_rig.h"
 #include "hoikit/pipeline/calibrate_stage.h"
 #include "hoikit/pipeline/compare_stage.h"
 #include "hoikit/pipeline/locate_stage.h"
@@ -24,6 +25,11 @@ void PrintCalibrate(const CalibrateSummary& summary, FILE* out);
 // "statistics": {NAME: Table 6.1 figures and coverage}; "failed": {NAME: {error,
 // hint}}; "timing_s".
 nlohmann::json CalibrateJson(const CalibrateSummary& summary);
+
+// Shared-board rig: per camera cam_from_ref (rotation angle, centre), baseline, RMS.
+void PrintBoardRig(const BoardRigSummary& rig, FILE* out);
+// {NAME: {"cam_from_ref": 4x4 row-major list, "baseline_m"}} for connected cameras.
+nlohmann::json BoardRigJson(const BoardRigSummary& rig);
 
 // Per camera: Table 6.2 figures, marker counts, unknown ids, failures.
 void PrintLocate(const LocateSummary& summary, FILE* out);

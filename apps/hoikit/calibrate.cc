@@ -9,29 +9,40 @@
 #include "common.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/intrinsics_yaml.h"
+#include "hoikit/pipeline/board_rig_stage.h"
 
 namespace hoikit::cli {
 namespace {
 
-int WriteFolders(const CalibrateSummary& summary, const std::filesystem::path& out) {
+// Writes FILE.yaml: one camera's intrinsics, or with several cameras the rig of the
+// shared-board mode (issue 3 §3). Returns the exit code.
+int WriteFolders(const CalibrateSummary& summary, const Chessboard& board,
+                 const std::filesystem::path& out, nlohmann::json* json, bool print) {
+  const int code = summary.NumFailed() > 0 ? 3 : 0;
   if (summary.cameras.size() == 1) {
     const CameraCalibrationResult& c = summary.cameras[0];
     if (c.ok) {
       const CalibrationStats stats = ToCalibrationStats(c);
       WriteIntrinsicsYaml(out, c.intrinsics.camera, &stats);
     }
-    return c.ok ? 0 : 3;
+    return code;
   }
-  // Several cameras: one intrinsics file per camera beside `out`.
-  for (const CameraCalibrationResult& c : summary.cameras) {
-    if (!c.ok) continue;
-    const CalibrationStats stats = ToCalibrationStats(c);
-    const std::filesystem::path path =
-        out.parent_path() /
-        (out.stem().string() + "_" + c.name + out.extension().string());
-    WriteIntrinsicsYaml(path, c.intrinsics.camera, &stats);
+  const BoardRigStageResult rig = CalibrateRigFromBoard(summary, board, {});
+  if (!rig.ok) {
+    std::fprintf(stderr, "hoikit calibrate: no shared-board extrinsics: %s\n",
+                 rig.failure.c_str());
+    return 3;
   }
-  return summary.NumFailed() > 0 ? 3 : 0;
+  WriteBoardRigYaml(out, summary, rig);
+  (*json)["extrinsics"] = BoardRigJson(rig.rig);
+  if (print) PrintBoardRig(rig.rig, stdout);
+  for (const std::string& name : rig.rig.unconnected) {
+    std::fprintf(stderr,
+                 "hoikit calibrate: camera %s never sees the board together with another "
+                 "camera; left out of %s\n",
+                 name.c_str(), out.c_str());
+  }
+  return rig.rig.unconnected.empty() ? code : 3;
 }
 
 }  // namespace
@@ -63,10 +74,12 @@ int RunCalibrate(int argc, char** argv) {
                  "hoikit calibrate --help");
     }
     CalibrateSummary summary;
+    nlohmann::json extra = nlohmann::json::object();
     int code = 0;
     if (!session.empty()) {
       summary = CalibrateSession(session, options);
       code = summary.NumFailed() > 0 ? 3 : 0;
+      if (!json) PrintCalibrate(summary, stdout);
     } else {
       if (board_text.empty() || out.empty()) {
         ThrowUsage("--images needs --board and --out",
@@ -82,12 +95,13 @@ int RunCalibrate(int argc, char** argv) {
         cameras.emplace_back(item.substr(0, eq), ListImages(item.substr(eq + 1)));
       }
       summary = CalibrateCameras(cameras, board, options);
-      code = WriteFolders(summary, out);
+      if (!json) PrintCalibrate(summary, stdout);
+      code = WriteFolders(summary, board, out, &extra, !json);
     }
     if (json) {
-      std::printf("%s\n", CalibrateJson(summary).dump(2).c_str());
-    } else {
-      PrintCalibrate(summary, stdout);
+      nlohmann::json doc = CalibrateJson(summary);
+      doc.update(extra);
+      std::printf("%s\n", doc.dump(2).c_str());
     }
     for (const CameraCalibrationResult& c : summary.cameras) {
       if (!c.ok) {

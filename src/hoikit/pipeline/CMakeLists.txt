@@ -1,6 +1,6 @@
 hoikit_library(pipeline LAYER 6
   SOURCES chessboard_detection.cc aruco_detection.cc calibrate_stage.cc locate_stage.cc
-          compare_stage.cc
+          compare_stage.cc board_rig_stage.cc
           track_stage.cc track_outputs.cc track_report.cc track_compare.cc  # issue 4
   DEPS calib io tracking
   EXTERNAL ${OpenCV_LIBS})

@@ -1,0 +1,65 @@
+#include "hoikit/pipeline/board_rig_stage.h"
+
+#include "hoikit/core/error.h"
+#include "hoikit/io/rig_yaml.h"
+
+namespace hoikit {
+
+BoardRigStageResult CalibrateRigFromBoard(const CalibrateSummary& calibration,
+                                          const Chessboard& board,
+                                          const BoardRigOptions& options) {
+  BoardRigStageResult result;
+  std::vector<BoardRigCamera> cameras;
+  for (const CameraCalibrationResult& c : calibration.cameras) {
+    if (!c.ok) continue;
+    BoardRigCamera& camera = cameras.emplace_back();
+    camera.name = c.name;
+    camera.intrinsics = c.intrinsics;
+    // The same views, in the same order, as the calibrate stage gave CalibrateIntrinsics.
+    for (std::size_t i = 0; i < c.images.size(); ++i) {
+      if (c.corners[i].empty()) continue;
+      BoardView& view = camera.views.emplace_back();
+      view.name = c.images[i].filename().string();
+      view.pixels = c.corners[i];
+      for (int k = 0; k < board.NumCorners(); ++k) {
+        view.points_in_board.push_back(board.CornerInBoard(k));
+      }
+    }
+  }
+  if (cameras.size() < 2) {
+    result.failure = "fewer than two cameras calibrated";
+    return result;
+  }
+  try {
+    result.rig = CalibrateBoardRig(cameras, board, options);
+    result.ok = true;
+  } catch (const Error& e) {
+    result.failure = e.message();
+  }
+  return result;
+}
+
+void WriteBoardRigYaml(const std::filesystem::path& path,
+                       const CalibrateSummary& calibration,
+                       const BoardRigStageResult& rig) {
+  RigFile file;
+  file.frame = "ref";
+  for (const BoardRigCameraResult& c : rig.rig.cameras) {
+    if (!c.connected) continue;
+    file.rig.cameras.push_back({c.name, c.camera, c.cam_from_ref});
+    for (const CameraCalibrationResult& cal : calibration.cameras) {
+      if (cal.name == c.name) file.calibration[c.name] = ToCalibrationStats(cal);
+    }
+    ReprojectionStats stats;
+    stats.rms_px = c.stats.rms_px;
+    stats.mean_px = c.stats.mean_px;
+    stats.median_px = c.stats.median_px;
+    stats.std_px = c.stats.std_px;
+    stats.max_px = c.stats.max_px;
+    stats.num_corners = c.stats.count;
+    file.locate[c.name] = stats;
+  }
+  WriteRigYaml(path, file);
+}
+
+}  // namespace hoikit

@@ -1,0 +1,32 @@
+// Shared-board extrinsics for `hoikit calibrate --images` with several cameras (issue 3
+// §3): image files with the same name in two cameras' folders are the same moment.
+// Runs calib/board_rig.h on the calibrate stage's detections and intrinsics and
+// writes one rig YAML (frame "ref", the first camera named being the reference).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "hoikit/calib/board_rig.h"
+#include "hoikit/pipeline/calibrate_stage.h"
+
+namespace hoikit {
+
+struct BoardRigStageResult {
+  bool ok = false;
+  std::string failure;  // why no rig was estimated (when !ok)
+  BoardRigSummary rig;
+};
+
+// Uses the cameras that calibrated; the first of them is the reference.
+BoardRigStageResult CalibrateRigFromBoard(const CalibrateSummary& calibration,
+                                          const Chessboard& board,
+                                          const BoardRigOptions& options);
+
+// Writes the connected cameras (refined intrinsics, cam_from_ref, their calibration
+// statistics) to `path` atomically.
+void WriteBoardRigYaml(const std::filesystem::path& path,
+                       const CalibrateSummary& calibration,
+                       const BoardRigStageResult& rig);
+
+}  // namespace hoikit
