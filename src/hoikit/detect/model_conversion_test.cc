@@ -52,6 +52,10 @@ struct Case {
   std::map<std::string, double> tolerance;
 };
 
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.model << " on the " << c.input << " input";
+}
+
 class ModelConversion : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ModelConversion, OnnxAgreesWithTheTfliteReference) {
