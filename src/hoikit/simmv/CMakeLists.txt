@@ -6,5 +6,5 @@ hoikit_library(simmv LAYER 5.4
   EXTERNAL nlohmann_json::nlohmann_json)
 
 hoikit_test(simmv
-  SOURCES hands_multiview_world_test.cc
+  SOURCES hands_multiview_world_test.cc end_to_end_test.cc
   DEPS simmv)

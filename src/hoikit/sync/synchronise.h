@@ -67,6 +67,7 @@ struct SyncResult {
   // the frame number of each stream (input order), kNoFrame where missing.
   std::vector<double> row_time;
   std::vector<std::vector<std::int64_t>> row_frames;
+  int reference = 0;  // index of the reference stream
   double frame_period = 0.0;      // median of the reference stream, seconds
   bool period_ambiguous = false;  // offsets estimated without events
 };
