@@ -109,8 +109,8 @@ Estimate Refine(const Problem& p, Estimate e, int max_iterations) {
         break;
       }
     }
-    // Converged when the step moves the palm by less than 1e-8 of its distance (10 nm
-    // at 1 m) and turns it by less than 1e-8 rad.
+    // Converged when the step moves the palm by less than 1e-7 of its distance (0.1 µm
+    // at 1 m) and turns it by less than 1e-7 rad.
     if (!improved ||
         (step.tail<3>().norm() < 1e-8 * e.t.norm() && step.head<3>().norm() < 1e-8)) {
       break;
@@ -232,7 +232,15 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
                      options.robust_scale_rel * radius * obs.focal / starts[0].t.z());
 
   std::optional<Eigen::Vector3d> prior;
-  if (const auto rw = RotationFromWorld(obs, layout)) {
+  if (obs.world && p.n == 5) {
+    // Only the palm normal is needed: the palmar normal of the world landmarks' triangle
+    // 0-5-17 (the layout's convention, hand_model.h), without a full alignment.
+    const auto& w = *obs.world;
+    Eigen::Vector3d n = (w[kIndexMcp] - w[kWrist]).cross(w[kPinkyMcp] - w[kWrist]);
+    const Eigen::Vector3d nl = (layout[1] - layout[0]).cross(layout[4] - layout[0]);
+    if (nl.z() < 0) n = -n;  // orient as the layout's own normal maps to +z
+    if (n.norm() > 0) prior = n.normalized();
+  } else if (const auto rw = p.n < 5 ? RotationFromWorld(obs, layout) : std::nullopt) {
     prior = rw->col(2);
     p.has_prior = true;
     p.r_prior = *rw;
@@ -247,7 +255,7 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
   // large residual. When the all-point fit is poor, also fit every leave-one-out subset
   // and keep the candidate with the lowest robust cost over all points; the outlier
   // test below then removes the culprit.
-  if (p.n >= 4) {
+  if (options.leave_one_out && p.n >= 4) {
     std::array<Estimate, 2> refined;
     for (int k = 0; k < 2; ++k) refined[k] = Refine(p, starts[k], options.max_iterations);
     Estimate full = refined[0].cost <= refined[1].cost ? refined[0] : refined[1];

@@ -45,7 +45,11 @@ struct PalmPoseOptions {
   // keypoints lie above 0.7; occluded, guessed ones below 0.5).
   double full_weight_score = 0.6;
   double zero_weight_score = 0.25;
-  int max_iterations = 20;
+  int max_iterations = 6;
+  // Also try every leave-one-out subset when the all-point fit is poor (see
+  // SolvePalmPose). Off by default: it doubles the cost and did not lower the MRE on
+  // the hands-mono benchmark (the score weights already mute most occluded keypoints).
+  bool leave_one_out = false;
   double ambiguity_ratio = 1.2;
   // Uncertainty (radians) of the palm orientation from world landmarks; they act as a
   // prior only when a palm keypoint is missing or rejected, so a fully visible palm is

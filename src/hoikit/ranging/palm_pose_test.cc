@@ -64,7 +64,9 @@ TEST(PalmPose, RejectsAGrossOutlierAndNeedsThreeKeypoints) {
     // An MCP far off. (A displaced wrist cannot be told from a tilt about the nearly
     // collinear MCPs by the palm alone: there the detector's score has to say it.)
     s.det.keypoints[kPalmKeypoints[1 + i % 4]].pixel += Eigen::Vector2d(25.0, -18.0);
-    const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
+    PalmPoseOptions loo;
+    loo.leave_one_out = true;  // the absorbed-outlier case needs the subsets
+    const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout, loo);
     ASSERT_EQ(p.status, RangeStatus::kOk);
     EXPECT_NEAR(p.distance / 0.5, 1.0, 0.03) << i;
   }
@@ -108,6 +110,7 @@ TEST(PalmPose, SameOptimumAsCeres) {
     const PalmObservation obs = ObservePalm(s.det, kCamera);
     PalmPoseOptions options;
     options.robust_scale_rel = 0.0;  // a fixed Cauchy scale, as in the Ceres problem
+    options.max_iterations = 50;     // to convergence (the default stops at ~1e-5)
     const PalmPose p = SolvePalmPose(obs, s.layout, options);
     ASSERT_EQ(p.status, RangeStatus::kOk);
     const double scale = options.robust_scale_px;
