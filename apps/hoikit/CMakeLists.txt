@@ -2,17 +2,13 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 
 add_executable(hoikit
   main.cc common.cc version.cc simulate.cc simulate_box.cc)
+target_sources(hoikit PRIVATE demo.cc)  # issue 2
+target_link_libraries(hoikit PRIVATE hoikit_sim)  # issue 2: simulate box, demo
 target_sources(hoikit PRIVATE eval.cc eval_hand.cc eval_object.cc eval_fields.cc)  # issue 6
 target_link_libraries(hoikit PRIVATE hoikit_evalio hoikit_metrics nlohmann_json::nlohmann_json)
-target_sources(hoikit PRIVATE simulate_hands_mono.cc hands_mono_files.cc range.cc
-  range_stream.cc range_calibrate.cc range_eval.cc)  # issue 5
-target_link_libraries(hoikit PRIVATE hoikit_sim hoikit_io)  # issue 5
-target_sources(hoikit PRIVATE hands_detect.cc)  # issue 8
-target_link_libraries(hoikit PRIVATE hoikit_detect hoikit_io opencv_videoio opencv_imgcodecs)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_core CLI11::CLI11)
-target_sources(hoikit PRIVATE calibrate.cc locate.cc compare.cc run.cc calib_report.cc
-  calib_demo.cc)  # issue 3
+target_sources(hoikit PRIVATE calibrate.cc locate.cc compare.cc run.cc calib_report.cc)  # issue 3
 target_link_libraries(hoikit PRIVATE hoikit_pipeline nlohmann_json::nlohmann_json)  # issue 3
 
 add_test(NAME cli.help COMMAND hoikit --help)
@@ -21,3 +17,8 @@ set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.version COMMAND hoikit version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "hoikit [0-9]+\\.[0-9]+")
 add_test(NAME cli.eval_help COMMAND hoikit eval --help)  # issue 6
+
+# issue 2: exit codes of `hoikit simulate box` and same-seed determinism.
+add_test(NAME cli.simulate_box
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_simulate_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_simulate_test)

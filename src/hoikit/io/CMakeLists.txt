@@ -4,6 +4,7 @@ hoikit_library(io LAYER 5
           reprojection_stats.cc session.cc session_yaml.cc forces_csv.cc
           mass_properties_yaml.cc
           keypoints_jsonl.cc ranging_calibration_json.cc  # issue 5 (hand ranging)
+          contacts_csv.cc ply_writer.cc meshlab_project.cc  # issue 4 (tracking)
   DEPS markers ranging
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
@@ -15,4 +16,8 @@ hoikit_test(io
 
 hoikit_test(io_keypoints
   SOURCES keypoints_jsonl_test.cc
+  DEPS io)
+
+hoikit_test(io_track  # issue 4: contacts CSV, PLY, MeshLab project
+  SOURCES track_files_test.cc
   DEPS io)

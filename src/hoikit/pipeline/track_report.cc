@@ -135,6 +135,7 @@ nlohmann::json TrackSummaryJson(const TrackStageSummary& summary) {
     nlohmann::json sj = {{"step", s.step},
                          {"missing_cameras", s.missing_cameras},
                          {"unmatched_detections", s.unmatched_detections},
+                         {"reidentified_detections", s.reidentified},
                          {"object", PoseJson(s.object)}};
     for (std::size_t f = 0; f < summary.fingers.size(); ++f) {
       sj["fingers"][summary.fingers[f]] = PoseJson(s.fingers[f]);

@@ -22,8 +22,7 @@ struct BoxSessionOptions {
   RenderOptions render;
   LightFalloffOptions light;
   std::string source;  // recorded in session.yaml, e.g. the command line
-  // PNG zlib level 0-9: 1 is 3-4x faster than the default 3 and ~10 % larger, with
-  // noise dominating what compresses anyway.
+  // PNG zlib level 0-9 (Huffman-only strategy, where the level matters little).
   int png_compression = 1;
   // Called once per image written, possibly from several threads; may be empty.
   std::function<void()> on_image;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hoikit/core/check.h"
+#include "hoikit/tracking/reidentify.h"
 
 namespace hoikit {
 namespace {
@@ -14,6 +15,24 @@ Rigid3d StepMotion(const TrackOptions& options, double angle) {
   const Eigen::Quaterniond r(
       Eigen::AngleAxisd(angle, options.rotation_axis_in_box.normalized()));
   return Rigid3d(r, options.rotation_point_in_box - r * options.rotation_point_in_box);
+}
+
+// Re-solves a body from its re-identified detections when any were found.
+void Reidentify(const TrackInput& input, const StepDetections& detections,
+                const MarkerMap& map, const Rigid3d& box_from_ref,
+                const BodyPoseOptions& options, std::vector<BodyView>* views,
+                BodyPoseResult* result, int* count) {
+  if (!result->ok) return;
+  ReidentifyResult r = ReidentifyMarkers(input.rig, detections, map, box_from_ref,
+                                         result->ref_from_body, options.outlier_px);
+  if (r.reidentified == 0) return;
+  BodyPoseOptions again = options;
+  again.per_camera_candidates = false;
+  BodyPoseResult solved = EstimateBodyPose(r.views, {result->ref_from_body}, again);
+  if (!solved.ok) return;
+  *count += r.reidentified;
+  *views = std::move(r.views);
+  *result = std::move(solved);
 }
 
 }  // namespace
@@ -72,6 +91,10 @@ TrackResult TrackSequence(const TrackInput& input, const TrackOptions& options) 
     track.object_views =
         MakeBodyViews(input.rig, detections, input.object_markers, identity);
     track.object = EstimateBodyPose(track.object_views, guesses, options.object);
+    if (options.reidentify) {
+      Reidentify(input, detections, input.object_markers, identity, options.object,
+                 &track.object_views, &track.object, &track.reidentified);
+    }
 
     // Fingertips, Eq. 5.6 (ref = object), only where the object has a pose.
     track.fingers.resize(input.fingers.size());
@@ -89,6 +112,11 @@ TrackResult TrackSequence(const TrackInput& input, const TrackOptions& options) 
       }
       track.fingers[f] =
           EstimateBodyPose(track.finger_views[f], finger_guesses, options.fingertip);
+      if (options.reidentify) {
+        Reidentify(input, detections, finger_maps[f], track.object.ref_from_body,
+                   options.fingertip, &track.finger_views[f], &track.fingers[f],
+                   &track.reidentified);
+      }
     }
     if (track.object.ok) {
       previous = &track;

@@ -38,6 +38,9 @@ struct TrackOptions {
   Eigen::Vector3d rotation_axis_in_box = Eigen::Vector3d::UnitY();
   Eigen::Vector3d rotation_point_in_box = Eigen::Vector3d::Zero();
   bool use_rotation_guess = true;
+  // After each body's solve, re-identify misread detections at the solved pose
+  // (reidentify.h) and solve again when any were found.
+  bool reidentify = true;
   RigidGraspOptions grasp;
 
   void Check() const;
@@ -47,6 +50,7 @@ struct StepTrack {
   int step = 0;
   std::vector<std::string> missing_cameras;  // rig cameras without an image
   int unmatched_detections = 0;         // ids in neither the object nor the fingertip map
+  int reidentified = 0;  // detections re-identified (reidentify.h), all bodies
   BodyPoseResult object;                // ref_from_body = box_from_object
   std::vector<BodyPoseResult> fingers;  // TrackInput::fingers order; object_from_finger
   // The views each solve used (for statistics): object, then one list per finger.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "hoikit/tracking/testing.h"
@@ -124,6 +125,32 @@ TEST(TrackSequence, CorruptedDetectionsKeepTheObjectWithinTwiceTheCleanError) {
   EXPECT_LE(e.object_trans_m_rms, 2 * e_clean.object_trans_m_rms);
   EXPECT_LT(e.object_rot_deg, 0.1);
   EXPECT_LT(e.object_trans_m, 5e-4);
+}
+
+TEST(TrackSequence, MisreadIdsAndRotatedCornersAreReidentified) {
+  testing::TestSequence s = testing::MakeTestSequence(2, 0.2, 14);
+  // Camera 3 (front) at step 1: first object detection gets an id of no map, the
+  // second its corners in another order (ArUco's orientation read wrong).
+  auto& front = *s.steps[1].cameras[3];
+  int changed = 0;
+  for (MarkerDetection& d : front) {
+    if (!s.object_markers.Contains(d.id)) continue;
+    if (changed == 0) {
+      d.id = 999;
+    } else if (changed == 1) {
+      std::rotate(d.corners_px.begin(), d.corners_px.begin() + 1, d.corners_px.end());
+    }
+    if (++changed == 2) break;
+  }
+  ASSERT_EQ(changed, 2);
+  const TrackResult r = TrackSequence(MakeInput(s), TrackOptions());
+  EXPECT_GE(r.steps[1].reidentified, 2);
+  EXPECT_EQ(r.steps[1].object.num_outliers, 0);
+  TrackOptions off;
+  off.reidentify = false;
+  const TrackResult r_off = TrackSequence(MakeInput(s), off);
+  EXPECT_EQ(r_off.steps[1].reidentified, 0);
+  EXPECT_GT(r.steps[1].object.num_markers, r_off.steps[1].object.num_markers);
 }
 
 TEST(TrackSequence, MissingImagesAndInvisibleBodiesAreReportedNotGuessed) {

@@ -1,0 +1,128 @@
+// The track stage on a small rendered session (3 steps, 960x540), tracked with the
+// ground-truth rig: outputs, a missing image, and bad fingertip maps.
+#include "hoikit/pipeline/track_stage.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <numbers>
+
+#include "hoikit/core/error.h"
+#include "hoikit/io/contacts_csv.h"
+#include "hoikit/io/pose_yaml.h"
+#include "hoikit/io/session.h"
+#include "hoikit/sim/box_session.h"
+
+namespace hoikit {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+class TrackStageTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    source_ = new fs::path(fs::temp_directory_path() / "hoikit_track_stage_session");
+    fs::remove_all(*source_);
+    sim::BoxSessionOptions options;
+    options.world.steps = 3;
+    options.world.lens.width = 960;
+    options.world.lens.height = 540;
+    options.calib.views = 1;
+    options.source = "track_stage_test";
+    sim::WriteBoxSession(*source_, options);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*source_);
+    delete source_;
+  }
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("hoikit_track_stage_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::copy(*source_, dir_, fs::copy_options::recursive);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  TrackStageSummary Track() {
+    TrackStageOptions options;
+    options.rig = SessionLayout(dir_).GroundTruth().Rig();
+    return TrackSession(dir_, options);
+  }
+
+  static fs::path* source_;
+  fs::path dir_;
+};
+
+fs::path* TrackStageTest::source_ = nullptr;
+
+TEST_F(TrackStageTest, TracksEveryStepAndWritesTheResults) {
+  const TrackStageSummary summary = Track();
+  EXPECT_EQ(summary.steps_total, 3);
+  EXPECT_EQ(summary.result.ObjectStepsTracked(), 3);
+  EXPECT_TRUE(summary.missing_images.empty());
+  const SessionLayout layout(dir_);
+  const PoseSequence truth = ReadPosesYaml(layout.GroundTruth().ObjectPoses());
+  const PoseSequence poses = ReadPosesYaml(layout.Results().ObjectPoses());
+  for (int step = 0; step < 3; ++step) {
+    ASSERT_NE(poses.Find(step), nullptr);
+    EXPECT_LT(RotationDistance(*poses.Find(step), *truth.Find(step)) * kDeg, 0.5);
+    EXPECT_LT(TranslationDistance(*poses.Find(step), *truth.Find(step)), 2e-3);
+    ASSERT_NE(poses.FindQuality(step), nullptr);
+    EXPECT_GE(poses.FindQuality(step)->num_cameras, 1);
+  }
+  EXPECT_EQ(ReadPosesYaml(layout.Results().FingertipPoses()).parts.size(), 4u);
+  EXPECT_TRUE(fs::exists(layout.Scene()));
+  EXPECT_TRUE(fs::exists(layout.Results().dir / "meshes" / "object.ply"));
+  EXPECT_TRUE(fs::exists(layout.Results().dir / "meshes" / "thumb.ply"));
+  EXPECT_TRUE(fs::exists(layout.Results().dir / "track_summary.json"));
+  EXPECT_EQ(ReadContactsCsv(layout.Results().Contacts()).size(), summary.contacts.size());
+  ASSERT_EQ(summary.tables.size(), 5u);
+  EXPECT_GT(summary.tables[0].overall().num_markers, 0);
+}
+
+TEST_F(TrackStageTest, AMissingImageIsTrackedFromTheOtherCameras) {
+  const SessionLayout layout(dir_);
+  const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
+  const fs::path gone = layout.CaptureImage(1, spec.cameras[0]);
+  fs::remove(gone);
+  const TrackStageSummary summary = Track();
+  ASSERT_EQ(summary.missing_images.size(), 1u);
+  EXPECT_EQ(summary.missing_images[0], gone.string());
+  EXPECT_EQ(summary.result.steps[1].missing_cameras,
+            std::vector<std::string>{spec.cameras[0]});
+  EXPECT_TRUE(summary.result.steps[1].object.ok);
+}
+
+TEST_F(TrackStageTest, RefusesAFingertipMapWithDuplicateIds) {
+  const SessionLayout layout(dir_);
+  std::ifstream in(layout.FingertipMarkers());
+  std::string header, first, rest, line;
+  std::getline(in, header);
+  while (header.empty() || header[0] == '#') std::getline(in, header);
+  std::getline(in, first);
+  while (std::getline(in, line)) rest += line + "\n";
+  in.close();
+  // The second row takes the first row's id.
+  const std::string id = first.substr(first.find(',') + 1,
+                                      first.find(',', first.find(',') + 1) -
+                                          first.find(',') - 1);
+  std::string second = rest.substr(0, rest.find('\n'));
+  const auto c1 = second.find(','), c2 = second.find(',', c1 + 1);
+  second = second.substr(0, c1 + 1) + id + second.substr(c2);
+  std::ofstream(layout.FingertipMarkers())
+      << header << "\n" << first << "\n" << second << "\n" << rest.substr(rest.find('\n') + 1);
+  try {
+    Track();
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+    const std::string message = FormatError(e);
+    EXPECT_NE(message.find("fingertips.csv"), std::string::npos) << message;
+    EXPECT_NE(message.find(id), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace hoikit
