@@ -24,3 +24,9 @@ target_include_directories(hoikit_calib_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_executable(hoikit_bench camera_bench.cc render_bench.cc)
 target_link_libraries(hoikit_bench PRIVATE hoikit_sim benchmark::benchmark)
 target_include_directories(hoikit_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# The object-pose benchmark (issue 4): seed 004's cv::LMSolver (Euler angles, finite
+# differences) against hoikit's tracking solver, time per step and pose error.
+add_executable(hoikit_track_bench track_bench.cc)
+target_link_libraries(hoikit_track_bench PRIVATE hoikit_tracking ${OpenCV_LIBS})
+target_include_directories(hoikit_track_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

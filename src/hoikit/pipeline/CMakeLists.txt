@@ -8,3 +8,7 @@ hoikit_library(pipeline LAYER 6
 hoikit_test(pipeline
   SOURCES calibrate_stage_test.cc
   DEPS pipeline)
+
+hoikit_test(pipeline_track  # issue 4: the track stage on a small rendered session
+  SOURCES track_stage_test.cc
+  DEPS pipeline sim)
