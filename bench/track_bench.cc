@@ -68,7 +68,8 @@ class SeedObjectPose : public cv::LMSolver::Callback {
     }
   }
 
-  bool compute(cv::InputArray param, cv::OutputArray err, cv::OutputArray J) const override {
+  bool compute(cv::InputArray param, cv::OutputArray err,
+               cv::OutputArray J) const override {
     cv::Mat p = param.getMat();
     const double* pp = p.ptr<double>();
     err.create(count_, 1, CV_64F);
@@ -152,13 +153,18 @@ int main(int argc, char** argv) {
   int steps = 20, repetitions = 5;
   double noise = 0.2, corrupt = 0.0;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--noise")) noise = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--corrupt")) corrupt = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--repetitions")) repetitions = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--steps"))
+      steps = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--noise"))
+      noise = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--corrupt"))
+      corrupt = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--repetitions"))
+      repetitions = std::atoi(argv[i + 1]);
     else {
-      std::fprintf(stderr, "usage: hoikit_track_bench [--steps N] [--noise PX] "
-                           "[--corrupt FRACTION] [--repetitions R]\n");
+      std::fprintf(stderr,
+                   "usage: hoikit_track_bench [--steps N] [--noise PX] "
+                   "[--corrupt FRACTION] [--repetitions R]\n");
       return 2;
     }
   }
@@ -206,9 +212,10 @@ int main(int argc, char** argv) {
       }
     }
   }
-  std::printf("object poses: %d steps x 4 cameras, noise %.2f px, %.0f %% corrupted, "
-              "best of %d\n",
-              steps, noise, 100 * corrupt, repetitions);
+  std::printf(
+      "object poses: %d steps x 4 cameras, noise %.2f px, %.0f %% corrupted, "
+      "best of %d\n",
+      steps, noise, 100 * corrupt, repetitions);
   std::printf("%-46s %10s %10s %10s %11s %11s\n", "method", "ms/step", "rot max",
               "rot mean", "trans max", "trans mean");
   for (const Method& m : methods) {

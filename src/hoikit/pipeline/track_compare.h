@@ -6,22 +6,21 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 namespace hoikit {
 
 struct BodyTrackComparison {
-  int steps_tracked = 0;  // steps with a pose in results/
-  int steps_total = 0;    // steps with a true pose
+  int steps_tracked = 0;    // steps with a pose in results/
+  int steps_total = 0;      // steps with a true pose
   int steps_multiview = 0;  // tracked with >= 2 cameras (from the pose quality)
   double rot_err_deg_max = 0.0, trans_err_mm_max = 0.0;  // over every tracked step
   double rot_err_deg_rms = 0.0, trans_err_mm_rms = 0.0;
   // Over the steps seen by at least two cameras (the fingertip criterion).
   double rot_err_deg_max_multiview = 0.0, trans_err_mm_max_multiview = 0.0;
-  std::optional<double> reproj_mean_px;  // from results/track_summary.json
+  std::optional<double> reproj_mean_px;      // from results/track_summary.json
   std::optional<double> contact_err_mm_max;  // fingertips: against the true contacts
 };
 

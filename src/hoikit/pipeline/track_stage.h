@@ -45,9 +45,9 @@ struct TrackStageSummary {
   std::vector<std::string> cameras;  // rig cameras, rig order
   std::vector<std::string> fingers;
   int steps_total = 0;
-  std::vector<std::string> not_in_rig;         // session cameras the rig lacks
-  std::vector<std::string> missing_images;     // paths of missing / unreadable images
-  int detections = 0;                          // markers detected, all images
+  std::vector<std::string> not_in_rig;      // session cameras the rig lacks
+  std::vector<std::string> missing_images;  // paths of missing / unreadable images
+  int detections = 0;                       // markers detected, all images
   TrackResult result;
   std::vector<BodyErrorTable> tables;  // object, then each finger
   std::vector<ContactPoint> contacts;

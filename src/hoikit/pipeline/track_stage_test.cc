@@ -105,14 +105,15 @@ TEST_F(TrackStageTest, RefusesAFingertipMapWithDuplicateIds) {
   while (std::getline(in, line)) rest += line + "\n";
   in.close();
   // The second row takes the first row's id.
-  const std::string id = first.substr(first.find(',') + 1,
-                                      first.find(',', first.find(',') + 1) -
-                                          first.find(',') - 1);
+  const std::string id = first.substr(
+      first.find(',') + 1, first.find(',', first.find(',') + 1) - first.find(',') - 1);
   std::string second = rest.substr(0, rest.find('\n'));
   const auto c1 = second.find(','), c2 = second.find(',', c1 + 1);
   second = second.substr(0, c1 + 1) + id + second.substr(c2);
-  std::ofstream(layout.FingertipMarkers())
-      << header << "\n" << first << "\n" << second << "\n" << rest.substr(rest.find('\n') + 1);
+  std::ofstream(layout.FingertipMarkers()) << header << "\n"
+                                           << first << "\n"
+                                           << second << "\n"
+                                           << rest.substr(rest.find('\n') + 1);
   try {
     Track();
     FAIL() << "expected an error";

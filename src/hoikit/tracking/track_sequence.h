@@ -49,9 +49,9 @@ struct TrackOptions {
 struct StepTrack {
   int step = 0;
   std::vector<std::string> missing_cameras;  // rig cameras without an image
-  int unmatched_detections = 0;         // ids in neither the object nor the fingertip map
-  int reidentified = 0;  // detections re-identified (reidentify.h), all bodies
-  BodyPoseResult object;                // ref_from_body = box_from_object
+  int unmatched_detections = 0;  // ids in neither the object nor the fingertip map
+  int reidentified = 0;          // detections re-identified (reidentify.h), all bodies
+  BodyPoseResult object;         // ref_from_body = box_from_object
   std::vector<BodyPoseResult> fingers;  // TrackInput::fingers order; object_from_finger
   // The views each solve used (for statistics): object, then one list per finger.
   std::vector<BodyView> object_views;
