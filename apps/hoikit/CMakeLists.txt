@@ -6,9 +6,15 @@ target_sources(hoikit PRIVATE demo.cc)  # issue 2
 target_link_libraries(hoikit PRIVATE hoikit_sim)  # issue 2: simulate box, demo
 target_sources(hoikit PRIVATE eval.cc eval_hand.cc eval_object.cc eval_fields.cc)  # issue 6
 target_link_libraries(hoikit PRIVATE hoikit_evalio hoikit_metrics nlohmann_json::nlohmann_json)
+target_sources(hoikit PRIVATE simulate_hands_mono.cc hands_mono_files.cc range.cc
+  range_stream.cc range_calibrate.cc range_eval.cc)  # issue 5
+target_link_libraries(hoikit PRIVATE hoikit_sim hoikit_io)  # issue 5
+target_sources(hoikit PRIVATE hands_detect.cc)  # issue 8
+target_link_libraries(hoikit PRIVATE hoikit_detect hoikit_io opencv_videoio opencv_imgcodecs)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_core CLI11::CLI11)
-target_sources(hoikit PRIVATE calibrate.cc locate.cc compare.cc run.cc calib_report.cc)  # issue 3
+target_sources(hoikit PRIVATE calibrate.cc locate.cc compare.cc run.cc calib_report.cc
+  calib_demo.cc)  # issue 3
 target_link_libraries(hoikit PRIVATE hoikit_pipeline nlohmann_json::nlohmann_json)  # issue 3
 
 add_test(NAME cli.help COMMAND hoikit --help)

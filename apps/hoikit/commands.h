@@ -23,6 +23,7 @@ struct Command {
 int RunVersion(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
 int RunDemo(int argc, char** argv);
+int RunRange(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
 int RunLocate(int argc, char** argv);
@@ -36,7 +37,8 @@ using SubcommandAction = std::function<int()>;
 using AddSubcommandFn = void (*)(CLI::App& group, SubcommandAction* action);
 
 void AddSimulateBox(CLI::App& group, SubcommandAction* action);
-inline constexpr AddSubcommandFn kSimulateWorlds[] = {AddSimulateBox};
+void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action);
+inline constexpr AddSubcommandFn kSimulateWorlds[] = {AddSimulateBox, AddSimulateHandsMono};
 
 // hoikit eval <what>: one file per target (eval_<what>.cc), issue 6.
 void AddEvalHand(CLI::App& group, SubcommandAction* action);
@@ -44,5 +46,12 @@ void AddEvalObject(CLI::App& group, SubcommandAction* action);
 void AddEvalFields(CLI::App& group, SubcommandAction* action);
 inline constexpr AddSubcommandFn kEvalTargets[] = {AddEvalHand, AddEvalObject,
                                                    AddEvalFields};
+
+// hoikit range: streaming options on the group itself (range_stream.cc) and one file
+// per subcommand (range_<step>.cc).
+void AddRangeStream(CLI::App& group, SubcommandAction* action);
+void AddRangeCalibrate(CLI::App& group, SubcommandAction* action);
+void AddRangeEval(CLI::App& group, SubcommandAction* action);
+inline constexpr AddSubcommandFn kRangeCommands[] = {AddRangeCalibrate, AddRangeEval};
 
 }  // namespace hoikit::cli

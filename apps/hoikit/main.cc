@@ -12,6 +12,7 @@ namespace {
 // One row per subcommand group, in pipeline order (DESIGN.md).
 constexpr Command kCommands[] = {
     {"simulate", RunSimulate, "Write a synthetic capture session with ground truth"},
+    {"range", RunRange, "Monocular hand distance and floating touch (seed 000)"},
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},
     {"run", RunRun, "Run every stage on a session (calibrate, locate)"},
