@@ -12,6 +12,8 @@ namespace {
 // One row per subcommand group, in pipeline order (DESIGN.md).
 constexpr Command kCommands[] = {
     {"simulate", RunSimulate, "Write a synthetic capture session with ground truth"},
+    {"sync", RunSync, "Match the cameras' frames by timestamps; clock offsets"},
+    {"hands", RunHands, "Hand keypoints: import from other tools, triangulate in 3D"},
     {"range", RunRange, "Monocular hand distance and floating touch (seed 000)"},
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},

@@ -6,7 +6,7 @@ hoikit_library(pipeline LAYER 6
   EXTERNAL ${OpenCV_LIBS})
 
 hoikit_test(pipeline
-  SOURCES calibrate_stage_test.cc
+  SOURCES calibrate_stage_test.cc locate_stage_test.cc
   DEPS pipeline)
 
 hoikit_test(pipeline_track  # issue 4: the track stage on a small rendered session
