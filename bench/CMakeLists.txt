@@ -4,6 +4,11 @@
 add_executable(hoikit_metrics_bench metrics_bench.cc)
 target_link_libraries(hoikit_metrics_bench PRIVATE hoikit_metrics)
 
+# The triangulation benchmark (issue 7): keypoints per second per core with 12 views.
+add_executable(hoikit_triangulate_bench triangulate_bench.cc)
+target_link_libraries(hoikit_triangulate_bench PRIVATE hoikit_multiview benchmark::benchmark)
+target_include_directories(hoikit_triangulate_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
 # The monocular ranging benchmark (issue 5): per-frame cost of model1-4 and hoikit.
 add_executable(hoikit_ranging_bench ranging_bench.cc)
 target_link_libraries(hoikit_ranging_bench PRIVATE hoikit_sim benchmark::benchmark)

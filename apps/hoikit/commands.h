@@ -22,6 +22,8 @@ struct Command {
 
 int RunVersion(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
+int RunSync(int argc, char** argv);
+int RunHands(int argc, char** argv);
 int RunDemo(int argc, char** argv);
 int RunRange(int argc, char** argv);
 int RunEval(int argc, char** argv);
@@ -38,7 +40,14 @@ using AddSubcommandFn = void (*)(CLI::App& group, SubcommandAction* action);
 
 void AddSimulateBox(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action);
-inline constexpr AddSubcommandFn kSimulateWorlds[] = {AddSimulateBox, AddSimulateHandsMono};
+void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action);
+inline constexpr AddSubcommandFn kSimulateWorlds[] = {AddSimulateBox, AddSimulateHandsMono,
+                                                      AddSimulateHandsMultiview};
+
+// hoikit hands <step>: one file per step (hands_<step>.cc).
+void AddHandsImport(CLI::App& group, SubcommandAction* action);
+void AddHandsTriangulate(CLI::App& group, SubcommandAction* action);
+inline constexpr AddSubcommandFn kHandsCommands[] = {AddHandsImport, AddHandsTriangulate};
 
 // hoikit eval <what>: one file per target (eval_<what>.cc), issue 6.
 void AddEvalHand(CLI::App& group, SubcommandAction* action);

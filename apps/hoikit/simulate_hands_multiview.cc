@@ -1,0 +1,96 @@
+// hoikit simulate hands-multiview: a synthetic multi-camera hand capture (simmv/) with
+// timestamps, detector-like 2D keypoints and ground truth.
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "common.h"
+#include "hoikit/core/error.h"
+#include "hoikit/simmv/session_files.h"
+
+namespace hoikit::cli {
+namespace {
+
+struct Args {
+  std::string out, rig = "ring";
+  simmv::HandsMultiviewOptions options;
+  bool json = false;
+};
+
+int Simulate(const Args& args) {
+  simmv::HandsMultiviewOptions options = args.options;
+  if (args.rig == "ring") {
+    options.rig = simmv::RigKind::kRing;
+  } else if (args.rig == "box") {
+    options.rig = simmv::RigKind::kBox;
+  } else {
+    ThrowUsage("--rig " + args.rig + ": use ring or box");
+  }
+  const simmv::HandsMultiviewWorld world = simmv::MakeHandsMultiviewWorld(options);
+  simmv::WriteHandsMultiviewSession(args.out, world);
+  long views = 0, gross_views = 0;
+  for (const simmv::CameraCapture& capture : world.cameras) {
+    for (std::size_t i = 0; i < capture.keypoints.size(); ++i) {
+      for (const HandDetection& hand : capture.keypoints[i].hands) {
+        ++views;
+        gross_views +=
+            capture.labels[i][hand.side == HandSide::kLeft ? 0 : 1].find_first_of(
+                "dfh") != std::string::npos;
+      }
+    }
+  }
+  const nlohmann::json summary = {
+      {"out", args.out},
+      {"rig", args.rig},
+      {"cameras", world.rig.cameras.size()},
+      {"frames", world.truth.size()},
+      {"fps", options.fps},
+      {"noise_px", options.noise_px},
+      {"hand_views", views},
+      {"gross_error_views", gross_views},
+      {"gross_fraction", views > 0 ? static_cast<double>(gross_views) / views : 0.0}};
+  if (args.json) {
+    std::printf("%s\n", summary.dump(2).c_str());
+  } else {
+    std::printf("%zu cameras, %zu frames, %ld hand views (%ld with gross errors) -> %s\n",
+                world.rig.cameras.size(), world.truth.size(), views, gross_views,
+                args.out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action) {
+  CLI::App* sub = group.add_subcommand(
+      "hands-multiview", "Two hands seen by a camera ring (TACO) or the box, with truth");
+  auto args = std::make_shared<Args>();
+  simmv::HandsMultiviewOptions& o = args->options;
+  sub->add_option("--out", args->out, "Output session folder")->required();
+  sub->add_option("--rig", args->rig, "ring (12 cameras around a table) or box (4)")
+      ->capture_default_str();
+  sub->add_option("--cameras", o.num_cameras, "Cameras in the ring")
+      ->capture_default_str();
+  sub->add_option("--frames", o.num_frames, "Capture instants")->capture_default_str();
+  sub->add_option("--fps", o.fps, "Frame rate")->capture_default_str();
+  sub->add_option("--seed", o.seed, "Random seed")->capture_default_str();
+  sub->add_option("--noise-px", o.noise_px, "Detector noise per axis, pixels")
+      ->capture_default_str();
+  sub->add_option("--gross", o.gross_fraction, "Fraction of hand views with gross errors")
+      ->capture_default_str();
+  sub->add_option("--missing", o.missing_fraction, "Fraction of keypoints not detected")
+      ->capture_default_str();
+  sub->add_option("--max-offset", o.max_offset_s, "Clock offsets up to +-this, seconds")
+      ->capture_default_str();
+  sub->add_option("--jitter", o.jitter_s, "Timestamp jitter, seconds")
+      ->capture_default_str();
+  sub->add_option("--drop", o.drop_fraction, "Fraction of frames lost")
+      ->capture_default_str();
+  sub->add_option("--wrist-speed", o.wrist_speed, "Mean wrist speed, m/s")
+      ->capture_default_str();
+  sub->add_flag("--json", args->json, "Print a JSON summary on stdout");
+  sub->callback([action, args] { *action = [args] { return Simulate(*args); }; });
+}
+
+}  // namespace hoikit::cli
