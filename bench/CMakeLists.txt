@@ -35,3 +35,8 @@ target_include_directories(hoikit_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_executable(hoikit_track_bench track_bench.cc)
 target_link_libraries(hoikit_track_bench PRIVATE hoikit_tracking ${OpenCV_LIBS})
 target_include_directories(hoikit_track_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# The track stage on a session on disk (issue 4): timing and ground-truth comparison.
+add_executable(hoikit_track_session_bench track_session_bench.cc)
+target_link_libraries(hoikit_track_session_bench PRIVATE hoikit_pipeline)
+target_include_directories(hoikit_track_session_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

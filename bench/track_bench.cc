@@ -6,10 +6,10 @@
 //   (Eq. 5.5, eps = 1e-6), plain squared loss, started from one camera's PnP (as
 //   cv::solvePnP on that camera's markers would give).
 // hoikit (tracking/body_pose.h): robust candidates (every camera's PnP) scored on every
-//   view, then Ceres with autodiff through the camera model, quaternion manifold, Huber
-//   loss and outlier re-selection. Timed twice: the whole estimate, and the refinement
-//   alone from the seed method's start ("refine only"), for a like-for-like solver
-//   comparison.
+//   view, then ceres::TinySolver with autodiff through the camera model over a pose
+//   perturbation, Huber loss and outlier re-selection. Timed twice: the whole estimate
+//   ("full"), and hoikit's solver alone on the seed's problem (every marker, squared
+//   loss, the seed's start) for a like-for-like solver comparison.
 //
 // Data: the synthetic box of tracking/testing.h (4 cameras 1920x1080, 20 steps),
 // corner noise 0.2 px, optionally a fraction of detections corrupted (wrong id or
@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
     starts.push_back(SeedStart(views.back()));
   }
   Method methods[3] = {{"seed 004 (cv::LMSolver, Euler, finite diff.)"},
-                       {"hoikit refine only (Ceres, same start)"},
+                       {"hoikit solver (TinySolver, autodiff, same)"},
                        {"hoikit full (robust init + Ceres)"}};
   for (Method& m : methods) m.seconds = 1e30;
   for (int rep = 0; rep < repetitions; ++rep) {
@@ -193,6 +193,11 @@ int main(int argc, char** argv) {
         } else {
           BodyPoseOptions options;
           options.per_camera_candidates = k == 2;
+          if (k == 1) {  // the seed's problem: every marker, squared loss
+            options.pnp.inlier_threshold_px = 1e9;
+            options.outlier_px = 1e9;
+            options.huber_px = 1e9;
+          }
           const std::vector<Rigid3d> guesses =
               k == 1 ? std::vector<Rigid3d>{starts[step]} : std::vector<Rigid3d>{};
           poses.push_back(EstimateBodyPose(views[step], guesses, options).ref_from_body);

@@ -19,6 +19,7 @@ target_link_libraries(hoikit PRIVATE hoikit_core CLI11::CLI11)
 target_sources(hoikit PRIVATE calibrate.cc locate.cc compare.cc run.cc calib_report.cc
   calib_demo.cc)  # issue 3
 target_link_libraries(hoikit PRIVATE hoikit_pipeline nlohmann_json::nlohmann_json)  # issue 3
+target_sources(hoikit PRIVATE track.cc track_print.cc)  # issue 4
 
 add_test(NAME cli.help COMMAND hoikit --help)
 add_test(NAME cli.unknown_command COMMAND hoikit frobnicate)

@@ -4,6 +4,7 @@
 #include "calib_report.h"
 #include "commands.h"
 #include "common.h"
+#include "track_print.h"
 
 namespace hoikit::cli {
 
@@ -20,9 +21,12 @@ int RunCompare(int argc, char** argv) {
     ApplyCommonFlags(flags);
     const CompareSummary summary = CompareSession(session);
     if (json) {
-      std::printf("%s\n", CompareJson(summary, {}).dump(2).c_str());
+      nlohmann::json out = CompareJson(summary, {});
+      AddTrackComparisonJson(session, &out);  // issue 4
+      std::printf("%s\n", out.dump(2).c_str());
     } else {
       PrintCompare(summary, stdout);
+      PrintTrackComparison(session, stdout);  // issue 4
     }
     return 0;
   });

@@ -7,11 +7,13 @@
 #include "calib_report.h"
 #include "commands.h"
 #include "common.h"
+#include "hoikit/pipeline/track_report.h"
+#include "track_print.h"
 
 namespace hoikit::cli {
 
 int RunRun(int argc, char** argv) {
-  CLI::App app("Run every stage on a session (calibrate, locate)", "hoikit run");
+  CLI::App app("Run every stage on a session (calibrate, locate, track)", "hoikit run");
   CommonFlags flags;
   AddCommonFlags(app, &flags);
   std::string session;
@@ -23,19 +25,25 @@ int RunRun(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const CalibrateSummary calibrate = CalibrateSession(session, {});
     const LocateSummary locate = LocateSession(session, {});
+    const TrackStageSummary track = RunTrackAfterLocate(session, locate);  // issue 4
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (json) {
       nlohmann::json out;
       out["calibrate"] = CalibrateJson(calibrate);
       out["locate"] = LocateJson(locate);
+      if (track.steps_total > 0) out["track"] = TrackSummaryJson(track);  // issue 4
       out["timing_s"] = {
-          {"calibrate", calibrate.seconds}, {"locate", locate.seconds}, {"total", total}};
+          {"calibrate", calibrate.seconds}, {"locate", locate.seconds}, {"track", track.seconds}, {"total", total}};
       std::printf("%s\n", out.dump(2).c_str());
     } else {
       PrintCalibrate(calibrate, stdout);
       std::printf("\n");
       PrintLocate(locate, stdout);
+      if (track.steps_total > 0) {  // issue 4
+        std::printf("\n");
+        PrintTrack(track, stdout);
+      }
       std::printf("\nrun: %.2f s\n", total);
     }
     return calibrate.NumFailed() + locate.NumFailed() > 0 ? 3 : 0;

@@ -1,15 +1,12 @@
 #include "hoikit/tracking/body_pose.h"
 
-#include <ceres/loss_function.h>
-#include <ceres/manifold.h>
-#include <ceres/problem.h>
-#include <ceres/solver.h>
+#include <ceres/tiny_solver.h>
+#include <ceres/tiny_solver_autodiff_function.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "hoikit/calib/pose_block.h"
 #include "hoikit/core/check.h"
 #include "hoikit/tracking/body_pose_cost.h"
 
@@ -38,41 +35,56 @@ Inliers SelectInliers(const std::vector<BodyView>& views, const Rigid3d& ref_fro
   return inlier;
 }
 
-// Ceres refinement of ref_from_body over the inlier markers of every view.
+// Per-marker IRLS weights of a Huber loss of scale `huber_px` on the 8-residual norm
+// at `pose`, then a TinySolver LM step sequence; two reweighting passes.
 Rigid3d Refine(const std::vector<BodyView>& views, const Inliers& inlier,
                const Rigid3d& initial, const BodyPoseOptions& options, int* iterations) {
-  PoseBlock pose(initial);
-  ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
-  ceres::HuberLoss loss(options.huber_px);
-  ceres::EigenQuaternionManifold manifold;
-  for (std::size_t v = 0; v < views.size(); ++v) {
-    for (std::size_t m = 0; m < views[v].markers.size(); ++m) {
-      if (!inlier[v][m]) continue;
-      const MarkerCorrespondence& c = views[v].markers[m];
-      problem.AddResidualBlock(
-          MarkerCornersCost::Create(views[v].intrinsics, views[v].cam_from_ref,
-                                    c.corners_in_world, c.corners_px),
-          &loss, pose.q, pose.t);
+  Rigid3d pose = initial;
+  for (int pass = 0; pass < 2; ++pass) {
+    PoseDeltaResiduals f;
+    f.t0 = pose.translation;
+    for (std::size_t v = 0; v < views.size(); ++v) {
+      PoseDeltaResiduals::View& view = f.views.emplace_back();
+      view.model = views[v].intrinsics.model;
+      for (std::size_t i = 0;
+           i < views[v].intrinsics.params.size() && i < view.params.size(); ++i) {
+        view.params[i] = views[v].intrinsics.params[i];
+      }
+      view.cam_from_ref = views[v].cam_from_ref;
+      const Rigid3d cam_from_body = views[v].cam_from_ref * pose;
+      for (std::size_t m = 0; m < views[v].markers.size(); ++m) {
+        if (!inlier[v][m]) continue;
+        const MarkerCorrespondence& c = views[v].markers[m];
+        PoseDeltaResiduals::Marker& marker = f.markers.emplace_back();
+        marker.view = static_cast<int>(v);
+        double sq = 0.0;
+        for (int k = 0; k < 4; ++k) {
+          marker.rotated[k] = pose.rotation * c.corners_in_world[k];
+          marker.observed_px[k] = c.corners_px[k];
+          const Eigen::Vector3d x = cam_from_body * c.corners_in_world[k];
+          sq += x.z() > 1e-9
+                    ? (views[v].intrinsics.ImgFromCam(x) - c.corners_px[k]).squaredNorm()
+                    : 1e12;
+        }
+        const double norm = std::sqrt(sq);
+        marker.sqrt_weight =
+            norm <= options.huber_px ? 1.0 : std::sqrt(options.huber_px / norm);
+      }
     }
+    if (f.markers.empty()) return initial;
+    ceres::TinySolverAutoDiffFunction<PoseDeltaResiduals, Eigen::Dynamic, 6> function(f);
+    ceres::TinySolver<decltype(function)> solver;
+    solver.options.max_num_iterations = options.max_iterations;
+    solver.options.function_tolerance = 1e-12;
+    solver.options.parameter_tolerance = 1e-12;
+    solver.options.gradient_tolerance = 1e-12;
+    Eigen::Matrix<double, 6, 1> delta = Eigen::Matrix<double, 6, 1>::Zero();
+    solver.Solve(function, &delta);
+    *iterations += solver.summary.iterations;
+    if (!delta.allFinite()) return initial;
+    pose = PoseDeltaResiduals::Apply(pose, delta.data());
   }
-  if (problem.NumResidualBlocks() == 0) return initial;
-  problem.SetManifold(pose.q, &manifold);
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = 1e-10;
-  solver.parameter_tolerance = 1e-10;
-  solver.num_threads = 1;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
-  *iterations += static_cast<int>(summary.iterations.size());
-  const Rigid3d refined = pose.ToRigid3d();
-  const bool finite =
-      refined.translation.allFinite() && refined.rotation.coeffs().allFinite();
-  return finite ? refined : initial;
+  return pose;
 }
 
 std::vector<Rigid3d> Candidates(const std::vector<BodyView>& views,

@@ -9,9 +9,11 @@
 //     any caller-given guesses (the previous step turned by the known rotation).
 //  2. Every candidate is scored on every marker of every camera with an MSAC cost, so
 //     a wrong single-view solution (a flipped marker, a misdetected id) cannot win.
-//  3. The winner is refined with Ceres over all cameras' inlier markers (autodiff
-//     through the camera model, quaternion manifold, Huber loss per marker); markers
-//     are re-classified at the refined pose and the refinement repeated.
+//  3. The winner is refined over all cameras' inlier markers with ceres::TinySolver
+//     (dense Levenberg-Marquardt over a 6-parameter pose perturbation, autodiff
+//     through the camera model, body_pose_cost.h; Huber loss per marker by
+//     reweighting); markers are re-classified at the refined pose and the refinement
+//     repeated.
 // A body seen by one camera still gets a pose, flagged by num_cameras == 1.
 #pragma once
 
@@ -72,7 +74,7 @@ struct BodyPoseResult {
   double mean_px = 0.0;                   // mean corner error over the inliers
   std::vector<std::vector<bool>> inlier;  // [view][marker]
   std::vector<CornerResidual> residuals;  // inlier corners
-  int iterations = 0;                     // Ceres iterations, all rounds
+  int iterations = 0;                     // LM iterations, all rounds
 
   bool single_view() const { return ok && num_cameras == 1; }
 };

@@ -1,13 +1,16 @@
-// Ceres cost of one marker observation for a body whose pose ref_from_body is the
-// unknown (seed 004 Eq. 5.3 with ref = box, Eq. 5.6 with ref = object): the four
-// corners X_k (body frame) are mapped by a fixed camera chain cam_from_ref and
-// projected through hoikit's camera model, residual = predicted - observed (pixels),
-// 8 values. One block per marker lets a robust loss act on whole markers, the unit in
-// which ArUco detections fail (a wrong id or a displaced quad).
+// Residuals of seed 004 Eq. 5.3 / 5.6 for ceres::TinySolver: every inlier marker's four
+// corners, mapped by ref_from_body(delta) and a fixed chain cam_from_ref, projected
+// through hoikit's camera model; residual = sqrt(w) (predicted - observed), pixels.
+//
+// The 6 parameters perturb a start pose (R0, t0): ref_from_body(delta) maps
+// X -> exp([w]x) R0 X + t0 + dt with delta = (w, dt), so the rotation needs no
+// manifold and the Jacobian at delta = 0 is exact (ceres/rotation.h). Autodiff over 6
+// parameters and a dense LM of 6 unknowns make a solve of ~100 residuals cost a few
+// tens of microseconds, where a general ceres::Problem spends that on set-up alone.
+// `w` is a per-marker weight (IRLS for a robust loss).
 #pragma once
 
-#include <ceres/autodiff_cost_function.h>
-#include <ceres/cost_function.h>
+#include <ceres/rotation.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -20,61 +23,70 @@
 
 namespace hoikit {
 
-class MarkerCornersCost {
+class PoseDeltaResiduals {
  public:
+  using Scalar = double;
+  enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = 6 };
   static constexpr int kMaxParams = 12;  // the largest camera model (rational)
 
-  MarkerCornersCost(const Camera& camera, const Rigid3d& cam_from_ref,
-                    const std::array<Eigen::Vector3d, 4>& corners_in_body,
-                    const std::array<Eigen::Vector2d, 4>& corners_px)
-      : model_(camera.model),
-        q_cam_from_ref_(cam_from_ref.rotation),
-        t_cam_from_ref_(cam_from_ref.translation),
-        corners_in_body_(corners_in_body),
-        corners_px_(corners_px) {
-    params_.fill(0.0);
-    for (std::size_t i = 0; i < camera.params.size() && i < params_.size(); ++i) {
-      params_[i] = camera.params[i];
-    }
-  }
+  struct View {
+    CameraModel model = CameraModel::kOpenCV;
+    std::array<double, kMaxParams> params{};
+    Rigid3d cam_from_ref;
+  };
+  struct Marker {
+    int view = 0;
+    double sqrt_weight = 1.0;
+    std::array<Eigen::Vector3d, 4> rotated;  // R0 X_k, reference-frame axes
+    std::array<Eigen::Vector2d, 4> observed_px;
+  };
 
-  // q_ref_from_body: Eigen quaternion (x, y, z, w); t_ref_from_body: metres.
+  std::vector<View> views;
+  std::vector<Marker> markers;
+  Eigen::Vector3d t0 = Eigen::Vector3d::Zero();
+
+  int NumResiduals() const { return 8 * static_cast<int>(markers.size()); }
+
   template <typename T>
-  bool operator()(const T* q_ref_from_body, const T* t_ref_from_body, T* residual) const {
-    const Eigen::Map<const Eigen::Quaternion<T>> q(q_ref_from_body);
-    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(t_ref_from_body);
-    T params[kMaxParams];
-    for (int i = 0; i < kMaxParams; ++i) params[i] = T(params_[i]);
-    const Eigen::Quaternion<T> q_cr = q_cam_from_ref_.cast<T>();
-    const Eigen::Matrix<T, 3, 1> t_cr = t_cam_from_ref_.cast<T>();
-    for (int k = 0; k < 4; ++k) {
-      const Eigen::Matrix<T, 3, 1> x_in_ref = q * corners_in_body_[k].cast<T>() + t;
-      const Eigen::Matrix<T, 3, 1> x_in_cam = q_cr * x_in_ref + t_cr;
-      // Behind the camera the projection is meaningless: refuse the step.
-      if (!(x_in_cam[2] > T(1e-9))) return false;
-      T pixel[2] = {T(0), T(0)};
-      ImgFromCamWithModel(model_, params, x_in_cam.data(), pixel);
-      residual[2 * k] = pixel[0] - T(corners_px_[k].x());
-      residual[2 * k + 1] = pixel[1] - T(corners_px_[k].y());
+  bool operator()(const T* delta, T* residuals) const {
+    for (std::size_t m = 0; m < markers.size(); ++m) {
+      const Marker& marker = markers[m];
+      const View& view = views[marker.view];
+      T params[kMaxParams];
+      for (int i = 0; i < kMaxParams; ++i) params[i] = T(view.params[i]);
+      const Eigen::Quaterniond& q = view.cam_from_ref.rotation;
+      for (int k = 0; k < 4; ++k) {
+        const T x0[3] = {T(marker.rotated[k].x()), T(marker.rotated[k].y()),
+                         T(marker.rotated[k].z())};
+        T x[3];
+        ceres::AngleAxisRotatePoint(delta, x0, x);
+        Eigen::Matrix<T, 3, 1> x_in_ref(x[0] + T(t0.x()) + delta[3],
+                                        x[1] + T(t0.y()) + delta[4],
+                                        x[2] + T(t0.z()) + delta[5]);
+        const Eigen::Matrix<T, 3, 1> x_in_cam =
+            q.cast<T>() * x_in_ref + view.cam_from_ref.translation.cast<T>();
+        // Behind the camera the projection is meaningless: refuse the step.
+        if (!(x_in_cam[2] > T(1e-9))) return false;
+        T pixel[2] = {T(0), T(0)};
+        ImgFromCamWithModel(view.model, params, x_in_cam.data(), pixel);
+        T* r = residuals + 8 * m + 2 * k;
+        r[0] = T(marker.sqrt_weight) * (pixel[0] - T(marker.observed_px[k].x()));
+        r[1] = T(marker.sqrt_weight) * (pixel[1] - T(marker.observed_px[k].y()));
+      }
     }
     return true;
   }
 
-  static ceres::CostFunction* Create(
-      const Camera& camera, const Rigid3d& cam_from_ref,
-      const std::array<Eigen::Vector3d, 4>& corners_in_body,
-      const std::array<Eigen::Vector2d, 4>& corners_px) {
-    return new ceres::AutoDiffCostFunction<MarkerCornersCost, 8, 4, 3>(
-        new MarkerCornersCost(camera, cam_from_ref, corners_in_body, corners_px));
+  // The pose for `delta` from the start (R0, t0).
+  static Rigid3d Apply(const Rigid3d& start, const double* delta) {
+    const Eigen::Vector3d w(delta[0], delta[1], delta[2]);
+    const double angle = w.norm();
+    const Eigen::Quaterniond dq =
+        angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle))
+                  : Eigen::Quaterniond::Identity();
+    return Rigid3d(dq * start.rotation,
+                   start.translation + Eigen::Vector3d(delta[3], delta[4], delta[5]));
   }
-
- private:
-  CameraModel model_;
-  std::array<double, kMaxParams> params_;
-  Eigen::Quaterniond q_cam_from_ref_;
-  Eigen::Vector3d t_cam_from_ref_;
-  std::array<Eigen::Vector3d, 4> corners_in_body_;
-  std::array<Eigen::Vector2d, 4> corners_px_;
 };
 
 }  // namespace hoikit

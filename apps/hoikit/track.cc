@@ -1,0 +1,50 @@
+// hoikit track SESSION: object and fingertip poses per step from the capture images
+// (issue 4, seed 004 §5.2.2-5.2.3); writes results/object_poses.yaml,
+// fingertip_poses.yaml, contacts.csv, meshes/, scene.mlp and track_summary.json.
+#include <cstdio>
+
+#include "commands.h"
+#include "common.h"
+#include "hoikit/pipeline/track_report.h"
+#include "track_print.h"
+
+namespace hoikit::cli {
+
+int RunTrack(int argc, char** argv) {
+  CLI::App app("Track the object and the fingertips in every capture step",
+               "hoikit track");
+  CommonFlags flags;
+  AddCommonFlags(app, &flags);
+  std::string session, rig;
+  bool json = false;
+  TrackStageOptions options;
+  app.add_option("session", session, "Session folder (after hoikit locate)")->required();
+  app.add_option("--rig", rig,
+                 "Rig file to track with instead of SESSION/results/rig.yaml (e.g. "
+                 "SESSION/ground_truth/rig.yaml)");
+  app.add_flag("--rigid-grasp", options.rigid_grasp_poses,
+               "Write one object_from_finger for all steps for the rigid fingers (all "
+               "but the spring thumb), solved jointly over the steps");
+  app.add_option("--pad", options.contact.pad_m,
+                 "Silicone pad thickness over each fingertip sensor, metres")
+      ->capture_default_str();
+  app.add_flag("--json", json, "Print a JSON summary on stdout");
+  return RunGuarded(app, argc, argv, [&] {
+    ApplyCommonFlags(flags);
+    options.rig = rig;
+    const TrackStageSummary summary = TrackSession(session, options);
+    if (json) {
+      std::printf("%s\n", TrackSummaryJson(summary).dump(2).c_str());
+    } else {
+      PrintTrack(summary, stdout);
+    }
+    if (summary.result.ObjectStepsTracked() < summary.steps_total) {
+      std::fprintf(stderr, "hoikit track: the object has no pose at %d of %d steps\n",
+                   summary.steps_total - summary.result.ObjectStepsTracked(),
+                   summary.steps_total);
+    }
+    return 0;
+  });
+}
+
+}  // namespace hoikit::cli
