@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
   }
   Method methods[3] = {{"seed 004 (cv::LMSolver, Euler, finite diff.)"},
                        {"hoikit solver (TinySolver, autodiff, same)"},
-                       {"hoikit full (robust init + Ceres)"}};
+                       {"hoikit full (robust init + TinySolver)"}};
   for (Method& m : methods) m.seconds = 1e30;
   for (int rep = 0; rep < repetitions; ++rep) {
     for (int k = 0; k < 3; ++k) {

@@ -36,13 +36,15 @@ Inliers SelectInliers(const std::vector<BodyView>& views, const Rigid3d& ref_fro
 }
 
 // Per-marker IRLS weights of a Huber loss of scale `huber_px` on the 8-residual norm
-// at `pose`, then a TinySolver LM step sequence; two reweighting passes.
+// at `pose`, then a TinySolver LM solve; a second, reweighted pass when any marker was
+// down-weighted.
 Rigid3d Refine(const std::vector<BodyView>& views, const Inliers& inlier,
                const Rigid3d& initial, const BodyPoseOptions& options, int* iterations) {
   Rigid3d pose = initial;
   for (int pass = 0; pass < 2; ++pass) {
     PoseDeltaResiduals f;
     f.t0 = pose.translation;
+    bool all_unit = true;  // no marker down-weighted: a second pass would not differ
     for (std::size_t v = 0; v < views.size(); ++v) {
       PoseDeltaResiduals::View& view = f.views.emplace_back();
       view.model = views[v].intrinsics.model;
@@ -69,6 +71,7 @@ Rigid3d Refine(const std::vector<BodyView>& views, const Inliers& inlier,
         const double norm = std::sqrt(sq);
         marker.sqrt_weight =
             norm <= options.huber_px ? 1.0 : std::sqrt(options.huber_px / norm);
+        all_unit = all_unit && marker.sqrt_weight == 1.0;
       }
     }
     if (f.markers.empty()) return initial;
@@ -83,6 +86,7 @@ Rigid3d Refine(const std::vector<BodyView>& views, const Inliers& inlier,
     *iterations += solver.summary.iterations;
     if (!delta.allFinite()) return initial;
     pose = PoseDeltaResiduals::Apply(pose, delta.data());
+    if (all_unit) break;
   }
   return pose;
 }
