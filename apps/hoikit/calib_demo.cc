@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "calib_report.h"
+#include "track_print.h"
 
 namespace hoikit::cli {
 namespace {
@@ -85,17 +86,26 @@ int RunDemoStages(const std::function<int()>& simulate, const std::string& sessi
   timing["calibrate"] = calibrate.seconds;
   const LocateSummary locate = LocateSession(session, {});
   timing["locate"] = locate.seconds;
+  const TrackStageSummary track = RunTrackAfterLocate(session, locate);  // issue 4
+  timing["track"] = track.seconds;
   start = std::chrono::steady_clock::now();
   const CompareSummary compare = CompareSession(session);
   timing["compare"] = SecondsSince(start);
   if (json) {
-    std::printf("%s\n", CompareJson(compare, timing).dump(2).c_str());
+    nlohmann::json out = CompareJson(compare, timing);
+    AddTrackComparisonJson(session, &out);  // issue 4
+    std::printf("%s\n", out.dump(2).c_str());
   } else {
     std::printf("\n");
     PrintCalibrate(calibrate, stdout);
     std::printf("\n");
     PrintLocate(locate, stdout);
     PrintDemoTable(calibrate, locate, compare);
+    if (track.steps_total > 0) {  // issue 4
+      std::printf("\n");
+      PrintTrack(track, stdout);
+      PrintTrackComparison(session, stdout);
+    }
   }
   return calibrate.NumFailed() + locate.NumFailed() > 0 ? 3 : 0;
 }
