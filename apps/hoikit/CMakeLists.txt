@@ -2,30 +2,43 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 
 add_executable(hoikit
   main.cc common.cc version.cc simulate.cc simulate_box.cc)
+target_sources(hoikit PRIVATE demo.cc)  # issue 2
+target_link_libraries(hoikit PRIVATE hoikit_sim)  # issue 2: simulate box, demo
 target_sources(hoikit PRIVATE sync.cc session_sync.cc hands.cc hands_import.cc
   hands_triangulate.cc simulate_hands_multiview.cc)  # issue 7
 target_link_libraries(hoikit PRIVATE hoikit_simmv hoikit_handio)
-target_sources(hoikit PRIVATE demo.cc)  # issue 2
-target_link_libraries(hoikit PRIVATE hoikit_sim)  # issue 2: simulate box, demo
-target_sources(hoikit PRIVATE eval.cc eval_hand.cc eval_object.cc eval_fields.cc)  # issue 6
-target_link_libraries(hoikit PRIVATE hoikit_evalio hoikit_metrics nlohmann_json::nlohmann_json)
+target_sources(hoikit PRIVATE hands_detect.cc)  # issue 8
+target_link_libraries(hoikit PRIVATE hoikit_detect hoikit_io opencv_videoio opencv_imgcodecs)
 target_sources(hoikit PRIVATE simulate_hands_mono.cc hands_mono_files.cc range.cc
   range_stream.cc range_calibrate.cc range_eval.cc)  # issue 5
 target_link_libraries(hoikit PRIVATE hoikit_sim hoikit_io)  # issue 5
-target_sources(hoikit PRIVATE hands_detect.cc)  # issue 8
-target_link_libraries(hoikit PRIVATE hoikit_detect hoikit_io opencv_videoio opencv_imgcodecs)
+target_sources(hoikit PRIVATE eval.cc eval_hand.cc eval_object.cc eval_fields.cc)  # issue 6
+target_sources(hoikit PRIVATE track.cc track_print.cc)  # issue 4
+target_link_libraries(hoikit PRIVATE hoikit_pipeline)  # issue 4
+target_link_libraries(hoikit PRIVATE hoikit_evalio hoikit_metrics nlohmann_json::nlohmann_json)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_core CLI11::CLI11)
 target_sources(hoikit PRIVATE calibrate.cc locate.cc compare.cc run.cc calib_report.cc
   calib_demo.cc)  # issue 3
 target_link_libraries(hoikit PRIVATE hoikit_pipeline nlohmann_json::nlohmann_json)  # issue 3
-target_sources(hoikit PRIVATE track.cc track_print.cc)  # issue 4
 
 add_test(NAME cli.help COMMAND hoikit --help)
 add_test(NAME cli.unknown_command COMMAND hoikit frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.version COMMAND hoikit version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "hoikit [0-9]+\\.[0-9]+")
+
+# hoikit hands detect (issue 8): the real photographs of tests/data/hands; skipped when
+# the hand models have not been made (make models).
+add_test(NAME cli.hands_detect.photo
+  COMMAND hoikit hands detect --image ${PROJECT_SOURCE_DIR}/tests/data/hands/left_palm_a.jpg
+          --out ${CMAKE_CURRENT_BINARY_DIR}/hands_detect_photo.jsonl --json)
+set_tests_properties(cli.hands_detect.photo PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"frames_with_hands\":1,\"hands\":1,"
+  SKIP_REGULAR_EXPRESSION "hand model not found")
+add_test(NAME cli.hands_detect.bad_video COMMAND hoikit hands detect --video /nonexistent/clip.mp4)
+set_tests_properties(cli.hands_detect.bad_video PROPERTIES
+  PASS_REGULAR_EXPRESSION "/nonexistent/clip.mp4: cannot open the video")
 add_test(NAME cli.eval_help COMMAND hoikit eval --help)  # issue 6
 
 # issue 2: exit codes of `hoikit simulate box` and same-seed determinism.
