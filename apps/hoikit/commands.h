@@ -42,13 +42,15 @@ using AddSubcommandFn = void (*)(CLI::App& group, SubcommandAction* action);
 void AddSimulateBox(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action);
-inline constexpr AddSubcommandFn kSimulateWorlds[] = {AddSimulateBox, AddSimulateHandsMono,
-                                                      AddSimulateHandsMultiview};
+inline constexpr AddSubcommandFn kSimulateWorlds[] = {
+    AddSimulateBox, AddSimulateHandsMono, AddSimulateHandsMultiview};
 
 // hoikit hands <step>: one file per step (hands_<step>.cc).
 void AddHandsImport(CLI::App& group, SubcommandAction* action);
 void AddHandsTriangulate(CLI::App& group, SubcommandAction* action);
-inline constexpr AddSubcommandFn kHandsCommands[] = {AddHandsImport, AddHandsTriangulate};
+void AddHandsDetect(CLI::App& group, SubcommandAction* action);
+inline constexpr AddSubcommandFn kHandsCommands[] = {AddHandsDetect, AddHandsImport,
+                                                     AddHandsTriangulate};
 
 // hoikit eval <what>: one file per target (eval_<what>.cc), issue 6.
 void AddEvalHand(CLI::App& group, SubcommandAction* action);

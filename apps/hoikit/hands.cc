@@ -6,7 +6,7 @@
 namespace hoikit::cli {
 
 int RunHands(int argc, char** argv) {
-  CLI::App app("Hand keypoints: import, triangulate", "hoikit hands");
+  CLI::App app("Hand keypoints: detect, import, triangulate", "hoikit hands");
   app.require_subcommand(1);
   CommonFlags flags;
   AddCommonFlags(app, &flags);
