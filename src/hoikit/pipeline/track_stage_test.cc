@@ -3,6 +3,7 @@
 #include "hoikit/pipeline/track_stage.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <numbers>
@@ -22,7 +23,9 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 class TrackStageTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    source_ = new fs::path(fs::temp_directory_path() / "hoikit_track_stage_session");
+    // CTest runs each test in its own process, in parallel: one folder per process.
+    source_ = new fs::path(fs::temp_directory_path() /
+                           ("hoikit_track_stage_session_" + std::to_string(::getpid())));
     fs::remove_all(*source_);
     sim::BoxSessionOptions options;
     options.world.steps = 3;
@@ -39,7 +42,8 @@ class TrackStageTest : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
            ("hoikit_track_stage_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::copy(*source_, dir_, fs::copy_options::recursive);
   }
