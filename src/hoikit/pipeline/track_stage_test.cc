@@ -102,9 +102,11 @@ TEST_F(TrackStageTest, AMissingImageIsTrackedFromTheOtherCameras) {
 TEST_F(TrackStageTest, RefusesAFingertipMapWithDuplicateIds) {
   const SessionLayout layout(dir_);
   std::ifstream in(layout.FingertipMarkers());
+  ASSERT_TRUE(in.good()) << layout.FingertipMarkers();
   std::string header, first, rest, line;
-  std::getline(in, header);
-  while (header.empty() || header[0] == '#') std::getline(in, header);
+  while (std::getline(in, header) && (header.empty() || header[0] == '#')) {
+  }
+  ASSERT_FALSE(header.empty()) << "no header in " << layout.FingertipMarkers();
   std::getline(in, first);
   while (std::getline(in, line)) rest += line + "\n";
   in.close();
