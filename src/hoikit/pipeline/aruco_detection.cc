@@ -1,39 +1,12 @@
 #include "hoikit/pipeline/aruco_detection.h"
 
-#include <map>
 #include <opencv2/aruco.hpp>
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
+#include "hoikit/markers/aruco_dictionary.h"
 
 namespace hoikit {
-namespace {
-
-const std::map<std::string, int>& Dictionaries() {
-  static const std::map<std::string, int> kNames = {
-      {"DICT_4X4_50", cv::aruco::DICT_4X4_50},
-      {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
-      {"DICT_4X4_250", cv::aruco::DICT_4X4_250},
-      {"DICT_4X4_1000", cv::aruco::DICT_4X4_1000},
-      {"DICT_5X5_50", cv::aruco::DICT_5X5_50},
-      {"DICT_5X5_100", cv::aruco::DICT_5X5_100},
-      {"DICT_5X5_250", cv::aruco::DICT_5X5_250},
-      {"DICT_5X5_1000", cv::aruco::DICT_5X5_1000},
-      {"DICT_6X6_50", cv::aruco::DICT_6X6_50},
-      {"DICT_6X6_100", cv::aruco::DICT_6X6_100},
-      {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
-      {"DICT_6X6_1000", cv::aruco::DICT_6X6_1000},
-      {"DICT_7X7_50", cv::aruco::DICT_7X7_50},
-      {"DICT_7X7_100", cv::aruco::DICT_7X7_100},
-      {"DICT_7X7_250", cv::aruco::DICT_7X7_250},
-      {"DICT_7X7_1000", cv::aruco::DICT_7X7_1000},
-      {"DICT_ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL},
-  };
-  return kNames;
-}
-
-}  // namespace
-
 void ArucoDetectionOptions::Check() const {
   HOIKIT_CHECK_OPTION(ArucoDetectionOptions, refine_half_window, refine_half_window >= 1);
   HOIKIT_CHECK_OPTION(ArucoDetectionOptions, refine_max_iterations,
@@ -41,15 +14,6 @@ void ArucoDetectionOptions::Check() const {
   HOIKIT_CHECK_OPTION(ArucoDetectionOptions, refine_min_accuracy_px,
                       refine_min_accuracy_px > 0.0);
   ArucoDictionaryId(dictionary);
-}
-
-int ArucoDictionaryId(const std::string& name) {
-  const auto it = Dictionaries().find(name);
-  if (it == Dictionaries().end()) {
-    ThrowBadInput("unknown ArUco dictionary '" + name + "'", {"", 0, "aruco_dictionary"},
-                  "use an OpenCV predefined name such as DICT_4X4_250");
-  }
-  return it->second;
 }
 
 std::vector<MarkerDetection> DetectArucoMarkers(const cv::Mat& gray,

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hoikit/calib/marker_detection.h"
+#include "hoikit/markers/aruco_dictionary.h"
 
 namespace hoikit {
 
@@ -18,10 +19,6 @@ struct ArucoDetectionOptions {
 
   void Check() const;
 };
-
-// The OpenCV enumerator of a predefined dictionary name ("DICT_4X4_250"). Throws
-// Error(kBadInput) naming the accepted names for anything else.
-int ArucoDictionaryId(const std::string& name);
 
 // Detected markers (ids in the dictionary, corners in ArUco order, OpenCV pixels).
 // `gray` is 8-bit, one channel.

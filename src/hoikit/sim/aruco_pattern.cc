@@ -1,45 +1,20 @@
 #include "hoikit/sim/aruco_pattern.h"
 
-#include <map>
 #include <opencv2/aruco.hpp>
 
 #include "hoikit/core/error.h"
+#include "hoikit/markers/aruco_dictionary.h"
 
 namespace hoikit::sim {
-namespace {
-
-int DictionaryEnum(const std::string& name) {
-  static const std::map<std::string, int> kNames = {
-      {"DICT_4X4_50", cv::aruco::DICT_4X4_50},
-      {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
-      {"DICT_4X4_250", cv::aruco::DICT_4X4_250},
-      {"DICT_4X4_1000", cv::aruco::DICT_4X4_1000},
-      {"DICT_5X5_50", cv::aruco::DICT_5X5_50},
-      {"DICT_5X5_100", cv::aruco::DICT_5X5_100},
-      {"DICT_5X5_250", cv::aruco::DICT_5X5_250},
-      {"DICT_5X5_1000", cv::aruco::DICT_5X5_1000},
-      {"DICT_6X6_50", cv::aruco::DICT_6X6_50},
-      {"DICT_6X6_100", cv::aruco::DICT_6X6_100},
-      {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
-      {"DICT_6X6_1000", cv::aruco::DICT_6X6_1000},
-  };
-  const auto it = kNames.find(name);
-  if (it == kNames.end()) {
-    ThrowUsage("unknown ArUco dictionary '" + name + "'",
-               "use one of DICT_{4X4,5X5,6X6}_{50,100,250,1000}");
-  }
-  return it->second;
-}
-
-}  // namespace
 
 int DictionarySize(const std::string& dictionary) {
-  return cv::aruco::getPredefinedDictionary(DictionaryEnum(dictionary))->bytesList.rows;
+  return cv::aruco::getPredefinedDictionary(ArucoDictionaryId(dictionary))
+      ->bytesList.rows;
 }
 
 std::vector<std::uint8_t> ArucoCells(const std::string& dictionary, int id, int* cells) {
   const cv::Ptr<cv::aruco::Dictionary> dict =
-      cv::aruco::getPredefinedDictionary(DictionaryEnum(dictionary));
+      cv::aruco::getPredefinedDictionary(ArucoDictionaryId(dictionary));
   if (id < 0 || id >= dict->bytesList.rows) {
     ThrowUsage("marker id " + std::to_string(id) + " is outside " + dictionary);
   }

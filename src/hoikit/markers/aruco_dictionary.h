@@ -1,0 +1,13 @@
+// ArUco dictionaries by OpenCV's predefined names (as written in session.yaml), shared
+// by the detector (pipeline/) and the renderer (sim/).
+#pragma once
+
+#include <string>
+
+namespace hoikit {
+
+// OpenCV's cv::aruco::PREDEFINED_DICTIONARY_NAME for `name` ("DICT_4X4_250", ...).
+// Throws Error(kBadInput) naming the field aruco_dictionary when unknown.
+int ArucoDictionaryId(const std::string& name);
+
+}  // namespace hoikit
