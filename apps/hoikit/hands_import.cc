@@ -11,6 +11,7 @@
 #include "hoikit/core/error.h"
 #include "hoikit/core/logging.h"
 #include "hoikit/handio/keypoint_import.h"
+#include "hoikit/io/keypoints_jsonl.h"
 #include "hoikit/handio/sync_files.h"
 #include "hoikit/io/rig_yaml.h"
 
@@ -78,14 +79,14 @@ int Import(const ImportArgs& args) {
                   {args.timestamps},
                   "the timestamps file must list every frame of the keypoints");
   }
-  for (const handio::LineIssue& issue : result.skipped) {
+  for (const LineIssue& issue : result.skipped) {
     if (issue.line > 0) {
       spdlog::warn("{}:{}: skipped: {}", args.input, issue.line, issue.message);
     } else {
       spdlog::warn("skipped: {}", issue.message);
     }
   }
-  handio::WriteKeypointsJsonl(args.out, result.frames, has_time);
+  WriteKeypointsJsonl(args.out, result.frames, has_time);
   if (args.json) {
     const nlohmann::json summary = {{"format", args.format},
                                     {"camera", args.camera},

@@ -16,7 +16,7 @@
 #include "hoikit/core/parallel.h"
 #include "hoikit/handio/hand_batch.h"
 #include "hoikit/handio/hands3d_jsonl.h"
-#include "hoikit/handio/keypoints_jsonl.h"
+#include "hoikit/io/keypoints_jsonl.h"
 #include "hoikit/io/rig_yaml.h"
 #include "hoikit/multiview/evaluation.h"
 #include "hoikit/simmv/session_files.h"
@@ -55,8 +55,8 @@ Streams ReadStreams(const fs::path& dir, const ViewSet& views) {
       ThrowBadInput("keypoints for camera '" + name + "', which the rig lacks",
                     {entry.path().string()}, "rename the file or fix the rig");
     }
-    handio::KeypointStream stream = handio::ReadKeypointsJsonl(entry.path());
-    for (const handio::LineIssue& issue : stream.skipped) {
+    KeypointFile stream = ReadKeypointsJsonl(entry.path());
+    for (const LineIssue& issue : stream.skipped) {
       spdlog::warn("{}:{}: malformed line skipped: {}", entry.path().string(), issue.line,
                    issue.message);
     }

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "hoikit/handio/keypoints_jsonl.h"
+#include "hoikit/io/line_issue.h"
 
 namespace hoikit::handio {
 

@@ -1,8 +1,10 @@
 #include "hoikit/io/keypoints_jsonl.h"
 
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 
 namespace hoikit {
@@ -26,11 +28,11 @@ double Number(const json& v, const std::string& source, int line,
 
 }  // namespace
 
-std::string KeypointFrameToJson(const KeypointFrame& frame) {
+std::string KeypointFrameToJson(const KeypointFrame& frame, bool write_time) {
   json j;
   j["frame"] = frame.frame;
   if (!frame.camera.empty()) j["camera"] = frame.camera;
-  j["t"] = frame.t;
+  if (write_time) j["t"] = frame.t;
   j["hands"] = json::array();
   for (const HandDetection& h : frame.hands) {
     json hj;
@@ -51,7 +53,7 @@ std::string KeypointFrameToJson(const KeypointFrame& frame) {
 }
 
 KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source,
-                                int line_number) {
+                                int line_number, bool* has_time) {
   const json j = json::parse(line, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) {
     Bad("not a JSON object", source, line_number, "");
@@ -65,7 +67,9 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
     if (!j["camera"].is_string()) Bad("not a string", source, line_number, "camera");
     frame.camera = j["camera"].get<std::string>();
   }
-  if (j.contains("t")) frame.t = Number(j["t"], source, line_number, "t");
+  const bool timed = j.contains("t") && !j["t"].is_null();
+  if (timed) frame.t = Number(j["t"], source, line_number, "t");
+  if (has_time) *has_time = timed;
   if (!j.contains("hands") || !j["hands"].is_array()) {
     Bad("missing or not an array", source, line_number, "hands");
   }
@@ -93,6 +97,7 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
     for (int i = 0; i < kNumHandKeypoints; ++i) {
       const json& k = hj["keypoints"][i];
       const std::string field = at + ".keypoints[" + std::to_string(i) + "]";
+      if (k.is_null()) continue;  // not detected: score 0
       if (!k.is_array() || k.size() < 2 || k.size() > 3) {
         Bad("must be [x, y] or [x, y, score]", source, line_number, field);
       }
@@ -106,7 +111,7 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
         Bad("score outside [0, 1]", source, line_number, field);
       }
     }
-    if (hj.contains("world")) {
+    if (hj.contains("world") && !hj["world"].is_null()) {
       if (!hj["world"].is_array() || hj["world"].size() != kNumHandKeypoints) {
         Bad("must be an array of 21 [x, y, z]", source, line_number, at + ".world");
       }
@@ -125,14 +130,45 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
   return frame;
 }
 
-std::optional<KeypointFrame> KeypointLineReader::Next() {
+std::optional<KeypointFrame> KeypointLineReader::Next(bool* has_time) {
   std::string line;
   while (std::getline(in_, line)) {
     ++line_;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    return ParseKeypointLine(line, source_, line_);
+    return ParseKeypointLine(line, source_, line_, has_time);
   }
   return std::nullopt;
+}
+
+KeypointFile ReadKeypointsJsonl(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) ThrowIo("cannot read keypoints", {path.string()});
+  KeypointFile file;
+  KeypointLineReader reader(in, path.string());
+  while (true) {
+    bool timed = false;
+    try {
+      std::optional<KeypointFrame> frame = reader.Next(&timed);
+      if (!frame) break;
+      file.frames.push_back(std::move(*frame));
+      file.has_time.push_back(timed);
+    } catch (const Error& e) {
+      const std::string& field = e.where().field;
+      file.skipped.push_back(
+          {e.where().line, field.empty() ? e.message() : field + ": " + e.message()});
+    }
+  }
+  return file;
+}
+
+void WriteKeypointsJsonl(const std::filesystem::path& path,
+                         const std::vector<KeypointFrame>& frames, bool write_time) {
+  std::string text;
+  for (const KeypointFrame& frame : frames) {
+    text += KeypointFrameToJson(frame, write_time);
+    text += '\n';
+  }
+  WriteFileAtomic(path, text);
 }
 
 }  // namespace hoikit

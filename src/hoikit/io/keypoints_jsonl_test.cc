@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/ranging_calibration_json.h"
@@ -73,6 +76,42 @@ TEST(KeypointsJsonl, RejectsBadLinesWithTheirLineNumber) {
     ASSERT_TRUE(reader.Next().has_value());
     EXPECT_FALSE(reader.Next().has_value());
   }
+}
+
+TEST(KeypointsJsonl, FileReaderSkipsMalformedLinesAndKeepsTheRest) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() /
+      ("hoikit_keypoints_file_" + std::to_string(::getpid()) + ".jsonl");
+  const std::string good = KeypointFrameToJson(Sample());
+  {
+    std::ofstream out(path);
+    out << good << "\n\n"
+        << Replace(good, "\"side\":\"left\"", "\"side\":\"up\"") << "\nnot json\n"
+        << Replace(good, "\"frame\":12", "\"frame\":13") << "\n";
+  }
+  const KeypointFile file = ReadKeypointsJsonl(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(file.frames.size(), 2u);
+  EXPECT_EQ(file.frames[1].frame, 13);
+  ASSERT_EQ(file.skipped.size(), 2u);
+  EXPECT_EQ(file.skipped[0].line, 3);
+  EXPECT_NE(file.skipped[0].message.find("side"), std::string::npos);
+  EXPECT_EQ(file.skipped[1].line, 4);
+  EXPECT_THROW(ReadKeypointsJsonl(path), Error);  // gone: named I/O error
+}
+
+TEST(KeypointsJsonl, TimeIsOptionalAndNullKeypointsAreNotDetected) {
+  KeypointFrame f = Sample();
+  bool timed = true;
+  ParseKeypointLine(KeypointFrameToJson(f, /*write_time=*/false), "x", 1, &timed);
+  EXPECT_FALSE(timed);
+  const KeypointFrame g = ParseKeypointLine(KeypointFrameToJson(f), "x", 1, &timed);
+  EXPECT_TRUE(timed);
+  EXPECT_DOUBLE_EQ(g.t, 0.4);
+  const std::string with_null = Replace(KeypointFrameToJson(f), "[100.25,200.5,0.9]", "null");
+  const KeypointFrame h = ParseKeypointLine(with_null, "x", 1);
+  EXPECT_EQ(h.hands[0].keypoints[0].score, 0.0);
+  EXPECT_DOUBLE_EQ(h.hands[0].keypoints[1].score, 0.9);
 }
 
 TEST(RangingCalibrationJson, RoundTrips) {

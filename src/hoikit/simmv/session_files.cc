@@ -6,7 +6,7 @@
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
-#include "hoikit/handio/keypoints_jsonl.h"
+#include "hoikit/io/keypoints_jsonl.h"
 #include "hoikit/handio/sync_files.h"
 #include "hoikit/io/csv.h"
 #include "hoikit/io/rig_yaml.h"
@@ -31,7 +31,7 @@ void WriteHandsMultiviewSession(const fs::path& dir, const HandsMultiviewWorld& 
     const CameraCapture& capture = world.cameras[c];
     const std::string& name = world.rig.cameras[c].name;
     handio::WriteTimestampsCsv(dir / "timestamps" / (name + ".csv"), capture.times);
-    handio::WriteKeypointsJsonl(dir / "keypoints" / (name + ".jsonl"), capture.keypoints);
+    WriteKeypointsJsonl(dir / "keypoints" / (name + ".jsonl"), capture.keypoints);
     CsvWriter labels({"frame", "left", "right"});
     for (std::size_t i = 0; i < capture.labels.size(); ++i) {
       labels.AddRow({std::to_string(capture.times.frames[i]), capture.labels[i][0],

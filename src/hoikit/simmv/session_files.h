@@ -3,7 +3,7 @@
 //   rig.yaml                       the cameras (io/rig_yaml.h), frame "table"
 //   timestamps/<camera>.csv        frame,timestamp (the camera's clock)
 //   sync/events.csv                camera,t: a flash seen by every camera
-//   keypoints/<camera>.jsonl       2D keypoints (handio/keypoints_jsonl.h)
+//   keypoints/<camera>.jsonl       2D keypoints (io/keypoints_jsonl.h)
 //   ground_truth/keypoints3d.jsonl {"true_frame", "t", "hands": [{"side", "keypoints":
 //                                  [[x, y, z] x 21]}]} rig frame, metres
 //   ground_truth/cameras.csv       camera,offset_s,first_true_frame
