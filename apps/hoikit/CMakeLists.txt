@@ -15,11 +15,11 @@ target_link_libraries(hoikit PRIVATE hoikit_sim hoikit_io)  # issue 5
 target_sources(hoikit PRIVATE eval.cc eval_hand.cc eval_object.cc eval_fields.cc)  # issue 6
 target_sources(hoikit PRIVATE track.cc track_print.cc)  # issue 4
 target_link_libraries(hoikit PRIVATE hoikit_pipeline)  # issue 4
-target_link_libraries(hoikit PRIVATE hoikit_evalio hoikit_metrics nlohmann_json::nlohmann_json)
+target_link_libraries(hoikit PRIVATE hoikit_io hoikit_metrics nlohmann_json::nlohmann_json)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_core CLI11::CLI11)
 target_sources(hoikit PRIVATE calibrate.cc locate.cc compare.cc run.cc calib_report.cc
-  calib_demo.cc)  # issue 3
+  calib_demo.cc simulate_board_rig.cc)  # issue 3
 target_link_libraries(hoikit PRIVATE hoikit_pipeline nlohmann_json::nlohmann_json)  # issue 3
 
 add_test(NAME cli.help COMMAND hoikit --help)
@@ -45,3 +45,9 @@ add_test(NAME cli.eval_help COMMAND hoikit eval --help)  # issue 6
 add_test(NAME cli.simulate_box
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_simulate_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_simulate_test)
+
+# issue 3: hoikit simulate board-rig, calibrate --images on it, compare --rig --truth,
+# and the bad-input exit codes (corrupt image, camera with too few views, wrong board).
+add_test(NAME cli.board_rig
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_board_rig_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_board_rig_test)

@@ -7,7 +7,7 @@
 #include "common.h"
 #include "eval_format.h"
 #include "hoikit/core/error.h"
-#include "hoikit/evalio/fields_file.h"
+#include "hoikit/io/fields_file.h"
 #include "hoikit/metrics/accel_error.h"
 #include "hoikit/metrics/interaction.h"
 
@@ -28,8 +28,8 @@ struct FieldResult {
 };
 
 int Run(const FieldsArgs& a) {
-  const std::vector<evalio::FieldFrame> gt = evalio::ReadFieldsJson(a.gt);
-  const std::vector<evalio::FieldFrame> pred = evalio::ReadFieldsJson(a.pred);
+  const std::vector<FieldFrame> gt = ReadFieldsJson(a.gt);
+  const std::vector<FieldFrame> pred = ReadFieldsJson(a.pred);
   if (gt.size() != pred.size()) {
     ThrowBadInput("the prediction has " + std::to_string(pred.size()) +
                       " frames but the ground truth has " + std::to_string(gt.size()),

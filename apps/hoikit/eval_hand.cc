@@ -10,7 +10,7 @@
 #include "eval_format.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/logging.h"
-#include "hoikit/evalio/hand_files.h"
+#include "hoikit/io/eval_hand_files.h"
 #include "hoikit/metrics/hand_eval.h"
 
 namespace hoikit::cli {
@@ -29,23 +29,23 @@ struct HandArgs {
 
 std::vector<HandFrame> ReadGroundTruth(const HandArgs& a) {
   if (!a.gt.empty()) {
-    return a.format == "hoikit" ? evalio::ReadHoikitHandJson(a.gt)
-                                : evalio::ReadPredJson(a.gt);
+    return a.format == "hoikit" ? ReadHoikitHandJson(a.gt)
+                                : ReadPredJson(a.gt);
   }
   if (a.gt_xyz.empty()) ThrowUsage("give --gt, or --gt-xyz (and --gt-verts)");
-  const std::vector<Eigen::Matrix3Xd> xyz = evalio::ReadPointListsJson(a.gt_xyz);
+  const std::vector<Eigen::Matrix3Xd> xyz = ReadPointListsJson(a.gt_xyz);
   const std::vector<Eigen::Matrix3Xd> verts =
       a.gt_verts.empty() ? std::vector<Eigen::Matrix3Xd>{}
-                         : evalio::ReadPointListsJson(a.gt_verts);
-  return evalio::JoinFrames(xyz, verts, a.gt_xyz + " and " + a.gt_verts);
+                         : ReadPointListsJson(a.gt_verts);
+  return JoinFrames(xyz, verts, a.gt_xyz + " and " + a.gt_verts);
 }
 
 // DexYCB: the ground truth's image ids must all be predicted, and nothing else.
 void ReadDexYcb(const HandArgs& a, std::vector<HandFrame>* gt,
                 std::vector<HandFrame>* pred) {
   if (a.gt.empty()) ThrowUsage("--format dexycb needs --gt (the same text format, mm)");
-  const evalio::DexYcbResults g = evalio::ReadDexYcbText(a.gt);
-  const evalio::DexYcbResults p = evalio::ReadDexYcbText(a.pred);
+  const DexYcbResults g = ReadDexYcbText(a.gt);
+  const DexYcbResults p = ReadDexYcbText(a.pred);
   std::map<int, std::size_t> by_id;
   for (std::size_t i = 0; i < p.image_ids.size(); ++i) {
     if (!by_id.emplace(p.image_ids[i], i).second) {
@@ -167,12 +167,12 @@ int Run(const HandArgs& a) {
     options.pa.norm_epsilon = 1e-11;  // the reference adds 1e-8 to norms in millimetres
   } else {
     gt = ReadGroundTruth(a);
-    pred = a.format == "hoikit" ? evalio::ReadHoikitHandJson(a.pred)
-                                : evalio::ReadPredJson(a.pred);
+    pred = a.format == "hoikit" ? ReadHoikitHandJson(a.pred)
+                                : ReadPredJson(a.pred);
     if (a.format == "ho3d") {
       CheckHo3dFrame(pred, a.pred);
-      evalio::Ho3dToHoikit(&gt);
-      evalio::Ho3dToHoikit(&pred);
+      Ho3dToHoikit(&gt);
+      Ho3dToHoikit(&pred);
     }
   }
   if (!gt.empty() && !pred.empty() && gt[0].vertices.cols() > 0 &&

@@ -13,8 +13,8 @@
 #include "common.h"
 #include "eval_format.h"
 #include "hoikit/core/error.h"
-#include "hoikit/evalio/bop_files.h"
-#include "hoikit/evalio/ply_reader.h"
+#include "hoikit/io/bop_files.h"
+#include "hoikit/io/ply_reader.h"
 #include "hoikit/metrics/object_eval.h"
 
 namespace hoikit::cli {
@@ -43,7 +43,7 @@ std::vector<metrics::PoseRecord> ReadGroundTruth(const ObjectArgs& a, bool mm) {
     for (const auto& entry : fs::recursive_directory_iterator(a.gt)) {
       if (entry.path().filename() != "scene_gt.json") continue;
       const std::vector<metrics::PoseRecord> s =
-          evalio::ReadBopSceneGt(entry.path().string(), SceneIdOf(entry.path(), -1), mm);
+          ReadBopSceneGt(entry.path().string(), SceneIdOf(entry.path(), -1), mm);
       gt.insert(gt.end(), s.begin(), s.end());
     }
     if (gt.empty())
@@ -52,15 +52,15 @@ std::vector<metrics::PoseRecord> ReadGroundTruth(const ObjectArgs& a, bool mm) {
     return gt;
   }
   const int scene = a.scene_id >= 0 ? a.scene_id : SceneIdOf(fs::path(a.gt), -1);
-  return evalio::ReadBopSceneGt(a.gt, scene, mm);
+  return ReadBopSceneGt(a.gt, scene, mm);
 }
 
 std::map<int, metrics::ObjectModel> ReadModels(const ObjectArgs& a, bool mm,
                                                const std::set<int>& needed) {
   if (!fs::is_directory(a.models)) ThrowIo("not a folder", ErrorLocation(a.models));
-  std::map<int, evalio::BopModelInfo> info;
+  std::map<int, BopModelInfo> info;
   const fs::path info_path = fs::path(a.models) / "models_info.json";
-  if (fs::exists(info_path)) info = evalio::ReadBopModelsInfo(info_path.string(), mm);
+  if (fs::exists(info_path)) info = ReadBopModelsInfo(info_path.string(), mm);
   std::set<int> symmetric;
   std::stringstream ss(a.symmetric);
   for (std::string id; std::getline(ss, id, ',');) {
@@ -79,7 +79,7 @@ std::map<int, metrics::ObjectModel> ReadModels(const ObjectArgs& a, bool mm,
     const int id = std::stoi(m[1]);
     if (!needed.count(id)) continue;
     metrics::ObjectModel model;
-    model.points = evalio::ReadPly(entry.path().string(), mm ? 1e-3 : 1.0).vertices;
+    model.points = ReadPly(entry.path().string(), mm ? 1e-3 : 1.0).vertices;
     if (const auto it = info.find(id); it != info.end()) {
       model.diameter = it->second.diameter;
       model.symmetric = it->second.symmetric;
@@ -115,7 +115,7 @@ void PrintMetrics(const std::string& name, const metrics::ObjectMetrics& m) {
 int Run(const ObjectArgs& a) {
   const bool mm = a.units == "mm";
   const std::vector<metrics::PoseRecord> gt = ReadGroundTruth(a, mm);
-  const std::vector<metrics::PoseRecord> est = evalio::ReadBopResultsCsv(a.pred, mm);
+  const std::vector<metrics::PoseRecord> est = ReadBopResultsCsv(a.pred, mm);
   if (est.empty()) ThrowBadInput("no estimates", ErrorLocation(a.pred));
   std::set<int> needed;
   for (const metrics::PoseRecord& r : gt) needed.insert(r.object_id);

@@ -18,5 +18,4 @@ add_subdirectory(handio)    # 5 (after io, which it uses)
 add_subdirectory(simmv)     # 5 (multi-view hands world; after handio)
 add_subdirectory(sim)       # 5 (after io, which it uses)
 add_subdirectory(detect)    # 5 (OpenCV DNN hand detector)
-add_subdirectory(evalio)    # 5 (evaluation file readers; to merge into io/)
 add_subdirectory(pipeline)  # 6

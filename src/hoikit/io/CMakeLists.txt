@@ -5,7 +5,8 @@ hoikit_library(io LAYER 5
           mass_properties_yaml.cc
           keypoints_jsonl.cc ranging_calibration_json.cc  # issue 5 (hand ranging)
           contacts_csv.cc ply_writer.cc meshlab_project.cc  # issue 4 (tracking)
-  DEPS markers ranging
+          eval_hand_files.cc bop_files.cc ply_reader.cc fields_file.cc  # hoikit eval
+  DEPS markers ranging metrics
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
 hoikit_test(io
@@ -16,6 +17,10 @@ hoikit_test(io
 
 hoikit_test(io_keypoints
   SOURCES keypoints_jsonl_test.cc
+  DEPS io)
+
+hoikit_test(io_eval  # the benchmarks' evaluation files
+  SOURCES eval_files_test.cc
   DEPS io)
 
 hoikit_test(io_track  # issue 4: contacts CSV, PLY, MeshLab project

@@ -1,4 +1,4 @@
-// hoikit's interaction-field JSON (layer 5; to be merged into io/ later):
+// hoikit's interaction-field JSON:
 // {"frames": [{"frame": 0, "fields": {"rt": [d, ...], "tr": [...], ...}}, ...]},
 // distances in metres, one list per field F^{a->b} named "ab" (seed 003 §A: r, l, t, o
 // for right hand, left hand, tool, target object).
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace hoikit::evalio {
+namespace hoikit {
 
 struct FieldFrame {
   int frame = 0;
@@ -18,4 +18,4 @@ struct FieldFrame {
 
 std::vector<FieldFrame> ReadFieldsJson(const std::string& path);
 
-}  // namespace hoikit::evalio
+}  // namespace hoikit

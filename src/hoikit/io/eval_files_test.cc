@@ -6,17 +6,17 @@
 #include <fstream>
 
 #include "hoikit/core/error.h"
-#include "hoikit/evalio/bop_files.h"
-#include "hoikit/evalio/fields_file.h"
-#include "hoikit/evalio/hand_files.h"
-#include "hoikit/evalio/ply_reader.h"
+#include "hoikit/io/bop_files.h"
+#include "hoikit/io/fields_file.h"
+#include "hoikit/io/eval_hand_files.h"
+#include "hoikit/io/ply_reader.h"
 
-namespace hoikit::evalio {
+namespace hoikit {
 namespace {
 
 std::string Write(const std::string& name, const std::string& text) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("hoikit_evalio_test_" + std::to_string(::getpid()));
+                                    ("hoikit_eval_files_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream(path, std::ios::binary) << text;
@@ -141,4 +141,4 @@ TEST(FieldsJson, ReadsNamedFields) {
 }
 
 }  // namespace
-}  // namespace hoikit::evalio
+}  // namespace hoikit

@@ -1,13 +1,13 @@
-#include "hoikit/evalio/ply_reader.h"
+#include "hoikit/io/ply_reader.h"
 
 #include <cstring>
 #include <sstream>
 #include <vector>
 
 #include "hoikit/core/error.h"
-#include "hoikit/evalio/hand_files.h"
+#include "hoikit/io/eval_hand_files.h"
 
-namespace hoikit::evalio {
+namespace hoikit {
 namespace {
 
 enum class Type { kI8, kU8, kI16, kU16, kI32, kU32, kF32, kF64 };
@@ -235,4 +235,4 @@ metrics::TriangleMesh ReadPly(const std::string& path, double scale) {
   return mesh;
 }
 
-}  // namespace hoikit::evalio
+}  // namespace hoikit

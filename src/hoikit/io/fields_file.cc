@@ -1,12 +1,12 @@
-#include "hoikit/evalio/fields_file.h"
+#include "hoikit/io/fields_file.h"
 
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "hoikit/core/error.h"
-#include "hoikit/evalio/hand_files.h"
+#include "hoikit/io/eval_hand_files.h"
 
-namespace hoikit::evalio {
+namespace hoikit {
 
 std::vector<FieldFrame> ReadFieldsJson(const std::string& path) {
   nlohmann::json j;
@@ -41,4 +41,4 @@ std::vector<FieldFrame> ReadFieldsJson(const std::string& path) {
   return out;
 }
 
-}  // namespace hoikit::evalio
+}  // namespace hoikit

@@ -1,12 +1,12 @@
-#include "hoikit/evalio/bop_files.h"
+#include "hoikit/io/bop_files.h"
 
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "hoikit/core/error.h"
-#include "hoikit/evalio/hand_files.h"
+#include "hoikit/io/eval_hand_files.h"
 
-namespace hoikit::evalio {
+namespace hoikit {
 namespace {
 
 using nlohmann::json;
@@ -141,4 +141,4 @@ std::map<int, BopModelInfo> ReadBopModelsInfo(const std::string& path, bool mm_t
   return out;
 }
 
-}  // namespace hoikit::evalio
+}  // namespace hoikit

@@ -1,5 +1,4 @@
-// Readers for the hand benchmarks' prediction and ground-truth files (layer 5; to be
-// merged into io/ later):
+// Readers for the hand benchmarks' prediction and ground-truth files:
 // - FreiHAND / HO-3D pred.json: [xyz_list, verts_list], per frame 21 x [x, y, z] and
 //   V x [x, y, z], metres. The same shape serves as ground truth; the datasets' own
 //   evaluation_xyz.json / evaluation_verts.json are plain lists of frames.
@@ -17,7 +16,7 @@
 
 #include "hoikit/metrics/hand_eval.h"
 
-namespace hoikit::evalio {
+namespace hoikit {
 
 // pred.json-shaped file: [keypoint lists, vertex lists] (both lists of frames).
 std::vector<metrics::HandFrame> ReadPredJson(const std::string& path);
@@ -51,4 +50,4 @@ std::vector<metrics::HandFrame> ReadHoikitHandJson(const std::string& path);
 // Error(kBadInput) when it is empty.
 std::string ReadWholeFile(const std::string& path);
 
-}  // namespace hoikit::evalio
+}  // namespace hoikit

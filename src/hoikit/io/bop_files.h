@@ -1,4 +1,4 @@
-// Readers for BOP's object pose files (layer 5; to be merged into io/ later). BOP's
+// Readers for BOP's object pose files. BOP's
 // unit is the millimetre; `mm_to_m` converts translations, model points and diameters
 // to metres (pass false for files already in metres).
 // - Result CSV: header "scene_id,im_id,obj_id,score,R,t,time"; R is 9 row-major values
@@ -15,7 +15,7 @@
 
 #include "hoikit/metrics/object_eval.h"
 
-namespace hoikit::evalio {
+namespace hoikit {
 
 std::vector<metrics::PoseRecord> ReadBopResultsCsv(const std::string& path, bool mm_to_m);
 
@@ -29,4 +29,4 @@ struct BopModelInfo {
 };
 std::map<int, BopModelInfo> ReadBopModelsInfo(const std::string& path, bool mm_to_m);
 
-}  // namespace hoikit::evalio
+}  // namespace hoikit

@@ -1,4 +1,4 @@
-#include "hoikit/evalio/hand_files.h"
+#include "hoikit/io/eval_hand_files.h"
 
 #include <fstream>
 #include <limits>
@@ -7,7 +7,7 @@
 
 #include "hoikit/core/error.h"
 
-namespace hoikit::evalio {
+namespace hoikit {
 namespace {
 
 using nlohmann::json;
@@ -187,4 +187,4 @@ std::vector<metrics::HandFrame> ReadHoikitHandJson(const std::string& path) {
   return frames;
 }
 
-}  // namespace hoikit::evalio
+}  // namespace hoikit
