@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "calib_report.h"
@@ -19,10 +20,12 @@ void PrintDemoTable(const CalibrateSummary& calibrate, const LocateSummary& loca
                     const CompareSummary& compare) {
   std::printf("\n%-7s | %-30s | %-30s | %s\n", "", "Table 6.1 calibration (px)",
               "Table 6.2 camera pose (px)", "against ground truth");
-  std::printf("%-7s | %6s %6s %6s %8s | %6s %6s %6s %8s | %8s %8s %6s %6s %7s %8s %8s\n",
-              "camera", "mean", "median", "std", "corners", "mean", "median", "std",
-              "markers", "fx_rel", "fy_rel", "cx_px", "cy_px", "dist_px", "rot_deg",
-              "trans_mm");
+  std::printf(
+      "%-7s | %6s %6s %6s %8s | %6s %6s %6s %8s | %8s %8s %6s %6s %7s %8s %8s | %6s %6s "
+      "%5s\n",
+      "camera", "mean", "median", "std", "corners", "mean", "median", "std", "markers",
+      "fx_rel", "fy_rel", "cx_px", "cy_px", "dist_px", "rot_deg", "trans_mm", "rms", "det",
+      "ratio");
   for (std::size_t i = 0; i < compare.cameras.size(); ++i) {
     const CameraComparison& c = compare.cameras[i];
     std::printf("%-7s |", c.name.c_str());
@@ -52,14 +55,22 @@ void PrintDemoTable(const CalibrateSummary& calibrate, const LocateSummary& loca
       std::printf(" %8s %8s %6s %6s %7s", "-", "-", "-", "-", "-");
     }
     if (c.has_pose) {
-      std::printf(" %8.4f %8.3f\n", c.pose.rot_err_deg, c.pose.trans_err_mm);
+      std::printf(" %8.4f %8.3f |", c.pose.rot_err_deg, c.pose.trans_err_mm);
     } else {
-      std::printf(" %8s %8s\n", "-", "-");
+      std::printf(" %8s %8s |", "-", "-");
+    }
+    // Calibration RMS against the detector's own corner error (from the true corners).
+    const double ratio = CalibRmsRatio(c);
+    if (std::isfinite(ratio)) {
+      std::printf(" %6.3f %6.3f %5.2f\n", c.calib_rms_px, c.calib_detect_rms_px, ratio);
+    } else {
+      std::printf(" %6s %6s %5s\n", "-", "-", "-");
     }
   }
   std::printf(
       "(seed 004 reported about 2 px for Table 6.1 and 3 px for Table 6.2 on its GoPro "
-      "rig, without ground truth)\n");
+      "rig, without ground truth; rms = calibration RMS, det = RMS of the detected "
+      "corners against the true ones, ratio = rms / det, issue 3 asks <= 1.2)\n");
 }
 
 }  // namespace

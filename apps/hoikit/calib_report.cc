@@ -207,12 +207,30 @@ nlohmann::json LocateJson(const LocateSummary& summary) {
   return json;
 }
 
+// Calibration RMS over the detector's own corner error (detected vs true corners):
+// about 1 at the noise floor. NaN when the detector's error is unknown.
+double CalibRmsRatio(const CameraComparison& c) {
+  if (!c.has_intrinsics || c.calib_detect_rms_px <= 0.0) return std::nan("");
+  return c.calib_rms_px / c.calib_detect_rms_px;
+}
+
 void PrintCompare(const CompareSummary& summary, FILE* out) {
   std::fprintf(
       out, "Against ground truth (calibration RMS vs the detector's own corner error)\n");
-  std::fprintf(out, "%-10s %9s %9s %7s %7s %8s %8s %8s %8s %8s %8s %8s\n", "camera",
+  if (!summary.reference.empty()) {
+    std::fprintf(out, "poses relative to camera %s (cam_from_%s)\n",
+                 summary.reference.c_str(), summary.reference.c_str());
+  }
+  std::fprintf(out, "%-10s %9s %9s %7s %7s %8s %8s %8s %8s %8s %6s %8s %8s\n", "camera",
                "fx_rel", "fy_rel", "cx_px", "cy_px", "dist_px", "rot_deg", "trans_mm",
-               "calib_px", "detect_px", "locate_px", "mdet_px");
+               "calib_px", "detect_px", "ratio", "locate_px", "mdet_px");
+  auto px = [out](double v) {
+    if (v < 0.0 || !std::isfinite(v)) {
+      std::fprintf(out, " %8s", "-");
+    } else {
+      std::fprintf(out, " %8.4f", v);
+    }
+  };
   for (const CameraComparison& c : summary.cameras) {
     std::fprintf(out, "%-10s", c.name.c_str());
     if (c.has_intrinsics) {
@@ -227,16 +245,28 @@ void PrintCompare(const CompareSummary& summary, FILE* out) {
     } else {
       std::fprintf(out, " %8s %8s", "-", "-");
     }
-    std::fprintf(out, " %8.4f %8.4f %8.4f %8.4f\n", c.calib_rms_px, c.calib_detect_rms_px,
-                 c.locate_reproj_mean_px, c.marker_detect_rms_px);
+    px(c.has_intrinsics ? c.calib_rms_px : -1.0);
+    px(c.calib_detect_rms_px);
+    const double ratio = CalibRmsRatio(c);
+    if (std::isfinite(ratio)) {
+      std::fprintf(out, " %6.3f", ratio);
+    } else {
+      std::fprintf(out, " %6s", "-");
+    }
+    px(c.has_pose ? c.locate_reproj_mean_px : -1.0);
+    px(c.marker_detect_rms_px);
+    std::fprintf(out, "\n");
+  }
+  for (const std::string& name : summary.unknown_cameras) {
+    std::fprintf(out, "  %s: not in the ground truth, not compared\n", name.c_str());
   }
 }
 
 nlohmann::json CompareJson(const CompareSummary& summary, const Timing& timing) {
   nlohmann::json json;
   json["cameras"] = nlohmann::json::object();
+  auto value = [](bool ok, double v) { return ok ? Num(v) : nlohmann::json(nullptr); };
   for (const CameraComparison& c : summary.cameras) {
-    auto value = [](bool ok, double v) { return ok ? Num(v) : nlohmann::json(nullptr); };
     json["cameras"][c.name] = {
         {"fx_rel_err", value(c.has_intrinsics, c.intrinsics.fx_rel_err)},
         {"fy_rel_err", value(c.has_intrinsics, c.intrinsics.fy_rel_err)},
@@ -246,8 +276,16 @@ nlohmann::json CompareJson(const CompareSummary& summary, const Timing& timing) 
         {"rot_err_deg", value(c.has_pose, c.pose.rot_err_deg)},
         {"trans_err_mm", value(c.has_pose, c.pose.trans_err_mm)},
         {"calib_rms_px", value(c.has_intrinsics, c.calib_rms_px)},
-        {"locate_reproj_mean_px", value(c.has_pose, c.locate_reproj_mean_px)}};
+        {"locate_reproj_mean_px", value(c.has_pose, c.locate_reproj_mean_px)},
+        // The detector's own corner error and the calibration RMS over it (issue 3:
+        // at most 1.2 at the noise floor); null when the true corners are unknown.
+        {"calib_detect_rms_px", value(c.calib_detect_rms_px >= 0, c.calib_detect_rms_px)},
+        {"calib_rms_ratio", Num(CalibRmsRatio(c))},
+        {"marker_detect_rms_px",
+         value(c.marker_detect_rms_px >= 0, c.marker_detect_rms_px)}};
   }
+  if (!summary.reference.empty()) json["reference"] = summary.reference;
+  if (!summary.unknown_cameras.empty()) json["unknown_cameras"] = summary.unknown_cameras;
   json["timing_s"] = timing;
   return json;
 }

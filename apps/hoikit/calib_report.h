@@ -38,8 +38,12 @@ nlohmann::json LocateJson(const LocateSummary& summary);
 // Per camera: ground-truth errors next to the calibration and locate figures.
 void PrintCompare(const CompareSummary& summary, FILE* out);
 // "cameras": {NAME: {fx_rel_err, fy_rel_err, cx_err_px, cy_err_px, dist_max_px,
-// rot_err_deg, trans_err_mm, calib_rms_px, locate_reproj_mean_px}}, "timing_s".
+// rot_err_deg, trans_err_mm, calib_rms_px, locate_reproj_mean_px, calib_detect_rms_px,
+// calib_rms_ratio, marker_detect_rms_px}}, "reference" (when poses are relative to a
+// camera), "timing_s".
 nlohmann::json CompareJson(const CompareSummary& summary, const Timing& timing);
+// calib_rms_px / calib_detect_rms_px (about 1 at the noise floor), NaN when unknown.
+double CalibRmsRatio(const CameraComparison& c);
 
 // Parses repeated --model values: "fisheye" (every camera) or "left=fisheye".
 // Throws Error(kUsage) on an unknown model name.

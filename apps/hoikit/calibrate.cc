@@ -29,8 +29,19 @@ int WriteFolders(const CalibrateSummary& summary, const Chessboard& board,
   }
   const BoardRigStageResult rig = CalibrateRigFromBoard(summary, board, {});
   if (!rig.ok) {
+    // No rig, but the cameras that calibrated are not lost: each one's intrinsics go
+    // next to FILE.yaml as FILE_<camera>.yaml.
     std::fprintf(stderr, "hoikit calibrate: no shared-board extrinsics: %s\n",
                  rig.failure.c_str());
+    for (const CameraCalibrationResult& c : summary.cameras) {
+      if (!c.ok) continue;
+      const std::filesystem::path path =
+          out.parent_path() / (out.stem().string() + "_" + c.name + out.extension().string());
+      const CalibrationStats stats = ToCalibrationStats(c);
+      WriteIntrinsicsYaml(path, c.intrinsics.camera, &stats);
+      std::fprintf(stderr, "hoikit calibrate: wrote the intrinsics of %s to %s\n",
+                   c.name.c_str(), path.c_str());
+    }
     return 3;
   }
   WriteBoardRigYaml(out, summary, rig);

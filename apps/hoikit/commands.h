@@ -42,8 +42,9 @@ using AddSubcommandFn = void (*)(CLI::App& group, SubcommandAction* action);
 void AddSimulateBox(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action);
+void AddSimulateBoardRig(CLI::App& group, SubcommandAction* action);  // issue 3
 inline constexpr AddSubcommandFn kSimulateWorlds[] = {
-    AddSimulateBox, AddSimulateHandsMono, AddSimulateHandsMultiview};
+    AddSimulateBox, AddSimulateHandsMono, AddSimulateHandsMultiview, AddSimulateBoardRig};
 
 // hoikit hands <step>: one file per step (hands_<step>.cc).
 void AddHandsImport(CLI::App& group, SubcommandAction* action);

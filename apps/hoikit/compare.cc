@@ -1,9 +1,11 @@
 // hoikit compare SESSION: results/ against ground_truth/ of a synthetic session.
+// hoikit compare --rig EST.yaml --truth GT.yaml: one rig file against the true one.
 #include <cstdio>
 
 #include "calib_report.h"
 #include "commands.h"
 #include "common.h"
+#include "hoikit/core/error.h"
 #include "track_print.h"
 
 namespace hoikit::cli {
@@ -13,12 +15,35 @@ int RunCompare(int argc, char** argv) {
                "hoikit compare");
   CommonFlags flags;
   AddCommonFlags(app, &flags);
-  std::string session;
+  std::string session, rig, truth;
   bool json = false;
-  app.add_option("session", session, "Synthetic session folder")->required();
+  app.add_option("session", session, "Synthetic session folder");
+  app.add_option("--rig", rig,
+                 "A rig YAML to compare (e.g. from hoikit calibrate --images with several "
+                 "cameras), instead of a session");
+  app.add_option("--truth", truth,
+                 "The true rig YAML for --rig (e.g. ground_truth/rig.yaml of hoikit "
+                 "simulate board-rig)");
   app.add_flag("--json", json, "Print a JSON summary on stdout");
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
+    if (!rig.empty() || !truth.empty()) {
+      if (rig.empty() || truth.empty() || !session.empty()) {
+        ThrowUsage("--rig and --truth go together, without a SESSION",
+                   "hoikit compare --rig EST.yaml --truth GT.yaml");
+      }
+      const CompareSummary summary = CompareRigFiles(rig, truth);
+      if (json) {
+        std::printf("%s\n", CompareJson(summary, {}).dump(2).c_str());
+      } else {
+        PrintCompare(summary, stdout);
+      }
+      return 0;
+    }
+    if (session.empty()) {
+      ThrowUsage("give a SESSION, or --rig EST.yaml --truth GT.yaml",
+                 "hoikit compare --help");
+    }
     const CompareSummary summary = CompareSession(session);
     if (json) {
       nlohmann::json out = CompareJson(summary, {});

@@ -71,6 +71,12 @@ SquaredSum MarkerCornerError(const SessionLayout& layout, const std::string& cam
   return total;
 }
 
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 }  // namespace
 
 CompareSummary CompareSession(const fs::path& session) {
@@ -116,6 +122,56 @@ CompareSummary CompareSession(const fs::path& session) {
     const SquaredSum markers = MarkerCornerError(layout, name, spec.num_steps);
     c.marker_detect_rms_px = markers.Rms();
     c.marker_detect_count = markers.count;
+  }
+  return summary;
+}
+
+CompareSummary CompareRigFiles(const fs::path& estimate_path, const fs::path& truth_path) {
+  const RigFile truth = ReadRigYaml(truth_path);
+  const RigFile estimate = ReadRigYaml(estimate_path);
+  if (estimate.rig.cameras.empty()) {
+    ThrowBadInput("the rig has no cameras", {estimate_path.string()});
+  }
+  CompareSummary summary;
+  const bool same_frame = truth.frame == estimate.frame && truth.frame != "ref";
+  Rigid3d est_rig_from_first, true_rig_from_first;  // identity when same_frame
+  if (!same_frame) {
+    const RigCamera& first = estimate.rig.cameras.front();
+    const RigCamera* true_first = truth.rig.Find(first.name);
+    if (true_first == nullptr) {
+      ThrowBadInput("the reference camera '" + first.name + "' of " +
+                        estimate_path.string() + " is not in the ground truth",
+                    {truth_path.string()},
+                    "name the cameras as the ground truth does (" +
+                        JoinNames(truth.rig.Names()) + ")");
+    }
+    summary.reference = first.name;
+    est_rig_from_first = first.cam_from_rig.Inverse();
+    true_rig_from_first = true_first->cam_from_rig.Inverse();
+  }
+  int shared = 0;
+  for (const RigCamera& true_camera : truth.rig.cameras) {
+    CameraComparison& c = summary.cameras.emplace_back();
+    c.name = true_camera.name;
+    const RigCamera* est = estimate.rig.Find(true_camera.name);
+    if (est == nullptr) continue;
+    ++shared;
+    c.has_intrinsics = true;
+    c.intrinsics = CompareIntrinsics(true_camera.camera, est->camera);
+    c.has_pose = true;
+    c.pose = ComparePoses(true_camera.cam_from_rig * true_rig_from_first,
+                          est->cam_from_rig * est_rig_from_first);
+    const auto calib = estimate.calibration.find(c.name);
+    if (calib != estimate.calibration.end()) c.calib_rms_px = calib->second.reprojection.rms_px;
+    const auto stats = estimate.locate.find(c.name);
+    if (stats != estimate.locate.end()) c.locate_reproj_mean_px = stats->second.mean_px;
+  }
+  for (const RigCamera& est : estimate.rig.cameras) {
+    if (truth.rig.Find(est.name) == nullptr) summary.unknown_cameras.push_back(est.name);
+  }
+  if (shared == 0) {
+    ThrowBadInput("no camera of " + estimate_path.string() + " is in the ground truth",
+                  {truth_path.string()});
   }
   return summary;
 }

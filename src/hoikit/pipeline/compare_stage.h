@@ -31,9 +31,28 @@ struct CameraComparison {
 
 struct CompareSummary {
   std::vector<CameraComparison> cameras;  // session order
+  // Empty when the poses are compared in the rig frame (cam_from_box); otherwise the
+  // camera both rigs were re-expressed relative to (cam_from_<reference>).
+  std::string reference;
+  // Cameras of the estimate the ground truth lacks (not compared).
+  std::vector<std::string> unknown_cameras;
 };
 
 // Throws Error(kBadInput) when the session has no ground truth.
 CompareSummary CompareSession(const std::filesystem::path& session);
+
+// `hoikit compare --rig EST.yaml --truth GT.yaml`: a rig YAML (io/rig_yaml.h), e.g. of
+// the shared-board mode of `hoikit calibrate --images`, against the true rig, per
+// camera of the truth (in its order). When both files use the same rig frame and it
+// is not "ref", the poses cam_from_<frame> are compared as they are. Otherwise (a
+// board rig's frame is its first camera, which the user chose) both rigs are first
+// re-expressed relative to the estimate's first camera: cam_from_first =
+// cam_from_rig * (first_from_rig)^-1, so the reference camera's error is zero and
+// the others' errors are those of the relative poses. calib_rms_px and
+// locate_reproj_mean_px come from the estimate's statistics (calibration and
+// cam_from_<frame> reprojection). Throws Error(kBadInput) when the estimate's first
+// camera is not in the truth, or no camera is shared.
+CompareSummary CompareRigFiles(const std::filesystem::path& estimate,
+                               const std::filesystem::path& truth);
 
 }  // namespace hoikit

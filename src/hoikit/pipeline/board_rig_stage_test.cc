@@ -1,0 +1,72 @@
+// The shared-board mode end to end on a small rendered rig (sim/board_rig_session.h):
+// render, detect, calibrate each camera, bundle-adjust the rig, write the rig YAML and
+// compare it with the ground truth, as `hoikit calibrate --images` and `hoikit compare
+// --rig --truth` do.
+#include "hoikit/pipeline/board_rig_stage.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include "hoikit/pipeline/compare_stage.h"
+#include "hoikit/sim/board_rig_session.h"
+
+namespace hoikit {
+namespace {
+namespace fs = std::filesystem;
+
+TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
+  const fs::path root =
+      fs::temp_directory_path() / ("hoikit_board_rig_stage_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  sim::BoardRigSessionOptions options;
+  options.world.cameras = 3;
+  options.world.moments = 18;
+  options.world.lens.width = 640;
+  options.world.lens.height = 360;
+  const sim::BoardRigSessionSummary written = sim::WriteBoardRigSession(root, options);
+  ASSERT_EQ(written.images, 54);
+  ASSERT_GE(written.moments_seen_by_all, 3);
+
+  std::vector<std::pair<std::string, std::vector<fs::path>>> cameras;
+  for (int c = 0; c < 3; ++c) {
+    const std::string name = "cam" + std::to_string(c);
+    cameras.emplace_back(name, ListImages(root / "images" / name));
+  }
+  const Chessboard& board = options.world.board.board;
+  const CalibrateSummary calibration = CalibrateCameras(cameras, board, {});
+  std::printf("render %.2f s, calibrate %.2f s (detection %.2f s)\n",
+              written.seconds_render, calibration.seconds,
+              calibration.cameras[0].detect_s);
+  for (const CameraCalibrationResult& c : calibration.cameras) {
+    ASSERT_TRUE(c.ok) << c.name << ": " << c.failure;
+    // Only the moments whose board is whole in the image can be found.
+    EXPECT_GE(c.intrinsics.views_used, 8) << c.name;
+  }
+  const BoardRigStageResult rig = CalibrateRigFromBoard(calibration, board, {});
+  ASSERT_TRUE(rig.ok) << rig.failure;
+  EXPECT_TRUE(rig.rig.unconnected.empty());
+  WriteBoardRigYaml(root / "results" / "rig.yaml", calibration, rig);
+
+  const CompareSummary compare =
+      CompareRigFiles(root / "results" / "rig.yaml", root / "ground_truth" / "rig.yaml");
+  EXPECT_EQ(compare.reference, "cam0");
+  ASSERT_EQ(compare.cameras.size(), 3u);
+  for (const CameraComparison& c : compare.cameras) {
+    ASSERT_TRUE(c.has_pose) << c.name;
+    std::printf("%s: rot %.4f deg, trans %.3f mm, fx %.2e, cx %.3f px, dist %.3f px\n",
+                c.name.c_str(), c.pose.rot_err_deg, c.pose.trans_err_mm,
+                c.intrinsics.fx_rel_err, c.intrinsics.cx_err_px, c.intrinsics.dist_max_px);
+    // 640x360 images, 18 moments: a quarter of the default world's resolution and a
+    // third of its views; these bounds are ~3x what this world gives.
+    EXPECT_LE(c.pose.rot_err_deg, 0.15) << c.name;
+    EXPECT_LE(c.pose.trans_err_mm, 1.5) << c.name;
+    EXPECT_LE(c.intrinsics.fx_rel_err, 0.004) << c.name;
+  }
+  EXPECT_EQ(compare.cameras[0].pose.rot_err_deg, 0.0);
+  if (std::getenv("HOIKIT_SIM_DUMP") == nullptr) fs::remove_all(root);
+}
+
+}  // namespace
+}  // namespace hoikit
