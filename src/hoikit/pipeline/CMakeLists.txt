@@ -9,6 +9,10 @@ hoikit_test(pipeline
   SOURCES calibrate_stage_test.cc locate_stage_test.cc
   DEPS pipeline)
 
+hoikit_test(pipeline_board_rig  # issue 3: shared-board mode on a small rendered rig
+  SOURCES board_rig_stage_test.cc
+  DEPS pipeline sim)
+
 hoikit_test(pipeline_track  # issue 4: the track stage on a small rendered session
   SOURCES track_stage_test.cc
   DEPS pipeline sim)
