@@ -1,7 +1,7 @@
 hoikit_library(io LAYER 5
   SOURCES csv.cc file_storage.cc camera_yaml.cc intrinsics_yaml.cc rig_yaml.cc
           pose_check.cc pose_yaml.cc marker_map_csv.cc corners_csv.cc
-          reprojection_stats.cc session.cc session_yaml.cc forces_csv.cc
+          reprojection_stats.cc session.cc session_yaml.cc forces_csv.cc step_finger_key.cc
           mass_properties_yaml.cc
           keypoints_jsonl.cc ranging_calibration_json.cc  # issue 5 (hand ranging)
           contacts_csv.cc ply_writer.cc meshlab_project.cc  # issue 4 (tracking)

@@ -1,12 +1,12 @@
 #include "hoikit/io/contacts_csv.h"
 
-#include <map>
 #include <utility>
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/csv.h"
 #include "hoikit/io/file_storage.h"
+#include "hoikit/io/step_finger_key.h"
 
 namespace hoikit {
 namespace {
@@ -21,12 +21,11 @@ void WriteContactsCsv(const std::filesystem::path& path,
   CsvWriter csv(kColumns);
   csv.AddComment(
       "fingertip contact points and normals (into the object), object frame, metres");
-  std::map<std::pair<int, std::string>, bool> seen;
+  StepFingerKeys keys;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const ContactRow& r = rows[i];
-    if (r.step < 0 || !IsPlainName(r.finger) || !r.point_in_object.allFinite() ||
-        !r.normal_in_object.allFinite() || r.num_cameras < 0 ||
-        !seen.emplace(std::make_pair(r.step, r.finger), true).second) {
+    if (!r.point_in_object.allFinite() || !r.normal_in_object.allFinite() ||
+        r.num_cameras < 0 || !keys.Add(r.step, r.finger)) {
       throw Error(ErrorKind::kInternal,
                   "refusing to write contact " + std::to_string(i) +
                       ": negative step, bad finger name, non-finite value or repeated "
@@ -46,16 +45,12 @@ std::vector<ContactRow> ReadContactsCsv(const std::filesystem::path& path) {
   const CsvTable table = CsvTable::Read(path);
   table.RequireColumns({"step", "finger", "px", "py", "pz", "nx", "ny", "nz"});
   std::vector<ContactRow> rows(table.num_rows());
-  std::map<std::pair<int, std::string>, int> first_line;
+  StepFingerKeys keys;
   for (std::size_t row = 0; row < table.num_rows(); ++row) {
     ContactRow& r = rows[row];
-    r.step = table.Int(row, "step");
-    if (r.step < 0) ThrowBadInput("steps are non-negative", table.Where(row, "step"));
-    r.finger = table.String(row, "finger");
-    if (!IsPlainName(r.finger)) {
-      ThrowBadInput("'" + r.finger + "' is not a finger name",
-                    table.Where(row, "finger"));
-    }
+    StepFinger key = keys.Read(table, row);
+    r.step = key.step;
+    r.finger = std::move(key.finger);
     const char* p[3] = {"px", "py", "pz"};
     const char* n[3] = {"nx", "ny", "nz"};
     for (int k = 0; k < 3; ++k) {
@@ -63,13 +58,6 @@ std::vector<ContactRow> ReadContactsCsv(const std::filesystem::path& path) {
       r.normal_in_object[k] = table.Double(row, n[k]);
     }
     if (table.HasColumn("num_cameras")) r.num_cameras = table.Int(row, "num_cameras");
-    const auto [it, inserted] =
-        first_line.emplace(std::make_pair(r.step, r.finger), table.Line(row));
-    if (!inserted) {
-      ThrowBadInput("step " + std::to_string(r.step) + " of " + r.finger +
-                        " given twice (first on line " + std::to_string(it->second) + ")",
-                    table.Where(row, "step"));
-    }
   }
   return rows;
 }
