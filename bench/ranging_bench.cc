@@ -3,11 +3,14 @@
 // of a simulated hands-mono session, cycling through 2000 frames of all conditions, and
 // includes the undistortion of the keypoints (ObservePalm). "hoikit_stream" adds the
 // One-Euro filter and the touch tracker, i.e. everything `hoikit range` does per frame
-// except JSON parsing and printing.
+// except JSON parsing and printing. hoikit's subjects carry the detector bias learned on
+// the fit frames, so its cost includes removing it.
 //
-//   build-ranging/bench/hoikit_ranging_bench --benchmark_min_time=0.2
+//   build-range/bench/hoikit_ranging_bench --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true   (one command line)
 #include <benchmark/benchmark.h>
 
+#include "hoikit/ranging/detector_bias.h"
 #include "hoikit/ranging/hoikit_ranging.h"
 #include "hoikit/ranging/one_euro.h"
 #include "hoikit/ranging/touch.h"
@@ -31,14 +34,18 @@ struct Fixture {
     camera = data.camera;
     std::vector<PalmObservation> fit;
     std::vector<double> d;
+    std::vector<int> hand;
     for (const LabelledFrame& f : data.fit) {
       fit.push_back(ObservePalm(f.detection, camera));
       d.push_back(f.distance);
+      hand.push_back(f.subject);
     }
     paper = FitPaperRanging(fit, d, CameraAnglesFromDevice(data.device),
                             AveragePalmTriangle());
+    const DetectorBias bias = EstimateDetectorBias(fit, d, hand);
     for (const auto& seq : data.calibration) {
-      subjects.push_back(CalibratePalm(seq, camera, data.calibration_distance));
+      subjects.push_back(
+          CalibratePalm(seq, camera, data.calibration_distance, {}, bias.contraction_px));
     }
     for (std::size_t i = 0; i < data.test.size() && hands.size() < 2000; i += 1) {
       hands.push_back(data.test[i].detection);

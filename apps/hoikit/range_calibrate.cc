@@ -12,6 +12,7 @@
 #include "hoikit/io/intrinsics_yaml.h"
 #include "hoikit/io/keypoints_jsonl.h"
 #include "hoikit/io/ranging_calibration_json.h"
+#include "hoikit/ranging/detector_bias.h"
 #include "range_common.h"
 
 namespace hoikit::cli {
@@ -30,22 +31,37 @@ std::vector<HandDetection> ReadHands(const std::string& path) {
   return hands;
 }
 
-std::vector<double> ReadDistances(const std::string& path) {
+// One {"distance_m": d, "subject": k} per line; "subject" (whose hand, an integer) is
+// optional and lets the detector-bias fit tell hands apart.
+struct FitTruth {
+  std::vector<double> distance;
+  std::vector<int> hand;
+};
+
+FitTruth ReadDistances(const std::string& path) {
   std::ifstream in(path);
   if (!in) ThrowIo("cannot read", {path});
-  std::vector<double> d;
+  FitTruth t;
   std::string line;
   int n = 0;
+  bool all_hands = true;
   while (std::getline(in, line)) {
     ++n;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_discarded() || !j.contains("distance_m") || !j["distance_m"].is_number()) {
+    if (j.is_discarded() || !j.is_object() || !j.contains("distance_m") ||
+        !j["distance_m"].is_number()) {
       ThrowBadInput("needs a numeric \"distance_m\"", {path, n, "distance_m"});
     }
-    d.push_back(j["distance_m"].get<double>());
+    t.distance.push_back(j["distance_m"].get<double>());
+    if (j.contains("subject") && !j["subject"].is_number_integer()) {
+      ThrowBadInput("must be an integer (whose hand)", {path, n, "subject"});
+    }
+    all_hands = all_hands && j.contains("subject");
+    t.hand.push_back(j.contains("subject") ? j["subject"].get<int>() : 0);
   }
-  return d;
+  if (!all_hands) t.hand.clear();  // one population of hands
+  return t;
 }
 
 }  // namespace
@@ -79,24 +95,29 @@ void AddRangeCalibrate(CLI::App& group, SubcommandAction* action) {
     *action = [f] {
       const Camera camera = ReadIntrinsicsYaml(f->camera).camera;
       RangingCalibrationFile file;
-      file.subject = CalibratePalm(ReadHands(f->keypoints), camera, f->distance);
       if (f->fit_keypoints.empty() != f->fit_truth.empty()) {
         ThrowUsage("--fit-keypoints and --fit-truth go together");
       }
+      DetectorBias bias;
       if (!f->fit_keypoints.empty()) {
         const std::vector<HandDetection> hands = ReadHands(f->fit_keypoints);
-        const std::vector<double> d = ReadDistances(f->fit_truth);
-        if (hands.size() != d.size()) {
-          ThrowBadInput("has " + std::to_string(d.size()) + " distances for " +
-                            std::to_string(hands.size()) + " keypoint lines",
+        const FitTruth truth = ReadDistances(f->fit_truth);
+        if (hands.size() != truth.distance.size()) {
+          ThrowBadInput("has " + std::to_string(truth.distance.size()) +
+                            " distances for " + std::to_string(hands.size()) +
+                            " keypoint lines",
                         {f->fit_truth});
         }
         std::vector<PalmObservation> obs;
         for (const HandDetection& h : hands) obs.push_back(ObservePalm(h, camera));
-        file.paper =
-            FitPaperRanging(obs, d, CameraAnglesFromDevice(ParseDevice(f->device)),
-                            AveragePalmTriangle());
+        file.paper = FitPaperRanging(obs, truth.distance,
+                                     CameraAnglesFromDevice(ParseDevice(f->device)),
+                                     AveragePalmTriangle());
+        // hoikit's correction of the detector's size bias (detector_bias.h).
+        bias = EstimateDetectorBias(obs, truth.distance, truth.hand);
       }
+      file.subject = CalibratePalm(ReadHands(f->keypoints), camera, f->distance, {},
+                                   bias.contraction_px);
       WriteRangingCalibration(f->out, file);
       const PalmCalibration& s = *file.subject;
       if (f->json) {
@@ -106,7 +127,14 @@ void AddRangeCalibrate(CLI::App& group, SubcommandAction* action) {
                             {"sigma_m", s.triangle.sigma},
                             {"mu_m", s.triangle.mu},
                             {"eta_m", s.triangle.eta}};
-        if (file.paper) j["snn_degree"] = file.paper->snn->degree;
+        if (file.paper) {
+          j["snn_degree"] = file.paper->snn->degree;
+          j["detector_bias"] = {{"contraction_px", bias.contraction_px},
+                                {"std_error_px", bias.std_error_px},
+                                {"frames", bias.frames},
+                                {"hands", bias.hands},
+                                {"rejected", bias.rejected}};
+        }
         std::printf("%s\n", j.dump(2).c_str());
       } else {
         std::printf(
@@ -114,7 +142,15 @@ void AddRangeCalibrate(CLI::App& group, SubcommandAction* action) {
             "eta (0-5) %.1f mm",
             std::string(HandSideName(s.side)).c_str(), s.frames, 1e3 * s.triangle.sigma,
             1e3 * s.triangle.mu, 1e3 * s.triangle.eta);
-        if (file.paper) std::printf("; SNN degree %d", file.paper->snn->degree);
+        if (file.paper) {
+          std::printf(
+              "; SNN degree %d; detector contraction %.2f ± %.2f px (%d frames, %d "
+              "hands)",
+              file.paper->snn->degree, bias.contraction_px, bias.std_error_px,
+              bias.frames, bias.hands);
+        } else {
+          std::printf("; no --fit-keypoints: detector size bias not corrected");
+        }
         std::printf(" -> %s\n", f->out.c_str());
       }
       return 0;

@@ -19,7 +19,8 @@ constexpr const char* kModelTitles[6] = {
     "model2: SNN (empirical polynomial) + traditional triangular ranging",
     "model3: SNN + camera-pose ranging (Eq. 7-14)",
     "model4: model3 + hand pose calibration + virtual-hand compensation (Eq. 15-24)",
-    "hoikit: robust PnP of the subject's calibrated palm (0, 5, 9, 13, 17)",
+    "hoikit: robust PnP of the subject's calibrated palm (0, 5, 9, 13, 17), detector "
+    "bias removed",
     "limit: efficient unbiased estimator (Cramér-Rao bound of the palm pose)"};
 constexpr const char* kRows[6] = {"model1", "model2", "model3",
                                   "model4", "hoikit", "limit"};
@@ -115,6 +116,11 @@ void AddRangeEval(CLI::App& group, SubcommandAction* action) {
                       {"x_min_px", eval.paper.snn->x_min},
                       {"x_max_px", eval.paper.snn->x_max}};
         }
+        j["detector_bias"] = {{"contraction_px", eval.detector_bias.contraction_px},
+                              {"std_error_px", eval.detector_bias.std_error_px},
+                              {"frames", eval.detector_bias.frames},
+                              {"hands", eval.detector_bias.hands},
+                              {"rejected", eval.detector_bias.rejected}};
         j["fusion_rel_sigma"] = {{"snn", eval.paper.snn_rel_sigma},
                                  {"triangle", eval.paper.triangle_rel_sigma},
                                  {"camera_pose", eval.paper.camera_pose_rel_sigma}};
@@ -127,6 +133,11 @@ void AddRangeEval(CLI::App& group, SubcommandAction* action) {
         std::printf(", SNN degree %d (cross-validated, palm size %.0f-%.0f px)",
                     eval.paper.snn->degree, eval.paper.snn->x_min, eval.paper.snn->x_max);
       }
+      std::printf(
+          "\nhoikit's detector-bias correction (learned on the fit frames): "
+          "contraction %.2f ± %.2f px (%d frames, %d hands)",
+          eval.detector_bias.contraction_px, eval.detector_bias.std_error_px,
+          eval.detector_bias.frames, eval.detector_bias.hands);
       std::printf(
           "\nMeasured distance (mean, cm) per true distance and condition; MRE = "
           "seed 000 Eq. 25\n");

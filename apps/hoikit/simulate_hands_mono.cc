@@ -16,7 +16,7 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
   struct Flags {
     std::string out;
     sim::HandsMonoOptions options;
-    double indoor_sigma = -1, outdoor_sigma = -1;
+    double indoor_sigma = -1, outdoor_sigma = -1, indoor_blur = -1, outdoor_blur = -1;
     bool json = false;
   };
   auto f = std::make_shared<Flags>();
@@ -29,12 +29,16 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--distances-cm", f->options.distances_cm, "True distances (cm)");
   sub->add_option("--complex-fraction", f->options.complex_fraction,
-                  "Share of sequences with complex poses (tilt 45-70°, fist, pointing)")
+                  "Share of each sequence in a complex pose (tilt 45-70°, fist, pointing)")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--indoor-noise-px", f->indoor_sigma,
-                  "Indoor keypoint noise floor σ (px, default 0.8)");
+                  "Indoor keypoint noise floor σ (image px, default 0.5)");
   sub->add_option("--outdoor-noise-px", f->outdoor_sigma,
-                  "Outdoor keypoint noise floor σ (px, default 1.6)");
+                  "Outdoor keypoint noise floor σ (image px, default 1.0)");
+  sub->add_option("--indoor-blur-px", f->indoor_blur,
+                  "Indoor detector contraction from image blur (image px, default 2.5)");
+  sub->add_option("--outdoor-blur-px", f->outdoor_blur,
+                  "Outdoor detector contraction from image blur (image px, default 3.5)");
   sub->add_option("--calibration-frames", f->options.calibration_frames,
                   "Frames of each subject's Algorithm 1 sequence");
   sub->add_option("--fit-frames", f->options.fit_frames, "Frames for the SNN fit");
@@ -43,6 +47,8 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
     *action = [f] {
       if (f->indoor_sigma >= 0) f->options.indoor.sigma_px = f->indoor_sigma;
       if (f->outdoor_sigma >= 0) f->options.outdoor.sigma_px = f->outdoor_sigma;
+      if (f->indoor_blur >= 0) f->options.indoor.bias_px = f->indoor_blur;
+      if (f->outdoor_blur >= 0) f->options.outdoor.bias_px = f->outdoor_blur;
       const sim::HandsMonoSession session = sim::SimulateHandsMono(f->options);
       WriteHandsMonoSession(f->out, session, f->options);
       if (f->json) {

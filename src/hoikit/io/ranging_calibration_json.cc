@@ -60,6 +60,7 @@ std::string RangingCalibrationToJson(const RangingCalibrationFile& file) {
     sj["eta_m"] = s.triangle.eta;
     sj["palm_layout_m"] = json::array();
     for (const auto& p : s.layout) sj["palm_layout_m"].push_back({p.x(), p.y(), p.z()});
+    sj["detector_contraction_px"] = s.detector_contraction_px;
     j["subject"] = sj;
   }
   if (file.paper) {
@@ -131,6 +132,10 @@ RangingCalibrationFile ParseRangingCalibration(const std::string& text,
           ThrowBadInput("not a number", {source, 0, "subject.palm_layout_m"});
         s.layout[k][c] = p[c].get<double>();
       }
+    }
+    // Optional (files before issue 5's detector-bias correction lack it).
+    if (sj.contains("detector_contraction_px")) {
+      s.detector_contraction_px = Get(sj, "detector_contraction_px", source, "subject.");
     }
     if (!(s.triangle.sigma > 0 && s.triangle.mu > 0 && s.triangle.eta > 0)) {
       ThrowBadInput("palm lengths must be positive", {source, 0, "subject"});

@@ -1,7 +1,7 @@
 hoikit_library(ranging LAYER 4
   SOURCES observation.cc polynomial_fit.cc paper_geometry.cc virtual_hand.cc
           paper_models.cc palm_pose.cc hoikit_ranging.cc ranging_bound.cc one_euro.cc
-          touch.cc evaluation.cc session_evaluation.cc
+          touch.cc evaluation.cc session_evaluation.cc detector_bias.cc
   DEPS hand geometry camera core
   EXTERNAL Eigen3::Eigen)
 

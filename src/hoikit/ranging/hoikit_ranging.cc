@@ -1,6 +1,7 @@
 #include "hoikit/ranging/hoikit_ranging.h"
 
 #include "hoikit/hand/hand_model.h"
+#include "hoikit/ranging/detector_bias.h"
 
 namespace hoikit {
 
@@ -43,7 +44,16 @@ HoikitRange RangeHoikit(const PalmObservation& obs, const PalmCalibration* subje
     layout = AveragePalmLayout(obs.side);
     r.layout = LayoutSource::kAverageHand;
   }
-  const PalmPose pose = SolvePalmPose(obs, layout, options, prior_normal);
+  PalmPose pose;
+  if (subject != nullptr && subject->detector_contraction_px != 0.0) {
+    // The layout was measured with the detector's contraction removed; so must be the
+    // frame (detector_bias.h).
+    PalmObservation debiased = obs;
+    RemoveDetectorBias(subject->detector_contraction_px, &debiased);
+    pose = SolvePalmPose(debiased, layout, options, prior_normal);
+  } else {
+    pose = SolvePalmPose(obs, layout, options, prior_normal);
+  }
   r.status = pose.status;
   r.used = pose.used;
   if (pose.status != RangeStatus::kOk) return r;

@@ -1,6 +1,7 @@
 // hoikit's model end to end for one frame: the palm layout to use (the subject's
-// calibration, else the detection's world landmarks, else the average hand), the robust
-// palm pose, and the distance. Per-frame cost is a few microseconds (bench/
+// calibration, else the detection's world landmarks, else the average hand), the
+// detector's size bias removed as the subject's calibration says (detector_bias.h), the
+// robust palm pose, and the distance. Per-frame cost is a few microseconds (bench/
 // ranging_bench.cc), so it can run on every frame of a 60 Hz stream.
 #pragma once
 

@@ -19,7 +19,8 @@ std::string_view RangeStatusMessage(RangeStatus status) {
     case RangeStatus::kNoCalibration:
       return "the model needs a subject calibration (hoikit range calibrate)";
     case RangeStatus::kNoSolution:
-      return "degenerate palm geometry (collinear or coincident keypoints)";
+      return "no rigid palm fits the keypoints (degenerate geometry, or displaced "
+             "keypoints the solver could not reject)";
     case RangeStatus::kMissingTriangle:
       return "keypoint 0, 5 or 17 not usable (the paper's models measure the palm "
              "triangle 0-5-17)";

@@ -19,7 +19,7 @@ enum class RangeStatus {
   kTooFewKeypoints,     // fewer than 3 usable palm keypoints
   kOutsideCalibration,  // the SNN would have to extrapolate (seed 000 §3.1)
   kNoCalibration,       // the model needs a subject calibration that is missing
-  kNoSolution,          // the geometry is degenerate (e.g. collinear palm points)
+  kNoSolution,          // degenerate geometry, or no rigid palm fits the keypoints
   kMissingTriangle,     // keypoint 0, 5 or 17 unusable: the paper's models need them
 };
 

@@ -337,6 +337,12 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
     sse += (y.head<2>() / y.z() - p.m[i]).cwiseProduct(p.f).squaredNorm();
   }
   result.rms_px = std::sqrt(sse / p.n);
+  // No rigid palm in front of the camera explains the keypoints (e.g. three left, one
+  // of them grossly displaced): no distance rather than a wild one.
+  if (!(best.t.z() > 0) || result.rms_px > options.outlier_factor * p.scale) {
+    result.status = RangeStatus::kNoSolution;
+    return result;
+  }
   result.status = RangeStatus::kOk;
   return result;
 }

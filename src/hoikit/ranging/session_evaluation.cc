@@ -11,6 +11,7 @@ void RangingEvaluationOptions::Check() const {
   observation.Check();
   pose.Check();
   snn.Check();
+  detector_bias.Check();
 }
 
 RangingEvaluation EvaluateRanging(const RangingDataset& data,
@@ -20,14 +21,21 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
   const CameraAngles angles = CameraAnglesFromDevice(data.device);
   std::vector<PalmObservation> fit_obs;
   std::vector<double> fit_d;
+  std::vector<int> fit_hand;
   for (const LabelledFrame& f : data.fit) {
     fit_obs.push_back(ObservePalm(f.detection, data.camera, options.observation));
     fit_d.push_back(f.distance);
+    fit_hand.push_back(f.subject);
   }
   out.paper = FitPaperRanging(fit_obs, fit_d, angles, AveragePalmTriangle(), options.snn);
+  if (options.learn_detector_bias) {
+    out.detector_bias =
+        EstimateDetectorBias(fit_obs, fit_d, fit_hand, options.detector_bias);
+  }
   for (const auto& sequence : data.calibration) {
-    out.subjects.push_back(
-        CalibratePalm(sequence, data.camera, data.calibration_distance));
+    out.subjects.push_back(CalibratePalm(sequence, data.camera,
+                                         data.calibration_distance, {},
+                                         out.detector_bias.contraction_px));
   }
 
   struct Row {

@@ -5,6 +5,7 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
+#include "hoikit/ranging/detector_bias.h"
 
 namespace hoikit {
 
@@ -44,50 +45,98 @@ bool IsCalibrationFrame(const HandDetection& detection, int image_width, int ima
   return (0.5 * (lo + hi) - centre).norm() <= options.max_centre_offset * diagonal;
 }
 
+namespace {
+
+// One recorded frame's palm keypoints back-projected onto the frontal plane at the
+// calibration distance (metres, centroid removed), and the world landmarks' relative
+// depth rescaled to that metric spread (metres; zero without world landmarks).
+struct CalibrationFrame {
+  std::array<Eigen::Vector3d, 5> planar;
+  std::array<double, 5> depth{};
+};
+
+CalibrationFrame BackProject(const PalmObservation& obs, const HandDetection& det,
+                             double distance) {
+  CalibrationFrame out;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int j = 0; j < 5; ++j) {
+    const Eigen::Vector2d& n = obs.normalized[kPalmKeypoints[j]];
+    out.planar[j] = Eigen::Vector3d(n.x(), n.y(), 1.0) * distance;
+    centroid += out.planar[j] / 5.0;
+  }
+  for (auto& p : out.planar) p -= centroid;
+  if (det.world) {
+    // World landmarks are metric only up to the detector's idea of hand size: take
+    // their relative depth, rescaled by the ratio of this frame's metric palm spread
+    // (back-projected) to the world landmarks' spread in x and y.
+    Eigen::Vector3d wc = Eigen::Vector3d::Zero();
+    for (int i : kPalmKeypoints) wc += (*det.world)[i] / 5.0;
+    double metric = 0.0, world = 0.0;
+    for (int j = 0; j < 5; ++j) {
+      metric += out.planar[j].head<2>().squaredNorm();
+      world += ((*det.world)[kPalmKeypoints[j]] - wc).head<2>().squaredNorm();
+    }
+    const double scale = world > 0 ? std::sqrt(metric / world) : 1.0;
+    for (int j = 0; j < 5; ++j) {
+      out.depth[j] = scale * ((*det.world)[kPalmKeypoints[j]].z() - wc.z());
+    }
+  }
+  return out;
+}
+
+// Camera frame (x right, y down, z forward) → the hand's own frame (hand_model.h) for
+// a hand seen palm-on with the fingers up: x = image right, y distal = image up,
+// z palmar = towards the camera. For a left hand that frame is itself mirrored, so
+// the same mapping gives its layout in its own (left-hand) convention.
+std::array<Eigen::Vector3d, 5> MeanLayout(const std::array<Eigen::Vector3d, 5>& planar_sum,
+                                          const std::array<double, 5>& depth_sum,
+                                          int frames, int depth_frames) {
+  std::array<Eigen::Vector3d, 5> layout;
+  for (int j = 0; j < 5; ++j) {
+    const Eigen::Vector3d m = planar_sum[j] / frames;
+    const double depth = depth_frames > 0 ? depth_sum[j] / depth_frames : 0.0;
+    layout[j] = {m.x(), -m.y(), -depth};
+  }
+  return layout;
+}
+
+}  // namespace
+
 PalmCalibration CalibratePalm(const std::vector<HandDetection>& sequence,
                               const Camera& camera, double distance,
-                              const CalibrationSelectionOptions& options) {
+                              const CalibrationSelectionOptions& options,
+                              double detector_contraction_px) {
   options.Check();
   if (!(distance > 0) || !std::isfinite(distance)) {
     ThrowUsage("calibration distance must be a positive number of metres");
   }
-  // Per recorded frame: each palm keypoint back-projected onto the frontal plane at the
-  // calibration distance (metres), plus the world landmarks' relative depth.
-  std::array<Eigen::Vector3d, 5> sum;
-  for (auto& s : sum) s.setZero();
+  if (!std::isfinite(detector_contraction_px)) {
+    ThrowUsage("the detector contraction must be a finite number of pixels");
+  }
+  // Sums over the recorded frames, as detected (raw) and with the detector's
+  // contraction removed (debiased).
+  std::array<Eigen::Vector3d, 5> raw_sum, debiased_sum;
+  for (auto& s : raw_sum) s.setZero();
+  for (auto& s : debiased_sum) s.setZero();
+  std::array<double, 5> raw_depth{}, debiased_depth{};
   PalmCalibration cal;
   int depth_frames = 0;
-  std::array<double, 5> depth_sum{};
   for (const HandDetection& det : sequence) {
     if (!IsCalibrationFrame(det, camera.width, camera.height, options)) continue;
     const PalmObservation obs = ObservePalm(det, camera);
     if (obs.NumUsablePalmKeypoints() < 5) continue;
+    PalmObservation debiased = obs;
+    RemoveDetectorBias(detector_contraction_px, &debiased);
     cal.side = det.side;
-    std::array<Eigen::Vector3d, 5> p;
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    const CalibrationFrame raw = BackProject(obs, det, distance);
+    const CalibrationFrame deb = BackProject(debiased, det, distance);
     for (int j = 0; j < 5; ++j) {
-      const Eigen::Vector2d& n = obs.normalized[kPalmKeypoints[j]];
-      p[j] = Eigen::Vector3d(n.x(), n.y(), 1.0) * distance;
-      centroid += p[j] / 5.0;
+      raw_sum[j] += raw.planar[j];
+      debiased_sum[j] += deb.planar[j];
+      raw_depth[j] += raw.depth[j];
+      debiased_depth[j] += deb.depth[j];
     }
-    for (int j = 0; j < 5; ++j) sum[j] += p[j] - centroid;
-    if (det.world) {
-      // World landmarks are metric only up to the detector's idea of hand size: take
-      // their relative depth, rescaled by the ratio of this frame's metric palm spread
-      // (back-projected) to the world landmarks' spread in x and y.
-      Eigen::Vector3d wc = Eigen::Vector3d::Zero();
-      for (int i : kPalmKeypoints) wc += (*det.world)[i] / 5.0;
-      double metric = 0.0, world = 0.0;
-      for (int j = 0; j < 5; ++j) {
-        metric += (p[j] - centroid).head<2>().squaredNorm();
-        world += ((*det.world)[kPalmKeypoints[j]] - wc).head<2>().squaredNorm();
-      }
-      const double scale = world > 0 ? std::sqrt(metric / world) : 1.0;
-      for (int j = 0; j < 5; ++j) {
-        depth_sum[j] += scale * ((*det.world)[kPalmKeypoints[j]].z() - wc.z());
-      }
-      ++depth_frames;
-    }
+    if (det.world) ++depth_frames;
     ++cal.frames;
   }
   if (cal.frames == 0) {
@@ -96,18 +145,12 @@ PalmCalibration CalibratePalm(const std::vector<HandDetection>& sequence,
                       "), centred, fully detected palm",
                   {}, "hold the hand frontal in the middle of the image");
   }
-  // Camera frame (x right, y down, z forward) → the hand's own frame (hand_model.h) for
-  // a hand seen palm-on with the fingers up: x = image right, y distal = image up,
-  // z palmar = towards the camera. For a left hand that frame is itself mirrored, so
-  // the same mapping gives its layout in its own (left-hand) convention.
-  for (int j = 0; j < 5; ++j) {
-    const Eigen::Vector3d m = sum[j] / cal.frames;
-    const double depth = depth_frames > 0 ? depth_sum[j] / depth_frames : 0.0;
-    cal.layout[j] = {m.x(), -m.y(), -depth};
-  }
-  const auto edge = [&](int a, int b) { return (cal.layout[a] - cal.layout[b]).norm(); };
+  const auto raw_layout = MeanLayout(raw_sum, raw_depth, cal.frames, depth_frames);
+  cal.layout = MeanLayout(debiased_sum, debiased_depth, cal.frames, depth_frames);
+  const auto edge = [&](int a, int b) { return (raw_layout[a] - raw_layout[b]).norm(); };
   cal.triangle = {edge(1, 4), edge(0, 4), edge(0, 1)};  // σ, μ, η
   cal.distance = distance;
+  cal.detector_contraction_px = detector_contraction_px;
   return cal;
 }
 

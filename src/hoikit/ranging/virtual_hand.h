@@ -57,10 +57,16 @@ bool IsCalibrationFrame(const HandDetection& detection, int image_width, int ima
                         const CalibrationSelectionOptions& options = {});
 
 struct PalmCalibration {
-  PalmTriangle triangle;  // σ, μ, η in metres
+  // σ, μ, η in metres, from the detections as recorded (Algorithm 1 as the paper has
+  // it, for model4).
+  PalmTriangle triangle;
   // Palm keypoints 0, 5, 9, 13, 17 in the palm frame (metres, centroid at the origin,
-  // x towards the index side for a right hand, y distal, z palmar), for hoikit's model.
+  // x towards the index side for a right hand, y distal, z palmar), for hoikit's model,
+  // from the detections with the detector's contraction removed (detector_bias.h).
   std::array<Eigen::Vector3d, 5> layout;
+  // The contraction (pixels) removed from the calibration frames; hoikit removes the
+  // same from every frame it ranges with this layout. 0: none known.
+  double detector_contraction_px = 0.0;
   HandSide side = HandSide::kRight;
   double distance = 0.0;  // calibration distance used, metres
   int frames = 0;         // frames recorded by Algorithm 1
@@ -69,11 +75,13 @@ struct PalmCalibration {
 // Algorithm 1 on a calibration sequence with the frontal palm at a known `distance`
 // (metres from the lens to the palm's plane, along the optical axis):
 // averages the recorded frames' palm keypoints and scales them to metres. The layout
-// uses the world landmarks' relative depth when the detections carry them. Throws
+// uses the world landmarks' relative depth when the detections carry them, and the
+// keypoints with `detector_contraction_px` removed (EstimateDetectorBias). Throws
 // Error(kBadInput) when no frame qualifies.
 PalmCalibration CalibratePalm(const std::vector<HandDetection>& sequence,
                               const Camera& camera, double distance,
-                              const CalibrationSelectionOptions& options = {});
+                              const CalibrationSelectionOptions& options = {},
+                              double detector_contraction_px = 0.0);
 
 struct VirtualHandOptions {
   bool literal_eq15 = false;  // select the reference edge by A·σ/L_max as printed

@@ -37,11 +37,10 @@ std::string PoseName(HandPosePreset p) {
 struct Motion {
   double amp_h, amp_v, phase_h, phase_v;  // lateral angles (radians)
   double wobble, phase_w[3];              // orientation wobble (radians)
-  Eigen::Vector3d tilt_axis = Eigen::Vector3d::UnitX();
-  double tilt = 0.0;
+  double tilt_axis_angle = 0.0;           // complex segment: start of the axis sweep
 };
 
-Motion RandomMotion(Rng& rng, bool complex) {
+Motion RandomMotion(Rng& rng) {
   Motion m;
   m.amp_h = rng.Uniform(0.08, 0.35);
   m.amp_v = rng.Uniform(0.05, 0.25);
@@ -49,12 +48,17 @@ Motion RandomMotion(Rng& rng, bool complex) {
   m.phase_v = rng.Uniform(0, 2 * kPi);
   m.wobble = rng.Uniform(0.05, 0.15);
   for (double& p : m.phase_w) p = rng.Uniform(0, 2 * kPi);
-  if (complex) {
-    const double a = rng.Uniform(0, 2 * kPi);
-    m.tilt_axis = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-    m.tilt = rng.Uniform(45.0, 70.0) * kPi / 180.0;  // seed 000 Fig. 8
-  }
+  m.tilt_axis_angle = rng.Uniform(0, 2 * kPi);
   return m;
+}
+
+// The complex segment's palm tilt (seed 000 Fig. 8): at progress u in [0, 1) through
+// the segment the palm is tilted by 45° + 25° u about an axis in the palm plane that
+// turns by 180° over the segment, so every segment covers the whole range of tilts
+// and directions (a hand rolling over while it closes or points).
+Eigen::Matrix3d ComplexTilt(const Motion& m, double u) {
+  const double a = m.tilt_axis_angle + kPi * u;
+  return Rot({std::cos(a), std::sin(a), 0.0}, (45.0 + 25.0 * u) * kPi / 180.0);
 }
 
 struct Placement {
@@ -121,6 +125,8 @@ void HandsMonoOptions::Check() const {
   for (int d : distances_cm) {
     HOIKIT_CHECK_OPTION(HandsMonoOptions, d, d >= 10 && d <= 300);
   }
+  indoor.Check();
+  outdoor.Check();
 }
 
 HandsMonoSession SimulateHandsMono(const HandsMonoOptions& options) {
@@ -205,25 +211,35 @@ HandsMonoSession SimulateHandsMono(const HandsMonoOptions& options) {
     for (int d_cm : options.distances_cm) {
       for (int env = 0; env < 2; ++env) {
         for (int occ = 0; occ < 2; ++occ) {
-          const bool complex = rng.Uniform() < options.complex_fraction;
-          HandPosePreset preset =
+          // Every sequence ends with a complex pose (seed 000 Fig. 8) for the same share
+          // of its frames, so every distance and condition holds the same mix of poses
+          // and a per-distance MRE measures the distance, not the luck of the draw.
+          const int complex_frames = static_cast<int>(
+              std::lround(options.complex_fraction * options.frames_per_sequence));
+          const int first_complex = options.frames_per_sequence - complex_frames;
+          const HandPosePreset simple =
               rng.Uniform() < 0.5 ? HandPosePreset::kOpen : HandPosePreset::kRelaxed;
-          if (complex) {
-            const double u = rng.Uniform();
-            preset = u < 0.34   ? HandPosePreset::kOpen
-                     : u < 0.67 ? HandPosePreset::kFist
-                                : HandPosePreset::kPointing;
-          }
-          const Motion m = RandomMotion(rng, complex);
-          const HandArticulation art = PresetArticulation(preset, 0.05, normal);
-          const auto in_hand = HandKeypointsInHand(shapes[s], art, subject.side);
+          const double u = rng.Uniform();
+          const HandPosePreset hard = u < 0.34   ? HandPosePreset::kOpen
+                                      : u < 0.67 ? HandPosePreset::kFist
+                                                 : HandPosePreset::kPointing;
+          const Motion m = RandomMotion(rng);
+          const auto simple_in_hand = HandKeypointsInHand(
+              shapes[s], PresetArticulation(simple, 0.05, normal), subject.side);
+          const auto hard_in_hand = HandKeypointsInHand(
+              shapes[s], PresetArticulation(hard, 0.05, normal), subject.side);
           const std::string name = "s" + std::to_string(s) + "_d" + std::to_string(d_cm) +
                                    (env == 0 ? "_indoor" : "_outdoor") +
                                    (occ == 0 ? "" : "_occ");
           for (int f = 0; f < options.frames_per_sequence; ++f) {
+            const bool complex = f >= first_complex;
+            const auto& in_hand = complex ? hard_in_hand : simple_in_hand;
             const double t = f / options.fps;
+            const Eigen::Matrix3d tilt =
+                complex ? ComplexTilt(m, (f - first_complex + 0.5) / complex_frames)
+                        : Eigen::Matrix3d::Identity();
             const Eigen::Matrix3d world_from_hand =
-                kWorldFromHandFacing * Rot(m.tilt_axis, m.tilt) *
+                kWorldFromHandFacing * tilt *
                 Rot({1, 0, 0}, m.wobble * std::sin(2 * kPi * 0.31 * t + m.phase_w[0])) *
                 Rot({0, 1, 0}, m.wobble * std::sin(2 * kPi * 0.27 * t + m.phase_w[1])) *
                 Rot({0, 0, 1}, m.wobble * std::sin(2 * kPi * 0.19 * t + m.phase_w[2]));
@@ -252,7 +268,7 @@ HandsMonoSession SimulateHandsMono(const HandsMonoOptions& options) {
             frame.truth.subject = s;
             frame.truth.condition = {
                 d_cm, env == 0 ? Environment::kIndoor : Environment::kOutdoor, occ == 1};
-            frame.truth.pose = PoseName(preset);
+            frame.truth.pose = PoseName(complex ? hard : simple);
             frame.truth.complex = complex;
             session.test.push_back(std::move(frame));
           }
@@ -290,7 +306,7 @@ HandsMonoSession SimulateHandsMono(const HandsMonoOptions& options) {
     frame.keypoints.frame = f;
     frame.keypoints.t = f / options.fps;
     frame.truth.sequence = "fit";
-    frame.truth.subject = -1;
+    frame.truth.subject = options.subjects + s;  // whose hand, not a test subject
     frame.truth.condition = {static_cast<int>(std::lround(distance * 100)),
                              Environment::kIndoor, false};
     frame.truth.pose = PoseName(preset);

@@ -6,14 +6,15 @@
 //   test:        per subject, per true distance (palm centre to lens: 20, 30, ... 100 cm,
 //                exactly), per environment (indoor, outdoor) and occlusion (without,
 //                with), a sequence of frames in which the hand moves across the view
-//                at that distance, turns, and articulates; a fraction of the sequences
-//                hold the "complex poses" of seed 000 Fig. 8 (palm tilted 45-70°,
-//                fist, pointing);
+//                at that distance, turns, and articulates; the last complex_fraction
+//                of every sequence's frames hold one of the "complex poses" of seed 000
+//                Fig. 8 (palm tilted 45-70°, fist, pointing), so every distance and
+//                condition sees the same mix of poses;
 //   calibration: per subject, Algorithm 1's sequence: the hand frontal at a known
 //                distance, drifting into the centre of the image (frames before it is
 //                centred, and a few low-confidence ones, must be rejected);
 //   fit:         other subjects at known distances 15-110 cm, palm towards the device,
-//                for the SNN of §3.1.
+//                for the SNN of §3.1 and hoikit's detector-bias estimate.
 // World frame: x right, y down, z forward from the device towards the user (see
 // ranging/paper_geometry.h). The user's palm faces the device: palm normal along -z.
 #pragma once
@@ -39,7 +40,7 @@ struct HandsMonoOptions {
   std::vector<int> distances_cm = {20, 30, 40, 50, 60, 70, 80, 90, 100};
   double size_spread = 0.15;      // subject hand size uniform in 1 ± spread
   double bone_jitter = 0.03;      // relative per-bone variation within a subject
-  double complex_fraction = 0.3;  // share of test sequences with complex poses
+  double complex_fraction = 0.3;  // share of each test sequence in a complex pose
   int fit_subjects = 6;
   int fit_frames = 600;
   double fit_min_distance = 0.15;  // metres
@@ -59,14 +60,14 @@ struct HandsMonoOptions {
   // and is turned 4° to the right (pitch about y).
   EulerIntrinsicZYX device{0.0, 0.07, 0.21};
   double camera_height = 0.75;  // metres above the floor (metadata)
-  DetectorModel indoor = IndoorDetector();
+  DetectorModel indoor = IndoorDetector();  // also the calibration and fit frames
   DetectorModel outdoor = OutdoorDetector();
   void Check() const;
 };
 
 struct HandsMonoTruth {
   std::string sequence;  // e.g. "s1_d40_outdoor_occ"
-  int subject = 0;       // -1 for the fit subjects
+  int subject = 0;  // test subjects 0 .. subjects-1; fit hands subjects, subjects+1, ...
   FrameCondition condition;
   std::string pose;  // "open", "relaxed", "fist", "pointing"
   bool complex = false;

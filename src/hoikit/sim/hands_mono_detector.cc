@@ -4,16 +4,39 @@
 #include <cmath>
 #include <numeric>
 
+#include "hoikit/core/check.h"
+
 namespace hoikit::sim {
 
+double DetectorModel::SigmaPx(double palm_size_px) const {
+  return std::hypot(sigma_px, sigma_crop_px * crop_scale * palm_size_px / crop_size);
+}
+
+void DetectorModel::Check() const {
+  HOIKIT_CHECK_OPTION(DetectorModel, sigma_px, sigma_px >= 0);
+  HOIKIT_CHECK_OPTION(DetectorModel, sigma_crop_px, sigma_crop_px >= 0);
+  HOIKIT_CHECK_OPTION(DetectorModel, crop_size, crop_size > 0);
+  HOIKIT_CHECK_OPTION(DetectorModel, crop_scale, crop_scale > 0);
+  HOIKIT_CHECK_OPTION(DetectorModel, finger_factor, finger_factor >= 0);
+  HOIKIT_CHECK_OPTION(DetectorModel, bias_px, bias_px >= 0);
+  HOIKIT_CHECK_OPTION(DetectorModel, bias_rel, bias_rel >= 0 && bias_rel < 0.5);
+  HOIKIT_CHECK_OPTION(DetectorModel, world_sigma, world_sigma >= 0);
+  HOIKIT_CHECK_OPTION(DetectorModel, min_score,
+                      min_score >= 0 && min_score <= max_score && max_score <= 1);
+}
+
+// Indoors: the DetectorModel defaults (dim light: a slower shutter and the phone's
+// noise reduction blur the image by ~2-3 px).
 DetectorModel IndoorDetector() { return DetectorModel{}; }
 
+// Outdoors: harsh light and hard shadows lower the hand's contrast against a cluttered
+// background; more jitter, a noisier floor, stronger erosion, lower scores.
 DetectorModel OutdoorDetector() {
   DetectorModel m;
-  m.sigma_px = 1.6;
-  m.sigma_rel = 0.008;
-  m.bias_px = 1.5;
-  m.bias_rel = 0.012;
+  m.sigma_px = 1.0;
+  m.sigma_crop_px = 1.4;
+  m.bias_px = 4.5;
+  m.bias_rel = 0.04;
   m.world_sigma = 0.007;
   m.min_score = 0.75;
   m.max_score = 0.95;
@@ -36,7 +59,7 @@ DetectedHand DetectHand(
       3.0;
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   for (int i : kPalmKeypoints) centroid += px[i] / 5.0;
-  const double sigma = std::hypot(model.sigma_px, model.sigma_rel * s);
+  const double sigma = model.SigmaPx(s);
   out.noise_px = sigma;
 
   std::vector<bool> hidden(kNumHandKeypoints, false);
