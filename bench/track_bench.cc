@@ -196,7 +196,9 @@ int main(int argc, char** argv) {
           if (k == 1) {  // the seed's problem: every marker, squared loss
             options.pnp.inlier_threshold_px = 1e9;
             options.outlier_px = 1e9;
-            options.huber_px = 1e9;
+            options.huber_sigmas = 1e9;
+            options.outlier_sigmas = 1e9;
+            options.max_obliquity_deg = 90.0;
           }
           const std::vector<Rigid3d> guesses =
               k == 1 ? std::vector<Rigid3d>{starts[step]} : std::vector<Rigid3d>{};

@@ -10,6 +10,9 @@ namespace hoikit {
 struct MarkerDetection {
   int id = -1;
   std::array<Eigen::Vector2d, 4> corners_px;  // OpenCV pixel convention
+  // The detector's 1-sigma estimate of each corner's position error, pixels; 0 when
+  // the detector gives none (pose solvers then weight every corner alike).
+  std::array<double, 4> corner_sigma_px{};
 };
 
 }  // namespace hoikit

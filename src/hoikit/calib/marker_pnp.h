@@ -21,6 +21,9 @@ struct MarkerCorrespondence {
   int id = -1;
   std::array<Eigen::Vector3d, 4> corners_in_world;  // metres
   std::array<Eigen::Vector2d, 4> corners_px;        // pixels
+  // The detector's 1-sigma corner error estimates (MarkerDetection), pixels; 0 =
+  // unknown. Only the tracking solvers use them (as weights).
+  std::array<double, 4> corner_sigma_px{};
 };
 
 struct MarkerPnpOptions {

@@ -6,13 +6,27 @@
 #include <vector>
 
 #include "hoikit/calib/marker_detection.h"
+#include "hoikit/camera/camera.h"
 #include "hoikit/markers/aruco_dictionary.h"
+#include "hoikit/pipeline/marker_edge_refinement.h"
 
 namespace hoikit {
 
+enum class CornerRefinement {
+  // Lines fitted to the four sides' subpixel edge points, intersected
+  // (marker_edge_refinement.h); a marker where that fails keeps OpenCV's
+  // cornerSubPix corners.
+  kEdges,
+  kSubpix,  // OpenCV's cornerSubPix around each corner (cv::aruco CORNER_REFINE_SUBPIX)
+  kNone,    // the corners of the polygon ArUco fitted to the thresholded contour
+};
+
 struct ArucoDetectionOptions {
   std::string dictionary = "DICT_4X4_250";  // an OpenCV predefined dictionary name
-  // Corner refinement: subpixel search half-window (pixels) and stop criteria.
+  CornerRefinement refinement = CornerRefinement::kEdges;
+  MarkerEdgeRefinementOptions edges;  // kEdges; `cells` is set from the dictionary
+  // kSubpix (and kEdges' fallback): subpixel search half-window (pixels) and stop
+  // criteria.
   int refine_half_window = 5;
   int refine_max_iterations = 50;
   double refine_min_accuracy_px = 0.01;
@@ -21,8 +35,10 @@ struct ArucoDetectionOptions {
 };
 
 // Detected markers (ids in the dictionary, corners in ArUco order, OpenCV pixels).
-// `gray` is 8-bit, one channel.
+// `gray` is 8-bit, one channel. `camera`, when given, lets kEdges fit the sides as
+// straight lines in undistorted coordinates (it must be the camera that took `gray`).
 std::vector<MarkerDetection> DetectArucoMarkers(const cv::Mat& gray,
-                                                const ArucoDetectionOptions& options);
+                                                const ArucoDetectionOptions& options,
+                                                const Camera* camera = nullptr);
 
 }  // namespace hoikit

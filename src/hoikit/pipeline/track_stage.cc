@@ -95,7 +95,10 @@ TrackStageSummary TrackSession(const fs::path& session,
       } catch (const cv::Exception&) {
       }
       if (gray.empty()) return;
-      input.steps[s].cameras[c] = DetectArucoMarkers(gray, options.aruco);
+      // With the camera, the marker sides are fitted as straight lines in
+      // undistorted coordinates (marker_edge_refinement.h).
+      input.steps[s].cameras[c] =
+          DetectArucoMarkers(gray, options.aruco, &input.rig.cameras[c].camera);
     });
   }
   for (std::size_t s = 0; s < num_steps; ++s) {

@@ -1,13 +1,14 @@
 // Residuals of seed 004 Eq. 5.3 / 5.6 for ceres::TinySolver: every inlier marker's four
 // corners, mapped by ref_from_body(delta) and a fixed chain cam_from_ref, projected
-// through hoikit's camera model; residual = sqrt(w) (predicted - observed), pixels.
+// through hoikit's camera model; residual = sqrt(w_k) (predicted - observed) per
+// corner k: whitened by the corner's noise model and robustly reweighted
+// (body_pose.cc), 0 for a corner left out.
 //
 // The 6 parameters perturb a start pose (R0, t0): ref_from_body(delta) maps
 // X -> exp([w]x) R0 X + t0 + dt with delta = (w, dt), so the rotation needs no
 // manifold and the Jacobian at delta = 0 is exact (ceres/rotation.h). Autodiff over 6
 // parameters and a dense LM of 6 unknowns make a solve of ~100 residuals cost a few
 // tens of microseconds, where a general ceres::Problem spends that on set-up alone.
-// `w` is a per-marker weight (IRLS for a robust loss).
 #pragma once
 
 #include <ceres/rotation.h>
@@ -36,7 +37,7 @@ class PoseDeltaResiduals {
   };
   struct Marker {
     int view = 0;
-    double sqrt_weight = 1.0;
+    std::array<double, 4> sqrt_weight{1.0, 1.0, 1.0, 1.0};  // per corner, 1/pixels
     std::array<Eigen::Vector3d, 4> rotated;  // R0 X_k, reference-frame axes
     std::array<Eigen::Vector2d, 4> observed_px;
   };
@@ -70,8 +71,8 @@ class PoseDeltaResiduals {
         T pixel[2] = {T(0), T(0)};
         ImgFromCamWithModel(view.model, params, x_in_cam.data(), pixel);
         T* r = residuals + 8 * m + 2 * k;
-        r[0] = T(marker.sqrt_weight) * (pixel[0] - T(marker.observed_px[k].x()));
-        r[1] = T(marker.sqrt_weight) * (pixel[1] - T(marker.observed_px[k].y()));
+        r[0] = T(marker.sqrt_weight[k]) * (pixel[0] - T(marker.observed_px[k].x()));
+        r[1] = T(marker.sqrt_weight[k]) * (pixel[1] - T(marker.observed_px[k].y()));
       }
     }
     return true;

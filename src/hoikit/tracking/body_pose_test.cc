@@ -95,7 +95,7 @@ TEST(BodyPose, ScoreIsZeroAtTheTruthAndCappedElsewhere) {
 
 TEST(BodyPose, OptionsAreChecked) {
   BodyPoseOptions options;
-  options.huber_px = 0.0;
+  options.huber_sigmas = 0.0;
   EXPECT_THROW(options.Check(), Error);
 }
 

@@ -18,6 +18,7 @@ std::vector<BodyView> MakeBodyViews(const Rig& rig, const StepDetections& detect
       c.id = d.id;
       c.corners_in_world = marker->corners_in_body;
       c.corners_px = d.corners_px;
+      c.corner_sigma_px = d.corner_sigma_px;
     }
   }
   return views;

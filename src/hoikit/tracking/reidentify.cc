@@ -59,6 +59,8 @@ ReidentifyResult ReidentifyMarkers(const Rig& rig, const StepDetections& detecti
       c.corners_in_world = markers[m]->corners_in_body;
       for (int k = 0; k < 4; ++k) {
         c.corners_px[k] = best[m].detection->corners_px[(k + best[m].rotation) % 4];
+        c.corner_sigma_px[k] =
+            best[m].detection->corner_sigma_px[(k + best[m].rotation) % 4];
       }
       result.reidentified += best[m].detection->id != c.id || best[m].rotation != 0;
     }
