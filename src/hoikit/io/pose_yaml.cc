@@ -31,6 +31,10 @@ void WriteQualityEntry(YamlWriter& w, const std::string& key, const PoseQuality&
   fs << "num_cameras" << q.num_cameras;
   fs << "num_markers" << q.num_markers;
   w.Double("reproj_rms_px", q.reproj_rms_px);
+  if (q.rot_sigma_deg >= 0.0 && q.trans_sigma_mm >= 0.0) {
+    w.Double("rot_sigma_deg", q.rot_sigma_deg);
+    w.Double("trans_sigma_mm", q.trans_sigma_mm);
+  }
   fs << "}";
 }
 
@@ -61,6 +65,8 @@ PoseQuality ReadQualityEntry(const YamlNode& n) {
   q.num_cameras = n.Int("num_cameras");
   q.num_markers = n.Int("num_markers");
   q.reproj_rms_px = n.Double("reproj_rms_px");
+  if (n.Has("rot_sigma_deg")) q.rot_sigma_deg = n.Double("rot_sigma_deg");
+  if (n.Has("trans_sigma_mm")) q.trans_sigma_mm = n.Double("trans_sigma_mm");
   if (q.num_cameras < 0 || q.num_markers < 0) n.Fail("", "counts must not be negative");
   return q;
 }

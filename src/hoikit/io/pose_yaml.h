@@ -40,6 +40,11 @@ struct PoseQuality {
   int num_cameras = 0;         // cameras whose observations were used
   int num_markers = 0;         // marker observations used, over all cameras
   double reproj_rms_px = 0.0;  // RMS reprojection error of their corners, pixels
+  // 1-sigma uncertainty of the pose from its observations' noise model: of the
+  // rotation error angle (degrees) and of the origin's displacement (millimetres);
+  // negative when unknown (not written).
+  double rot_sigma_deg = -1.0;
+  double trans_sigma_mm = -1.0;
 };
 
 struct PoseSequence {

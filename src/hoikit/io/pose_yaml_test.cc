@@ -123,11 +123,14 @@ TEST(PosesYaml, QualityRoundTripAndValidation) {
   parts.parts = {"thumb", "index"};
   parts.Set(1, "index", RandomPose(rng));
   parts.Set(1, "thumb", RandomPose(rng));
-  parts.quality[{1, "thumb"}] = {2, 5, 0.4};
+  parts.quality[{1, "thumb"}] = {2, 5, 0.4, 0.25, 0.125};  // with 1-sigma figures
   WritePosesYaml(dir / "p.yaml", parts);
   read = ReadPosesYaml(dir / "p.yaml");
   ASSERT_NE(read.FindQuality(1, "thumb"), nullptr);
   EXPECT_EQ(read.FindQuality(1, "thumb")->num_markers, 5);
+  EXPECT_EQ(read.FindQuality(1, "thumb")->rot_sigma_deg, 0.25);
+  EXPECT_EQ(read.FindQuality(1, "thumb")->trans_sigma_mm, 0.125);
+  EXPECT_LT(ReadPosesYaml(dir / "s.yaml").FindQuality(2)->rot_sigma_deg, 0.0);  // none
   EXPECT_EQ(read.FindQuality(1, "index"), nullptr);
 
   parts.quality[{0, "thumb"}] = {1, 1, 0.1};

@@ -15,7 +15,12 @@ namespace fs = std::filesystem;
 namespace {
 
 PoseQuality Quality(const BodyPoseResult& r) {
-  return {r.num_cameras, r.num_markers, r.rms_px};
+  PoseQuality q{r.num_cameras, r.num_markers, r.rms_px};
+  if (r.has_covariance()) {
+    q.rot_sigma_deg = r.rot_sigma_deg();
+    q.trans_sigma_mm = r.trans_sigma_mm();
+  }
+  return q;
 }
 
 // A body-frame box bounding the markers symmetrically about the body's origin: the
@@ -119,10 +124,13 @@ void WriteTrackOutputs(const SessionLayout& layout, const TrackInput& input,
   }
   WriteMeshLabProject(layout.Scene(), layers);
   summary->outputs.push_back(layout.Scene());
+  summary->outputs.push_back(results.dir / "track_summary.json");
+}
 
-  const fs::path json = results.dir / "track_summary.json";
-  summary->outputs.push_back(json);
-  WriteFileAtomic(json, TrackSummaryJson(*summary).dump(2) + "\n");
+void WriteTrackSummaryJson(const SessionLayout& layout,
+                           const TrackStageSummary& summary) {
+  WriteFileAtomic(layout.Results().dir / "track_summary.json",
+                  TrackSummaryJson(summary).dump(2) + "\n");
 }
 
 }  // namespace hoikit

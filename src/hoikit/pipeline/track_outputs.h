@@ -13,8 +13,12 @@ namespace hoikit {
 const Rigid3d* FingerPoseToWrite(const TrackResult& result, const StepTrack& step,
                                  std::size_t f, bool rigid_grasp_poses);
 
-// Writes every output and appends the paths to summary->outputs.
+// Writes every output but the JSON summary and appends the paths (the summary's
+// included) to summary->outputs.
 void WriteTrackOutputs(const SessionLayout& layout, const TrackInput& input,
                        bool rigid_grasp_poses, TrackStageSummary* summary);
+
+// results/track_summary.json (track_report.h), written last so it holds the timing.
+void WriteTrackSummaryJson(const SessionLayout& layout, const TrackStageSummary& summary);
 
 }  // namespace hoikit

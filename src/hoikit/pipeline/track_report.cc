@@ -27,8 +27,14 @@ nlohmann::json PoseJson(const BodyPoseResult& r) {
   j["single_view"] = r.single_view();
   j["num_markers"] = r.num_markers;
   j["num_outliers"] = r.num_outliers;
+  j["num_corner_outliers"] = r.num_corner_outliers;
+  j["num_oblique_markers"] = r.num_oblique;
   j["reproj_rms_px"] = r.rms_px;
   j["reproj_mean_px"] = r.mean_px;
+  if (r.has_covariance()) {
+    j["rot_sigma_deg"] = r.rot_sigma_deg();
+    j["trans_sigma_mm"] = r.trans_sigma_mm();
+  }
   return j;
 }
 

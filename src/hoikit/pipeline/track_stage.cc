@@ -134,6 +134,7 @@ TrackStageSummary TrackSession(const fs::path& session,
   WriteTrackOutputs(layout, input, options.rigid_grasp_poses, &summary);
   summary.write_s = SecondsSince(write_start);
   summary.seconds = SecondsSince(start);
+  WriteTrackSummaryJson(layout, summary);  // last, with the timing
   return summary;
 }
 

@@ -110,6 +110,7 @@ struct BodyPoseResult {
   double variance_factor = 0.0;  // whitened chi^2 / (2 corners - 6), when positive
 
   bool single_view() const { return ok && num_cameras == 1; }
+  bool has_covariance() const { return ok && covariance.trace() > 0.0; }
   // 1-sigma of the rotation error angle (degrees) and of the origin's displacement
   // (millimetres): the square roots of the traces of the covariance's blocks.
   double rot_sigma_deg() const;

@@ -35,6 +35,24 @@ void Reidentify(const TrackInput& input, const StepDetections& detections,
   *result = std::move(solved);
 }
 
+// Adds the object pose's uncertainty to a fingertip's: its observations fix
+// box_from_finger, so an object error (w, dt) (body_pose.h's perturbation, box
+// frame) moves object_from_finger = box_from_object^-1 box_from_finger by
+// (-R^T w, -R^T dt + [t]x R^T w) to first order, R = box_from_object's rotation and
+// t = object_from_finger's translation.
+void AddObjectCovariance(const BodyPoseResult& object, BodyPoseResult* finger) {
+  if (!object.has_covariance() || !finger->has_covariance()) return;
+  const Eigen::Matrix3d rt = object.ref_from_body.rotation.toRotationMatrix().transpose();
+  const Eigen::Vector3d t = finger->ref_from_body.translation;
+  Eigen::Matrix3d t_cross;
+  t_cross << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+  Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
+  a.topLeftCorner<3, 3>() = -rt;
+  a.bottomLeftCorner<3, 3>() = t_cross * rt;
+  a.bottomRightCorner<3, 3>() = -rt;
+  finger->covariance += a * object.covariance * a.transpose();
+}
+
 }  // namespace
 
 void TrackOptions::Check() const {
@@ -117,6 +135,7 @@ TrackResult TrackSequence(const TrackInput& input, const TrackOptions& options) 
                    options.fingertip, &track.finger_views[f], &track.fingers[f],
                    &track.reidentified);
       }
+      AddObjectCovariance(track.object, &track.fingers[f]);
     }
     if (track.object.ok) {
       previous = &track;

@@ -52,7 +52,9 @@ struct StepTrack {
   int unmatched_detections = 0;  // ids in neither the object nor the fingertip map
   int reidentified = 0;          // detections re-identified (reidentify.h), all bodies
   BodyPoseResult object;         // ref_from_body = box_from_object
-  std::vector<BodyPoseResult> fingers;  // TrackInput::fingers order; object_from_finger
+  // TrackInput::fingers order; object_from_finger, whose covariance includes the
+  // object pose's (the finger's error against the truth contains the object's).
+  std::vector<BodyPoseResult> fingers;
   // The views each solve used (for statistics): object, then one list per finger.
   std::vector<BodyView> object_views;
   std::vector<std::vector<BodyView>> finger_views;
