@@ -6,6 +6,6 @@ hoikit_library(ranging LAYER 4
   EXTERNAL Eigen3::Eigen)
 
 hoikit_test(ranging
-  SOURCES paper_models_test.cc palm_pose_test.cc touch_test.cc
+  SOURCES paper_models_test.cc palm_pose_test.cc touch_test.cc detector_bias_test.cc
   DEPS ranging)
 target_link_libraries(hoikit_ranging_test PRIVATE Ceres::ceres)

@@ -188,6 +188,7 @@ DetectorBias EstimateDetectorBias(const std::vector<PalmObservation>& frames,
   }
   std::vector<std::optional<std::array<Eigen::Vector3d, 5>>> layouts(bias.hands);
   for (int g = 0; g < bias.hands; ++g) layouts[g] = MeanWorldPalm(worlds[g]);
+  const bool pooled = groups.empty();
   std::vector<bool> keep(used.size(), true);
   std::vector<double> residuals;
   double b = 0.0;
@@ -208,8 +209,12 @@ DetectorBias EstimateDetectorBias(const std::vector<PalmObservation>& frames,
         keep[k] = false;
         continue;
       }
-      samples[k] = {1.0 / radius, std::log(pose.distance / distances[used[k]]),
-                    group_of[k]};
+      const double y = std::log(pose.distance / distances[used[k]]);
+      // One hand per label: its observed radius. All frames pooled: the radius a hand
+      // of the layout's size would show at the true distance (r · D_est / D), since
+      // the observed radius of a larger hand is smaller at the same distance, which
+      // would correlate size with 1/r across hands.
+      samples[k] = {pooled ? std::exp(-y) / radius : 1.0 / radius, y, group_of[k]};
     }
     slope = FixedEffectsSlope(samples, keep, bias.hands, &residuals);
     if (!slope.ok) {

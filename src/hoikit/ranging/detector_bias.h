@@ -22,8 +22,10 @@
 //   ln(D_est / D_true) = c_g + β / r   to first order,
 // with c_g one constant per hand (its size against the layout's: the fit hands are not
 // calibrated). β is the least-squares slope within the hands (a fixed-effects
-// regression; all frames are one hand when the data do not say whose they are), b += β,
-// until β is negligible. The hands' sizes need not be known, but the frames must span
+// regression), b += β, until β is negligible. When the data do not say whose hand a
+// frame shows, all frames share one constant and r is replaced by the radius a hand of
+// the layout's size would show at the true distance (r D_est / D): the observed radius
+// of a larger hand is smaller, which would correlate 1/r with size across hands. The hands' sizes need not be known, but the frames must span
 // distances (one distance cannot tell a size bias from a size). A layout of the wrong
 // shape (the average hand's) trades shape for scale differently at each distance and
 // biases b by a few tenths of a pixel; hence the hand's own shape when there is one.

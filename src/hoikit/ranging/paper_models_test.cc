@@ -6,7 +6,9 @@
 #include <random>
 
 #include "hoikit/core/error.h"
+#include "hoikit/ranging/hoikit_ranging.h"
 #include "hoikit/ranging/paper_geometry.h"
+#include "hoikit/ranging/paper_models.h"
 #include "hoikit/ranging/polynomial_fit.h"
 #include "hoikit/ranging/virtual_hand.h"
 
@@ -176,6 +178,56 @@ TEST(Algorithm1, RejectsOffCentreAndUnconfidentFrames) {
               (det.keypoints[0].pixel - det.keypoints[5].pixel).norm() * 0.4 / 800,
               1e-12);
   EXPECT_THROW(CalibratePalm({det}, camera, -1.0), Error);
+  // The detector's contraction is removed from hoikit's layout only: the paper's
+  // σ, μ, η stay Algorithm 1's, and the layout grows by it (2 px at 0.4 m).
+  const PalmCalibration debiased = CalibratePalm({det}, camera, 0.4, {}, 2.0);
+  EXPECT_DOUBLE_EQ(debiased.triangle.eta, cal.triangle.eta);
+  EXPECT_DOUBLE_EQ(debiased.detector_contraction_px, 2.0);
+  double grown = 0.0;
+  for (int j = 0; j < 5; ++j) {
+    grown += (debiased.layout[j].head<2>().norm() - cal.layout[j].head<2>().norm()) / 5;
+  }
+  EXPECT_NEAR(grown, 2.0 * 0.4 / 800, 0.3e-3);  // the centroid moves a little too
+}
+
+// Issue 5: a frame with fewer than three usable palm keypoints gives no distance in any
+// model, and the status says why; non-finite coordinates make a keypoint unusable.
+TEST(RangeStatus, EveryModelSaysWhyWithoutThreeUsablePalmKeypoints) {
+  const Camera camera =
+      Camera::Pinhole(CameraModel::kOpenCV, 1280, 960, 800, 800, 639.5, 479.5);
+  HandDetection det;
+  det.score = 0.9;
+  const auto layout = AveragePalmLayout(HandSide::kRight);
+  for (int i = 0; i < kNumHandKeypoints; ++i) det.keypoints[i] = {{640, 480}, 0.9};
+  for (int j = 0; j < 5; ++j) {
+    const Eigen::Vector3d x(layout[j].x(), -layout[j].y(), 0.5 - layout[j].z());
+    det.keypoints[kPalmKeypoints[j]] = {camera.ImgFromCam(x), 0.9};
+  }
+  PaperRangingParams params;
+  params.population = AveragePalmTriangle();
+  params.subject = CalibratePalm({det}, camera, 0.5);
+  const PalmCalibration subject = *params.subject;
+  ASSERT_EQ(RangeHoikit(ObservePalm(det, camera), &subject).status, RangeStatus::kOk);
+  EXPECT_NEAR(RangeHoikit(ObservePalm(det, camera), &subject).distance, 0.5, 1e-3);
+
+  HandDetection bad = det;
+  bad.keypoints[kIndexMcp].pixel.x() = NAN;
+  bad.keypoints[kMiddleMcp].pixel.y() = INFINITY;
+  bad.keypoints[kRingMcp].score = 0.1;  // below min_keypoint_score
+  const PalmObservation obs = ObservePalm(bad, camera);
+  EXPECT_EQ(obs.NumUsablePalmKeypoints(), 2);
+  EXPECT_FALSE(obs.usable[kIndexMcp]);
+  EXPECT_FALSE(obs.usable[kMiddleMcp]);
+  const HoikitRange h = RangeHoikit(obs, &subject);
+  EXPECT_EQ(h.status, RangeStatus::kTooFewKeypoints);
+  EXPECT_EQ(h.distance, 0.0);
+  for (int m = 1; m <= 4; ++m) {
+    const PaperRange r = RangePaperModel(static_cast<PaperModel>(m), obs, params);
+    EXPECT_EQ(r.status, RangeStatus::kTooFewKeypoints) << m;
+  }
+  EXPECT_EQ(RangeStatusName(RangeStatus::kTooFewKeypoints), "too_few_keypoints");
+  EXPECT_NE(RangeStatusMessage(RangeStatus::kTooFewKeypoints).find("fewer than 3"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -60,15 +60,49 @@ TEST_F(HandsMonoBenchmark, TruthIsExactAndDeterministic) {
   }
 }
 
+// Seed 000 Table 2: model1 (fixed palm, similar triangles) overestimates more and more
+// with distance because the detector's contraction is constant in pixels; Table 2-3:
+// model4 beats it everywhere. Margins keep the test about the finding, not the noise.
 TEST_F(HandsMonoBenchmark, Model1GrowsWithDistanceAndModel4BeatsItEverywhere) {
   const ModelErrors& m1 = *eval_->table.Find("model1");
   const ModelErrors& m4 = *eval_->table.Find("model4");
-  EXPECT_GT(m1.by_distance.at(100).Mre(), m1.by_distance.at(20).Mre());
+  const auto mre = [&](int cm) { return m1.by_distance.at(cm).Mre(); };
+  const double near = (mre(20) + mre(30) + mre(40)) / 3.0;
+  const double far = (mre(80) + mre(90) + mre(100)) / 3.0;
+  EXPECT_GT(far, near + 0.05);  // Table 2: 10.1 % → 21.9 %
+  int previous = 0;
+  for (const auto& [cm, cell] : m1.by_distance) {
+    if (previous > 0) {
+      EXPECT_GT(cell.Mre(), mre(previous) - 0.01) << cm << " cm";
+    }
+    previous = cm;
+  }
+  // It overestimates, increasingly (the measured mean, as in Table 2).
+  EXPECT_GT(m1.by_cell.at(100).at("indoor").MeanMeasured() / 1.0,
+            1.05 * m1.by_cell.at(20).at("indoor").MeanMeasured() / 0.2);
   for (const auto& [cm, cells] : m1.by_cell) {
     for (const char* c : kConditionNames) {
-      EXPECT_LT(m4.by_cell.at(cm).at(c).Mre(), cells.at(c).Mre()) << cm << " cm " << c;
+      EXPECT_LT(m4.by_cell.at(cm).at(c).Mre(), 0.8 * cells.at(c).Mre()) << cm << " cm " << c;
     }
   }
+}
+
+// hoikit's correction learns the simulated detector's constant-pixel contraction from
+// the fit frames (known distances, hands of unknown sizes) alone.
+TEST_F(HandsMonoBenchmark, LearnsTheDetectorContraction) {
+  const DetectorBias& b = eval_->detector_bias;
+  EXPECT_NEAR(b.contraction_px, HandsMonoOptions{}.indoor.bias_px, 0.5);
+  EXPECT_GT(b.frames, 400);
+  EXPECT_EQ(b.hands, HandsMonoOptions{}.fit_subjects);
+  // Without it hoikit drifts with distance like model1, only less.
+  RangingEvaluationOptions raw;
+  raw.learn_detector_bias = false;
+  const RangingEvaluation e = EvaluateRanging(ToRangingDataset(*session_), raw);
+  const ModelErrors& with = *eval_->table.Find("hoikit");
+  const ModelErrors& without = *e.table.Find("hoikit");
+  EXPECT_LT(with.by_distance.at(100).Mre(), 0.7 * without.by_distance.at(100).Mre());
+  EXPECT_LT(with.by_condition.at("indoor+no_occlusion").Mre(),
+            without.by_condition.at("indoor+no_occlusion").Mre());
 }
 
 TEST_F(HandsMonoBenchmark, HoikitNearTheLimitAndBelowModel4) {
