@@ -51,3 +51,10 @@ add_test(NAME cli.simulate_box
 add_test(NAME cli.board_rig
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_board_rig_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_board_rig_test)
+
+# issue 5: hoikit range on bad input (line numbers, rejected coordinates, too few palm
+# keypoints) and range calibrate's detector-bias estimate.
+add_test(NAME cli.range_bad_input
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_range_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_range_test)
+set_tests_properties(cli.range_bad_input PROPERTIES PASS_REGULAR_EXPRESSION "^ok")

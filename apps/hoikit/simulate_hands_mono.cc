@@ -27,7 +27,9 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
   sub->add_option("--frames-per-distance", f->options.frames_per_sequence,
                   "Frames per subject, distance, environment and occlusion")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--distances-cm", f->options.distances_cm, "True distances (cm)");
+  sub->add_option("--distances-cm", f->options.distances_cm,
+                  "True distances (cm), e.g. 20,30,40")
+      ->delimiter(',');
   sub->add_option("--complex-fraction", f->options.complex_fraction,
                   "Share of each sequence in a complex pose (tilt 45-70°, fist, pointing)")
       ->check(CLI::Range(0.0, 1.0));
@@ -36,9 +38,9 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
   sub->add_option("--outdoor-noise-px", f->outdoor_sigma,
                   "Outdoor keypoint noise floor σ (image px, default 1.0)");
   sub->add_option("--indoor-blur-px", f->indoor_blur,
-                  "Indoor detector contraction from image blur (image px, default 2.5)");
+                  "Indoor detector contraction from image blur (image px, default 3.5)");
   sub->add_option("--outdoor-blur-px", f->outdoor_blur,
-                  "Outdoor detector contraction from image blur (image px, default 3.5)");
+                  "Outdoor detector contraction from image blur (image px, default 4.5)");
   sub->add_option("--calibration-frames", f->options.calibration_frames,
                   "Frames of each subject's Algorithm 1 sequence");
   sub->add_option("--fit-frames", f->options.fit_frames, "Frames for the SNN fit");
