@@ -7,7 +7,7 @@ hoikit_library(pipeline LAYER 6
   EXTERNAL ${OpenCV_LIBS})
 
 hoikit_test(pipeline
-  SOURCES calibrate_stage_test.cc locate_stage_test.cc
+  SOURCES calibrate_stage_test.cc locate_stage_test.cc marker_edge_refinement_test.cc
   DEPS pipeline)
 
 hoikit_test(pipeline_board_rig  # issue 3: shared-board mode on a small rendered rig

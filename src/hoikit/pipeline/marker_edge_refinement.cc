@@ -12,7 +12,7 @@
 namespace hoikit {
 namespace {
 
-constexpr double kProfileStepPx = 0.5;  // spacing of the samples across an edge
+constexpr double kProfileStepPx = 0.25;  // spacing of the samples across an edge
 
 // The space the lines are fitted in: undistorted normalised coordinates when the
 // camera is known, pixels otherwise.
@@ -56,10 +56,17 @@ std::optional<double> Sample(const cv::Mat& gray, double x, double y) {
 
 // Offset along `normal` (pixels, outward) of the strongest dark-to-light step within
 // +-range of `p`; nullopt when none is steep enough or the peak is at the range's end.
+// The derivative peak finds the step; its position is then the area balance of the
+// profile over a window centred on it, x = a + integral_a^b (I(b) - I(s)) / (I(b) -
+// I(a)) ds, exact for any symmetric blur whatever the edge's subpixel phase (a peak
+// fitted to interpolated samples is pulled by up to ~0.15 px towards pixel centres).
 std::optional<double> EdgeOffset(const cv::Mat& gray, const Eigen::Vector2d& p,
                                  const Eigen::Vector2d& normal, double range,
                                  double min_gradient) {
-  const int half = static_cast<int>(std::ceil(range / kProfileStepPx)) + 1;
+  constexpr double kWindowPx = 1.5;  // half-width of the area window, ~2 blur sigmas
+  const int per_px = static_cast<int>(std::lround(1.0 / kProfileStepPx));
+  const int half =
+      static_cast<int>(std::ceil((range + kWindowPx + 1.0) / kProfileStepPx));
   std::vector<double> intensity(2 * half + 1);
   for (int j = -half; j <= half; ++j) {
     const Eigen::Vector2d q = p + (j * kProfileStepPx) * normal;
@@ -67,28 +74,45 @@ std::optional<double> EdgeOffset(const cv::Mat& gray, const Eigen::Vector2d& p,
     if (!v) return std::nullopt;
     intensity[j + half] = *v;
   }
-  // Central derivative (grey levels per pixel) at j = -half+1 .. half-1.
+  const auto at = [&](double s) {  // linear in the samples, s in pixels
+    const double u = std::clamp(s / kProfileStepPx + half, 0.0, 2.0 * half);
+    const int i = std::min(static_cast<int>(u), 2 * half - 1);
+    return intensity[i] + (u - i) * (intensity[i + 1] - intensity[i]);
+  };
+  // Derivative over a 1 px baseline (grey levels per pixel).
   const auto derivative = [&](int j) {
-    return (intensity[j + half + 1] - intensity[j + half - 1]) / (2 * kProfileStepPx);
+    return (intensity[j + half + per_px / 2] - intensity[j + half - per_px / 2]);
   };
   int best = 0;
   double best_value = -1.0;
-  for (int j = -half + 1; j <= half - 1; ++j) {
-    if (std::abs(j * kProfileStepPx) > range) continue;
+  const int limit = static_cast<int>(std::floor(range / kProfileStepPx));
+  for (int j = -limit; j <= limit; ++j) {
     const double d = derivative(j);
     if (d > best_value) {
       best_value = d;
       best = j;
     }
   }
-  if (best_value < min_gradient || best <= -half + 1 || best >= half - 1) {
-    return std::nullopt;
+  if (best_value < min_gradient || best <= -limit || best >= limit) return std::nullopt;
+  if (derivative(best - 1) > best_value || derivative(best + 1) > best_value) {
+    return std::nullopt;  // not a local maximum
   }
-  const double dm = derivative(best - 1), d0 = best_value, dp = derivative(best + 1);
-  if (dm > d0 || dp > d0) return std::nullopt;  // not a local maximum
-  const double curvature = dm - 2 * d0 + dp;
-  const double delta = curvature < 0 ? 0.5 * (dm - dp) / curvature : 0.0;
-  return (best + std::clamp(delta, -0.5, 0.5)) * kProfileStepPx;
+  double x = best * kProfileStepPx;
+  for (int round = 0; round < 2; ++round) {
+    const double a = x - kWindowPx, b = x + kWindowPx;
+    const double ia = at(a), ib = at(b);
+    if (!(ib - ia > min_gradient)) return std::nullopt;
+    double area = 0.0;  // trapezoid rule on the sample grid
+    const int n = static_cast<int>(std::lround(2 * kWindowPx / kProfileStepPx));
+    for (int i = 0; i < n; ++i) {
+      const double s0 = a + i * kProfileStepPx, s1 = s0 + kProfileStepPx;
+      area += 0.5 * kProfileStepPx * ((ib - at(s0)) + (ib - at(s1)));
+    }
+    const double next = a + area / (ib - ia);
+    if (!(std::abs(next - best * kProfileStepPx) <= 1.0)) return std::nullopt;
+    x = next;
+  }
+  return x;
 }
 
 // One side's edge in fit space, in a local frame (origin, unit direction u, normal

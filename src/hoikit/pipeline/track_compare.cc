@@ -34,6 +34,15 @@ BodyTrackComparison CompareBody(const PoseSequence& truth, const PoseSequence& e
     rot_sq += rot * rot;
     trans_sq += trans * trans;
     const PoseQuality* q = estimate.FindQuality(key.first, part);
+    BodyTrackComparison::Step& step = c.steps.emplace_back();
+    step.step = key.first;
+    step.rot_err_deg = rot;
+    step.trans_err_mm = trans;
+    if (q != nullptr) {
+      step.num_cameras = q->num_cameras;
+      step.rot_sigma_deg = q->rot_sigma_deg;
+      step.trans_sigma_mm = q->trans_sigma_mm;
+    }
     if (q == nullptr || q->num_cameras >= 2) {
       ++c.steps_multiview;
       c.rot_err_deg_max_multiview = std::max(c.rot_err_deg_max_multiview, rot);
@@ -69,6 +78,19 @@ nlohmann::json BodyJson(const BodyTrackComparison& c, bool fingertip) {
                       {"trans_err_mm_rms", c.trans_err_mm_rms},
                       {"steps_tracked", c.steps_tracked}};
   if (c.reproj_mean_px) j["reproj_mean_px"] = *c.reproj_mean_px;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const BodyTrackComparison::Step& s : c.steps) {
+    nlohmann::json sj = {{"step", s.step},
+                         {"num_cameras", s.num_cameras},
+                         {"rot_err_deg", s.rot_err_deg},
+                         {"trans_err_mm", s.trans_err_mm}};
+    if (s.rot_sigma_deg >= 0.0) {
+      sj["rot_sigma_deg"] = s.rot_sigma_deg;
+      sj["trans_sigma_mm"] = s.trans_sigma_mm;
+    }
+    steps.push_back(sj);
+  }
+  j["per_step"] = steps;
   if (fingertip) {
     j["steps_multiview"] = c.steps_multiview;
     j["rot_err_deg_max_multiview"] = c.rot_err_deg_max_multiview;

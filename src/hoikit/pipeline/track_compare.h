@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace hoikit {
 
@@ -20,6 +21,16 @@ struct BodyTrackComparison {
   double rot_err_deg_rms = 0.0, trans_err_mm_rms = 0.0;
   // Over the steps seen by at least two cameras (the fingertip criterion).
   double rot_err_deg_max_multiview = 0.0, trans_err_mm_max_multiview = 0.0;
+  // Per tracked step: the error and the pose's own 1-sigma figures (pose quality;
+  // negative when the file has none), to tell a bias (error of many sigmas) from a
+  // lack of information (sigma above the target).
+  struct Step {
+    int step = 0;
+    int num_cameras = 0;  // 0 when the file has no quality
+    double rot_err_deg = 0.0, trans_err_mm = 0.0;
+    double rot_sigma_deg = -1.0, trans_sigma_mm = -1.0;
+  };
+  std::vector<Step> steps;
   std::optional<double> reproj_mean_px;      // from results/track_summary.json
   std::optional<double> contact_err_mm_max;  // fingertips: against the true contacts
 };
