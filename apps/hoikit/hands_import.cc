@@ -93,13 +93,15 @@ int Import(const ImportArgs& args) {
                                     {"frames", result.frames.size()},
                                     {"hands", result.num_hands},
                                     {"skipped", result.skipped.size()},
+                                    {"keypoints_outside_image", result.num_outside_image},
                                     {"has_time", has_time},
                                     {"out", args.out}};
     std::printf("%s\n", summary.dump(2).c_str());
   } else {
-    std::printf("%zu frames, %d hands, %zu records skipped -> %s%s\n",
+    std::printf("%zu frames, %d hands, %zu records skipped, %d keypoints outside the "
+                "image kept as not detected -> %s%s\n",
                 result.frames.size(), result.num_hands, result.skipped.size(),
-                args.out.c_str(),
+                result.num_outside_image, args.out.c_str(),
                 has_time ? "" : " (no times: give --timestamps or --fps)");
   }
   return 0;

@@ -23,6 +23,20 @@ class FrameCollector {
     return frame;
   }
   void AddHand(std::int64_t number, HandDetection hand) {
+    // A keypoint outside the image is the detector's extrapolation, not an
+    // observation: keep the hand, drop the keypoint (score 0, pixel on the border).
+    for (Keypoint2D& k : hand.keypoints) {
+      const bool outside =
+          k.pixel.x() < -0.5 || k.pixel.y() < -0.5 ||
+          (options_.image_width > 0 && k.pixel.x() > options_.image_width - 0.5) ||
+          (options_.image_height > 0 && k.pixel.y() > options_.image_height - 0.5);
+      if (!outside) continue;
+      k.score = 0.0;
+      k.pixel = k.pixel.cwiseMax(-0.5);
+      if (options_.image_width > 0) k.pixel.x() = std::min(k.pixel.x(), options_.image_width - 0.5);
+      if (options_.image_height > 0) k.pixel.y() = std::min(k.pixel.y(), options_.image_height - 0.5);
+      ++num_outside_;
+    }
     if (options_.swap_handedness) {
       hand.side = hand.side == HandSide::kLeft ? HandSide::kRight : HandSide::kLeft;
     }
@@ -32,12 +46,14 @@ class FrameCollector {
   void Finish(KeypointImport* out) {
     for (auto& [number, frame] : frames_) out->frames.push_back(std::move(frame));
     out->num_hands = num_hands_;
+    out->num_outside_image = num_outside_;
   }
 
  private:
   const KeypointImportOptions& options_;
   std::map<std::int64_t, KeypointFrame> frames_;
   int num_hands_ = 0;
+  int num_outside_ = 0;
 };
 
 double Number(const json& value) {

@@ -24,6 +24,8 @@
 //    [{"frame_id", "instances"}] / {"instance_info": ...} per video). 133 keypoints
 //    are whole-body (left hand 91-111, right 112-132); 21 are one hand whose side must
 //    be given.
+// A keypoint outside the image (x or y below -0.5, or beyond the image size when it
+// is known) is the detector's extrapolation: it is kept as not detected (score 0).
 #pragma once
 
 #include <optional>
@@ -56,6 +58,7 @@ struct KeypointImport {
   bool has_time = false;              // frames carry times (MediaPipe timestamp_ms)
   std::vector<LineIssue> skipped;     // records that could not be read, and why
   int num_hands = 0;
+  int num_outside_image = 0;  // keypoints outside the image, marked not detected
 };
 
 // Throws Error(kUsage) when an option the format needs is missing (image size for

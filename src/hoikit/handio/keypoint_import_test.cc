@@ -87,6 +87,29 @@ TEST(KeypointImportTest, MediaPipeTasksAndSolutionsFormsGivePixels) {
   EXPECT_THROW(ImportKeypoints(One(tasks), KeypointFormat::kMediaPipe, options), Error);
 }
 
+TEST(KeypointImportTest, KeypointsOutsideTheImageAreKeptAsNotDetected) {
+  // A hand half out of the frame: MediaPipe extrapolates landmarks beyond [0, 1].
+  json landmarks = json::array();
+  for (int k = 0; k < 21; ++k) {
+    landmarks.push_back({{"x", -0.2 + 0.05 * k}, {"y", k == 20 ? 1.1 : 0.5}, {"z", 0.0}});
+  }
+  const json tasks = {{"hand_landmarks", {landmarks}},
+                      {"handedness", {{{{"category_name", "Left"}, {"score", 0.9}}}}}};
+  const KeypointImport out =
+      ImportKeypoints(One(tasks, 0), KeypointFormat::kMediaPipe, Options("c", 640, 480));
+  ASSERT_EQ(out.frames.size(), 1u);
+  ASSERT_EQ(out.frames[0].hands.size(), 1u);
+  const HandDetection& hand = out.frames[0].hands[0];
+  // x = (-0.2 + 0.05 k) * 640 - 0.5 < -0.5 for k = 0..3; k = 20 has y beyond 480.
+  for (int k = 0; k < 21; ++k) {
+    const bool outside = k < 4 || k == 20;
+    EXPECT_EQ(hand.keypoints[k].score == 0.0, outside) << k;
+    EXPECT_GE(hand.keypoints[k].pixel.x(), -0.5);
+    EXPECT_LE(hand.keypoints[k].pixel.y(), 479.5);
+  }
+  EXPECT_EQ(out.num_outside_image, 5);
+}
+
 TEST(KeypointImportTest, CocoWholeBodyAnnotationsAndMmposeInstances) {
   const json coco = {{"annotations",
                       {{{"image_id", 3},

@@ -103,7 +103,11 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
       }
       const double x = Number(k[0], source, line_number, field + ".x");
       const double y = Number(k[1], source, line_number, field + ".y");
-      if (x < 0 || y < 0) Bad("negative pixel coordinate", source, line_number, field);
+      // The image's top-left edge is at (-0.5, -0.5) in OpenCV's pixel-centre convention.
+      if (x < -0.5 || y < -0.5) {
+        Bad("negative pixel coordinate (left of or above the image)", source, line_number,
+            field);
+      }
       det.keypoints[i].pixel = {x, y};
       det.keypoints[i].score =
           k.size() == 3 ? Number(k[2], source, line_number, field + ".score") : det.score;

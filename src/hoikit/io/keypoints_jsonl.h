@@ -9,7 +9,8 @@
 // Reading is line by line so a stream (stdin) can be ranged as it arrives, and a bad
 // line is an Error naming the source and line number that the caller may report and
 // skip. A line is rejected when it is not JSON, misses a key, has the wrong number of
-// keypoints, or has a NaN, infinite or negative pixel coordinate, or a score outside
+// keypoints, or has a NaN, infinite or negative pixel coordinate (below -0.5, the
+// image's edge in OpenCV's pixel-centre convention), or a score outside
 // [0, 1]. ReadKeypointsJsonl() reads a whole file that way, keeping the good lines.
 #pragma once
 

@@ -112,6 +112,10 @@ TEST(KeypointsJsonl, TimeIsOptionalAndNullKeypointsAreNotDetected) {
   const KeypointFrame h = ParseKeypointLine(with_null, "x", 1);
   EXPECT_EQ(h.hands[0].keypoints[0].score, 0.0);
   EXPECT_DOUBLE_EQ(h.hands[0].keypoints[1].score, 0.9);
+  // Inside the first pixel's left half: negative but in the image.
+  const KeypointFrame edge =
+      ParseKeypointLine(Replace(KeypointFrameToJson(f), "100.25", "-0.25"), "x", 1);
+  EXPECT_DOUBLE_EQ(edge.hands[0].keypoints[0].pixel.x(), -0.25);
 }
 
 TEST(RangingCalibrationJson, RoundTrips) {
