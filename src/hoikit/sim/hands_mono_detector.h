@@ -16,8 +16,8 @@
 //     blur erodes the hand's silhouette by about its radius in image pixels, and a
 //     network trained on sharp crops places the outline keypoints (wrist, index and
 //     pinky MCP) inside the eroded outline. It is constant in image pixels, so the
-//     relative size bias grows as the hand's image shrinks: ~1 % at 20 cm, ~6 % at
-//     100 cm indoors. This is the effect ref [21] of seed 000 analyses (a constant
+//     relative size bias grows as the hand's image shrinks: the palm triangle loses
+//     ~2.5 % at 20 cm, ~12 % at 100 cm indoors. This is the effect ref [21] of seed 000 analyses (a constant
 //     pixel error gives a range error growing with the square of the range) and what
 //     makes fixed-size similar-triangle ranging overestimate more and more with
 //     distance (seed 000 Table 2). bias_rel is the part that scales with the hand: the
