@@ -51,7 +51,9 @@ std::string MeshLabProjectXml(const std::vector<MeshLabLayer>& layers) {
     }
     out << "  <MLMesh label=\"" << XmlEscape(layer.label) << "\" filename=\""
         << XmlEscape(layer.filename) << "\" visible=\"" << (layer.visible ? 1 : 0)
-        << "\">\n   <MLMatrix44>\n";
+        // As MeshLab's own saveMLP writes a layer that is its file's only mesh (its
+        // loader reads the file anew for idInFile <= 0).
+        << "\" idInFile=\"-1\">\n   <MLMatrix44>\n";
     const Eigen::Matrix4d m = layer.world_from_mesh.ToMatrix4();
     for (int r = 0; r < 4; ++r) {
       for (int c = 0; c < 4; ++c) out << FormatDouble(m(r, c)) << ' ';

@@ -84,7 +84,7 @@ TEST(MeshLabProject, WritesMeshLabsDocumentWithRowMajorMatrices) {
   EXPECT_EQ(xml.rfind("<!DOCTYPE MeshLabDocument>\n<MeshLabProject>\n <MeshGroup>\n", 0),
             0u);
   EXPECT_NE(xml.find("label=\"step_000 &lt;object&gt;\" filename=\"meshes/object.ply\" "
-                     "visible=\"1\""),
+                     "visible=\"1\" idInFile=\"-1\">"),
             std::string::npos);
   EXPECT_NE(xml.find("visible=\"0\""), std::string::npos);
   EXPECT_NE(xml.find("<MLMatrix44>\n1 0 0 0.5 \n0 1 0 -0.25 \n0 0 1 2 \n0 0 0 1 \n"
