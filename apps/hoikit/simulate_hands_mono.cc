@@ -30,8 +30,9 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
   sub->add_option("--distances-cm", f->options.distances_cm,
                   "True distances (cm), e.g. 20,30,40")
       ->delimiter(',');
-  sub->add_option("--complex-fraction", f->options.complex_fraction,
-                  "Share of each sequence in a complex pose (tilt 45-70°, fist, pointing)")
+  sub->add_option(
+         "--complex-fraction", f->options.complex_fraction,
+         "Share of each sequence in a complex pose (tilt 45-70°, fist, pointing)")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--indoor-noise-px", f->indoor_sigma,
                   "Indoor keypoint noise floor σ (image px, default 0.5)");

@@ -107,8 +107,8 @@ std::optional<std::array<Eigen::Vector3d, 5>> MeanWorldPalm(
     for (const auto* w : worlds) {
       const Eigen::Matrix<double, 3, 5> q = centred(*w);
       const Eigen::Matrix3d h = q * mean.transpose();
-      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU |
-                                                         Eigen::ComputeFullV);
+      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(
+          h, Eigen::ComputeFullU | Eigen::ComputeFullV);
       Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
       d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
       sum += svd.matrixV() * d * svd.matrixU().transpose() * q;  // rotated onto mean
@@ -143,8 +143,9 @@ void RemoveDetectorBias(double contraction_px, PalmObservation* obs) {
     if (!(r > 1e-9)) continue;
     const double scale = std::max(0.0, 1.0 + contraction_px / r);
     obs->pixel[i] = c + scale * offset;
-    obs->normalized[i] = {(obs->pixel[i].x() - obs->principal_point.x()) / obs->focal_xy.x(),
-                          (obs->pixel[i].y() - obs->principal_point.y()) / obs->focal_xy.y()};
+    obs->normalized[i] = {
+        (obs->pixel[i].x() - obs->principal_point.x()) / obs->focal_xy.x(),
+        (obs->pixel[i].y() - obs->principal_point.y()) / obs->focal_xy.y()};
   }
 }
 

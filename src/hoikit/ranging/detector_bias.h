@@ -25,10 +25,11 @@
 // regression), b += β, until β is negligible. When the data do not say whose hand a
 // frame shows, all frames share one constant and r is replaced by the radius a hand of
 // the layout's size would show at the true distance (r D_est / D): the observed radius
-// of a larger hand is smaller, which would correlate 1/r with size across hands. The hands' sizes need not be known, but the frames must span
-// distances (one distance cannot tell a size bias from a size). A layout of the wrong
-// shape (the average hand's) trades shape for scale differently at each distance and
-// biases b by a few tenths of a pixel; hence the hand's own shape when there is one.
+// of a larger hand is smaller, which would correlate 1/r with size across hands. The
+// hands' sizes need not be known, but the frames must span distances (one distance cannot
+// tell a size bias from a size). A layout of the wrong shape (the average hand's) trades
+// shape for scale differently at each distance and biases b by a few tenths of a pixel;
+// hence the hand's own shape when there is one.
 #pragma once
 
 #include <vector>

@@ -36,7 +36,8 @@ FitData MakeFitData(int hands, int frames_per_hand, double contraction_px,
     const double size = 0.85 + 0.3 * h / std::max(1, hands - 1);
     std::array<Eigen::Vector3d, 5> layout = AveragePalmLayout(HandSide::kRight);
     // Each hand's own palm: ~3 % per keypoint off the average's.
-    for (auto& p : layout) p = size * (p + 0.0015 * Eigen::Vector3d(n(rng), n(rng), n(rng)));
+    for (auto& p : layout)
+      p = size * (p + 0.0015 * Eigen::Vector3d(n(rng), n(rng), n(rng)));
     for (int f = 0; f < frames_per_hand; ++f) {
       const double distance =
           single_distance ? 0.5 : 0.15 + 0.95 * (f + 0.5) / frames_per_hand;
@@ -44,8 +45,8 @@ FitData MakeFitData(int hands, int frames_per_hand, double contraction_px,
           Eigen::Vector3d(1, -1, -1).asDiagonal() *
           Eigen::AngleAxisd(0.1, Eigen::Vector3d(u(rng), u(rng), 0).normalized())
               .toRotationMatrix();
-      const Eigen::Vector3d t = distance * Eigen::Vector3d(0.05 * u(rng), 0.05 * u(rng), 1)
-                                               .normalized();
+      const Eigen::Vector3d t =
+          distance * Eigen::Vector3d(0.05 * u(rng), 0.05 * u(rng), 1).normalized();
       HandDetection det;
       det.score = 0.95;
       std::array<Eigen::Vector2d, 5> px;
@@ -59,9 +60,9 @@ FitData MakeFitData(int hands, int frames_per_hand, double contraction_px,
       for (int j = 0; j < 5; ++j) {
         const Eigen::Vector2d offset = px[j] - c;
         const double nx = n(rng), ny = n(rng);
-        det.keypoints[kPalmKeypoints[j]] = {
-            px[j] - contraction_px * offset.normalized() + noise_px * Eigen::Vector2d(nx, ny),
-            0.9};
+        det.keypoints[kPalmKeypoints[j]] = {px[j] - contraction_px * offset.normalized() +
+                                                noise_px * Eigen::Vector2d(nx, ny),
+                                            0.9};
         w[kPalmKeypoints[j]] = r * layout[j] / size;  // the detector's average-size hand
       }
       if (world) det.world = w;
@@ -99,20 +100,23 @@ TEST(DetectorBias, RecoversAKnownContractionWithoutKnowingTheHandSizes) {
     // Each hand's own shape from its world landmarks: nearly exact on exact data (the
     // contraction moves the centroid it is measured from a little).
     const FitData exact = MakeFitData(4, 60, b, 0.0, true);
-    const DetectorBias e = EstimateDetectorBias(exact.frames, exact.distances, exact.hands);
+    const DetectorBias e =
+        EstimateDetectorBias(exact.frames, exact.distances, exact.hands);
     EXPECT_NEAR(e.contraction_px, b, 0.1) << b;
     EXPECT_EQ(e.hands, 4);
     // With 0.7 px keypoint noise, within a few standard errors.
     const FitData noisy = MakeFitData(4, 60, b, 0.7, true);
-    const DetectorBias f = EstimateDetectorBias(noisy.frames, noisy.distances, noisy.hands);
+    const DetectorBias f =
+        EstimateDetectorBias(noisy.frames, noisy.distances, noisy.hands);
     EXPECT_NEAR(f.contraction_px, b, std::max(0.3, 4 * f.std_error_px)) << b;
     EXPECT_GT(f.std_error_px, 0.0);
   }
   // Without world landmarks the average palm stands in for each hand's shape, and
   // without hand labels one constant must serve all sizes: looser, but still close.
   const FitData no_world = MakeFitData(4, 60, 3.0, 0.0, false);
-  EXPECT_NEAR(EstimateDetectorBias(no_world.frames, no_world.distances, {}).contraction_px,
-              3.0, 0.75);
+  EXPECT_NEAR(
+      EstimateDetectorBias(no_world.frames, no_world.distances, {}).contraction_px, 3.0,
+      0.75);
 }
 
 TEST(DetectorBias, RefusesDataThatCannotTellABiasFromASize) {

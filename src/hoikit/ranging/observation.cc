@@ -77,7 +77,8 @@ PalmObservation ObservePalm(const HandDetection& detection, const Camera& camera
     obs.usable[i] = false;
     obs.normalized[i].setZero();
     obs.pixel[i].setZero();
-    const bool palm = i == kWrist || i == kIndexTip || (i >= kIndexMcp && (i - 1) % 4 == 0);
+    const bool palm =
+        i == kWrist || i == kIndexTip || (i >= kIndexMcp && (i - 1) % 4 == 0);
     if (!options.fingers && !palm) continue;
     if (!k.pixel.allFinite() || !std::isfinite(k.score) ||
         k.score < options.min_keypoint_score) {

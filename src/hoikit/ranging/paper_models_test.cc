@@ -1,4 +1,6 @@
 // The paper's building blocks (seed 000 §3.1-3.3) against exact geometry.
+#include "hoikit/ranging/paper_models.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "hoikit/core/error.h"
 #include "hoikit/ranging/hoikit_ranging.h"
 #include "hoikit/ranging/paper_geometry.h"
-#include "hoikit/ranging/paper_models.h"
 #include "hoikit/ranging/polynomial_fit.h"
 #include "hoikit/ranging/virtual_hand.h"
 

@@ -33,9 +33,8 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
         EstimateDetectorBias(fit_obs, fit_d, fit_hand, options.detector_bias);
   }
   for (const auto& sequence : data.calibration) {
-    out.subjects.push_back(CalibratePalm(sequence, data.camera,
-                                         data.calibration_distance, {},
-                                         out.detector_bias.contraction_px));
+    out.subjects.push_back(CalibratePalm(sequence, data.camera, data.calibration_distance,
+                                         {}, out.detector_bias.contraction_px));
   }
 
   struct Row {

@@ -58,8 +58,8 @@ struct RangingEvaluationOptions {
 };
 
 struct RangingEvaluation {
-  MreTable table;            // models "model1".."model4", "hoikit", and "limit"
-  PaperRangingParams paper;  // fitted SNN and fusion weights (no subject)
+  MreTable table;              // models "model1".."model4", "hoikit", and "limit"
+  PaperRangingParams paper;    // fitted SNN and fusion weights (no subject)
   DetectorBias detector_bias;  // learned on the fit frames (zero when not learned)
   std::vector<PalmCalibration> subjects;
   int test_frames = 0;

@@ -88,9 +88,9 @@ CalibrationFrame BackProject(const PalmObservation& obs, const HandDetection& de
 // a hand seen palm-on with the fingers up: x = image right, y distal = image up,
 // z palmar = towards the camera. For a left hand that frame is itself mirrored, so
 // the same mapping gives its layout in its own (left-hand) convention.
-std::array<Eigen::Vector3d, 5> MeanLayout(const std::array<Eigen::Vector3d, 5>& planar_sum,
-                                          const std::array<double, 5>& depth_sum,
-                                          int frames, int depth_frames) {
+std::array<Eigen::Vector3d, 5> MeanLayout(
+    const std::array<Eigen::Vector3d, 5>& planar_sum,
+    const std::array<double, 5>& depth_sum, int frames, int depth_frames) {
   std::array<Eigen::Vector3d, 5> layout;
   for (int j = 0; j < 5; ++j) {
     const Eigen::Vector3d m = planar_sum[j] / frames;

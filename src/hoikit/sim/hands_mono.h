@@ -59,7 +59,7 @@ struct HandsMonoOptions {
   // z, pitch about y, roll about x). The phone leans back 12° (roll, optical axis up)
   // and is turned 4° to the right (pitch about y).
   EulerIntrinsicZYX device{0.0, 0.07, 0.21};
-  double camera_height = 0.75;  // metres above the floor (metadata)
+  double camera_height = 0.75;              // metres above the floor (metadata)
   DetectorModel indoor = IndoorDetector();  // also the calibration and fit frames
   DetectorModel outdoor = OutdoorDetector();
   void Check() const;

@@ -17,11 +17,12 @@
 //     network trained on sharp crops places the outline keypoints (wrist, index and
 //     pinky MCP) inside the eroded outline. It is constant in image pixels, so the
 //     relative size bias grows as the hand's image shrinks: the palm triangle loses
-//     ~2.5 % at 20 cm, ~12 % at 100 cm indoors. This is the effect ref [21] of seed 000 analyses (a constant
-//     pixel error gives a range error growing with the square of the range) and what
-//     makes fixed-size similar-triangle ranging overestimate more and more with
-//     distance (seed 000 Table 2). bias_rel is the part that scales with the hand: the
-//     crop's resampling blur and the training labels' convention for joint centres.
+//     ~2.5 % at 20 cm, ~12 % at 100 cm indoors. This is the effect ref [21] of seed 000
+//     analyses (a constant pixel error gives a range error growing with the square of the
+//     range) and what makes fixed-size similar-triangle ranging overestimate more and
+//     more with distance (seed 000 Table 2). bias_rel is the part that scales with the
+//     hand: the crop's resampling blur and the training labels' convention for joint
+//     centres.
 //   * occlusion: an occluder hides the keypoints nearest to a random keypoint; they get
 //     low scores and are either guessed far off (gross error) or noisy;
 //   * world landmarks: the true 3D keypoints relative to the palm centre, divided by the

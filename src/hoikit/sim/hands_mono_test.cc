@@ -82,7 +82,8 @@ TEST_F(HandsMonoBenchmark, Model1GrowsWithDistanceAndModel4BeatsItEverywhere) {
             1.05 * m1.by_cell.at(20).at("indoor").MeanMeasured() / 0.2);
   for (const auto& [cm, cells] : m1.by_cell) {
     for (const char* c : kConditionNames) {
-      EXPECT_LT(m4.by_cell.at(cm).at(c).Mre(), 0.8 * cells.at(c).Mre()) << cm << " cm " << c;
+      EXPECT_LT(m4.by_cell.at(cm).at(c).Mre(), 0.8 * cells.at(c).Mre())
+          << cm << " cm " << c;
     }
   }
 }
