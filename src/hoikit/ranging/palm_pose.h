@@ -7,7 +7,9 @@
 // plane components are the planar two-fold ambiguity), then Gauss-Newton on the full
 // perspective reprojection error (pixels) with a Cauchy loss through iteratively
 // reweighted least squares, and rejection of a keypoint whose residual stays above
-// `outlier_factor` robust scales while at least 3 keypoints remain.
+// `outlier_factor` robust scales while at least 3 keypoints remain. A solution whose
+// remaining keypoints still miss by more than that on RMS (e.g. three left, one of them
+// grossly displaced) or that lies behind the camera is kNoSolution, not a distance.
 //
 // Why not Ceres here: the whole per-frame ranging must cost under 10 µs (issue 5), and
 // building a ceres::Problem alone costs more. The solver is a 6-parameter problem with
