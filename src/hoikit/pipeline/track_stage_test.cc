@@ -6,11 +6,15 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <map>
 #include <numbers>
+#include <opencv2/imgcodecs.hpp>
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/contacts_csv.h"
+#include "hoikit/io/csv.h"
 #include "hoikit/io/pose_yaml.h"
+#include "hoikit/io/rig_yaml.h"
 #include "hoikit/io/session.h"
 #include "hoikit/sim/box_session.h"
 
@@ -75,6 +79,12 @@ TEST_F(TrackStageTest, TracksEveryStepAndWritesTheResults) {
     EXPECT_LT(TranslationDistance(*poses.Find(step), *truth.Find(step)), 2e-3);
     ASSERT_NE(poses.FindQuality(step), nullptr);
     EXPECT_GE(poses.FindQuality(step)->num_cameras, 1);
+    // The pose's own 1-sigma is there and the error (true rig) is within a few.
+    const PoseQuality& q = *poses.FindQuality(step);
+    EXPECT_GT(q.rot_sigma_deg, 0.0);
+    EXPECT_GT(q.trans_sigma_mm, 0.0);
+    EXPECT_LT(RotationDistance(*poses.Find(step), *truth.Find(step)) * kDeg,
+              4.0 * q.rot_sigma_deg + 0.01);
   }
   EXPECT_EQ(ReadPosesYaml(layout.Results().FingertipPoses()).parts.size(), 4u);
   EXPECT_TRUE(fs::exists(layout.Scene()));
@@ -84,6 +94,50 @@ TEST_F(TrackStageTest, TracksEveryStepAndWritesTheResults) {
   EXPECT_EQ(ReadContactsCsv(layout.Results().Contacts()).size(), summary.contacts.size());
   ASSERT_EQ(summary.tables.size(), 5u);
   EXPECT_GT(summary.tables[0].overall().num_markers, 0);
+}
+
+// The edge-refined corners against the true ones on the rendered images, with
+// cornerSubPix for comparison: markers whose corners are all visible, median error.
+TEST_F(TrackStageTest, EdgeRefinedCornersMatchTheTrueCorners) {
+  const SessionLayout layout(dir_);
+  const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
+  const Rig rig = ReadRigYaml(layout.GroundTruth().Rig()).rig;
+  std::vector<double> edges, subpix;
+  for (int step = 0; step < spec.num_steps; ++step) {
+    for (const RigCamera& camera : rig.cameras) {
+      const CsvTable table = CsvTable::Read(layout.GroundTruth().dir / "capture" /
+                                            StepName(step) / (camera.name + ".csv"));
+      std::map<int, std::map<int, Eigen::Vector2d>> truth;
+      for (std::size_t r = 0; r < table.num_rows(); ++r) {
+        truth[table.Int(r, "id")][table.Int(r, "corner")] =
+            Eigen::Vector2d(table.Double(r, "x"), table.Double(r, "y"));
+      }
+      const cv::Mat gray = cv::imread(layout.CaptureImage(step, camera.name).string(),
+                                      cv::IMREAD_GRAYSCALE);
+      ArucoDetectionOptions options;
+      options.dictionary = spec.aruco_dictionary;
+      for (const bool use_edges : {true, false}) {
+        options.refinement =
+            use_edges ? CornerRefinement::kEdges : CornerRefinement::kSubpix;
+        for (const MarkerDetection& d :
+             DetectArucoMarkers(gray, options, &camera.camera)) {
+          const auto it = truth.find(d.id);
+          if (it == truth.end() || it->second.size() != 4) continue;
+          for (int k = 0; k < 4; ++k) {
+            (use_edges ? edges : subpix)
+                .push_back((d.corners_px[k] - it->second[k]).norm());
+          }
+        }
+      }
+    }
+  }
+  ASSERT_GT(edges.size(), 100u);
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LT(median(edges), 0.1);
+  EXPECT_LT(median(edges), median(subpix));
 }
 
 TEST_F(TrackStageTest, AMissingImageIsTrackedFromTheOtherCameras) {
