@@ -80,7 +80,8 @@ DetectedHand DetectHand(
     const Eigen::Vector2d offset = px[i] - centroid;
     const double r = offset.norm();
     Eigen::Vector2d p = px[i];
-    if (r > 1e-9) p -= (model.bias_rel * r + model.bias_px) * offset / r;
+    // Never past the centroid (a curled fingertip can lie close to it).
+    if (r > 1e-9) p -= std::min(model.bias_rel * r + model.bias_px, 0.5 * r) * offset / r;
     const double si = i == kWrist || i % 4 == 1 ? sigma : sigma * model.finger_factor;
     const double nx = rng.Normal(), ny = rng.Normal();
     p += si * Eigen::Vector2d(nx, ny);
