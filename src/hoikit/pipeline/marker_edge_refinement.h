@@ -10,7 +10,9 @@
 //     corners, the intensity profile across the side is searched for its strongest
 //     dark-to-light step going outwards (the marker border's outer edge; the edges of
 //     a light margin or of the marker's inner cells step the other way, so they are
-//     never taken), located to subpixel by a parabola through the derivative peak.
+//     never taken), located to subpixel by the area balance of the profile around
+//     it (exact for a symmetric blur at any subpixel phase, where a parabola through
+//     interpolated derivative samples is pulled by up to ~0.15 px).
 //  2. The edge points are mapped to undistorted normalised coordinates when the
 //     camera is known (a straight edge is straight there, whatever the lens), and a
 //     line is fitted to them by total least squares, trimming outliers (occluded or
