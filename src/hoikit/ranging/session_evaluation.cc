@@ -1,5 +1,7 @@
 #include "hoikit/ranging/session_evaluation.h"
 
+#include <algorithm>
+
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/ranging/hoikit_ranging.h"
@@ -29,8 +31,12 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
   }
   out.paper = FitPaperRanging(fit_obs, fit_d, angles, AveragePalmTriangle(), options.snn);
   if (options.learn_detector_bias) {
-    out.detector_bias =
-        EstimateDetectorBias(fit_obs, fit_d, fit_hand, options.detector_bias);
+    // Unlabelled hands (subject -1, e.g. sessions written before the fit hands had
+    // ids): one population.
+    const bool labelled = std::all_of(fit_hand.begin(), fit_hand.end(),
+                                      [](int h) { return h >= 0; });
+    out.detector_bias = EstimateDetectorBias(
+        fit_obs, fit_d, labelled ? fit_hand : std::vector<int>{}, options.detector_bias);
   }
   for (const auto& sequence : data.calibration) {
     out.subjects.push_back(CalibratePalm(sequence, data.camera, data.calibration_distance,
