@@ -33,8 +33,8 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
   if (options.learn_detector_bias) {
     // Unlabelled hands (subject -1, e.g. sessions written before the fit hands had
     // ids): one population.
-    const bool labelled = std::all_of(fit_hand.begin(), fit_hand.end(),
-                                      [](int h) { return h >= 0; });
+    const bool labelled =
+        std::all_of(fit_hand.begin(), fit_hand.end(), [](int h) { return h >= 0; });
     out.detector_bias = EstimateDetectorBias(
         fit_obs, fit_d, labelled ? fit_hand : std::vector<int>{}, options.detector_bias);
   }
