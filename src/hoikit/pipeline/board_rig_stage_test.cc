@@ -21,12 +21,16 @@ TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
       fs::temp_directory_path() / ("hoikit_board_rig_stage_" + std::to_string(getpid()));
   fs::remove_all(root);
   sim::BoardRigSessionOptions options;
+  // Small and fast: 640x360 images (the board closer, so its squares stay ~15 px
+  // wide), 3 cameras, 15 moments.
   options.world.cameras = 3;
-  options.world.moments = 18;
+  options.world.moments = 15;
   options.world.lens.width = 640;
   options.world.lens.height = 360;
+  options.world.arc_radius_m = 0.55;
+  options.world.volume_half_z_m = 0.1;
   const sim::BoardRigSessionSummary written = sim::WriteBoardRigSession(root, options);
-  ASSERT_EQ(written.images, 54);
+  ASSERT_EQ(written.images, 45);
   ASSERT_GE(written.moments_seen_by_all, 3);
 
   std::vector<std::pair<std::string, std::vector<fs::path>>> cameras;
@@ -58,11 +62,12 @@ TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
     std::printf("%s: rot %.4f deg, trans %.3f mm, fx %.2e, cx %.3f px, dist %.3f px\n",
                 c.name.c_str(), c.pose.rot_err_deg, c.pose.trans_err_mm,
                 c.intrinsics.fx_rel_err, c.intrinsics.cx_err_px, c.intrinsics.dist_max_px);
-    // 640x360 images, 18 moments: a quarter of the default world's resolution and a
-    // third of its views; these bounds are ~3x what this world gives.
-    EXPECT_LE(c.pose.rot_err_deg, 0.15) << c.name;
-    EXPECT_LE(c.pose.trans_err_mm, 1.5) << c.name;
-    EXPECT_LE(c.intrinsics.fx_rel_err, 0.004) << c.name;
+    // A third of the default world's resolution and views: this world gives up to
+    // 0.05 deg, 0.5 mm and 4e-4; the bounds leave 2.5x (issue 3's 0.05 deg and
+    // 0.5 mm are for the default world, measured in docs/sim_board_rig.md).
+    EXPECT_LE(c.pose.rot_err_deg, 0.12) << c.name;
+    EXPECT_LE(c.pose.trans_err_mm, 1.2) << c.name;
+    EXPECT_LE(c.intrinsics.fx_rel_err, 0.001) << c.name;
   }
   EXPECT_EQ(compare.cameras[0].pose.rot_err_deg, 0.0);
   if (std::getenv("HOIKIT_SIM_DUMP") == nullptr) fs::remove_all(root);

@@ -115,11 +115,13 @@ void Finish(const Chessboard& board, const CalibrateOptions& options,
     result->failure = result->images.empty() ? "no images" : "no readable image";
     return;
   }
+  const std::string size_hint =
+      "wrong COLSxROWS? they count inner corners (squares - 1 per side)";
   if (views.empty()) {
     result->failure = "the " + board_text + " chessboard was not found in any of the " +
                       std::to_string(result->images.size()) + " images";
     const std::string guess = GuessBoardSize(result->images, board);
-    result->hint = "wrong COLSxROWS? they count inner corners (squares - 1 per side)";
+    result->hint = size_hint;
     if (!guess.empty())
       result->hint += "; the images show a board with " + guess + " inner corners";
     return;
@@ -133,6 +135,13 @@ void Finish(const Chessboard& board, const CalibrateOptions& options,
   } catch (const Error& e) {
     result->failure = e.message();
     result->hint = e.hint();
+    // A wrong board size still matches a part of the board now and then: when the
+    // board was missing from at least 80 % of the readable images, the size is the
+    // likelier mistake.
+    const std::size_t readable = result->board_not_found.size() + views.size();
+    if (5 * result->board_not_found.size() >= 4 * readable) {
+      result->hint = size_hint + (result->hint.empty() ? "" : "; or " + result->hint);
+    }
   }
   result->solve_s = SecondsSince(start);
 }
