@@ -33,6 +33,23 @@ void PrintTable(const BodyErrorTable& t, FILE* out) {
 
 }  // namespace
 
+// The largest per-step 1-sigma of one body's poses (track_summary.json has them all).
+void PrintLargestSigma(const char* body, const std::vector<const BodyPoseResult*>& poses,
+                       const std::vector<int>& steps, FILE* out) {
+  int at = -1;
+  double rot = 0.0, trans = 0.0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (!poses[i]->has_covariance() || poses[i]->rot_sigma_deg() <= rot) continue;
+    rot = poses[i]->rot_sigma_deg();
+    trans = poses[i]->trans_sigma_mm();
+    at = steps[i];
+  }
+  if (at >= 0) {
+    std::fprintf(out, "  %s: largest 1-sigma %.3f deg / %.3f mm (step %d)\n", body, rot,
+                 trans, at);
+  }
+}
+
 void PrintTrack(const TrackStageSummary& summary, FILE* out) {
   const TrackResult& r = summary.result;
   std::fprintf(out, "Tracking with %s\n", summary.rig.c_str());
@@ -53,6 +70,19 @@ void PrintTrack(const TrackStageSummary& summary, FILE* out) {
     std::fprintf(out, "%s: %d/%d steps tracked (single-view: %s; no pose: %s)\n",
                  summary.fingers[f].c_str(), r.FingerStepsTracked(f), summary.steps_total,
                  StepList(fs).c_str(), StepList(fn).c_str());
+  }
+  std::fprintf(out, "Pose uncertainty (from each step's covariance):\n");
+  std::vector<int> steps;
+  std::vector<const BodyPoseResult*> object;
+  for (const StepTrack& s : r.steps) {
+    steps.push_back(s.step);
+    object.push_back(&s.object);
+  }
+  PrintLargestSigma("object", object, steps, out);
+  for (std::size_t f = 0; f < summary.fingers.size(); ++f) {
+    std::vector<const BodyPoseResult*> finger;
+    for (const StepTrack& s : r.steps) finger.push_back(&s.fingers[f]);
+    PrintLargestSigma(summary.fingers[f].c_str(), finger, steps, out);
   }
   std::fprintf(out, "\n");
   for (const BodyErrorTable& t : summary.tables) {
