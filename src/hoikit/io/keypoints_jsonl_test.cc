@@ -125,6 +125,7 @@ TEST(RangingCalibrationJson, RoundTrips) {
   s.triangle = {0.05, 0.07, 0.08};
   s.distance = 0.4;
   s.frames = 10;
+  s.detector_contraction_px = 3.25;
   for (int k = 0; k < 5; ++k) s.layout[k] = {0.01 * k, -0.02 * k, 0.001};
   file.subject = s;
   PaperRangingParams p;
@@ -140,6 +141,16 @@ TEST(RangingCalibrationJson, RoundTrips) {
   ASSERT_TRUE(g.subject && g.paper && g.paper->snn);
   EXPECT_EQ(g.subject->side, HandSide::kLeft);
   EXPECT_EQ(g.subject->layout[3], s.layout[3]);
+  EXPECT_EQ(g.subject->detector_contraction_px, 3.25);
+  // Files written before the field existed read as "no contraction".
+  std::string old_file = RangingCalibrationToJson(file);
+  const std::string key = "\"detector_contraction_px\"";
+  const std::size_t at = old_file.find(key);
+  ASSERT_NE(at, std::string::npos);
+  old_file.replace(at, old_file.find(',', at) + 1 - at, "");
+  const RangingCalibrationFile h = ParseRangingCalibration(old_file, "old.json");
+  ASSERT_TRUE(h.subject);
+  EXPECT_EQ(h.subject->detector_contraction_px, 0.0);
   EXPECT_EQ(g.paper->snn->coefficients, m.coefficients);
   EXPECT_TRUE(std::isinf(g.paper->snn->cv_rmse_by_degree[0]));
   EXPECT_THROW(ParseRangingCalibration("{\"format\": \"other\"}", "c.json"), Error);
