@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
+#include "hoikit/io/corners_csv.h"
 #include "hoikit/pipeline/compare_stage.h"
 #include "hoikit/sim/board_rig_session.h"
 
@@ -48,6 +51,33 @@ TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
     // Only the moments whose board is whole in the image can be found.
     EXPECT_GE(c.intrinsics.views_used, 8) << c.name;
   }
+  // Calibration RMS at the noise floor: within 1.2x the RMS of the detected corners
+  // against the true ones (issue 3), either corner order (a 180-degree ambiguity).
+  for (const CameraCalibrationResult& c : calibration.cameras) {
+    double sum_sq = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i < c.images.size(); ++i) {
+      if (c.corners[i].empty()) continue;
+      const fs::path truth_path = root / "ground_truth" / "calib" / c.name /
+                                  (c.images[i].stem().string() + ".csv");
+      const std::vector<BoardCornerPx> truth = ReadBoardCornersCsv(truth_path);
+      ASSERT_EQ(truth.size(), c.corners[i].size()) << truth_path;
+      double forward = 0.0, backward = 0.0;
+      const std::size_t n = truth.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        forward += (c.corners[i][truth[k].index] - truth[k].pixel).squaredNorm();
+        backward += (c.corners[i][n - 1 - truth[k].index] - truth[k].pixel).squaredNorm();
+      }
+      sum_sq += std::min(forward, backward);
+      count += static_cast<int>(n);
+    }
+    const double detect_rms = std::sqrt(sum_sq / count);
+    std::printf("%s: calibration RMS %.4f px, detector %.4f px (ratio %.2f)\n",
+                c.name.c_str(), c.intrinsics.stats.rms_px, detect_rms,
+                c.intrinsics.stats.rms_px / detect_rms);
+    EXPECT_LE(c.intrinsics.stats.rms_px, 1.2 * detect_rms) << c.name;
+  }
+
   const BoardRigStageResult rig = CalibrateRigFromBoard(calibration, board, {});
   ASSERT_TRUE(rig.ok) << rig.failure;
   EXPECT_TRUE(rig.rig.unconnected.empty());
