@@ -24,8 +24,8 @@ void PrintDemoTable(const CalibrateSummary& calibrate, const LocateSummary& loca
       "%-7s | %6s %6s %6s %8s | %6s %6s %6s %8s | %8s %8s %6s %6s %7s %8s %8s | %6s %6s "
       "%5s\n",
       "camera", "mean", "median", "std", "corners", "mean", "median", "std", "markers",
-      "fx_rel", "fy_rel", "cx_px", "cy_px", "dist_px", "rot_deg", "trans_mm", "rms", "det",
-      "ratio");
+      "fx_rel", "fy_rel", "cx_px", "cy_px", "dist_px", "rot_deg", "trans_mm", "rms",
+      "det", "ratio");
   for (std::size_t i = 0; i < compare.cameras.size(); ++i) {
     const CameraComparison& c = compare.cameras[i];
     std::printf("%-7s |", c.name.c_str());

@@ -36,7 +36,8 @@ int WriteFolders(const CalibrateSummary& summary, const Chessboard& board,
     for (const CameraCalibrationResult& c : summary.cameras) {
       if (!c.ok) continue;
       const std::filesystem::path path =
-          out.parent_path() / (out.stem().string() + "_" + c.name + out.extension().string());
+          out.parent_path() /
+          (out.stem().string() + "_" + c.name + out.extension().string());
       const CalibrationStats stats = ToCalibrationStats(c);
       WriteIntrinsicsYaml(path, c.intrinsics.camera, &stats);
       std::fprintf(stderr, "hoikit calibrate: wrote the intrinsics of %s to %s\n",

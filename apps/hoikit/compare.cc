@@ -18,9 +18,10 @@ int RunCompare(int argc, char** argv) {
   std::string session, rig, truth;
   bool json = false;
   app.add_option("session", session, "Synthetic session folder");
-  app.add_option("--rig", rig,
-                 "A rig YAML to compare (e.g. from hoikit calibrate --images with several "
-                 "cameras), instead of a session");
+  app.add_option(
+      "--rig", rig,
+      "A rig YAML to compare (e.g. from hoikit calibrate --images with several "
+      "cameras), instead of a session");
   app.add_option("--truth", truth,
                  "The true rig YAML for --rig (e.g. ground_truth/rig.yaml of hoikit "
                  "simulate board-rig)");

@@ -89,8 +89,9 @@ int Run(const BoardRigArgs& args) {
               s.moments_seen_by_all);
   for (int c = 0; c < s.cameras; ++c) std::printf(" cam%d %d", c, s.full_views[c]);
   std::printf("\n");
-  std::printf("  images        %d PNG under images/<camera>/, %.1f MB, %zu visible corners\n",
-              s.images, s.bytes_written / 1e6, s.board_corners);
+  std::printf(
+      "  images        %d PNG under images/<camera>/, %.1f MB, %zu visible corners\n",
+      s.images, s.bytes_written / 1e6, s.board_corners);
   std::printf(
       "  ground truth  ground_truth/ (rig.yaml with cam_from_ref, intrinsics, board "
       "poses, corners of every image, visibility.csv)\n");
@@ -100,9 +101,10 @@ int Run(const BoardRigArgs& args) {
   }
   std::printf(" --board %s --out %s/results/rig.yaml\n",
               options.world.board.board.ToString().c_str(), out.string().c_str());
-  std::printf("  compare       hoikit compare --rig %s/results/rig.yaml --truth "
-              "%s/ground_truth/rig.yaml\n",
-              out.string().c_str(), out.string().c_str());
+  std::printf(
+      "  compare       hoikit compare --rig %s/results/rig.yaml --truth "
+      "%s/ground_truth/rig.yaml\n",
+      out.string().c_str(), out.string().c_str());
   std::printf("timing (wall s): world %.2f, render %.2f, total %.2f\n", s.seconds_world,
               s.seconds_render, s.seconds_total);
   return 0;

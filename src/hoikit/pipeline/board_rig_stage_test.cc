@@ -91,7 +91,8 @@ TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
     ASSERT_TRUE(c.has_pose) << c.name;
     std::printf("%s: rot %.4f deg, trans %.3f mm, fx %.2e, cx %.3f px, dist %.3f px\n",
                 c.name.c_str(), c.pose.rot_err_deg, c.pose.trans_err_mm,
-                c.intrinsics.fx_rel_err, c.intrinsics.cx_err_px, c.intrinsics.dist_max_px);
+                c.intrinsics.fx_rel_err, c.intrinsics.cx_err_px,
+                c.intrinsics.dist_max_px);
     // A third of the default world's resolution and views: this world gives up to
     // 0.05 deg, 0.5 mm and 4e-4; the bounds leave 2.5x (issue 3's 0.05 deg and
     // 0.5 mm are for the default world, measured in docs/sim_board_rig.md).

@@ -126,7 +126,8 @@ CompareSummary CompareSession(const fs::path& session) {
   return summary;
 }
 
-CompareSummary CompareRigFiles(const fs::path& estimate_path, const fs::path& truth_path) {
+CompareSummary CompareRigFiles(const fs::path& estimate_path,
+                               const fs::path& truth_path) {
   const RigFile truth = ReadRigYaml(truth_path);
   const RigFile estimate = ReadRigYaml(estimate_path);
   if (estimate.rig.cameras.empty()) {
@@ -162,7 +163,8 @@ CompareSummary CompareRigFiles(const fs::path& estimate_path, const fs::path& tr
     c.pose = ComparePoses(true_camera.cam_from_rig * true_rig_from_first,
                           est->cam_from_rig * est_rig_from_first);
     const auto calib = estimate.calibration.find(c.name);
-    if (calib != estimate.calibration.end()) c.calib_rms_px = calib->second.reprojection.rms_px;
+    if (calib != estimate.calibration.end())
+      c.calib_rms_px = calib->second.reprojection.rms_px;
     const auto stats = estimate.locate.find(c.name);
     if (stats != estimate.locate.end()) c.locate_reproj_mean_px = stats->second.mean_px;
   }

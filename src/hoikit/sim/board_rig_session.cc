@@ -44,9 +44,13 @@ void WriteDescription(const fs::path& root, const BoardRigWorld& world,
                       const std::string& source) {
   const BoardRigWorldOptions& o = world.options;
   YamlWriter w(root / "board_rig.yaml");
-  w.Comment(" Synthetic shared-board rig calibration sequence (hoikit simulate board-rig).");
-  w.Comment(" images/<camera>/NNN.png: moment NNN seen by every camera (same file name).");
-  w.Comment(" ground_truth/rig.yaml: intrinsics and cam_from_ref (metres; ref = first camera).");
+  w.Comment(
+      " Synthetic shared-board rig calibration sequence (hoikit simulate board-rig).");
+  w.Comment(
+      " images/<camera>/NNN.png: moment NNN seen by every camera (same file name).");
+  w.Comment(
+      " ground_truth/rig.yaml: intrinsics and cam_from_ref (metres; ref = first "
+      "camera).");
   w.String("description",
            "Cameras on an arc converging on a working volume, a chessboard moved through "
            "it; greyscale 8-bit PNG images, docs/sim_board_rig.md");
@@ -54,7 +58,8 @@ void WriteDescription(const fs::path& root, const BoardRigWorld& world,
   w.fs() << "seed" << static_cast<int>(o.seed);
   w.String("board", o.board.board.ToString());
   w.Double("board_margin_m", o.board.board_margin_m);
-  w.fs() << "camera_names" << "[";
+  w.fs() << "camera_names"
+         << "[";
   for (const std::string& name : world.rig.Names()) w.fs() << name;
   w.fs() << "]";
   w.fs() << "image_width" << o.lens.width;

@@ -42,9 +42,9 @@ struct BoardRigSessionSummary {
   int cameras = 0;
   int moments = 0;
   int images = 0;
-  int shared_moments = 0;      // placed in the working volume for all cameras
-  int moments_seen_by_all = 0;  // the board whole in every camera
-  std::vector<int> full_views;  // per camera: moments with the whole board in view
+  int shared_moments = 0;         // placed in the working volume for all cameras
+  int moments_seen_by_all = 0;    // the board whole in every camera
+  std::vector<int> full_views;    // per camera: moments with the whole board in view
   std::size_t board_corners = 0;  // visible corners over all images
   std::size_t bytes_written = 0;
   double seconds_world = 0.0;

@@ -113,7 +113,8 @@ bool BoardFullyInView(const Camera& camera, double valid_radius, const Chessboar
 
 Scene BoardRigWorld::SceneAtMoment(int moment) const {
   Scene scene = room;
-  scene.quads.push_back(BoardQuad(options.board).Transformed(moments[moment].ref_from_board));
+  scene.quads.push_back(
+      BoardQuad(options.board).Transformed(moments[moment].ref_from_board));
   return scene;
 }
 
@@ -134,7 +135,8 @@ BoardRigWorld MakeBoardRigWorld(const BoardRigWorldOptions& options) {
         options.arc_radius_m * std::sin(angle) + layout.Uniform(-0.01, 0.01),
         kHeight[c % 4] + layout.Uniform(-0.02, 0.02),
         -options.arc_radius_m * std::cos(angle) + layout.Uniform(-0.01, 0.01));
-    const Eigen::Vector3d aim(layout.Uniform(-0.015, 0.015), layout.Uniform(-0.015, 0.015),
+    const Eigen::Vector3d aim(layout.Uniform(-0.015, 0.015),
+                              layout.Uniform(-0.015, 0.015),
                               layout.Uniform(-0.015, 0.015));
     stage_from_cam.push_back(StageFromCamera(position, aim, layout.Uniform(-0.03, 0.03)));
     centroid += position / n;
@@ -216,7 +218,8 @@ BoardRigWorld MakeBoardRigWorld(const BoardRigWorldOptions& options) {
     views.views = mine + (mine + 7) / 8 + 1;  // room for the skipped centre zones
     const std::vector<Rigid3d> poses = MakeCalibBoardPoses(
         world.rig.cameras[c].camera, world.valid_radius[c], views, options.seed, 100 + c);
-    for (std::size_t v = 0; v < poses.size() && static_cast<int>(cam_from_board[c].size()) < mine; ++v) {
+    for (std::size_t v = 0;
+         v < poses.size() && static_cast<int>(cam_from_board[c].size()) < mine; ++v) {
       if (v % 9 != 0) cam_from_board[c].push_back(poses[v]);
     }
   }
@@ -235,7 +238,8 @@ BoardRigWorld MakeBoardRigWorld(const BoardRigWorldOptions& options) {
   std::size_t s = 0, v = 0;
   while (s < shared.size() || v < coverage.size()) {
     if (s < shared.size()) world.moments.push_back(shared[s++]);
-    for (int i = 0; i < 2 && v < coverage.size(); ++i) world.moments.push_back(coverage[v++]);
+    for (int i = 0; i < 2 && v < coverage.size(); ++i)
+      world.moments.push_back(coverage[v++]);
   }
   return world;
 }

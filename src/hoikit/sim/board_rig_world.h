@@ -53,15 +53,15 @@ struct BoardRigWorldOptions {
 
 // One moment: where the board is and which cameras see all of its corners.
 struct BoardMoment {
-  Rigid3d ref_from_board;  // board frame of Chessboard (origin at the first corner)
-  int target_camera = -1;  // the camera a coverage moment was placed for; -1 shared
+  Rigid3d ref_from_board;       // board frame of Chessboard (origin at the first corner)
+  int target_camera = -1;       // the camera a coverage moment was placed for; -1 shared
   std::vector<bool> full_view;  // per camera: every corner visible
 };
 
 struct BoardRigWorld {
   BoardRigWorldOptions options;
-  Rig rig;              // names cam0.., cam_from_rig = cam_from_ref
-  Rigid3d ref_from_stage;  // the layout frame (see above)
+  Rig rig;                           // names cam0.., cam_from_rig = cam_from_ref
+  Rigid3d ref_from_stage;            // the layout frame (see above)
   std::vector<double> valid_radius;  // per camera, the lens' field of view limit
   std::vector<BoardMoment> moments;
   Scene room;  // the room around the rig (ref frame), without the board

@@ -48,7 +48,8 @@ TEST(BoardRigWorld, MomentsTieTheCamerasAndCoverTheImages) {
   std::vector<Eigen::Vector2d> reach_max(n, Eigen::Vector2d(-1e9, -1e9));
   const Chessboard& board = options.board.board;
   for (const BoardMoment& m : world.moments) {
-    const int seen = static_cast<int>(std::count(m.full_view.begin(), m.full_view.end(), true));
+    const int seen =
+        static_cast<int>(std::count(m.full_view.begin(), m.full_view.end(), true));
     all += seen == n;
     subset += seen >= 1 && seen < n;
     if (m.target_camera >= 0) {
@@ -59,8 +60,8 @@ TEST(BoardRigWorld, MomentsTieTheCamerasAndCoverTheImages) {
       ++full[c];
       const RigCamera& cam = world.rig.cameras[c];
       for (int i = 0; i < board.NumCorners(); ++i) {
-        const Eigen::Vector2d px =
-            cam.camera.ImgFromCam(cam.cam_from_rig * (m.ref_from_board * board.CornerInBoard(i)));
+        const Eigen::Vector2d px = cam.camera.ImgFromCam(
+            cam.cam_from_rig * (m.ref_from_board * board.CornerInBoard(i)));
         reach_min[c] = reach_min[c].cwiseMin(px);
         reach_max[c] = reach_max[c].cwiseMax(px);
       }
@@ -85,7 +86,8 @@ TEST(BoardRigWorld, SameSeedSameWorldOtherSeedOther) {
   other.seed = 2;
   const BoardRigWorld c = MakeBoardRigWorld(other);
   for (std::size_t k = 0; k < a.moments.size(); ++k) {
-    EXPECT_EQ(a.moments[k].ref_from_board.translation, b.moments[k].ref_from_board.translation);
+    EXPECT_EQ(a.moments[k].ref_from_board.translation,
+              b.moments[k].ref_from_board.translation);
   }
   EXPECT_EQ(a.rig.cameras[1].camera.params, b.rig.cameras[1].camera.params);
   EXPECT_NE(a.rig.cameras[1].camera.params, c.rig.cameras[1].camera.params);
