@@ -59,6 +59,8 @@ grep -q "cam_from_ref" "$w/results/rig.yaml" || fail "rig.yaml lacks cam_from_re
 expect 0 "$hoikit" compare --rig "$w/results/rig.yaml" --truth "$w/ground_truth/rig.yaml" --json
 grep -q '"reference": "cam0"' "$tmp/out" || fail "compare --json lacks the reference"
 grep -q '"rot_err_deg"' "$tmp/out" || fail "compare --json lacks rot_err_deg"
+expect 0 "$hoikit" compare "$w"
+grep -q "relative to camera cam0" "$tmp/out" || fail "compare DIR did not compare the rig"
 expect 2 "$hoikit" compare --rig "$w/results/rig.yaml"
 
 # Bad input, on the views with the whole board in view (partial boards are slow to

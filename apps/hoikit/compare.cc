@@ -1,6 +1,9 @@
 // hoikit compare SESSION: results/ against ground_truth/ of a synthetic session.
-// hoikit compare --rig EST.yaml --truth GT.yaml: one rig file against the true one.
+// hoikit compare --rig EST.yaml --truth GT.yaml: one rig file against the true one
+// (hoikit compare DIR does that for a folder of hoikit simulate board-rig).
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 #include "calib_report.h"
 #include "commands.h"
@@ -17,7 +20,9 @@ int RunCompare(int argc, char** argv) {
   AddCommonFlags(app, &flags);
   std::string session, rig, truth;
   bool json = false;
-  app.add_option("session", session, "Synthetic session folder");
+  app.add_option("session", session,
+                 "Synthetic session folder (hoikit simulate box), or a folder of hoikit "
+                 "simulate board-rig (compares its results/rig.yaml)");
   app.add_option(
       "--rig", rig,
       "A rig YAML to compare (e.g. from hoikit calibrate --images with several "
@@ -28,6 +33,15 @@ int RunCompare(int argc, char** argv) {
   app.add_flag("--json", json, "Print a JSON summary on stdout");
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
+    // A folder of `hoikit simulate board-rig`: its results/rig.yaml (where the
+    // printed calibrate command writes it) against its ground truth.
+    std::error_code ec;
+    if (!session.empty() && rig.empty() && truth.empty() &&
+        std::filesystem::exists(std::filesystem::path(session) / "board_rig.yaml", ec)) {
+      rig = (std::filesystem::path(session) / "results" / "rig.yaml").string();
+      truth = (std::filesystem::path(session) / "ground_truth" / "rig.yaml").string();
+      session.clear();
+    }
     if (!rig.empty() || !truth.empty()) {
       if (rig.empty() || truth.empty() || !session.empty()) {
         ThrowUsage("--rig and --truth go together, without a SESSION",
