@@ -55,7 +55,8 @@ void WriteDescription(const fs::path& root, const BoardRigWorld& world,
            "Cameras on an arc converging on a working volume, a chessboard moved through "
            "it; greyscale 8-bit PNG images, docs/sim_board_rig.md");
   w.String("source", source);
-  w.fs() << "seed" << static_cast<int>(o.seed);
+  // As text: FileStorage integers are 32-bit, seeds are 64-bit.
+  w.String("seed", std::to_string(o.seed));
   w.String("board", o.board.board.ToString());
   w.Double("board_margin_m", o.board.board_margin_m);
   w.fs() << "camera_names"
