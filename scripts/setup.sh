@@ -13,6 +13,7 @@ PACKAGES=(
   libserialport-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-flatbuffers python3-onnx python3-numpy  # tools/models: TFLite -> ONNX
+  opencv-doc  # OpenCV's real stereo chessboard images, for pipeline_real_images_test
 )
 
 missing=()

@@ -17,3 +17,7 @@ hoikit_test(pipeline_board_rig  # issue 3: shared-board mode on a small rendered
 hoikit_test(pipeline_track  # issue 4: the track stage on a small rendered session
   SOURCES track_stage_test.cc
   DEPS pipeline sim)
+
+hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV
+  SOURCES real_images_test.cc
+  DEPS pipeline)
