@@ -109,7 +109,9 @@ LocateSummary LocateSession(const fs::path& session, const LocateOptions& option
       }
       if (gray.empty()) return;
       readable[c][step] = true;
-      views[c].images[step] = DetectArucoMarkers(gray, options.aruco);
+      // The calibrated camera lets the corner refinement fit the marker sides as
+      // straight lines in undistorted coordinates (marker_edge_refinement.h).
+      views[c].images[step] = DetectArucoMarkers(gray, options.aruco, &views[c].camera);
     });
   }
   summary.detect_s = SecondsSince(start);
