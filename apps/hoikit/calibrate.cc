@@ -47,6 +47,13 @@ int WriteFolders(const CalibrateSummary& summary, const Chessboard& board,
   }
   WriteBoardRigYaml(out, summary, rig);
   (*json)["extrinsics"] = BoardRigJson(rig.rig);
+  (*json)["moments_matched_by"] = MomentMatchName(rig.moments_matched_by);
+  if (rig.moments_matched_by == MomentMatch::kNumberInName) {
+    std::fprintf(stderr,
+                 "hoikit calibrate: no file name is shared between the cameras' folders; "
+                 "views are paired by the number in their names (left01.jpg = "
+                 "right01.jpg)\n");
+  }
   if (print) PrintBoardRig(rig.rig, stdout);
   for (const std::string& name : rig.rig.unconnected) {
     std::fprintf(stderr,

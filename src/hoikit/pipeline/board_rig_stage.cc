@@ -2,6 +2,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/rig_yaml.h"
+#include "hoikit/pipeline/moment_names.h"
 
 namespace hoikit {
 
@@ -9,9 +10,21 @@ BoardRigStageResult CalibrateRigFromBoard(const CalibrateSummary& calibration,
                                           const Chessboard& board,
                                           const BoardRigOptions& options) {
   BoardRigStageResult result;
-  std::vector<BoardRigCamera> cameras;
+  std::vector<const CameraCalibrationResult*> calibrated;
+  std::vector<std::vector<std::string>> file_names;
   for (const CameraCalibrationResult& c : calibration.cameras) {
     if (!c.ok) continue;
+    calibrated.push_back(&c);
+    std::vector<std::string>& names = file_names.emplace_back();
+    for (const std::filesystem::path& image : c.images) {
+      names.push_back(image.filename().string());
+    }
+  }
+  const MomentNames moments = MatchMoments(file_names);
+  result.moments_matched_by = moments.match;
+  std::vector<BoardRigCamera> cameras;
+  for (std::size_t k = 0; k < calibrated.size(); ++k) {
+    const CameraCalibrationResult& c = *calibrated[k];
     BoardRigCamera& camera = cameras.emplace_back();
     camera.name = c.name;
     camera.intrinsics = c.intrinsics;
@@ -19,7 +32,7 @@ BoardRigStageResult CalibrateRigFromBoard(const CalibrateSummary& calibration,
     for (std::size_t i = 0; i < c.images.size(); ++i) {
       if (c.corners[i].empty()) continue;
       BoardView& view = camera.views.emplace_back();
-      view.name = c.images[i].filename().string();
+      view.name = moments.keys[k][i];
       view.pixels = c.corners[i];
       for (int k = 0; k < board.NumCorners(); ++k) {
         view.points_in_board.push_back(board.CornerInBoard(k));

@@ -1,5 +1,7 @@
 // Shared-board extrinsics for `hoikit calibrate --images` with several cameras (issue 3
-// §3): image files with the same name in two cameras' folders are the same moment.
+// §3): image files with the same name in two cameras' folders are the same moment, or,
+// when no name is shared, files with the same number in their names
+// (pipeline/moment_names.h: left01.jpg and right01.jpg).
 // Runs calib/board_rig.h on the calibrate stage's detections and intrinsics and
 // writes one rig YAML (frame "ref", the first camera named being the reference).
 #pragma once
@@ -9,12 +11,14 @@
 
 #include "hoikit/calib/board_rig.h"
 #include "hoikit/pipeline/calibrate_stage.h"
+#include "hoikit/pipeline/moment_names.h"
 
 namespace hoikit {
 
 struct BoardRigStageResult {
   bool ok = false;
   std::string failure;  // why no rig was estimated (when !ok)
+  MomentMatch moments_matched_by = MomentMatch::kNone;  // how views were paired
   BoardRigSummary rig;
 };
 

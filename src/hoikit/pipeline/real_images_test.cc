@@ -36,7 +36,8 @@ fs::path SampleFolder() {
   return env ? fs::path(env) : fs::path("/usr/share/doc/opencv-doc/examples/data");
 }
 
-// The sample's images as two camera folders with shared file names (NN.jpg).
+// The sample's images as two camera folders, keeping their names: the views are
+// paired by the number in the names (pipeline/moment_names.h).
 std::vector<std::pair<std::string, std::vector<fs::path>>> StereoFolders(
     const fs::path& root) {
   std::vector<std::pair<std::string, std::vector<fs::path>>> cameras;
@@ -44,7 +45,7 @@ std::vector<std::pair<std::string, std::vector<fs::path>>> StereoFolders(
     fs::create_directories(root / side);
     for (const char* moment : kMoments) {
       fs::copy_file(SampleFolder() / (side + moment + ".jpg"),
-                    root / side / (std::string(moment) + ".jpg"),
+                    root / side / (side + moment + ".jpg"),
                     fs::copy_options::overwrite_existing);
     }
     cameras.emplace_back(side, ListImages(root / side));
@@ -136,6 +137,7 @@ TEST_F(RealStereoImages, SharedBoardExtrinsicsAgreeWithOpenCvStereoCalibrate) {
   ASSERT_TRUE(summary_.cameras[0].ok && summary_.cameras[1].ok);
   const BoardRigStageResult rig = CalibrateRigFromBoard(summary_, board_, {});
   ASSERT_TRUE(rig.ok) << rig.failure;
+  EXPECT_EQ(rig.moments_matched_by, MomentMatch::kNumberInName);
   ASSERT_EQ(rig.rig.cameras.size(), 2u);
   const BoardRigCameraResult& right = rig.rig.cameras[1];
   ASSERT_TRUE(right.connected);
