@@ -1,7 +1,7 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 
 add_executable(hoikit
-  main.cc common.cc version.cc simulate.cc simulate_box.cc)
+  main.cc common.cc output_folder.cc version.cc simulate.cc simulate_box.cc)
 target_sources(hoikit PRIVATE demo.cc)  # issue 2
 target_link_libraries(hoikit PRIVATE hoikit_sim)  # issue 2: simulate box, demo
 target_sources(hoikit PRIVATE sync.cc session_sync.cc hands.cc hands_import.cc

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <system_error>
 
 #include "commands.h"
 #include "common.h"
+#include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/progress.h"
 #include "hoikit/sim/board_rig_session.h"
@@ -28,40 +28,11 @@ struct BoardRigArgs {
   bool force = false;
 };
 
-// Refuses a non-empty folder unless `force`; with `force`, removes what an earlier
-// board-rig sequence wrote there (only when the folder holds board_rig.yaml: foreign
-// files are never deleted). Creates the folder.
-void PrepareOutput(const fs::path& out, bool force) {
-  std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
-    ThrowUsage("--out '" + out.string() + "' exists and is not a folder");
-  }
-  if (fs::is_directory(out, ec) && !fs::is_empty(out, ec)) {
-    if (!force) {
-      ThrowUsage("output folder '" + out.string() + "' is not empty",
-                 "choose an empty folder, or add --force to overwrite it");
-    }
-    if (fs::exists(out / "board_rig.yaml", ec)) {
-      for (const char* entry : {"board_rig.yaml", "images", "ground_truth", "results"}) {
-        fs::remove_all(out / entry, ec);
-        if (ec) {
-          ThrowIo("cannot remove '" + (out / entry).string() + "': " + ec.message(),
-                  {(out / entry).string()});
-        }
-      }
-    }
-  }
-  fs::create_directories(out, ec);
-  if (ec || !fs::is_directory(out)) {
-    ThrowIo("cannot create output folder '" + out.string() +
-                "': " + (ec ? ec.message() : std::string("not a folder")),
-            {out.string()}, "check the path and its permissions");
-  }
-}
 
 int Run(const BoardRigArgs& args) {
   const fs::path out(args.out);
-  PrepareOutput(out, args.force);
+  PrepareOutputFolder(out, args.force, "board_rig.yaml",
+                      {"board_rig.yaml", "images", "ground_truth", "results"});
   sim::BoardRigSessionOptions options;
   options.world.seed = args.seed;
   options.world.cameras = args.cameras;
