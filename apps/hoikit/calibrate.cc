@@ -10,6 +10,7 @@
 #include "hoikit/core/error.h"
 #include "hoikit/io/intrinsics_yaml.h"
 #include "hoikit/pipeline/board_rig_stage.h"
+#include "hoikit/pipeline/chessboard_detection.h"
 
 namespace hoikit::cli {
 namespace {
@@ -73,6 +74,7 @@ int RunCalibrate(int argc, char** argv) {
   std::string session;
   std::vector<std::string> images, models;
   std::string board_text, out;
+  std::string detector(ToString(ChessboardDetectionOptions().detector));
   bool json = false;
   app.add_option("session", session, "Session folder (calib/<camera>/ and session.yaml)");
   app.add_option("--images", images, "NAME=DIR: a camera's folder of board images")
@@ -83,11 +85,19 @@ int RunCalibrate(int argc, char** argv) {
   app.add_option("--model", models,
                  "Distortion model: opencv (default), opencv_rational, fisheye; or "
                  "CAMERA=MODEL for one camera");
+  app.add_option("--detector", detector,
+                 "Chessboard detector: sb (default; findChessboardCornersSB, the most "
+                 "boards found, gives up in well under a second), classic "
+                 "(findChessboardCorners: fastest on clean views, seconds per view "
+                 "without a whole board), auto (classic when a quick check sees a "
+                 "board, else sb). Corners are refined with cornerSubPix either way")
+      ->check(CLI::IsMember({"sb", "classic", "auto"}));
   app.add_flag("--json", json, "Print a JSON summary on stdout");
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
     CalibrateOptions options;
     ParseModelOptions(models, &options);
+    ParseChessboardDetector(detector, &options.detection.detector);
     if (session.empty() == images.empty()) {
       ThrowUsage("give either SESSION or --images NAME=DIR (not both)",
                  "hoikit calibrate --help");

@@ -22,3 +22,7 @@ hoikit_test(pipeline_track  # issue 4: the track stage on a small rendered sessi
 hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV
   SOURCES real_images_test.cc
   DEPS pipeline)
+
+hoikit_test(pipeline_chessboard  # detectors vs rendered truth: order, cut boards, no board
+  SOURCES chessboard_detection_test.cc
+  DEPS pipeline sim)
