@@ -1,5 +1,6 @@
 // Calibrate and locate on the default synthetic session (hoikit simulate box --seed 1,
-// issue 3 "Done when"). The session is rendered once into a temporary folder, or taken
+// issue 3 "Done when"). The session is rendered afresh into a temporary folder of this
+// process (a session left by an older build would measure an older world), or taken
 // from HOIKIT_BENCH_SESSION when that names an existing session (to reuse one). Each
 // stage runs once per benchmark (they take seconds). Counters give the largest
 // ground-truth errors over the cameras, so a speed-up that costs accuracy shows.
@@ -10,6 +11,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <unistd.h>
 
 #include "hoikit/pipeline/calibrate_stage.h"
 #include "hoikit/pipeline/compare_stage.h"
@@ -25,12 +28,15 @@ const fs::path& Session() {
     const char* env = std::getenv("HOIKIT_BENCH_SESSION");
     if (env != nullptr && fs::exists(fs::path(env) / "session.yaml"))
       return fs::path(env);
-    const fs::path dir = fs::temp_directory_path() / "hoikit_calib_bench_session";
-    if (!fs::exists(dir / "session.yaml")) {
-      sim::BoxSessionOptions options;
-      options.source = "hoikit_calib_bench (hoikit simulate box --seed 1)";
-      sim::WriteBoxSession(dir, options);
-    }
+    const fs::path dir = fs::temp_directory_path() /
+                         ("hoikit_calib_bench_session_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    sim::BoxSessionOptions options;
+    options.source = "hoikit_calib_bench (hoikit simulate box --seed 1)";
+    sim::WriteBoxSession(dir, options);
+    std::atexit([] { fs::remove_all(fs::temp_directory_path() /
+                                    ("hoikit_calib_bench_session_" +
+                                     std::to_string(::getpid()))); });
     return dir;
   }();
   return session;
