@@ -10,25 +10,9 @@ hoikit=$1
 tmp=$2
 rm -rf "$tmp"
 mkdir -p "$tmp"
+. "$(dirname "$0")/cli_test_lib.sh"
 small="--cameras 3 --width 640 --height 360 --views 15"
 board="--board chessboard:9x6:0.03"
-
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-
-expect() {  # expect CODE command...
-  code=$1
-  shift
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  rc=$?
-  if [ "$rc" -ne "$code" ]; then
-    echo "FAIL: expected exit $code, got $rc: $*"
-    cat "$tmp/err"
-    exit 1
-  fi
-}
 
 expect 0 "$hoikit" simulate board-rig --help
 grep -q -- "--cameras" "$tmp/out" || fail "--help lacks --cameras"

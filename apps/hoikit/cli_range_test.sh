@@ -9,11 +9,7 @@ hoikit=$1
 tmp=$2
 rm -rf "$tmp"
 mkdir -p "$tmp"
-
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
+. "$(dirname "$0")/cli_test_lib.sh"
 
 "$hoikit" simulate hands-mono --out "$tmp/s" --subjects 1 --frames-per-distance 1 \
   --distances-cm 30,60 --fit-frames 120 --calibration-frames 40 >/dev/null ||

@@ -6,19 +6,8 @@ hoikit=$1
 tmp=$2
 rm -rf "$tmp"
 mkdir -p "$tmp"
+. "$(dirname "$0")/cli_test_lib.sh"
 small="--width 160 --height 90 --steps 2 --calib-views 2"
-
-expect() {  # expect CODE command...
-  code=$1
-  shift
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  rc=$?
-  if [ "$rc" -ne "$code" ]; then
-    echo "FAIL: expected exit $code, got $rc: $*"
-    cat "$tmp/err"
-    exit 1
-  fi
-}
 
 expect 0 "$hoikit" simulate box --help
 grep -q -- "--noise-px" "$tmp/out" || { echo "FAIL: --help lacks --noise-px"; exit 1; }
