@@ -26,9 +26,9 @@ std::string Join(const std::vector<std::string>& items, std::size_t max_items = 
 
 void PrintCalibrate(const CalibrateSummary& summary, FILE* out) {
   std::fprintf(out, "Calibration - reprojection error (px), seed 004 Table 6.1\n");
-  std::fprintf(out, "%-10s %7s %7s %7s %7s %8s %6s %5s %9s %9s %8s %8s %6s\n", "camera",
-               "rms", "mean", "median", "std", "corners", "views", "rej", "fx", "fy",
-               "cx", "cy", "cover");
+  std::fprintf(out, "%-10s %7s %7s %7s %7s %8s %6s %5s %9s %9s %8s %8s %6s %8s\n",
+               "camera", "rms", "mean", "median", "std", "corners", "views", "rej", "fx",
+               "fy", "cx", "cy", "cover", "corner1s");
   for (const CameraCalibrationResult& c : summary.cameras) {
     if (!c.ok) {
       std::fprintf(out, "%-10s FAILED: %s\n", c.name.c_str(), c.failure.c_str());
@@ -37,11 +37,15 @@ void PrintCalibrate(const CalibrateSummary& summary, FILE* out) {
     const IntrinsicsSummary& s = c.intrinsics;
     std::fprintf(
         out,
-        "%-10s %7.4f %7.4f %7.4f %7.4f %8d %6d %5d %9.3f %9.3f %8.3f %8.3f %5.0f%%\n",
+        "%-10s %7.4f %7.4f %7.4f %7.4f %8d %6d %5d %9.3f %9.3f %8.3f %8.3f %5.0f%% %8.3f\n",
         c.name.c_str(), s.stats.rms_px, s.stats.mean_px, s.stats.median_px,
         s.stats.std_px, s.stats.count, s.views_used, s.views_rejected, s.camera.fx(),
-        s.camera.fy(), s.camera.cx(), s.camera.cy(), 100 * s.coverage.fraction);
+        s.camera.fy(), s.camera.cx(), s.camera.cy(), 100 * s.coverage.fraction,
+        s.corner_sigma_px);
   }
+  std::fprintf(out,
+               "(corner1s: 1-sigma of the projection at the image corners, px, where the "
+               "distortion is extrapolated beyond the outermost board corner)\n");
   for (const CameraCalibrationResult& c : summary.cameras) {
     if (!c.ok && !c.hint.empty())
       std::fprintf(out, "  %s: hint: %s\n", c.name.c_str(), c.hint.c_str());
@@ -99,6 +103,7 @@ nlohmann::json CalibrateJson(const CalibrateSummary& summary) {
                                   {"corners", s.stats.count},
                                   {"coverage", Num(s.coverage.fraction)},
                                   {"outer_coverage", Num(s.coverage.outer_fraction)},
+                                  {"corner_sigma_px", Num(s.corner_sigma_px)},
                                   {"board_not_found", c.board_not_found},
                                   {"unreadable", c.unreadable},
                                   {"rejected_views", rejected},

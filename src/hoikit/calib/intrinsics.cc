@@ -1,5 +1,6 @@
 #include "hoikit/calib/intrinsics.h"
 
+#include <ceres/covariance.h>
 #include <ceres/loss_function.h>
 #include <ceres/manifold.h>
 #include <ceres/problem.h>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "hoikit/calib/intrinsics_init.h"
+#include "hoikit/calib/projection_uncertainty.h"
 #include "hoikit/calib/pose_block.h"
 #include "hoikit/calib/reprojection_cost.h"
 #include "hoikit/core/check.h"
@@ -55,10 +57,13 @@ double Rms(const std::vector<double>& errors) {
 }
 
 // Bundle adjustment of the camera and the poses of the used views.
+// With `camera_covariance`, also the covariance of camera->params at the solution,
+// scaled by the a-posteriori variance of the residuals (left empty when singular).
 ceres::Solver::Summary Refine(const std::vector<BoardView>& views,
                               const std::vector<ViewResult>& results,
                               const IntrinsicsOptions& options, Camera* camera,
-                              std::vector<PoseBlock>* poses) {
+                              std::vector<PoseBlock>* poses,
+                              Eigen::MatrixXd* camera_covariance = nullptr) {
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -84,6 +89,22 @@ ceres::Solver::Summary Refine(const std::vector<BoardView>& views,
   solver_options.parameter_tolerance = 1e-12;
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);
+  if (camera_covariance != nullptr) {
+    ceres::Covariance::Options covariance_options;
+    covariance_options.algorithm_type = ceres::DENSE_SVD;  // ~10 + 6 x views parameters
+    covariance_options.null_space_rank = -1;
+    ceres::Covariance covariance(covariance_options);
+    const double* params = camera->params.data();
+    const int n = static_cast<int>(camera->params.size());
+    camera_covariance->resize(0, 0);
+    const std::vector<std::pair<const double*, const double*>> blocks = {{params, params}};
+    if (covariance.Compute(blocks, &problem)) {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> block(n, n);
+      covariance.GetCovarianceBlock(params, params, block.data());
+      const int dof = std::max(1, problem.NumResiduals() - problem.NumParameters());
+      *camera_covariance = block * (2.0 * summary.final_cost / dof);
+    }
+  }
   return summary;
 }
 
@@ -198,6 +219,13 @@ IntrinsicsSummary CalibrateIntrinsics(const std::vector<BoardView>& views, int w
     if (rejected_now == 0 || round >= options.max_rejection_rounds) break;
   }
 
+  // The parameters' covariance at the final inliers, for the projection's 1-sigma at
+  // the image corners (calib/projection_uncertainty.h).
+  Eigen::MatrixXd camera_covariance;
+  Refine(views, summary.views, options, &camera, &poses, &camera_covariance);
+  if (camera_covariance.size() > 0) {
+    summary.corner_sigma_px = ImageCornerSigmaPx(camera, camera_covariance);
+  }
   summary.camera = camera;
   std::vector<double> all_errors;
   std::vector<Eigen::Vector2d> used_pixels;

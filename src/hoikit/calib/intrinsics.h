@@ -63,6 +63,9 @@ struct IntrinsicsSummary {
   int views_used = 0;
   int views_rejected = 0;
   CoverageSummary coverage;  // of the used views' corners
+  // 1-sigma (pixels) of the projection at the image's corner pixels, where the
+  // distortion is extrapolated (calib/projection_uncertainty.h); 0 when unknown.
+  double corner_sigma_px = 0.0;
   std::vector<std::string> warnings;
   int iterations = 0;      // Ceres iterations, all refinements
   bool converged = false;  // the last refinement reached a convergence criterion
