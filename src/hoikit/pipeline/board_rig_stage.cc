@@ -63,14 +63,7 @@ void WriteBoardRigYaml(const std::filesystem::path& path,
     for (const CameraCalibrationResult& cal : calibration.cameras) {
       if (cal.name == c.name) file.calibration[c.name] = ToCalibrationStats(cal);
     }
-    ReprojectionStats stats;
-    stats.rms_px = c.stats.rms_px;
-    stats.mean_px = c.stats.mean_px;
-    stats.median_px = c.stats.median_px;
-    stats.std_px = c.stats.std_px;
-    stats.max_px = c.stats.max_px;
-    stats.num_corners = c.stats.count;
-    file.locate[c.name] = stats;
+    file.locate[c.name] = ToReprojectionStats(c.stats);
   }
   WriteRigYaml(path, file);
 }

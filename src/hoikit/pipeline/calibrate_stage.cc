@@ -220,15 +220,20 @@ std::vector<fs::path> ListImages(const fs::path& dir) {
   return images;
 }
 
+ReprojectionStats ToReprojectionStats(const ErrorStats& e) {
+  ReprojectionStats stats;
+  stats.rms_px = e.rms_px;
+  stats.mean_px = e.mean_px;
+  stats.median_px = e.median_px;
+  stats.std_px = e.std_px;
+  stats.max_px = e.max_px;
+  stats.num_corners = e.count;
+  return stats;
+}
+
 CalibrationStats ToCalibrationStats(const CameraCalibrationResult& result) {
   CalibrationStats stats;
-  const ErrorStats& e = result.intrinsics.stats;
-  stats.reprojection.rms_px = e.rms_px;
-  stats.reprojection.mean_px = e.mean_px;
-  stats.reprojection.median_px = e.median_px;
-  stats.reprojection.std_px = e.std_px;
-  stats.reprojection.max_px = e.max_px;
-  stats.reprojection.num_corners = e.count;
+  stats.reprojection = ToReprojectionStats(result.intrinsics.stats);
   stats.views_used = result.intrinsics.views_used;
   stats.coverage = result.intrinsics.coverage.fraction;
   std::map<std::string, const ViewResult*> by_name;

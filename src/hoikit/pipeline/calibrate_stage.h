@@ -77,4 +77,7 @@ std::vector<std::filesystem::path> ListImages(const std::filesystem::path& dir);
 // The statistics io/ writes next to intrinsics.
 CalibrationStats ToCalibrationStats(const CameraCalibrationResult& result);
 
+// Per-corner error statistics (calib/) in the form io/ writes (num_markers left 0).
+ReprojectionStats ToReprojectionStats(const ErrorStats& stats);
+
 }  // namespace hoikit

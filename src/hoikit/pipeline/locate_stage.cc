@@ -13,6 +13,7 @@
 #include "hoikit/io/marker_map_csv.h"
 #include "hoikit/io/rig_yaml.h"
 #include "hoikit/io/session.h"
+#include "hoikit/pipeline/calibrate_stage.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
@@ -34,13 +35,7 @@ std::set<int> OtherBodyIds(const SessionLayout& layout) {
 }
 
 ReprojectionStats ToReprojectionStats(const CameraExtrinsics& e) {
-  ReprojectionStats stats;
-  stats.rms_px = e.stats.rms_px;
-  stats.mean_px = e.stats.mean_px;
-  stats.median_px = e.stats.median_px;
-  stats.std_px = e.stats.std_px;
-  stats.max_px = e.stats.max_px;
-  stats.num_corners = e.stats.count;
+  ReprojectionStats stats = ToReprojectionStats(e.stats);
   stats.num_markers = e.num_markers;
   return stats;
 }

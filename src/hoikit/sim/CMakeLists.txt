@@ -1,7 +1,7 @@
 # Layer 5 of DESIGN.md ("sim: may use lower layers, io"). It links io, which is also
 # on layer 5, so its number sits between 5 and 6 for the build's strict ordering.
 hoikit_library(sim LAYER 5.5
-  SOURCES random.cc scene.cc aruco_pattern.cc wide_camera.cc camera_rays.cc render.cc
+  SOURCES random.cc png_file.cc scene.cc aruco_pattern.cc wide_camera.cc camera_rays.cc render.cc
           mass_model.cc grasp_forces.cc box_panels.cc gripper.cc box_world.cc
           visible_corners.cc calib_views.cc box_session.cc box_session_files.cc
           board_rig_world.cc board_rig_session.cc  # issue 3 (shared-board rig)

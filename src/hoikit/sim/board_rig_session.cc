@@ -17,6 +17,7 @@
 #include "hoikit/io/pose_yaml.h"
 #include "hoikit/io/rig_yaml.h"
 #include "hoikit/io/session.h"
+#include "hoikit/sim/png_file.h"
 #include "hoikit/sim/random.h"
 #include "hoikit/sim/visible_corners.h"
 
@@ -28,16 +29,6 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-std::size_t WritePng(const fs::path& path, const cv::Mat& image, int compression) {
-  std::vector<uchar> png;
-  cv::imencode(".png", image, png,
-               {cv::IMWRITE_PNG_COMPRESSION, compression, cv::IMWRITE_PNG_STRATEGY,
-                cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY});
-  WriteFileAtomic(
-      path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-  return png.size();
 }
 
 void WriteDescription(const fs::path& root, const BoardRigWorld& world,

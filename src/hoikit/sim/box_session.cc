@@ -18,6 +18,7 @@
 #include "hoikit/io/rig_yaml.h"
 #include "hoikit/io/session.h"
 #include "hoikit/sim/box_session_files.h"
+#include "hoikit/sim/png_file.h"
 #include "hoikit/sim/visible_corners.h"
 
 namespace hoikit::sim {
@@ -27,19 +28,6 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-std::size_t WritePng(const std::filesystem::path& path, const cv::Mat& image,
-                     int compression) {
-  std::vector<uchar> png;
-  // Huffman-only: sensor noise leaves LZ77 nothing to match, so it is both faster
-  // (~35 vs 46 ms per 1920x1080 image) and ~15 % smaller than the default strategy.
-  cv::imencode(".png", image, png,
-               {cv::IMWRITE_PNG_COMPRESSION, compression, cv::IMWRITE_PNG_STRATEGY,
-                cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY});
-  WriteFileAtomic(
-      path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-  return png.size();
 }
 
 // Seeds of the images: distinct streams per (kind, camera, index), so any image can
