@@ -21,7 +21,7 @@ target_compile_definitions(hoikit_detect_bench PRIVATE HOIKIT_SOURCE_DIR="${PROJ
 
 # The calibration benchmark (issue 3): calibrate and locate on the default session.
 add_executable(hoikit_calib_bench calib_bench.cc)
-target_link_libraries(hoikit_calib_bench PRIVATE hoikit_pipeline hoikit_sim benchmark::benchmark)
+target_link_libraries(hoikit_calib_bench PRIVATE hoikit_pipeline benchmark::benchmark)
 target_include_directories(hoikit_calib_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # hoikit_bench (issue 2): camera projection/unprojection per point, camera-ray

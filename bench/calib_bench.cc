@@ -17,7 +17,7 @@
 #include "hoikit/pipeline/calibrate_stage.h"
 #include "hoikit/pipeline/compare_stage.h"
 #include "hoikit/pipeline/locate_stage.h"
-#include "hoikit/sim/box_session.h"
+#include "hoikit/pipeline/simulate_box_stage.h"
 
 namespace hoikit {
 namespace {
@@ -31,9 +31,9 @@ const fs::path& Session() {
     const fs::path dir = fs::temp_directory_path() /
                          ("hoikit_calib_bench_session_" + std::to_string(::getpid()));
     fs::remove_all(dir);
-    sim::BoxSessionOptions options;
+    BoxSessionOptions options;
     options.source = "hoikit_calib_bench (hoikit simulate box --seed 1)";
-    sim::WriteBoxSession(dir, options);
+    WriteBoxSession(dir, options);
     std::atexit([] { fs::remove_all(fs::temp_directory_path() /
                                     ("hoikit_calib_bench_session_" +
                                      std::to_string(::getpid()))); });

@@ -6,16 +6,16 @@
 #include <vector>
 
 #include "hoikit/sim/camera_rays.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 #include "hoikit/sim/wide_camera.h"
 
 namespace {
 
-hoikit::Camera BenchCamera() { return hoikit::sim::MakeWideCamera({}, 1, 0); }
+hoikit::Camera BenchCamera() { return MakeWideCamera({}, 1, 0); }
 
 // Random pixels over the whole 1920x1080 image, corners included.
 std::vector<Eigen::Vector2d> RandomPixels(int n) {
-  hoikit::sim::Rng rng(7);
+  Rng rng(7);
   std::vector<Eigen::Vector2d> pixels;
   for (int i = 0; i < n; ++i) {
     pixels.emplace_back(rng.Uniform(-0.5, 1919.5), rng.Uniform(-0.5, 1079.5));
@@ -53,7 +53,7 @@ BENCHMARK(BM_CamFromImg);
 void BM_PrecomputeCameraRays(benchmark::State& state) {
   const hoikit::Camera camera = BenchCamera();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(hoikit::sim::PrecomputeCameraRays(camera, {}, 1));
+    benchmark::DoNotOptimize(PrecomputeCameraRays(camera, {}, 1));
   }
   state.SetItemsProcessed(state.iterations() * camera.width * camera.height);
 }

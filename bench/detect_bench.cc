@@ -20,7 +20,7 @@
 
 #include "hoikit/detect/hand_tracker.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 namespace {
 
 // OpenCV DNN threads: 2 (the machine), or $HOIKIT_BENCH_THREADS.
@@ -153,6 +153,6 @@ BENCHMARK(BM_Frame)
     ->UseRealTime();
 
 }  // namespace
-}  // namespace hoikit::detect
+}  // namespace hoikit
 
 BENCHMARK_MAIN();

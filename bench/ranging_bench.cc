@@ -11,7 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include "hoikit/ranging/detector_bias.h"
-#include "hoikit/ranging/hoikit_ranging.h"
+#include "hoikit/ranging/palm_pnp_ranging.h"
 #include "hoikit/ranging/one_euro.h"
 #include "hoikit/ranging/touch.h"
 #include "hoikit/sim/hands_mono.h"
@@ -27,10 +27,10 @@ struct Fixture {
   PaperRangingParams paper;
 
   Fixture() {
-    sim::HandsMonoOptions options;
+    HandsMonoOptions options;
     options.frames_per_sequence = 14;
-    const sim::HandsMonoSession session = sim::SimulateHandsMono(options);
-    const RangingDataset data = sim::ToRangingDataset(session);
+    const HandsMonoSession session = SimulateHandsMono(options);
+    const RangingDataset data = ToRangingDataset(session);
     camera = data.camera;
     std::vector<PalmObservation> fit;
     std::vector<double> d;

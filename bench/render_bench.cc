@@ -11,18 +11,18 @@
 
 namespace {
 
-using hoikit::sim::BoxWorld;
+using BoxWorld;
 
 const BoxWorld& World() {
-  static const BoxWorld world = hoikit::sim::MakeBoxWorld({});
+  static const BoxWorld world = MakeBoxWorld({});
   return world;
 }
 
-const hoikit::sim::CameraRays& Rays(int camera) {
-  static std::vector<hoikit::sim::CameraRays> rays = [] {
-    std::vector<hoikit::sim::CameraRays> r;
+const CameraRays& Rays(int camera) {
+  static std::vector<CameraRays> rays = [] {
+    std::vector<CameraRays> r;
     for (const auto& cam : World().rig.cameras) {
-      r.push_back(hoikit::sim::PrecomputeCameraRays(cam.camera, {}, 1));
+      r.push_back(PrecomputeCameraRays(cam.camera, {}, 1));
     }
     return r;
   }();
@@ -32,10 +32,10 @@ const hoikit::sim::CameraRays& Rays(int camera) {
 void BM_RenderCaptureImage(benchmark::State& state) {
   const int c = static_cast<int>(state.range(0));
   const BoxWorld& world = World();
-  const hoikit::sim::Scene scene = world.SceneAtStep(1);
-  hoikit::sim::RenderStats stats;
+  const Scene scene = world.SceneAtStep(1);
+  RenderStats stats;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(hoikit::sim::RenderImage(
+    benchmark::DoNotOptimize(RenderImage(
         scene, Rays(c), world.rig.cameras[c].cam_from_rig, {}, 1, &stats));
   }
   state.SetLabel(world.rig.cameras[c].name + ", " +
@@ -47,19 +47,19 @@ BENCHMARK(BM_RenderCaptureImage)
     ->UseRealTime();
 
 void BM_RenderCalibView(benchmark::State& state) {
-  const hoikit::sim::CalibViewsOptions options;
-  const auto poses = hoikit::sim::MakeCalibBoardPoses(
+  const CalibViewsOptions options;
+  const auto poses = MakeCalibBoardPoses(
       Rays(0).camera, Rays(0).valid_radius, options, 1, 0);
-  const hoikit::sim::Scene scene = hoikit::sim::MakeCalibScene(options, poses[1]);
+  const Scene scene = MakeCalibScene(options, poses[1]);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(hoikit::sim::RenderImage(scene, Rays(0), {}, {}, 1));
+    benchmark::DoNotOptimize(RenderImage(scene, Rays(0), {}, {}, 1));
   }
 }
 BENCHMARK(BM_RenderCalibView)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_EncodePng(benchmark::State& state) {
   const BoxWorld& world = World();
-  const cv::Mat image = hoikit::sim::RenderImage(
+  const cv::Mat image = RenderImage(
       world.SceneAtStep(1), Rays(3), world.rig.cameras[3].cam_from_rig, {}, 1);
   std::vector<uchar> png;
   for (auto _ : state) {

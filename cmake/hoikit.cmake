@@ -7,6 +7,11 @@
 
 function(hoikit_library name)
   cmake_parse_arguments(ARG "" "LAYER" "SOURCES;DEPS;EXTERNAL" ${ARGN})
+  if(NOT ARG_LAYER MATCHES "^[0-9]+$")
+    message(FATAL_ERROR "hoikit_${name}: LAYER '${ARG_LAYER}' is not a whole number; "
+                        "a library that needs one of its own layer is on the wrong "
+                        "layer, or the shared piece belongs lower")
+  endif()
   set(target hoikit_${name})
   add_library(${target} STATIC ${ARG_SOURCES})
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,26 +1,18 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 
+# The command-line program: one file per subcommand group, each parsing its options,
+# calling one pipeline stage and printing.
 add_executable(hoikit
-  main.cc common.cc output_folder.cc version.cc simulate.cc simulate_box.cc)
-target_sources(hoikit PRIVATE demo.cc)  # issue 2
-target_link_libraries(hoikit PRIVATE hoikit_sim)  # issue 2: simulate box, demo
-target_sources(hoikit PRIVATE sync.cc session_sync.cc hands.cc hands_import.cc
-  hands_triangulate.cc simulate_hands_multiview.cc)  # issue 7
-target_link_libraries(hoikit PRIVATE hoikit_simmv hoikit_handio)
-target_sources(hoikit PRIVATE hands_detect.cc)  # issue 8
-target_link_libraries(hoikit PRIVATE hoikit_detect hoikit_io opencv_videoio opencv_imgcodecs)
-target_sources(hoikit PRIVATE simulate_hands_mono.cc hands_mono_files.cc range.cc
-  range_stream.cc range_calibrate.cc range_eval.cc)  # issue 5
-target_link_libraries(hoikit PRIVATE hoikit_sim hoikit_io)  # issue 5
-target_sources(hoikit PRIVATE eval.cc eval_hand.cc eval_object.cc eval_fields.cc)  # issue 6
-target_sources(hoikit PRIVATE track.cc track_print.cc)  # issue 4
-target_link_libraries(hoikit PRIVATE hoikit_pipeline)  # issue 4
-target_link_libraries(hoikit PRIVATE hoikit_io hoikit_metrics nlohmann_json::nlohmann_json)
+  main.cc common.cc output_folder.cc version.cc
+  simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
+  simulate_hands_mono.cc demo.cc calib_demo.cc
+  calibrate.cc locate.cc compare.cc run.cc calib_report.cc track.cc track_print.cc
+  sync.cc session_sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc
+  range.cc range_stream.cc range_calibrate.cc range_eval.cc
+  eval.cc eval_hand.cc eval_object.cc eval_fields.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(hoikit PRIVATE hoikit_core CLI11::CLI11)
-target_sources(hoikit PRIVATE calibrate.cc locate.cc compare.cc run.cc calib_report.cc
-  calib_demo.cc simulate_board_rig.cc)  # issue 3
-target_link_libraries(hoikit PRIVATE hoikit_pipeline nlohmann_json::nlohmann_json)  # issue 3
+target_link_libraries(hoikit PRIVATE hoikit_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json
+                      opencv_videoio opencv_imgcodecs)
 
 add_test(NAME cli.help COMMAND hoikit --help)
 add_test(NAME cli.unknown_command COMMAND hoikit frobnicate)

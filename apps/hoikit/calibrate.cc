@@ -8,9 +8,9 @@
 #include "commands.h"
 #include "common.h"
 #include "hoikit/core/error.h"
-#include "hoikit/io/intrinsics_yaml.h"
+#include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/pipeline/board_rig_stage.h"
-#include "hoikit/pipeline/chessboard_detection.h"
+#include "hoikit/detect/chessboard_detection.h"
 
 namespace hoikit::cli {
 namespace {

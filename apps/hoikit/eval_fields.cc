@@ -7,7 +7,7 @@
 #include "common.h"
 #include "eval_format.h"
 #include "hoikit/core/error.h"
-#include "hoikit/io/fields_file.h"
+#include "hoikit/io/benchmarks/fields_file.h"
 #include "hoikit/metrics/accel_error.h"
 #include "hoikit/metrics/interaction.h"
 
@@ -24,7 +24,7 @@ struct FieldResult {
   double error_sum = 0.0;
   int frames = 0;
   std::vector<int> failed;
-  metrics::AccelErrorSummary accel;
+  AccelErrorSummary accel;
 };
 
 int Run(const FieldsArgs& a) {
@@ -66,10 +66,10 @@ int Run(const FieldsArgs& a) {
         continue;
       }
       p[i].row(0) = pit->second.transpose();
-      r.error_sum += metrics::FieldError(pit->second, git->second);
+      r.error_sum += FieldError(pit->second, git->second);
       ++r.frames;
     }
-    r.accel = metrics::AccelError(g, p, valid, a.fps);
+    r.accel = AccelError(g, p, valid, a.fps);
     for (const int f : r.failed) {
       std::fprintf(
           stderr,

@@ -10,13 +10,13 @@
 #include "eval_format.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/logging.h"
-#include "hoikit/io/eval_hand_files.h"
+#include "hoikit/io/benchmarks/eval_hand_files.h"
 #include "hoikit/metrics/hand_eval.h"
 
 namespace hoikit::cli {
 namespace {
 
-using metrics::HandFrame;
+using HandFrame;
 
 struct HandArgs {
   std::string pred, gt, gt_xyz, gt_verts;
@@ -88,15 +88,15 @@ void CheckHo3dFrame(const std::vector<HandFrame>& frames, const std::string& pat
   }
 }
 
-nlohmann::json Summary(const HandArgs& a, const metrics::HandEvalSummary& s) {
+nlohmann::json Summary(const HandArgs& a, const HandEvalSummary& s) {
   nlohmann::json j;
   j["format"] = a.format;
   j["frames"] = s.num_frames;
   j["evaluated_frames"] = s.num_evaluated;
   j["failed_frame_count"] = s.failed_frames.size();
   j["failed_frames"] = s.failed_frames;
-  j["pa_alignment"] = metrics::PaConventionName(s.pa_convention);
-  auto put = [&](const std::string& name, const metrics::PointErrorSummary& e) {
+  j["pa_alignment"] = PaConventionName(s.pa_convention);
+  auto put = [&](const std::string& name, const PointErrorSummary& e) {
     j[name + "_mm"] = e.mean * 1e3;
     j[name + "_auc"] = e.auc;
   };
@@ -125,14 +125,14 @@ nlohmann::json Summary(const HandArgs& a, const metrics::HandEvalSummary& s) {
   return j;
 }
 
-void PrintText(const HandArgs& a, const metrics::HandEvalSummary& s) {
+void PrintText(const HandArgs& a, const HandEvalSummary& s) {
   std::printf("hoikit eval hand: %s, %d frames, %d evaluated, %zu failed\n",
               a.format.c_str(), s.num_frames, s.num_evaluated, s.failed_frames.size());
   std::printf("PA alignment: %s; AUC over 0-%s mm\n\n",
-              metrics::PaConventionName(s.pa_convention),
+              PaConventionName(s.pa_convention),
               Fixed(s.keypoints.thresholds.back() * 1e3, 0).c_str());
   PrintRow("metric", "value", "AUC");
-  auto row = [](const std::string& name, const metrics::PointErrorSummary& e) {
+  auto row = [](const std::string& name, const PointErrorSummary& e) {
     PrintRow(name, Fixed(e.mean * 1e3, 2), Fixed(e.auc, 4));
   };
   row("MPJPE (mm)", s.keypoints);
@@ -158,9 +158,9 @@ void PrintText(const HandArgs& a, const metrics::HandEvalSummary& s) {
 
 int Run(const HandArgs& a) {
   std::vector<HandFrame> gt, pred;
-  metrics::HandEvalOptions options;
-  options.pa.convention = a.proper_rotation ? metrics::PaConvention::kProperRotation
-                                            : metrics::PaConvention::kReflectionAllowed;
+  HandEvalOptions options;
+  options.pa.convention = a.proper_rotation ? PaConvention::kProperRotation
+                                            : PaConvention::kReflectionAllowed;
   options.fps = a.fps;
   if (a.format == "dexycb") {
     ReadDexYcb(a, &gt, &pred);
@@ -185,7 +185,7 @@ int Run(const HandArgs& a) {
                   "--allow-other-mesh evaluates a non-MANO mesh by F-scores only, as "
                   "FreiHAND does");
   }
-  const metrics::HandEvalSummary s = metrics::EvaluateHands(gt, pred, options);
+  const HandEvalSummary s = EvaluateHands(gt, pred, options);
   for (std::size_t i = 0; i < s.failed_frames.size() && i < 10; ++i) {
     std::fprintf(stderr,
                  "hoikit eval hand: frame %d: non-finite prediction, counted as failed\n",

@@ -13,8 +13,8 @@
 #include "common.h"
 #include "eval_format.h"
 #include "hoikit/core/error.h"
-#include "hoikit/io/bop_files.h"
-#include "hoikit/io/ply_reader.h"
+#include "hoikit/io/benchmarks/bop_files.h"
+#include "hoikit/io/benchmarks/ply_reader.h"
 #include "hoikit/metrics/object_eval.h"
 
 namespace hoikit::cli {
@@ -37,12 +37,12 @@ int SceneIdOf(const fs::path& scene_gt, int fallback) {
   return fallback < 0 ? 0 : fallback;
 }
 
-std::vector<metrics::PoseRecord> ReadGroundTruth(const ObjectArgs& a, bool mm) {
-  std::vector<metrics::PoseRecord> gt;
+std::vector<PoseRecord> ReadGroundTruth(const ObjectArgs& a, bool mm) {
+  std::vector<PoseRecord> gt;
   if (fs::is_directory(a.gt)) {
     for (const auto& entry : fs::recursive_directory_iterator(a.gt)) {
       if (entry.path().filename() != "scene_gt.json") continue;
-      const std::vector<metrics::PoseRecord> s =
+      const std::vector<PoseRecord> s =
           ReadBopSceneGt(entry.path().string(), SceneIdOf(entry.path(), -1), mm);
       gt.insert(gt.end(), s.begin(), s.end());
     }
@@ -55,7 +55,7 @@ std::vector<metrics::PoseRecord> ReadGroundTruth(const ObjectArgs& a, bool mm) {
   return ReadBopSceneGt(a.gt, scene, mm);
 }
 
-std::map<int, metrics::ObjectModel> ReadModels(const ObjectArgs& a, bool mm,
+std::map<int, ObjectModel> ReadModels(const ObjectArgs& a, bool mm,
                                                const std::set<int>& needed) {
   if (!fs::is_directory(a.models)) ThrowIo("not a folder", ErrorLocation(a.models));
   std::map<int, BopModelInfo> info;
@@ -71,14 +71,14 @@ std::map<int, metrics::ObjectModel> ReadModels(const ObjectArgs& a, bool mm,
     }
   }
   const std::regex name(R"(obj_0*(\d+)\.ply)");
-  std::map<int, metrics::ObjectModel> models;
+  std::map<int, ObjectModel> models;
   for (const auto& entry : fs::directory_iterator(a.models)) {
     std::smatch m;
     const std::string file = entry.path().filename().string();
     if (!std::regex_match(file, m, name)) continue;
     const int id = std::stoi(m[1]);
     if (!needed.count(id)) continue;
-    metrics::ObjectModel model;
+    ObjectModel model;
     model.points = ReadPly(entry.path().string(), mm ? 1e-3 : 1.0).vertices;
     if (const auto it = info.find(id); it != info.end()) {
       model.diameter = it->second.diameter;
@@ -90,7 +90,7 @@ std::map<int, metrics::ObjectModel> ReadModels(const ObjectArgs& a, bool mm,
   return models;
 }
 
-nlohmann::json MetricsJson(const metrics::ObjectMetrics& m) {
+nlohmann::json MetricsJson(const ObjectMetrics& m) {
   return {{"instances", m.instances},
           {"missing", m.missing},
           {"add_auc", m.add_auc},
@@ -102,7 +102,7 @@ nlohmann::json MetricsJson(const metrics::ObjectMetrics& m) {
           {"mean_translation_error_mm", m.mean_translation_error * 1e3}};
 }
 
-void PrintMetrics(const std::string& name, const metrics::ObjectMetrics& m) {
+void PrintMetrics(const std::string& name, const ObjectMetrics& m) {
   std::printf("  %-8s %6d %6d %9s %9s %9s %9s %9s %8s %8s\n", name.c_str(), m.instances,
               m.missing, Fixed(m.adds_auc * 100, 2).c_str(),
               Fixed(m.add_auc * 100, 2).c_str(), Fixed(m.adds_below_2cm * 100, 2).c_str(),
@@ -114,12 +114,12 @@ void PrintMetrics(const std::string& name, const metrics::ObjectMetrics& m) {
 
 int Run(const ObjectArgs& a) {
   const bool mm = a.units == "mm";
-  const std::vector<metrics::PoseRecord> gt = ReadGroundTruth(a, mm);
-  const std::vector<metrics::PoseRecord> est = ReadBopResultsCsv(a.pred, mm);
+  const std::vector<PoseRecord> gt = ReadGroundTruth(a, mm);
+  const std::vector<PoseRecord> est = ReadBopResultsCsv(a.pred, mm);
   if (est.empty()) ThrowBadInput("no estimates", ErrorLocation(a.pred));
   std::set<int> needed;
-  for (const metrics::PoseRecord& r : gt) needed.insert(r.object_id);
-  const std::map<int, metrics::ObjectModel> models = ReadModels(a, mm, needed);
+  for (const PoseRecord& r : gt) needed.insert(r.object_id);
+  const std::map<int, ObjectModel> models = ReadModels(a, mm, needed);
   for (const int id : needed) {
     if (!models.count(id)) {
       ThrowBadInput("no model obj_" + std::to_string(id) + ".ply for object " +
@@ -127,7 +127,7 @@ int Run(const ObjectArgs& a) {
                     ErrorLocation(a.models));
     }
   }
-  const metrics::ObjectEvalSummary s = metrics::EvaluateObjects(gt, est, models);
+  const ObjectEvalSummary s = EvaluateObjects(gt, est, models);
   for (std::size_t i = 0; i < s.failures.size() && i < 10; ++i) {
     std::fprintf(stderr, "hoikit eval object: %s (counted as failed)\n",
                  s.failures[i].c_str());

@@ -26,8 +26,8 @@
 #include "hoikit/core/progress.h"
 #include "hoikit/detect/draw_hands.h"
 #include "hoikit/detect/hand_tracker.h"
-#include "hoikit/io/keypoints_jsonl.h"
-#include "hoikit/io/session.h"
+#include "hoikit/io/hands/keypoints_jsonl.h"
+#include "hoikit/io/session/session.h"
 
 namespace hoikit::cli {
 namespace {
@@ -92,7 +92,7 @@ bool IsImageFile(const fs::path& p) {
 }
 
 // Runs the tracker on one frame and sends the line (and drawing) out.
-void ProcessFrame(detect::HandTracker& tracker, Frame& f, const DetectArgs& args,
+void ProcessFrame(HandTracker& tracker, Frame& f, const DetectArgs& args,
                   LineSink& sink, Totals& totals) {
   const auto start = std::chrono::steady_clock::now();
   f.keypoints.hands = tracker.Process(f.bgr);
@@ -106,8 +106,8 @@ void ProcessFrame(detect::HandTracker& tracker, Frame& f, const DetectArgs& args
   totals.frames_with_hands += !f.keypoints.hands.empty();
   sink.Add(KeypointFrameToJson(f.keypoints));
   if (!args.draw.empty()) {
-    for (const auto& lm : tracker.last_landmarks()) detect::DrawRegion(f.bgr, lm.region);
-    detect::DrawHands(f.bgr, f.keypoints.hands);
+    for (const auto& lm : tracker.last_landmarks()) DrawRegion(f.bgr, lm.region);
+    DrawHands(f.bgr, f.keypoints.hands);
     const fs::path path = fs::path(args.draw) / f.draw_name;
     fs::create_directories(path.parent_path());
     if (!cv::imwrite(path.string(), f.bgr))
@@ -117,7 +117,7 @@ void ProcessFrame(detect::HandTracker& tracker, Frame& f, const DetectArgs& args
 
 // A list of image files, each a new scene (no tracking between them), or a session's
 // capture steps per camera (tracking off too: steps are seconds apart).
-void RunImages(detect::HandTracker& tracker,
+void RunImages(HandTracker& tracker,
                const std::vector<std::pair<fs::path, Frame>>& items,
                const DetectArgs& args,
                const std::function<LineSink&(const std::string&)>& sink, Totals& totals) {
@@ -138,7 +138,7 @@ void RunImages(detect::HandTracker& tracker,
   }
 }
 
-void RunStream(detect::HandTracker& tracker, cv::VideoCapture& cap, bool live,
+void RunStream(HandTracker& tracker, cv::VideoCapture& cap, bool live,
                const DetectArgs& args, LineSink& sink, Totals& totals) {
   const double fps = cap.get(cv::CAP_PROP_FPS);
   const long count = live ? 0 : static_cast<long>(cap.get(cv::CAP_PROP_FRAME_COUNT));
@@ -215,9 +215,9 @@ int RunDetect(const DetectArgs& args) {
     ThrowUsage("--out is not used with SESSION (it writes SESSION/keypoints/<camera>.jsonl)");
   }
   if (NumThreads() > 0) cv::setNumThreads(NumThreads());
-  detect::HandTrackerOptions options;
-  options.complexity = args.model == "lite" ? detect::ModelComplexity::kLite
-                                            : detect::ModelComplexity::kFull;
+  HandTrackerOptions options;
+  options.complexity = args.model == "lite" ? ModelComplexity::kLite
+                                            : ModelComplexity::kFull;
   options.models_dir = args.models;
   options.max_hands = args.max_hands;
   options.min_detection_score = args.min_detection;
@@ -251,11 +251,11 @@ int RunDetect(const DetectArgs& args) {
       ThrowIo("cannot open camera " + std::to_string(args.camera), {},
               "check that the device exists (/dev/video*) and is not in use");
     }
-    detect::HandTracker tracker(options);
+    HandTracker tracker(options);
     RunStream(tracker, cap, args.camera >= 0, args, sink, totals);
   } else {
     const auto items = ListInputs(args);
-    detect::HandTracker tracker(options);
+    HandTracker tracker(options);
     RunImages(tracker, items, args, sink_for, totals);
   }
   sink.Finish();

@@ -10,10 +10,10 @@
 #include "common.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/logging.h"
-#include "hoikit/handio/keypoint_import.h"
-#include "hoikit/io/keypoints_jsonl.h"
-#include "hoikit/handio/sync_files.h"
-#include "hoikit/io/rig_yaml.h"
+#include "hoikit/io/hands/keypoint_import.h"
+#include "hoikit/io/hands/keypoints_jsonl.h"
+#include "hoikit/io/hands/sync_files.h"
+#include "hoikit/io/calibration/rig_yaml.h"
 
 namespace hoikit::cli {
 namespace {
@@ -28,12 +28,12 @@ struct ImportArgs {
 };
 
 int Import(const ImportArgs& args) {
-  handio::KeypointFormat format;
-  if (!handio::ParseKeypointFormat(args.format, &format)) {
+  KeypointFormat format;
+  if (!ParseKeypointFormat(args.format, &format)) {
     ThrowUsage("--format " + args.format + " is unknown",
                "use mediapipe, openpose, coco-wholebody or mmpose");
   }
-  handio::KeypointImportOptions options;
+  KeypointImportOptions options;
   options.camera = args.camera;
   options.image_width = args.width;
   options.image_height = args.height;
@@ -52,12 +52,12 @@ int Import(const ImportArgs& args) {
     if (options.image_width == 0) options.image_width = camera->camera.width;
     if (options.image_height == 0) options.image_height = camera->camera.height;
   }
-  const handio::JsonDocuments documents = handio::ReadJsonDocuments(args.input);
-  handio::KeypointImport result = handio::ImportKeypoints(documents, format, options);
+  const JsonDocuments documents = ReadJsonDocuments(args.input);
+  KeypointImport result = ImportKeypoints(documents, format, options);
   bool has_time = result.has_time;
   long untimed = 0;
   if (!args.timestamps.empty()) {
-    const FrameTimes times = handio::ReadTimestampsCsv(args.timestamps, args.camera);
+    const FrameTimes times = ReadTimestampsCsv(args.timestamps, args.camera);
     std::map<std::int64_t, double> by_frame;
     for (std::size_t i = 0; i < times.t.size(); ++i)
       by_frame[times.frames[i]] = times.t[i];

@@ -14,12 +14,12 @@
 #include "hoikit/core/error.h"
 #include "hoikit/core/logging.h"
 #include "hoikit/core/parallel.h"
-#include "hoikit/handio/hand_batch.h"
-#include "hoikit/handio/hands3d_jsonl.h"
-#include "hoikit/io/keypoints_jsonl.h"
-#include "hoikit/io/rig_yaml.h"
+#include "hoikit/multiview/hand_batch.h"
+#include "hoikit/io/hands/hands3d_jsonl.h"
+#include "hoikit/io/hands/keypoints_jsonl.h"
+#include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/multiview/evaluation.h"
-#include "hoikit/simmv/session_files.h"
+#include "hoikit/pipeline/simulate_hands_multiview_stage.h"
 #include "session_sync.h"
 
 namespace hoikit::cli {
@@ -70,7 +70,7 @@ Streams ReadStreams(const fs::path& dir, const ViewSet& views) {
 
 // Rows from the session's sync/matches.csv, its timestamps, the keypoints' own "t",
 // or (last resort) equal frame numbers.
-handio::SyncMatches Synchronised(const TriangulateArgs& args, const fs::path& session,
+SyncMatches Synchronised(const TriangulateArgs& args, const fs::path& session,
                                  const ViewSet& views, const Streams& streams,
                                  std::string* how, json* sync_summary) {
   std::error_code error;
@@ -78,7 +78,7 @@ handio::SyncMatches Synchronised(const TriangulateArgs& args, const fs::path& se
       args.matches.empty() ? session / "sync" / "matches.csv" : fs::path(args.matches);
   if (fs::exists(matches, error)) {
     *how = "matches " + matches.string();
-    return handio::ReadMatchesCsv(matches);
+    return ReadMatchesCsv(matches);
   }
   std::vector<std::string> order;
   for (const View& v : views.views) order.push_back(v.name);
@@ -108,7 +108,7 @@ handio::SyncMatches Synchronised(const TriangulateArgs& args, const fs::path& se
     return ToMatches(result);
   }
   *how = "frame numbers";
-  handio::SyncMatches out;
+  SyncMatches out;
   std::vector<std::int64_t> all;
   for (const auto& [camera, frames] : streams.frames) {
     out.cameras.push_back(camera);
@@ -123,7 +123,7 @@ handio::SyncMatches Synchronised(const TriangulateArgs& args, const fs::path& se
   return out;
 }
 
-int ReferenceColumn(const handio::SyncMatches& matches) {
+int ReferenceColumn(const SyncMatches& matches) {
   for (std::size_t c = 0; c < matches.cameras.size(); ++c) {
     bool complete = true;
     for (const auto& row : matches.row_frames) complete &= row[c] != kNoFrame;
@@ -132,15 +132,15 @@ int ReferenceColumn(const handio::SyncMatches& matches) {
   return 0;
 }
 
-TriangulationTruth TruthFor(const simmv::MultiviewTruth& truth, const ViewSet& views,
-                            const handio::SyncMatches& matches, int reference,
-                            const handio::HandBatch& batch) {
+TriangulationTruth TruthFor(const MultiviewTruth& truth, const ViewSet& views,
+                            const SyncMatches& matches, int reference,
+                            const HandBatch& batch) {
   std::map<std::string, int> column;
   for (std::size_t c = 0; c < matches.cameras.size(); ++c) column[matches.cameras[c]] = c;
-  const simmv::CameraTruth& ref = truth.cameras.at(matches.cameras[reference]);
+  const CameraTruth& ref = truth.cameras.at(matches.cameras[reference]);
   TriangulationTruth out;
   for (std::size_t p = 0; p < batch.keys.size(); ++p) {
-    const handio::PointKey& key = batch.keys[p];
+    const PointKey& key = batch.keys[p];
     const int s = key.side == HandSide::kLeft ? 0 : 1;
     const std::int64_t f_ref = matches.row_frames[key.row][reference];
     const std::int64_t k = f_ref + ref.first_true_frame;
@@ -150,11 +150,11 @@ TriangulationTruth TruthFor(const simmv::MultiviewTruth& truth, const ViewSet& v
                              : std::nullopt);
     for (const ViewObservation& o : batch.batch.Point(p)) {
       const std::string& camera = views.views[o.view].name;
-      const simmv::CameraTruth& t = truth.cameras.at(camera);
+      const CameraTruth& t = truth.cameras.at(camera);
       const std::int64_t f = matches.row_frames[key.row][column.at(camera)];
       const auto it = t.labels.find(f);
       out.gross.push_back(it != t.labels.end() &&
-                          simmv::IsGross(it->second[s][key.keypoint]));
+                          IsGross(it->second[s][key.keypoint]));
     }
   }
   return out;
@@ -172,13 +172,13 @@ int Triangulate(const TriangulateArgs& args) {
       args.keypoints.empty() ? session / "keypoints" : fs::path(args.keypoints), views);
   std::string how;
   json sync_summary;
-  const handio::SyncMatches matches =
+  const SyncMatches matches =
       Synchronised(args, session, views, streams, &how, &sync_summary);
   const int reference = ReferenceColumn(matches);
 
-  handio::HandBatchOptions batch_options;
+  HandBatchOptions batch_options;
   batch_options.min_score = args.min_score;
-  const handio::HandBatch batch =
+  const HandBatch batch =
       BuildHandBatch(views, streams.frames, matches, batch_options);
 
   BatchTriangulationOptions options;
@@ -202,8 +202,8 @@ int Triangulate(const TriangulateArgs& args) {
   const fs::path out =
       args.out.empty() ? session / "hands" / "keypoints3d.jsonl" : fs::path(args.out);
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  handio::WriteHands3dJsonl(
-      out, handio::Hands3dLines(views, matches, reference, batch, result));
+  WriteHands3dJsonl(
+      out, Hands3dLines(views, matches, reference, batch, result));
 
   const int threads = NumThreads();
   const double rate = s.seconds > 0.0 ? s.num_points / s.seconds : 0.0;
@@ -236,8 +236,8 @@ int Triangulate(const TriangulateArgs& args) {
   summary["noise_sigma_px"] = noise;
   summary["radius_px"] = radius;
   if (!sync_summary.is_null()) summary["sync_summary"] = sync_summary;
-  if (simmv::HasMultiviewTruth(session)) {
-    const simmv::MultiviewTruth truth = simmv::ReadMultiviewTruth(session);
+  if (HasMultiviewTruth(session)) {
+    const MultiviewTruth truth = ReadMultiviewTruth(session);
     const TriangulationEvaluation e = EvaluateTriangulation(
         views, batch.batch, result, TruthFor(truth, views, matches, reference, batch),
         options.point.refinement);

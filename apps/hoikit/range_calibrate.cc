@@ -9,9 +9,9 @@
 #include "commands.h"
 #include "common.h"
 #include "hoikit/core/error.h"
-#include "hoikit/io/intrinsics_yaml.h"
-#include "hoikit/io/keypoints_jsonl.h"
-#include "hoikit/io/ranging_calibration_json.h"
+#include "hoikit/io/calibration/intrinsics_yaml.h"
+#include "hoikit/io/hands/keypoints_jsonl.h"
+#include "hoikit/io/ranging/ranging_calibration_json.h"
 #include "hoikit/ranging/detector_bias.h"
 #include "range_common.h"
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "hoikit/geometry/rotation.h"
-#include "hoikit/ranging/paper_models.h"
+#include "hoikit/ranging/triangle_ranging.h"
 
 namespace hoikit::cli {
 

@@ -7,7 +7,7 @@
 
 #include "commands.h"
 #include "common.h"
-#include "hands_mono_files.h"
+#include "hoikit/pipeline/simulate_hands_mono_stage.h"
 
 namespace hoikit::cli {
 namespace {

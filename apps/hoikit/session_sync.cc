@@ -5,7 +5,7 @@
 #include <map>
 
 #include "hoikit/core/error.h"
-#include "hoikit/simmv/session_files.h"
+#include "hoikit/pipeline/simulate_hands_multiview_stage.h"
 
 namespace hoikit::cli {
 
@@ -33,7 +33,7 @@ SyncResult SynchroniseSession(const fs::path& session,
   if (names.empty()) ThrowBadInput("no timestamp files", {dir.string()});
   std::vector<FrameTimes> streams;
   for (const std::string& name : names) {
-    streams.push_back(handio::ReadTimestampsCsv(dir / (name + ".csv"), name));
+    streams.push_back(ReadTimestampsCsv(dir / (name + ".csv"), name));
   }
   SyncOptions opts = options;
   if (!reference.empty()) {
@@ -45,21 +45,13 @@ SyncResult SynchroniseSession(const fs::path& session,
   }
   std::vector<std::optional<double>> events;
   if (!events_path.empty() && fs::exists(events_path, error)) {
-    const std::map<std::string, double> by_camera = handio::ReadEventsCsv(events_path);
+    const std::map<std::string, double> by_camera = ReadEventsCsv(events_path);
     for (const std::string& name : names) {
       const auto it = by_camera.find(name);
       events.push_back(it == by_camera.end() ? std::nullopt : std::optional(it->second));
     }
   }
   return Synchronise(std::move(streams), events, opts);
-}
-
-handio::SyncMatches ToMatches(const SyncResult& result) {
-  handio::SyncMatches matches;
-  for (const StreamSync& s : result.streams) matches.cameras.push_back(s.camera);
-  matches.row_time = result.row_time;
-  matches.row_frames = result.row_frames;
-  return matches;
 }
 
 nlohmann::json SyncJson(const SyncResult& result, const fs::path& session,
@@ -90,14 +82,14 @@ nlohmann::json SyncJson(const SyncResult& result, const fs::path& session,
   }
   out["out_of_order"] = out_of_order;
   out["max_mismatch_ms"] = 1e3 * max_mismatch;
-  if (simmv::HasMultiviewTruth(session)) {
-    const simmv::MultiviewTruth truth = simmv::ReadMultiviewTruth(session);
+  if (HasMultiviewTruth(session)) {
+    const MultiviewTruth truth = ReadMultiviewTruth(session);
     const StreamSync& ref = result.streams[result.reference];
-    const simmv::CameraTruth& ref_truth = truth.cameras.at(ref.camera);
+    const CameraTruth& ref_truth = truth.cameras.at(ref.camera);
     double max_error = 0.0, max_gap = 0.0;
     long wrong = 0, pairs = 0;
     for (std::size_t c = 0; c < result.streams.size(); ++c) {
-      const simmv::CameraTruth& t = truth.cameras.at(result.streams[c].camera);
+      const CameraTruth& t = truth.cameras.at(result.streams[c].camera);
       const double error = result.streams[c].offset - (t.offset_s - ref_truth.offset_s);
       cameras[c]["offset_error_ms"] = 1e3 * error;
       max_error = std::max(max_error, std::abs(error));

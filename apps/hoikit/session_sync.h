@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "hoikit/handio/sync_files.h"
+#include "hoikit/io/hands/sync_files.h"
 #include "hoikit/sync/synchronise.h"
 
 namespace hoikit::cli {
@@ -20,9 +20,6 @@ SyncResult SynchroniseSession(const std::filesystem::path& session,
                               const std::vector<std::string>& camera_order,
                               const std::string& reference, const SyncOptions& options,
                               const std::filesystem::path& events_path);
-
-// As read back by triangulation.
-handio::SyncMatches ToMatches(const SyncResult& result);
 
 // JSON summary of a synchronisation; with the session's ground truth (if any) also
 // the offset errors and the true time between matched frames.

@@ -10,7 +10,7 @@
 #include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/progress.h"
-#include "hoikit/sim/board_rig_session.h"
+#include "hoikit/pipeline/simulate_board_rig_stage.h"
 
 namespace hoikit::cli {
 namespace {
@@ -33,7 +33,7 @@ int Run(const BoardRigArgs& args) {
   const fs::path out(args.out);
   PrepareOutputFolder(out, args.force, "board_rig.yaml",
                       {"board_rig.yaml", "images", "ground_truth", "results"});
-  sim::BoardRigSessionOptions options;
+  BoardRigSessionOptions options;
   options.world.seed = args.seed;
   options.world.cameras = args.cameras;
   options.world.moments = args.views;
@@ -46,7 +46,7 @@ int Run(const BoardRigArgs& args) {
                    std::to_string(args.height) + " --views " + std::to_string(args.views);
   Progress progress("rendering", static_cast<std::size_t>(args.cameras) * args.views);
   options.on_image = [&progress] { progress.Tick(); };
-  const sim::BoardRigSessionSummary s = sim::WriteBoardRigSession(out, options);
+  const BoardRigSessionSummary s = WriteBoardRigSession(out, options);
 
   std::printf("wrote %s\n", out.string().c_str());
   std::printf("  cameras       %d (cam0 = reference), %dx%d, mixed lenses on an arc\n",

@@ -10,7 +10,7 @@
 #include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/progress.h"
-#include "hoikit/sim/box_session.h"
+#include "hoikit/pipeline/simulate_box_stage.h"
 
 namespace hoikit::cli {
 namespace {
@@ -50,7 +50,7 @@ int RunBoxSimulation(const BoxSimulationArgs& args, const std::string& command) 
   PrepareOutputFolder(out, args.force, "session.yaml",
                       {"session.yaml", "markers", "calib", "capture", "ground_truth", "results"});
 
-  sim::BoxSessionOptions options;
+  BoxSessionOptions options;
   options.world.seed = args.seed;
   options.world.steps = args.steps;
   options.world.lens.width = args.width;
@@ -61,7 +61,7 @@ int RunBoxSimulation(const BoxSimulationArgs& args, const std::string& command) 
   const std::size_t total = static_cast<std::size_t>(4) * (args.steps + args.calib_views);
   Progress progress("rendering", total);
   options.on_image = [&progress] { progress.Tick(); };
-  const sim::BoxSessionSummary s = sim::WriteBoxSession(out, options);
+  const BoxSessionSummary s = WriteBoxSession(out, options);
 
   const double pixels = static_cast<double>(s.images) * args.width * args.height;
   std::printf("wrote %s\n", out.string().c_str());

@@ -5,7 +5,7 @@
 
 #include "commands.h"
 #include "common.h"
-#include "hands_mono_files.h"
+#include "hoikit/pipeline/simulate_hands_mono_stage.h"
 
 namespace hoikit::cli {
 
@@ -15,7 +15,7 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
       "Hand keypoint sequences at 20-100 cm from a phone camera (seed 000)");
   struct Flags {
     std::string out;
-    sim::HandsMonoOptions options;
+    HandsMonoOptions options;
     double indoor_sigma = -1, outdoor_sigma = -1, indoor_blur = -1, outdoor_blur = -1;
     bool json = false;
   };
@@ -52,7 +52,7 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
       if (f->outdoor_sigma >= 0) f->options.outdoor.sigma_px = f->outdoor_sigma;
       if (f->indoor_blur >= 0) f->options.indoor.bias_px = f->indoor_blur;
       if (f->outdoor_blur >= 0) f->options.outdoor.bias_px = f->outdoor_blur;
-      const sim::HandsMonoSession session = sim::SimulateHandsMono(f->options);
+      const HandsMonoSession session = SimulateHandsMono(f->options);
       WriteHandsMonoSession(f->out, session, f->options);
       if (f->json) {
         std::printf(

@@ -7,30 +7,30 @@
 #include "commands.h"
 #include "common.h"
 #include "hoikit/core/error.h"
-#include "hoikit/simmv/session_files.h"
+#include "hoikit/pipeline/simulate_hands_multiview_stage.h"
 
 namespace hoikit::cli {
 namespace {
 
 struct Args {
   std::string out, rig = "ring";
-  simmv::HandsMultiviewOptions options;
+  HandsMultiviewOptions options;
   bool json = false;
 };
 
 int Simulate(const Args& args) {
-  simmv::HandsMultiviewOptions options = args.options;
+  HandsMultiviewOptions options = args.options;
   if (args.rig == "ring") {
-    options.rig = simmv::RigKind::kRing;
+    options.rig = RigKind::kRing;
   } else if (args.rig == "box") {
-    options.rig = simmv::RigKind::kBox;
+    options.rig = RigKind::kBox;
   } else {
     ThrowUsage("--rig " + args.rig + ": use ring or box");
   }
-  const simmv::HandsMultiviewWorld world = simmv::MakeHandsMultiviewWorld(options);
-  simmv::WriteHandsMultiviewSession(args.out, world);
+  const HandsMultiviewWorld world = MakeHandsMultiviewWorld(options);
+  WriteHandsMultiviewSession(args.out, world);
   long views = 0, gross_views = 0;
-  for (const simmv::CameraCapture& capture : world.cameras) {
+  for (const CameraCapture& capture : world.cameras) {
     for (std::size_t i = 0; i < capture.keypoints.size(); ++i) {
       for (const HandDetection& hand : capture.keypoints[i].hands) {
         ++views;
@@ -66,7 +66,7 @@ void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action) {
   CLI::App* sub = group.add_subcommand(
       "hands-multiview", "Two hands seen by a camera ring (TACO) or the box, with truth");
   auto args = std::make_shared<Args>();
-  simmv::HandsMultiviewOptions& o = args->options;
+  HandsMultiviewOptions& o = args->options;
   sub->add_option("--out", args->out, "Output session folder")->required();
   sub->add_option("--rig", args->rig, "ring (12 cameras around a table) or box (4)")
       ->capture_default_str();

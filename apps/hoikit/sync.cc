@@ -7,7 +7,7 @@
 #include "commands.h"
 #include "common.h"
 #include "hoikit/core/logging.h"
-#include "hoikit/io/rig_yaml.h"
+#include "hoikit/io/calibration/rig_yaml.h"
 #include "session_sync.h"
 
 namespace hoikit::cli {
@@ -47,8 +47,8 @@ int RunSync(int argc, char** argv) {
         SynchroniseSession(dir, order, reference, options, events_path);
     const fs::path out_dir = out.empty() ? dir / "sync" : fs::path(out);
     fs::create_directories(out_dir);
-    handio::WriteMatchesCsv(out_dir / "matches.csv", result);
-    handio::WriteOffsetsCsv(out_dir / "offsets.csv", result);
+    WriteMatchesCsv(out_dir / "matches.csv", result);
+    WriteOffsetsCsv(out_dir / "offsets.csv", result);
     const nlohmann::json summary = SyncJson(result, dir, options);
     for (const StreamSync& s : result.streams) {
       if (s.out_of_order > 0) {

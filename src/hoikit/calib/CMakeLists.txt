@@ -1,11 +1,10 @@
-hoikit_library(calib LAYER 4
-  SOURCES error_stats.cc coverage.cc intrinsics_init.cc intrinsics.cc
-          camera_error.cc synthetic_views.cc marker_pnp.cc extrinsics.cc board_rig.cc
-          projection_uncertainty.cc
+hoikit_library(calib LAYER 5
+  SOURCES coverage.cc intrinsics_init.cc intrinsics.cc camera_error.cc synthetic_views.cc
+          extrinsics.cc board_rig.cc projection_uncertainty.cc
   DEPS markers
   EXTERNAL Ceres::ceres ${OpenCV_LIBS})
 
 hoikit_test(calib
-  SOURCES stats_test.cc intrinsics_test.cc extrinsics_test.cc board_rig_test.cc
+  SOURCES coverage_test.cc intrinsics_test.cc extrinsics_test.cc board_rig_test.cc
           projection_uncertainty_test.cc
   DEPS calib)

@@ -10,7 +10,7 @@
 #include <map>
 #include <optional>
 
-#include "hoikit/calib/pose_block.h"
+#include "hoikit/geometry/pose_block.h"
 #include "hoikit/calib/reprojection_cost.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"

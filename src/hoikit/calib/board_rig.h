@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "hoikit/calib/error_stats.h"
+#include "hoikit/core/error_stats.h"
 #include "hoikit/calib/intrinsics.h"
 #include "hoikit/markers/chessboard.h"
 

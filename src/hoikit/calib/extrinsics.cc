@@ -9,7 +9,7 @@
 #include <cmath>
 #include <set>
 
-#include "hoikit/calib/pose_block.h"
+#include "hoikit/geometry/pose_block.h"
 #include "hoikit/calib/reprojection_cost.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/parallel.h"

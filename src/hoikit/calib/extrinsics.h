@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "hoikit/calib/error_stats.h"
-#include "hoikit/calib/marker_detection.h"
-#include "hoikit/calib/marker_pnp.h"
+#include "hoikit/core/error_stats.h"
+#include "hoikit/markers/marker_detection.h"
+#include "hoikit/markers/marker_pnp.h"
 #include "hoikit/camera/camera.h"
 #include "hoikit/geometry/rigid3.h"
 #include "hoikit/markers/marker_map.h"

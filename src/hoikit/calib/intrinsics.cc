@@ -12,7 +12,7 @@
 
 #include "hoikit/calib/intrinsics_init.h"
 #include "hoikit/calib/projection_uncertainty.h"
-#include "hoikit/calib/pose_block.h"
+#include "hoikit/geometry/pose_block.h"
 #include "hoikit/calib/reprojection_cost.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "hoikit/calib/coverage.h"
-#include "hoikit/calib/error_stats.h"
+#include "hoikit/core/error_stats.h"
 #include "hoikit/camera/camera.h"
 #include "hoikit/geometry/rigid3.h"
 

@@ -1,5 +1,6 @@
 hoikit_library(core LAYER 0
-  SOURCES error.cc logging.cc progress.cc parallel.cc atomic_file.cc
+  SOURCES error.cc logging.cc progress.cc parallel.cc atomic_file.cc error_stats.cc
+          random.cc
   EXTERNAL spdlog::spdlog fmt::fmt TBB::tbb)
 
 hoikit_test(core

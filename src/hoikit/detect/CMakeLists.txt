@@ -1,8 +1,11 @@
-hoikit_library(detect LAYER 5
-  SOURCES crop_region.cc palm_decode.cc hand_region.cc model_files.cc palm_detector.cc
+# Every image detector: ArUco markers with edge-refined corners, chessboards, and the
+# DNN hand detector (palm detector + landmark model on OpenCV DNN).
+hoikit_library(detect LAYER 4
+  SOURCES aruco_detection.cc marker_edge_refinement.cc chessboard_detection.cc
+          crop_region.cc palm_decode.cc hand_region.cc model_files.cc palm_detector.cc
           landmark_model.cc hand_tracker.cc draw_hands.cc
-  DEPS hand camera core
-  EXTERNAL Eigen3::Eigen opencv_core opencv_imgproc opencv_dnn)
+  DEPS markers hand
+  EXTERNAL Eigen3::Eigen ${OpenCV_LIBS})
 # Where scripts/setup.sh and `make models` put the converted models of this build tree.
 target_compile_definitions(hoikit_detect PRIVATE HOIKIT_MODELS_DIR="${PROJECT_BINARY_DIR}/models")
 
@@ -11,3 +14,8 @@ hoikit_test(detect
           model_conversion_test.cc hand_tracker_test.cc
   DEPS detect)
 target_link_libraries(hoikit_detect_test PRIVATE opencv_imgcodecs)
+
+# The image detectors on rendered images with their true corners.
+hoikit_test(detect_rendered
+  SOURCES chessboard_detection_test.cc marker_edge_refinement_test.cc
+  DEPS detect sim)

@@ -7,7 +7,7 @@
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
 
-namespace hoikit::detect {
+namespace hoikit {
 
 double NormalizeRadians(double angle) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -69,4 +69,4 @@ double BoxIou(const CropRegion& a, const CropRegion& b) {
   return uni > 0.0 ? inter / uni : 0.0;
 }
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

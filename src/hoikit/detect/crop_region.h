@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-namespace hoikit::detect {
+namespace hoikit {
 
 struct CropRegion {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();  // pixels
@@ -43,4 +43,4 @@ cv::Mat CropToBlob(const cv::Mat& rgb, const CropRegion& region, int size,
 // Intersection over union of the regions' axis-aligned bounding boxes.
 double BoxIou(const CropRegion& a, const CropRegion& b);
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace hoikit::detect {
+namespace hoikit {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -76,4 +76,4 @@ TEST(BoxIou, IdenticalDisjointAndHalfOverlap) {
 }
 
 }  // namespace
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
-namespace hoikit::detect {
+namespace hoikit {
 namespace {
 
 cv::Point2f ToCv(const Eigen::Vector2d& p) { return {float(p.x()), float(p.y())}; }
@@ -57,4 +57,4 @@ void DrawRegion(cv::Mat& bgr, const CropRegion& region) {
   }
 }
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

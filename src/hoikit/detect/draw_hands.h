@@ -8,7 +8,7 @@
 #include "hoikit/detect/crop_region.h"
 #include "hoikit/hand/keypoints.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 
 // Draws `hands` onto `bgr` (8-bit BGR) in place.
 void DrawHands(cv::Mat& bgr, const std::vector<HandDetection>& hands);
@@ -16,4 +16,4 @@ void DrawHands(cv::Mat& bgr, const std::vector<HandDetection>& hands);
 // Draws the outline of a crop region, its top edge thicker (the fingers' side).
 void DrawRegion(cv::Mat& bgr, const CropRegion& region);
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

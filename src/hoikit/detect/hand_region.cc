@@ -5,7 +5,7 @@
 #include <limits>
 #include <numbers>
 
-namespace hoikit::detect {
+namespace hoikit {
 
 double UprightRotation(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
   return NormalizeRadians(0.5 * std::numbers::pi -
@@ -64,4 +64,4 @@ CropRegion HandRegionFromLandmarks(
   return ExpandRegion(box, 2.0, 0.0, -0.1);
 }
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -11,7 +11,7 @@
 #include "hoikit/detect/palm_decode.h"
 #include "hoikit/hand/skeleton.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 
 // Rotation that turns the direction from `from` to `to` (pixels) into the crop's up
 // (-y) direction: pi/2 - atan2(-(to.y - from.y), to.x - from.x), wrapped.
@@ -36,4 +36,4 @@ CropRegion HandRegionFromPalm(const PalmDetection& palm_in_image);
 CropRegion HandRegionFromLandmarks(
     const std::array<Eigen::Vector2d, kNumHandKeypoints>& landmarks_in_image);
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-namespace hoikit::detect {
+namespace hoikit {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -75,4 +75,4 @@ TEST(HandRegionFromLandmarks, EquivariantUnderRotationAndTranslation) {
 }
 
 }  // namespace
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -6,7 +6,7 @@
 #include "hoikit/core/check.h"
 #include "hoikit/detect/hand_region.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 namespace {
 
 PalmDetectorOptions PalmOptions(const HandTrackerOptions& options) {
@@ -116,4 +116,4 @@ HandDetection ToHandDetection(const HandLandmarks& lm, bool mirrored,
   return hand;
 }
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -18,7 +18,7 @@
 #include "hoikit/detect/palm_detector.h"
 #include "hoikit/hand/keypoints.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 
 struct HandTrackerOptions {
   ModelComplexity complexity = ModelComplexity::kFull;
@@ -87,4 +87,4 @@ class HandTracker {
 HandDetection ToHandDetection(const HandLandmarks& landmarks, bool mirrored,
                               cv::Size image_size);
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

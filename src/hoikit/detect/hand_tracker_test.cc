@@ -10,7 +10,7 @@
 #include "hoikit/core/error.h"
 #include "hoikit/detect/testing.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 namespace {
 
 cv::Mat ReadPhoto(const char* name) {
@@ -216,4 +216,4 @@ TEST(HandTrackerOptions, CheckNamesTheField) {
 }
 
 }  // namespace
-}  // namespace hoikit::detect
+}  // namespace hoikit

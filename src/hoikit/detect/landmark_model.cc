@@ -3,7 +3,7 @@
 #include "hoikit/core/error.h"
 #include "hoikit/detect/palm_detector.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 
 HandLandmarks LandmarksFromOutputs(const float* landmarks, const float* world,
                                    double presence, double handedness,
@@ -43,4 +43,4 @@ HandLandmarks LandmarkModel::Run(const cv::Mat& rgb, const CropRegion& region) {
                               outs[1].at<float>(0), outs[2].at<float>(0), region);
 }
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -12,7 +12,7 @@
 #include "hoikit/detect/crop_region.h"
 #include "hoikit/hand/skeleton.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 
 struct HandLandmarks {
   CropRegion region;  // the crop the model saw
@@ -49,4 +49,4 @@ HandLandmarks LandmarksFromOutputs(const float* landmarks, const float* world,
                                    double presence, double handedness,
                                    const CropRegion& region);
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -15,7 +15,7 @@
 #include "hoikit/detect/palm_detector.h"
 #include "hoikit/detect/testing.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 namespace {
 
 // Reads make_reference.py's file: "HKRF", count, then (name, rank, dims, float32 data).
@@ -108,4 +108,4 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
-}  // namespace hoikit::detect
+}  // namespace hoikit

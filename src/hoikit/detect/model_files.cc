@@ -9,7 +9,7 @@
 #define HOIKIT_MODELS_DIR "build/models"
 #endif
 
-namespace hoikit::detect {
+namespace hoikit {
 
 std::string_view ModelComplexityName(ModelComplexity complexity) {
   return complexity == ModelComplexity::kLite ? "lite" : "full";
@@ -40,4 +40,4 @@ HandModelFiles FindHandModels(const std::filesystem::path& dir,
   return files;
 }
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string_view>
 
-namespace hoikit::detect {
+namespace hoikit {
 
 // MediaPipe's model_complexity: lite (0) is faster, full (1) more accurate.
 enum class ModelComplexity { kLite, kFull };
@@ -27,4 +27,4 @@ std::filesystem::path DefaultModelsDir();
 HandModelFiles FindHandModels(const std::filesystem::path& dir,
                               ModelComplexity complexity);
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -4,7 +4,7 @@
 #include <cassert>
 #include <cmath>
 
-namespace hoikit::detect {
+namespace hoikit {
 namespace {
 
 // Box corners (min, max) of a detection.
@@ -111,4 +111,4 @@ PalmDetection PalmToImage(const PalmDetection& palm, const CropRegion& region) {
   return out;
 }
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

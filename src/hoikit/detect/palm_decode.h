@@ -9,7 +9,7 @@
 
 #include "hoikit/detect/crop_region.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 
 // Palm keypoints of the detector, in its output order.
 enum PalmKeypoint : int {
@@ -60,4 +60,4 @@ std::vector<PalmDetection> WeightedNms(std::vector<PalmDetection> detections,
 // Maps a detection from normalised coordinates of `region` (rotation 0) to pixels.
 PalmDetection PalmToImage(const PalmDetection& palm, const CropRegion& region);
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-namespace hoikit::detect {
+namespace hoikit {
 namespace {
 
 TEST(PalmAnchors, MediaPipeLayout) {
@@ -78,4 +78,4 @@ TEST(PalmToImage, ThroughTheLetterbox) {
 }
 
 }  // namespace
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -6,7 +6,7 @@
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 
 void PalmDetectorOptions::Check() const {
   HOIKIT_CHECK_OPTION(PalmDetectorOptions, min_score,
@@ -56,4 +56,4 @@ std::vector<PalmDetection> PalmDetector::Detect(const cv::Mat& rgb) {
   return palms;
 }
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -8,7 +8,7 @@
 
 #include "hoikit/detect/palm_decode.h"
 
-namespace hoikit::detect {
+namespace hoikit {
 
 struct PalmDetectorOptions {
   // Minimum palm probability (MediaPipe min_score_thresh / min_detection_confidence).
@@ -41,4 +41,4 @@ class PalmDetector {
 // Error(kBadInput) naming the file.
 cv::dnn::Net LoadOnnx(const std::filesystem::path& onnx);
 
-}  // namespace hoikit::detect
+}  // namespace hoikit

@@ -9,7 +9,7 @@
 
 #include "hoikit/detect/model_files.h"
 
-namespace hoikit::detect::testing {
+namespace hoikit::testing {
 
 // True when the converted models are in DefaultModelsDir().
 inline bool ModelsPresent() {
@@ -34,10 +34,10 @@ inline std::filesystem::path HandPhoto(const std::string& name) {
   return std::filesystem::path(root ? root : ".") / "tests/data/hands" / name;
 }
 
-}  // namespace hoikit::detect::testing
+}  // namespace hoikit::testing
 
 #define HOIKIT_SKIP_WITHOUT_MODELS()                                     \
   do {                                                                   \
-    if (!::hoikit::detect::testing::ModelsPresent())                     \
-      GTEST_SKIP() << ::hoikit::detect::testing::MissingModelsMessage(); \
+    if (!::testing::ModelsPresent())                     \
+      GTEST_SKIP() << ::testing::MissingModelsMessage(); \
   } while (0)

@@ -18,9 +18,9 @@
 namespace hoikit {
 namespace {
 
-using geometry_testing::MaxAbsDiff;
-using geometry_testing::RandomRotation;
-using geometry_testing::Uniform;
+using testing::MaxAbsDiff;
+using testing::RandomRotation;
+using testing::Uniform;
 
 Sim3d RandomSim3(std::mt19937& rng) {
   Sim3d sim;

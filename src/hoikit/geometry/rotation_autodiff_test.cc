@@ -13,9 +13,9 @@
 namespace hoikit {
 namespace {
 
-using geometry_testing::MaxAbsDiff;
-using geometry_testing::RandomUnitVector;
-using geometry_testing::Uniform;
+using testing::MaxAbsDiff;
+using testing::RandomUnitVector;
+using testing::Uniform;
 using Jet3 = ceres::Jet<double, 3>;
 
 // Seeds a 3-vector of jets with the identity as derivative.

@@ -13,10 +13,10 @@
 namespace hoikit {
 namespace {
 
-using geometry_testing::MaxAbsDiff;
-using geometry_testing::RandomRotation;
-using geometry_testing::Uniform;
-using geometry_testing::WrapAngle;
+using testing::MaxAbsDiff;
+using testing::RandomRotation;
+using testing::Uniform;
+using testing::WrapAngle;
 constexpr double kPi = std::numbers::pi;
 // Matrix entries are O(1); a few units in the last place of 1.
 constexpr double kRound = 4e-15;
@@ -69,7 +69,7 @@ TEST(Euler, ExtrinsicXYZRotatesAboutFixedAxes) {
   for (int i = 0; i < 2000; ++i) {
     const EulerExtrinsicXYZ e{Uniform(rng, -kPi, kPi), Uniform(rng, -kPi / 2, kPi / 2),
                               Uniform(rng, -kPi, kPi)};
-    const Eigen::Vector3d p = geometry_testing::RandomUnitVector(rng);
+    const Eigen::Vector3d p = testing::RandomUnitVector(rng);
     // Turn the point about the fixed x, then the fixed y, then the fixed z.
     const Eigen::Vector3d moved =
         About(kZ, e.yaw) * (About(kY, e.pitch) * (About(kX, e.roll) * p));
@@ -218,7 +218,7 @@ TEST(Euler, NearGimbalLock) {
 TEST(AngleAxis, MatchesEigenAndRoundTrips) {
   std::mt19937 rng(21);
   for (int i = 0; i < 10000; ++i) {
-    const Eigen::Vector3d axis = geometry_testing::RandomUnitVector(rng);
+    const Eigen::Vector3d axis = testing::RandomUnitVector(rng);
     const double angle = Uniform(rng, 0.0, kPi - 1e-6);
     const Eigen::Vector3d aa = axis * angle;
     const Eigen::Matrix3d r = RotationFromAngleAxis(aa);
@@ -245,7 +245,7 @@ TEST(AngleAxis, TinyAngles) {
   EXPECT_EQ(RotationFromAngleAxis(Eigen::Vector3d::Zero()), Eigen::Matrix3d::Identity());
   std::mt19937 rng(23);
   for (const double angle : {1e-15, 1e-12, 1e-9, 1e-6, 1e-4, 1e-3}) {
-    const Eigen::Vector3d aa = geometry_testing::RandomUnitVector(rng) * angle;
+    const Eigen::Vector3d aa = testing::RandomUnitVector(rng) * angle;
     const Eigen::Matrix3d r = RotationFromAngleAxis(aa);
     EXPECT_LT(MaxAbsDiff(r, About(aa, angle)), 4e-16);
     // The off-diagonal terms carry the angle to full relative precision.
@@ -257,7 +257,7 @@ TEST(AngleAxis, NearHalfTurn) {
   std::mt19937 rng(24);
   for (const double delta : {0.0, 1e-12, 1e-9, 1e-6}) {
     for (int i = 0; i < 500; ++i) {
-      const Eigen::Vector3d axis = geometry_testing::RandomUnitVector(rng);
+      const Eigen::Vector3d axis = testing::RandomUnitVector(rng);
       const Eigen::Matrix3d r = About(axis, kPi - delta);
       const Eigen::Vector3d aa = AngleAxisFromRotation(r);
       EXPECT_NEAR(aa.norm(), kPi - delta, 1e-14) << delta;

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <random>
 
-namespace hoikit::geometry_testing {
+namespace hoikit::testing {
 
 // A rotation uniformly distributed over SO(3) (normalised 4-D Gaussian quaternion).
 inline Eigen::Matrix3d RandomRotation(std::mt19937& rng) {
@@ -39,4 +39,4 @@ inline double WrapAngle(double a) {
   return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
 }
 
-}  // namespace hoikit::geometry_testing
+}  // namespace hoikit::testing

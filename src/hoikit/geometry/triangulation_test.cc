@@ -16,8 +16,8 @@
 namespace hoikit {
 namespace {
 
-using geometry_testing::RandomUnitVector;
-using geometry_testing::Uniform;
+using testing::RandomUnitVector;
+using testing::Uniform;
 using Matrix34d = Eigen::Matrix<double, 3, 4>;
 constexpr double kPi = std::numbers::pi;
 

@@ -1,28 +1,32 @@
-hoikit_library(io LAYER 5
-  SOURCES csv.cc file_storage.cc camera_yaml.cc intrinsics_yaml.cc rig_yaml.cc
-          pose_check.cc pose_yaml.cc marker_map_csv.cc corners_csv.cc
-          reprojection_stats.cc session.cc session_yaml.cc forces_csv.cc step_finger_key.cc
-          mass_properties_yaml.cc
-          keypoints_jsonl.cc ranging_calibration_json.cc  # issue 5 (hand ranging)
-          contacts_csv.cc ply_writer.cc meshlab_project.cc  # issue 4 (tracking)
-          eval_hand_files.cc bop_files.cc ply_reader.cc fields_file.cc  # hoikit eval
-  DEPS markers ranging metrics
+# Every file format hoikit reads or writes, grouped by the domain it serves (as COLMAP
+# keeps scene/reconstruction_io next to the types it writes). One library: formats of
+# one domain use those of another (the session layout names the calibration files),
+# and libraries of one layer may not link each other. The base it writes with is
+# io/base (layer 1).
+hoikit_library(io LAYER 6
+  SOURCES calibration/camera_yaml.cc calibration/intrinsics_yaml.cc
+          calibration/rig_yaml.cc calibration/marker_map_csv.cc calibration/corners_csv.cc
+          calibration/reprojection_stats.cc
+          tracking/pose_check.cc tracking/pose_yaml.cc tracking/contacts_csv.cc
+          tracking/meshlab_project.cc tracking/step_finger_key.cc
+          physics/forces_csv.cc physics/mass_properties_yaml.cc
+          hands/keypoints_jsonl.cc hands/keypoint_import.cc hands/sync_files.cc
+          hands/hands3d_jsonl.cc
+          ranging/ranging_calibration_json.cc
+          benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/ply_reader.cc
+          benchmarks/fields_file.cc
+          session/session.cc session/session_yaml.cc
+  DEPS io_base markers ranging metrics multiview sync
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
 hoikit_test(io
-  SOURCES csv_test.cc intrinsics_yaml_test.cc rig_yaml_test.cc pose_yaml_test.cc
-          marker_map_csv_test.cc corners_csv_test.cc session_test.cc
-          reprojection_stats_test.cc forces_csv_test.cc mass_properties_yaml_test.cc
-  DEPS io)
-
-hoikit_test(io_keypoints
-  SOURCES keypoints_jsonl_test.cc
-  DEPS io)
-
-hoikit_test(io_eval  # the benchmarks' evaluation files
-  SOURCES eval_files_test.cc
-  DEPS io)
-
-hoikit_test(io_track  # issue 4: contacts CSV, PLY, MeshLab project
-  SOURCES track_files_test.cc
+  SOURCES calibration/intrinsics_yaml_test.cc calibration/rig_yaml_test.cc
+          calibration/marker_map_csv_test.cc calibration/corners_csv_test.cc
+          calibration/reprojection_stats_test.cc
+          tracking/pose_yaml_test.cc tracking/track_files_test.cc
+          physics/forces_csv_test.cc physics/mass_properties_yaml_test.cc
+          hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc
+          hands/sync_files_test.cc
+          benchmarks/eval_files_test.cc
+          session/session_test.cc
   DEPS io)

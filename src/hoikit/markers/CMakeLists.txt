@@ -1,7 +1,7 @@
 hoikit_library(markers LAYER 3
-  SOURCES marker_map.cc chessboard.cc aruco_dictionary.cc
+  SOURCES marker_map.cc chessboard.cc aruco_dictionary.cc marker_pnp.cc
   DEPS camera
-  EXTERNAL opencv_aruco opencv_core)
+  EXTERNAL Ceres::ceres opencv_aruco opencv_calib3d opencv_core)
 
 hoikit_test(markers
   SOURCES marker_map_test.cc chessboard_test.cc

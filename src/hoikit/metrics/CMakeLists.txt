@@ -1,8 +1,8 @@
-hoikit_library(metrics LAYER 4
+hoikit_library(metrics LAYER 5
   SOURCES nearest_neighbor.cc hand_alignment.cc point_errors.cc fscore.cc
           accel_error.cc hand_eval.cc pose_error.cc ycb_auc.cc object_eval.cc
-          triangle_mesh.cc mesh_inside.cc interaction.cc
-  DEPS core
+          mesh_inside.cc interaction.cc
+  DEPS geometry
   EXTERNAL Eigen3::Eigen nanoflann::nanoflann)
 
 hoikit_test(metrics

@@ -3,7 +3,7 @@
 #include <cassert>
 #include <limits>
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 AccelErrorSummary AccelError(const std::vector<Eigen::Matrix3Xd>& gt,
                              const std::vector<Eigen::Matrix3Xd>& pred,
@@ -34,4 +34,4 @@ AccelErrorSummary AccelError(const std::vector<Eigen::Matrix3Xd>& gt,
   return s;
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

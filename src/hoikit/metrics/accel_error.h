@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 struct AccelErrorSummary {
   double mean = 0.0;              // m/frame^2 (VIBE) or m/s^2 (ARCTIC)
@@ -28,4 +28,4 @@ AccelErrorSummary AccelError(const std::vector<Eigen::Matrix3Xd>& gt,
                              const std::vector<Eigen::Matrix3Xd>& pred,
                              const std::vector<bool>& valid, double fps);
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

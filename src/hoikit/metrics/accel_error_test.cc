@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 // Worked by hand: the prediction of one point is displaced by d at frame 2 of 5; the
@@ -33,4 +33,4 @@ TEST(AccelError, MasksAccelerationsNextToMissingFrames) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 double Distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -77,4 +77,4 @@ std::vector<FScore> FScores(const Eigen::Matrix3Xd& gt, const Eigen::Matrix3Xd& 
   return FScores(gt, gt_index, pred, pred_index, thresholds);
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -11,7 +11,7 @@
 
 #include "hoikit/metrics/nearest_neighbor.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 struct FScore {
   double threshold = 0.0;  // metres
@@ -29,4 +29,4 @@ std::vector<FScore> FScores(const Eigen::Matrix3Xd& gt, const PointIndex& gt_ind
 std::vector<FScore> FScores(const Eigen::Matrix3Xd& gt, const Eigen::Matrix3Xd& pred,
                             std::span<const double> thresholds);
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

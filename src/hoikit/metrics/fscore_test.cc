@@ -4,7 +4,7 @@
 
 #include "hoikit/metrics/test_util.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 // Worked by hand. gt {0, 1}, pred {0.003, 0.5, 1.01} on the x axis.
@@ -55,4 +55,4 @@ TEST(FScores, MatchesBruteForceOnRandomData) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -4,7 +4,7 @@
 #include <Eigen/SVD>
 #include <cassert>
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 const char* PaConventionName(PaConvention convention) {
   switch (convention) {
@@ -85,4 +85,4 @@ Eigen::Matrix3Xd AlignScaleTranslation(const Eigen::Matrix3Xd& gt,
   return p;
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -19,7 +19,7 @@
 
 #include <Eigen/Core>
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 enum class PaConvention {
   kReflectionAllowed,  // FreiHAND's align_w_scale, the benchmarks' default
@@ -72,4 +72,4 @@ Eigen::Matrix3Xd AlignScaleTranslation(const Eigen::Matrix3Xd& gt,
                                        const Eigen::Matrix3Xd& pred, int root = 0,
                                        int bone_end = 9);
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -7,7 +7,7 @@
 
 #include "hoikit/metrics/test_util.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 double MeanError(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b) {
@@ -116,4 +116,4 @@ TEST(AlignScaleTranslation, MatchesBoneLengthAndWrist) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

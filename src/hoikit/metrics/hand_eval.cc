@@ -9,7 +9,7 @@
 #include "hoikit/metrics/fscore.h"
 #include "hoikit/metrics/nearest_neighbor.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 constexpr int kNumKeypoints = 21;
@@ -205,4 +205,4 @@ HandEvalSummary EvaluateHands(const std::vector<HandFrame>& gt,
   return s;
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

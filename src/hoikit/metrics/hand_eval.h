@@ -17,7 +17,7 @@
 #include "hoikit/metrics/hand_alignment.h"
 #include "hoikit/metrics/point_errors.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 // One frame: 21 keypoints in hoikit order (DESIGN.md), and optionally mesh vertices
 // (MANO's 778, or any count for a non-MANO mesh). Metres, any common frame.
@@ -72,4 +72,4 @@ HandEvalSummary EvaluateHands(const std::vector<HandFrame>& gt,
                               const std::vector<HandFrame>& pred,
                               const HandEvalOptions& options = {});
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -7,7 +7,7 @@
 #include "hoikit/core/error.h"
 #include "hoikit/metrics/test_util.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 std::vector<HandFrame> RandomHands(std::mt19937& rng, int n, int vertices) {
@@ -96,4 +96,4 @@ TEST(EvaluateHands, AccelerationOnRootRelativeKeypoints) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -9,7 +9,7 @@
 #include "hoikit/metrics/mesh_inside.h"
 #include "hoikit/metrics/nearest_neighbor.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 Eigen::VectorXd InteractionField(const Eigen::Matrix3Xd& a_vertices,
                                  const Eigen::Matrix3Xd& b_vertices, double clamp) {
@@ -104,4 +104,4 @@ InteractionSummary SummariseInteractions(const std::vector<InteractionResult>& r
   return s;
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -19,9 +19,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "hoikit/metrics/triangle_mesh.h"
+#include "hoikit/geometry/triangle_mesh.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 Eigen::VectorXd InteractionField(const Eigen::Matrix3Xd& a_vertices,
                                  const Eigen::Matrix3Xd& b_vertices, double clamp = 0.1);
@@ -66,4 +66,4 @@ std::vector<Eigen::Vector3d> ObjectVoxelCentres(const TriangleMesh& object, doub
                                                 const Eigen::Vector3d& lo,
                                                 const Eigen::Vector3d& hi);
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -5,7 +5,7 @@
 #include "hoikit/metrics/nearest_neighbor.h"
 #include "hoikit/metrics/test_util.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 TEST(InteractionField, MatchesClampedBruteForceOnRandomData) {
@@ -82,4 +82,4 @@ TEST(EvaluateInteraction, ContactMatchesBruteForce) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

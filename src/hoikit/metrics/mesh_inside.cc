@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 struct P2 {
@@ -121,4 +121,4 @@ double GeneralizedWindingNumber(const TriangleMesh& mesh, const Eigen::Vector3d&
   return total / (4.0 * std::numbers::pi);
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

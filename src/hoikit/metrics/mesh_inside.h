@@ -15,9 +15,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "hoikit/metrics/triangle_mesh.h"
+#include "hoikit/geometry/triangle_mesh.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 class InsideTester {
  public:
@@ -41,4 +41,4 @@ class InsideTester {
 
 double GeneralizedWindingNumber(const TriangleMesh& mesh, const Eigen::Vector3d& p);
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -7,7 +7,7 @@
 
 #include "hoikit/metrics/test_util.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 TEST(IsClosed, BoxAndOctahedronAreClosedAnOpenBoxIsNot) {
@@ -68,9 +68,9 @@ TEST(InsideTester, LatticeThroughVerticesMatchesAnalytic) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 // A box in general position (rotated, shifted) against the solid-angle winding number.
@@ -91,4 +91,4 @@ TEST(InsideTester, RotatedBoxMatchesGeneralizedWindingNumber) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

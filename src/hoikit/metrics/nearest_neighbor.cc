@@ -5,7 +5,7 @@
 #include <limits>
 #include <nanoflann.hpp>
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -165,4 +165,4 @@ Eigen::VectorXd BruteForceNearestDistances(const Eigen::Matrix3Xd& queries,
   return out;
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 // A KD-tree over a fixed 3D point set (copied in). Queries are thread-safe.
 class PointIndex {
@@ -50,4 +50,4 @@ class PointIndex {
 Eigen::VectorXd BruteForceNearestDistances(const Eigen::Matrix3Xd& queries,
                                            const Eigen::Matrix3Xd& points);
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -6,7 +6,7 @@
 
 #include "hoikit/metrics/test_util.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 TEST(PointIndex, MatchesBruteForceOnRandomData) {
@@ -50,4 +50,4 @@ TEST(PointIndex, EmptySetIsInfinitelyFar) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -11,7 +11,7 @@
 #include "hoikit/core/parallel.h"
 #include "hoikit/metrics/ycb_auc.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -185,4 +185,4 @@ ObjectEvalSummary EvaluateObjects(const std::vector<PoseRecord>& gt,
   return s;
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -12,7 +12,7 @@
 
 #include "hoikit/metrics/pose_error.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 struct ObjectModel {
   Eigen::Matrix3Xd points;  // model points in the model frame, metres
@@ -77,4 +77,4 @@ ObjectMetrics SummariseInstances(const std::vector<InstanceResult>& results,
                                  const std::map<int, double>& diameters,
                                  const ObjectEvalOptions& options);
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

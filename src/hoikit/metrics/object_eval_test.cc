@@ -8,7 +8,7 @@
 #include "hoikit/metrics/test_util.h"
 #include "hoikit/metrics/ycb_auc.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 PoseRecord Record(int image, int object, double tx, double score = 1.0) {
@@ -65,4 +65,4 @@ TEST(EvaluateObjects, RefusesEmptyGroundTruthAndMissingModels) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

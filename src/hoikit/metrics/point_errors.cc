@@ -5,7 +5,7 @@
 
 #include "hoikit/core/check.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 void PckOptions::Check() const {
   HOIKIT_CHECK_OPTION(PckOptions, steps, steps >= 2);
@@ -87,4 +87,4 @@ PointErrorSummary PointErrorAccumulator::Summarise() const {
   return s;
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

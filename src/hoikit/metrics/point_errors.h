@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 struct PckOptions {
   double min_threshold = 0.0;   // metres
@@ -58,4 +58,4 @@ class PointErrorAccumulator {
   std::vector<std::int32_t> counts_;
 };
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

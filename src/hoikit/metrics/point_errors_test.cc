@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 TEST(PckThresholds, AreNumpyLinspace) {
@@ -59,4 +59,4 @@ TEST(PointErrorAccumulator, MergeEqualsSequentialAdds) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

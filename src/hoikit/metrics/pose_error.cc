@@ -9,7 +9,7 @@
 
 #include "hoikit/core/parallel.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 ObjectModelPoints::ObjectModelPoints(const Eigen::Matrix3Xd& points_in_model)
     : points_(points_in_model),
@@ -141,4 +141,4 @@ double ModelDiameter(const Eigen::Matrix3Xd& points) {
   return std::sqrt(*std::max_element(best.begin(), best.end()));
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

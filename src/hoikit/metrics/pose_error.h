@@ -12,7 +12,7 @@
 
 #include "hoikit/metrics/nearest_neighbor.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 // x_in_cam = rotation * x_in_model + translation (BOP's cam_R_m2c, cam_t_m2c).
 struct ObjectPose {
@@ -75,4 +75,4 @@ bool AddCorrect(double error, double diameter, double fraction = 0.1);
 // Largest distance between two points of the set (BOP's model diameter), exact.
 double ModelDiameter(const Eigen::Matrix3Xd& points);
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

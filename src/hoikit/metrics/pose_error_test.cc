@@ -7,7 +7,7 @@
 
 #include "hoikit/metrics/test_util.h"
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 ObjectPose RandomPose(std::mt19937& rng, double spread) {
@@ -81,4 +81,4 @@ TEST(AddCorrect, StrictlyBelowATenthOfTheDiameter) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -4,9 +4,9 @@
 #include <Eigen/Core>
 #include <random>
 
-#include "hoikit/metrics/triangle_mesh.h"
+#include "hoikit/geometry/triangle_mesh.h"
 
-namespace hoikit::metrics::testing {
+namespace hoikit::testing {
 
 inline Eigen::Matrix3Xd RandomPoints(std::mt19937& rng, int n, double scale = 0.1) {
   std::uniform_real_distribution<double> u(-scale, scale);
@@ -46,4 +46,4 @@ inline TriangleMesh Octahedron(double r) {
   return m;
 }
 
-}  // namespace hoikit::metrics::testing
+}  // namespace hoikit::testing

@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 double YcbVideoAuc(std::span<const double> distances, double max_distance) {
   const std::size_t n = distances.size();
@@ -46,4 +46,4 @@ double FractionBelow(std::span<const double> distances, double threshold) {
   return static_cast<double>(c) / static_cast<double>(distances.size());
 }
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

@@ -12,7 +12,7 @@
 
 #include <span>
 
-namespace hoikit::metrics {
+namespace hoikit {
 
 // In [0, 1] (the toolbox prints it times 100).
 double YcbVideoAuc(std::span<const double> distances, double max_distance = 0.1);
@@ -21,4 +21,4 @@ double YcbVideoAuc(std::span<const double> distances, double max_distance = 0.1)
 // toolbox), over all n entries including the infinite and NaN ones.
 double FractionBelow(std::span<const double> distances, double threshold = 0.02);
 
-}  // namespace hoikit::metrics
+}  // namespace hoikit

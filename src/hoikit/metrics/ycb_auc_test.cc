@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-namespace hoikit::metrics {
+namespace hoikit {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -47,4 +47,4 @@ TEST(YcbVideoAuc, BoundaryIsKept) {
 }
 
 }  // namespace
-}  // namespace hoikit::metrics
+}  // namespace hoikit

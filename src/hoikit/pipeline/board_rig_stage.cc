@@ -1,8 +1,8 @@
 #include "hoikit/pipeline/board_rig_stage.h"
 
 #include "hoikit/core/error.h"
-#include "hoikit/io/rig_yaml.h"
-#include "hoikit/pipeline/moment_names.h"
+#include "hoikit/io/calibration/rig_yaml.h"
+#include "hoikit/pipeline/image_pairing.h"
 
 namespace hoikit {
 

@@ -11,7 +11,7 @@
 
 #include "hoikit/calib/board_rig.h"
 #include "hoikit/pipeline/calibrate_stage.h"
-#include "hoikit/pipeline/moment_names.h"
+#include "hoikit/pipeline/image_pairing.h"
 
 namespace hoikit {
 

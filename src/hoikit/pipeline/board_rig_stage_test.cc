@@ -11,9 +11,9 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "hoikit/io/corners_csv.h"
+#include "hoikit/io/calibration/corners_csv.h"
 #include "hoikit/pipeline/compare_stage.h"
-#include "hoikit/sim/board_rig_session.h"
+#include "hoikit/pipeline/simulate_board_rig_stage.h"
 
 namespace hoikit {
 namespace {
@@ -23,7 +23,7 @@ TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
   const fs::path root =
       fs::temp_directory_path() / ("hoikit_board_rig_stage_" + std::to_string(getpid()));
   fs::remove_all(root);
-  sim::BoardRigSessionOptions options;
+  BoardRigSessionOptions options;
   // Small and fast: 640x360 images (the board closer, so its squares stay ~15 px
   // wide), 3 cameras, 15 moments.
   options.world.cameras = 3;
@@ -32,7 +32,7 @@ TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
   options.world.lens.height = 360;
   options.world.arc_radius_m = 0.55;
   options.world.volume_half_z_m = 0.1;
-  const sim::BoardRigSessionSummary written = sim::WriteBoardRigSession(root, options);
+  const BoardRigSessionSummary written = WriteBoardRigSession(root, options);
   ASSERT_EQ(written.images, 45);
   ASSERT_GE(written.moments_seen_by_all, 3);
 

@@ -11,9 +11,9 @@
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/core/progress.h"
-#include "hoikit/io/corners_csv.h"
-#include "hoikit/io/intrinsics_yaml.h"
-#include "hoikit/io/session.h"
+#include "hoikit/io/calibration/corners_csv.h"
+#include "hoikit/io/calibration/intrinsics_yaml.h"
+#include "hoikit/io/session/session.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "hoikit/calib/intrinsics.h"
-#include "hoikit/io/reprojection_stats.h"
+#include "hoikit/io/calibration/reprojection_stats.h"
 #include "hoikit/markers/chessboard.h"
-#include "hoikit/pipeline/chessboard_detection.h"
+#include "hoikit/detect/chessboard_detection.h"
 
 namespace hoikit {
 

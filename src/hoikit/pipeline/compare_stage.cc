@@ -5,10 +5,10 @@
 #include <utility>
 
 #include "hoikit/core/error.h"
-#include "hoikit/io/corners_csv.h"
-#include "hoikit/io/intrinsics_yaml.h"
-#include "hoikit/io/rig_yaml.h"
-#include "hoikit/io/session.h"
+#include "hoikit/io/calibration/corners_csv.h"
+#include "hoikit/io/calibration/intrinsics_yaml.h"
+#include "hoikit/io/calibration/rig_yaml.h"
+#include "hoikit/io/session/session.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;

@@ -8,11 +8,11 @@
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/core/progress.h"
-#include "hoikit/io/corners_csv.h"
-#include "hoikit/io/intrinsics_yaml.h"
-#include "hoikit/io/marker_map_csv.h"
-#include "hoikit/io/rig_yaml.h"
-#include "hoikit/io/session.h"
+#include "hoikit/io/calibration/corners_csv.h"
+#include "hoikit/io/calibration/intrinsics_yaml.h"
+#include "hoikit/io/calibration/marker_map_csv.h"
+#include "hoikit/io/calibration/rig_yaml.h"
+#include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/calibrate_stage.h"
 
 namespace hoikit {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "hoikit/calib/extrinsics.h"
-#include "hoikit/pipeline/aruco_detection.h"
+#include "hoikit/detect/aruco_detection.h"
 
 namespace hoikit {
 

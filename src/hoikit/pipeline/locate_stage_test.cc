@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "hoikit/core/error.h"
-#include "hoikit/io/session.h"
+#include "hoikit/io/session/session.h"
 
 namespace hoikit {
 namespace {

@@ -6,10 +6,10 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/geometry/rigid3.h"
-#include "hoikit/io/contacts_csv.h"
-#include "hoikit/io/csv.h"
-#include "hoikit/io/pose_yaml.h"
-#include "hoikit/io/session.h"
+#include "hoikit/io/tracking/contacts_csv.h"
+#include "hoikit/io/base/csv.h"
+#include "hoikit/io/tracking/pose_yaml.h"
+#include "hoikit/io/session/session.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;

@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include "hoikit/core/atomic_file.h"
-#include "hoikit/io/contacts_csv.h"
-#include "hoikit/io/meshlab_project.h"
-#include "hoikit/io/ply_writer.h"
-#include "hoikit/io/pose_yaml.h"
+#include "hoikit/io/tracking/contacts_csv.h"
+#include "hoikit/io/tracking/meshlab_project.h"
+#include "hoikit/io/base/ply_writer.h"
+#include "hoikit/io/tracking/pose_yaml.h"
 #include "hoikit/pipeline/track_report.h"
 
 namespace hoikit {

@@ -2,7 +2,7 @@
 // scene and the JSON summary, all under SESSION/results/.
 #pragma once
 
-#include "hoikit/io/session.h"
+#include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/track_stage.h"
 
 namespace hoikit {

@@ -7,9 +7,9 @@
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/core/progress.h"
-#include "hoikit/io/marker_map_csv.h"
-#include "hoikit/io/rig_yaml.h"
-#include "hoikit/io/session.h"
+#include "hoikit/io/calibration/marker_map_csv.h"
+#include "hoikit/io/calibration/rig_yaml.h"
+#include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/track_outputs.h"
 
 namespace hoikit {

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "hoikit/pipeline/aruco_detection.h"
+#include "hoikit/detect/aruco_detection.h"
 #include "hoikit/tracking/contacts.h"
 #include "hoikit/tracking/track_sequence.h"
 #include "hoikit/tracking/track_stats.h"

@@ -11,12 +11,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "hoikit/core/error.h"
-#include "hoikit/io/contacts_csv.h"
-#include "hoikit/io/csv.h"
-#include "hoikit/io/pose_yaml.h"
-#include "hoikit/io/rig_yaml.h"
-#include "hoikit/io/session.h"
-#include "hoikit/sim/box_session.h"
+#include "hoikit/io/tracking/contacts_csv.h"
+#include "hoikit/io/base/csv.h"
+#include "hoikit/io/tracking/pose_yaml.h"
+#include "hoikit/io/calibration/rig_yaml.h"
+#include "hoikit/io/session/session.h"
+#include "hoikit/pipeline/simulate_box_stage.h"
 
 namespace hoikit {
 namespace {
@@ -31,13 +31,13 @@ class TrackStageTest : public ::testing::Test {
     source_ = new fs::path(fs::temp_directory_path() /
                            ("hoikit_track_stage_session_" + std::to_string(::getpid())));
     fs::remove_all(*source_);
-    sim::BoxSessionOptions options;
+    BoxSessionOptions options;
     options.world.steps = 3;
     options.world.lens.width = 960;
     options.world.lens.height = 540;
     options.calib.views = 1;
     options.source = "track_stage_test";
-    sim::WriteBoxSession(*source_, options);
+    WriteBoxSession(*source_, options);
   }
   static void TearDownTestSuite() {
     fs::remove_all(*source_);

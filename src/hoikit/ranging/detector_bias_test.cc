@@ -9,7 +9,7 @@
 #include <random>
 
 #include "hoikit/core/error.h"
-#include "hoikit/ranging/hoikit_ranging.h"
+#include "hoikit/ranging/palm_pnp_ranging.h"
 
 namespace hoikit {
 namespace {

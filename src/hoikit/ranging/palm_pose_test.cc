@@ -8,7 +8,7 @@
 
 #include <random>
 
-#include "hoikit/ranging/hoikit_ranging.h"
+#include "hoikit/ranging/palm_pnp_ranging.h"
 #include "hoikit/ranging/ranging_bound.h"
 
 namespace hoikit {

@@ -4,7 +4,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
-#include "hoikit/ranging/hoikit_ranging.h"
+#include "hoikit/ranging/palm_pnp_ranging.h"
 #include "hoikit/ranging/ranging_bound.h"
 
 namespace hoikit {

@@ -19,7 +19,7 @@
 #include "hoikit/ranging/detector_bias.h"
 #include "hoikit/ranging/evaluation.h"
 #include "hoikit/ranging/palm_pose.h"
-#include "hoikit/ranging/paper_models.h"
+#include "hoikit/ranging/triangle_ranging.h"
 
 namespace hoikit {
 

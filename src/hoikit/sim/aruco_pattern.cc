@@ -5,7 +5,7 @@
 #include "hoikit/core/error.h"
 #include "hoikit/markers/aruco_dictionary.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 int DictionarySize(const std::string& dictionary) {
   return cv::aruco::getPredefinedDictionary(ArucoDictionaryId(dictionary))
@@ -42,4 +42,4 @@ MarkerPatch MakeMarkerPatch(const std::string& dictionary, int id, double u0, do
   return m;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -8,7 +8,7 @@
 
 #include "hoikit/sim/scene.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 // Number of markers in a predefined dictionary ("DICT_4X4_250" -> 250). Throws
 // Error(kUsage) for a name this function does not know (DICT_{4X4,5X5,6X6}_{50,100,
@@ -24,4 +24,4 @@ std::vector<std::uint8_t> ArucoCells(const std::string& dictionary, int id, int*
 MarkerPatch MakeMarkerPatch(const std::string& dictionary, int id, double u0, double v0,
                             double side, double margin);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "hoikit/core/check.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 // Lens profiles cycled over the cameras: a rig mixes a wide lens with longer ones.
@@ -244,4 +244,4 @@ BoardRigWorld MakeBoardRigWorld(const BoardRigWorldOptions& options) {
   return world;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

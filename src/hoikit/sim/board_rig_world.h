@@ -27,7 +27,7 @@
 #include "hoikit/sim/scene.h"
 #include "hoikit/sim/wide_camera.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct BoardRigWorldOptions {
   std::uint64_t seed = 1;
@@ -79,4 +79,4 @@ BoardRigWorld MakeBoardRigWorld(const BoardRigWorldOptions& options);
 bool BoardFullyInView(const Camera& camera, double valid_radius, const Chessboard& board,
                       const Rigid3d& cam_from_board, double margin_px);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

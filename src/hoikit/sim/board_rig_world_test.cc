@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 TEST(BoardRigWorld, RigLayoutAndLenses) {
@@ -94,4 +94,4 @@ TEST(BoardRigWorld, SameSeedSameWorldOtherSeedOther) {
 }
 
 }  // namespace
-}  // namespace hoikit::sim
+}  // namespace hoikit

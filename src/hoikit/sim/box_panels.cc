@@ -4,9 +4,9 @@
 
 #include "hoikit/sim/aruco_pattern.h"
 #include "hoikit/sim/box_world.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 // A square panel of side `size` centred at `centre`, front facing `inward`, with v
@@ -164,4 +164,4 @@ void AddCameras(const BoxWorldOptions& options, BoxWorld* world) {
   }
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -5,9 +5,9 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/sim/aruco_pattern.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 void BoxWorldOptions::Check() const {
   HOIKIT_CHECK_OPTION(BoxWorldOptions, steps, steps >= 1 && steps <= 3600);
@@ -89,4 +89,4 @@ Scene BoxWorld::SceneAtStep(int step) const {
   return scene;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

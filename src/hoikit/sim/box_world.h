@@ -29,7 +29,7 @@
 #include "hoikit/sim/scene.h"
 #include "hoikit/sim/wide_camera.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct BoxWorldOptions {
   std::uint64_t seed = 1;
@@ -100,4 +100,4 @@ void AddGripperBody(const BoxWorld& world, int step, Scene* scene);
 // The marker map entry of `patch` printed on `quad` (body frame), ArUco corner order.
 Marker MarkerOnQuad(const Quad& quad, const MarkerPatch& patch, const std::string& part);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "hoikit/core/check.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 // The four outer corners of the squares and every inner corner must project inside
@@ -188,4 +188,4 @@ Scene MakeCalibScene(const CalibViewsOptions& options, const Rigid3d& cam_from_b
   return scene;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -13,7 +13,7 @@
 #include "hoikit/markers/chessboard.h"
 #include "hoikit/sim/scene.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct CalibViewsOptions {
   Chessboard board{9, 6, 0.03};  // inner corners 9 x 6, 30 mm squares
@@ -45,4 +45,4 @@ Scene MakeCalibScene(const CalibViewsOptions& options, const Rigid3d& cam_from_b
 // The board's printed quad in the board frame (squares and white border).
 Quad BoardQuad(const CalibViewsOptions& options);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -15,7 +15,7 @@
 #include "hoikit/sim/visible_corners.h"
 #include "hoikit/sim/wide_camera.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 // Squared error of detected corners against the truth, trying both orders (OpenCV
@@ -97,4 +97,4 @@ TEST(CalibViews, ChessboardDetectorFindsTheBoardAtItsTruePosition) {
 }
 
 }  // namespace
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -6,10 +6,10 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 #include "hoikit/sim/wide_camera.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 // Undistortion for the OpenCV radial-tangential model by Newton's method with the
@@ -100,4 +100,4 @@ CameraRays PrecomputeCameraRays(const Camera& camera, const LightFalloffOptions&
   return rays;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -9,7 +9,7 @@
 
 #include "hoikit/camera/camera.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct CameraRays {
   Camera camera;
@@ -45,4 +45,4 @@ struct LightFalloffOptions {
 CameraRays PrecomputeCameraRays(const Camera& camera, const LightFalloffOptions& light,
                                 std::uint64_t seed);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -5,7 +5,7 @@
 
 #include "hoikit/core/check.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
@@ -64,4 +64,4 @@ GraspForces SolveGraspForces(const std::vector<Contact>& contacts,
   return out;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "hoikit/sim/mass_model.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct Contact {
   std::string finger;
@@ -52,4 +52,4 @@ GraspForces SolveGraspForces(const std::vector<Contact>& contacts,
                              const Eigen::Vector3d& gravity_dir_in_object,
                              const GraspForceOptions& options, Rng* rng);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

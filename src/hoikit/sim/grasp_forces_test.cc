@@ -6,7 +6,7 @@
 
 #include "hoikit/sim/box_world.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 // At every step of the default world the contact forces balance gravity: the net
@@ -86,4 +86,4 @@ TEST(MassModel, CentreOfMassAndInertiaFromBars) {
 }
 
 }  // namespace
-}  // namespace hoikit::sim
+}  // namespace hoikit

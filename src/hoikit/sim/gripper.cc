@@ -5,7 +5,7 @@
 #include "hoikit/sim/aruco_pattern.h"
 #include "hoikit/sim/box_world.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 constexpr int kObjectFirstId = 100;     // 2 per face: 100-111
@@ -143,4 +143,4 @@ void AddGripperBody(const BoxWorld& world, int step, Scene* scene) {
   }
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -7,7 +7,7 @@
 
 #include "hoikit/core/check.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -347,4 +347,4 @@ RangingDataset ToRangingDataset(const HandsMonoSession& session) {
   return d;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -31,7 +31,7 @@
 #include "hoikit/ranging/session_evaluation.h"
 #include "hoikit/sim/hands_mono_detector.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct HandsMonoOptions {
   std::uint64_t seed = 0;
@@ -109,4 +109,4 @@ LabelledFrame ToLabelledFrame(const HandsMonoFrame& frame);
 // The session as a ranging data set.
 RangingDataset ToRangingDataset(const HandsMonoSession& session);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

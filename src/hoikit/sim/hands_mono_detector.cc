@@ -6,7 +6,7 @@
 
 #include "hoikit/core/check.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 double DetectorModel::SigmaPx(double palm_size_px) const {
   return std::hypot(sigma_px, sigma_crop_px * crop_scale * palm_size_px / crop_size);
@@ -117,4 +117,4 @@ DetectedHand DetectHand(
   return out;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

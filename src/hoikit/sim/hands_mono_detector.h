@@ -36,9 +36,9 @@
 
 #include "hoikit/camera/camera.h"
 #include "hoikit/hand/keypoints.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct DetectorModel {
   double sigma_px = 0.5;       // image-space noise floor, pixels
@@ -82,4 +82,4 @@ DetectedHand DetectHand(
     double size, const DetectorModel& model, bool occluded,
     const OcclusionModel& occlusion, Rng& rng);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

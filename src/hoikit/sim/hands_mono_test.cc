@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 double Mre(const RangingEvaluation& e, const std::string& model,
@@ -118,4 +118,4 @@ TEST_F(HandsMonoBenchmark, HoikitNearTheLimitAndBelowModel4) {
 }
 
 }  // namespace
-}  // namespace hoikit::sim
+}  // namespace hoikit

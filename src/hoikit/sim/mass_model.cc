@@ -4,9 +4,9 @@
 #include <numeric>
 
 #include "hoikit/core/check.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 void ModularObjectOptions::Check() const {
   HOIKIT_CHECK_OPTION(ModularObjectOptions, shell_mass_kg, shell_mass_kg > 0);
@@ -77,4 +77,4 @@ ModularObject MakeModularObject(const ModularObjectOptions& options, std::uint64
   return object;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

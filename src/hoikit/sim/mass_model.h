@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct MassProperties {
   double mass_kg = 0.0;
@@ -46,4 +46,4 @@ ModularObject MakeModularObject(const ModularObjectOptions& options, std::uint64
 // edges: m/12 diag(dy^2 + dz^2, dx^2 + dz^2, dx^2 + dy^2).
 Eigen::Matrix3d CuboidInertia(double mass, const Eigen::Vector3d& dims);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -9,9 +9,9 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/parallel.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 // Rows per parallel task: small enough to balance 2-8 workers, large enough that the
@@ -334,4 +334,4 @@ cv::Mat RenderImage(const Scene& scene, const CameraRays& rays,
   return image;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -15,7 +15,7 @@
 #include "hoikit/sim/camera_rays.h"
 #include "hoikit/sim/scene.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct RenderOptions {
   // Sub-samples per axis on pixels next to an edge (4 -> 16 samples): with a box
@@ -47,4 +47,4 @@ cv::Mat RenderImage(const Scene& scene, const CameraRays& rays,
                     const Rigid3d& cam_from_world, const RenderOptions& options,
                     std::uint64_t image_seed, RenderStats* stats = nullptr);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

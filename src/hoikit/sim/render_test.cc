@@ -12,7 +12,7 @@
 #include "hoikit/sim/box_world.h"
 #include "hoikit/sim/visible_corners.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 BoxWorld SmallWorld(int width, int height, int steps = 4) {
@@ -147,4 +147,4 @@ TEST(Render, ArucoDetectorFindsMarkersAtTheirTruePositions) {
 }
 
 }  // namespace
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 // A smooth periodic wave close to sin(x) (period 2 pi, within 0.06): a parabola per
@@ -99,4 +99,4 @@ void AddCuboid(const Rigid3d& world_from_cuboid, const Eigen::Vector3d& dims,
   }
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

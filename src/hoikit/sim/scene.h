@@ -13,7 +13,7 @@
 
 #include "hoikit/geometry/rigid3.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 // One printed square marker on a texture: its top-left corner at (u0, v0) in the
 // texture's metric coordinates and its side, with the cell pattern of the ArUco
@@ -101,4 +101,4 @@ void AddCuboid(const Rigid3d& world_from_cuboid, const Eigen::Vector3d& dims,
 // (for +z) / -y (for -z) on the top and bottom faces.
 Quad CuboidFace(const Eigen::Vector3d& dims, int face);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

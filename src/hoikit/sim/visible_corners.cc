@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 // A point lying on a quad must not count as hidden by that quad: hits closer than
@@ -91,4 +91,4 @@ bool IsMarkerFullyVisible(const Scene& scene, const Rigid3d& cam_from_world,
   return true;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

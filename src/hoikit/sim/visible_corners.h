@@ -12,7 +12,7 @@
 #include "hoikit/markers/marker_map.h"
 #include "hoikit/sim/scene.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct CornerPixel {
   int id = -1;     // marker id, or board corner index
@@ -40,4 +40,4 @@ bool IsMarkerFullyVisible(const Scene& scene, const Rigid3d& cam_from_world,
                           const Camera& camera, double valid_radius, const Marker& marker,
                           const Rigid3d& world_from_body);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

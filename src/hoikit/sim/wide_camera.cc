@@ -6,9 +6,9 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
-#include "hoikit/sim/random.h"
+#include "hoikit/core/random.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 double RadialDistorted(const Camera& camera, double r) {
@@ -103,4 +103,4 @@ Camera MakeWideCamera(const WideCameraOptions& options, std::uint64_t seed, int 
   return camera;
 }
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

@@ -9,7 +9,7 @@
 
 #include "hoikit/camera/camera.h"
 
-namespace hoikit::sim {
+namespace hoikit {
 
 struct WideCameraOptions {
   int width = 1920;   // pixels
@@ -42,4 +42,4 @@ double MonotonicRadius(const Camera& camera);
 // increasing branch. Returns +infinity when a corner lies beyond the monotonic region.
 double CornerRadius(const Camera& camera);
 
-}  // namespace hoikit::sim
+}  // namespace hoikit

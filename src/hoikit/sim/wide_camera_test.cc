@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace hoikit::sim {
+namespace hoikit {
 namespace {
 
 // The radial polynomial keeps increasing past the image corners (by 5 % at least,
@@ -63,4 +63,4 @@ TEST(WideCamera, RefusesAnAspectTheLensCannotCover) {
 }
 
 }  // namespace
-}  // namespace hoikit::sim
+}  // namespace hoikit

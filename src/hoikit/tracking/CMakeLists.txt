@@ -1,9 +1,8 @@
-# Tracking (issue 4): object and fingertip poses per step from multi-camera markers.
-# Layer 4.5: an algorithm layer above calib, whose robust marker PnP it reuses.
-hoikit_library(tracking LAYER 4.5
+# Object and fingertip poses per step from multi-camera marker detections.
+hoikit_library(tracking LAYER 5
   SOURCES body_pose.cc body_views.cc track_sequence.cc rigid_grasp.cc contacts.cc
           error_direction.cc track_stats.cc reidentify.cc
-  DEPS calib
+  DEPS markers
   EXTERNAL Ceres::ceres)
 
 hoikit_test(tracking

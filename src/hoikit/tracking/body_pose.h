@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "hoikit/calib/marker_pnp.h"
+#include "hoikit/markers/marker_pnp.h"
 #include "hoikit/camera/camera.h"
 #include "hoikit/geometry/rigid3.h"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "hoikit/calib/marker_detection.h"
+#include "hoikit/markers/marker_detection.h"
 #include "hoikit/camera/rig.h"
 #include "hoikit/markers/marker_map.h"
 #include "hoikit/tracking/body_pose.h"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "hoikit/calib/error_stats.h"
+#include "hoikit/core/error_stats.h"
 #include "hoikit/tracking/body_pose.h"
 #include "hoikit/tracking/error_direction.h"
 #include "hoikit/tracking/track_sequence.h"

@@ -1,0 +1,64 @@
+// A small deterministic random generator for the synthetic worlds. The standard
+// library's distributions are implementation-defined, so the same seed could give
+// different images with another standard library; these are spelled out here
+// (SplitMix64 state update, 53-bit uniform doubles, Box-Muller normals), so a seed
+// gives byte-identical sessions everywhere.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+namespace hoikit {
+
+// SplitMix64's finaliser: a bijective 64-bit mix. Used to derive independent streams
+// from (seed, stream) pairs, e.g. one stream per image and row.
+inline std::uint64_t Mix64(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// A standard normal value from 64 random bits by table lookup: 2^16 quantiles of
+// N(0, 1) at the midpoints of equal-probability bins (tails cut at 4.4 sigma). Sensor
+// noise needs millions of values per image; this is ~10x faster than Box-Muller and,
+// once scaled to a few grey levels and rounded, indistinguishable from it.
+double FastNormal(std::uint64_t bits);
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed, std::uint64_t stream = 0)
+      : state_(Mix64(seed * 0x9e3779b97f4a7c15ULL + Mix64(stream + 1))) {}
+
+  std::uint64_t Next() {
+    state_ += 0x9e3779b97f4a7c15ULL;
+    return Mix64(state_);
+  }
+  // Uniform in [0, 1).
+  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
+  // Uniform in [lo, hi).
+  double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+  // Standard normal from the quantile table (see FastNormal).
+  double FastNormal() { return hoikit::FastNormal(Next()); }
+  // Standard normal (Box-Muller; the second value of each pair is kept).
+  double Normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    const double u1 = 1.0 - Uniform();  // (0, 1]: log is finite
+    const double u2 = Uniform();
+    const double radius = std::sqrt(-2.0 * std::log(u1));
+    spare_ = radius * std::sin(2.0 * std::numbers::pi * u2);
+    has_spare_ = true;
+    return radius * std::cos(2.0 * std::numbers::pi * u2);
+  }
+
+ private:
+  std::uint64_t state_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+}  // namespace hoikit

@@ -1,0 +1,10 @@
+# The small base every file format is written with: CSV, YAML/FileStorage helpers,
+# JSON documents, PLY and PNG, line-numbered issues.
+hoikit_library(io_base LAYER 1
+  SOURCES csv.cc file_storage.cc json_documents.cc ply_writer.cc png_file.cc
+  DEPS core
+  EXTERNAL opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
+
+hoikit_test(io_base
+  SOURCES csv_test.cc
+  DEPS io_base)

@@ -1,0 +1,44 @@
+#include "hoikit/io/benchmarks/fields_file.h"
+
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "hoikit/core/error.h"
+#include "hoikit/io/benchmarks/eval_hand_files.h"
+
+namespace hoikit {
+
+std::vector<FieldFrame> ReadFieldsJson(const std::string& path) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ReadWholeFile(path));
+  } catch (const nlohmann::json::parse_error& e) {
+    ThrowBadInput(std::string("not valid JSON: ") + e.what(), ErrorLocation(path));
+  }
+  if (!j.is_object() || !j.contains("frames") || !j["frames"].is_array()) {
+    ThrowBadInput("expected {\"frames\": [...]}", ErrorLocation(path));
+  }
+  std::vector<FieldFrame> out;
+  for (std::size_t i = 0; i < j["frames"].size(); ++i) {
+    const nlohmann::json& f = j["frames"][i];
+    const std::string field = "frames[" + std::to_string(i) + "]";
+    if (!f.contains("fields") || !f["fields"].is_object()) {
+      ThrowBadInput("no fields", ErrorLocation(path, 0, field));
+    }
+    FieldFrame ff;
+    ff.frame = f.value("frame", static_cast<int>(i));
+    for (const auto& [name, list] : f["fields"].items()) {
+      Eigen::VectorXd d(list.size());
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        d[k] = list[k].is_number() ? list[k].get<double>()
+                                   : std::numeric_limits<double>::quiet_NaN();
+      }
+      ff.fields[name] = d;
+    }
+    out.push_back(std::move(ff));
+  }
+  if (out.empty()) ThrowBadInput("no frames", ErrorLocation(path));
+  return out;
+}
+
+}  // namespace hoikit

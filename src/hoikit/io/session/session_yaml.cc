@@ -1,0 +1,169 @@
+// session.yaml: SessionSpec plus documentation keys (units, frames, files) so that the
+// file explains the session to a reader who has only the folder.
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "hoikit/core/error.h"
+#include "hoikit/io/base/file_storage.h"
+#include "hoikit/io/session/session.h"
+
+namespace hoikit {
+namespace {
+
+void WriteStrings(cv::FileStorage& fs, const std::string& key,
+                  const std::vector<std::string>& values) {
+  fs << key << "[:";
+  for (const std::string& v : values) fs << v;
+  fs << "]";
+}
+
+void WriteDocumentation(YamlWriter& w) {
+  cv::FileStorage& fs = w.fs();
+  fs << "units"
+     << "{";
+  fs << "length"
+     << "metres";
+  fs << "angle"
+     << "radians";
+  fs << "time"
+     << "seconds";
+  fs << "force"
+     << "newtons";
+  fs << "mass"
+     << "kilograms";
+  fs << "pixel"
+     << "OpenCV convention: (0, 0) is the centre of the top-left pixel";
+  fs << "}";
+  fs << "frames"
+     << "{";
+  fs << "box"
+     << "the acquisition box (rig, world) frame; marker map markers/box.csv";
+  fs << "object"
+     << "the frame of the test object; marker map markers/object.csv";
+  fs << "finger"
+     << "the frame of each fingertip; markers/fingertips.csv, column part";
+  fs << "camera"
+     << "OpenCV: x right, y down, z forward (optical axis)";
+  fs << "board"
+     << "chessboard: origin at the first inner corner, x along a row, y along a "
+        "column, z = x cross y";
+  fs << "transforms"
+     << "A_from_B maps points in B to A: x_in_A = R x_in_B + t, 4x4 "
+        "[R t; 0 0 0 1] row-major";
+  fs << "}";
+  fs << "files"
+     << "{";
+  fs << "calib"
+     << "calib/<camera>/NNN.png: chessboard views per camera";
+  fs << "capture"
+     << "capture/step_NNN/<camera>.png: one image per rotation step and camera";
+  fs << "forces"
+     << "capture/forces.csv: fingertip force readings per step";
+  fs << "ground_truth"
+     << "ground_truth/: exact answers of a synthetic session (intrinsics/, "
+        "rig.yaml, object_poses.yaml, fingertip_poses.yaml, corners)";
+  fs << "results"
+     << "results/: what hoikit calibrate, locate and track computed";
+  fs << "formats"
+     << "docs/formats.md of hoikit";
+  fs << "}";
+}
+
+}  // namespace
+
+void WriteSessionSpec(const std::filesystem::path& path, const SessionSpec& spec) {
+  try {
+    spec.Check();
+  } catch (const Error& e) {
+    throw Error(ErrorKind::kInternal,
+                "refusing to write an invalid session: " + e.message(),
+                {path.string(), 0, e.where().field});
+  }
+  YamlWriter w(path);
+  cv::FileStorage& fs = w.fs();
+  w.Comment(" hoikit capture session: what was captured and how (docs/formats.md).");
+  w.Comment(" SI units; transforms are named target_from_source.");
+  fs << "format"
+     << "hoikit-session";
+  fs << "format_version" << 1;
+  w.String("description", spec.description);
+  w.String("source", spec.source);
+  fs << "synthetic" << (spec.synthetic ? 1 : 0);
+  WriteStrings(fs, "cameras", spec.cameras);
+  fs << "image_width" << spec.image_width;
+  fs << "image_height" << spec.image_height;
+  fs << "markers"
+     << "{";
+  w.String("aruco_dictionary", spec.aruco_dictionary);
+  w.Double("marker_side_m", spec.marker_side_m);
+  fs << "box"
+     << "markers/box.csv";
+  fs << "object"
+     << "markers/object.csv";
+  fs << "fingertips"
+     << "markers/fingertips.csv";
+  fs << "}";
+  fs << "board"
+     << "{";
+  fs << "type"
+     << "chessboard";
+  fs << "cols" << spec.board.cols;
+  fs << "rows" << spec.board.rows;
+  w.Double("square_m", spec.board.square_m);
+  fs << "spec" << spec.board.ToString();
+  fs << "}";
+  fs << "calib_views" << spec.calib_views;
+  fs << "capture"
+     << "{";
+  fs << "num_steps" << spec.num_steps;
+  w.Double("step_rotation_rad", spec.step_rotation_rad);
+  w.Double("step_rotation_deg", spec.step_rotation_rad * 180.0 / std::numbers::pi);
+  fs << "}";
+  WriteStrings(fs, "fingertips", spec.fingertips);
+  WriteDocumentation(w);
+  w.Commit();
+}
+
+SessionSpec ReadSessionSpec(const std::filesystem::path& path) {
+  const YamlFile file(path);
+  const YamlNode root = YamlNode::Root(file);
+  if (root.String("format") != "hoikit-session") {
+    root.Fail("format", "expected hoikit-session");
+  }
+  const int version = root.Int("format_version");
+  if (version != 1) {
+    root.Fail("format_version", "unsupported version " + std::to_string(version),
+              "this hoikit reads format_version 1");
+  }
+  SessionSpec spec;
+  if (root.Has("description")) spec.description = root.String("description");
+  if (root.Has("source")) spec.source = root.String("source");
+  if (root.Has("synthetic")) spec.synthetic = root.Int("synthetic") != 0;
+  spec.cameras = root.Strings("cameras");
+  spec.image_width = root.Int("image_width");
+  spec.image_height = root.Int("image_height");
+  const YamlNode markers = root.Child("markers");
+  spec.aruco_dictionary = markers.String("aruco_dictionary");
+  spec.marker_side_m = markers.Double("marker_side_m");
+  const YamlNode board = root.Child("board");
+  if (board.Has("type") && board.String("type") != "chessboard") {
+    board.Fail("type", "only chessboard boards are supported");
+  }
+  spec.board.cols = board.Int("cols");
+  spec.board.rows = board.Int("rows");
+  spec.board.square_m = board.Double("square_m");
+  if (root.Has("calib_views")) spec.calib_views = root.Int("calib_views");
+  const YamlNode capture = root.Child("capture");
+  spec.num_steps = capture.Int("num_steps");
+  spec.step_rotation_rad = capture.Double("step_rotation_rad");
+  if (root.Has("fingertips")) spec.fingertips = root.Strings("fingertips");
+  try {
+    spec.Check();
+  } catch (const Error& e) {
+    ThrowBadInput(e.message(), {file.path(), 0, e.where().field});
+  }
+  return spec;
+}
+
+}  // namespace hoikit

@@ -1,0 +1,32 @@
+#include "hoikit/io/tracking/step_finger_key.h"
+
+#include "hoikit/core/error.h"
+#include "hoikit/io/base/file_storage.h"
+
+namespace hoikit {
+
+StepFinger StepFingerKeys::Read(const CsvTable& table, std::size_t row) {
+  StepFinger key;
+  key.step = table.Int(row, "step");
+  if (key.step < 0) ThrowBadInput("steps are non-negative", table.Where(row, "step"));
+  key.finger = table.String(row, "finger");
+  if (!IsPlainName(key.finger)) {
+    ThrowBadInput("'" + key.finger + "' is not a finger name", table.Where(row, "finger"),
+                  "use the part names of markers/fingertips.csv");
+  }
+  const auto [it, inserted] =
+      first_line_.emplace(std::make_pair(key.step, key.finger), table.Line(row));
+  if (!inserted) {
+    ThrowBadInput("step " + std::to_string(key.step) + " of " + key.finger +
+                      " given twice (first on line " + std::to_string(it->second) + ")",
+                  table.Where(row, "step"));
+  }
+  return key;
+}
+
+bool StepFingerKeys::Add(int step, const std::string& finger) {
+  return step >= 0 && IsPlainName(finger) &&
+         first_line_.emplace(std::make_pair(step, finger), 0).second;
+}
+
+}  // namespace hoikit
