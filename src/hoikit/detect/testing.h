@@ -36,8 +36,8 @@ inline std::filesystem::path HandPhoto(const std::string& name) {
 
 }  // namespace hoikit::testing
 
-#define HOIKIT_SKIP_WITHOUT_MODELS()                                     \
-  do {                                                                   \
-    if (!::testing::ModelsPresent())                     \
-      GTEST_SKIP() << ::testing::MissingModelsMessage(); \
+#define HOIKIT_SKIP_WITHOUT_MODELS()                                  \
+  do {                                                                \
+    if (!::hoikit::testing::ModelsPresent())                          \
+      GTEST_SKIP() << ::hoikit::testing::MissingModelsMessage();      \
   } while (0)
