@@ -1,42 +1,42 @@
 
-# The metrics benchmark (issue 6): a plain program timing the hand and object metrics
+# The metrics benchmark: a plain program timing the hand and object metrics
 # at the size of HO-3D v3's evaluation set; see the comment at the top of the file.
 add_executable(hoikit_metrics_bench metrics_bench.cc)
 target_link_libraries(hoikit_metrics_bench PRIVATE hoikit_metrics)
 
-# The triangulation benchmark (issue 7): keypoints per second per core with 12 views.
+# The triangulation benchmark: keypoints per second per core with 12 views.
 add_executable(hoikit_triangulate_bench triangulate_bench.cc)
 target_link_libraries(hoikit_triangulate_bench PRIVATE hoikit_multiview benchmark::benchmark)
 target_include_directories(hoikit_triangulate_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
-# The monocular ranging benchmark (issue 5): per-frame cost of model1-4 and hoikit.
+# The monocular ranging benchmark: per-frame cost of model1-4 and hoikit.
 add_executable(hoikit_ranging_bench ranging_bench.cc)
 target_link_libraries(hoikit_ranging_bench PRIVATE hoikit_sim benchmark::benchmark)
 target_include_directories(hoikit_ranging_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
-# The hand detector benchmark (issue 8): full/lite, with and without tracking.
+# The hand detector benchmark: full/lite, with and without tracking.
 add_executable(hoikit_detect_bench detect_bench.cc)
 target_link_libraries(hoikit_detect_bench PRIVATE hoikit_detect opencv_imgcodecs benchmark::benchmark)
 target_compile_definitions(hoikit_detect_bench PRIVATE HOIKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The calibration benchmark (issue 3): calibrate and locate on the default session.
+# The calibration benchmark: calibrate and locate on the default session.
 add_executable(hoikit_calib_bench calib_bench.cc)
 target_link_libraries(hoikit_calib_bench PRIVATE hoikit_pipeline benchmark::benchmark)
 target_include_directories(hoikit_calib_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
-# hoikit_bench (issue 2): camera projection/unprojection per point, camera-ray
+# hoikit_bench: camera projection/unprojection per point, camera-ray
 # precomputation, rendering one synthetic image, PNG encoding.
 add_executable(hoikit_bench camera_bench.cc render_bench.cc)
 target_link_libraries(hoikit_bench PRIVATE hoikit_sim benchmark::benchmark)
 target_include_directories(hoikit_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
-# The object-pose benchmark (issue 4): seed 004's cv::LMSolver (Euler angles, finite
+# The object-pose benchmark: seed 004's cv::LMSolver (Euler angles, finite
 # differences) against hoikit's tracking solver, time per step and pose error.
 add_executable(hoikit_track_bench track_bench.cc)
 target_link_libraries(hoikit_track_bench PRIVATE hoikit_tracking ${OpenCV_LIBS})
 target_include_directories(hoikit_track_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
-# The track stage on a session on disk (issue 4): timing and ground-truth comparison.
+# The track stage on a session on disk: timing and ground-truth comparison.
 add_executable(hoikit_track_session_bench track_session_bench.cc)
 target_link_libraries(hoikit_track_session_bench PRIVATE hoikit_pipeline)
 target_include_directories(hoikit_track_session_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1,5 +1,5 @@
-// Calibrate and locate on the default synthetic session (hoikit simulate box --seed 1,
-// issue 3 "Done when"). The session is rendered afresh into a temporary folder of this
+// Calibrate and locate on the default synthetic session (hoikit simulate box --seed 1).
+// The session is rendered afresh into a temporary folder of this
 // process (a session left by an older build would measure an older world), or taken
 // from HOIKIT_BENCH_SESSION when that names an existing session (to reuse one). Each
 // stage runs once per benchmark (they take seconds). Counters give the largest

@@ -1,4 +1,4 @@
-// The hand detector benchmark (issue 8): per-frame time of MediaPipe's palm detector
+// The hand detector benchmark: per-frame time of MediaPipe's palm detector
 // and landmark model on OpenCV DNN, full and lite, with and without tracking, on 2
 // threads. The "video" is a real photograph of one hand (tests/data/hands) moving 2 px
 // per frame, so the tracker follows it as it would a slow hand in a webcam stream.

@@ -1,4 +1,4 @@
-// Per-frame cost of every monocular ranging model (issue 5: hoikit's full per-frame
+// Per-frame cost of every monocular ranging model (hoikit's full per-frame
 // ranging, without detection, must cost at most 10 µs). Each iteration ranges one frame
 // of a simulated hands-mono session, cycling through 2000 frames of all conditions, and
 // includes the undistortion of the keypoints (ObservePalm). "hoikit_stream" adds the

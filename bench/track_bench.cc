@@ -1,4 +1,4 @@
-// Object-pose benchmark (issue 4 §3): the same multi-camera object poses solved with
+// Object-pose benchmark: the same multi-camera object poses solved with
 // seed 004's method and with hoikit's, side by side in one run.
 //
 // seed 004 (§5.2.2, Eq. 5.3-5.5): cv::LMSolver over (tx, ty, tz, alpha, beta, gamma)

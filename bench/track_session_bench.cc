@@ -1,6 +1,6 @@
-// The track stage on a session, timed (issue 4: 20 steps x 4 cameras at 1920x1080 in
+// The track stage on a session, timed (20 steps x 4 cameras at 1920x1080 in
 // at most 10 s on 2 cores, detection and solving reported apart), then compared with
-// the session's ground truth when it has one. Prints the compare JSON keys of issue 4
+// the session's ground truth when it has one. Prints the keys of `hoikit compare --json`
 // and the stage's timing as one JSON document.
 //
 //   hoikit_track_session_bench SESSION [--rig RIG.yaml] [--threads N]

@@ -1,4 +1,4 @@
-// Keypoints triangulated per second on one core with 12 views (issue 7 "Done when"):
+// Keypoints triangulated per second on one core with 12 views:
 // RANSAC over view pairs, refinement and the noise-adaptive pass included, 2 px
 // noise and 20 % gross errors. Run: build/bench/hoikit_triangulate_bench
 #include <benchmark/benchmark.h>

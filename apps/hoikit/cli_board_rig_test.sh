@@ -1,5 +1,5 @@
 #!/bin/sh
-# CLI test of the shared-board workflow (issue 3): `hoikit simulate board-rig`
+# CLI test of the shared-board workflow: `hoikit simulate board-rig`
 # (determinism), `hoikit calibrate --images` on it as a user would run it, `hoikit
 # compare --rig --truth`, and the bad-input rules: a corrupt image is named and
 # skipped, a camera with fewer than 5 usable views fails alone with exit code 3 while

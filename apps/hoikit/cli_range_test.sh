@@ -1,5 +1,5 @@
 #!/bin/sh
-# CLI test of `hoikit range` (issue 5) on bad input: malformed lines are reported with
+# CLI test of `hoikit range` on bad input: malformed lines are reported with
 # their line number and skipped, NaN / infinite / negative coordinates are rejected,
 # and a frame with fewer than three usable palm keypoints gets no distance and says
 # why; `hoikit range calibrate` learns the detector bias from known-distance frames.

@@ -1,5 +1,5 @@
 #!/bin/sh
-# CLI test of `hoikit simulate box` (issue 2): exact exit codes for bad input, and
+# CLI test of `hoikit simulate box`: exact exit codes for bad input, and
 # byte-identical sessions for the same seed. Usage: cli_simulate_test.sh HOIKIT TMPDIR
 set -u
 hoikit=$1
