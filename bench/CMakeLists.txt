@@ -6,7 +6,8 @@ target_link_libraries(hoikit_metrics_bench PRIVATE hoikit_metrics)
 
 # The triangulation benchmark: keypoints per second per core with 12 views.
 add_executable(hoikit_triangulate_bench triangulate_bench.cc)
-target_link_libraries(hoikit_triangulate_bench PRIVATE hoikit_multiview benchmark::benchmark)
+target_link_libraries(hoikit_triangulate_bench PRIVATE hoikit_multiview hoikit_testing
+                      benchmark::benchmark)
 target_include_directories(hoikit_triangulate_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # The monocular ranging benchmark: per-frame cost of model1-4 and hoikit.
@@ -33,7 +34,7 @@ target_include_directories(hoikit_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The object-pose benchmark: seed 004's cv::LMSolver (Euler angles, finite
 # differences) against hoikit's tracking solver, time per step and pose error.
 add_executable(hoikit_track_bench track_bench.cc)
-target_link_libraries(hoikit_track_bench PRIVATE hoikit_tracking ${OpenCV_LIBS})
+target_link_libraries(hoikit_track_bench PRIVATE hoikit_tracking hoikit_testing ${OpenCV_LIBS})
 target_include_directories(hoikit_track_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # The track stage on a session on disk: timing and ground-truth comparison.

@@ -11,7 +11,7 @@
 //   ("full"), and hoikit's solver alone on the seed's problem (every marker, squared
 //   loss, the seed's start) for a like-for-like solver comparison.
 //
-// Data: the synthetic box of tracking/testing.h (4 cameras 1920x1080, 20 steps),
+// Data: the synthetic box of testing/marker_box.h (4 cameras 1920x1080, 20 steps),
 // corner noise 0.2 px, optionally a fraction of detections corrupted (wrong id or
 // corners displaced by 5-30 px).
 //
@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "hoikit/geometry/rotation.h"
+#include "hoikit/testing/marker_box.h"
 #include "hoikit/tracking/body_pose.h"
-#include "hoikit/tracking/testing.h"
 
 namespace {
 

@@ -5,7 +5,8 @@
 
 #include "hoikit/core/parallel.h"
 #include "hoikit/multiview/batch_triangulation.h"
-#include "hoikit/multiview/testing.h"
+#include "hoikit/testing/point_batch.h"
+#include "hoikit/testing/ring_rig.h"
 
 namespace hoikit {
 namespace {

@@ -2,8 +2,13 @@
 #   One library per folder under src/hoikit/. DEPS are other hoikit libraries (short
 #   names, e.g. "geometry"); each must sit on a strictly lower layer, so the build
 #   itself keeps the layering of DESIGN.md honest. EXTERNAL are third-party targets.
+# hoikit_test_library(NAME SOURCES ... DEPS ...)
+#   Helpers that only tests and benchmarks link (src/hoikit/testing/: matchers, test
+#   rigs, temporary folders). It links GoogleTest and gmock, so it stands outside the
+#   layers: it has no layer, and hoikit_library refuses it as a dependency.
 # hoikit_test(NAME SOURCES ... DEPS ...)
-#   A GoogleTest executable registered with CTest.
+#   A GoogleTest executable registered with CTest. DEPS may name hoikit libraries and
+#   test libraries.
 
 function(hoikit_library name)
   cmake_parse_arguments(ARG "" "LAYER" "SOURCES;DEPS;EXTERNAL" ${ARGN})
@@ -17,6 +22,11 @@ function(hoikit_library name)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   set_property(GLOBAL PROPERTY HOIKIT_LAYER_${name} ${ARG_LAYER})
   foreach(dep ${ARG_DEPS})
+    get_property(dep_is_test_library GLOBAL PROPERTY HOIKIT_TEST_LIBRARY_${dep})
+    if(dep_is_test_library)
+      message(FATAL_ERROR "hoikit_${name} may not link hoikit_${dep}: it is a test "
+                          "library, which only tests link")
+    endif()
     get_property(dep_layer GLOBAL PROPERTY HOIKIT_LAYER_${dep})
     if("${dep_layer}" STREQUAL "")
       message(FATAL_ERROR "hoikit_${name}: dependency '${dep}' is not defined yet "
@@ -32,6 +42,22 @@ function(hoikit_library name)
     target_link_libraries(${target} PUBLIC ${ARG_EXTERNAL})
   endif()
   add_library(hoikit::${name} ALIAS ${target})
+endfunction()
+
+function(hoikit_test_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  set(target hoikit_${name})
+  add_library(${target} STATIC ${ARG_SOURCES})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  set_property(GLOBAL PROPERTY HOIKIT_TEST_LIBRARY_${name} TRUE)
+  foreach(dep ${ARG_DEPS})
+    get_property(dep_layer GLOBAL PROPERTY HOIKIT_LAYER_${dep})
+    if("${dep_layer}" STREQUAL "")
+      message(FATAL_ERROR "hoikit_${name}: dependency '${dep}' is not defined yet")
+    endif()
+    target_link_libraries(${target} PUBLIC hoikit_${dep})
+  endforeach()
+  target_link_libraries(${target} PUBLIC GTest::gtest GTest::gmock)
 endfunction()
 
 function(hoikit_test name)

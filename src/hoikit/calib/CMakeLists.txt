@@ -7,4 +7,4 @@ hoikit_library(calib LAYER 5
 hoikit_test(calib
   SOURCES coverage_test.cc intrinsics_test.cc extrinsics_test.cc board_rig_test.cc
           projection_uncertainty_test.cc
-  DEPS calib)
+  DEPS calib testing)

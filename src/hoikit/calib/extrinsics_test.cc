@@ -5,6 +5,7 @@
 #include <random>
 
 #include "hoikit/calib/camera_error.h"
+#include "hoikit/testing/look_at.h"
 
 namespace hoikit {
 namespace {
@@ -16,17 +17,12 @@ Camera WideRadTan() {
   return c;
 }
 
-// cam_from_box of a camera at `position` looking at `target` (box frame).
+// cam_from_box of a camera at `position` looking at `target` (box frame), the box's
+// z axis up unless the camera looks along it.
 Rigid3d LookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - position).normalized();
-  const Eigen::Vector3d up =
-      std::abs(z.z()) > 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d x = z.cross(up).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Matrix3d box_from_cam;
-  box_from_cam << x, y, z;
-  const Eigen::Matrix3d cam_from_box = box_from_cam.transpose();
-  return Rigid3d(cam_from_box, -cam_from_box * position);
+  const bool vertical = std::abs((target - position).normalized().z()) > 0.9;
+  return testing::LookAt(position, target,
+                         vertical ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ());
 }
 
 // An open-topped box 0.5 m wide: floor z = 0 and four walls, each a 4x4 grid of 6 cm

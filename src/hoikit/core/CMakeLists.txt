@@ -5,4 +5,4 @@ hoikit_library(core LAYER 0
 
 hoikit_test(core
   SOURCES error_test.cc parallel_test.cc atomic_file_test.cc
-  DEPS core)
+  DEPS core testing)

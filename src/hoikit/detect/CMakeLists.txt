@@ -12,7 +12,7 @@ target_compile_definitions(hoikit_detect PRIVATE HOIKIT_MODELS_DIR="${PROJECT_BI
 hoikit_test(detect
   SOURCES crop_region_test.cc palm_decode_test.cc hand_region_test.cc
           model_conversion_test.cc hand_tracker_test.cc
-  DEPS detect)
+  DEPS detect testing)
 target_link_libraries(hoikit_detect_test PRIVATE opencv_imgcodecs)
 
 # The image detectors on rendered images with their true corners.

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "hoikit/core/error.h"
-#include "hoikit/detect/testing.h"
+#include "hoikit/testing/hand_models.h"
 
 namespace hoikit {
 namespace {

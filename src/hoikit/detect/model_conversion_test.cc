@@ -13,7 +13,7 @@
 
 #include "hoikit/detect/model_files.h"
 #include "hoikit/detect/palm_detector.h"
-#include "hoikit/detect/testing.h"
+#include "hoikit/testing/hand_models.h"
 
 namespace hoikit {
 namespace {

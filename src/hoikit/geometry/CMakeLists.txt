@@ -6,4 +6,4 @@ hoikit_library(geometry LAYER 1
 hoikit_test(geometry
   SOURCES rigid3_test.cc rotation_test.cc rotation_autodiff_test.cc procrustes_test.cc
           triangulation_test.cc
-  DEPS geometry)
+  DEPS geometry testing)

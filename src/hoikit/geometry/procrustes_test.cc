@@ -13,7 +13,8 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/geometry/rotation.h"
-#include "hoikit/geometry/testing.h"
+#include "hoikit/testing/matchers.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

@@ -8,7 +8,8 @@
 #include <random>
 
 #include "hoikit/geometry/rotation.h"
-#include "hoikit/geometry/testing.h"
+#include "hoikit/testing/matchers.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "hoikit/core/error.h"
-#include "hoikit/geometry/testing.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

@@ -29,4 +29,4 @@ hoikit_test(io
           hands/sync_files_test.cc
           benchmarks/eval_files_test.cc
           session/session_test.cc
-  DEPS io)
+  DEPS io testing)

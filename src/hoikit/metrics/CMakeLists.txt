@@ -9,4 +9,4 @@ hoikit_test(metrics
   SOURCES nearest_neighbor_test.cc hand_alignment_test.cc point_errors_test.cc
           fscore_test.cc accel_error_test.cc hand_eval_test.cc pose_error_test.cc
           ycb_auc_test.cc object_eval_test.cc mesh_inside_test.cc interaction_test.cc
-  DEPS metrics)
+  DEPS metrics testing)

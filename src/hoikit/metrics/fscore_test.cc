@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "hoikit/metrics/test_util.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

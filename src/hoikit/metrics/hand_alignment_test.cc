@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "hoikit/metrics/test_util.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

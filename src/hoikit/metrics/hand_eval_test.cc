@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "hoikit/core/error.h"
-#include "hoikit/metrics/test_util.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

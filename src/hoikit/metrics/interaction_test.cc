@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "hoikit/metrics/nearest_neighbor.h"
-#include "hoikit/metrics/test_util.h"
+#include "hoikit/testing/meshes.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

@@ -5,7 +5,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "hoikit/metrics/test_util.h"
+#include "hoikit/testing/meshes.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

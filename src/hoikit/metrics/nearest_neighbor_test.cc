@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "hoikit/metrics/test_util.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

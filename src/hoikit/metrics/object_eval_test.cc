@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "hoikit/core/error.h"
-#include "hoikit/metrics/test_util.h"
 #include "hoikit/metrics/ycb_auc.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

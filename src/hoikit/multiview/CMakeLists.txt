@@ -6,4 +6,4 @@ hoikit_library(multiview LAYER 5
 
 hoikit_test(multiview
   SOURCES robust_point_test.cc batch_triangulation_test.cc hand_batch_test.cc
-  DEPS multiview)
+  DEPS multiview testing)

@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "hoikit/multiview/evaluation.h"
-#include "hoikit/multiview/testing.h"
+#include "hoikit/testing/point_batch.h"
+#include "hoikit/testing/ring_rig.h"
 
 namespace hoikit {
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "hoikit/core/error.h"
-#include "hoikit/multiview/testing.h"
+#include "hoikit/testing/ring_rig.h"
 
 namespace hoikit {
 namespace {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "hoikit/core/error.h"
-#include "hoikit/multiview/testing.h"
+#include "hoikit/testing/ring_rig.h"
 
 namespace hoikit {
 namespace {

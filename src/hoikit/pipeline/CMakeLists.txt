@@ -11,13 +11,13 @@ hoikit_library(pipeline LAYER 7
 
 hoikit_test(pipeline
   SOURCES calibrate_stage_test.cc locate_stage_test.cc image_pairing_test.cc
-  DEPS pipeline)
+  DEPS pipeline testing)
 
 # The stages on small rendered sessions: shared-board rig, tracking, multi-view hands.
 hoikit_test(pipeline_sessions
   SOURCES board_rig_stage_test.cc track_stage_test.cc hands_multiview_end_to_end_test.cc
-  DEPS pipeline)
+  DEPS pipeline testing)
 
 hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV
   SOURCES real_images_test.cc
-  DEPS pipeline)
+  DEPS pipeline testing)

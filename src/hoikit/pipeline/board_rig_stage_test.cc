@@ -5,7 +5,6 @@
 #include "hoikit/pipeline/board_rig_stage.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,15 +13,15 @@
 #include "hoikit/io/calibration/corners_csv.h"
 #include "hoikit/pipeline/compare_stage.h"
 #include "hoikit/pipeline/simulate_board_rig_stage.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
 namespace fs = std::filesystem;
 
 TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
-  const fs::path root =
-      fs::temp_directory_path() / ("hoikit_board_rig_stage_" + std::to_string(getpid()));
-  fs::remove_all(root);
+  const testing::TempDir temp;  // HOIKIT_KEEP_TEST_FILES=1 keeps the rendered session
+  const fs::path root = temp.path();
   BoardRigSessionOptions options;
   // Small and fast: 640x360 images (the board closer, so its squares stay ~15 px
   // wide), 3 cameras, 15 moments.
@@ -101,7 +100,6 @@ TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
     EXPECT_LE(c.intrinsics.fx_rel_err, 0.001) << c.name;
   }
   EXPECT_EQ(compare.cameras[0].pose.rot_err_deg, 0.0);
-  if (std::getenv("HOIKIT_SIM_DUMP") == nullptr) fs::remove_all(root);
 }
 
 }  // namespace

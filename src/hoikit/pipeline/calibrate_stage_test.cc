@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "hoikit/testing/temp_dir.h"
+
 namespace hoikit {
 namespace {
 namespace fs = std::filesystem;
@@ -51,15 +53,6 @@ cv::Mat RenderBoard(const Chessboard& board, const Eigen::Matrix3d& k,
 
 class CalibrateStageTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hoikit_calibrate_stage_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // `n` views of board_ in folder `name`, at varied tilts and positions.
   std::vector<fs::path> WriteViews(const std::string& name, int n) {
     Eigen::Matrix3d k;
@@ -87,7 +80,8 @@ class CalibrateStageTest : public ::testing::Test {
   }
 
   Chessboard board_{7, 5, 0.03};
-  fs::path dir_;
+  const testing::TempDir temp_;
+  const fs::path dir_ = temp_.path();
 };
 
 TEST_F(CalibrateStageTest, CorruptImagesAreNamedAndSkipped) {

@@ -6,6 +6,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
@@ -13,8 +14,8 @@ namespace fs = std::filesystem;
 
 // A minimal session whose box marker map has a malformed third line.
 TEST(LocateSession, MalformedMarkerMapNamesFileAndLine) {
-  const fs::path root = fs::temp_directory_path() / "hoikit_locate_malformed";
-  fs::remove_all(root);
+  const testing::TempDir temp;
+  const fs::path root = temp.path();
   const SessionLayout layout(root);
   SessionSpec spec;
   spec.cameras = {"left"};
@@ -34,7 +35,6 @@ TEST(LocateSession, MalformedMarkerMapNamesFileAndLine) {
     EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
     EXPECT_NE(std::string(e.what()).find("box.csv:3"), std::string::npos) << e.what();
   }
-  fs::remove_all(root);
 }
 
 }  // namespace

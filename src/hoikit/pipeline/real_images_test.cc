@@ -12,17 +12,18 @@
 // Set HOIKIT_OPENCV_SAMPLES to another folder holding the same files; without the
 // images the test is skipped and says so.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/calib3d.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hoikit/geometry/rotation.h"
 #include "hoikit/pipeline/board_rig_stage.h"
 #include "hoikit/pipeline/calibrate_stage.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
@@ -66,12 +67,8 @@ class RealStereoImages : public ::testing::Test {
                    << " (install the Debian package opencv-doc, or set "
                       "HOIKIT_OPENCV_SAMPLES)";
     }
-    root_ = fs::temp_directory_path() /
-            ("hoikit_real_images_" + std::to_string(::getpid()));
-    summary_ = CalibrateCameras(StereoFolders(root_), board_, CalibrateOptions{});
-  }
-  void TearDown() override {
-    if (!root_.empty()) fs::remove_all(root_);
+    root_.emplace("real_images");
+    summary_ = CalibrateCameras(StereoFolders(root_->path()), board_, CalibrateOptions{});
   }
 
   // Object and image points of one camera's detected views, in OpenCV's types.
@@ -104,7 +101,7 @@ class RealStereoImages : public ::testing::Test {
   }
 
   const Chessboard board_ = Chessboard::Parse("chessboard:9x6:0.025");
-  fs::path root_;
+  std::optional<testing::TempDir> root_;  // created once the samples are found
   CalibrateSummary summary_;
 };
 

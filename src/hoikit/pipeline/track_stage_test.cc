@@ -3,7 +3,6 @@
 #include "hoikit/pipeline/track_stage.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 #include <map>
@@ -17,6 +16,7 @@
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/simulate_box_stage.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
@@ -27,31 +27,17 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 class TrackStageTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    // CTest runs each test in its own process, in parallel: one folder per process.
-    source_ = new fs::path(fs::temp_directory_path() /
-                           ("hoikit_track_stage_session_" + std::to_string(::getpid())));
-    fs::remove_all(*source_);
+    source_ = new testing::TempDir("track_stage_session");
     BoxSessionOptions options;
     options.world.steps = 3;
     options.world.lens.width = 960;
     options.world.lens.height = 540;
     options.calib.views = 1;
     options.source = "track_stage_test";
-    WriteBoxSession(*source_, options);
+    WriteBoxSession(source_->path(), options);
   }
-  static void TearDownTestSuite() {
-    fs::remove_all(*source_);
-    delete source_;
-  }
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hoikit_track_stage_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::copy(*source_, dir_, fs::copy_options::recursive);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  static void TearDownTestSuite() { delete source_; }
+  void SetUp() override { fs::copy(source_->path(), dir_, fs::copy_options::recursive); }
 
   TrackStageSummary Track() {
     TrackStageOptions options;
@@ -59,11 +45,12 @@ class TrackStageTest : public ::testing::Test {
     return TrackSession(dir_, options);
   }
 
-  static fs::path* source_;
-  fs::path dir_;
+  static testing::TempDir* source_;
+  const testing::TempDir temp_;
+  const fs::path dir_ = temp_.path();
 };
 
-fs::path* TrackStageTest::source_ = nullptr;
+testing::TempDir* TrackStageTest::source_ = nullptr;
 
 TEST_F(TrackStageTest, TracksEveryStepAndWritesTheResults) {
   const TrackStageSummary summary = Track();

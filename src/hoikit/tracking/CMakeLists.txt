@@ -7,4 +7,4 @@ hoikit_library(tracking LAYER 5
 
 hoikit_test(tracking
   SOURCES body_pose_test.cc track_sequence_test.cc track_stats_test.cc
-  DEPS tracking)
+  DEPS tracking testing)

@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "hoikit/core/error.h"
+#include "hoikit/testing/marker_box.h"
 #include "hoikit/tracking/body_views.h"
-#include "hoikit/tracking/testing.h"
 
 namespace hoikit {
 namespace {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <numbers>
 
-#include "hoikit/tracking/testing.h"
+#include "hoikit/testing/marker_box.h"
 
 namespace hoikit {
 namespace {

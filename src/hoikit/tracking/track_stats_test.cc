@@ -4,8 +4,8 @@
 
 #include <numbers>
 
+#include "hoikit/testing/marker_box.h"
 #include "hoikit/tracking/contacts.h"
-#include "hoikit/tracking/testing.h"
 
 namespace hoikit {
 namespace {

@@ -7,4 +7,4 @@ hoikit_library(io_base LAYER 1
 
 hoikit_test(io_base
   SOURCES csv_test.cc
-  DEPS io_base)
+  DEPS io_base testing)

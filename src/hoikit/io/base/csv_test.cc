@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "hoikit/io/test_util.h"
+#include "hoikit/testing/errors.h"
 
 namespace hoikit {
 namespace {

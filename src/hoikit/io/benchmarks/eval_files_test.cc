@@ -3,23 +3,22 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/benchmarks/bop_files.h"
 #include "hoikit/io/benchmarks/fields_file.h"
 #include "hoikit/io/benchmarks/eval_hand_files.h"
 #include "hoikit/io/benchmarks/ply_reader.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
 
+// Writes `text` to `name` in the test program's temporary folder; returns the path.
 std::string Write(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("hoikit_eval_files_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  static const testing::TempDir dir("eval_files_test");
   const std::string path = (dir / name).string();
-  std::ofstream(path, std::ios::binary) << text;
+  testing::WriteText(path, text);
   return path;
 }
 

@@ -7,7 +7,8 @@
 #include <opencv2/core.hpp>
 
 #include "hoikit/io/calibration/intrinsics_yaml.h"
-#include "hoikit/io/test_util.h"
+#include "hoikit/testing/errors.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/ranging/ranging_calibration_json.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
@@ -79,9 +79,8 @@ TEST(KeypointsJsonl, RejectsBadLinesWithTheirLineNumber) {
 }
 
 TEST(KeypointsJsonl, FileReaderSkipsMalformedLinesAndKeepsTheRest) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() /
-      ("hoikit_keypoints_file_" + std::to_string(::getpid()) + ".jsonl");
+  const testing::TempDir dir;
+  const std::filesystem::path path = dir / "keypoints.jsonl";
   const std::string good = KeypointFrameToJson(Sample());
   {
     std::ofstream out(path);

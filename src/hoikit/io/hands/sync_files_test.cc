@@ -2,20 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <string>
-#include <unistd.h>
-
 #include "hoikit/core/error.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
 
 TEST(SyncFilesTest, TimestampsRoundTripAndDuplicatesAreRefused) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("hoikit_handio_sync_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const testing::TempDir dir;
   FrameTimes times{"a", {0, 1, 2}, {0.0, 0.0333, 0.0667}};
   WriteTimestampsCsv(dir / "a.csv", times);
   const FrameTimes read = ReadTimestampsCsv(dir / "a.csv", "a");
@@ -29,7 +23,6 @@ TEST(SyncFilesTest, TimestampsRoundTripAndDuplicatesAreRefused) {
   } catch (const Error& e) {
     EXPECT_EQ(e.where().line, 4);
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "hoikit/io/test_util.h"
+#include "hoikit/testing/errors.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {

@@ -5,7 +5,8 @@
 #include <numbers>
 #include <opencv2/core.hpp>
 
-#include "hoikit/io/test_util.h"
+#include "hoikit/testing/errors.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {

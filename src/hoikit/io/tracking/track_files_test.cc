@@ -5,10 +5,10 @@
 #include <limits>
 
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/ply_writer.h"
 #include "hoikit/io/tracking/contacts_csv.h"
 #include "hoikit/io/tracking/meshlab_project.h"
-#include "hoikit/io/base/ply_writer.h"
-#include "hoikit/io/test_util.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {

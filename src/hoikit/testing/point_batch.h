@@ -1,5 +1,6 @@
-// Test and benchmark fixtures: a ring of cameras around the origin and detections of
-// known points with noise and gross errors. Deterministic for a given seed.
+// Detections of known points by a ViewSet, with noise and gross errors, for the
+// multi-view tests and benchmarks. Deterministic for a given seed. Header-only: the
+// test that includes it links hoikit_multiview.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -8,37 +9,11 @@
 #include <random>
 #include <vector>
 
-#include "hoikit/camera/rig.h"
 #include "hoikit/multiview/batch_triangulation.h"
 #include "hoikit/multiview/evaluation.h"
 #include "hoikit/multiview/view_set.h"
 
 namespace hoikit::testing {
-
-// `n` cameras on a circle of `radius` metres at alternating heights, looking at the
-// origin; 1920 x 1200 pixels, f = 1400 px, radial distortion k1 = `k1`.
-inline Rig RingRig(int n, double radius = 1.2, double k1 = -0.05) {
-  Rig rig;
-  for (int i = 0; i < n; ++i) {
-    const double angle = 2.0 * std::numbers::pi * i / n;
-    const Eigen::Vector3d center(radius * std::cos(angle), radius * std::sin(angle),
-                                 i % 2 == 0 ? 0.5 : 0.9);
-    const Eigen::Vector3d z = (-center).normalized();  // optical axis to the origin
-    const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-    const Eigen::Vector3d y = z.cross(x);
-    Eigen::Matrix3d rig_from_cam_rotation;
-    rig_from_cam_rotation << x, y, z;
-    const Eigen::Matrix3d r = rig_from_cam_rotation.transpose();
-    RigCamera camera;
-    camera.name = "cam" + std::to_string(i);
-    camera.camera =
-        Camera::Pinhole(CameraModel::kOpenCV, 1920, 1200, 1400, 1400, 959.5, 599.5);
-    camera.camera.SetDistortion({k1, 0.01, 0.0, 0.0, 0.0});
-    camera.cam_from_rig = Rigid3d(r, -r * center);
-    rig.cameras.push_back(camera);
-  }
-  return rig;
-}
 
 struct SyntheticBatch {
   PointBatch batch;

@@ -1,8 +1,9 @@
-// A small synthetic acquisition box for the tracking tests: four cameras on the
-// faces of a 0.5 m box looking at its centre, a 0.10 x 0.05 x 0.05 m object with two
-// markers per face, four cube-like fingertips with markers on four faces, a rotation
-// sequence about the box's y axis, and exact marker projections (with optional noise
-// and corruption) for a chosen set of cameras.
+// A small synthetic acquisition box for the tracking tests and benchmarks: four
+// cameras on the faces of a 0.5 m box looking at its centre, a 0.10 x 0.05 x 0.05 m
+// object with two markers per face, four cube-like fingertips with markers on four
+// faces, a rotation sequence about the box's y axis, and exact marker projections
+// (with optional noise and corruption) for a chosen set of cameras. Header-only: the
+// test that includes it links hoikit_tracking (and hoikit_testing for LookAt).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -15,21 +16,10 @@
 
 #include "hoikit/camera/rig.h"
 #include "hoikit/markers/marker_map.h"
+#include "hoikit/testing/look_at.h"
 #include "hoikit/tracking/body_views.h"
 
 namespace hoikit::testing {
-
-inline Rigid3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
-                      const Eigen::Vector3d& up) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(up).normalized();  // OpenCV: x right, y down
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Matrix3d cam_from_box_r;
-  cam_from_box_r.row(0) = x;
-  cam_from_box_r.row(1) = y;
-  cam_from_box_r.row(2) = z;
-  return Rigid3d(cam_from_box_r, -cam_from_box_r * eye);
-}
 
 inline Rig MakeTestRig() {
   Rig rig;

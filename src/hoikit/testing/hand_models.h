@@ -1,4 +1,5 @@
-// Test helpers of detect/: the models folder and the committed hand photographs.
+// The hand detector's models and the committed hand photographs, for the detector
+// tests. Header-only: the test that includes it links hoikit_detect.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -24,8 +25,7 @@ inline bool ModelsPresent() {
 inline std::string MissingModelsMessage() {
   return "hand models not found in " + DefaultModelsDir().string() +
          ": create them with `make models` (or scripts/setup.sh; HOIKIT_MODELS_DIR to "
-         "use "
-         "another folder)";
+         "use another folder)";
 }
 
 // tests/data/hands/<name> of the source tree ($HOIKIT_SOURCE_DIR, set by CTest).
@@ -36,8 +36,8 @@ inline std::filesystem::path HandPhoto(const std::string& name) {
 
 }  // namespace hoikit::testing
 
-#define HOIKIT_SKIP_WITHOUT_MODELS()                                  \
-  do {                                                                \
-    if (!::hoikit::testing::ModelsPresent())                          \
-      GTEST_SKIP() << ::hoikit::testing::MissingModelsMessage();      \
+#define HOIKIT_SKIP_WITHOUT_MODELS()                                     \
+  do {                                                                   \
+    if (!::hoikit::testing::ModelsPresent())                             \
+      GTEST_SKIP() << ::hoikit::testing::MissingModelsMessage();         \
   } while (0)

@@ -1,11 +1,9 @@
-// Test helpers for the geometry tests: seeded random rotations and points, and matrix
-// distances. Header-only, used by *_test.cc only.
+// Seeded random rotations, directions, numbers and point sets for tests. The same
+// generator state gives the same values.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <cmath>
-#include <numbers>
 #include <random>
 
 namespace hoikit::testing {
@@ -18,25 +16,23 @@ inline Eigen::Matrix3d RandomRotation(std::mt19937& rng) {
       .toRotationMatrix();
 }
 
+// A direction uniformly distributed over the unit sphere.
 inline Eigen::Vector3d RandomUnitVector(std::mt19937& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
 }
 
+// A number uniform in [lo, hi).
 inline double Uniform(std::mt19937& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
-// Largest absolute difference of two matrices' entries.
-template <typename A, typename B>
-double MaxAbsDiff(const A& a, const B& b) {
-  return (a - b).cwiseAbs().maxCoeff();
-}
-
-// An angle wrapped to (-pi, pi].
-inline double WrapAngle(double a) {
-  a = std::remainder(a, 2.0 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
+// `n` points uniform in the cube [-scale, scale]^3 (metres), one per column.
+inline Eigen::Matrix3Xd RandomPoints(std::mt19937& rng, int n, double scale = 0.1) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::Matrix3Xd p(3, n);
+  for (int i = 0; i < n; ++i) p.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  return p;
 }
 
 }  // namespace hoikit::testing

@@ -1,0 +1,16 @@
+// Reading a whole file into memory: the one way every reader of hoikit's and other
+// tools' files takes a file's bytes.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace hoikit {
+
+// The bytes of the file at `path`, as they are (no newline translation). Throws
+// hoikit::Error (kIo) "<what>" at the path, with `hint`, when the file cannot be opened,
+// and "read failed" when reading it fails part way.
+std::string ReadWholeFile(const std::filesystem::path& path,
+                          std::string what = "cannot read the file", std::string hint = {});
+
+}  // namespace hoikit
