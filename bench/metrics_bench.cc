@@ -24,7 +24,6 @@
 
 namespace {
 
-using HandFrame;
 
 // Points on an ellipsoid of hand-like size (semi-axes 9, 4, 2.5 cm): a surface, so
 // the nearest-neighbour spacing is like a MANO mesh's.

@@ -11,7 +11,6 @@
 
 namespace {
 
-using BoxWorld;
 
 const BoxWorld& World() {
   static const BoxWorld world = MakeBoxWorld({});

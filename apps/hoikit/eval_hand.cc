@@ -16,7 +16,6 @@
 namespace hoikit::cli {
 namespace {
 
-using HandFrame;
 
 struct HandArgs {
   std::string pred, gt, gt_xyz, gt_verts;
