@@ -11,11 +11,11 @@
 
 namespace {
 
-hoikit::Camera BenchCamera() { return MakeWideCamera({}, 1, 0); }
+hoikit::Camera BenchCamera() { return hoikit::MakeWideCamera({}, 1, 0); }
 
 // Random pixels over the whole 1920x1080 image, corners included.
 std::vector<Eigen::Vector2d> RandomPixels(int n) {
-  Rng rng(7);
+  hoikit::Rng rng(7);
   std::vector<Eigen::Vector2d> pixels;
   for (int i = 0; i < n; ++i) {
     pixels.emplace_back(rng.Uniform(-0.5, 1919.5), rng.Uniform(-0.5, 1079.5));
@@ -53,7 +53,7 @@ BENCHMARK(BM_CamFromImg);
 void BM_PrecomputeCameraRays(benchmark::State& state) {
   const hoikit::Camera camera = BenchCamera();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(PrecomputeCameraRays(camera, {}, 1));
+    benchmark::DoNotOptimize(hoikit::PrecomputeCameraRays(camera, {}, 1));
   }
   state.SetItemsProcessed(state.iterations() * camera.width * camera.height);
 }

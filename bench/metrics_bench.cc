@@ -24,6 +24,8 @@
 
 namespace {
 
+using hoikit::HandFrame;
+
 
 // Points on an ellipsoid of hand-like size (semi-axes 9, 4, 2.5 cm): a surface, so
 // the nearest-neighbour spacing is like a MANO mesh's.
@@ -106,10 +108,10 @@ int main(int argc, char** argv) {
     pred[f].vertices = perturb(gt[f].vertices);
     pred[f].keypoints = perturb(gt[f].keypoints);
   }
-  HandEvalSummary hand_summary;
+  hoikit::HandEvalSummary hand_summary;
   std::vector<double> hand_cpu, object_cpu;
   const std::vector<double> hand_times = Time(repetitions, &hand_cpu, [&] {
-    hand_summary = EvaluateHands(gt, pred);
+    hand_summary = hoikit::EvaluateHands(gt, pred);
   });
   std::printf(
       "hands: %d frames x (21 keypoints + 778 vertices), all metrics, F@5/F@15 "
@@ -124,12 +126,12 @@ int main(int argc, char** argv) {
               hand_summary.fscore[0], hand_summary.fscore[1]);
 
   // Objects: 10,000 poses of 5 models with 2,000 points, errors of ~1 cm / ~5 deg.
-  std::map<int, ObjectModel> models;
+  std::map<int, hoikit::ObjectModel> models;
   for (int id = 1; id <= 5; ++id) {
     models[id].points = SurfacePoints(rng, 2000, Eigen::Vector3d(0.05, 0.04, 0.03));
     models[id].diameter = 0.1;
   }
-  std::vector<PoseRecord> gt_poses(poses), est_poses(poses);
+  std::vector<hoikit::PoseRecord> gt_poses(poses), est_poses(poses);
   for (int i = 0; i < poses; ++i) {
     auto& g = gt_poses[i];
     g.scene_id = 1;
@@ -146,9 +148,9 @@ int main(int argc, char** argv) {
         g.pose.rotation;
     e.pose.translation += Eigen::Vector3d(noise(rng), noise(rng), noise(rng)) * 2.0;
   }
-  ObjectEvalSummary object_summary;
+  hoikit::ObjectEvalSummary object_summary;
   const std::vector<double> object_times = Time(repetitions, &object_cpu, [&] {
-    object_summary = EvaluateObjects(gt_poses, est_poses, models);
+    object_summary = hoikit::EvaluateObjects(gt_poses, est_poses, models);
   });
   std::printf(
       "objects: %d poses, 2000-point models, ADD + ADD-S + RE/TE + AUC, %d "

@@ -11,17 +11,19 @@
 
 namespace {
 
+using hoikit::BoxWorld;
+
 
 const BoxWorld& World() {
-  static const BoxWorld world = MakeBoxWorld({});
+  static const BoxWorld world = hoikit::MakeBoxWorld({});
   return world;
 }
 
-const CameraRays& Rays(int camera) {
-  static std::vector<CameraRays> rays = [] {
-    std::vector<CameraRays> r;
+const hoikit::CameraRays& Rays(int camera) {
+  static std::vector<hoikit::CameraRays> rays = [] {
+    std::vector<hoikit::CameraRays> r;
     for (const auto& cam : World().rig.cameras) {
-      r.push_back(PrecomputeCameraRays(cam.camera, {}, 1));
+      r.push_back(hoikit::PrecomputeCameraRays(cam.camera, {}, 1));
     }
     return r;
   }();
@@ -31,10 +33,10 @@ const CameraRays& Rays(int camera) {
 void BM_RenderCaptureImage(benchmark::State& state) {
   const int c = static_cast<int>(state.range(0));
   const BoxWorld& world = World();
-  const Scene scene = world.SceneAtStep(1);
-  RenderStats stats;
+  const hoikit::Scene scene = world.SceneAtStep(1);
+  hoikit::RenderStats stats;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(RenderImage(
+    benchmark::DoNotOptimize(hoikit::RenderImage(
         scene, Rays(c), world.rig.cameras[c].cam_from_rig, {}, 1, &stats));
   }
   state.SetLabel(world.rig.cameras[c].name + ", " +
@@ -46,19 +48,19 @@ BENCHMARK(BM_RenderCaptureImage)
     ->UseRealTime();
 
 void BM_RenderCalibView(benchmark::State& state) {
-  const CalibViewsOptions options;
-  const auto poses = MakeCalibBoardPoses(
+  const hoikit::CalibViewsOptions options;
+  const auto poses = hoikit::MakeCalibBoardPoses(
       Rays(0).camera, Rays(0).valid_radius, options, 1, 0);
-  const Scene scene = MakeCalibScene(options, poses[1]);
+  const hoikit::Scene scene = hoikit::MakeCalibScene(options, poses[1]);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(RenderImage(scene, Rays(0), {}, {}, 1));
+    benchmark::DoNotOptimize(hoikit::RenderImage(scene, Rays(0), {}, {}, 1));
   }
 }
 BENCHMARK(BM_RenderCalibView)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_EncodePng(benchmark::State& state) {
   const BoxWorld& world = World();
-  const cv::Mat image = RenderImage(
+  const cv::Mat image = hoikit::RenderImage(
       world.SceneAtStep(1), Rays(3), world.rig.cameras[3].cam_from_rig, {}, 1);
   std::vector<uchar> png;
   for (auto _ : state) {
