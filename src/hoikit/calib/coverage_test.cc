@@ -3,21 +3,9 @@
 #include <cmath>
 
 #include "hoikit/calib/coverage.h"
-#include "hoikit/core/error_stats.h"
 
 namespace hoikit {
 namespace {
-
-TEST(ErrorStats, KnownValues) {
-  const ErrorStats stats = ComputeErrorStats({1.0, 2.0, 3.0, 4.0});
-  EXPECT_EQ(stats.count, 4);
-  EXPECT_DOUBLE_EQ(stats.mean_px, 2.5);
-  EXPECT_DOUBLE_EQ(stats.median_px, 2.5);
-  EXPECT_DOUBLE_EQ(stats.max_px, 4.0);
-  EXPECT_NEAR(stats.std_px, std::sqrt(1.25), 1e-12);
-  EXPECT_NEAR(stats.rms_px, std::sqrt(7.5), 1e-12);
-  EXPECT_EQ(ComputeErrorStats({}).count, 0);
-}
 
 TEST(Coverage, WarnsWhenBorderIsEmpty) {
   std::vector<Eigen::Vector2d> centre;

@@ -16,6 +16,7 @@
 #include "hoikit/calib/reprojection_cost.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/median.h"
 
 namespace hoikit {
 namespace {
@@ -108,11 +109,6 @@ ceres::Solver::Summary Refine(const std::vector<BoardView>& views,
   return summary;
 }
 
-double MedianOf(std::vector<double> values) {
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
-
 }  // namespace
 
 void IntrinsicsOptions::Check() const {
@@ -201,7 +197,7 @@ IntrinsicsSummary CalibrateIntrinsics(const std::vector<BoardView>& views, int w
     if (static_cast<int>(used_rms.size()) < options.min_views) {
       too_few(static_cast<int>(used_rms.size()));
     }
-    const double median = MedianOf(used_rms);
+    const double median = UpperMedian(used_rms);
     const double threshold =
         std::max(options.outlier_view_factor * median, options.outlier_view_min_rms_px);
     int rejected_now = 0;

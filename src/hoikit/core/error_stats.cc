@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include "hoikit/core/median.h"
 
 namespace hoikit {
 
@@ -19,13 +22,7 @@ ErrorStats ComputeErrorStats(std::vector<double> errors_px) {
   stats.mean_px = sum / n;
   stats.rms_px = std::sqrt(sum_sq / n);
   stats.std_px = std::sqrt(std::max(0.0, sum_sq / n - stats.mean_px * stats.mean_px));
-  const std::size_t mid = errors_px.size() / 2;
-  std::nth_element(errors_px.begin(), errors_px.begin() + mid, errors_px.end());
-  stats.median_px = errors_px[mid];
-  if (errors_px.size() % 2 == 0) {
-    const double lower = *std::max_element(errors_px.begin(), errors_px.begin() + mid);
-    stats.median_px = 0.5 * (stats.median_px + lower);
-  }
+  stats.median_px = Median(std::move(errors_px));
   return stats;
 }
 

@@ -8,6 +8,7 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/median.h"
 
 namespace hoikit {
 namespace {
@@ -212,8 +213,7 @@ std::optional<SideCurve> FitSide(const std::vector<Eigen::Vector2d>& points,
       abs_r[i] = std::abs(local[i].y() - curve.R(local[i].x()));
       if (keep[i]) kept_r.push_back(abs_r[i]);
     }
-    std::nth_element(kept_r.begin(), kept_r.begin() + kept_r.size() / 2, kept_r.end());
-    const double limit = std::max(3.0 * 1.4826 * kept_r[kept_r.size() / 2], floor);
+    const double limit = std::max(3.0 * 1.4826 * UpperMedian(std::move(kept_r)), floor);
     bool changed = false;
     for (std::size_t i = 0; i < local.size(); ++i) {
       const bool k = abs_r[i] <= limit;

@@ -145,6 +145,71 @@ TEST(TriangulatePoint, NoisyObservationsNearTheCramerRaoBound) {
   EXPECT_NEAR(residual_ratio, 1.0, 0.05);
 }
 
+TEST(TriangulatePoint, NormalEquationsRecoverKnownPointsExactly) {
+  std::mt19937 rng(63);
+  const TriangulationOptions options{.method = LinearTriangulationMethod::kNormalEquations};
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Scene s = RandomScene(rng, 2 + trial % 7, Eigen::Vector3d::Zero());
+    const TriangulationResult r =
+        TriangulatePoint(s.cams_from_world, s.observations, options);
+    ASSERT_TRUE(r.ok()) << ToString(r.status);
+    EXPECT_LT((r.point_in_world - s.point).norm(), 1e-10);
+    EXPECT_LT(r.rms_reprojection_error, 1e-11);
+  }
+}
+
+// With noise the inhomogeneous method is unbiased but less efficient than the
+// reweighted DLT (it weights views by depth, as the plain DLT does).
+TEST(TriangulatePoint, NormalEquationsWithNoise) {
+  std::mt19937 rng(53);
+  constexpr double kSigma = 1e-3;
+  constexpr int kTrials = 1000, kViews = 4;
+  const TriangulationOptions options{.method = LinearTriangulationMethod::kNormalEquations};
+  double efficiency = 0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const Scene s = RandomScene(rng, kViews, Eigen::Vector3d::Zero(), kSigma);
+    const TriangulationResult r =
+        TriangulatePoint(s.cams_from_world, s.observations, options);
+    ASSERT_TRUE(r.ok()) << ToString(r.status);
+    efficiency +=
+        (r.point_in_world - s.point).squaredNorm() / PointCovariance(s, kSigma).trace();
+  }
+  efficiency /= kTrials;
+  RecordProperty("normal_equations_mse_over_cramer_rao", std::to_string(efficiency));
+  EXPECT_GT(efficiency, 1.1);  // 1.21 with this seed
+  EXPECT_LT(efficiency, 2.0);
+}
+
+TEST(TriangulateLinearPoint, GivesTriangulatePointsPointAndStatus) {
+  std::mt19937 rng(64);
+  for (const LinearTriangulationMethod method :
+       {LinearTriangulationMethod::kConditionedDlt,
+        LinearTriangulationMethod::kNormalEquations}) {
+    for (int trial = 0; trial < 200; ++trial) {
+      const Scene s = RandomScene(rng, 2 + trial % 5, Eigen::Vector3d::Zero(), 1e-3);
+      const TriangulationOptions options{.method = method};
+      const TriangulationResult full =
+          TriangulatePoint(s.cams_from_world, s.observations, options);
+      Eigen::Vector3d point = Eigen::Vector3d::Constant(7.0);
+      ASSERT_EQ(TriangulateLinearPoint(s.cams_from_world, s.observations, options, &point),
+                full.status);
+      EXPECT_EQ(point, full.point_in_world);
+    }
+  }
+  // A failure leaves the point untouched: too few views, and behind every camera.
+  const Scene s = RandomScene(rng, 2, Eigen::Vector3d::Zero());
+  Eigen::Vector3d point = Eigen::Vector3d::Constant(7.0);
+  EXPECT_EQ(TriangulateLinearPoint(std::span(s.cams_from_world).first(1),
+                                   std::span(s.observations).first(1), {}, &point),
+            TriangulationStatus::kTooFewViews);
+  EXPECT_EQ(TriangulateLinearPoint(s.cams_from_world, s.observations,
+                                   {.method = LinearTriangulationMethod::kNormalEquations,
+                                    .min_depth = 5.0},
+                                   &point),
+            TriangulationStatus::kBehindCamera);
+  EXPECT_EQ(point, Eigen::Vector3d::Constant(7.0));
+}
+
 TEST(TriangulatePoint, RigidOverloadMatches) {
   std::mt19937 rng(54);
   const Scene s = RandomScene(rng, 3, Eigen::Vector3d::Zero());
@@ -216,6 +281,17 @@ TEST(TriangulatePoint, DegenerateGeometry) {
     const std::vector<Eigen::Vector2d> obs{ray, ray};
     ExpectFailure(TriangulatePoint(cams, obs), TriangulationStatus::kDegenerate);
   }
+}
+
+TEST(TriangulatePoint, NormalEquationsDegenerate) {
+  std::mt19937 rng(65);
+  const Eigen::Vector3d point(0.1, -0.05, 0.02);
+  const Matrix34d p = LookAt(Eigen::Vector3d(0, 0, -2), Eigen::Vector3d::Zero(), rng);
+  const std::vector<Matrix34d> cams{p, p};
+  const std::vector<Eigen::Vector2d> obs{Project(p, point), Project(p, point)};
+  ExpectFailure(
+      TriangulatePoint(cams, obs, {.method = LinearTriangulationMethod::kNormalEquations}),
+      TriangulationStatus::kDegenerate);
 }
 
 TEST(TriangulatePoint, BehindCamera) {

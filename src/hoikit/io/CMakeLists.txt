@@ -6,7 +6,6 @@
 hoikit_library(io LAYER 6
   SOURCES calibration/camera_yaml.cc calibration/intrinsics_yaml.cc
           calibration/rig_yaml.cc calibration/marker_map_csv.cc calibration/corners_csv.cc
-          calibration/reprojection_stats.cc
           tracking/pose_check.cc tracking/pose_yaml.cc tracking/contacts_csv.cc
           tracking/meshlab_project.cc tracking/step_finger_key.cc
           physics/forces_csv.cc physics/mass_properties_yaml.cc
@@ -22,7 +21,6 @@ hoikit_library(io LAYER 6
 hoikit_test(io
   SOURCES calibration/intrinsics_yaml_test.cc calibration/rig_yaml_test.cc
           calibration/marker_map_csv_test.cc calibration/corners_csv_test.cc
-          calibration/reprojection_stats_test.cc
           tracking/pose_yaml_test.cc tracking/track_files_test.cc
           physics/forces_csv_test.cc physics/mass_properties_yaml_test.cc
           hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "hoikit/core/check.h"
+#include "hoikit/core/median.h"
 #include "hoikit/core/parallel.h"
 
 namespace hoikit {
@@ -22,21 +23,15 @@ void ForEachPoint(std::size_t num_points, const std::function<void(std::size_t)>
   });
 }
 
-double Median(std::vector<double>* values) {
-  const auto middle = values->begin() + values->size() / 2;
-  std::nth_element(values->begin(), middle, values->end());
-  return *middle;
-}
-
 // Sigma of Rayleigh-distributed residuals that pass 1 contaminated with gross errors
 // inside its wide radius: a first estimate from the median, then the median of the
 // residuals below 4 first-estimate sigmas (which drops the gross errors and only
 // 0.03 % of a Rayleigh sample).
 double RobustRayleighSigma(std::vector<double> residuals) {
   const double rayleigh_median = std::sqrt(2.0 * std::numbers::ln2);
-  const double first = Median(&residuals) / rayleigh_median;
+  const double first = UpperMedian(residuals) / rayleigh_median;
   std::erase_if(residuals, [&](double r) { return r > 4.0 * first; });
-  return residuals.empty() ? first : Median(&residuals) / rayleigh_median;
+  return residuals.empty() ? first : UpperMedian(std::move(residuals)) / rayleigh_median;
 }
 
 // Per-axis noise sigma of each view from the valid residuals of pass 1. For isotropic

@@ -1,7 +1,9 @@
 #include "hoikit/multiview/observation.h"
 
-#include <Eigen/Cholesky>
+#include <array>
 #include <cmath>
+
+#include "hoikit/geometry/triangulation.h"
 
 namespace hoikit {
 
@@ -22,37 +24,21 @@ bool TriangulateLinear(const ViewSet& views,
                        std::span<const ViewObservation> observations, std::uint64_t mask,
                        Eigen::Vector3d* point_in_rig, double min_depth) {
   if (PopCount(mask) < 2) return false;
-  // Each view gives (x p3 - p1) X = 0 and (y p3 - p2) X = 0 for X = [x; 1]; with the
-  // rows [a | b] this is a x = -b, solved through the 3x3 normal equations.
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  std::array<Eigen::Matrix<double, 3, 4>, kMaxViewsPerPoint> cams_from_rig;
+  std::array<Eigen::Vector2d, kMaxViewsPerPoint> points_normalised;
+  std::size_t n = 0;
   for (std::size_t i = 0; i < observations.size(); ++i) {
     if (!(mask >> i & 1)) continue;
-    const ViewObservation& o = observations[i];
-    const Eigen::Matrix<double, 3, 4>& p = views.views[o.view].cam_from_rig;
-    for (int axis = 0; axis < 2; ++axis) {
-      const Eigen::Matrix<double, 1, 4> row = o.normalised[axis] * p.row(2) - p.row(axis);
-      const Eigen::Vector3d a = row.head<3>().transpose();
-      const double norm2 = a.squaredNorm();
-      if (!(norm2 > 0.0)) return false;
-      ata.noalias() += a * a.transpose() / norm2;
-      atb.noalias() -= a * (row(3) / norm2);
-    }
+    cams_from_rig[n] = views.views[observations[i].view].cam_from_rig;
+    points_normalised[n] = observations[i].normalised;
+    ++n;
   }
-  const Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
-  if (ldlt.info() != Eigen::Success ||
-      !(ldlt.vectorD().minCoeff() > 1e-12 * ata.trace())) {
-    return false;
-  }
-  const Eigen::Vector3d x = ldlt.solve(atb);
-  if (!x.allFinite()) return false;
-  for (std::size_t i = 0; i < observations.size(); ++i) {
-    if (!(mask >> i & 1)) continue;
-    const View& v = views.views[observations[i].view];
-    if (!(v.rotation.row(2).dot(x) + v.translation.z() > min_depth)) return false;
-  }
-  *point_in_rig = x;
-  return true;
+  TriangulationOptions options;
+  options.method = LinearTriangulationMethod::kNormalEquations;
+  options.min_depth = min_depth;
+  return TriangulateLinearPoint(std::span(cams_from_rig.data(), n),
+                                std::span(points_normalised.data(), n), options,
+                                point_in_rig) == TriangulationStatus::kSuccess;
 }
 
 }  // namespace hoikit

@@ -25,11 +25,12 @@ struct ViewObservation {
 bool MakeObservation(const ViewSet& views, int view, const Eigen::Vector2d& pixel,
                      double score, ViewObservation* observation);
 
-// Linear triangulation (Hartley & Zisserman §12.2, the inhomogeneous method; each
-// equation scaled to unit norm so that it measures an angle-like residual) from the
-// observations whose bit is set in `mask`, in undistorted normalised coordinates.
-// False when fewer than two are used, the normal equations are singular, or the point
-// is not `min_depth` metres in front of every used view.
+// Linear triangulation of the observations whose bit is set in `mask`, from their
+// undistorted normalised coordinates: geometry/triangulation.h's
+// TriangulateLinearPoint by the inhomogeneous method (normal equations; the cheap one,
+// as a nonlinear refinement follows). False when fewer than two are used, the
+// geometry is degenerate, or the point is not `min_depth` metres in front of every
+// used view.
 bool TriangulateLinear(const ViewSet& views,
                        std::span<const ViewObservation> observations, std::uint64_t mask,
                        Eigen::Vector3d* point_in_rig, double min_depth = 1e-3);

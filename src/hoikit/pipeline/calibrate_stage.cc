@@ -222,12 +222,7 @@ std::vector<fs::path> ListImages(const fs::path& dir) {
 
 ReprojectionStats ToReprojectionStats(const ErrorStats& e) {
   ReprojectionStats stats;
-  stats.rms_px = e.rms_px;
-  stats.mean_px = e.mean_px;
-  stats.median_px = e.median_px;
-  stats.std_px = e.std_px;
-  stats.max_px = e.max_px;
-  stats.num_corners = e.count;
+  static_cast<ErrorStats&>(stats) = e;
   return stats;
 }
 

@@ -9,6 +9,7 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/median.h"
 #include "hoikit/ranging/palm_pnp_ranging.h"
 
 namespace hoikit {
@@ -228,8 +229,7 @@ DetectorBias EstimateDetectorBias(const std::vector<PalmObservation>& frames,
       for (std::size_t k = 0; k < used.size(); ++k) {
         if (keep[k]) a.push_back(std::abs(residuals[k]));
       }
-      std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
-      const double limit = options.outlier_sigmas * 1.4826 * a[a.size() / 2];
+      const double limit = options.outlier_sigmas * 1.4826 * UpperMedian(std::move(a));
       for (std::size_t k = 0; k < used.size(); ++k) {
         if (keep[k] && std::abs(residuals[k]) > limit) {
           keep[k] = false;

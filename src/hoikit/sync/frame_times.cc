@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
+
+#include "hoikit/core/median.h"
 
 namespace hoikit {
 
@@ -35,9 +38,7 @@ double MedianFramePeriod(const FrameTimes& times) {
   for (std::size_t i = 1; i < times.t.size(); ++i) {
     intervals.push_back(times.t[i] - times.t[i - 1]);
   }
-  const auto middle = intervals.begin() + intervals.size() / 2;
-  std::nth_element(intervals.begin(), middle, intervals.end());
-  return *middle;
+  return UpperMedian(std::move(intervals));
 }
 
 int NearestFrame(const FrameTimes& times, double t) {

@@ -6,18 +6,9 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/median.h"
 
 namespace hoikit {
-namespace {
-
-double MedianOf(std::vector<double> values) {
-  const auto middle = values.begin() + values.size() / 2;
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
-
-}  // namespace
-
 void SyncOptions::Check() const {
   HOIKIT_CHECK_OPTION(SyncOptions, tolerance, tolerance > 0.0);
   HOIKIT_CHECK_OPTION(SyncOptions, reference, reference >= 0);
@@ -45,12 +36,13 @@ double EstimateOffset(const FrameTimes& reference, const FrameTimes& camera, dou
     }
   }
   const double center =
-      MedianOf({d.begin() + best_begin, d.begin() + best_begin + best_count});
+      UpperMedian(std::vector<double>(d.begin() + best_begin,
+                                      d.begin() + best_begin + best_count));
   std::vector<double> near;
   for (const double x : d) {
     if (std::abs(x - center) <= mode_halfwidth) near.push_back(x);
   }
-  return MedianOf(near);
+  return UpperMedian(std::move(near));
 }
 
 SyncResult Synchronise(std::vector<FrameTimes> streams,

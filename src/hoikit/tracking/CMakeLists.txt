@@ -1,6 +1,7 @@
 # Object and fingertip poses per step from multi-camera marker detections.
 hoikit_library(tracking LAYER 5
-  SOURCES body_pose.cc body_views.cc track_sequence.cc rigid_grasp.cc contacts.cc
+  SOURCES body_pose.cc body_pose_selection.cc body_pose_refinement.cc body_views.cc
+          track_sequence.cc rigid_grasp.cc contacts.cc
           error_direction.cc track_stats.cc reidentify.cc
   DEPS markers
   EXTERNAL Ceres::ceres)

@@ -4,9 +4,9 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <system_error>
+
+#include "hoikit/io/base/whole_file.h"
 
 namespace hoikit {
 namespace {
@@ -115,12 +115,7 @@ CsvTable CsvTable::Read(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     ThrowIo("no such file", {path.string()}, "check the path");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowIo("cannot read the file", {path.string()});
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) ThrowIo("read failed", {path.string()});
-  return Parse(content.str(), path.string());
+  return Parse(ReadWholeFile(path), path.string());
 }
 
 int CsvTable::ColumnIndex(std::string_view name) const {

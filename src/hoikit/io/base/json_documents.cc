@@ -2,23 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <sstream>
 
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/whole_file.h"
 
 namespace hoikit {
-namespace {
-
-std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowIo("cannot read", {path.string()});
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-}  // namespace
 
 std::optional<std::int64_t> FrameNumberInName(const std::filesystem::path& path) {
   const std::string stem = path.stem().string();
@@ -45,8 +34,8 @@ JsonDocuments ReadJsonDocuments(const std::filesystem::path& path) {
     if (files.empty()) ThrowBadInput("no .json files in the folder", {path.string()});
     for (const std::filesystem::path& file : files) {
       try {
-        out.documents.push_back({nlohmann::json::parse(ReadText(file)), file.string(),
-                                 FrameNumberInName(file)});
+        out.documents.push_back({nlohmann::json::parse(ReadWholeFile(file, "cannot read")),
+                                 file.string(), FrameNumberInName(file)});
       } catch (const nlohmann::json::exception& e) {
         out.skipped.push_back({0, file.filename().string() + ": " + e.what()});
       }
@@ -54,7 +43,7 @@ JsonDocuments ReadJsonDocuments(const std::filesystem::path& path) {
     return out;
   }
   if (!std::filesystem::exists(path, error)) ThrowIo("no such file", {path.string()});
-  const std::string text = ReadText(path);
+  const std::string text = ReadWholeFile(path, "cannot read");
   try {
     out.documents.push_back({nlohmann::json::parse(text), path.string(), std::nullopt});
     return out;

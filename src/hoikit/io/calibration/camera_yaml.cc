@@ -22,7 +22,7 @@ void WriteCalibrationStats(YamlWriter& w, const CalibrationStats& s) {
   w.Double("median_px", s.reprojection.median_px);
   w.Double("std_px", s.reprojection.std_px);
   w.Double("max_px", s.reprojection.max_px);
-  fs << "num_corners" << s.reprojection.num_corners;
+  fs << "num_corners" << s.reprojection.count;
   fs << "views_used" << s.views_used;
   fs << "views_rejected" << s.views_rejected;
   if (s.coverage >= 0) w.Double("coverage", s.coverage);
@@ -48,7 +48,7 @@ CalibrationStats ReadCalibrationStats(const YamlNode& n) {
   s.reprojection.median_px = n.Double("median_px");
   s.reprojection.std_px = n.Double("std_px");
   if (n.Has("max_px")) s.reprojection.max_px = n.Double("max_px");
-  s.reprojection.num_corners = n.Int("num_corners");
+  s.reprojection.count = n.Int("num_corners");
   s.views_used = n.Int("views_used");
   s.views_rejected = n.Int("views_rejected");
   if (n.Has("coverage")) s.coverage = n.Double("coverage");
@@ -170,7 +170,7 @@ void WriteReprojectionStats(YamlWriter& w, const std::string& key,
   w.Double("median_px", s.median_px);
   w.Double("std_px", s.std_px);
   w.Double("max_px", s.max_px);
-  fs << "num_corners" << s.num_corners;
+  fs << "num_corners" << s.count;
   fs << "num_markers" << s.num_markers;
   fs << "}";
 }
@@ -182,7 +182,7 @@ ReprojectionStats ReadReprojectionStats(const YamlNode& n) {
   s.median_px = n.Double("median_px");
   s.std_px = n.Double("std_px");
   if (n.Has("max_px")) s.max_px = n.Double("max_px");
-  s.num_corners = n.Int("num_corners");
+  s.count = n.Int("num_corners");
   if (n.Has("num_markers")) s.num_markers = n.Int("num_markers");
   return s;
 }

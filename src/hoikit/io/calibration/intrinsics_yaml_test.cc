@@ -28,7 +28,8 @@ Camera AwkwardCamera(CameraModel model) {
 
 CalibrationStats SomeStats() {
   CalibrationStats s;
-  s.reprojection = {0.2 / 3.0, 0.05, 0.04, 0.01 / 7.0, 0.9, 1296, 0};
+  // {{count, mean, median, std, rms, max}, num_markers}
+  s.reprojection = {{1296, 0.05, 0.04, 0.01 / 7.0, 0.2 / 3.0, 0.9}, 0};
   s.views_used = 2;
   s.views_rejected = 1;
   s.coverage = 0.8125;
@@ -54,7 +55,7 @@ TEST(IntrinsicsYaml, RoundTripIsBitExactForEveryModel) {
     ASSERT_TRUE(read.stats.has_value());
     EXPECT_EQ(read.stats->reprojection.rms_px, stats.reprojection.rms_px);
     EXPECT_EQ(read.stats->reprojection.std_px, stats.reprojection.std_px);
-    EXPECT_EQ(read.stats->reprojection.num_corners, 1296);
+    EXPECT_EQ(read.stats->reprojection.count, 1296);
     EXPECT_EQ(read.stats->views_used, 2);
     EXPECT_EQ(read.stats->views_rejected, 1);
     EXPECT_EQ(read.stats->coverage, 0.8125);

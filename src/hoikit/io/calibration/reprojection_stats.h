@@ -6,22 +6,17 @@
 #include <string>
 #include <vector>
 
+#include "hoikit/core/error_stats.h"
+
 namespace hoikit {
 
 // Summary of a set of reprojection errors, each the image distance (pixels) between a
-// detected point and the projection of its model point.
-struct ReprojectionStats {
-  double rms_px = 0.0;     // sqrt(mean(e^2)), what cv::calibrateCamera returns
-  double mean_px = 0.0;    // mean(e)
-  double median_px = 0.0;  // median(e)
-  double std_px = 0.0;     // population standard deviation of e
-  double max_px = 0.0;     // max(e)
-  int num_corners = 0;     // number of corners (points) the figures are over
-  int num_markers = 0;     // number of marker observations (0 for chessboards)
+// detected point and the projection of its model point: the ErrorStats the algorithms
+// compute (`count` is the number of corners, written as num_corners), and the number
+// of marker observations they come from.
+struct ReprojectionStats : ErrorStats {
+  int num_markers = 0;  // 0 for chessboards
 };
-
-// Summary of `errors_px` (all finite, >= 0). Zeros with num_corners = 0 when empty.
-ReprojectionStats ComputeReprojectionStats(std::vector<double> errors_px);
 
 // One calibration view (image) of one camera.
 struct CalibrationView {

@@ -34,9 +34,10 @@ RigFile SomeRig() {
                              Eigen::Vector3d(0.1 * i, -0.2 / 3.0, 0.5 + i / 9.0));
     file.rig.cameras.push_back(c);
   }
-  file.locate["right"] = {0.3, 0.25, 0.2, 0.1, 1.7, 640, 160};
+  // {{count, mean, median, std, rms, max}, num_markers}
+  file.locate["right"] = {{640, 0.25, 0.2, 0.1, 0.3, 1.7}, 160};
   CalibrationStats calib;
-  calib.reprojection = {0.2, 0.18, 0.17, 0.05, 0.6, 1000, 0};
+  calib.reprojection = {{1000, 0.18, 0.17, 0.05, 0.2, 0.6}, 0};
   calib.views_used = 20;
   file.calibration["top"] = calib;
   return file;
