@@ -4,11 +4,24 @@
 #include <cstdio>
 #include <random>
 
+#include "hoikit/core/check.h"
+
 namespace hoikit {
+
+void SyntheticViewsOptions::Check() const {
+  HOIKIT_CHECK_OPTION(SyntheticViewsOptions, num_views, num_views >= 1);
+  HOIKIT_CHECK_OPTION(SyntheticViewsOptions, noise_px, noise_px >= 0.0);
+  HOIKIT_CHECK_OPTION(SyntheticViewsOptions, min_depth_m, min_depth_m > 0.0);
+  HOIKIT_CHECK_OPTION(SyntheticViewsOptions, max_depth_m, max_depth_m >= min_depth_m);
+  HOIKIT_CHECK_OPTION(SyntheticViewsOptions, max_tilt_deg,
+                      max_tilt_deg >= 0.0 && max_tilt_deg < 90.0);
+  HOIKIT_CHECK_OPTION(SyntheticViewsOptions, spread, spread > 0.0 && spread <= 1.0);
+}
 
 std::vector<BoardView> MakeSyntheticViews(const Camera& camera, const Chessboard& board,
                                           const SyntheticViewsOptions& options,
                                           std::vector<Rigid3d>* cam_from_board) {
+  options.Check();
   std::mt19937 rng(options.seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   std::normal_distribution<double> noise(0.0, options.noise_px);

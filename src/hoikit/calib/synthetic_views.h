@@ -21,6 +21,10 @@ struct SyntheticViewsOptions {
   // (1 = anywhere; small values keep the board near the middle).
   double spread = 1.0;
   std::uint32_t seed = 1;
+
+  // Throws hoikit::Error (kUsage): num_views >= 1, noise_px >= 0,
+  // 0 < min_depth_m <= max_depth_m, 0 <= max_tilt_deg < 90, 0 < spread <= 1.
+  void Check() const;
 };
 
 // Views named "view_000", ...; `cam_from_board` (optional) receives the true poses.

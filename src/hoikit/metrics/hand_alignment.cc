@@ -3,8 +3,16 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cassert>
+#include <cmath>
+
+#include "hoikit/core/check.h"
 
 namespace hoikit {
+
+void PaOptions::Check() const {
+  HOIKIT_CHECK_OPTION(PaOptions, norm_epsilon,
+                      norm_epsilon >= 0.0 && std::isfinite(norm_epsilon));
+}
 
 const char* PaConventionName(PaConvention convention) {
   switch (convention) {

@@ -34,6 +34,9 @@ struct PaOptions {
   // Added to each Frobenius norm before dividing, as the reference does (1e-8 in the
   // unit of the data: 1e-8 m for FreiHAND / HO-3D, 1e-8 mm = 1e-11 m for DexYCB).
   double norm_epsilon = 1e-8;
+
+  // Throws hoikit::Error (kUsage) unless 0 <= norm_epsilon < infinity.
+  void Check() const;
 };
 
 // What align_w_scale estimates: aligned = scale * gt_norm * R * (p - pred_mean) /

@@ -4,7 +4,10 @@
 
 #include <Eigen/Geometry>
 #include <random>
+#include <string>
 
+#include "hoikit/metrics/hand_eval.h"
+#include "hoikit/testing/errors.h"
 #include "hoikit/testing/random.h"
 
 namespace hoikit {
@@ -113,6 +116,18 @@ TEST(AlignScaleTranslation, MatchesBoneLengthAndWrist) {
   // A zero-length predicted bone keeps the prediction's scale times the gt bone.
   const Eigen::Matrix3Xd zero = AlignScaleTranslation(gt, Eigen::Matrix3Xd::Zero(3, 21));
   EXPECT_LT((zero.col(5) - gt.col(0)).norm(), 1e-15);
+}
+
+TEST(PaOptions, CheckNamesTheBadOption) {
+  EXPECT_NO_THROW(PaOptions{}.Check());
+  PaOptions options;
+  options.norm_epsilon = -1e-8;
+  const std::string message =
+      testing::ErrorMessage([&] { options.Check(); }, ErrorKind::kUsage);
+  EXPECT_NE(message.find("PaOptions::norm_epsilon"), std::string::npos) << message;
+  HandEvalOptions eval;
+  eval.pa = options;
+  EXPECT_THROW(eval.Check(), Error);
 }
 
 }  // namespace

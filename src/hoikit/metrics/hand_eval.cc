@@ -113,6 +113,7 @@ void EvaluateFrame(const HandFrame& gt, const HandFrame& pred,
 
 void HandEvalOptions::Check() const {
   pck.Check();
+  pa.Check();
   HOIKIT_CHECK_OPTION(HandEvalOptions, root, root >= 0 && root < kNumKeypoints);
   HOIKIT_CHECK_OPTION(HandEvalOptions, bone_end,
                       bone_end >= 0 && bone_end < kNumKeypoints && bone_end != root);

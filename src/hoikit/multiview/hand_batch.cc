@@ -1,7 +1,9 @@
 #include "hoikit/multiview/hand_batch.h"
 
+#include <cmath>
 #include <unordered_map>
 
+#include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
 
 namespace hoikit {
@@ -23,9 +25,14 @@ std::array<const HandDetection*, 2> HandsBySide(const KeypointFrame& frame,
 
 }  // namespace
 
+void HandBatchOptions::Check() const {
+  HOIKIT_CHECK_OPTION(HandBatchOptions, min_score, std::isfinite(min_score));
+}
+
 HandBatch BuildHandBatch(const ViewSet& views,
                          const std::map<std::string, std::vector<KeypointFrame>>& streams,
                          const SyncMatches& matches, const HandBatchOptions& options) {
+  options.Check();
   HandBatch out;
   const int num_views = views.size();
   out.unmatched_frames.assign(num_views, 0);

@@ -17,6 +17,9 @@ namespace hoikit {
 struct HandBatchOptions {
   // Detections with a keypoint score below this are ignored (score 0 = not detected).
   double min_score = 0.05;
+
+  // Throws hoikit::Error (kUsage) when min_score is not finite.
+  void Check() const;
 };
 
 struct PointKey {

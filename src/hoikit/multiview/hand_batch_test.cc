@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <string>
+
 #include "hoikit/core/error.h"
+#include "hoikit/testing/errors.h"
 #include "hoikit/testing/ring_rig.h"
 
 namespace hoikit {
@@ -51,6 +55,15 @@ TEST(HandBatchTest, RefusesACameraTheRigLacksByName) {
     EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
     EXPECT_NE(std::string(e.what()).find("cam7"), std::string::npos);
   }
+}
+
+TEST(HandBatchOptions, CheckNamesTheBadOption) {
+  EXPECT_NO_THROW(HandBatchOptions{}.Check());
+  HandBatchOptions options;
+  options.min_score = std::numeric_limits<double>::quiet_NaN();
+  const std::string message =
+      testing::ErrorMessage([&] { options.Check(); }, ErrorKind::kUsage);
+  EXPECT_NE(message.find("HandBatchOptions::min_score"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "hoikit/core/error.h"
+#include "hoikit/testing/errors.h"
 
 namespace hoikit {
 namespace {
@@ -103,6 +105,15 @@ TEST(SynchroniseTest, RefusesAnEmptyReference) {
   FrameTimes a;
   a.camera = "a";
   EXPECT_THROW(Synchronise({a}, {}, {}), Error);
+}
+
+TEST(SyncOptions, CheckNamesTheBadOption) {
+  EXPECT_NO_THROW(SyncOptions{}.Check());
+  SyncOptions options;
+  options.tolerance = 0.0;
+  const std::string message =
+      testing::ErrorMessage([&] { options.Check(); }, ErrorKind::kUsage);
+  EXPECT_NE(message.find("SyncOptions::tolerance"), std::string::npos) << message;
 }
 
 }  // namespace
