@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "hoikit/geometry/pose_block.h"
+#include "hoikit/calib/adjustment_options.h"
 #include "hoikit/calib/reprojection_cost.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
@@ -148,10 +149,7 @@ BoardRigSummary CalibrateBoardRig(const std::vector<BoardRigCamera>& cameras,
     params[c] = cameras[c].intrinsics.camera.params;
     if (cam_from_ref[c]) extrinsics[c] = PoseBlock(*cam_from_ref[c]);
   }
-  ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
+  ceres::Problem problem(CallerOwnedProblemOptions());
   ceres::HuberLoss loss(options.huber_px);
   ceres::EigenQuaternionManifold manifold;
   auto point_of = [&](std::size_t c, const std::string& moment, int i) {
@@ -178,12 +176,8 @@ BoardRigSummary CalibrateBoardRig(const std::vector<BoardRigCamera>& cameras,
     if (c > 0) problem.SetManifold(extrinsics[c].q, &manifold);
     if (!options.refine_intrinsics) problem.SetParameterBlockConstant(params[c].data());
   }
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::SPARSE_SCHUR;
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.num_threads = options.num_threads;
-  solver_options.function_tolerance = 1e-12;
-  solver_options.parameter_tolerance = 1e-12;
+  const ceres::Solver::Options solver_options = AdjustmentSolverOptions(
+      ceres::SPARSE_SCHUR, options.max_iterations, options.num_threads);
   ceres::Solver::Summary solve;
   ceres::Solve(solver_options, &problem, &solve);
 

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "hoikit/geometry/pose_block.h"
+#include "hoikit/calib/adjustment_options.h"
 #include "hoikit/calib/reprojection_cost.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/parallel.h"
@@ -54,10 +55,7 @@ ceres::Solver::Summary RefineJointly(const std::vector<CameraMarkerViews>& camer
                                      const std::vector<CameraExtrinsics>& results,
                                      const ExtrinsicsOptions& options,
                                      std::vector<CameraState>* states) {
-  ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
+  ceres::Problem problem(CallerOwnedProblemOptions());
   ceres::HuberLoss loss(options.huber_px);
   ceres::EigenQuaternionManifold manifold;
   for (std::size_t i = 0; i < states->size(); ++i) {
@@ -76,12 +74,8 @@ ceres::Solver::Summary RefineJointly(const std::vector<CameraMarkerViews>& camer
     problem.SetParameterBlockConstant(state.params.data());
     problem.SetManifold(state.pose.q, &manifold);
   }
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_SCHUR;
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.num_threads = options.num_threads;
-  solver_options.function_tolerance = 1e-12;
-  solver_options.parameter_tolerance = 1e-12;
+  const ceres::Solver::Options solver_options = AdjustmentSolverOptions(
+      ceres::DENSE_SCHUR, options.max_iterations, options.num_threads);
   ceres::Solver::Summary summary;
   if (problem.NumResidualBlocks() > 0) ceres::Solve(solver_options, &problem, &summary);
   return summary;

@@ -5,17 +5,13 @@
 #include <random>
 
 #include "hoikit/calib/camera_error.h"
+#include "hoikit/testing/cameras.h"
 #include "hoikit/testing/look_at.h"
 
 namespace hoikit {
 namespace {
 
-Camera WideRadTan() {
-  Camera c =
-      Camera::Pinhole(CameraModel::kOpenCV, 1920, 1080, 1000.0, 998.5, 955.2, 541.7);
-  c.SetDistortion({-0.25, 0.07, 4e-4, -3e-4, -0.008});
-  return c;
-}
+using testing::WideRadTan;
 
 // cam_from_box of a camera at `position` looking at `target` (box frame), the box's
 // z axis up unless the camera looks along it.

@@ -13,6 +13,7 @@
 #include "hoikit/calib/intrinsics_init.h"
 #include "hoikit/calib/projection_uncertainty.h"
 #include "hoikit/geometry/pose_block.h"
+#include "hoikit/calib/adjustment_options.h"
 #include "hoikit/calib/reprojection_cost.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
@@ -65,10 +66,7 @@ ceres::Solver::Summary Refine(const std::vector<BoardView>& views,
                               const IntrinsicsOptions& options, Camera* camera,
                               std::vector<PoseBlock>* poses,
                               Eigen::MatrixXd* camera_covariance = nullptr) {
-  ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
+  ceres::Problem problem(CallerOwnedProblemOptions());
   ceres::HuberLoss loss(options.huber_px);
   ceres::EigenQuaternionManifold quaternion_manifold;
   for (std::size_t v = 0; v < views.size(); ++v) {
@@ -81,13 +79,9 @@ ceres::Solver::Summary Refine(const std::vector<BoardView>& views,
     }
     problem.SetManifold(pose.q, &quaternion_manifold);
   }
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_SCHUR;
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.num_threads = options.num_threads;
-  solver_options.function_tolerance = 1e-12;
+  ceres::Solver::Options solver_options = AdjustmentSolverOptions(
+      ceres::DENSE_SCHUR, options.max_iterations, options.num_threads);
   solver_options.gradient_tolerance = 1e-14;
-  solver_options.parameter_tolerance = 1e-12;
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);
   if (camera_covariance != nullptr) {

@@ -5,24 +5,13 @@
 #include "hoikit/calib/camera_error.h"
 #include "hoikit/calib/synthetic_views.h"
 #include "hoikit/core/error.h"
+#include "hoikit/testing/cameras.h"
 
 namespace hoikit {
 namespace {
 
-// GoPro-like wide-angle cameras at 1920x1080 (as in camera_test.cc).
-Camera WideRadTan() {
-  Camera c =
-      Camera::Pinhole(CameraModel::kOpenCV, 1920, 1080, 1000.0, 998.5, 955.2, 541.7);
-  c.SetDistortion({-0.25, 0.07, 4e-4, -3e-4, -0.008});
-  return c;
-}
-
-Camera WideFisheye() {
-  Camera c =
-      Camera::Pinhole(CameraModel::kFisheye, 1920, 1080, 760.0, 759.0, 959.0, 540.5);
-  c.SetDistortion({0.05, -0.01, 0.002, -0.0003});
-  return c;
-}
+using testing::WideFisheye;
+using testing::WideRadTan;
 
 // The principal point of a wide-angle lens is correlated with the tangential terms, so
 // its error grows linearly with the corner noise (about 0.5 px RMS per 0.1 px of noise

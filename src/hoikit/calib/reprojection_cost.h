@@ -16,6 +16,20 @@
 
 namespace hoikit {
 
+// Predicted minus observed pixel of x_in_cam through Model with `params`. False behind
+// the camera, where the model is meaningless: Ceres then shortens the step instead of
+// following a mirrored projection.
+template <typename Model, typename T>
+bool PixelResidual(const T* params, const Eigen::Matrix<T, 3, 1>& x_in_cam,
+                   const Eigen::Vector2d& observed_px, T* residual) {
+  if (!(x_in_cam[2] > T(1e-9))) return false;
+  T pixel[2];
+  Model::ImgFromCam(params, x_in_cam.data(), pixel);
+  residual[0] = pixel[0] - T(observed_px.x());
+  residual[1] = pixel[1] - T(observed_px.y());
+  return true;
+}
+
 // Residual of one point x_in_world seen at observed_px by a camera at cam_from_world.
 // Parameter blocks: camera params (Model::kNumParams), quaternion (4), translation (3).
 template <typename Model>
@@ -30,14 +44,7 @@ class ReprojectionCost {
     const Eigen::Map<const Eigen::Quaternion<T>> q(q_cam_from_world);
     const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(t_cam_from_world);
     const Eigen::Matrix<T, 3, 1> x_in_cam = q * x_in_world_.cast<T>() + t;
-    // Behind the camera the model is meaningless; refuse so that Ceres shortens
-    // the step instead of following a mirrored projection.
-    if (!(x_in_cam[2] > T(1e-9))) return false;
-    T pixel[2];
-    Model::ImgFromCam(params, x_in_cam.data(), pixel);
-    residual[0] = pixel[0] - T(observed_px_.x());
-    residual[1] = pixel[1] - T(observed_px_.y());
-    return true;
+    return PixelResidual<Model>(params, x_in_cam, observed_px_, residual);
   }
 
   static ceres::CostFunction* Create(const Eigen::Vector2d& observed_px,
@@ -71,12 +78,7 @@ class ChainedReprojectionCost {
     const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t_rw(t_ref_from_world);
     const Eigen::Matrix<T, 3, 1> x_in_ref = q_rw * x_in_world_.cast<T>() + t_rw;
     const Eigen::Matrix<T, 3, 1> x_in_cam = q_cr * x_in_ref + t_cr;
-    if (!(x_in_cam[2] > T(1e-9))) return false;
-    T pixel[2];
-    Model::ImgFromCam(params, x_in_cam.data(), pixel);
-    residual[0] = pixel[0] - T(observed_px_.x());
-    residual[1] = pixel[1] - T(observed_px_.y());
-    return true;
+    return PixelResidual<Model>(params, x_in_cam, observed_px_, residual);
   }
 
   static ceres::CostFunction* Create(const Eigen::Vector2d& observed_px,

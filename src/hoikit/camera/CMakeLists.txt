@@ -5,5 +5,5 @@ hoikit_library(camera LAYER 2
 
 hoikit_test(camera
   SOURCES camera_test.cc
-  DEPS camera)
+  DEPS camera testing)
 target_link_libraries(hoikit_camera_test PRIVATE ${OpenCV_LIBS})

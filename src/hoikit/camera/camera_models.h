@@ -21,6 +21,28 @@ enum class CameraModel {
   kFisheye,         // Kannala-Brandt equidistant: k1..k4 (cv::fisheye::projectPoints)
 };
 
+// The projection of the pinhole models: normalised coordinates (X/Z, Y/Z), distorted by
+// Model::Distort with the coefficients at params + 4, then scaled by fx, fy and
+// shifted by cx, cy.
+template <typename Model, typename T>
+void PinholeImgFromCam(const T* params, const T* x_in_cam, T* pixel) {
+  const T x = x_in_cam[0] / x_in_cam[2];
+  const T y = x_in_cam[1] / x_in_cam[2];
+  T xd, yd;
+  Model::Distort(params + 4, x, y, &xd, &yd);
+  pixel[0] = params[0] * xd + params[2];
+  pixel[1] = params[1] * yd + params[3];
+}
+
+// OpenCV's distortion of (x, y) given the radial factor at r2 = x² + y²: the radial
+// scaling plus the tangential terms p1 = k[2], p2 = k[3].
+template <typename T>
+void ApplyRadialTangential(const T* k, const T& x, const T& y, const T& r2,
+                           const T& radial, T* xd, T* yd) {
+  *xd = x * radial + T(2) * k[2] * x * y + k[3] * (r2 + T(2) * x * x);
+  *yd = y * radial + k[2] * (r2 + T(2) * y * y) + T(2) * k[3] * x * y;
+}
+
 // Pinhole with OpenCV's radial-tangential distortion, 5 coefficients.
 struct OpenCVModel {
   static constexpr int kNumParams = 9;
@@ -31,18 +53,12 @@ struct OpenCVModel {
   static void Distort(const T* k, const T& x, const T& y, T* xd, T* yd) {
     const T r2 = x * x + y * y;
     const T radial = T(1) + r2 * (k[0] + r2 * (k[1] + r2 * k[4]));
-    *xd = x * radial + T(2) * k[2] * x * y + k[3] * (r2 + T(2) * x * x);
-    *yd = y * radial + k[2] * (r2 + T(2) * y * y) + T(2) * k[3] * x * y;
+    ApplyRadialTangential(k, x, y, r2, radial, xd, yd);
   }
 
   template <typename T>
   static void ImgFromCam(const T* params, const T* x_in_cam, T* pixel) {
-    const T x = x_in_cam[0] / x_in_cam[2];
-    const T y = x_in_cam[1] / x_in_cam[2];
-    T xd, yd;
-    Distort(params + 4, x, y, &xd, &yd);
-    pixel[0] = params[0] * xd + params[2];
-    pixel[1] = params[1] * yd + params[3];
+    PinholeImgFromCam<OpenCVModel>(params, x_in_cam, pixel);
   }
 };
 
@@ -58,18 +74,12 @@ struct OpenCVRationalModel {
     const T num = T(1) + r2 * (k[0] + r2 * (k[1] + r2 * k[4]));
     const T den = T(1) + r2 * (k[5] + r2 * (k[6] + r2 * k[7]));
     const T radial = num / den;
-    *xd = x * radial + T(2) * k[2] * x * y + k[3] * (r2 + T(2) * x * x);
-    *yd = y * radial + k[2] * (r2 + T(2) * y * y) + T(2) * k[3] * x * y;
+    ApplyRadialTangential(k, x, y, r2, radial, xd, yd);
   }
 
   template <typename T>
   static void ImgFromCam(const T* params, const T* x_in_cam, T* pixel) {
-    const T x = x_in_cam[0] / x_in_cam[2];
-    const T y = x_in_cam[1] / x_in_cam[2];
-    T xd, yd;
-    Distort(params + 4, x, y, &xd, &yd);
-    pixel[0] = params[0] * xd + params[2];
-    pixel[1] = params[1] * yd + params[3];
+    PinholeImgFromCam<OpenCVRationalModel>(params, x_in_cam, pixel);
   }
 };
 

@@ -43,14 +43,22 @@ ObjectModelPoints::ObjectModelPoints(const Eigen::Matrix3Xd& points_in_model)
   }
 }
 
+namespace {
+
+// The model points under `pose`: R x + t per column.
+Eigen::Matrix3Xd Posed(const ObjectPose& pose, const Eigen::Matrix3Xd& points_in_model) {
+  return (pose.rotation * points_in_model).colwise() + pose.translation;
+}
+
+}  // namespace
+
 double AddError(const ObjectPose& est, const ObjectPose& gt,
                 const Eigen::Matrix3Xd& points_in_model) {
   if (points_in_model.cols() == 0) return 0.0;
-  const Eigen::Matrix3Xd p_est =
-      (est.rotation * points_in_model).colwise() + est.translation;
-  const Eigen::Matrix3Xd p_gt =
-      (gt.rotation * points_in_model).colwise() + gt.translation;
-  return (p_est - p_gt).colwise().norm().mean();
+  return (Posed(est, points_in_model) - Posed(gt, points_in_model))
+      .colwise()
+      .norm()
+      .mean();
 }
 
 double AddSError(const ObjectPose& est, const ObjectPose& gt,
@@ -102,11 +110,8 @@ double AddSError(const ObjectPose& est, const ObjectPose& gt,
 double AddSBruteForce(const ObjectPose& est, const ObjectPose& gt,
                       const Eigen::Matrix3Xd& points_in_model) {
   if (points_in_model.cols() == 0) return 0.0;
-  const Eigen::Matrix3Xd p_est =
-      (est.rotation * points_in_model).colwise() + est.translation;
-  const Eigen::Matrix3Xd p_gt =
-      (gt.rotation * points_in_model).colwise() + gt.translation;
-  return BruteForceNearestDistances(p_gt, p_est).mean();
+  return BruteForceNearestDistances(Posed(gt, points_in_model), Posed(est, points_in_model))
+      .mean();
 }
 
 double RotationErrorRad(const Eigen::Matrix3d& r_est, const Eigen::Matrix3d& r_gt) {

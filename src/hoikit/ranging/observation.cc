@@ -57,6 +57,17 @@ int PalmObservation::NumUsablePalmKeypoints() const {
   return n;
 }
 
+Eigen::Vector2d PalmObservation::PalmImageOffset() const {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (int i : kPalmKeypoints) {
+    if (!usable[i]) continue;
+    centre += pixel[i];
+    ++n;
+  }
+  return centre / n - principal_point;
+}
+
 std::optional<double> PalmObservation::PixelDistance(int a, int b) const {
   if (!usable[a] || !usable[b]) return std::nullopt;
   return (pixel[a] - pixel[b]).norm();

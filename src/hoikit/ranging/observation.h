@@ -54,6 +54,9 @@ struct PalmObservation {
   Eigen::Vector2d focal_xy = Eigen::Vector2d::Zero();
 
   int NumUsablePalmKeypoints() const;
+  // Mean pixel of the usable palm keypoints minus the principal point: the palm's
+  // offset from the optical axis in the image, pixels. Needs a usable palm keypoint.
+  Eigen::Vector2d PalmImageOffset() const;
   // Pixel distance between two keypoints, or nullopt if either is not usable.
   std::optional<double> PixelDistance(int a, int b) const;
 };

@@ -52,14 +52,7 @@ PaperRange RangePaperModel(PaperModel model, const PalmObservation& obs,
     return r;
   }
   const double size_px = px->Mean();
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  int n = 0;
-  for (int i : kPalmKeypoints) {
-    if (!obs.usable[i]) continue;
-    centre += obs.pixel[i];
-    ++n;
-  }
-  r.image_offset = centre / n - obs.principal_point;
+  r.image_offset = obs.PalmImageOffset();
 
   // Model4 replaces the population's palm with the subject's (hand-size calibration).
   const PalmTriangle& palm =
@@ -141,16 +134,9 @@ PaperRangingParams FitPaperRanging(const std::vector<PalmObservation>& frames,
         PitchCorrectedDistance(population.Mean(), x[k], obs.focal, angles.alpha) / d -
             1.0,
         2);
-    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-    int n = 0;
-    for (int i : kPalmKeypoints) {
-      if (!obs.usable[i]) continue;
-      centre += obs.pixel[i];
-      ++n;
-    }
     const double longitudinal =
         SimilarTriangleDistance(population.Mean(), x[k], obs.focal);
-    const Eigen::Vector2d offset = centre / n - obs.principal_point;
+    const Eigen::Vector2d offset = obs.PalmImageOffset();
     cpr += std::pow(
         CameraPoseRanging(ForwardLongitudinal(longitudinal, offset, obs.focal_xy, angles),
                           offset, obs.focal_xy, angles)

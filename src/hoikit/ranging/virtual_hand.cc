@@ -1,6 +1,7 @@
 #include "hoikit/ranging/virtual_hand.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "hoikit/core/check.h"
@@ -167,33 +168,23 @@ VirtualHand CompensateVirtualHand(const PalmTriangle& px, const PalmTriangle& ph
     e2 = px.mu * l_max / phys.mu;
     e3 = px.eta * l_max / phys.eta;
   }
+  // Case 1 (Eq. 16-18): σ is the reference edge; case 2 (19-21): μ; case 3 (22-24): η.
+  const int reference = e1 >= e2 && e1 >= e3 ? 0 : (e2 >= e3 ? 1 : 2);
+  // The other two edges, in σ, μ, η order.
+  const int a = reference == 0 ? 1 : 0;
+  const int b = reference == 2 ? 1 : 2;
+  constexpr std::array<double PalmTriangle::*, 3> kEdge = {
+      &PalmTriangle::sigma, &PalmTriangle::mu, &PalmTriangle::eta};
+  const auto ref = kEdge[reference];
   VirtualHand v;
-  double ref_length = 0.0, non_ref = 0.0;
-  if (e1 >= e2 && e1 >= e3) {  // Case 1, Eq. 16-18
-    v.reference = 1;
-    v.edges.sigma = px.sigma;
-    v.edges.mu = v.edges.sigma * phys.mu / phys.sigma;
-    v.edges.eta = v.edges.sigma * phys.eta / phys.sigma;
-    v.omega = phys.sigma * 0.5 * (v.edges.mu / px.mu + v.edges.eta / px.eta);
-    ref_length = phys.sigma;
-    non_ref = v.edges.mu + v.edges.eta;
-  } else if (e2 >= e3) {  // Case 2, Eq. 19-21
-    v.reference = 2;
-    v.edges.mu = px.mu;
-    v.edges.sigma = v.edges.mu * phys.sigma / phys.mu;
-    v.edges.eta = v.edges.mu * phys.eta / phys.mu;
-    v.omega = phys.mu * 0.5 * (v.edges.sigma / px.sigma + v.edges.eta / px.eta);
-    ref_length = phys.mu;
-    non_ref = v.edges.sigma + v.edges.eta;
-  } else {  // Case 3, Eq. 22-24
-    v.reference = 3;
-    v.edges.eta = px.eta;
-    v.edges.sigma = v.edges.eta * phys.sigma / phys.eta;
-    v.edges.mu = v.edges.eta * phys.mu / phys.eta;
-    v.omega = phys.eta * 0.5 * (v.edges.sigma / px.sigma + v.edges.mu / px.mu);
-    ref_length = phys.eta;
-    non_ref = v.edges.sigma + v.edges.mu;
-  }
+  v.reference = reference + 1;
+  v.edges.*ref = px.*ref;
+  v.edges.*kEdge[a] = v.edges.*ref * phys.*kEdge[a] / phys.*ref;
+  v.edges.*kEdge[b] = v.edges.*ref * phys.*kEdge[b] / phys.*ref;
+  v.omega = phys.*ref * 0.5 *
+            (v.edges.*kEdge[a] / px.*kEdge[a] + v.edges.*kEdge[b] / px.*kEdge[b]);
+  const double ref_length = phys.*ref;
+  const double non_ref = v.edges.*kEdge[a] + v.edges.*kEdge[b];
   const double w = non_ref / (v.edges.sigma + v.edges.mu + v.edges.eta);
   v.factor = 1.0 - w * (1.0 - ref_length / v.omega);
   return v;
