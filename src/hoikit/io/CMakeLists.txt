@@ -9,6 +9,7 @@ hoikit_library(io LAYER 6
           calibration/reprojection_stats.cc
           tracking/pose_check.cc tracking/pose_yaml.cc tracking/contacts_csv.cc
           tracking/meshlab_project.cc tracking/step_finger_key.cc
+          tracking/track_summary_json.cc
           physics/forces_csv.cc physics/mass_properties_yaml.cc
           hands/keypoints_jsonl.cc hands/keypoint_import.cc hands/sync_files.cc
           hands/hands3d_jsonl.cc
@@ -16,7 +17,7 @@ hoikit_library(io LAYER 6
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/ply_reader.cc
           benchmarks/fields_file.cc
           session/session.cc session/session_yaml.cc
-  DEPS io_base markers ranging metrics multiview sync
+  DEPS io_base markers ranging metrics multiview sync tracking
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
 hoikit_test(io
@@ -24,6 +25,7 @@ hoikit_test(io
           calibration/marker_map_csv_test.cc calibration/corners_csv_test.cc
           calibration/reprojection_stats_test.cc
           tracking/pose_yaml_test.cc tracking/track_files_test.cc
+          tracking/track_summary_json_test.cc
           physics/forces_csv_test.cc physics/mass_properties_yaml_test.cc
           hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc
           hands/sync_files_test.cc

@@ -1,0 +1,58 @@
+// `hoikit calibrate --images NAME=DIR ... --board ... --out FILE.yaml`: the calibrate
+// stage on plain image folders, one per camera (issue 3 §1 and §3).
+//
+// One camera: its intrinsics go to FILE.yaml (io/calibration/intrinsics_yaml.h) when it
+// calibrates. Several cameras: the shared-board extrinsics (board_rig_stage.h) of the
+// cameras that calibrated, written with their intrinsics as one rig YAML to FILE.yaml
+// (frame "ref", the first calibrated camera being the reference). When no rig can be
+// estimated, the intrinsics of every camera that calibrated go next to FILE.yaml as
+// FILE_<camera>.yaml instead, so they are not lost.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hoikit/calib/board_rig.h"
+#include "hoikit/markers/chessboard.h"
+#include "hoikit/pipeline/board_rig_stage.h"
+#include "hoikit/pipeline/calibrate_stage.h"
+
+namespace hoikit {
+
+struct CalibrateImagesOptions {
+  CalibrateOptions calibrate;
+  BoardRigOptions board_rig;  // with several cameras
+
+  void Check() const;
+};
+
+// A camera's name and its folder of board images (calibrate_stage.h, ListImages).
+using CameraFolder = std::pair<std::string, std::filesystem::path>;
+
+struct CalibrateImagesSummary {
+  CalibrateSummary calibration;  // one result per folder, in the order given
+  std::filesystem::path out;     // FILE.yaml
+  // With several cameras: the shared-board rig (board_rig.ok false: none estimated).
+  bool has_board_rig = false;
+  BoardRigStageResult board_rig;
+  // The files written: FILE.yaml, or without a rig FILE_<camera>.yaml per camera.
+  std::vector<CameraFolder> intrinsics_written;  // camera -> file, when no rig
+  bool wrote_out = false;                        // FILE.yaml was written
+
+  // Every camera calibrated and, with several, every one is in the rig.
+  bool Complete() const;
+  // One paragraph: cameras calibrated, the rig (or why there is none), what was
+  // written, the wall time.
+  std::string BriefReport() const;
+};
+
+// Throws Error(kIo) when a folder does not exist or a file cannot be written; a
+// camera that cannot be calibrated fails alone (see the summary).
+CalibrateImagesSummary CalibrateImageFolders(const std::vector<CameraFolder>& folders,
+                                             const Chessboard& board,
+                                             const std::filesystem::path& out,
+                                             const CalibrateImagesOptions& options);
+
+}  // namespace hoikit

@@ -1,0 +1,11 @@
+# What the commands print: the text tables and the JSON summaries of every stage's
+# summary, one file per domain. Stages never print; the CLI prints through here.
+hoikit_library(report LAYER 8
+  SOURCES report_values.cc calibrate_report.cc locate_report.cc compare_report.cc
+          track_report.cc run_report.cc demo_report.cc
+  DEPS pipeline
+  EXTERNAL nlohmann_json::nlohmann_json)
+
+hoikit_test(report
+  SOURCES report_test.cc
+  DEPS report)

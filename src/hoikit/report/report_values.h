@@ -1,0 +1,23 @@
+// Small pieces the reports share: JSON numbers that may be undefined, transforms as
+// JSON lists, and lists of names shortened for one line of text.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace hoikit {
+
+// JSON has no NaN: a value that could not be computed is null.
+nlohmann::json JsonNumberOrNull(double value);
+
+// A 4x4 matrix as a list of 16 numbers, row-major.
+nlohmann::json RowMajorJson(const Eigen::Matrix4d& m);
+
+// "a, b, c" with at most `max_items`, then ", ... (N in all)".
+std::string JoinShortened(const std::vector<std::string>& items,
+                          std::size_t max_items = 8);
+
+}  // namespace hoikit
