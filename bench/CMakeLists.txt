@@ -38,5 +38,5 @@ target_include_directories(hoikit_track_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # The track stage on a session on disk: timing and ground-truth comparison.
 add_executable(hoikit_track_session_bench track_session_bench.cc)
-target_link_libraries(hoikit_track_session_bench PRIVATE hoikit_pipeline)
+target_link_libraries(hoikit_track_session_bench PRIVATE hoikit_report)
 target_include_directories(hoikit_track_session_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

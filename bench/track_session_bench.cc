@@ -11,9 +11,10 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
+#include "hoikit/io/tracking/track_summary_json.h"
 #include "hoikit/pipeline/track_compare.h"
-#include "hoikit/pipeline/track_report.h"
 #include "hoikit/pipeline/track_stage.h"
+#include "hoikit/report/compare_report.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) {

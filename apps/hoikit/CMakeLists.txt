@@ -1,17 +1,17 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 
 # The command-line program: one file per subcommand group, each parsing its options,
-# calling one pipeline stage and printing.
+# calling one pipeline stage and printing through report/.
 add_executable(hoikit
   main.cc common.cc output_folder.cc version.cc
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
-  simulate_hands_mono.cc demo.cc calib_demo.cc
-  calibrate.cc locate.cc compare.cc run.cc calib_report.cc track.cc track_print.cc
+  simulate_hands_mono.cc demo.cc
+  calibrate.cc locate.cc compare.cc run.cc track.cc
   sync.cc session_sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(hoikit PRIVATE hoikit_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(hoikit PRIVATE hoikit_pipeline hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
 
 add_test(NAME cli.help COMMAND hoikit --help)
@@ -20,7 +20,7 @@ set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.version COMMAND hoikit version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "hoikit [0-9]+\\.[0-9]+")
 
-# hoikit hands detect (issue 8): the real photographs of tests/data/hands; skipped when
+# hoikit hands detect: the real photographs of tests/data/hands; skipped when
 # the hand models have not been made (make models).
 add_test(NAME cli.hands_detect.photo
   COMMAND hoikit hands detect --image ${PROJECT_SOURCE_DIR}/tests/data/hands/left_palm_a.jpg
@@ -31,22 +31,29 @@ set_tests_properties(cli.hands_detect.photo PROPERTIES
 add_test(NAME cli.hands_detect.bad_video COMMAND hoikit hands detect --video /nonexistent/clip.mp4)
 set_tests_properties(cli.hands_detect.bad_video PROPERTIES
   PASS_REGULAR_EXPRESSION "/nonexistent/clip.mp4: cannot open the video")
-add_test(NAME cli.eval_help COMMAND hoikit eval --help)  # issue 6
+add_test(NAME cli.eval_help COMMAND hoikit eval --help)
 
-# issue 2: exit codes of `hoikit simulate box` and same-seed determinism.
+# Exit codes of `hoikit simulate box` and same-seed determinism.
 add_test(NAME cli.simulate_box
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_simulate_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_simulate_test)
 
-# issue 3: hoikit simulate board-rig, calibrate --images on it, compare --rig --truth,
+# hoikit simulate board-rig, calibrate --images on it, compare --rig --truth,
 # and the bad-input exit codes (corrupt image, camera with too few views, wrong board).
 add_test(NAME cli.board_rig
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_board_rig_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_board_rig_test)
 
-# issue 5: hoikit range on bad input (line numbers, rejected coordinates, too few palm
+# hoikit range on bad input (line numbers, rejected coordinates, too few palm
 # keypoints) and range calibrate's detector-bias estimate.
 add_test(NAME cli.range_bad_input
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_range_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_range_test)
 set_tests_properties(cli.range_bad_input PROPERTIES PASS_REGULAR_EXPRESSION "^ok")
+
+# hoikit run: exit 0 on a complete session, 3 when the track leaves a step without an
+# object pose (hoikit track alone reports it and exits 0).
+add_test(NAME cli.run
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_run_test)
+set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "cli run: ok")

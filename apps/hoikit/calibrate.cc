@@ -4,65 +4,46 @@
 //       chessboard:COLSxROWS:SQUARE_M --out FILE.yaml
 #include <cstdio>
 
-#include "calib_report.h"
 #include "commands.h"
 #include "common.h"
 #include "hoikit/core/error.h"
-#include "hoikit/io/calibration/intrinsics_yaml.h"
-#include "hoikit/pipeline/board_rig_stage.h"
 #include "hoikit/detect/chessboard_detection.h"
+#include "hoikit/pipeline/calibrate_images_stage.h"
+#include "hoikit/report/calibrate_report.h"
 
 namespace hoikit::cli {
 namespace {
 
-// Writes FILE.yaml: one camera's intrinsics, or with several cameras the rig of the
-// shared-board mode (issue 3 §3). Returns the exit code.
-int WriteFolders(const CalibrateSummary& summary, const Chessboard& board,
-                 const std::filesystem::path& out, nlohmann::json* json, bool print) {
-  const int code = summary.NumFailed() > 0 ? 3 : 0;
-  if (summary.cameras.size() == 1) {
-    const CameraCalibrationResult& c = summary.cameras[0];
-    if (c.ok) {
-      const CalibrationStats stats = ToCalibrationStats(c);
-      WriteIntrinsicsYaml(out, c.intrinsics.camera, &stats);
+// Parses repeated --model values: "fisheye" (every camera) or "left=fisheye".
+// Throws Error(kUsage) on an unknown model name.
+void ParseModelOptions(const std::vector<std::string>& values, CalibrateOptions* options) {
+  for (const std::string& value : values) {
+    const auto eq = value.find('=');
+    const std::string model_name = eq == std::string::npos ? value : value.substr(eq + 1);
+    CameraModel model;
+    if (!ParseCameraModel(model_name, &model)) {
+      ThrowUsage("--model " + value + ": unknown camera model '" + model_name + "'",
+                 "use opencv, opencv_rational or fisheye, optionally as CAMERA=MODEL");
     }
-    return code;
-  }
-  const BoardRigStageResult rig = CalibrateRigFromBoard(summary, board, {});
-  if (!rig.ok) {
-    // No rig, but the cameras that calibrated are not lost: each one's intrinsics go
-    // next to FILE.yaml as FILE_<camera>.yaml.
-    std::fprintf(stderr, "hoikit calibrate: no shared-board extrinsics: %s\n",
-                 rig.failure.c_str());
-    for (const CameraCalibrationResult& c : summary.cameras) {
-      if (!c.ok) continue;
-      const std::filesystem::path path =
-          out.parent_path() /
-          (out.stem().string() + "_" + c.name + out.extension().string());
-      const CalibrationStats stats = ToCalibrationStats(c);
-      WriteIntrinsicsYaml(path, c.intrinsics.camera, &stats);
-      std::fprintf(stderr, "hoikit calibrate: wrote the intrinsics of %s to %s\n",
-                   c.name.c_str(), path.c_str());
+    if (eq == std::string::npos) {
+      options->intrinsics.model = model;
+    } else {
+      options->model_by_camera[value.substr(0, eq)] = model;
     }
-    return 3;
   }
-  WriteBoardRigYaml(out, summary, rig);
-  (*json)["extrinsics"] = BoardRigJson(rig.rig);
-  (*json)["moments_matched_by"] = MomentMatchName(rig.moments_matched_by);
-  if (rig.moments_matched_by == MomentMatch::kNumberInName) {
-    std::fprintf(stderr,
-                 "hoikit calibrate: no file name is shared between the cameras' folders; "
-                 "views are paired by the number in their names (left01.jpg = "
-                 "right01.jpg)\n");
+}
+
+// The --images values, NAME=DIR each.
+std::vector<CameraFolder> ParseImageFolders(const std::vector<std::string>& values) {
+  std::vector<CameraFolder> folders;
+  for (const std::string& item : values) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      ThrowUsage("--images " + item + ": expected NAME=DIR");
+    }
+    folders.emplace_back(item.substr(0, eq), item.substr(eq + 1));
   }
-  if (print) PrintBoardRig(rig.rig, stdout);
-  for (const std::string& name : rig.rig.unconnected) {
-    std::fprintf(stderr,
-                 "hoikit calibrate: camera %s never sees the board together with another "
-                 "camera; left out of %s\n",
-                 name.c_str(), out.c_str());
-  }
-  return rig.rig.unconnected.empty() ? code : 3;
+  return folders;
 }
 
 }  // namespace
@@ -95,51 +76,27 @@ int RunCalibrate(int argc, char** argv) {
   app.add_flag("--json", json, "Print a JSON summary on stdout");
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
-    CalibrateOptions options;
-    ParseModelOptions(models, &options);
-    ParseChessboardDetector(detector, &options.detection.detector);
+    CalibrateImagesOptions options;
+    ParseModelOptions(models, &options.calibrate);
+    ParseChessboardDetector(detector, &options.calibrate.detection.detector);
     if (session.empty() == images.empty()) {
       ThrowUsage("give either SESSION or --images NAME=DIR (not both)",
                  "hoikit calibrate --help");
     }
-    CalibrateSummary summary;
-    nlohmann::json extra = nlohmann::json::object();
-    int code = 0;
     if (!session.empty()) {
-      summary = CalibrateSession(session, options);
-      code = summary.NumFailed() > 0 ? 3 : 0;
-      if (!json) PrintCalibrate(summary, stdout);
-    } else {
-      if (board_text.empty() || out.empty()) {
-        ThrowUsage("--images needs --board and --out",
-                   "e.g. --board chessboard:9x6:0.025 --out left.yaml");
-      }
-      const Chessboard board = Chessboard::Parse(board_text);
-      std::vector<std::pair<std::string, std::vector<std::filesystem::path>>> cameras;
-      for (const std::string& item : images) {
-        const auto eq = item.find('=');
-        if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
-          ThrowUsage("--images " + item + ": expected NAME=DIR");
-        }
-        cameras.emplace_back(item.substr(0, eq), ListImages(item.substr(eq + 1)));
-      }
-      summary = CalibrateCameras(cameras, board, options);
-      if (!json) PrintCalibrate(summary, stdout);
-      code = WriteFolders(summary, board, out, &extra, !json);
+      const CalibrateSummary summary = CalibrateSession(session, options.calibrate);
+      PrintCalibrateReport(summary, json, stdout, stderr);
+      return summary.NumFailed() > 0 ? 3 : 0;
     }
-    if (json) {
-      nlohmann::json doc = CalibrateJson(summary);
-      doc.update(extra);
-      std::printf("%s\n", doc.dump(2).c_str());
+    if (board_text.empty() || out.empty()) {
+      ThrowUsage("--images needs --board and --out",
+                 "e.g. --board chessboard:9x6:0.025 --out left.yaml");
     }
-    for (const CameraCalibrationResult& c : summary.cameras) {
-      if (!c.ok) {
-        std::fprintf(stderr, "hoikit calibrate: camera %s: %s%s\n", c.name.c_str(),
-                     c.failure.c_str(),
-                     c.hint.empty() ? "" : (" (hint: " + c.hint + ")").c_str());
-      }
-    }
-    return code;
+    const Chessboard board = Chessboard::Parse(board_text);
+    const CalibrateImagesSummary summary =
+        CalibrateImageFolders(ParseImageFolders(images), board, out, options);
+    PrintCalibrateImagesReport(summary, json, stdout, stderr);
+    return summary.Complete() ? 0 : 3;
   });
 }
 

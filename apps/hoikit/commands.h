@@ -1,6 +1,7 @@
 // The subcommand table of the hoikit program. Each group lives in its own file and
-// exposes Run<Group>(argc, argv): it parses its options with CLI11, calls library code,
-// prints, and returns an exit code (0 ok, 2 usage, 3 bad input, 4 device/IO, 1 internal).
+// exposes Run<Group>(argc, argv): it parses its options with CLI11, calls one pipeline
+// stage, prints through report/, and returns an exit code (0 ok, 2 usage, 3 bad input,
+// 4 device/IO, 1 internal).
 #pragma once
 
 #include <functional>
@@ -42,7 +43,7 @@ using AddSubcommandFn = void (*)(CLI::App& group, SubcommandAction* action);
 void AddSimulateBox(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action);
-void AddSimulateBoardRig(CLI::App& group, SubcommandAction* action);  // issue 3
+void AddSimulateBoardRig(CLI::App& group, SubcommandAction* action);
 inline constexpr AddSubcommandFn kSimulateWorlds[] = {
     AddSimulateBox, AddSimulateHandsMono, AddSimulateHandsMultiview, AddSimulateBoardRig};
 
@@ -53,7 +54,7 @@ void AddHandsDetect(CLI::App& group, SubcommandAction* action);
 inline constexpr AddSubcommandFn kHandsCommands[] = {AddHandsDetect, AddHandsImport,
                                                      AddHandsTriangulate};
 
-// hoikit eval <what>: one file per target (eval_<what>.cc), issue 6.
+// hoikit eval <what>: one file per target (eval_<what>.cc).
 void AddEvalHand(CLI::App& group, SubcommandAction* action);
 void AddEvalObject(CLI::App& group, SubcommandAction* action);
 void AddEvalFields(CLI::App& group, SubcommandAction* action);

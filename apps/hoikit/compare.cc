@@ -2,14 +2,11 @@
 // hoikit compare --rig EST.yaml --truth GT.yaml: one rig file against the true one
 // (hoikit compare DIR does that for a folder of hoikit simulate board-rig).
 #include <cstdio>
-#include <filesystem>
-#include <system_error>
 
-#include "calib_report.h"
 #include "commands.h"
 #include "common.h"
-#include "hoikit/core/error.h"
-#include "track_print.h"
+#include "hoikit/pipeline/compare_stage.h"
+#include "hoikit/report/compare_report.h"
 
 namespace hoikit::cli {
 
@@ -33,41 +30,8 @@ int RunCompare(int argc, char** argv) {
   app.add_flag("--json", json, "Print a JSON summary on stdout");
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
-    // A folder of `hoikit simulate board-rig`: its results/rig.yaml (where the
-    // printed calibrate command writes it) against its ground truth.
-    std::error_code ec;
-    if (!session.empty() && rig.empty() && truth.empty() &&
-        std::filesystem::exists(std::filesystem::path(session) / "board_rig.yaml", ec)) {
-      rig = (std::filesystem::path(session) / "results" / "rig.yaml").string();
-      truth = (std::filesystem::path(session) / "ground_truth" / "rig.yaml").string();
-      session.clear();
-    }
-    if (!rig.empty() || !truth.empty()) {
-      if (rig.empty() || truth.empty() || !session.empty()) {
-        ThrowUsage("--rig and --truth go together, without a SESSION",
-                   "hoikit compare --rig EST.yaml --truth GT.yaml");
-      }
-      const CompareSummary summary = CompareRigFiles(rig, truth);
-      if (json) {
-        std::printf("%s\n", CompareJson(summary, {}).dump(2).c_str());
-      } else {
-        PrintCompare(summary, stdout);
-      }
-      return 0;
-    }
-    if (session.empty()) {
-      ThrowUsage("give a SESSION, or --rig EST.yaml --truth GT.yaml",
-                 "hoikit compare --help");
-    }
-    const CompareSummary summary = CompareSession(session);
-    if (json) {
-      nlohmann::json out = CompareJson(summary, {});
-      AddTrackComparisonJson(session, &out);  // issue 4
-      std::printf("%s\n", out.dump(2).c_str());
-    } else {
-      PrintCompare(summary, stdout);
-      PrintTrackComparison(session, stdout);  // issue 4
-    }
+    const CompareSummary summary = CompareResults({session, rig, truth});
+    PrintCompareReport(summary, json, stdout);
     return 0;
   });
 }

@@ -1,13 +1,33 @@
 // hoikit demo: the main job on the embedded default. It simulates the default
-// acquisition-box session and prints what it produced (later stages extend it).
+// acquisition-box session (as `hoikit simulate box` does), then runs calibrate,
+// locate and track on it and compares the results with its ground truth
+// (pipeline/demo_stage.h).
+#include <unistd.h>
+
 #include <cstdio>
 
-#include "calib_demo.h"
 #include "commands.h"
 #include "common.h"
+#include "hoikit/pipeline/demo_stage.h"
+#include "hoikit/report/demo_report.h"
 #include "simulate_box.h"
 
 namespace hoikit::cli {
+namespace {
+
+// Runs `print` with its stdout sent to stderr, so that stdout holds only the JSON.
+int WithStdoutOnStderr(const std::function<int()>& print) {
+  std::fflush(stdout);
+  const int saved_stdout = dup(STDOUT_FILENO);
+  dup2(STDERR_FILENO, STDOUT_FILENO);
+  const int code = print();
+  std::fflush(stdout);
+  dup2(saved_stdout, STDOUT_FILENO);
+  close(saved_stdout);
+  return code;
+}
+
+}  // namespace
 
 int RunDemo(int argc, char** argv) {
   CLI::App app(
@@ -21,7 +41,7 @@ int RunDemo(int argc, char** argv) {
   app.add_option("--out", args.out, "Session folder to write")->capture_default_str();
   app.add_flag("--force", args.force,
                "Write into a non-empty folder, replacing an earlier session there");
-  bool json = false;  // issue 3: calibrate, locate, compare after simulating
+  bool json = false;
   app.add_flag("--json", json,
                "Print the comparison with ground truth as JSON on stdout");
   return RunGuarded(app, argc, argv, [&] {
@@ -29,8 +49,15 @@ int RunDemo(int argc, char** argv) {
     std::fprintf(json ? stderr : stdout,
                  "hoikit demo: simulating the default acquisition-box session "
                  "(seed 1, 1920x1080, 4 cameras, 20 steps)\n");
-    return RunDemoStages([&] { return RunBoxSimulation(args, "hoikit demo"); }, args.out,
-                         json);  // issue 3
+    int simulated = 0;
+    const DemoSummary summary = DemoSession(args.out, [&] {
+      const auto simulate = [&] { return RunBoxSimulation(args, "hoikit demo"); };
+      simulated = json ? WithStdoutOnStderr(simulate) : simulate();
+      return simulated == 0;
+    });
+    if (!summary.simulated) return simulated;
+    PrintDemoReport(summary, json, stdout);
+    return summary.NumFailed() > 0 ? 3 : 0;
   });
 }
 

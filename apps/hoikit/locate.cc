@@ -2,9 +2,10 @@
 // (issue 3 §2); writes results/rig.yaml.
 #include <cstdio>
 
-#include "calib_report.h"
 #include "commands.h"
 #include "common.h"
+#include "hoikit/pipeline/locate_stage.h"
+#include "hoikit/report/locate_report.h"
 
 namespace hoikit::cli {
 
@@ -21,16 +22,7 @@ int RunLocate(int argc, char** argv) {
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
     const LocateSummary summary = LocateSession(session, {});
-    if (json) {
-      std::printf("%s\n", LocateJson(summary).dump(2).c_str());
-    } else {
-      PrintLocate(summary, stdout);
-    }
-    for (const CameraLocateResult& c : summary.cameras) {
-      if (!c.ok)
-        std::fprintf(stderr, "hoikit locate: camera %s: %s\n", c.name.c_str(),
-                     c.failure.c_str());
-    }
+    PrintLocateReport(summary, json, stdout, stderr);
     return summary.NumFailed() > 0 ? 3 : 0;
   });
 }

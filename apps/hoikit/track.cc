@@ -5,8 +5,8 @@
 
 #include "commands.h"
 #include "common.h"
-#include "hoikit/pipeline/track_report.h"
-#include "track_print.h"
+#include "hoikit/pipeline/track_stage.h"
+#include "hoikit/report/track_report.h"
 
 namespace hoikit::cli {
 
@@ -33,16 +33,9 @@ int RunTrack(int argc, char** argv) {
     ApplyCommonFlags(flags);
     options.rig = rig;
     const TrackStageSummary summary = TrackSession(session, options);
-    if (json) {
-      std::printf("%s\n", TrackSummaryJson(summary).dump(2).c_str());
-    } else {
-      PrintTrack(summary, stdout);
-    }
-    if (summary.result.ObjectStepsTracked() < summary.steps_total) {
-      std::fprintf(stderr, "hoikit track: the object has no pose at %d of %d steps\n",
-                   summary.steps_total - summary.result.ObjectStepsTracked(),
-                   summary.steps_total);
-    }
+    PrintTrackReport(summary, json, stdout, stderr);
+    // Steps without an object pose are reported, not an error (`hoikit run` counts
+    // them as failures of the stage).
     return 0;
   });
 }

@@ -1,9 +1,9 @@
 # One stage per command: each takes options and paths, reads and writes the session's
 # files through io/, calls the algorithms and returns a summary.
 hoikit_library(pipeline LAYER 7
-  SOURCES calibrate_stage.cc locate_stage.cc compare_stage.cc board_rig_stage.cc
-          image_pairing.cc track_stage.cc track_outputs.cc track_report.cc
-          track_compare.cc
+  SOURCES calibrate_stage.cc calibrate_images_stage.cc locate_stage.cc compare_stage.cc
+          board_rig_stage.cc image_pairing.cc track_stage.cc track_outputs.cc
+          track_compare.cc run_stage.cc demo_stage.cc summary_text.cc
           simulate_box_stage.cc simulate_box_files.cc simulate_board_rig_stage.cc
           simulate_hands_multiview_stage.cc simulate_hands_mono_stage.cc
   DEPS calib tracking detect io sim
@@ -11,6 +11,7 @@ hoikit_library(pipeline LAYER 7
 
 hoikit_test(pipeline
   SOURCES calibrate_stage_test.cc locate_stage_test.cc image_pairing_test.cc
+          stage_brief_report_test.cc
   DEPS pipeline)
 
 # The stages on small rendered sessions: shared-board rig, tracking, multi-view hands.

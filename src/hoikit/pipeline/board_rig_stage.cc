@@ -1,10 +1,27 @@
 #include "hoikit/pipeline/board_rig_stage.h"
 
+#include <fmt/format.h>
+
 #include "hoikit/core/error.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/pipeline/image_pairing.h"
 
 namespace hoikit {
+
+std::string BoardRigStageResult::BriefReport() const {
+  if (!ok) return "Shared-board rig: none (" + failure + ").";
+  int connected = 0;
+  for (const BoardRigCameraResult& c : rig.cameras) connected += c.connected;
+  std::string report = fmt::format(
+      "Shared-board rig: {} of {} cameras posed relative to {} from {} board poses, "
+      "reprojection RMS {:.3f} px, views paired by {}",
+      connected, rig.cameras.size(), rig.cameras.empty() ? "-" : rig.cameras[0].name,
+      rig.num_moments, rig.stats.rms_px, MomentMatchName(moments_matched_by));
+  for (std::size_t i = 0; i < rig.unconnected.size(); ++i) {
+    report += (i == 0 ? "; left out: " : ", ") + rig.unconnected[i];
+  }
+  return report + ".";
+}
 
 BoardRigStageResult CalibrateRigFromBoard(const CalibrateSummary& calibration,
                                           const Chessboard& board,

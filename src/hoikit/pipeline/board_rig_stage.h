@@ -20,6 +20,11 @@ struct BoardRigStageResult {
   std::string failure;  // why no rig was estimated (when !ok)
   MomentMatch moments_matched_by = MomentMatch::kNone;  // how views were paired
   BoardRigSummary rig;
+
+  // One paragraph: cameras posed relative to the reference, board poses, the
+  // reprojection RMS, how views were paired, the cameras left out; or why there is no
+  // rig.
+  std::string BriefReport() const;
 };
 
 // Uses the cameras that calibrated; the first of them is the reference.

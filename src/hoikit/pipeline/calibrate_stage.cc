@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fmt/format.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,14 +15,12 @@
 #include "hoikit/io/calibration/corners_csv.h"
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/pipeline/stage_clock.h"
+#include "hoikit/pipeline/summary_text.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 struct ImageDetection {
   bool readable = false;
@@ -156,6 +155,32 @@ void CalibrateOptions::Check() const {
 int CalibrateSummary::NumFailed() const {
   return static_cast<int>(
       std::count_if(cameras.begin(), cameras.end(), [](const auto& c) { return !c.ok; }));
+}
+
+std::string CalibrateSummary::BriefReport() const {
+  int calibrated = 0, views_used = 0, views_rejected = 0;
+  double rms_min = 0.0, rms_max = 0.0;
+  std::string failed;
+  for (const CameraCalibrationResult& c : cameras) {
+    if (!c.ok) {
+      failed += fmt::format("{}{} ({})", failed.empty() ? "" : ", ", c.name, c.failure);
+      continue;
+    }
+    const double rms = c.intrinsics.stats.rms_px;
+    rms_min = calibrated == 0 ? rms : std::min(rms_min, rms);
+    rms_max = calibrated == 0 ? rms : std::max(rms_max, rms);
+    ++calibrated;
+    views_used += c.intrinsics.views_used;
+    views_rejected += c.intrinsics.views_rejected;
+  }
+  std::string report =
+      fmt::format("Calibrate: {} of {} cameras calibrated", calibrated, cameras.size());
+  if (calibrated > 0) {
+    report += fmt::format(" from {} views ({} rejected), reprojection RMS {}", views_used,
+                          views_rejected, FormatRange(rms_min, rms_max, 3, "px"));
+  }
+  if (!failed.empty()) report += "; failed: " + failed;
+  return report + fmt::format("; {:.2f} s.", seconds);
 }
 
 CalibrateSummary CalibrateCameras(

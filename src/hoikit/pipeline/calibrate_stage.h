@@ -50,6 +50,9 @@ struct CalibrateSummary {
   std::vector<CameraCalibrationResult> cameras;  // in the order given
   double seconds = 0.0;                          // wall time of the whole stage
   int NumFailed() const;
+  // One paragraph: cameras calibrated, views used and rejected, the range of the
+  // reprojection RMS, the cameras that failed and why, the wall time.
+  std::string BriefReport() const;
 };
 
 // Detects the board in `images` and calibrates; reads files, writes nothing.

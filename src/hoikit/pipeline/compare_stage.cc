@@ -1,5 +1,8 @@
 #include "hoikit/pipeline/compare_stage.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <utility>
@@ -123,6 +126,7 @@ CompareSummary CompareSession(const fs::path& session) {
     c.marker_detect_rms_px = markers.Rms();
     c.marker_detect_count = markers.count;
   }
+  summary.tracking = CompareTracking(session);
   return summary;
 }
 
@@ -176,6 +180,69 @@ CompareSummary CompareRigFiles(const fs::path& estimate_path,
                   {truth_path.string()});
   }
   return summary;
+}
+
+double CalibRmsRatio(const CameraComparison& c) {
+  if (!c.has_intrinsics || c.calib_detect_rms_px <= 0.0) return std::nan("");
+  return c.calib_rms_px / c.calib_detect_rms_px;
+}
+
+std::string CompareSummary::BriefReport() const {
+  int with_intrinsics = 0, with_pose = 0;
+  double focal = 0.0, centre = 0.0, rot = 0.0, trans = 0.0;
+  for (const CameraComparison& c : cameras) {
+    if (c.has_intrinsics) {
+      ++with_intrinsics;
+      focal = std::max({focal, std::abs(c.intrinsics.fx_rel_err),
+                        std::abs(c.intrinsics.fy_rel_err)});
+      centre = std::max({centre, std::abs(c.intrinsics.cx_err_px),
+                         std::abs(c.intrinsics.cy_err_px)});
+    }
+    if (c.has_pose) {
+      ++with_pose;
+      rot = std::max(rot, c.pose.rot_err_deg);
+      trans = std::max(trans, c.pose.trans_err_mm);
+    }
+  }
+  std::string report = fmt::format(
+      "Compare: {} cameras against the ground truth ({} with intrinsics, {} with a "
+      "pose{})",
+      cameras.size(), with_intrinsics, with_pose,
+      reference.empty() ? "" : ", relative to camera " + reference);
+  if (with_intrinsics > 0 || with_pose > 0) {
+    report += fmt::format(
+        "; largest errors: focal length {:.1e} (relative), principal point {:.3f} px, "
+        "rotation {:.4f} deg, translation {:.3f} mm",
+        focal, centre, rot, trans);
+  }
+  if (!unknown_cameras.empty()) {
+    report += "; not in the ground truth: " + JoinNames(unknown_cameras);
+  }
+  report += ".";
+  if (tracking.has_results) report += " " + tracking.BriefReport();
+  return report;
+}
+
+void CompareOptions::Check() const {
+  if (!rig.empty() || !truth.empty()) {
+    if (rig.empty() || truth.empty() || !session.empty()) {
+      ThrowUsage("--rig and --truth go together, without a SESSION",
+                 "hoikit compare --rig EST.yaml --truth GT.yaml");
+    }
+  } else if (session.empty()) {
+    ThrowUsage("give a SESSION, or --rig EST.yaml --truth GT.yaml",
+               "hoikit compare --help");
+  }
+}
+
+CompareSummary CompareResults(const CompareOptions& options) {
+  options.Check();
+  if (!options.rig.empty()) return CompareRigFiles(options.rig, options.truth);
+  if (Exists(options.session / "board_rig.yaml")) {
+    return CompareRigFiles(options.session / "results" / "rig.yaml",
+                           options.session / "ground_truth" / "rig.yaml");
+  }
+  return CompareSession(options.session);
 }
 
 }  // namespace hoikit

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hoikit/calib/camera_error.h"
+#include "hoikit/pipeline/track_compare.h"
 
 namespace hoikit {
 
@@ -36,9 +37,21 @@ struct CompareSummary {
   std::string reference;
   // Cameras of the estimate the ground truth lacks (not compared).
   std::vector<std::string> unknown_cameras;
+  // The track stage's results against the truth (CompareSession; has_results false
+  // when the session has not been tracked, and for rig files).
+  TrackComparison tracking;
+
+  // One paragraph: cameras compared, the largest intrinsics and pose errors, and the
+  // tracking's when there is one.
+  std::string BriefReport() const;
 };
 
-// Throws Error(kBadInput) when the session has no ground truth.
+// The calibration RMS over the detector's own corner error (detected against true
+// corners): about 1 at the noise floor. NaN when either is unknown.
+double CalibRmsRatio(const CameraComparison& c);
+
+// Throws Error(kBadInput) when the session has no ground truth, or has been tracked
+// but has no true poses (track_compare.h).
 CompareSummary CompareSession(const std::filesystem::path& session);
 
 // `hoikit compare --rig EST.yaml --truth GT.yaml`: a rig YAML (io/rig_yaml.h), e.g. of
@@ -54,5 +67,21 @@ CompareSummary CompareSession(const std::filesystem::path& session);
 // camera is not in the truth, or no camera is shared.
 CompareSummary CompareRigFiles(const std::filesystem::path& estimate,
                                const std::filesystem::path& truth);
+
+// What `hoikit compare` compares: a session, or a rig file and the true one.
+struct CompareOptions {
+  // A synthetic session (hoikit simulate box), or a folder of hoikit simulate
+  // board-rig (its board_rig.yaml present): then its results/rig.yaml against its
+  // ground_truth/rig.yaml, as CompareRigFiles.
+  std::filesystem::path session;
+  std::filesystem::path rig;    // a rig YAML to compare, instead of a session
+  std::filesystem::path truth;  // the true rig for `rig`
+
+  // Error(kUsage) unless either `session` or both `rig` and `truth` are given.
+  void Check() const;
+};
+
+// `hoikit compare`: CompareSession or CompareRigFiles, as `options` say.
+CompareSummary CompareResults(const CompareOptions& options);
 
 }  // namespace hoikit

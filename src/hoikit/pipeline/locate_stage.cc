@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 
@@ -14,14 +15,12 @@
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/calibrate_stage.h"
+#include "hoikit/pipeline/stage_clock.h"
+#include "hoikit/pipeline/summary_text.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Ids of the moving bodies' markers (object, fingertips), when their maps exist.
 std::set<int> OtherBodyIds(const SessionLayout& layout) {
@@ -50,6 +49,33 @@ void LocateOptions::Check() const {
 int LocateSummary::NumFailed() const {
   return static_cast<int>(
       std::count_if(cameras.begin(), cameras.end(), [](const auto& c) { return !c.ok; }));
+}
+
+std::string LocateSummary::BriefReport() const {
+  int located = 0, markers = 0;
+  double mean_min = 0.0, mean_max = 0.0;
+  std::string failed;
+  for (const CameraLocateResult& c : cameras) {
+    if (!c.ok) {
+      failed += fmt::format("{}{} ({})", failed.empty() ? "" : ", ", c.name, c.failure);
+      continue;
+    }
+    const double mean = c.extrinsics.stats.mean_px;
+    mean_min = located == 0 ? mean : std::min(mean_min, mean);
+    mean_max = located == 0 ? mean : std::max(mean_max, mean);
+    ++located;
+    markers += c.extrinsics.num_markers;
+  }
+  std::string report =
+      fmt::format("Locate: {} of {} cameras located", located, cameras.size());
+  if (located > 0) {
+    report += fmt::format(" from {} markers, mean reprojection error {}", markers,
+                          FormatRange(mean_min, mean_max, 3, "px"));
+  }
+  if (!failed.empty()) report += "; failed: " + failed;
+  if (!output.empty()) report += "; wrote " + output.string();
+  return report + fmt::format("; {:.2f} s (detection {:.2f} s, solve {:.2f} s).", seconds,
+                              detect_s, solve_s);
 }
 
 LocateSummary LocateSession(const fs::path& session, const LocateOptions& options_in) {

@@ -41,6 +41,9 @@ struct LocateSummary {
   double solve_s = 0.0;
   double seconds = 0.0;
   int NumFailed() const;
+  // One paragraph: cameras located, markers used, the range of the mean reprojection
+  // error, the cameras that failed and why, the rig written, the wall time.
+  std::string BriefReport() const;
 };
 
 LocateSummary LocateSession(const std::filesystem::path& session,

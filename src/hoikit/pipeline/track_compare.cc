@@ -1,7 +1,9 @@
 #include "hoikit/pipeline/track_compare.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 
 #include "hoikit/core/error.h"
@@ -10,6 +12,8 @@
 #include "hoikit/io/base/csv.h"
 #include "hoikit/io/tracking/pose_yaml.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/io/tracking/track_summary_json.h"
+#include "hoikit/pipeline/track_outputs.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
@@ -71,37 +75,6 @@ std::map<std::pair<int, std::string>, Eigen::Vector3d> TrueContacts(
   return contacts;
 }
 
-nlohmann::json BodyJson(const BodyTrackComparison& c, bool fingertip) {
-  nlohmann::json j = {{"rot_err_deg_max", c.rot_err_deg_max},
-                      {"trans_err_mm_max", c.trans_err_mm_max},
-                      {"rot_err_deg_rms", c.rot_err_deg_rms},
-                      {"trans_err_mm_rms", c.trans_err_mm_rms},
-                      {"steps_tracked", c.steps_tracked}};
-  if (c.reproj_mean_px) j["reproj_mean_px"] = *c.reproj_mean_px;
-  nlohmann::json steps = nlohmann::json::array();
-  for (const BodyTrackComparison::Step& s : c.steps) {
-    nlohmann::json sj = {{"step", s.step},
-                         {"num_cameras", s.num_cameras},
-                         {"rot_err_deg", s.rot_err_deg},
-                         {"trans_err_mm", s.trans_err_mm}};
-    if (s.rot_sigma_deg >= 0.0) {
-      sj["rot_sigma_deg"] = s.rot_sigma_deg;
-      sj["trans_sigma_mm"] = s.trans_sigma_mm;
-    }
-    steps.push_back(sj);
-  }
-  j["per_step"] = steps;
-  if (fingertip) {
-    j["steps_multiview"] = c.steps_multiview;
-    j["rot_err_deg_max_multiview"] = c.rot_err_deg_max_multiview;
-    j["trans_err_mm_max_multiview"] = c.trans_err_mm_max_multiview;
-    if (c.contact_err_mm_max) j["contact_err_mm_max"] = *c.contact_err_mm_max;
-  } else {
-    j["steps_total"] = c.steps_total;
-  }
-  return j;
-}
-
 }  // namespace
 
 TrackComparison CompareTracking(const fs::path& session) {
@@ -114,19 +87,9 @@ TrackComparison CompareTracking(const fs::path& session) {
   const PoseSequence object = ReadPosesYaml(layout.Results().ObjectPoses());
   comparison.object = CompareBody(true_object, object, "");
 
-  nlohmann::json summary;
-  const fs::path summary_path = layout.Results().dir / "track_summary.json";
-  if (fs::exists(summary_path, ec)) {
-    try {
-      std::ifstream in(summary_path);
-      summary = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      ThrowBadInput(std::string("malformed JSON: ") + e.what(), {summary_path.string()});
-    }
-  }
-  if (summary.contains("object") && summary["object"].contains("reproj_mean_px")) {
-    comparison.object.reproj_mean_px = summary["object"]["reproj_mean_px"].get<double>();
-  }
+  const TrackSummaryReprojection reprojection =
+      ReadTrackSummaryReprojection(TrackSummaryPath(layout));
+  comparison.object.reproj_mean_px = reprojection.object_mean_px;
 
   const fs::path fingers_path = layout.Results().FingertipPoses();
   if (!fs::exists(fingers_path, ec)) return comparison;
@@ -140,10 +103,8 @@ TrackComparison CompareTracking(const fs::path& session) {
   }
   for (const std::string& part : true_fingers.parts) {
     BodyTrackComparison c = CompareBody(true_fingers, fingers, part);
-    if (summary.contains("fingertips") && summary["fingertips"].contains(part) &&
-        summary["fingertips"][part].contains("reproj_mean_px")) {
-      c.reproj_mean_px = summary["fingertips"][part]["reproj_mean_px"].get<double>();
-    }
+    const auto reproj = reprojection.fingertip_mean_px.find(part);
+    if (reproj != reprojection.fingertip_mean_px.end()) c.reproj_mean_px = reproj->second;
     for (const ContactRow& row : contacts) {
       if (row.finger != part) continue;
       const auto it = true_contacts.find({row.step, part});
@@ -156,15 +117,21 @@ TrackComparison CompareTracking(const fs::path& session) {
   return comparison;
 }
 
-nlohmann::json TrackComparisonJson(const TrackComparison& comparison) {
-  nlohmann::json j = nlohmann::json::object();
-  if (!comparison.has_results) return j;
-  j["object"] = BodyJson(comparison.object, false);
-  j["fingertips"] = nlohmann::json::object();
-  for (const auto& [finger, c] : comparison.fingertips) {
-    j["fingertips"][finger] = BodyJson(c, true);
+std::string TrackComparison::BriefReport() const {
+  if (!has_results) return "Tracking: not compared (the session has not been tracked).";
+  double rot = 0.0, trans = 0.0;
+  for (const auto& [finger, c] : fingertips) {
+    rot = std::max(rot, c.rot_err_deg_max);
+    trans = std::max(trans, c.trans_err_mm_max);
   }
-  return j;
+  std::string report = fmt::format(
+      "Tracking: the object at {} of {} steps, at most {:.3f} deg and {:.3f} mm off",
+      object.steps_tracked, object.steps_total, object.rot_err_deg_max,
+      object.trans_err_mm_max);
+  if (!fingertips.empty()) {
+    report += fmt::format("; the fingertips at most {:.3f} deg and {:.3f} mm", rot, trans);
+  }
+  return report + ".";
 }
 
 }  // namespace hoikit

@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,13 +38,13 @@ struct TrackComparison {
   bool has_results = false;  // results/object_poses.yaml present
   BodyTrackComparison object;
   std::map<std::string, BodyTrackComparison> fingertips;
+
+  // One paragraph: the object's steps and largest errors, the fingertips' largest.
+  std::string BriefReport() const;
 };
 
 // Empty (has_results = false) when the session has not been tracked. Throws
 // Error(kBadInput) when the session has no ground-truth poses.
 TrackComparison CompareTracking(const std::filesystem::path& session);
-
-// The issue-4 keys of the compare JSON: {"object": {...}, "fingertips": {...}}.
-nlohmann::json TrackComparisonJson(const TrackComparison& comparison);
 
 }  // namespace hoikit

@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hoikit/core/atomic_file.h"
 #include "hoikit/io/tracking/contacts_csv.h"
 #include "hoikit/io/tracking/meshlab_project.h"
 #include "hoikit/io/base/ply_writer.h"
 #include "hoikit/io/tracking/pose_yaml.h"
-#include "hoikit/pipeline/track_report.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
@@ -124,13 +122,11 @@ void WriteTrackOutputs(const SessionLayout& layout, const TrackInput& input,
   }
   WriteMeshLabProject(layout.Scene(), layers);
   summary->outputs.push_back(layout.Scene());
-  summary->outputs.push_back(results.dir / "track_summary.json");
+  summary->outputs.push_back(TrackSummaryPath(layout));
 }
 
-void WriteTrackSummaryJson(const SessionLayout& layout,
-                           const TrackStageSummary& summary) {
-  WriteFileAtomic(layout.Results().dir / "track_summary.json",
-                  TrackSummaryJson(summary).dump(2) + "\n");
+fs::path TrackSummaryPath(const SessionLayout& layout) {
+  return layout.Results().dir / "track_summary.json";
 }
 
 }  // namespace hoikit

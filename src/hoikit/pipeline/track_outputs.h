@@ -18,7 +18,8 @@ const Rigid3d* FingerPoseToWrite(const TrackResult& result, const StepTrack& ste
 void WriteTrackOutputs(const SessionLayout& layout, const TrackInput& input,
                        bool rigid_grasp_poses, TrackStageSummary* summary);
 
-// results/track_summary.json (track_report.h), written last so it holds the timing.
-void WriteTrackSummaryJson(const SessionLayout& layout, const TrackStageSummary& summary);
+// results/track_summary.json (io/tracking/track_summary_json.h), which the stage
+// writes last so that it holds the timing.
+std::filesystem::path TrackSummaryPath(const SessionLayout& layout);
 
 }  // namespace hoikit

@@ -1,6 +1,8 @@
 #include "hoikit/pipeline/track_stage.h"
 
+#include <algorithm>
 #include <chrono>
+#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 
@@ -10,15 +12,12 @@
 #include "hoikit/io/calibration/marker_map_csv.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/pipeline/stage_clock.h"
 #include "hoikit/pipeline/track_outputs.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 void RefuseSharedIds(const MarkerMap& object, const MarkerMap& fingertips,
                      const SessionLayout& layout) {
@@ -41,6 +40,37 @@ void TrackStageOptions::Check() const {
   track.Check();
   aruco.Check();
   contact.Check();
+}
+
+int TrackStageSummary::NumStepsWithoutObjectPose() const {
+  return std::max(0, steps_total - result.ObjectStepsTracked());
+}
+
+std::string TrackStageSummary::BriefReport() const {
+  int single_view = 0;
+  for (const StepTrack& s : result.steps) single_view += s.object.single_view();
+  std::string report =
+      fmt::format("Track: the object posed at {} of {} steps ({} single-view)",
+                  result.ObjectStepsTracked(), steps_total, single_view);
+  for (std::size_t f = 0; f < fingers.size(); ++f) {
+    report += fmt::format(", {} at {}", fingers[f], result.FingerStepsTracked(f));
+  }
+  report += fmt::format("; {} markers detected", detections);
+  if (!missing_images.empty()) {
+    report += fmt::format(", {} image{} missing", missing_images.size(),
+                          missing_images.size() == 1 ? "" : "s");
+  }
+  if (!not_in_rig.empty()) {
+    report += fmt::format(", {} camera{} not in the rig", not_in_rig.size(),
+                          not_in_rig.size() == 1 ? "" : "s");
+  }
+  if (!tables.empty()) {
+    report += fmt::format("; object reprojection RMS {:.3f} px",
+                          tables[0].overall().stats.rms_px);
+  }
+  return report + fmt::format("; {:.2f} s (detection {:.2f} s, solve {:.2f} s, write "
+                              "{:.2f} s).",
+                              seconds, detect_s, solve_s, write_s);
 }
 
 TrackStageSummary TrackSession(const fs::path& session,
@@ -134,7 +164,7 @@ TrackStageSummary TrackSession(const fs::path& session,
   WriteTrackOutputs(layout, input, options.rigid_grasp_poses, &summary);
   summary.write_s = SecondsSince(write_start);
   summary.seconds = SecondsSince(start);
-  WriteTrackSummaryJson(layout, summary);  // last, with the timing
+  WriteTrackSummaryJson(TrackSummaryPath(layout), summary);  // last, with the timing
   return summary;
 }
 

@@ -11,7 +11,7 @@
 //   meshes/object.ply  meshes/<finger>.ply   (body-frame boxes bounding the markers)
 //   scene.mlp                                (MeshLab project, one layer per body and
 //                                             step; step 0 visible)
-//   track_summary.json                       (the summary below, track_report.h)
+//   track_summary.json                       (io/tracking/track_summary_json.h)
 // A missing or unreadable image is skipped and listed; a step where a body is seen
 // by no camera has no pose for it (listed); never NaN.
 #pragma once
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "hoikit/detect/aruco_detection.h"
+#include "hoikit/io/tracking/track_summary_json.h"
 #include "hoikit/tracking/contacts.h"
 #include "hoikit/tracking/track_sequence.h"
 #include "hoikit/tracking/track_stats.h"
@@ -40,22 +41,17 @@ struct TrackStageOptions {
   void Check() const;
 };
 
-struct TrackStageSummary {
-  std::filesystem::path rig;         // the rig file used
-  std::vector<std::string> cameras;  // rig cameras, rig order
-  std::vector<std::string> fingers;
-  int steps_total = 0;
-  std::vector<std::string> not_in_rig;      // session cameras the rig lacks
-  std::vector<std::string> missing_images;  // paths of missing / unreadable images
-  int detections = 0;                       // markers detected, all images
-  TrackResult result;
-  std::vector<BodyErrorTable> tables;  // object, then each finger
+// What results/track_summary.json records (io/tracking/track_summary_json.h), and the
+// contact points.
+struct TrackStageSummary : TrackRunRecord {
   std::vector<ContactPoint> contacts;
-  std::vector<std::filesystem::path> outputs;
-  double detect_s = 0.0;  // image decoding + marker detection (wall)
-  double solve_s = 0.0;   // all pose solves (wall)
-  double write_s = 0.0;
-  double seconds = 0.0;
+
+  // Steps at which the object has no pose (the step's images are missing or show
+  // too few of its markers).
+  int NumStepsWithoutObjectPose() const;
+  // One paragraph: steps posed per body, markers detected, what was missing, the
+  // object's reprojection RMS, the wall time.
+  std::string BriefReport() const;
 };
 
 // Throws Error(kBadInput) for a missing or malformed session file, a fingertip map with
