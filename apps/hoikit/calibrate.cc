@@ -1,4 +1,4 @@
-// hoikit calibrate: camera intrinsics from chessboard views (issue 3 §1).
+// hoikit calibrate: camera intrinsics from chessboard views.
 //   hoikit calibrate SESSION
 //   hoikit calibrate --images NAME=DIR [--images NAME=DIR ...] --board
 //       chessboard:COLSxROWS:SQUARE_M --out FILE.yaml
@@ -16,7 +16,8 @@ namespace {
 
 // Parses repeated --model values: "fisheye" (every camera) or "left=fisheye".
 // Throws Error(kUsage) on an unknown model name.
-void ParseModelOptions(const std::vector<std::string>& values, CalibrateOptions* options) {
+void ParseModelOptions(const std::vector<std::string>& values,
+                       CalibrateOptions* options) {
   for (const std::string& value : values) {
     const auto eq = value.find('=');
     const std::string model_name = eq == std::string::npos ? value : value.substr(eq + 1);

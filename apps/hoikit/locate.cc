@@ -1,5 +1,5 @@
 // hoikit locate SESSION: camera poses in the box frame from its ArUco markers
-// (issue 3 §2); writes results/rig.yaml.
+// (seed 004 §5.2.1); writes results/rig.yaml.
 #include <cstdio>
 
 #include "commands.h"

@@ -1,5 +1,5 @@
 // hoikit track SESSION: object and fingertip poses per step from the capture images
-// (issue 4, seed 004 §5.2.2-5.2.3); writes results/object_poses.yaml,
+// (seed 004 §5.2.2-5.2.3); writes results/object_poses.yaml,
 // fingertip_poses.yaml, contacts.csv, meshes/, scene.mlp and track_summary.json.
 #include <cstdio>
 

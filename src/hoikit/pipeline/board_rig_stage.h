@@ -1,7 +1,7 @@
-// Shared-board extrinsics for `hoikit calibrate --images` with several cameras (issue 3
-// §3): image files with the same name in two cameras' folders are the same moment, or,
+// Shared-board extrinsics for `hoikit calibrate --images` with several cameras:
+// image files with the same name in two cameras' folders are the same moment, or,
 // when no name is shared, files with the same number in their names
-// (pipeline/moment_names.h: left01.jpg and right01.jpg).
+// (image_pairing.h: left01.jpg and right01.jpg).
 // Runs calib/board_rig.h on the calibrate stage's detections and intrinsics and
 // writes one rig YAML (frame "ref", the first camera named being the reference).
 #pragma once

@@ -52,7 +52,7 @@ TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
     EXPECT_GE(c.intrinsics.views_used, 8) << c.name;
   }
   // Calibration RMS at the noise floor: within 1.2x the RMS of the detected corners
-  // against the true ones (issue 3), either corner order (a 180-degree ambiguity).
+  // against the true ones, either corner order (a 180-degree ambiguity).
   for (const CameraCalibrationResult& c : calibration.cameras) {
     double sum_sq = 0.0;
     int count = 0;
@@ -94,8 +94,8 @@ TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
                 c.intrinsics.fx_rel_err, c.intrinsics.cx_err_px,
                 c.intrinsics.dist_max_px);
     // A third of the default world's resolution and views: this world gives up to
-    // 0.05 deg, 0.5 mm and 4e-4; the bounds leave 2.5x (issue 3's 0.05 deg and
-    // 0.5 mm are for the default world, measured in docs/sim_board_rig.md).
+    // 0.05 deg, 0.5 mm and 4e-4; the bounds leave 2.5x (the targets of 0.05 deg
+    // and 0.5 mm are for the default world, measured in docs/sim_board_rig.md).
     EXPECT_LE(c.pose.rot_err_deg, 0.12) << c.name;
     EXPECT_LE(c.pose.trans_err_mm, 1.2) << c.name;
     EXPECT_LE(c.intrinsics.fx_rel_err, 0.001) << c.name;

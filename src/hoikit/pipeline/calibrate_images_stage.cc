@@ -53,7 +53,8 @@ CalibrateImagesSummary CalibrateImageFolders(const std::vector<CameraFolder>& fo
     return summary;
   }
   summary.has_board_rig = true;
-  summary.board_rig = CalibrateRigFromBoard(summary.calibration, board, options.board_rig);
+  summary.board_rig =
+      CalibrateRigFromBoard(summary.calibration, board, options.board_rig);
   if (!summary.board_rig.ok) {
     // No rig, but the cameras that calibrated are not lost: FILE_<camera>.yaml each.
     for (const CameraCalibrationResult& c : summary.calibration.cameras) {

@@ -1,5 +1,5 @@
 // `hoikit calibrate --images NAME=DIR ... --board ... --out FILE.yaml`: the calibrate
-// stage on plain image folders, one per camera (issue 3 §1 and §3).
+// stage on plain image folders, one per camera.
 //
 // One camera: its intrinsics go to FILE.yaml (io/calibration/intrinsics_yaml.h) when it
 // calibrates. Several cameras: the shared-board extrinsics (board_rig_stage.h) of the

@@ -1,5 +1,5 @@
-// The calibrate stage: chessboard images on disk -> intrinsics files. Two ways in
-// (issue 3 §1): a session (every camera's calib/<camera>/ images and the board of
+// The calibrate stage: chessboard images on disk -> intrinsics files. Two ways in:
+// a session (every camera's calib/<camera>/ images and the board of
 // session.yaml, written to results/intrinsics/<camera>.yaml), or plain image folders
 // (written to one intrinsics YAML, or a rig YAML for several cameras).
 //
@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "hoikit/calib/intrinsics.h"
+#include "hoikit/detect/chessboard_detection.h"
 #include "hoikit/io/calibration/reprojection_stats.h"
 #include "hoikit/markers/chessboard.h"
-#include "hoikit/detect/chessboard_detection.h"
 
 namespace hoikit {
 

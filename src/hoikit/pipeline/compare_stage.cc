@@ -193,10 +193,10 @@ std::string CompareSummary::BriefReport() const {
   for (const CameraComparison& c : cameras) {
     if (c.has_intrinsics) {
       ++with_intrinsics;
-      focal = std::max({focal, std::abs(c.intrinsics.fx_rel_err),
-                        std::abs(c.intrinsics.fy_rel_err)});
-      centre = std::max({centre, std::abs(c.intrinsics.cx_err_px),
-                         std::abs(c.intrinsics.cy_err_px)});
+      focal = std::max(
+          {focal, std::abs(c.intrinsics.fx_rel_err), std::abs(c.intrinsics.fy_rel_err)});
+      centre = std::max(
+          {centre, std::abs(c.intrinsics.cx_err_px), std::abs(c.intrinsics.cy_err_px)});
     }
     if (c.has_pose) {
       ++with_pose;

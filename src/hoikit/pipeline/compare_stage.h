@@ -1,5 +1,5 @@
-// `hoikit compare SESSION` for synthetic sessions: results/ against ground_truth/
-// (issue 3 §4). Per camera: intrinsics errors (camera_error.h), the pose error of
+// `hoikit compare SESSION` for synthetic sessions: results/ against ground_truth/.
+// Per camera: intrinsics errors (camera_error.h), the pose error of
 // cam_from_box, the reprojection figures the stages reported, and how far the
 // detected corners are from the true ones (the detector's own error, the floor any
 // calibration RMS can reach).

@@ -20,8 +20,8 @@ int DemoSummary::NumFailed() const {
 
 std::string DemoSummary::BriefReport() const {
   if (!simulated) return "Demo: the session could not be simulated.";
-  return fmt::format("Demo: simulated in {:.2f} s. ", simulate_s) +
-         stages.BriefReport() + " " + compare.BriefReport();
+  return fmt::format("Demo: simulated in {:.2f} s. ", simulate_s) + stages.BriefReport() +
+         " " + compare.BriefReport();
 }
 
 DemoSummary DemoSession(const std::filesystem::path& session,

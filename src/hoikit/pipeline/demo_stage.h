@@ -1,4 +1,4 @@
-// `hoikit demo`: the stages on a freshly simulated session (issue 3 §4): the caller
+// `hoikit demo`: the stages on a freshly simulated session: the caller
 // writes the session (`hoikit simulate box`), then calibrate, locate and track run on
 // it (run_stage.h) and their results are compared with its ground truth
 // (compare_stage.h, track_compare.h).

@@ -1,6 +1,6 @@
 // The locate stage (`hoikit locate SESSION`): ArUco markers in every capture image ->
 // cam_from_box of every camera, written with the intrinsics to results/rig.yaml
-// (issue 3 §2, seed 004 §5.2.1 and Table 6.2).
+// (seed 004 §5.2.1 and Table 6.2).
 //
 // Reads results/intrinsics/<camera>.yaml (from the calibrate stage), markers/box.csv
 // and capture/step_NNN/<camera>.png. Markers of the object and fingertip maps are set

@@ -30,7 +30,8 @@ RunSummary RunSession(const std::filesystem::path& session, const RunOptions& op
   RunSummary summary;
   summary.calibrate = CalibrateSession(session, options.calibrate);
   summary.locate = LocateSession(session, options.locate);
-  if (!summary.locate.output.empty()) summary.track = TrackSession(session, options.track);
+  if (!summary.locate.output.empty())
+    summary.track = TrackSession(session, options.track);
   summary.seconds = SecondsSince(start);
   return summary;
 }

@@ -8,10 +8,10 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/geometry/rigid3.h"
-#include "hoikit/io/tracking/contacts_csv.h"
 #include "hoikit/io/base/csv.h"
-#include "hoikit/io/tracking/pose_yaml.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/io/tracking/contacts_csv.h"
+#include "hoikit/io/tracking/pose_yaml.h"
 #include "hoikit/io/tracking/track_summary_json.h"
 #include "hoikit/pipeline/track_outputs.h"
 
@@ -129,7 +129,8 @@ std::string TrackComparison::BriefReport() const {
       object.steps_tracked, object.steps_total, object.rot_err_deg_max,
       object.trans_err_mm_max);
   if (!fingertips.empty()) {
-    report += fmt::format("; the fingertips at most {:.3f} deg and {:.3f} mm", rot, trans);
+    report +=
+        fmt::format("; the fingertips at most {:.3f} deg and {:.3f} mm", rot, trans);
   }
   return report + ".";
 }

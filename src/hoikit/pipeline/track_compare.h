@@ -1,4 +1,4 @@
-// `hoikit compare` for the track stage (issue 4): results/object_poses.yaml and
+// `hoikit compare` for the track stage: results/object_poses.yaml and
 // results/fingertip_poses.yaml against ground_truth/, the reprojection figures of
 // results/track_summary.json, and results/contacts.csv against the simulator's
 // ground_truth/contact_forces.csv.
@@ -18,7 +18,7 @@ struct BodyTrackComparison {
   int steps_multiview = 0;  // tracked with >= 2 cameras (from the pose quality)
   double rot_err_deg_max = 0.0, trans_err_mm_max = 0.0;  // over every tracked step
   double rot_err_deg_rms = 0.0, trans_err_mm_rms = 0.0;
-  // Over the steps seen by at least two cameras (the issue's fingertip criterion).
+  // Over the steps seen by at least two cameras (the fingertips' accuracy criterion).
   double rot_err_deg_max_multiview = 0.0, trans_err_mm_max_multiview = 0.0;
   // Per tracked step: the error and the pose's own 1-sigma figures (pose quality;
   // negative when the file has none), to tell a bias (error of many sigmas) from a

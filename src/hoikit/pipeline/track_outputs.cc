@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hoikit/io/base/ply_writer.h"
 #include "hoikit/io/tracking/contacts_csv.h"
 #include "hoikit/io/tracking/meshlab_project.h"
-#include "hoikit/io/base/ply_writer.h"
 #include "hoikit/io/tracking/pose_yaml.h"
 
 namespace hoikit {

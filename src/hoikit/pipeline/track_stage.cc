@@ -1,8 +1,9 @@
 #include "hoikit/pipeline/track_stage.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
-#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 
@@ -68,9 +69,10 @@ std::string TrackStageSummary::BriefReport() const {
     report += fmt::format("; object reprojection RMS {:.3f} px",
                           tables[0].overall().stats.rms_px);
   }
-  return report + fmt::format("; {:.2f} s (detection {:.2f} s, solve {:.2f} s, write "
-                              "{:.2f} s).",
-                              seconds, detect_s, solve_s, write_s);
+  return report + fmt::format(
+                      "; {:.2f} s (detection {:.2f} s, solve {:.2f} s, write "
+                      "{:.2f} s).",
+                      seconds, detect_s, solve_s, write_s);
 }
 
 TrackStageSummary TrackSession(const fs::path& session,

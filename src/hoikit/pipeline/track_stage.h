@@ -1,4 +1,4 @@
-// The track stage (`hoikit track SESSION`, issue 4; seed 004 §5.2.2-5.2.3): ArUco
+// The track stage (`hoikit track SESSION`; seed 004 §5.2.2-5.2.3): ArUco
 // markers in every capture image -> the object's pose box_from_object per step and
 // each fingertip's object_from_finger per step (tracking/track_sequence.h), the
 // rigid-grasp solve, contact points, and the reprojection tables of Tables 6.3-6.5.

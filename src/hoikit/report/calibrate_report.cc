@@ -29,13 +29,13 @@ void PrintCalibrate(const CalibrateSummary& summary, FILE* out) {
       continue;
     }
     const IntrinsicsSummary& s = c.intrinsics;
-    std::fprintf(
-        out,
-        "%-10s %7.4f %7.4f %7.4f %7.4f %8d %6d %5d %9.3f %9.3f %8.3f %8.3f %5.0f%% %8.3f\n",
-        c.name.c_str(), s.stats.rms_px, s.stats.mean_px, s.stats.median_px,
-        s.stats.std_px, s.stats.count, s.views_used, s.views_rejected, s.camera.fx(),
-        s.camera.fy(), s.camera.cx(), s.camera.cy(), 100 * s.coverage.fraction,
-        s.corner_sigma_px);
+    std::fprintf(out,
+                 "%-10s %7.4f %7.4f %7.4f %7.4f %8d %6d %5d %9.3f %9.3f %8.3f %8.3f "
+                 "%5.0f%% %8.3f\n",
+                 c.name.c_str(), s.stats.rms_px, s.stats.mean_px, s.stats.median_px,
+                 s.stats.std_px, s.stats.count, s.views_used, s.views_rejected,
+                 s.camera.fx(), s.camera.fy(), s.camera.cx(), s.camera.cy(),
+                 100 * s.coverage.fraction, s.corner_sigma_px);
   }
   std::fprintf(out,
                "(corner1s: 1-sigma of the projection at the image corners, px, where the "
@@ -80,28 +80,32 @@ nlohmann::json CalibrateJson(const CalibrateSummary& summary) {
     const IntrinsicsSummary& s = c.intrinsics;
     nlohmann::json dist = nlohmann::json::array();
     for (double d : s.camera.Distortion()) dist.push_back(JsonNumberOrNull(d));
-    json["cameras"][c.name] = {
-        {"rms_px", JsonNumberOrNull(s.stats.rms_px)}, {"fx", JsonNumberOrNull(s.camera.fx())},
-        {"fy", JsonNumberOrNull(s.camera.fy())},      {"cx", JsonNumberOrNull(s.camera.cx())},
-        {"cy", JsonNumberOrNull(s.camera.cy())},      {"dist", dist},
-        {"views_used", s.views_used},    {"views_rejected", s.views_rejected}};
+    json["cameras"][c.name] = {{"rms_px", JsonNumberOrNull(s.stats.rms_px)},
+                               {"fx", JsonNumberOrNull(s.camera.fx())},
+                               {"fy", JsonNumberOrNull(s.camera.fy())},
+                               {"cx", JsonNumberOrNull(s.camera.cx())},
+                               {"cy", JsonNumberOrNull(s.camera.cy())},
+                               {"dist", dist},
+                               {"views_used", s.views_used},
+                               {"views_rejected", s.views_rejected}};
     nlohmann::json rejected = nlohmann::json::object();
     for (const ViewResult& v : s.views) {
       if (!v.used) rejected[v.name] = v.reject_reason;
     }
-    json["statistics"][c.name] = {{"model", std::string(CameraModelName(s.camera.model))},
-                                  {"mean_px", JsonNumberOrNull(s.stats.mean_px)},
-                                  {"median_px", JsonNumberOrNull(s.stats.median_px)},
-                                  {"std_px", JsonNumberOrNull(s.stats.std_px)},
-                                  {"max_px", JsonNumberOrNull(s.stats.max_px)},
-                                  {"corners", s.stats.count},
-                                  {"coverage", JsonNumberOrNull(s.coverage.fraction)},
-                                  {"outer_coverage", JsonNumberOrNull(s.coverage.outer_fraction)},
-                                  {"corner_sigma_px", JsonNumberOrNull(s.corner_sigma_px)},
-                                  {"board_not_found", c.board_not_found},
-                                  {"unreadable", c.unreadable},
-                                  {"rejected_views", rejected},
-                                  {"warnings", s.warnings}};
+    json["statistics"][c.name] = {
+        {"model", std::string(CameraModelName(s.camera.model))},
+        {"mean_px", JsonNumberOrNull(s.stats.mean_px)},
+        {"median_px", JsonNumberOrNull(s.stats.median_px)},
+        {"std_px", JsonNumberOrNull(s.stats.std_px)},
+        {"max_px", JsonNumberOrNull(s.stats.max_px)},
+        {"corners", s.stats.count},
+        {"coverage", JsonNumberOrNull(s.coverage.fraction)},
+        {"outer_coverage", JsonNumberOrNull(s.coverage.outer_fraction)},
+        {"corner_sigma_px", JsonNumberOrNull(s.corner_sigma_px)},
+        {"board_not_found", c.board_not_found},
+        {"unreadable", c.unreadable},
+        {"rejected_views", rejected},
+        {"warnings", s.warnings}};
   }
   json["timing_s"] = {{"calibrate", summary.seconds}};
   return json;

@@ -119,10 +119,13 @@ void PrintCompare(const CompareSummary& summary, FILE* out) {
   }
 }
 
-nlohmann::json CompareJson(const CompareSummary& summary, const std::map<std::string, double>& timing) {
+nlohmann::json CompareJson(const CompareSummary& summary,
+                           const std::map<std::string, double>& timing) {
   nlohmann::json json;
   json["cameras"] = nlohmann::json::object();
-  auto value = [](bool ok, double v) { return ok ? JsonNumberOrNull(v) : nlohmann::json(nullptr); };
+  auto value = [](bool ok, double v) {
+    return ok ? JsonNumberOrNull(v) : nlohmann::json(nullptr);
+  };
   for (const CameraComparison& c : summary.cameras) {
     json["cameras"][c.name] = {
         {"fx_rel_err", value(c.has_intrinsics, c.intrinsics.fx_rel_err)},
@@ -134,8 +137,8 @@ nlohmann::json CompareJson(const CompareSummary& summary, const std::map<std::st
         {"trans_err_mm", value(c.has_pose, c.pose.trans_err_mm)},
         {"calib_rms_px", value(c.has_intrinsics, c.calib_rms_px)},
         {"locate_reproj_mean_px", value(c.has_pose, c.locate_reproj_mean_px)},
-        // The detector's own corner error and the calibration RMS over it (issue 3:
-        // at most 1.2 at the noise floor); null when the true corners are unknown.
+        // The detector's own corner error and the calibration RMS over it (at most
+        // 1.2 at the noise floor); null when the true corners are unknown.
         {"calib_detect_rms_px", value(c.calib_detect_rms_px >= 0, c.calib_detect_rms_px)},
         {"calib_rms_ratio", JsonNumberOrNull(CalibRmsRatio(c))},
         {"marker_detect_rms_px",
@@ -146,7 +149,8 @@ nlohmann::json CompareJson(const CompareSummary& summary, const std::map<std::st
   json["timing_s"] = timing;
   // The track stage's results against the truth: "object" and "fingertips".
   const nlohmann::json tracking = TrackComparisonJson(summary.tracking);
-  for (auto it = tracking.begin(); it != tracking.end(); ++it) json[it.key()] = it.value();
+  for (auto it = tracking.begin(); it != tracking.end(); ++it)
+    json[it.key()] = it.value();
   return json;
 }
 

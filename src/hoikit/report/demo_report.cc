@@ -14,8 +14,9 @@ namespace {
 void PrintDemoTable(const CalibrateSummary& calibrate, const LocateSummary& locate,
                     const CompareSummary& compare, FILE* out) {
   std::fprintf(out, "\n%-7s | %-30s | %-30s | %s\n", "", "Table 6.1 calibration (px)",
-              "Table 6.2 camera pose (px)", "against ground truth");
-  std::fprintf(out, 
+               "Table 6.2 camera pose (px)", "against ground truth");
+  std::fprintf(
+      out,
       "%-7s | %6s %6s %6s %8s | %6s %6s %6s %8s | %8s %8s %6s %6s %7s %8s %8s | %6s %6s "
       "%5s\n",
       "camera", "mean", "median", "std", "corners", "mean", "median", "std", "markers",
@@ -29,7 +30,8 @@ void PrintDemoTable(const CalibrateSummary& calibrate, const LocateSummary& loca
                                                                 : nullptr;
     if (cal != nullptr) {
       const ErrorStats& s = cal->intrinsics.stats;
-      std::fprintf(out, " %6.3f %6.3f %6.3f %8d |", s.mean_px, s.median_px, s.std_px, s.count);
+      std::fprintf(out, " %6.3f %6.3f %6.3f %8d |", s.mean_px, s.median_px, s.std_px,
+                   s.count);
     } else {
       std::fprintf(out, " %-30s |", "failed");
     }
@@ -38,14 +40,14 @@ void PrintDemoTable(const CalibrateSummary& calibrate, const LocateSummary& loca
     if (loc != nullptr) {
       const ErrorStats& s = loc->extrinsics.stats;
       std::fprintf(out, " %6.3f %6.3f %6.3f %8d |", s.mean_px, s.median_px, s.std_px,
-                  loc->extrinsics.num_markers);
+                   loc->extrinsics.num_markers);
     } else {
       std::fprintf(out, " %-30s |", "failed");
     }
     if (c.has_intrinsics) {
       std::fprintf(out, " %8.1e %8.1e %6.3f %6.3f %7.3f", c.intrinsics.fx_rel_err,
-                  c.intrinsics.fy_rel_err, c.intrinsics.cx_err_px, c.intrinsics.cy_err_px,
-                  c.intrinsics.dist_max_px);
+                   c.intrinsics.fy_rel_err, c.intrinsics.cx_err_px,
+                   c.intrinsics.cy_err_px, c.intrinsics.dist_max_px);
     } else {
       std::fprintf(out, " %8s %8s %6s %6s %7s", "-", "-", "-", "-", "-");
     }
@@ -57,12 +59,14 @@ void PrintDemoTable(const CalibrateSummary& calibrate, const LocateSummary& loca
     // Calibration RMS against the detector's own corner error (from the true corners).
     const double ratio = CalibRmsRatio(c);
     if (std::isfinite(ratio)) {
-      std::fprintf(out, " %6.3f %6.3f %5.2f\n", c.calib_rms_px, c.calib_detect_rms_px, ratio);
+      std::fprintf(out, " %6.3f %6.3f %5.2f\n", c.calib_rms_px, c.calib_detect_rms_px,
+                   ratio);
     } else {
       std::fprintf(out, " %6s %6s %5s\n", "-", "-", "-");
     }
   }
-  std::fprintf(out, 
+  std::fprintf(
+      out,
       "(seed 004 reported about 2 px for Table 6.1 and 3 px for Table 6.2 on its GoPro "
       "rig, without ground truth; rms = calibration RMS, det = RMS of the detected "
       "corners against the true ones, ratio = rms / det, issue 3 asks <= 1.2)\n");

@@ -29,7 +29,8 @@ void PrintLocate(const LocateSummary& summary, FILE* out) {
       std::vector<std::string> ids;
       for (int id : c.extrinsics.unknown_ids) ids.push_back(std::to_string(id));
       std::fprintf(out, "  %s: ignored %d detections of ids not in the box map: %s\n",
-                   c.name.c_str(), c.extrinsics.unknown_id_detections, JoinShortened(ids).c_str());
+                   c.name.c_str(), c.extrinsics.unknown_id_detections,
+                   JoinShortened(ids).c_str());
     }
   }
   if (!summary.output.empty()) std::fprintf(out, "wrote %s\n", summary.output.c_str());

@@ -121,8 +121,7 @@ nlohmann::json TrackJson(const TrackStageSummary& summary) {
   return TrackSummaryJson(summary);
 }
 
-void PrintTrackReport(const TrackStageSummary& summary, bool json, FILE* out,
-                      FILE* err) {
+void PrintTrackReport(const TrackStageSummary& summary, bool json, FILE* out, FILE* err) {
   if (json) {
     std::fprintf(out, "%s\n", TrackJson(summary).dump(2).c_str());
   } else {

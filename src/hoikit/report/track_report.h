@@ -18,7 +18,6 @@ nlohmann::json TrackJson(const TrackStageSummary& summary);
 
 // `hoikit track`: the tables (or with `json` the JSON) on `out`; on `err` how many
 // steps have no object pose, when there are any.
-void PrintTrackReport(const TrackStageSummary& summary, bool json, FILE* out,
-                      FILE* err);
+void PrintTrackReport(const TrackStageSummary& summary, bool json, FILE* out, FILE* err);
 
 }  // namespace hoikit

@@ -139,7 +139,8 @@ nlohmann::json TrackSummaryJson(const TrackRunRecord& record) {
     j["fingertips"][record.fingers[f]] = fj;
   }
   j["tables"] = nlohmann::json::array();
-  for (const BodyErrorTable& t : record.tables) j["tables"].push_back(BodyErrorTableJson(t));
+  for (const BodyErrorTable& t : record.tables)
+    j["tables"].push_back(BodyErrorTableJson(t));
   j["steps"] = nlohmann::json::array();
   for (const StepTrack& s : result.steps) {
     nlohmann::json sj = {{"step", s.step},
