@@ -159,29 +159,24 @@ int CalibrateSummary::NumFailed() const {
 }
 
 std::string CalibrateSummary::BriefReport() const {
-  int calibrated = 0, views_used = 0, views_rejected = 0;
-  double rms_min = 0.0, rms_max = 0.0;
-  std::string failed;
+  CameraTally tally;
+  int views_used = 0, views_rejected = 0;
   for (const CameraCalibrationResult& c : cameras) {
     if (!c.ok) {
-      failed += fmt::format("{}{} ({})", failed.empty() ? "" : ", ", c.name, c.failure);
+      tally.AddFailed(c.name, c.failure);
       continue;
     }
-    const double rms = c.intrinsics.stats.rms_px;
-    rms_min = calibrated == 0 ? rms : std::min(rms_min, rms);
-    rms_max = calibrated == 0 ? rms : std::max(rms_max, rms);
-    ++calibrated;
+    tally.AddOk(c.intrinsics.stats.rms_px);
     views_used += c.intrinsics.views_used;
     views_rejected += c.intrinsics.views_rejected;
   }
   std::string report =
-      fmt::format("Calibrate: {} of {} cameras calibrated", calibrated, cameras.size());
-  if (calibrated > 0) {
+      fmt::format("Calibrate: {} of {} cameras calibrated", tally.ok, cameras.size());
+  if (tally.ok > 0) {
     report += fmt::format(" from {} views ({} rejected), reprojection RMS {}", views_used,
-                          views_rejected, FormatRange(rms_min, rms_max, 3, "px"));
+                          views_rejected, tally.Range("px"));
   }
-  if (!failed.empty()) report += "; failed: " + failed;
-  return report + fmt::format("; {:.2f} s.", seconds);
+  return report + tally.FailedClause() + fmt::format("; {:.2f} s.", seconds);
 }
 
 CalibrateSummary CalibrateCameras(

@@ -53,27 +53,23 @@ int LocateSummary::NumFailed() const {
 }
 
 std::string LocateSummary::BriefReport() const {
-  int located = 0, markers = 0;
-  double mean_min = 0.0, mean_max = 0.0;
-  std::string failed;
+  CameraTally tally;
+  int markers = 0;
   for (const CameraLocateResult& c : cameras) {
     if (!c.ok) {
-      failed += fmt::format("{}{} ({})", failed.empty() ? "" : ", ", c.name, c.failure);
+      tally.AddFailed(c.name, c.failure);
       continue;
     }
-    const double mean = c.extrinsics.stats.mean_px;
-    mean_min = located == 0 ? mean : std::min(mean_min, mean);
-    mean_max = located == 0 ? mean : std::max(mean_max, mean);
-    ++located;
+    tally.AddOk(c.extrinsics.stats.mean_px);
     markers += c.extrinsics.num_markers;
   }
   std::string report =
-      fmt::format("Locate: {} of {} cameras located", located, cameras.size());
-  if (located > 0) {
+      fmt::format("Locate: {} of {} cameras located", tally.ok, cameras.size());
+  if (tally.ok > 0) {
     report += fmt::format(" from {} markers, mean reprojection error {}", markers,
-                          FormatRange(mean_min, mean_max, 3, "px"));
+                          tally.Range("px"));
   }
-  if (!failed.empty()) report += "; failed: " + failed;
+  report += tally.FailedClause();
   if (!output.empty()) report += "; wrote " + output.string();
   return report + fmt::format("; {:.2f} s (detection {:.2f} s, solve {:.2f} s).", seconds,
                               detect_s, solve_s);
