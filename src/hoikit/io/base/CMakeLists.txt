@@ -3,7 +3,7 @@
 hoikit_library(io_base LAYER 1
   SOURCES csv.cc file_storage.cc json_documents.cc ply_writer.cc png_file.cc
   DEPS core
-  EXTERNAL opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
+  EXTERNAL Eigen3::Eigen opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 hoikit_test(io_base
   SOURCES csv_test.cc
