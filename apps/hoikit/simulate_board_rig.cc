@@ -1,6 +1,5 @@
 // hoikit simulate board-rig: a shared-board calibration sequence of a multi-camera rig
-// (issue 3 §3) with ground truth, as plain image folders for `hoikit calibrate
-// --images`.
+// with ground truth, as plain image folders for `hoikit calibrate --images`.
 #include <cstdio>
 #include <filesystem>
 #include <memory>

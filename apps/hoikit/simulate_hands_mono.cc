@@ -1,5 +1,5 @@
 // hoikit simulate hands-mono: the monocular hand-ranging world of seed 000 with ground
-// truth (src/hoikit/sim/hands_mono.h; files: hands_mono_files.h).
+// truth (pipeline/simulate_hands_mono_stage.h; files: io/ranging/hands_mono_files.h).
 #include <cstdio>
 #include <memory>
 
@@ -52,20 +52,19 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
       if (f->outdoor_sigma >= 0) f->options.outdoor.sigma_px = f->outdoor_sigma;
       if (f->indoor_blur >= 0) f->options.indoor.bias_px = f->indoor_blur;
       if (f->outdoor_blur >= 0) f->options.outdoor.bias_px = f->outdoor_blur;
-      const HandsMonoSession session = SimulateHandsMono(f->options);
-      WriteHandsMonoSession(f->out, session, f->options);
+      HandsMonoSessionOptions options;
+      options.world = f->options;
+      const HandsMonoSessionSummary s = WriteHandsMonoSession(f->out, options);
       if (f->json) {
         std::printf(
             "{\"out\": \"%s\", \"test_frames\": %zu, \"fit_frames\": %zu, "
             "\"subjects\": %zu}\n",
-            f->out.c_str(), session.test.size(), session.fit.size(),
-            session.subjects.size());
+            f->out.c_str(), s.test_frames, s.fit_frames, s.subjects);
       } else {
         std::printf(
             "wrote %s: %zu test frames, %zu fit frames, %zu subjects with "
             "calibration sequences\n",
-            f->out.c_str(), session.test.size(), session.fit.size(),
-            session.subjects.size());
+            f->out.c_str(), s.test_frames, s.fit_frames, s.subjects);
       }
       return 0;
     };

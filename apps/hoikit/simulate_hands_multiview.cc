@@ -1,5 +1,6 @@
-// hoikit simulate hands-multiview: a synthetic multi-camera hand capture (simmv/) with
-// timestamps, detector-like 2D keypoints and ground truth.
+// hoikit simulate hands-multiview: a synthetic multi-camera hand capture
+// (pipeline/simulate_hands_multiview_stage.h) with timestamps, detector-like 2D
+// keypoints and ground truth.
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -19,43 +20,32 @@ struct Args {
 };
 
 int Simulate(const Args& args) {
-  HandsMultiviewOptions options = args.options;
+  HandsMultiviewSessionOptions options;
+  options.world = args.options;
   if (args.rig == "ring") {
-    options.rig = RigKind::kRing;
+    options.world.rig = RigKind::kRing;
   } else if (args.rig == "box") {
-    options.rig = RigKind::kBox;
+    options.world.rig = RigKind::kBox;
   } else {
     ThrowUsage("--rig " + args.rig + ": use ring or box");
   }
-  const HandsMultiviewWorld world = MakeHandsMultiviewWorld(options);
-  WriteHandsMultiviewSession(args.out, world);
-  long views = 0, gross_views = 0;
-  for (const CameraCapture& capture : world.cameras) {
-    for (std::size_t i = 0; i < capture.keypoints.size(); ++i) {
-      for (const HandDetection& hand : capture.keypoints[i].hands) {
-        ++views;
-        gross_views +=
-            capture.labels[i][hand.side == HandSide::kLeft ? 0 : 1].find_first_of(
-                "dfh") != std::string::npos;
-      }
-    }
-  }
+  const HandsMultiviewSessionSummary s = WriteHandsMultiviewSession(args.out, options);
+  const long views = s.hand_views, gross_views = s.gross_error_views;
   const nlohmann::json summary = {
       {"out", args.out},
       {"rig", args.rig},
-      {"cameras", world.rig.cameras.size()},
-      {"frames", world.truth.size()},
-      {"fps", options.fps},
-      {"noise_px", options.noise_px},
+      {"cameras", s.cameras},
+      {"frames", s.frames},
+      {"fps", options.world.fps},
+      {"noise_px", options.world.noise_px},
       {"hand_views", views},
       {"gross_error_views", gross_views},
       {"gross_fraction", views > 0 ? static_cast<double>(gross_views) / views : 0.0}};
   if (args.json) {
     std::printf("%s\n", summary.dump(2).c_str());
   } else {
-    std::printf("%zu cameras, %zu frames, %ld hand views (%ld with gross errors) -> %s\n",
-                world.rig.cameras.size(), world.truth.size(), views, gross_views,
-                args.out.c_str());
+    std::printf("%d cameras, %d frames, %ld hand views (%ld with gross errors) -> %s\n",
+                s.cameras, s.frames, views, gross_views, args.out.c_str());
   }
   return 0;
 }

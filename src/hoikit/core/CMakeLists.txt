@@ -4,5 +4,5 @@ hoikit_library(core LAYER 0
   EXTERNAL spdlog::spdlog fmt::fmt TBB::tbb)
 
 hoikit_test(core
-  SOURCES error_test.cc parallel_test.cc atomic_file_test.cc
+  SOURCES error_test.cc parallel_test.cc atomic_file_test.cc random_test.cc
   DEPS core)

@@ -6,16 +6,17 @@
 hoikit_library(io LAYER 6
   SOURCES calibration/camera_yaml.cc calibration/intrinsics_yaml.cc
           calibration/rig_yaml.cc calibration/marker_map_csv.cc calibration/corners_csv.cc
-          calibration/reprojection_stats.cc
+          calibration/reprojection_stats.cc calibration/board_visibility_csv.cc
           tracking/pose_check.cc tracking/pose_yaml.cc tracking/contacts_csv.cc
           tracking/meshlab_project.cc tracking/step_finger_key.cc
           physics/forces_csv.cc physics/mass_properties_yaml.cc
+          physics/mass_properties_truth_yaml.cc physics/contact_forces_csv.cc
           hands/keypoints_jsonl.cc hands/keypoint_import.cc hands/sync_files.cc
-          hands/hands3d_jsonl.cc
-          ranging/ranging_calibration_json.cc
+          hands/hands3d_jsonl.cc hands/multiview_truth.cc
+          ranging/ranging_calibration_json.cc ranging/hands_mono_files.cc
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/ply_reader.cc
           benchmarks/fields_file.cc
-          session/session.cc session/session_yaml.cc
+          session/session.cc session/session_yaml.cc session/board_rig_folder.cc
   DEPS io_base markers ranging metrics multiview sync
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
@@ -25,8 +26,9 @@ hoikit_test(io
           calibration/reprojection_stats_test.cc
           tracking/pose_yaml_test.cc tracking/track_files_test.cc
           physics/forces_csv_test.cc physics/mass_properties_yaml_test.cc
+          physics/contact_forces_csv_test.cc
           hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc
           hands/sync_files_test.cc
           benchmarks/eval_files_test.cc
-          session/session_test.cc
+          session/session_test.cc session/board_rig_folder_test.cc
   DEPS io)

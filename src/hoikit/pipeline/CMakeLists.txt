@@ -18,6 +18,11 @@ hoikit_test(pipeline_sessions
   SOURCES board_rig_stage_test.cc track_stage_test.cc hands_multiview_end_to_end_test.cc
   DEPS pipeline)
 
+# Every file each synthetic world writes, read back through hoikit's own readers.
+hoikit_test(pipeline_readback
+  SOURCES simulated_sessions_readback_test.cc simulated_hands_readback_test.cc
+  DEPS pipeline)
+
 hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV
   SOURCES real_images_test.cc
   DEPS pipeline)

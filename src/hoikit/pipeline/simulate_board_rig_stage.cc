@@ -3,22 +3,19 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <opencv2/imgcodecs.hpp>
 #include <string_view>
 #include <vector>
 
-#include "hoikit/core/atomic_file.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/parallel.h"
-#include "hoikit/io/calibration/corners_csv.h"
-#include "hoikit/io/base/csv.h"
-#include "hoikit/io/base/file_storage.h"
-#include "hoikit/io/calibration/intrinsics_yaml.h"
-#include "hoikit/io/tracking/pose_yaml.h"
-#include "hoikit/io/calibration/rig_yaml.h"
-#include "hoikit/io/session/session.h"
-#include "hoikit/io/base/png_file.h"
 #include "hoikit/core/random.h"
+#include "hoikit/io/base/png_file.h"
+#include "hoikit/io/calibration/board_visibility_csv.h"
+#include "hoikit/io/calibration/corners_csv.h"
+#include "hoikit/io/calibration/intrinsics_yaml.h"
+#include "hoikit/io/calibration/rig_yaml.h"
+#include "hoikit/io/session/board_rig_folder.h"
+#include "hoikit/io/tracking/pose_yaml.h"
 #include "hoikit/sim/visible_corners.h"
 
 namespace hoikit {
@@ -31,51 +28,27 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-void WriteDescription(const fs::path& root, const BoardRigWorld& world,
-                      const std::string& source) {
+BoardRigDescription Describe(const BoardRigWorld& world, const std::string& source) {
   const BoardRigWorldOptions& o = world.options;
-  YamlWriter w(root / "board_rig.yaml");
-  w.Comment(
-      " Synthetic shared-board rig calibration sequence (hoikit simulate board-rig).");
-  w.Comment(
-      " images/<camera>/NNN.png: moment NNN seen by every camera (same file name).");
-  w.Comment(
-      " ground_truth/rig.yaml: intrinsics and cam_from_ref (metres; ref = first "
-      "camera).");
-  w.String("description",
-           "Cameras on an arc converging on a working volume, a chessboard moved through "
-           "it; greyscale 8-bit PNG images, docs/sim_board_rig.md");
-  w.String("source", source);
-  // As text: FileStorage integers are 32-bit, seeds are 64-bit.
-  w.String("seed", std::to_string(o.seed));
-  w.String("board", o.board.board.ToString());
-  w.Double("board_margin_m", o.board.board_margin_m);
-  w.fs() << "camera_names"
-         << "[";
-  for (const std::string& name : world.rig.Names()) w.fs() << name;
-  w.fs() << "]";
-  w.fs() << "image_width" << o.lens.width;
-  w.fs() << "image_height" << o.lens.height;
-  w.fs() << "moments" << o.moments;
-  std::string command = "hoikit calibrate";
-  for (const std::string& name : world.rig.Names()) {
-    command += " --images " + name + "=DIR/images/" + name;
-  }
-  command += " --board " + o.board.board.ToString() + " --out DIR/results/rig.yaml";
-  w.String("calibrate_command", command);
-  w.String("compare_command",
-           "hoikit compare --rig DIR/results/rig.yaml --truth DIR/ground_truth/rig.yaml");
-  w.Commit();
+  BoardRigDescription d;
+  d.source = source;
+  d.seed = o.seed;
+  d.board = o.board.board;
+  d.board_margin_m = o.board.board_margin_m;
+  d.cameras = world.rig.Names();
+  d.image_width = o.lens.width;
+  d.image_height = o.lens.height;
+  d.moments = o.moments;
+  return d;
 }
 
-void WriteGroundTruth(const fs::path& root, const BoardRigWorld& world) {
-  const fs::path truth = root / "ground_truth";
+void WriteGroundTruth(const BoardRigFolder& folder, const BoardRigWorld& world) {
   RigFile rig;
   rig.rig = world.rig;
   rig.frame = "ref";
-  WriteRigYaml(truth / "rig.yaml", rig);
+  WriteRigYaml(folder.TrueRig(), rig);
   for (const RigCamera& cam : world.rig.cameras) {
-    WriteIntrinsicsYaml(truth / "intrinsics" / (cam.name + ".yaml"), cam.camera);
+    WriteIntrinsicsYaml(folder.TrueIntrinsics(cam.name), cam.camera);
   }
   PoseSequence poses;
   poses.transform = "ref_from_board";
@@ -83,7 +56,7 @@ void WriteGroundTruth(const fs::path& root, const BoardRigWorld& world) {
   for (std::size_t k = 0; k < world.moments.size(); ++k) {
     poses.Set(static_cast<int>(k), world.moments[k].ref_from_board);
   }
-  WritePosesYaml(truth / "board_poses.yaml", poses);
+  WritePosesYaml(folder.TrueBoardPoses(), poses);
 }
 
 }  // namespace
@@ -91,12 +64,13 @@ void WriteGroundTruth(const fs::path& root, const BoardRigWorld& world) {
 void BoardRigSessionOptions::Check() const {
   world.Check();
   render.Check();
+  light.Check();
   HOIKIT_CHECK_OPTION(BoardRigSessionOptions, png_compression,
                       png_compression >= 0 && png_compression <= 9);
 }
 
 fs::path BoardRigImage(const fs::path& root, const std::string& camera, int moment) {
-  return root / "images" / camera / (IndexName(moment) + ".png");
+  return BoardRigFolder(root).Image(camera, moment);
 }
 
 BoardRigSessionSummary WriteBoardRigSession(const fs::path& root,
@@ -106,8 +80,9 @@ BoardRigSessionSummary WriteBoardRigSession(const fs::path& root,
   const BoardRigWorld world = MakeBoardRigWorld(options.world);
   const int n = static_cast<int>(world.rig.cameras.size());
   const int moments = static_cast<int>(world.moments.size());
-  WriteDescription(root, world, options.source);
-  WriteGroundTruth(root, world);
+  const BoardRigFolder folder(root);
+  WriteBoardRigDescription(folder.Description(), Describe(world, options.source));
+  WriteGroundTruth(folder, world);
 
   BoardRigSessionSummary summary;
   summary.cameras = n;
@@ -154,29 +129,24 @@ BoardRigSessionSummary WriteBoardRigSession(const fs::path& root,
     visible[k][c] = static_cast<int>(corners.size());
     corners_total += corners.size();
     if (!corners.empty()) {
-      WriteBoardCornersCsv(
-          root / "ground_truth" / "calib" / cam.name / (IndexName(k) + ".csv"), corners);
+      WriteBoardCornersCsv(folder.TrueCorners(cam.name, k), corners);
     }
-    bytes += WritePng(BoardRigImage(root, cam.name, k), image, options.png_compression);
+    bytes += WritePng(folder.Image(cam.name, k), image, options.png_compression);
     if (options.on_image) options.on_image();
   });
   summary.seconds_render = Seconds(t);
 
-  CsvWriter csv({"moment", "camera", "target", "corners_visible", "full_view"});
-  csv.AddComment(
-      "Per moment and camera: the camera a coverage moment was placed for (empty for a "
-      "shared moment),");
-  csv.AddComment(
-      "the board corners visible in the image, and 1 when the whole board is in view.");
+  std::vector<BoardVisibilityRow> visibility;
   for (int k = 0; k < moments; ++k) {
     const BoardMoment& m = world.moments[k];
     for (int c = 0; c < n; ++c) {
-      csv.AddRow({IndexName(k), world.rig.cameras[c].name,
-                  m.target_camera < 0 ? "" : world.rig.cameras[m.target_camera].name,
-                  std::to_string(visible[k][c]), m.full_view[c] ? "1" : "0"});
+      visibility.push_back(
+          {k, world.rig.cameras[c].name,
+           m.target_camera < 0 ? "" : world.rig.cameras[m.target_camera].name,
+           visible[k][c], static_cast<bool>(m.full_view[c])});
     }
   }
-  WriteFileAtomic(root / "ground_truth" / "visibility.csv", csv.str());
+  WriteBoardVisibilityCsv(folder.Visibility(), visibility);
   summary.board_corners = corners_total;
   summary.bytes_written = bytes;
   summary.seconds_total = Seconds(start);

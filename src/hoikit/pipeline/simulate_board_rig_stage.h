@@ -1,18 +1,9 @@
-// Writes the shared-board rig world (board_rig_world.h) as plain image folders, the
-// way a user's synchronised rig records a board sequence, with its ground truth:
-//
-//   DIR/
-//     board_rig.yaml                     what the folder holds: board, cameras, image
-//                                        size, moments, seed, the calibrate command
-//     images/<camera>/NNN.png            moment NNN seen by <camera> (every camera
-//                                        captures every moment)
-//     ground_truth/rig.yaml              intrinsics and cam_from_ref per camera (frame
-//                                        "ref": the first camera), io/rig_yaml.h
-//     ground_truth/intrinsics/<camera>.yaml
-//     ground_truth/board_poses.yaml      ref_from_board per moment (io/pose_yaml.h)
-//     ground_truth/calib/<camera>/NNN.csv  true pixel of every visible board corner
-//                                        (index,x,y; io/corners_csv.h)
-//     ground_truth/visibility.csv        moment,camera,target,corners_visible,full_view
+// hoikit simulate board-rig as a stage: builds the shared-board rig world
+// (sim/board_rig_world.h) and writes it as plain image folders, the way a user's
+// synchronised rig records a board sequence, with its ground truth. The folder's
+// layout and every file are those of io/session/board_rig_folder.h (board_rig.yaml,
+// images/<camera>/NNN.png, ground_truth/: rig, intrinsics, board poses, the true
+// corners of every image, visibility.csv), each written through io/.
 #pragma once
 
 #include <cstddef>

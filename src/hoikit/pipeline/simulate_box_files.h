@@ -1,14 +1,16 @@
-// The non-image files of a synthetic box session. Formats shared with other stages go
-// through io/ (session.yaml, marker maps, intrinsics, rig, poses); the files only the
-// simulator writes are defined here:
+// The non-image files of a synthetic box session (io/session/session.h names every
+// path), each written through io/:
 //
-//   capture/forces.csv step,rotation_rad,thumb_n,index_n,middle_n,pinky_n
-//                                       what the fingertip sensors read (newtons)
-//   ground_truth/mass_properties.yaml   mass_kg, com_in_object (m), inertia_about_com
-//                                       (kg m^2, object axes), the bar configuration
-//   ground_truth/contact_forces.csv     step,finger,px,py,pz,nx,ny,nz,fx,fy,fz,normal_n:
-//                                       contact point, inward normal and the full force
-//                                       on the object, object frame (m, N)
+//   session.yaml                        io/session/session.h
+//   markers/{box,object,fingertips}.csv io/calibration/marker_map_csv.h
+//   capture/forces.csv                  what the fingertip sensors read, one row per
+//                                       step (io/physics/forces_csv.h)
+//   ground_truth/intrinsics/<camera>.yaml, rig.yaml     io/calibration/
+//   ground_truth/object_poses.yaml, fingertip_poses.yaml  io/tracking/pose_yaml.h
+//   ground_truth/mass_properties.yaml   mass properties and the object's build
+//                                       (io/physics/mass_properties_truth_yaml.h)
+//   ground_truth/contact_forces.csv     contact point, inward normal and the full force
+//                                       on the object (io/physics/contact_forces_csv.h)
 //   ground_truth/calib/<camera>/board_poses.yaml   cam_from_board per view
 #pragma once
 

@@ -3,22 +3,15 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <mutex>
-#include <opencv2/imgcodecs.hpp>
-#include <string_view>
 #include <vector>
 
-#include "hoikit/core/atomic_file.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/parallel.h"
+#include "hoikit/core/random.h"
+#include "hoikit/io/base/png_file.h"
 #include "hoikit/io/calibration/corners_csv.h"
-#include "hoikit/io/calibration/intrinsics_yaml.h"
-#include "hoikit/io/calibration/marker_map_csv.h"
-#include "hoikit/io/tracking/pose_yaml.h"
-#include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/simulate_box_files.h"
-#include "hoikit/io/base/png_file.h"
 #include "hoikit/sim/visible_corners.h"
 
 namespace hoikit {
@@ -44,6 +37,7 @@ void BoxSessionOptions::Check() const {
   world.Check();
   calib.Check();
   render.Check();
+  light.Check();
   HOIKIT_CHECK_OPTION(BoxSessionOptions, png_compression,
                       png_compression >= 0 && png_compression <= 9);
 }

@@ -1,26 +1,33 @@
-// The on-disk form of a `hoikit simulate hands-mono` session (docs/formats.md
-// "Hands-mono session"), written by the simulate command and read by `hoikit range
-// eval`:
-//   DIR/session.json                 what is where, camera pose, calibration distance
-//   DIR/camera.yaml                  intrinsics (OpenCV FileStorage, DESIGN.md)
-//   DIR/keypoints/test.jsonl         keypoint JSON lines (DESIGN.md "Keypoints")
-//   DIR/keypoints/fit.jsonl          SNN fit frames
-//   DIR/keypoints/calibration_sK.jsonl   Algorithm 1 sequence of subject K
-//   DIR/ground_truth/*.jsonl         one truth object per keypoint line, same order
+// hoikit simulate hands-mono as a stage: builds the monocular hand-ranging world of
+// seed 000 (sim/hands_mono.h) and writes it as a hands-mono session folder
+// (io/ranging/hands_mono_files.h, whose ReadHandsMonoDataset reads it back for
+// `hoikit range eval`).
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 
-#include "hoikit/ranging/session_evaluation.h"
+#include "hoikit/io/ranging/hands_mono_files.h"
 #include "hoikit/sim/hands_mono.h"
 
-namespace hoikit::cli {
+namespace hoikit {
 
-void WriteHandsMonoSession(const std::filesystem::path& dir,
-                           const HandsMonoSession& session,
-                           const HandsMonoOptions& options);
+struct HandsMonoSessionOptions {
+  HandsMonoOptions world;
 
-// Reads a session folder into a labelled data set. Errors name the file and line.
-RangingDataset ReadHandsMonoDataset(const std::filesystem::path& dir);
+  // Throws hoikit::Error (kUsage) naming the violated constraint.
+  void Check() const;
+};
 
-}  // namespace hoikit::cli
+struct HandsMonoSessionSummary {
+  std::size_t test_frames = 0;
+  std::size_t fit_frames = 0;
+  std::size_t subjects = 0;  // each with a calibration sequence
+};
+
+// Builds the world and writes it under `dir` (created if missing; files with the same
+// names are replaced). Throws Error(kIo) naming the path when it cannot be written.
+HandsMonoSessionSummary WriteHandsMonoSession(const std::filesystem::path& dir,
+                                              const HandsMonoSessionOptions& options);
+
+}  // namespace hoikit

@@ -1,47 +1,46 @@
-// The synthetic multi-view hand session on disk (docs/formats.md "Multi-view hands"):
+// hoikit simulate hands-multiview as a stage: builds the multi-view hand world
+// (sim/hands_multiview_world.h) and writes it as a session folder (docs/formats.md
+// "Multi-view hands"), every file through io/:
 //
-//   rig.yaml                       the cameras (io/rig_yaml.h), frame "table"
-//   timestamps/<camera>.csv        frame,timestamp (the camera's clock)
-//   sync/events.csv                camera,t: a flash seen by every camera
-//   keypoints/<camera>.jsonl       2D keypoints (io/keypoints_jsonl.h)
-//   ground_truth/keypoints3d.jsonl {"true_frame", "t", "hands": [{"side", "keypoints":
-//                                  [[x, y, z] x 21]}]} rig frame, metres
-//   ground_truth/cameras.csv       camera,offset_s,first_true_frame
-//   ground_truth/labels/<camera>.csv  frame,left,right: 21 characters per hand view,
-//                                  '.' good, '-' not seen, 'd' displaced, 'f' finger
-//                                  swap, 'h' hand swap (the last three: gross errors)
+//   rig.yaml                       the cameras (io/calibration/rig_yaml.h), frame "table"
+//   timestamps/<camera>.csv        frame,timestamp (the camera's clock;
+//   io/hands/sync_files.h) sync/events.csv                camera,t: a flash seen by every
+//   camera keypoints/<camera>.jsonl       2D keypoints (io/hands/keypoints_jsonl.h)
+//   ground_truth/                  keypoints3d.jsonl, cameras.csv, labels/<camera>.csv
+//                                  (io/hands/multiview_truth.h, which reads them back)
 #pragma once
 
-#include <array>
 #include <filesystem>
-#include <map>
-#include <string>
-#include <vector>
 
+#include "hoikit/io/hands/multiview_truth.h"
 #include "hoikit/sim/hands_multiview_world.h"
 
 namespace hoikit {
 
-void WriteHandsMultiviewSession(const std::filesystem::path& dir,
-                                const HandsMultiviewWorld& world);
+struct HandsMultiviewSessionOptions {
+  HandsMultiviewOptions world;
 
-struct CameraTruth {
-  double offset_s = 0.0;
-  int first_true_frame = 0;
-  std::map<std::int64_t, std::array<std::string, 2>> labels;  // frame -> left, right
+  // Throws hoikit::Error (kUsage) naming the violated constraint.
+  void Check() const;
 };
 
-struct MultiviewTruth {
-  std::vector<double> true_time;
-  std::vector<std::array<std::array<Eigen::Vector3d, kNumHandKeypoints>, 2>> points;
-  std::map<std::string, CameraTruth> cameras;
+struct HandsMultiviewSessionSummary {
+  int cameras = 0;
+  int frames = 0;              // true capture instants
+  long hand_views = 0;         // hands reported over all cameras and frames
+  long gross_error_views = 0;  // of which at least one keypoint is a gross error
 };
 
-// True when dir/ground_truth/cameras.csv exists.
-bool HasMultiviewTruth(const std::filesystem::path& dir);
-MultiviewTruth ReadMultiviewTruth(const std::filesystem::path& dir);
+// Builds the world and writes it under `dir` (created if missing; files with the same
+// names are replaced). Throws Error(kIo) naming the path when it cannot be written.
+HandsMultiviewSessionSummary WriteHandsMultiviewSession(
+    const std::filesystem::path& dir, const HandsMultiviewSessionOptions& options);
 
-// True for the labels of gross errors ('d', 'f', 'h').
-inline bool IsGross(char label) { return label == 'd' || label == 'f' || label == 'h'; }
+// Writes an in-memory world (the files above).
+void WriteHandsMultiviewWorld(const std::filesystem::path& dir,
+                              const HandsMultiviewWorld& world);
+
+// The world's ground truth as io/hands/multiview_truth.h stores it.
+MultiviewTruth ToMultiviewTruth(const HandsMultiviewWorld& world);
 
 }  // namespace hoikit

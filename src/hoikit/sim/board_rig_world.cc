@@ -90,18 +90,8 @@ bool BoardFullyInView(const Camera& camera, double valid_radius, const Chessboar
   }
   // Every inner corner, and the outline of the squares (sampled: distorted edges
   // bulge), which a detector needs to see whole.
-  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> points = SquaresOutline(board);
   for (int i = 0; i < board.NumCorners(); ++i) points.push_back(board.CornerInBoard(i));
-  const double sq = board.square_m;
-  const double x0 = -sq, y0 = -sq, x1 = board.cols * sq, y1 = board.rows * sq;
-  constexpr int kSamples = 12;
-  for (int i = 0; i <= kSamples; ++i) {
-    const double f = static_cast<double>(i) / kSamples;
-    points.emplace_back(x0 + f * (x1 - x0), y0, 0);
-    points.emplace_back(x0 + f * (x1 - x0), y1, 0);
-    points.emplace_back(x0, y0 + f * (y1 - y0), 0);
-    points.emplace_back(x1, y0 + f * (y1 - y0), 0);
-  }
   for (const Eigen::Vector3d& p : points) {
     const Eigen::Vector3d x = cam_from_board * p;
     if (x.z() < 0.05) return false;

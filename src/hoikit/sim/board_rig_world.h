@@ -1,8 +1,9 @@
-// A multi-camera rig calibrated with a shared chessboard (issue 3 §3), as a synthetic
-// world with exact ground truth: 2-8 cameras on an arc converging on a working volume,
-// each with its own lens, and a chessboard moved through the volume. Every camera
-// captures every moment (synchronised frames), so a moment's images share one file
-// name; the board is fully in view in some cameras and not others.
+// A multi-camera rig calibrated with a shared chessboard (the way users without a
+// marker box calibrate), as a synthetic world with exact ground truth: 2-8 cameras on
+// an arc converging on a working volume, each with its own lens, and a chessboard
+// moved through the volume. Every camera captures every moment (synchronised frames),
+// so a moment's images share one file name; the board is fully in view in some
+// cameras and not others.
 //
 // Frames: the reference frame "ref" is the first camera's (OpenCV: x right, y down,
 // z forward); cam_from_ref of camera 0 is the identity. The stage frame used to lay

@@ -15,16 +15,8 @@ bool BoardFits(const Camera& camera, double valid_radius, const CalibViewsOption
                const Rigid3d& cam_from_board) {
   const double sq = o.board.square_m;
   const double x0 = -sq, y0 = -sq, x1 = o.board.cols * sq, y1 = o.board.rows * sq;
-  // Outline of the squares (sampled: distorted edges bulge) plus the margin's corners.
-  std::vector<Eigen::Vector3d> points;
-  constexpr int kSamples = 12;
-  for (int i = 0; i <= kSamples; ++i) {
-    const double f = static_cast<double>(i) / kSamples;
-    points.emplace_back(x0 + f * (x1 - x0), y0, 0);
-    points.emplace_back(x0 + f * (x1 - x0), y1, 0);
-    points.emplace_back(x0, y0 + f * (y1 - y0), 0);
-    points.emplace_back(x1, y0 + f * (y1 - y0), 0);
-  }
+  // Outline of the squares plus the margin's corners.
+  std::vector<Eigen::Vector3d> points = SquaresOutline(o.board);
   const double m = o.board_margin_m;
   for (const double x : {x0 - m, x1 + m}) {
     for (const double y : {y0 - m, y1 + m}) points.emplace_back(x, y, 0);
@@ -46,6 +38,21 @@ bool BoardFits(const Camera& camera, double valid_radius, const CalibViewsOption
 }
 
 }  // namespace
+
+std::vector<Eigen::Vector3d> SquaresOutline(const Chessboard& board) {
+  const double sq = board.square_m;
+  const double x0 = -sq, y0 = -sq, x1 = board.cols * sq, y1 = board.rows * sq;
+  std::vector<Eigen::Vector3d> points;
+  constexpr int kSamples = 12;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double f = static_cast<double>(i) / kSamples;
+    points.emplace_back(x0 + f * (x1 - x0), y0, 0);
+    points.emplace_back(x0 + f * (x1 - x0), y1, 0);
+    points.emplace_back(x0, y0 + f * (y1 - y0), 0);
+    points.emplace_back(x1, y0 + f * (y1 - y0), 0);
+  }
+  return points;
+}
 
 void CalibViewsOptions::Check() const {
   board.Check();

@@ -18,7 +18,7 @@ namespace hoikit {
 struct CalibViewsOptions {
   Chessboard board{9, 6, 0.03};  // inner corners 9 x 6, 30 mm squares
   double board_margin_m = 0.02;  // white border around the squares
-  int views = 24;                // per camera (issue 3 needs >= 20)
+  int views = 24;                // per camera (>= 20 for a stable wide-lens fit)
   double min_distance_m = 0.22;  // board centre from the camera
   double max_distance_m = 0.6;
   double max_tilt_rad = 0.7;  // about the board's x and y axes (40 degrees)
@@ -41,6 +41,10 @@ std::vector<Rigid3d> MakeCalibBoardPoses(const Camera& camera, double valid_radi
 // The scene of one view in the camera frame: the board at cam_from_board, a wall
 // behind it and two lamps.
 Scene MakeCalibScene(const CalibViewsOptions& options, const Rigid3d& cam_from_board);
+
+// The outline of the board's squares in the board frame, sampled 13 times per side
+// (lens distortion bends the edges, so the corners alone do not bound them).
+std::vector<Eigen::Vector3d> SquaresOutline(const Chessboard& board);
 
 // The board's printed quad in the board frame (squares and white border).
 Quad BoardQuad(const CalibViewsOptions& options);

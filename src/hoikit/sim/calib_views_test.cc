@@ -1,6 +1,6 @@
 // The chessboard views: OpenCV's detector finds the board in >= 90 % of them, with
-// corners within 0.3 px RMS of the truth (issue 2), and the views reach the image
-// edges (issue 3 needs corners near the border of a wide-angle image).
+// corners within 0.3 px RMS of the truth, and the views reach the image edges (the
+// distortion of a wide-angle lens is only determined by corners near its border).
 #include "hoikit/sim/calib_views.h"
 
 #include <gtest/gtest.h>

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/core/random.h"
@@ -48,8 +49,15 @@ Eigen::Vector2f CameraRays::RayAt(float x, float y) const {
   return (1 - fy) * ((1 - fx) * c00 + fx * c10) + fy * ((1 - fx) * c01 + fx * c11);
 }
 
+void LightFalloffOptions::Check() const {
+  HOIKIT_CHECK_OPTION(LightFalloffOptions, vignetting,
+                      vignetting >= 0.0 && vignetting < 1.0);
+  HOIKIT_CHECK_OPTION(LightFalloffOptions, gradient, gradient >= 0.0 && gradient < 1.0);
+}
+
 CameraRays PrecomputeCameraRays(const Camera& camera, const LightFalloffOptions& light,
                                 std::uint64_t seed) {
+  light.Check();
   CameraRays rays;
   rays.camera = camera;
   rays.width = camera.width;

@@ -38,9 +38,13 @@ struct CameraRays {
 struct LightFalloffOptions {
   double vignetting = 0.30;  // relative loss at the image corners (cos^4-like)
   double gradient = 0.08;    // relative linear brightness change across the image
+
+  // Throws hoikit::Error (kUsage) naming the violated constraint: both in [0, 1), so
+  // every pixel keeps a positive gain.
+  void Check() const;
 };
 
-// Unprojects every pixel centre (in parallel over rows). Throws Error(kUsage) when a
+// Unprojects every pixel centre (in parallel over rows). Checks `light`. Throws Error(kUsage) when a
 // pixel cannot be unprojected (the lens' monotonic region does not cover the image).
 CameraRays PrecomputeCameraRays(const Camera& camera, const LightFalloffOptions& light,
                                 std::uint64_t seed);

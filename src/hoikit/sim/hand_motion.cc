@@ -3,7 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "hoikit/sim/random_mv.h"
+#include "hoikit/core/check.h"
+#include "hoikit/core/random.h"
 
 namespace hoikit {
 namespace {
@@ -20,7 +21,7 @@ struct Sinusoids {
   }
 };
 
-Sinusoids RandomSinusoids(Random& random, double amplitude, double omega_lo,
+Sinusoids RandomSinusoids(Rng& random, double amplitude, double omega_lo,
                           double omega_hi) {
   Sinusoids s;
   for (int i = 0; i < kHarmonics; ++i) {
@@ -33,10 +34,18 @@ Sinusoids RandomSinusoids(Random& random, double amplitude, double omega_lo,
 
 }  // namespace
 
+void HandMotionOptions::Check() const {
+  HOIKIT_CHECK_OPTION(HandMotionOptions, wrist_speed, wrist_speed >= 0.0);
+  HOIKIT_CHECK_OPTION(HandMotionOptions, extent, extent >= 0.0);
+  const double forward_norm = forward.head<2>().norm();
+  HOIKIT_CHECK_OPTION(HandMotionOptions, forward_norm, forward_norm > 0.0);
+}
+
 std::vector<std::array<Eigen::Vector3d, kNumHandKeypoints>> HandTrajectory(
     const HandMotionOptions& options, const std::vector<double>& times) {
-  Random random(options.seed, options.side == HandSide::kLeft ? 11 : 12);
-  const auto normal = [&random] { return random.Normal(); };
+  options.Check();
+  Rng random = Rng::FromXorSeed(options.seed, options.side == HandSide::kLeft ? 11 : 12);
+  const auto normal = [&random] { return random.NormalUnpaired(); };
   const HandShape shape = SubjectHandShape(random.Uniform(0.9, 1.1), 0.03, normal);
   const HandArticulation open = PresetArticulation(HandPosePreset::kOpen, 0.05, normal);
   const HandArticulation fist = PresetArticulation(HandPosePreset::kFist, 0.05, normal);

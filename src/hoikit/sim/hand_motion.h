@@ -21,9 +21,12 @@ struct HandMotionOptions {
   Eigen::Vector3d forward = Eigen::Vector3d(-1.0, 0.0, 0.0);
   double extent = 0.08;  // typical excursion from the centre, metres
   HandSide side = HandSide::kRight;
+
+  // Throws hoikit::Error (kUsage) naming the violated constraint.
+  void Check() const;
 };
 
-// The 21 keypoints (rig frame, metres) at each of `times` (seconds).
+// The 21 keypoints (rig frame, metres) at each of `times` (seconds). Checks `options`.
 std::vector<std::array<Eigen::Vector3d, kNumHandKeypoints>> HandTrajectory(
     const HandMotionOptions& options, const std::vector<double>& times);
 

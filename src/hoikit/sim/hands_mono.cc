@@ -132,6 +132,9 @@ void HandsMonoOptions::Check() const {
 HandsMonoSession SimulateHandsMono(const HandsMonoOptions& options) {
   options.Check();
   HandsMonoSession session;
+  session.seed = options.seed;
+  session.distances_cm = options.distances_cm;
+  session.frames_per_sequence = options.frames_per_sequence;
   session.camera = Camera::Pinhole(CameraModel::kOpenCV, options.width, options.height,
                                    options.focal, options.focal,
                                    0.5 * (options.width - 1), 0.5 * (options.height - 1));

@@ -1,4 +1,4 @@
-// The monocular hand-ranging world of seed 000 (issue 5): a phone-like camera with a
+// The monocular hand-ranging world of seed 000: a phone-like camera with a
 // known pose, subjects whose hands differ in size, and sequences of 2D keypoints as a
 // MediaPipe-like detector would report them, with exact ground truth.
 //
@@ -28,6 +28,7 @@
 #include "hoikit/hand/hand_model.h"
 #include "hoikit/hand/keypoints.h"
 #include "hoikit/ranging/evaluation.h"
+#include "hoikit/ranging/hands_mono_session.h"
 #include "hoikit/ranging/session_evaluation.h"
 #include "hoikit/sim/hands_mono_detector.h"
 
@@ -63,42 +64,6 @@ struct HandsMonoOptions {
   DetectorModel indoor = IndoorDetector();  // also the calibration and fit frames
   DetectorModel outdoor = OutdoorDetector();
   void Check() const;
-};
-
-struct HandsMonoTruth {
-  std::string sequence;  // e.g. "s1_d40_outdoor_occ"
-  int subject = 0;  // test subjects 0 .. subjects-1; fit hands subjects, subjects+1, ...
-  FrameCondition condition;
-  std::string pose;  // "open", "relaxed", "fist", "pointing"
-  bool complex = false;
-  double distance = 0.0;  // metres, lens to palm centre
-  Eigen::Vector3d palm_in_cam = Eigen::Vector3d::Zero();
-  std::array<Eigen::Vector3d, kNumHandKeypoints> keypoints_in_cam;
-  double noise_px = 0.0;      // σ of the palm keypoints' detector noise (per coordinate)
-  std::vector<int> occluded;  // keypoint indices the occluder hides
-  double palm_tilt = 0.0;     // radians between palm normal and the line of sight
-};
-
-struct HandsMonoFrame {
-  KeypointFrame keypoints;
-  HandsMonoTruth truth;
-};
-
-struct HandsMonoSubject {
-  int id = 0;
-  HandSide side = HandSide::kRight;
-  double size = 1.0;
-  std::vector<HandsMonoFrame> calibration;
-};
-
-struct HandsMonoSession {
-  Camera camera;
-  EulerIntrinsicZYX device;
-  double camera_height = 0.0;
-  double calibration_distance = 0.0;
-  std::vector<HandsMonoSubject> subjects;
-  std::vector<HandsMonoFrame> test;
-  std::vector<HandsMonoFrame> fit;
 };
 
 // The whole session, deterministic in options.seed.

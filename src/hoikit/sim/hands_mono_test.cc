@@ -1,5 +1,6 @@
-// The issue 5 "Done when" list on a reduced default session: the paper's qualitative
-// findings, hoikit against the physical limit and model4, occlusion robustness.
+// The acceptance checks of the hands-mono world on a reduced default session: seed
+// 000's qualitative findings, hoikit against the physical limit and model4, occlusion
+// robustness.
 #include "hoikit/sim/hands_mono.h"
 
 #include <gtest/gtest.h>

@@ -4,9 +4,10 @@
 #include <cmath>
 
 #include "hoikit/core/check.h"
+#include "hoikit/core/random.h"
 #include "hoikit/multiview/view_set.h"
+#include "hoikit/sim/camera_rigs.h"
 #include "hoikit/sim/hand_motion.h"
-#include "hoikit/sim/random_mv.h"
 
 namespace hoikit {
 namespace {
@@ -19,7 +20,7 @@ int FingerKeypoint(int finger, int joint) { return 1 + 4 * finger + joint; }
 
 enum class GrossKind { kNone, kDisplaced, kFingerSwap, kHandSwap };
 
-GrossKind DrawGross(Random& random, double fraction) {
+GrossKind DrawGross(Rng& random, double fraction) {
   if (random.Uniform() >= fraction) return GrossKind::kNone;
   const double u = random.Uniform();
   return u < 0.5   ? GrossKind::kDisplaced
@@ -55,7 +56,10 @@ HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options
   HandsMultiviewWorld world;
   world.options = options;
   const bool box = options.rig == RigKind::kBox;
-  world.rig = box ? BoxRig() : RingRig(options.num_cameras, options.ring_radius);
+  RingRigOptions ring;
+  ring.num_cameras = options.num_cameras;
+  ring.radius_m = options.ring_radius;
+  world.rig = box ? BoxRig() : RingRig(ring);
   const ViewSet views = ViewSet::FromRig(world.rig);
   for (int k = 0; k < options.num_frames; ++k) world.true_time.push_back(k / options.fps);
 
@@ -79,7 +83,7 @@ HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options
 
   const int event_frame = options.num_frames / 3;
   for (int c = 0; c < views.size(); ++c) {
-    Random random(options.seed, 100 + static_cast<std::uint64_t>(c));
+    Rng random = Rng::FromXorSeed(options.seed, 100 + static_cast<std::uint64_t>(c));
     const View& view = views.views[c];
     CameraCapture capture;
     capture.times.camera = view.name;
@@ -90,8 +94,8 @@ HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options
       const bool near_event = std::abs(k - event_frame) <= 1;
       if (!near_event && random.Uniform() < options.drop_fraction) continue;
       const std::int64_t frame = k - capture.first_true_frame;
-      const double stamp =
-          world.true_time[k] + capture.offset_s + options.jitter_s * random.Normal();
+      const double stamp = world.true_time[k] + capture.offset_s +
+                           options.jitter_s * random.NormalUnpaired();
       capture.times.frames.push_back(frame);
       capture.times.t.push_back(stamp);
       if (k == event_frame) world.event_times[view.name] = stamp;
@@ -123,7 +127,8 @@ HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options
           const bool truth_ok =
               ProjectToView(view, world.truth[k][s][i], &truth_pixel, 0.05);
           const bool source_ok = ProjectToView(view, source[i], &pixel, 0.05);
-          const double noise_x = random.Normal(), noise_y = random.Normal();
+          const double noise_x = random.NormalUnpaired(),
+                       noise_y = random.NormalUnpaired();
           const bool dropped = random.Uniform() < options.missing_fraction;
           const double angle = random.Uniform(0.0, 2.0 * std::numbers::pi);
           const double distance = random.Uniform(40.0, 200.0);

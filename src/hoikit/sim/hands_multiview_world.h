@@ -1,4 +1,4 @@
-// A synthetic multi-view hand capture with exact ground truth (issue 7 §4): a ring of
+// A synthetic multi-view hand capture with exact ground truth: a ring of
 // cameras around a table (as TACO's 12 allocentric cameras) or the 4-camera
 // acquisition box of seed 004; a right and a left hand moving as in grasping and tool
 // use (wrist about 15 cm/s, TACO Table 2), closing and opening; per camera a
@@ -22,6 +22,7 @@
 
 namespace hoikit {
 
+// The rig (sim/camera_rigs.h): the ring with num_cameras and ring_radius, or the box.
 enum class RigKind { kRing, kBox };
 
 struct HandsMultiviewOptions {
@@ -78,11 +79,5 @@ struct HandsMultiviewWorld {
 };
 
 HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options);
-
-// The rigs alone (ring: cameras alternately 0.55 m and 0.95 m above the table, looking
-// at its centre; box: seed 004's 0.5 m box, cameras at the centres of the left, right,
-// top and front panels).
-Rig RingRig(int num_cameras, double radius);
-Rig BoxRig();
 
 }  // namespace hoikit

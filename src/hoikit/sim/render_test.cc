@@ -129,8 +129,8 @@ void ScoreImage(const BoxWorld& world, int step, int camera_index,
   }
 }
 
-// Issue 2: >= 90 % of the markers whose projected side is >= 20 px are found, corners
-// within 0.5 px RMS. At 960x540 (half the default) with two steps of every camera.
+// The renderer must make a detector work: >= 90 % of the markers whose projected side
+// is >= 20 px are found, corners within 0.5 px RMS. At 960x540 (half the default) with two steps of every camera.
 TEST(Render, ArucoDetectorFindsMarkersAtTheirTruePositions) {
   const BoxWorld world = SmallWorld(960, 540, 4);
   DetectionScore score;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hoikit/core/atomic_file.h"
+#include "hoikit/core/error.h"
 
 namespace hoikit {
 
@@ -17,6 +18,16 @@ std::size_t WritePng(const std::filesystem::path& path, const cv::Mat& image,
   WriteFileAtomic(
       path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
   return png.size();
+}
+
+cv::Mat ReadPng(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    ThrowIo("no such file", {path.string()}, "check the path");
+  }
+  cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  if (image.empty()) ThrowBadInput("not a readable image", {path.string()});
+  return image;
 }
 
 }  // namespace hoikit

@@ -1,4 +1,5 @@
-// The simulators' image files: 8-bit PNG, written atomically.
+// The simulators' image files: 8-bit PNG, written atomically, and read back as they
+// were written.
 #pragma once
 
 #include <cstddef>
@@ -13,5 +14,10 @@ namespace hoikit {
 // bytes written.
 std::size_t WritePng(const std::filesystem::path& path, const cv::Mat& image,
                      int compression);
+
+// The image in `path` as stored (IMREAD_UNCHANGED: the simulators' greyscale images
+// come back as CV_8UC1). A missing file is Error(kIo); one that does not decode is
+// Error(kBadInput) naming it.
+cv::Mat ReadPng(const std::filesystem::path& path);
 
 }  // namespace hoikit

@@ -1,46 +1,106 @@
 #include "hoikit/io/physics/forces_csv.h"
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
-#include <utility>
+#include <map>
+#include <set>
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/base/csv.h"
 #include "hoikit/io/base/file_storage.h"
-#include "hoikit/io/tracking/step_finger_key.h"
 
 namespace hoikit {
+namespace {
 
-void WriteForcesCsv(const std::filesystem::path& path,
-                    const std::vector<ForceReading>& readings) {
-  CsvWriter csv({"step", "finger", "force_n"});
-  StepFingerKeys keys;
-  for (std::size_t i = 0; i < readings.size(); ++i) {
-    const ForceReading& r = readings[i];
-    const std::string where = "reading " + std::to_string(i);
-    if (!std::isfinite(r.force_n) || !keys.Add(r.step, r.finger)) {
-      throw Error(ErrorKind::kInternal,
-                  "refusing to write " + where +
-                      ": negative step, bad finger name, non-finite force or repeated "
-                      "(step, finger)",
-                  {path.string(), 0, "step"});
+constexpr std::string_view kForceSuffix = "_n";
+
+[[noreturn]] void RefuseToWrite(const std::filesystem::path& path,
+                                const std::string& what) {
+  throw Error(ErrorKind::kInternal, "refusing to write " + what, {path.string()});
+}
+
+}  // namespace
+
+double ForceReadings::Force(std::size_t row, const std::string& finger) const {
+  const auto it = std::find(fingers.begin(), fingers.end(), finger);
+  assert(it != fingers.end());
+  return steps[row].force_n[it - fingers.begin()];
+}
+
+void WriteForcesCsv(const std::filesystem::path& path, const ForceReadings& readings) {
+  if (readings.fingers.empty()) RefuseToWrite(path, "forces without fingers");
+  std::vector<std::string> header = {"step", "rotation_rad"};
+  for (const std::string& finger : readings.fingers) {
+    if (!IsPlainName(finger) ||
+        std::count(readings.fingers.begin(), readings.fingers.end(), finger) != 1) {
+      RefuseToWrite(path, "finger '" + finger + "': not a plain name or listed twice");
     }
-    csv.AddRow({std::to_string(r.step), r.finger, FormatDouble(r.force_n)});
+    header.push_back(finger + std::string(kForceSuffix));
+  }
+  CsvWriter csv(header);
+  csv.AddComment(
+      "Fingertip force sensor readings per rotation step (FSR, newtons, range 0-10 N).");
+  csv.AddComment("rotation_rad: gripper rotation about its pronation axis (box y axis).");
+  std::set<int> steps;
+  for (const ForceStep& s : readings.steps) {
+    const std::string where = "step " + std::to_string(s.step);
+    if (s.step < 0 || !steps.insert(s.step).second) {
+      RefuseToWrite(path, where + ": negative or repeated");
+    }
+    if (s.force_n.size() != readings.fingers.size()) {
+      RefuseToWrite(path, where + ": one force per finger expected");
+    }
+    if (!std::isfinite(s.rotation_rad) ||
+        !std::all_of(s.force_n.begin(), s.force_n.end(),
+                     [](double f) { return std::isfinite(f); })) {
+      RefuseToWrite(path, where + ": a value is not finite");
+    }
+    std::vector<std::string> row = {std::to_string(s.step), FormatDouble(s.rotation_rad)};
+    for (const double f : s.force_n) row.push_back(FormatDouble(f));
+    csv.AddRow(row);
   }
   WriteFileAtomic(path, csv.str());
 }
 
-std::vector<ForceReading> ReadForcesCsv(const std::filesystem::path& path) {
+ForceReadings ReadForcesCsv(const std::filesystem::path& path) {
   const CsvTable table = CsvTable::Read(path);
-  table.RequireColumns({"step", "finger", "force_n"});
-  std::vector<ForceReading> readings(table.num_rows());
-  StepFingerKeys keys;
+  table.RequireColumns({"step", "rotation_rad"});
+  ForceReadings readings;
+  std::vector<std::string> columns;
+  for (const std::string& column : table.header()) {
+    if (column == "step" || column == "rotation_rad") continue;
+    const std::size_t n = column.size();
+    const std::string finger = n > kForceSuffix.size()
+                                   ? column.substr(0, n - kForceSuffix.size())
+                                   : std::string();
+    if (!column.ends_with(kForceSuffix) || !IsPlainName(finger)) {
+      ThrowBadInput("unexpected column", {table.source(), table.header_line(), column},
+                    "columns are step, rotation_rad and <finger>_n per fingertip");
+    }
+    readings.fingers.push_back(finger);
+    columns.push_back(column);
+  }
+  if (columns.empty()) {
+    ThrowBadInput("no <finger>_n column", {table.source(), table.header_line()},
+                  "add one force column per fingertip, e.g. thumb_n");
+  }
+  std::map<int, int> first_line;  // step -> line
   for (std::size_t row = 0; row < table.num_rows(); ++row) {
-    ForceReading& r = readings[row];
-    StepFinger key = keys.Read(table, row);
-    r.step = key.step;
-    r.finger = std::move(key.finger);
-    r.force_n = table.Double(row, "force_n");
+    ForceStep s;
+    s.step = table.Int(row, "step");
+    if (s.step < 0) ThrowBadInput("steps are non-negative", table.Where(row, "step"));
+    const auto [it, inserted] = first_line.emplace(s.step, table.Line(row));
+    if (!inserted) {
+      ThrowBadInput("step " + std::to_string(s.step) + " given twice (first on line " +
+                        std::to_string(it->second) + ")",
+                    table.Where(row, "step"));
+    }
+    s.rotation_rad = table.Double(row, "rotation_rad");
+    for (const std::string& column : columns)
+      s.force_n.push_back(table.Double(row, column));
+    readings.steps.push_back(std::move(s));
   }
   return readings;
 }

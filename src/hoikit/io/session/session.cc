@@ -60,6 +60,12 @@ fs::path SessionLayout::TrueCalibCorners(const std::string& camera, int view) co
 fs::path SessionLayout::TrueCaptureCorners(int step, const std::string& camera) const {
   return root / "ground_truth" / "capture" / StepName(step) / (camera + ".csv");
 }
+fs::path SessionLayout::TrueBoardPoses(const std::string& camera) const {
+  return root / "ground_truth" / "calib" / camera / "board_poses.yaml";
+}
+fs::path SessionLayout::TrueContactForces() const {
+  return root / "ground_truth" / "contact_forces.csv";
+}
 fs::path SessionLayout::Scene() const { return Results().dir / "scene.mlp"; }
 
 std::vector<fs::path> SessionLayout::ListCalibImages(const std::string& camera) const {
@@ -99,19 +105,25 @@ std::vector<int> SessionLayout::ListSteps() const {
   return steps;
 }
 
+void CheckCameraNames(const std::vector<std::string>& cameras, const std::string& field) {
+  const auto fail = [&field](const std::string& what) {
+    ThrowBadInput(what, {"", 0, field});
+  };
+  if (cameras.empty()) fail("a session needs at least one camera");
+  std::set<std::string> names;
+  for (const std::string& c : cameras) {
+    if (!IsPlainName(c)) {
+      fail("camera name '" + c + "' must be a plain name (letters, digits, _ and -)");
+    }
+    if (!names.insert(c).second) fail("camera '" + c + "' appears twice");
+  }
+}
+
 void SessionSpec::Check() const {
   const auto fail = [](const std::string& what, const std::string& field) {
     ThrowBadInput(what, {"", 0, field});
   };
-  if (cameras.empty()) fail("a session needs at least one camera", "cameras");
-  std::set<std::string> names;
-  for (const std::string& c : cameras) {
-    if (!IsPlainName(c)) {
-      fail("camera name '" + c + "' must be a plain name (letters, digits, _ and -)",
-           "cameras");
-    }
-    if (!names.insert(c).second) fail("camera '" + c + "' appears twice", "cameras");
-  }
+  CheckCameraNames(cameras, "cameras");
   if (image_width <= 0 || image_height <= 0) {
     fail("the image size must be positive",
          image_width <= 0 ? "image_width" : "image_height");

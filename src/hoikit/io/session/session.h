@@ -12,8 +12,9 @@
 //     ground_truth/                         synthetic sessions only (same names as
 //     results/)
 //       intrinsics/<camera>.yaml  rig.yaml  object_poses.yaml  fingertip_poses.yaml
-//       mass_properties.yaml
+//       mass_properties.yaml  contact_forces.csv
 //       calib/<camera>/NNN.csv              true chessboard corners (index,x,y)
+//       calib/<camera>/board_poses.yaml     true cam_from_board per view
 //       capture/step_NNN/<camera>.csv       true marker corners (id,corner,x,y)
 //     results/
 //       intrinsics/<camera>.yaml  rig.yaml  object_poses.yaml  fingertip_poses.yaml
@@ -70,6 +71,10 @@ struct SessionLayout {
   std::filesystem::path TrueCalibCorners(const std::string& camera, int view) const;
   // True image positions of the visible marker corners of one capture image.
   std::filesystem::path TrueCaptureCorners(int step, const std::string& camera) const;
+  // True cam_from_board of every calibration view of `camera` (pose YAML).
+  std::filesystem::path TrueBoardPoses(const std::string& camera) const;
+  // True contact forces per step and finger (io/physics/contact_forces_csv.h).
+  std::filesystem::path TrueContactForces() const;
   std::filesystem::path Scene() const;  // results/scene.mlp
 
   // The calibration images of `camera` present on disk (*.png, *.jpg, *.jpeg, *.tif,
@@ -83,6 +88,10 @@ struct SessionLayout {
 std::string IndexName(int index);
 // "step_NNN".
 std::string StepName(int step);
+
+// Throws Error(kBadInput) naming `field` when `cameras` is empty, or a name is not a
+// plain identifier (a folder name) or appears twice.
+void CheckCameraNames(const std::vector<std::string>& cameras, const std::string& field);
 
 // What a session is: stored in session.yaml, which also documents units, frames and
 // files for a reader who has only the folder (the writer adds that documentation).

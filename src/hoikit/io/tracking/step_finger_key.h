@@ -1,6 +1,6 @@
 // The (step, finger) key that starts every row of the per-step, per-finger CSV tables
-// (capture/forces.csv, results/contacts.csv): a non-negative step, a plain finger name
-// (the part names of markers/fingertips.csv), and no key given twice.
+// (results/contacts.csv, ground_truth/contact_forces.csv): a non-negative step, a plain
+// finger name (the part names of markers/fingertips.csv), and no key given twice.
 #pragma once
 
 #include <cstddef>

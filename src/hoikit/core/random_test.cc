@@ -1,0 +1,45 @@
+#include "hoikit/core/random.h"
+
+#include <gtest/gtest.h>
+
+namespace hoikit {
+namespace {
+
+// The sessions a seed gives depend on every value these streams produce; the expected
+// values pin them (a change here changes every synthetic session).
+TEST(Rng, XorSeededStreamIsPinned) {
+  Rng rng = Rng::FromXorSeed(7, 100);
+  EXPECT_EQ(rng.Next(), 0x11972508a0d18b28ULL);
+  EXPECT_EQ(rng.Next(), 0x7326a36e6d7c61beULL);
+  EXPECT_EQ(rng.Next(), 0x0e8ee8dd6f1fdf29ULL);
+  EXPECT_EQ(rng.Uniform(), 0.23094472227008256);
+  EXPECT_EQ(rng.NormalUnpaired(), -1.761332544938359);
+  EXPECT_EQ(rng.Below(6), 1);
+  Rng other = Rng::FromXorSeed(1, 11);
+  EXPECT_EQ(other.Uniform(0.9, 1.1), 1.0750411680392289);
+  EXPECT_EQ(other.NormalUnpaired(), -0.53090395271532487);
+}
+
+TEST(Rng, NormalKeepsTheSecondValueOfEachPair) {
+  Rng paired(3, 1), unpaired(3, 1);
+  const double first = paired.Normal();
+  EXPECT_EQ(first, unpaired.NormalUnpaired());
+  paired.Normal();            // the spare: no uniforms drawn
+  unpaired.NormalUnpaired();  // two more uniforms
+  EXPECT_NE(paired.Next(), unpaired.Next());
+}
+
+TEST(Rng, BelowStaysInRange) {
+  Rng rng(5);
+  int counts[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 4000; ++i) {
+    const int k = rng.Below(4);
+    ASSERT_GE(k, 0);
+    ASSERT_LT(k, 4);
+    ++counts[k];
+  }
+  for (const int c : counts) EXPECT_NEAR(c, 1000, 150);
+}
+
+}  // namespace
+}  // namespace hoikit
