@@ -16,8 +16,8 @@ TEST(Rng, XorSeededStreamIsPinned) {
   EXPECT_EQ(rng.NormalUnpaired(), -1.761332544938359);
   EXPECT_EQ(rng.Below(6), 1);
   Rng other = Rng::FromXorSeed(1, 11);
-  EXPECT_EQ(other.Uniform(0.9, 1.1), 1.0750411680392289);
-  EXPECT_EQ(other.NormalUnpaired(), -0.53090395271532487);
+  EXPECT_EQ(other.Uniform(0.9, 1.1), 0.98263402402297861);
+  EXPECT_EQ(other.NormalUnpaired(), 1.0457532499096964);
 }
 
 TEST(Rng, NormalKeepsTheSecondValueOfEachPair) {

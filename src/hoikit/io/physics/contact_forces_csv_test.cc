@@ -43,7 +43,7 @@ TEST(ContactForcesCsv, BadRowsNameFileLineAndField) {
   const auto path = dir / "contact_forces.csv";
   const std::string p = path.string();
   const std::string header = "step,finger,px,py,pz,nx,ny,nz,fx,fy,fz,normal_n\n";
-  WriteText(path, header + "0,thumb,0,0,0,0,0,1,0,0,4,4\n0,thumb,0,0,0,0,0,1,0,0,4,x\n");
+  WriteText(path, header + "0,thumb,0,0,0,0,0,1,0,0,4,4\n0,index,0,0,0,0,0,1,0,0,4,x\n");
   EXPECT_EQ(ErrorMessage([&] { ReadContactForcesCsv(path); }),
             p + ":3: normal_n: not a number: 'x'");
   WriteText(path, "step,finger,px,py,pz,nx,ny,nz\n0,thumb,0,0,0,0,0,1\n");

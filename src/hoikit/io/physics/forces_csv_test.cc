@@ -67,7 +67,7 @@ TEST(ForcesCsv, BadFilesNameFileLineAndField) {
   WriteText(path, "step,thumb_n\n0,1.5\n");
   EXPECT_EQ(ErrorMessage([&] { ReadForcesCsv(path); }),
             p + ":1: rotation_rad: missing column");
-  WriteText(path, "step,finger,force_n\n0,thumb,1.5\n");
+  WriteText(path, "step,rotation_rad,finger,force_n\n0,0,thumb,1.5\n");
   EXPECT_NE(
       ErrorMessage([&] { ReadForcesCsv(path); }).find(":1: finger: unexpected column"),
       std::string::npos);
