@@ -21,4 +21,11 @@ Rigid3d CamFromWorldLookingAt(const Eigen::Vector3d& eye_in_world,
                               const Eigen::Vector3d& target_in_world,
                               const Eigen::Vector3d& up_in_world);
 
+// The rotation part of the inverse, world_from_cam: its columns are the camera's x, y
+// and z axes in the world. Also places anything else that "faces" a direction with an
+// upright hint, e.g. a board whose z axis points from `eye` to `target`.
+Eigen::Matrix3d WorldFromCamRotationLookingAt(const Eigen::Vector3d& eye_in_world,
+                                              const Eigen::Vector3d& target_in_world,
+                                              const Eigen::Vector3d& up_in_world);
+
 }  // namespace hoikit

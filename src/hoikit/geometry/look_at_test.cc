@@ -37,6 +37,17 @@ TEST(CamFromWorldLookingAt, PlacesTheCameraAsDocumented) {
   }
 }
 
+TEST(CamFromWorldLookingAt, IsTheInverseOfWorldFromCamRotation) {
+  const Eigen::Vector3d eye(0.3, -0.2, 0.9), target(0.0, 0.1, 0.0), up(0, 0, 1);
+  const Eigen::Matrix3d world_from_cam = WorldFromCamRotationLookingAt(eye, target, up);
+  const Rigid3d cam_from_world = CamFromWorldLookingAt(eye, target, up);
+  EXPECT_NEAR((cam_from_world.RotationMatrix() * world_from_cam -
+               Eigen::Matrix3d::Identity())
+                  .norm(),
+              0.0, 1e-12);
+  EXPECT_NEAR((world_from_cam.col(2) - (target - eye).normalized()).norm(), 0.0, 1e-15);
+}
+
 TEST(CamFromWorldLookingAt, UpAlongTheLineOfSightStillGivesARotation) {
   const Rigid3d cam_from_world = CamFromWorldLookingAt(
       Eigen::Vector3d(0, 0, 2), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());

@@ -6,6 +6,7 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/random.h"
+#include "hoikit/geometry/look_at.h"
 
 namespace hoikit {
 namespace {
@@ -21,11 +22,9 @@ constexpr std::array<double, 4> kHeight = {-0.10, 0.04, -0.02, 0.08};
 // the stage's y, with a small roll.
 Rigid3d StageFromCamera(const Eigen::Vector3d& position, const Eigen::Vector3d& target,
                         double roll) {
-  const Eigen::Vector3d z = (target - position).normalized();
-  const Eigen::Vector3d x = Eigen::Vector3d::UnitY().cross(z).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Matrix3d r;
-  r << x, y, z;
+  // Image "up" is the stage's -y.
+  const Eigen::Matrix3d r =
+      WorldFromCamRotationLookingAt(position, target, -Eigen::Vector3d::UnitY());
   return Rigid3d(Eigen::Matrix3d(r * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())),
                  position);
 }
@@ -173,11 +172,8 @@ BoardRigWorld MakeBoardRigWorld(const BoardRigWorldOptions& options) {
                                rng.Uniform(-1, 1) * options.volume_half_z_m);
       // Facing the cameras' centroid (board z away from it), then tilted and rolled
       // as a hand holds it.
-      const Eigen::Vector3d z = (at - centroid).normalized();
-      const Eigen::Vector3d x = Eigen::Vector3d::UnitY().cross(z).normalized();
-      const Eigen::Vector3d y = z.cross(x);
-      Eigen::Matrix3d facing;
-      facing << x, y, z;
+      const Eigen::Matrix3d facing =
+          WorldFromCamRotationLookingAt(centroid, at, -Eigen::Vector3d::UnitY());
       const double t = options.shared_max_tilt_rad;
       const Eigen::Matrix3d r =
           facing * (Eigen::AngleAxisd(rng.Uniform(-0.3, 0.3), Eigen::Vector3d::UnitZ()) *

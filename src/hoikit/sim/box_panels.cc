@@ -2,9 +2,10 @@
 // the LEDs, and the four cameras with their housings.
 #include <cmath>
 
+#include "hoikit/core/random.h"
+#include "hoikit/geometry/look_at.h"
 #include "hoikit/sim/aruco_pattern.h"
 #include "hoikit/sim/box_world.h"
-#include "hoikit/core/random.h"
 
 namespace hoikit {
 namespace {
@@ -139,11 +140,8 @@ void AddCameras(const BoxWorldOptions& options, BoxWorld* world) {
                                      (jitter - jitter.dot(mount.inward) * mount.inward);
     const Eigen::Vector3d target(rng.Uniform(-0.006, 0.006), rng.Uniform(-0.006, 0.006),
                                  rng.Uniform(-0.006, 0.006));
-    const Eigen::Vector3d z = (target - position).normalized();
-    const Eigen::Vector3d x = mount.down.cross(z).normalized();
-    const Eigen::Vector3d y = z.cross(x);
-    Eigen::Matrix3d box_from_cam_r;
-    box_from_cam_r << x, y, z;
+    Eigen::Matrix3d box_from_cam_r =
+        WorldFromCamRotationLookingAt(position, target, -mount.down);
     const double roll = rng.Uniform(-0.015, 0.015);
     box_from_cam_r = box_from_cam_r * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
     const Rigid3d box_from_cam(box_from_cam_r, position);

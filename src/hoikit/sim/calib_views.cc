@@ -5,6 +5,7 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/random.h"
+#include "hoikit/geometry/look_at.h"
 
 namespace hoikit {
 namespace {
@@ -123,10 +124,9 @@ std::vector<Rigid3d> MakeCalibBoardPoses(const Camera& camera, double valid_radi
                                            sy * direction.y() * camera.height / 2.0);
         const auto ray = camera.CamFromImg(target);
         const Eigen::Vector3d z = Eigen::Vector3d(ray->x(), ray->y(), 1).normalized();
-        const Eigen::Vector3d x = Eigen::Vector3d::UnitY().cross(z).normalized();
-        const Eigen::Vector3d y = z.cross(x);
-        Eigen::Matrix3d facing;
-        facing << x, y, z;
+        const Eigen::Matrix3d facing = WorldFromCamRotationLookingAt(
+            Eigen::Vector3d::Zero(), Eigen::Vector3d(ray->x(), ray->y(), 1),
+            -Eigen::Vector3d::UnitY());
         const Eigen::Matrix3d r =
             facing * (Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()) *
                       Eigen::AngleAxisd(tilt_x, Eigen::Vector3d::UnitX()) *
