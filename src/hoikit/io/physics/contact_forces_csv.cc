@@ -15,6 +15,12 @@ constexpr const char* kPoint[3] = {"px", "py", "pz"};
 constexpr const char* kNormal[3] = {"nx", "ny", "nz"};
 constexpr const char* kForce[3] = {"fx", "fy", "fz"};
 
+Eigen::Vector3d ReadVector(const CsvTable& table, std::size_t row,
+                           const char* const (&columns)[3]) {
+  return {table.Double(row, columns[0]), table.Double(row, columns[1]),
+          table.Double(row, columns[2])};
+}
+
 }  // namespace
 
 void WriteContactForcesCsv(const std::filesystem::path& path,
@@ -61,11 +67,9 @@ std::vector<ContactForceRow> ReadContactForcesCsv(const std::filesystem::path& p
     StepFinger key = keys.Read(table, row);
     r.step = key.step;
     r.finger = std::move(key.finger);
-    for (int k = 0; k < 3; ++k) {
-      r.point_in_object[k] = table.Double(row, kPoint[k]);
-      r.normal_in_object[k] = table.Double(row, kNormal[k]);
-      r.force_in_object[k] = table.Double(row, kForce[k]);
-    }
+    r.point_in_object = ReadVector(table, row, kPoint);
+    r.normal_in_object = ReadVector(table, row, kNormal);
+    r.force_in_object = ReadVector(table, row, kForce);
     r.normal_n = table.Double(row, "normal_n");
   }
   return rows;
