@@ -1,25 +1,19 @@
 // hoikit range --camera CAM.yaml --keypoints FILE.jsonl: keypoints in, one JSON line per
 // frame out (distance, palm position, model, touch state and events, cursor), flushed
 // per line so it can drive an interface in real time. Malformed input lines are
-// reported on stderr with their line number and skipped.
+// reported on stderr with their line number and skipped
+// (pipeline/range_stream_stage.h).
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 
 #include "commands.h"
 #include "common.h"
 #include "hoikit/core/error.h"
-#include "hoikit/io/calibration/intrinsics_yaml.h"
-#include "hoikit/io/hands/keypoints_jsonl.h"
-#include "hoikit/io/ranging/ranging_calibration_json.h"
-#include "hoikit/ranging/palm_pnp_ranging.h"
-#include "hoikit/ranging/one_euro.h"
-#include "hoikit/ranging/touch.h"
+#include "hoikit/pipeline/range_stream_stage.h"
+#include "hoikit/report/range_report.h"
 #include "range_common.h"
 
 namespace hoikit::cli {
@@ -52,120 +46,27 @@ int Stream(const StreamFlags& f) {
         "streaming needs --camera CAM.yaml and --keypoints FILE.jsonl (- for stdin)",
         "or use a subcommand: hoikit range calibrate | eval");
   }
-  f.touch.Check();
-  const Camera camera = ReadIntrinsicsYaml(f.camera).camera;
-  RangingCalibrationFile cal;
-  if (!f.calibration.empty()) cal = ReadRangingCalibration(f.calibration);
-  int paper = 0;
+  RangeStreamOptions options;
   if (f.model == "model1" || f.model == "model2" || f.model == "model3" ||
       f.model == "model4") {
-    paper = f.model[5] - '0';
+    options.paper_model = f.model[5] - '0';
   } else if (f.model != "hoikit") {
     ThrowUsage("--model must be hoikit, model1, model2, model3 or model4");
   }
-  PaperRangingParams params;
-  params.population = AveragePalmTriangle();
-  if (cal.paper) params = *cal.paper;
-  if (!f.device.empty()) params.angles = CameraAnglesFromDevice(ParseDevice(f.device));
-  if (paper >= 2 && !params.snn) {
-    ThrowUsage(f.model +
-               " needs the SNN: hoikit range calibrate --fit-keypoints ... "
-               "--fit-truth ... --out CAL.json, then --calibration CAL.json");
-  }
-  if (paper == 4 && !cal.subject)
-    ThrowUsage("model4 needs a subject: --calibration CAL.json");
-  if (cal.subject) params.subject = cal.subject;
-
-  std::ifstream file;
-  std::istream* in = &std::cin;
-  if (f.keypoints != "-") {
-    file.open(f.keypoints);
-    if (!file) ThrowIo("cannot read", {f.keypoints});
-    in = &file;
-  }
-  KeypointLineReader reader(*in, f.keypoints == "-" ? "stdin" : f.keypoints);
-  OneEuroFilter filter(f.filter);
-  TouchTracker touch(f.touch);
-  const PalmCalibration* subject = cal.subject ? &*cal.subject : nullptr;
-  std::optional<Eigen::Vector3d> prior_normal;
-  int frames = 0, ranged = 0, skipped = 0;
-  while (true) {
-    std::optional<KeypointFrame> frame;
-    try {
-      frame = reader.Next();
-    } catch (const Error& e) {
-      std::fprintf(stderr, "hoikit range: %s; line skipped\n", e.what());
-      ++skipped;
-      continue;
-    }
-    if (!frame) break;
-    ++frames;
-    nlohmann::json out = {{"frame", frame->frame}, {"t", frame->t}, {"model", f.model}};
-    std::optional<double> distance;
-    const HandDetection* hand = nullptr;
-    for (const HandDetection& h : frame->hands) {
-      if (hand == nullptr || h.score > hand->score) hand = &h;
-    }
-    if (hand == nullptr) {
-      out["distance"] = nullptr;
-      out["reason"] = "no_hand";
-    } else {
-      ObservationOptions observation;
-      observation.fingers = false;  // the models use the palm, the cursor the index tip
-      const PalmObservation obs = ObservePalm(*hand, camera, observation);
-      RangeStatus status;
-      double raw = 0.0;
-      Eigen::Vector3d palm = Eigen::Vector3d::Zero();
-      if (paper == 0) {
-        const HoikitRange r =
-            RangeHoikit(obs, subject, {}, prior_normal ? &*prior_normal : nullptr);
-        status = r.status;
-        raw = r.distance;
-        palm = r.palm_in_cam;
-        if (status == RangeStatus::kOk) {
-          prior_normal = r.palm_normal;
-          out["used_keypoints"] = r.used;
-          out["layout"] = std::string(LayoutSourceName(r.layout));
-        }
-      } else {
-        const PaperRange r = RangePaperModel(static_cast<PaperModel>(paper), obs, params);
-        status = r.status;
-        raw = r.distance;
-        const Eigen::Vector2d n(r.image_offset.x() / obs.focal_xy.x(),
-                                r.image_offset.y() / obs.focal_xy.y());
-        palm = raw * Eigen::Vector3d(n.x(), n.y(), 1.0).normalized();
-        if (r.snn_refused) out["snn"] = "refused: outside its calibrated range";
-      }
-      if (status == RangeStatus::kOk) {
-        const double d = f.no_filter ? raw : filter.Filter(raw, frame->t);
-        distance = d;
-        ++ranged;
-        out["distance"] = d;
-        out["distance_raw"] = raw;
-        out["palm_in_cam"] = {palm.x() * d / raw, palm.y() * d / raw, palm.z() * d / raw};
-        out["filter_lag_s"] = f.no_filter ? 0.0 : filter.lag();
-      } else {
-        out["distance"] = nullptr;
-        out["reason"] = std::string(RangeStatusName(status));
-        out["message"] = std::string(RangeStatusMessage(status));
-      }
-      const int cursor_kp = obs.usable[kIndexTip] ? kIndexTip : kMiddleMcp;
-      if (obs.usable[cursor_kp]) {
-        const Eigen::Vector2d c = CursorFromPixel(hand->keypoints[cursor_kp].pixel,
-                                                  camera.width, camera.height);
-        out["cursor"] = {c.x(), c.y()};
-      }
-    }
-    nlohmann::json events = nlohmann::json::array();
-    for (TouchEvent e : touch.Update(distance))
-      events.push_back(std::string(TouchEventName(e)));
-    out["state"] = std::string(TouchStateName(touch.state()));
-    out["events"] = events;
-    std::fputs((out.dump() + "\n").c_str(), stdout);
+  if (!f.device.empty()) options.device = ParseDevice(f.device);
+  options.touch = f.touch;
+  options.filter = f.filter;
+  options.filter_distances = !f.no_filter;
+  RangeStreamCallbacks callbacks;
+  callbacks.on_frame = [&](const RangedFrame& frame) {
+    std::fputs((RangedFrameJson(frame, options.ModelName()).dump() + "\n").c_str(),
+               stdout);
     std::fflush(stdout);
-  }
-  std::fprintf(stderr, "hoikit range: %d frames, %d with a distance, %d lines skipped\n",
-               frames, ranged, skipped);
+  };
+  callbacks.on_skipped_line = [](const Error& e) { PrintRangeSkippedLine(e, stderr); };
+  const RangeStreamSummary summary =
+      RangeKeypointStream(f.camera, f.keypoints, f.calibration, options, callbacks);
+  PrintRangeStream(summary, stderr);
   return 0;
 }
 

@@ -1,0 +1,16 @@
+#include "hoikit/io/hands/detection_drawing.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "hoikit/core/error.h"
+
+namespace hoikit {
+
+void WriteDetectionDrawing(const std::filesystem::path& path, const cv::Mat& bgr) {
+  std::filesystem::create_directories(path.parent_path());
+  if (!cv::imwrite(path.string(), bgr)) {
+    ThrowIo("cannot write drawing", ErrorLocation(path.string()));
+  }
+}
+
+}  // namespace hoikit

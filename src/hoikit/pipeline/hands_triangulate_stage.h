@@ -1,0 +1,81 @@
+// The hands triangulate stage (`hoikit hands triangulate SESSION`): synchronised 2D
+// hand keypoints of every camera -> 3D keypoints in the rig frame, by RANSAC over view
+// pairs with a validity flag per view (seed 003 C.2, Eq. 3), refined by weighted least
+// squares (multiview/batch_triangulation.h).
+//
+// Reads the rig (SESSION/rig.yaml), SESSION/keypoints/<camera>.jsonl (a camera the rig
+// lacks is an error), and synchronises the cameras' frames from the first of:
+//   1. sync/matches.csv ("matches <path>"), as `hoikit sync` writes it;
+//   2. SESSION/timestamps/ ("timestamps"), synchronised here (pipeline/sync_stage.h);
+//   3. the keypoints' own "t" when every line has one ("keypoint times");
+//   4. equal frame numbers ("frame numbers").
+// Writes hands/keypoints3d.jsonl (io/hands/hands3d_jsonl.h). On a synthetic session
+// (`hoikit simulate hands-multiview`) the result is measured against the truth: the
+// true points and the labels of gross errors (multiview/evaluation.h).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hoikit/io/base/line_issue.h"
+#include "hoikit/multiview/batch_triangulation.h"
+#include "hoikit/multiview/evaluation.h"
+#include "hoikit/multiview/hand_batch.h"
+#include "hoikit/pipeline/sync_stage.h"
+
+namespace hoikit {
+
+struct HandsTriangulateOptions {
+  std::filesystem::path rig;        // empty: SESSION/rig.yaml
+  std::filesystem::path keypoints;  // folder; empty: SESSION/keypoints
+  std::filesystem::path matches;    // empty: SESSION/sync/matches.csv (when it exists)
+  std::filesystem::path out;        // empty: SESSION/hands/keypoints3d.jsonl
+  // Method, inlier radius (pixels), noise-adaptive second pass, seed.
+  BatchTriangulationOptions triangulation;
+  // Scale the inlier radius by the rig's median image size / 4096: seed 003's 30 px
+  // are for TACO's 4096-pixel-wide images.
+  bool scale_radius = false;
+  HandBatchOptions batch;  // keypoints scored below min_score are ignored
+  // When synchronising here (sources 2 and 3): the tolerance, and the reference camera
+  // by name (empty: the first). Checked only then.
+  SyncOptions sync;
+  std::string reference;
+
+  // Throws hoikit::Error (kUsage) naming the violated constraint.
+  void Check() const;
+};
+
+// A malformed keypoint line that was skipped.
+struct SkippedKeypointLine {
+  std::filesystem::path file;
+  LineIssue issue;
+};
+
+struct HandsTriangulateSummary {
+  RobustMethod method = RobustMethod::kRansac;
+  std::string sync_source;     // how the rows were made (see above)
+  std::optional<SyncSummary> sync;  // when synchronised here (sources 2 and 3)
+  std::vector<std::string> cameras;  // rig order
+  std::size_t rows = 0;
+  BatchTriangulationSummary triangulation;  // noise and radius per camera, rig order
+  double inlier_radius_px = 0.0;            // after scaling
+  std::vector<SkippedKeypointLine> skipped_lines;
+  int threads = 1;
+  std::optional<TriangulationEvaluation> evaluation;  // with ground truth
+  std::filesystem::path out;
+
+  // Valid observations / observations (0 without observations).
+  double ValidFraction() const;
+  // Points per second of triangulation, over all threads.
+  double KeypointsPerSecond() const;
+  // One paragraph: points triangulated, method, sync source, valid views, speed and,
+  // with ground truth, MPJPE against the oracle and the outlier rejection.
+  std::string BriefReport() const;
+};
+
+HandsTriangulateSummary TriangulateHandSession(const std::filesystem::path& session,
+                                               const HandsTriangulateOptions& options);
+
+}  // namespace hoikit

@@ -1,0 +1,42 @@
+// What `hoikit hands import | detect | triangulate` print: one JSON summary each (for
+// --json) and the text lines, and the warnings logged about skipped input.
+#pragma once
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "hoikit/pipeline/hands_detect_stage.h"
+#include "hoikit/pipeline/hands_import_stage.h"
+#include "hoikit/pipeline/hands_triangulate_stage.h"
+
+namespace hoikit {
+
+// {"format", "camera", "frames", "hands", "skipped", "keypoints_outside_image",
+//  "has_time", "out"}.
+nlohmann::json HandsImportJson(const HandsImportSummary& summary);
+// "N frames, H hands, S records skipped, K keypoints outside the image ... -> OUT".
+void PrintHandsImport(const HandsImportSummary& summary, FILE* out);
+// One warning per skipped record, "INPUT:LINE: skipped: why" when it has a line.
+void LogHandsImportWarnings(const HandsImportSummary& summary, const std::string& input);
+
+// One line, keys in this order: {"frames", "frames_with_hands", "hands", "unreadable",
+// "palm_detector_runs", "landmark_runs", "model", "tracking", "ms_per_frame", "out"}.
+nlohmann::ordered_json HandsDetectJson(const HandsDetectSummary& summary);
+// "hands detect: N frames, ... ms per frame (MODEL model[, tracking])".
+void PrintHandsDetect(const HandsDetectSummary& summary, FILE* out);
+// One warning per unreadable image.
+void LogHandsDetectWarnings(const HandsDetectSummary& summary);
+
+// Counts, rates, per-camera noise and radius (pixels), the synchronisation
+// ("sync_summary", report/sync_report.h) when made here, and with ground truth
+// "mpjpe_mm", "oracle_mpjpe_mm", "mpjpe_over_oracle", "outlier_rejection",
+// "false_rejection", "evaluated_points", "missing_with_truth", "gross_observations",
+// "good_observations".
+nlohmann::json HandsTriangulateJson(const HandsTriangulateSummary& summary);
+// Points triangulated, valid views, speed, MPJPE with ground truth, the file written.
+void PrintHandsTriangulate(const HandsTriangulateSummary& summary, FILE* out);
+// One warning per malformed keypoint line skipped.
+void LogHandsTriangulateWarnings(const HandsTriangulateSummary& summary);
+
+}  // namespace hoikit
