@@ -7,11 +7,11 @@ add_executable(hoikit
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc calib_demo.cc
   calibrate.cc locate.cc compare.cc run.cc calib_report.cc track.cc track_print.cc
-  sync.cc session_sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc
+  sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(hoikit PRIVATE hoikit_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
 
 add_test(NAME cli.help COMMAND hoikit --help)

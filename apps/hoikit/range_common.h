@@ -1,10 +1,9 @@
-// Helpers shared by the hoikit range files.
+// Option parsing shared by the hoikit range files.
 #pragma once
 
 #include <string>
 
 #include "hoikit/geometry/rotation.h"
-#include "hoikit/ranging/triangle_ranging.h"
 
 namespace hoikit::cli {
 

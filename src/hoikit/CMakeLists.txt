@@ -17,3 +17,4 @@ add_subdirectory(metrics)    # 5
 add_subdirectory(io)         # 6
 add_subdirectory(sim)        # 6
 add_subdirectory(pipeline)   # 7
+add_subdirectory(report)     # 8

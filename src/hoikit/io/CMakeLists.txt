@@ -11,10 +11,10 @@ hoikit_library(io LAYER 6
           tracking/meshlab_project.cc tracking/step_finger_key.cc
           physics/forces_csv.cc physics/mass_properties_yaml.cc
           hands/keypoints_jsonl.cc hands/keypoint_import.cc hands/sync_files.cc
-          hands/hands3d_jsonl.cc
-          ranging/ranging_calibration_json.cc
-          benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/ply_reader.cc
-          benchmarks/fields_file.cc
+          hands/hands3d_jsonl.cc hands/detection_drawing.cc
+          ranging/ranging_calibration_json.cc ranging/fit_files.cc
+          benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
+          benchmarks/ply_reader.cc benchmarks/fields_file.cc
           session/session.cc session/session_yaml.cc
   DEPS io_base markers ranging metrics multiview sync
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)

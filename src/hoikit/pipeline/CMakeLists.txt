@@ -6,6 +6,9 @@ hoikit_library(pipeline LAYER 7
           track_compare.cc
           simulate_box_stage.cc simulate_box_files.cc simulate_board_rig_stage.cc
           simulate_hands_multiview_stage.cc simulate_hands_mono_stage.cc
+          sync_stage.cc hands_import_stage.cc hands_detect_stage.cc
+          hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
+          range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
   DEPS calib tracking detect io sim
   EXTERNAL ${OpenCV_LIBS})
 
@@ -16,6 +19,11 @@ hoikit_test(pipeline
 # The stages on small rendered sessions: shared-board rig, tracking, multi-view hands.
 hoikit_test(pipeline_sessions
   SOURCES board_rig_stage_test.cc track_stage_test.cc hands_multiview_end_to_end_test.cc
+  DEPS pipeline)
+
+# The brief reports of the sync, hands, range and eval stages' summaries.
+hoikit_test(pipeline_brief_reports
+  SOURCES brief_report_test.cc
   DEPS pipeline)
 
 hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV

@@ -15,6 +15,7 @@ namespace hoikit {
 void HandsImportOptions::Check() const {
   HOIKIT_CHECK_OPTION(HandsImportOptions, import.image_width, import.image_width >= 0);
   HOIKIT_CHECK_OPTION(HandsImportOptions, import.image_height, import.image_height >= 0);
+  HOIKIT_CHECK_OPTION(HandsImportOptions, fps, fps >= 0.0);
 }
 
 std::string HandsImportSummary::BriefReport() const {

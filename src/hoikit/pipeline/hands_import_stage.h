@@ -26,7 +26,7 @@ struct HandsImportOptions {
   // > 0 (and no timestamps): "t" = frame / fps, seconds.
   double fps = 0.0;
 
-  // Throws hoikit::Error (kUsage) for a negative image size.
+  // Throws hoikit::Error (kUsage) for a negative image size or frame rate.
   void Check() const;
 };
 
