@@ -133,6 +133,7 @@ TEST(RangeStreamBriefReport, Counts) {
 TEST(RangeCalibrateBriefReport, SubjectAndFit) {
   RangeCalibrateSummary s;
   PalmCalibration subject;
+  subject.layout.fill(Eigen::Vector3d::Zero());
   subject.side = HandSide::kRight;
   subject.frames = 61;
   subject.distance = 0.4;
