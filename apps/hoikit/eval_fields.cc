@@ -20,8 +20,10 @@ struct FieldsArgs {
 int Run(const FieldsArgs& a) {
   EvalFieldsOptions options;
   options.fps = a.fps;
-  const EvalFieldsSummary summary = EvaluateFieldFiles(a.pred, a.gt, options);
-  PrintEvalFieldsFailures(summary, stderr);
+  const EvalFieldsSummary summary =
+      EvaluateFieldFiles(a.pred, a.gt, options, [](const std::string& field, int frame) {
+        PrintEvalFieldFailure(field, frame, stderr);
+      });
   if (a.json) {
     std::printf("%s\n", EvalFieldsJson(summary).dump(2).c_str());
   } else {

@@ -73,11 +73,11 @@ int RunDetect(const DetectArgs& args) {
     std::fputs((KeypointFrameToJson(frame) + "\n").c_str(), stdout);
     std::fflush(stdout);
   };
+  callbacks.on_unreadable = LogUnreadableImage;
   callbacks.stop = &g_stop;
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const HandsDetectSummary summary = DetectHands(input, options, callbacks);
-  LogHandsDetectWarnings(summary);
   // With the keypoints on stdout, the summary goes to stderr.
   FILE* where = summary.lines_to_callback ? stderr : stdout;
   if (args.json) {

@@ -38,8 +38,8 @@ int Triangulate(const TriangulateArgs& args) {
   options.batch.min_score = args.min_score;
   options.sync.tolerance = args.tolerance;
   options.reference = args.reference;
-  const HandsTriangulateSummary summary = TriangulateHandSession(args.session, options);
-  LogHandsTriangulateWarnings(summary);
+  const HandsTriangulateSummary summary =
+      TriangulateHandSession(args.session, options, {LogSkippedKeypointLine});
   if (args.json) {
     std::printf("%s\n", HandsTriangulateJson(summary).dump(2).c_str());
   } else {

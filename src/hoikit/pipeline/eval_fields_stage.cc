@@ -31,9 +31,10 @@ std::string EvalFieldsSummary::BriefReport() const {
   return text + ".";
 }
 
-EvalFieldsSummary EvaluateFieldFiles(const std::filesystem::path& pred_path,
-                                     const std::filesystem::path& gt_path,
-                                     const EvalFieldsOptions& options) {
+EvalFieldsSummary EvaluateFieldFiles(
+    const std::filesystem::path& pred_path, const std::filesystem::path& gt_path,
+    const EvalFieldsOptions& options,
+    const std::function<void(const std::string&, int)>& on_failed_frame) {
   options.Check();
   const std::vector<FieldFrame> gt = ReadFieldsJson(gt_path.string());
   const std::vector<FieldFrame> pred = ReadFieldsJson(pred_path.string());
@@ -78,6 +79,9 @@ EvalFieldsSummary EvaluateFieldFiles(const std::filesystem::path& pred_path,
       ++r.frames;
     }
     r.accel = AccelError(g, p, valid, options.fps);
+    if (on_failed_frame) {
+      for (const int f : r.failed) on_failed_frame(name, f);
+    }
   }
   return summary;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -42,8 +43,11 @@ struct EvalFieldsSummary {
 
 // Throws hoikit::Error (kBadInput) when the files differ in frames, a field is missing
 // or has another length in the prediction, or a true field is not finite.
-EvalFieldsSummary EvaluateFieldFiles(const std::filesystem::path& pred,
-                                     const std::filesystem::path& gt,
-                                     const EvalFieldsOptions& options);
+// `on_failed_frame(field, frame)` sees the failed frames of each field once the field
+// is evaluated (before the next field is checked).
+EvalFieldsSummary EvaluateFieldFiles(
+    const std::filesystem::path& pred, const std::filesystem::path& gt,
+    const EvalFieldsOptions& options,
+    const std::function<void(const std::string&, int)>& on_failed_frame = {});
 
 }  // namespace hoikit

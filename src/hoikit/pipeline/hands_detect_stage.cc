@@ -102,6 +102,7 @@ void RunImages(HandTracker& tracker, const std::vector<std::pair<fs::path, Frame
     f.bgr = cv::imread(path.string(), cv::IMREAD_COLOR);
     if (f.bgr.empty()) {
       totals.unreadable.push_back(path.string());
+      if (callbacks.on_unreadable) callbacks.on_unreadable(path.string());
       progress.Tick();
       continue;
     }

@@ -53,6 +53,8 @@ struct HandsDetectOptions {
 struct HandsDetectCallbacks {
   // Each processed frame when the lines are not written to a file (see above).
   std::function<void(const KeypointFrame&)> on_frame;
+  // Each image that could not be decoded (skipped), as it is found.
+  std::function<void(const std::string& path)> on_unreadable;
   // Polled before each frame: when it becomes true (Ctrl-C) the stage stops and writes
   // what it has.
   const std::atomic<bool>* stop = nullptr;

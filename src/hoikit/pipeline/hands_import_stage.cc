@@ -26,9 +26,10 @@ std::string HandsImportSummary::BriefReport() const {
       has_time ? "with times" : "without times", out.string());
 }
 
-HandsImportSummary ImportHandKeypoints(const std::filesystem::path& input,
-                                       const std::filesystem::path& out,
-                                       const HandsImportOptions& options) {
+HandsImportSummary ImportHandKeypoints(
+    const std::filesystem::path& input, const std::filesystem::path& out,
+    const HandsImportOptions& options,
+    const std::function<void(const LineIssue&)>& on_skipped_record) {
   options.Check();
   KeypointImportOptions import = options.import;
   if (!options.rig.empty()) {
@@ -67,6 +68,9 @@ HandsImportSummary ImportHandKeypoints(const std::filesystem::path& input,
     ThrowBadInput(std::to_string(untimed) + " frames have no timestamp",
                   {options.timestamps.string()},
                   "the timestamps file must list every frame of the keypoints");
+  }
+  if (on_skipped_record) {
+    for (const LineIssue& issue : result.skipped) on_skipped_record(issue);
   }
   WriteKeypointsJsonl(out, result.frames, has_time);
   HandsImportSummary summary;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,8 +48,11 @@ struct HandsImportSummary {
 // Reads `input` (a JSON / JSON-lines file or a folder of .json), converts, writes
 // `out`. Throws hoikit::Error (kBadInput) when the rig lacks the camera or a frame has
 // no timestamp.
-HandsImportSummary ImportHandKeypoints(const std::filesystem::path& input,
-                                       const std::filesystem::path& out,
-                                       const HandsImportOptions& options);
+// `on_skipped_record` sees each record that could not be read, before the output is
+// written (they are also listed in the summary).
+HandsImportSummary ImportHandKeypoints(
+    const std::filesystem::path& input, const std::filesystem::path& out,
+    const HandsImportOptions& options,
+    const std::function<void(const LineIssue&)>& on_skipped_record = {});
 
 }  // namespace hoikit

@@ -24,7 +24,8 @@ struct Streams {
   bool all_timed = true;
 };
 
-Streams ReadStreams(const fs::path& dir, const ViewSet& views) {
+Streams ReadStreams(const fs::path& dir, const ViewSet& views,
+                    const HandsTriangulateCallbacks& callbacks) {
   std::error_code error;
   if (!fs::is_directory(dir, error)) {
     ThrowBadInput("no keypoints folder", {dir.string()},
@@ -41,6 +42,7 @@ Streams ReadStreams(const fs::path& dir, const ViewSet& views) {
     KeypointFile stream = ReadKeypointsJsonl(entry.path());
     for (const LineIssue& issue : stream.skipped) {
       streams.skipped.push_back({entry.path(), issue});
+      if (callbacks.on_skipped_line) callbacks.on_skipped_line(streams.skipped.back());
     }
     for (const bool timed : stream.has_time) streams.all_timed &= timed;
     streams.frames[name] = std::move(stream.frames);
@@ -180,7 +182,8 @@ std::string HandsTriangulateSummary::BriefReport() const {
 }
 
 HandsTriangulateSummary TriangulateHandSession(const fs::path& session,
-                                               const HandsTriangulateOptions& options) {
+                                               const HandsTriangulateOptions& options,
+                                               const HandsTriangulateCallbacks& callbacks) {
   options.Check();
   const fs::path rig_path = options.rig.empty() ? session / "rig.yaml" : options.rig;
   const RigFile rig = ReadRigYaml(rig_path);
@@ -189,7 +192,8 @@ HandsTriangulateSummary TriangulateHandSession(const fs::path& session,
   }
   const ViewSet views = ViewSet::FromRig(rig.rig);
   Streams streams = ReadStreams(
-      options.keypoints.empty() ? session / "keypoints" : options.keypoints, views);
+      options.keypoints.empty() ? session / "keypoints" : options.keypoints, views,
+      callbacks);
   HandsTriangulateSummary summary;
   summary.method = options.triangulation.point.method;
   summary.skipped_lines = std::move(streams.skipped);

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,7 +76,13 @@ struct HandsTriangulateSummary {
   std::string BriefReport() const;
 };
 
-HandsTriangulateSummary TriangulateHandSession(const std::filesystem::path& session,
-                                               const HandsTriangulateOptions& options);
+struct HandsTriangulateCallbacks {
+  // Each malformed keypoint line, as it is skipped (also listed in the summary).
+  std::function<void(const SkippedKeypointLine&)> on_skipped_line;
+};
+
+HandsTriangulateSummary TriangulateHandSession(
+    const std::filesystem::path& session, const HandsTriangulateOptions& options,
+    const HandsTriangulateCallbacks& callbacks = {});
 
 }  // namespace hoikit

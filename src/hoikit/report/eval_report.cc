@@ -193,14 +193,9 @@ void PrintEvalFields(const EvalFieldsSummary& summary, FILE* out) {
   }
 }
 
-void PrintEvalFieldsFailures(const EvalFieldsSummary& summary, FILE* out) {
-  for (const auto& [name, r] : summary.fields) {
-    for (const int f : r.failed) {
-      std::fprintf(out,
-                   "hoikit eval fields: frame %d field %s: non-finite, counted as failed\n",
-                   f, name.c_str());
-    }
-  }
+void PrintEvalFieldFailure(const std::string& field, int frame, FILE* out) {
+  std::fprintf(out, "hoikit eval fields: frame %d field %s: non-finite, counted as failed\n",
+               frame, field.c_str());
 }
 
 }  // namespace hoikit

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "hoikit/pipeline/eval_fields_stage.h"
 #include "hoikit/pipeline/eval_hand_stage.h"
@@ -35,7 +36,7 @@ void PrintEvalObjectWarnings(const EvalObjectSummary& summary, FILE* out);
 nlohmann::json EvalFieldsJson(const EvalFieldsSummary& summary);
 // A header and one row per field (MDE in mm, acceleration error in m/s^2).
 void PrintEvalFields(const EvalFieldsSummary& summary, FILE* out);
-// One line per failed frame of each field.
-void PrintEvalFieldsFailures(const EvalFieldsSummary& summary, FILE* out);
+// The line about a failed frame of a field.
+void PrintEvalFieldFailure(const std::string& field, int frame, FILE* out);
 
 }  // namespace hoikit

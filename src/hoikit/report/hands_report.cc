@@ -26,13 +26,11 @@ void PrintHandsImport(const HandsImportSummary& s, FILE* out) {
                s.out.c_str(), s.has_time ? "" : " (no times: give --timestamps or --fps)");
 }
 
-void LogHandsImportWarnings(const HandsImportSummary& s, const std::string& input) {
-  for (const LineIssue& issue : s.skipped) {
-    if (issue.line > 0) {
-      spdlog::warn("{}:{}: skipped: {}", input, issue.line, issue.message);
-    } else {
-      spdlog::warn("skipped: {}", issue.message);
-    }
+void LogSkippedImportRecord(const LineIssue& issue, const std::string& input) {
+  if (issue.line > 0) {
+    spdlog::warn("{}:{}: skipped: {}", input, issue.line, issue.message);
+  } else {
+    spdlog::warn("skipped: {}", issue.message);
   }
 }
 
@@ -59,10 +57,8 @@ void PrintHandsDetect(const HandsDetectSummary& s, FILE* out) {
                s.tracking ? ", tracking" : "");
 }
 
-void LogHandsDetectWarnings(const HandsDetectSummary& s) {
-  for (const std::string& path : s.unreadable) {
-    spdlog::warn("skipping unreadable image {}", path);
-  }
+void LogUnreadableImage(const std::string& path) {
+  spdlog::warn("skipping unreadable image {}", path);
 }
 
 json HandsTriangulateJson(const HandsTriangulateSummary& summary) {
@@ -128,11 +124,9 @@ void PrintHandsTriangulate(const HandsTriangulateSummary& summary, FILE* out) {
   std::fprintf(out, "wrote %s\n", summary.out.c_str());
 }
 
-void LogHandsTriangulateWarnings(const HandsTriangulateSummary& summary) {
-  for (const SkippedKeypointLine& s : summary.skipped_lines) {
-    spdlog::warn("{}:{}: malformed line skipped: {}", s.file.string(), s.issue.line,
-                 s.issue.message);
-  }
+void LogSkippedKeypointLine(const SkippedKeypointLine& s) {
+  spdlog::warn("{}:{}: malformed line skipped: {}", s.file.string(), s.issue.line,
+               s.issue.message);
 }
 
 }  // namespace hoikit

@@ -17,16 +17,17 @@ namespace hoikit {
 nlohmann::json HandsImportJson(const HandsImportSummary& summary);
 // "N frames, H hands, S records skipped, K keypoints outside the image ... -> OUT".
 void PrintHandsImport(const HandsImportSummary& summary, FILE* out);
-// One warning per skipped record, "INPUT:LINE: skipped: why" when it has a line.
-void LogHandsImportWarnings(const HandsImportSummary& summary, const std::string& input);
+// The warning about a record of `input` that was skipped: "INPUT:LINE: skipped: why"
+// when it has a line.
+void LogSkippedImportRecord(const LineIssue& issue, const std::string& input);
 
 // One line, keys in this order: {"frames", "frames_with_hands", "hands", "unreadable",
 // "palm_detector_runs", "landmark_runs", "model", "tracking", "ms_per_frame", "out"}.
 nlohmann::ordered_json HandsDetectJson(const HandsDetectSummary& summary);
 // "hands detect: N frames, ... ms per frame (MODEL model[, tracking])".
 void PrintHandsDetect(const HandsDetectSummary& summary, FILE* out);
-// One warning per unreadable image.
-void LogHandsDetectWarnings(const HandsDetectSummary& summary);
+// The warning about an image that could not be decoded.
+void LogUnreadableImage(const std::string& path);
 
 // Counts, rates, per-camera noise and radius (pixels), the synchronisation
 // ("sync_summary", report/sync_report.h) when made here, and with ground truth
@@ -36,7 +37,7 @@ void LogHandsDetectWarnings(const HandsDetectSummary& summary);
 nlohmann::json HandsTriangulateJson(const HandsTriangulateSummary& summary);
 // Points triangulated, valid views, speed, MPJPE with ground truth, the file written.
 void PrintHandsTriangulate(const HandsTriangulateSummary& summary, FILE* out);
-// One warning per malformed keypoint line skipped.
-void LogHandsTriangulateWarnings(const HandsTriangulateSummary& summary);
+// The warning about a malformed keypoint line that was skipped.
+void LogSkippedKeypointLine(const SkippedKeypointLine& line);
 
 }  // namespace hoikit
