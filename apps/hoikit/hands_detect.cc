@@ -39,7 +39,8 @@ int RunDetect(const DetectArgs& args) {
     ThrowUsage("give exactly one of SESSION, --image, --images, --video, --camera");
   }
   if (!args.session.empty() && !args.out.empty()) {
-    ThrowUsage("--out is not used with SESSION (it writes SESSION/keypoints/<camera>.jsonl)");
+    ThrowUsage(
+        "--out is not used with SESSION (it writes SESSION/keypoints/<camera>.jsonl)");
   }
   using Kind = HandsDetectInput::Kind;
   HandsDetectInput input;

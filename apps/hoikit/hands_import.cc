@@ -38,10 +38,9 @@ int Import(const ImportArgs& args) {
   options.rig = args.rig;
   options.timestamps = args.timestamps;
   options.fps = args.fps;
-  const HandsImportSummary summary =
-      ImportHandKeypoints(args.input, args.out, options, [&](const LineIssue& issue) {
-        LogSkippedImportRecord(issue, args.input);
-      });
+  const HandsImportSummary summary = ImportHandKeypoints(
+      args.input, args.out, options,
+      [&](const LineIssue& issue) { LogSkippedImportRecord(issue, args.input); });
   if (args.json) {
     std::printf("%s\n", HandsImportJson(summary).dump(2).c_str());
   } else {

@@ -121,7 +121,8 @@ TEST(HandsTriangulateBriefReport, PointsViewsAndTruth) {
 
 TEST(RangeStreamBriefReport, Counts) {
   RangeStreamSummary s{10, 8, 1};
-  EXPECT_EQ(s.BriefReport(), "Range stream: 10 frames, 8 with a distance, 1 lines skipped.");
+  EXPECT_EQ(s.BriefReport(),
+            "Range stream: 10 frames, 8 with a distance, 1 lines skipped.");
   RangeStreamOptions options;
   EXPECT_EQ(options.ModelName(), "hoikit");
   options.paper_model = 3;
@@ -140,10 +141,11 @@ TEST(RangeCalibrateBriefReport, SubjectAndFit) {
   subject.triangle = {0.057, 0.076, 0.088};
   s.calibration.subject = subject;
   s.out = "cal.json";
-  EXPECT_EQ(s.BriefReport(),
-            "Range calibrate: right hand from 61 frames at 0.400 m, sigma (5-17) 57.0 mm, "
-            "mu (0-17) 76.0 mm, eta (0-5) 88.0 mm; no fit frames: detector size bias not "
-            "corrected -> cal.json.");
+  EXPECT_EQ(
+      s.BriefReport(),
+      "Range calibrate: right hand from 61 frames at 0.400 m, sigma (5-17) 57.0 mm, "
+      "mu (0-17) 76.0 mm, eta (0-5) 88.0 mm; no fit frames: detector size bias not "
+      "corrected -> cal.json.");
   PaperRangingParams paper;
   paper.snn = PolynomialModel{};
   paper.snn->degree = 3;

@@ -22,13 +22,15 @@ std::vector<HandFrame> ReadGroundTruth(const EvalHandPaths& paths, HandBenchmark
   const std::vector<Eigen::Matrix3Xd> verts =
       paths.gt_verts.empty() ? std::vector<Eigen::Matrix3Xd>{}
                              : ReadPointListsJson(paths.gt_verts.string());
-  return JoinFrames(xyz, verts, paths.gt_xyz.string() + " and " + paths.gt_verts.string());
+  return JoinFrames(xyz, verts,
+                    paths.gt_xyz.string() + " and " + paths.gt_verts.string());
 }
 
 // DexYCB: the ground truth's image ids must all be predicted, and nothing else.
 void ReadDexYcb(const EvalHandPaths& paths, std::vector<HandFrame>* gt,
                 std::vector<HandFrame>* pred) {
-  if (paths.gt.empty()) ThrowUsage("--format dexycb needs --gt (the same text format, mm)");
+  if (paths.gt.empty())
+    ThrowUsage("--format dexycb needs --gt (the same text format, mm)");
   const std::string pred_path = paths.pred.string();
   const DexYcbResults g = ReadDexYcbText(paths.gt.string());
   const DexYcbResults p = ReadDexYcbText(pred_path);
@@ -103,7 +105,8 @@ std::string EvalHandSummary::BriefReport() const {
       HandBenchmarkName(format), s.num_frames, s.num_evaluated, s.failed_frames.size(),
       s.keypoints.mean * 1e3, s.keypoints.auc, s.keypoints_pa.mean * 1e3,
       s.keypoints_pa.auc, PaConventionName(s.pa_convention));
-  if (s.vertices_pa) text += fmt::format(", PA-MPVPE {:.2f} mm", s.vertices_pa->mean * 1e3);
+  if (s.vertices_pa)
+    text += fmt::format(", PA-MPVPE {:.2f} mm", s.vertices_pa->mean * 1e3);
   for (std::size_t k = 0; k < s.fscore_thresholds.size(); ++k) {
     text += fmt::format(", F@{:.0f}mm {:.4f}", s.fscore_thresholds[k] * 1e3, s.fscore[k]);
   }

@@ -31,7 +31,8 @@ EvalObjectSummary EvaluateObjectFiles(const EvalObjectPaths& paths,
                                       const EvalObjectOptions& options) {
   options.Check();
   const bool mm = options.millimetres;
-  const std::vector<PoseRecord> gt = ReadBopGroundTruth(paths.gt, options.scene_id.value_or(-1), mm);
+  const std::vector<PoseRecord> gt =
+      ReadBopGroundTruth(paths.gt, options.scene_id.value_or(-1), mm);
   const std::vector<PoseRecord> est = ReadBopResultsCsv(paths.pred.string(), mm);
   if (est.empty()) ThrowBadInput("no estimates", ErrorLocation(paths.pred.string()));
   std::set<int> needed;

@@ -194,9 +194,8 @@ std::string HandsDetectSummary::BriefReport() const {
   return fmt::format(
       "Hands detect ({} model{}): {} frames, {} with hands, {} hands; {} unreadable; "
       "palm detector on {} frames, {} landmark runs; {:.1f} ms per frame -> {}.",
-      ModelComplexityName(model), tracking ? ", tracking" : "", frames,
-      frames_with_hands, hands, unreadable.size(), palm_detector_runs, landmark_runs,
-      MsPerFrame(), out);
+      ModelComplexityName(model), tracking ? ", tracking" : "", frames, frames_with_hands,
+      hands, unreadable.size(), palm_detector_runs, landmark_runs, MsPerFrame(), out);
 }
 
 HandsDetectSummary DetectHands(const HandsDetectInput& input,
@@ -211,8 +210,7 @@ HandsDetectSummary DetectHands(const HandsDetectInput& input,
   tracker_options.Check();
 
   // A session gets SESSION/keypoints/<camera>.jsonl; anything else one stream.
-  const bool to_callback =
-      !session && (options.out.empty() || options.out == "-");
+  const bool to_callback = !session && (options.out.empty() || options.out == "-");
   FrameSink sink(options.out, to_callback ? &callbacks.on_frame : nullptr);
   std::map<std::string, FrameSink> per_camera;
   auto sink_for = [&](const std::string& camera) -> FrameSink& {

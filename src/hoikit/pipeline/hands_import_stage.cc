@@ -50,7 +50,8 @@ HandsImportSummary ImportHandKeypoints(
   if (!options.timestamps.empty()) {
     const FrameTimes times = ReadTimestampsCsv(options.timestamps, import.camera);
     std::map<std::int64_t, double> by_frame;
-    for (std::size_t i = 0; i < times.t.size(); ++i) by_frame[times.frames[i]] = times.t[i];
+    for (std::size_t i = 0; i < times.t.size(); ++i)
+      by_frame[times.frames[i]] = times.t[i];
     for (KeypointFrame& frame : result.frames) {
       const auto it = by_frame.find(frame.frame);
       if (it == by_frame.end()) {

@@ -36,7 +36,7 @@ struct HandsImportSummary {
   std::string camera;
   int frames = 0;
   int hands = 0;
-  std::vector<LineIssue> skipped;  // records that could not be read
+  std::vector<LineIssue> skipped;   // records that could not be read
   int keypoints_outside_image = 0;  // kept as not detected
   bool has_time = false;            // the frames written carry "t"
   std::filesystem::path out;

@@ -181,9 +181,9 @@ std::string HandsTriangulateSummary::BriefReport() const {
   return out + ".";
 }
 
-HandsTriangulateSummary TriangulateHandSession(const fs::path& session,
-                                               const HandsTriangulateOptions& options,
-                                               const HandsTriangulateCallbacks& callbacks) {
+HandsTriangulateSummary TriangulateHandSession(
+    const fs::path& session, const HandsTriangulateOptions& options,
+    const HandsTriangulateCallbacks& callbacks) {
   options.Check();
   const fs::path rig_path = options.rig.empty() ? session / "rig.yaml" : options.rig;
   const RigFile rig = ReadRigYaml(rig_path);
@@ -191,9 +191,9 @@ HandsTriangulateSummary TriangulateHandSession(const fs::path& session,
     ThrowBadInput("the rig has more than 64 cameras", {rig_path.string()});
   }
   const ViewSet views = ViewSet::FromRig(rig.rig);
-  Streams streams = ReadStreams(
-      options.keypoints.empty() ? session / "keypoints" : options.keypoints, views,
-      callbacks);
+  Streams streams =
+      ReadStreams(options.keypoints.empty() ? session / "keypoints" : options.keypoints,
+                  views, callbacks);
   HandsTriangulateSummary summary;
   summary.method = options.triangulation.point.method;
   summary.skipped_lines = std::move(streams.skipped);

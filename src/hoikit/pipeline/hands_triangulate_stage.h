@@ -56,8 +56,8 @@ struct SkippedKeypointLine {
 
 struct HandsTriangulateSummary {
   RobustMethod method = RobustMethod::kRansac;
-  std::string sync_source;     // how the rows were made (see above)
-  std::optional<SyncSummary> sync;  // when synchronised here (sources 2 and 3)
+  std::string sync_source;           // how the rows were made (see above)
+  std::optional<SyncSummary> sync;   // when synchronised here (sources 2 and 3)
   std::vector<std::string> cameras;  // rig order
   std::size_t rows = 0;
   BatchTriangulationSummary triangulation;  // noise and radius per camera, rig order

@@ -56,15 +56,15 @@ RangeCalibrateSummary CalibrateRanging(const RangeCalibratePaths& paths,
     }
     std::vector<PalmObservation> obs;
     for (const HandDetection& h : hands) obs.push_back(ObservePalm(h, camera));
-    file.paper = FitPaperRanging(obs, truth.distance,
-                                 CameraAnglesFromDevice(options.device),
-                                 AveragePalmTriangle());
+    file.paper =
+        FitPaperRanging(obs, truth.distance, CameraAnglesFromDevice(options.device),
+                        AveragePalmTriangle());
     // hoikit's correction of the detector's size bias (detector_bias.h).
     summary.detector_bias = EstimateDetectorBias(obs, truth.distance, truth.hand);
   }
-  file.subject = CalibratePalm(ReadFirstHandPerLine(paths.keypoints), camera,
-                               options.distance_m, {},
-                               summary.detector_bias.contraction_px);
+  file.subject =
+      CalibratePalm(ReadFirstHandPerLine(paths.keypoints), camera, options.distance_m, {},
+                    summary.detector_bias.contraction_px);
   WriteRangingCalibration(paths.out, file);
   summary.out = paths.out;
   return summary;

@@ -10,8 +10,8 @@ void RangeEvalOptions::Check() const { evaluation.Check(); }
 
 std::string RangeEvalSummary::BriefReport() const {
   const RangingEvaluation& e = evaluation;
-  std::string text = fmt::format("Range eval {}: {} test frames", session.string(),
-                                 e.test_frames);
+  std::string text =
+      fmt::format("Range eval {}: {} test frames", session.string(), e.test_frames);
   if (e.paper.snn) text += fmt::format(", SNN degree {}", e.paper.snn->degree);
   text += fmt::format(", detector contraction {:.2f} +- {:.2f} px; MRE",
                       e.detector_bias.contraction_px, e.detector_bias.std_error_px);

@@ -47,8 +47,8 @@ struct RangeStreamOptions {
 // One ranged frame.
 struct RangedFrame {
   std::int64_t frame = 0;
-  double t = 0.0;                // seconds, the keypoints' clock
-  bool has_hand = false;         // false: "no_hand"
+  double t = 0.0;                         // seconds, the keypoints' clock
+  bool has_hand = false;                  // false: "no_hand"
   RangeStatus status = RangeStatus::kOk;  // with a hand
   // With a distance (status kOk): the filtered and raw distances (metres), the palm in
   // the camera frame scaled to the filtered distance, the filter's lag (seconds).

@@ -44,8 +44,8 @@ std::string SyncSummary::BriefReport() const {
       "{:.3f} s; largest mismatch {:.3f} ms, {} frames out of order; {} of {} offsets "
       "from a shared event{}",
       result.streams.size(), result.row_time.size(), ReferenceCamera(),
-      result.frame_period, tolerance_s, 1e3 * MaxMismatchS(), NumOutOfOrder(),
-      from_event, result.streams.size(),
+      result.frame_period, tolerance_s, 1e3 * MaxMismatchS(), NumOutOfOrder(), from_event,
+      result.streams.size(),
       result.period_ambiguous ? " (offsets known modulo the frame period)" : "");
   if (truth) {
     out += fmt::format(

@@ -123,13 +123,13 @@ json MetricsJson(const ObjectMetrics& m) {
 }
 
 void PrintMetrics(FILE* out, const std::string& name, const ObjectMetrics& m) {
-  std::fprintf(out, "  %-8s %6d %6d %9s %9s %9s %9s %9s %8s %8s\n", name.c_str(),
-               m.instances, m.missing, Fixed(m.adds_auc * 100, 2).c_str(),
-               Fixed(m.add_auc * 100, 2).c_str(), Fixed(m.adds_below_2cm * 100, 2).c_str(),
-               Fixed(m.add_below_2cm * 100, 2).c_str(),
-               Fixed(m.add_or_adds_01d * 100, 2).c_str(),
-               Fixed(m.mean_rotation_error * 180.0 / std::numbers::pi, 2).c_str(),
-               Fixed(m.mean_translation_error * 1e3, 2).c_str());
+  std::fprintf(
+      out, "  %-8s %6d %6d %9s %9s %9s %9s %9s %8s %8s\n", name.c_str(), m.instances,
+      m.missing, Fixed(m.adds_auc * 100, 2).c_str(), Fixed(m.add_auc * 100, 2).c_str(),
+      Fixed(m.adds_below_2cm * 100, 2).c_str(), Fixed(m.add_below_2cm * 100, 2).c_str(),
+      Fixed(m.add_or_adds_01d * 100, 2).c_str(),
+      Fixed(m.mean_rotation_error * 180.0 / std::numbers::pi, 2).c_str(),
+      Fixed(m.mean_translation_error * 1e3, 2).c_str());
 }
 
 }  // namespace
@@ -138,7 +138,8 @@ json EvalObjectJson(const EvalObjectSummary& summary) {
   const ObjectEvalSummary& s = summary.eval;
   json j = MetricsJson(s.all);
   j["failures"] = s.failures;
-  for (const auto& [id, m] : s.per_object) j["per_object"][std::to_string(id)] = MetricsJson(m);
+  for (const auto& [id, m] : s.per_object)
+    j["per_object"][std::to_string(id)] = MetricsJson(m);
   return j;
 }
 
@@ -194,7 +195,8 @@ void PrintEvalFields(const EvalFieldsSummary& summary, FILE* out) {
 }
 
 void PrintEvalFieldFailure(const std::string& field, int frame, FILE* out) {
-  std::fprintf(out, "hoikit eval fields: frame %d field %s: non-finite, counted as failed\n",
+  std::fprintf(out,
+               "hoikit eval fields: frame %d field %s: non-finite, counted as failed\n",
                frame, field.c_str());
 }
 

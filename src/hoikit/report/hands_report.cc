@@ -23,7 +23,8 @@ void PrintHandsImport(const HandsImportSummary& s, FILE* out) {
                "%d frames, %d hands, %zu records skipped, %d keypoints outside the "
                "image kept as not detected -> %s%s\n",
                s.frames, s.hands, s.skipped.size(), s.keypoints_outside_image,
-               s.out.c_str(), s.has_time ? "" : " (no times: give --timestamps or --fps)");
+               s.out.c_str(),
+               s.has_time ? "" : " (no times: give --timestamps or --fps)");
 }
 
 void LogSkippedImportRecord(const LineIssue& issue, const std::string& input) {
@@ -48,13 +49,13 @@ nlohmann::ordered_json HandsDetectJson(const HandsDetectSummary& s) {
 }
 
 void PrintHandsDetect(const HandsDetectSummary& s, FILE* out) {
-  std::fprintf(out,
-               "hands detect: %ld frames, %ld with hands, %ld hands; %ld unreadable; palm "
-               "detector on %ld frames; %.1f ms per frame (%s model%s)\n",
-               s.frames, s.frames_with_hands, s.hands,
-               static_cast<long>(s.unreadable.size()), s.palm_detector_runs,
-               s.MsPerFrame(), std::string(ModelComplexityName(s.model)).c_str(),
-               s.tracking ? ", tracking" : "");
+  std::fprintf(
+      out,
+      "hands detect: %ld frames, %ld with hands, %ld hands; %ld unreadable; palm "
+      "detector on %ld frames; %.1f ms per frame (%s model%s)\n",
+      s.frames, s.frames_with_hands, s.hands, static_cast<long>(s.unreadable.size()),
+      s.palm_detector_runs, s.MsPerFrame(),
+      std::string(ModelComplexityName(s.model)).c_str(), s.tracking ? ", tracking" : "");
 }
 
 void LogUnreadableImage(const std::string& path) {

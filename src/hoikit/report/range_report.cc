@@ -31,7 +31,8 @@ json RangedFrameJson(const RangedFrame& frame, const std::string& model) {
     if (frame.cursor) out["cursor"] = {frame.cursor->x(), frame.cursor->y()};
   }
   json events = json::array();
-  for (const TouchEvent e : frame.events) events.push_back(std::string(TouchEventName(e)));
+  for (const TouchEvent e : frame.events)
+    events.push_back(std::string(TouchEventName(e)));
   out["state"] = std::string(TouchStateName(frame.state));
   out["events"] = events;
   return out;
@@ -165,7 +166,8 @@ json RangeEvalJson(const RangeEvalSummary& summary) {
       j["models"][kRows[m]] = ErrorsToJson(*e, true);
     }
   }
-  if (const ModelErrors* e = eval.table.Find("limit")) j["limit"] = ErrorsToJson(*e, false);
+  if (const ModelErrors* e = eval.table.Find("limit"))
+    j["limit"] = ErrorsToJson(*e, false);
   j["missing"] = eval.missing;
   if (eval.paper.snn) {
     json cv = json::array();

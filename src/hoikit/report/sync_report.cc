@@ -33,11 +33,12 @@ nlohmann::json SyncJson(const SyncSummary& summary) {
     for (std::size_t c = 0; c < t.offset_error_s.size(); ++c) {
       cameras[c]["offset_error_ms"] = 1e3 * t.offset_error_s[c];
     }
-    out["truth"] = {{"max_offset_error_ms", 1e3 * t.max_offset_error_s},
-                    {"max_offset_error_periods", t.max_offset_error_s / result.frame_period},
-                    {"max_true_gap_ms", 1e3 * t.max_true_gap_s},
-                    {"matched_pairs", t.matched_pairs},
-                    {"wrong_matches", t.wrong_matches}};
+    out["truth"] = {
+        {"max_offset_error_ms", 1e3 * t.max_offset_error_s},
+        {"max_offset_error_periods", t.max_offset_error_s / result.frame_period},
+        {"max_true_gap_ms", 1e3 * t.max_true_gap_s},
+        {"matched_pairs", t.matched_pairs},
+        {"wrong_matches", t.wrong_matches}};
   }
   out["cameras"] = std::move(cameras);
   return out;
