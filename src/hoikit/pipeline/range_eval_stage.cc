@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "hoikit/pipeline/simulate_hands_mono_stage.h"
+#include "hoikit/io/ranging/hands_mono_files.h"
 
 namespace hoikit {
 
@@ -33,7 +33,7 @@ RangeEvalSummary EvaluateRangingSession(const std::filesystem::path& session,
   RangeEvalSummary summary;
   summary.session = session;
   summary.evaluation =
-      EvaluateRanging(cli::ReadHandsMonoDataset(session), options.evaluation);
+      EvaluateRanging(ReadHandsMonoDataset(session), options.evaluation);
   return summary;
 }
 
