@@ -1,8 +1,9 @@
-# What the commands print: the text tables and the JSON summaries of every stage's
-# summary, one file per domain. Stages never print; the CLI prints through here.
+# What the commands print: the text tables and JSON of every stage's summary, one file
+# per domain. Stages return summaries and never print; the CLI prints through these.
 hoikit_library(report LAYER 8
   SOURCES report_values.cc calibrate_report.cc locate_report.cc compare_report.cc
           track_report.cc run_report.cc demo_report.cc
+          sync_report.cc hands_report.cc range_report.cc eval_report.cc
   DEPS pipeline
   EXTERNAL nlohmann_json::nlohmann_json)
 

@@ -6,6 +6,7 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/random.h"
+#include "hoikit/geometry/look_at.h"
 
 namespace hoikit {
 namespace {
@@ -21,11 +22,9 @@ constexpr std::array<double, 4> kHeight = {-0.10, 0.04, -0.02, 0.08};
 // the stage's y, with a small roll.
 Rigid3d StageFromCamera(const Eigen::Vector3d& position, const Eigen::Vector3d& target,
                         double roll) {
-  const Eigen::Vector3d z = (target - position).normalized();
-  const Eigen::Vector3d x = Eigen::Vector3d::UnitY().cross(z).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Matrix3d r;
-  r << x, y, z;
+  // Image "up" is the stage's -y.
+  const Eigen::Matrix3d r =
+      WorldFromCamRotationLookingAt(position, target, -Eigen::Vector3d::UnitY());
   return Rigid3d(Eigen::Matrix3d(r * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())),
                  position);
 }
@@ -90,18 +89,8 @@ bool BoardFullyInView(const Camera& camera, double valid_radius, const Chessboar
   }
   // Every inner corner, and the outline of the squares (sampled: distorted edges
   // bulge), which a detector needs to see whole.
-  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> points = SquaresOutline(board);
   for (int i = 0; i < board.NumCorners(); ++i) points.push_back(board.CornerInBoard(i));
-  const double sq = board.square_m;
-  const double x0 = -sq, y0 = -sq, x1 = board.cols * sq, y1 = board.rows * sq;
-  constexpr int kSamples = 12;
-  for (int i = 0; i <= kSamples; ++i) {
-    const double f = static_cast<double>(i) / kSamples;
-    points.emplace_back(x0 + f * (x1 - x0), y0, 0);
-    points.emplace_back(x0 + f * (x1 - x0), y1, 0);
-    points.emplace_back(x0, y0 + f * (y1 - y0), 0);
-    points.emplace_back(x1, y0 + f * (y1 - y0), 0);
-  }
   for (const Eigen::Vector3d& p : points) {
     const Eigen::Vector3d x = cam_from_board * p;
     if (x.z() < 0.05) return false;
@@ -183,11 +172,8 @@ BoardRigWorld MakeBoardRigWorld(const BoardRigWorldOptions& options) {
                                rng.Uniform(-1, 1) * options.volume_half_z_m);
       // Facing the cameras' centroid (board z away from it), then tilted and rolled
       // as a hand holds it.
-      const Eigen::Vector3d z = (at - centroid).normalized();
-      const Eigen::Vector3d x = Eigen::Vector3d::UnitY().cross(z).normalized();
-      const Eigen::Vector3d y = z.cross(x);
-      Eigen::Matrix3d facing;
-      facing << x, y, z;
+      const Eigen::Matrix3d facing =
+          WorldFromCamRotationLookingAt(centroid, at, -Eigen::Vector3d::UnitY());
       const double t = options.shared_max_tilt_rad;
       const Eigen::Matrix3d r =
           facing * (Eigen::AngleAxisd(rng.Uniform(-0.3, 0.3), Eigen::Vector3d::UnitZ()) *
