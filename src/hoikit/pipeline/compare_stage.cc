@@ -11,6 +11,7 @@
 #include "hoikit/io/calibration/corners_csv.h"
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/io/calibration/rig_yaml.h"
+#include "hoikit/io/session/board_rig_folder.h"
 #include "hoikit/io/session/session.h"
 
 namespace hoikit {
@@ -238,9 +239,10 @@ void CompareOptions::Check() const {
 CompareSummary CompareResults(const CompareOptions& options) {
   options.Check();
   if (!options.rig.empty()) return CompareRigFiles(options.rig, options.truth);
-  if (Exists(options.session / "board_rig.yaml")) {
-    return CompareRigFiles(options.session / "results" / "rig.yaml",
-                           options.session / "ground_truth" / "rig.yaml");
+  const BoardRigFolder folder(options.session);
+  if (Exists(folder.Description())) {
+    // Where the folder's calibrate_command writes the estimate.
+    return CompareRigFiles(folder.root / "results" / "rig.yaml", folder.TrueRig());
   }
   return CompareSession(options.session);
 }

@@ -8,7 +8,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/geometry/rigid3.h"
-#include "hoikit/io/base/csv.h"
+#include "hoikit/io/physics/contact_forces_csv.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/io/tracking/contacts_csv.h"
 #include "hoikit/io/tracking/pose_yaml.h"
@@ -66,11 +66,8 @@ std::map<std::pair<int, std::string>, Eigen::Vector3d> TrueContacts(
   std::map<std::pair<int, std::string>, Eigen::Vector3d> contacts;
   std::error_code ec;
   if (!fs::exists(path, ec)) return contacts;
-  const CsvTable table = CsvTable::Read(path);
-  table.RequireColumns({"step", "finger", "px", "py", "pz"});
-  for (std::size_t row = 0; row < table.num_rows(); ++row) {
-    contacts[{table.Int(row, "step"), table.String(row, "finger")}] = Eigen::Vector3d(
-        table.Double(row, "px"), table.Double(row, "py"), table.Double(row, "pz"));
+  for (const ContactForceRow& row : ReadContactForcesCsv(path)) {
+    contacts[{row.step, row.finger}] = row.point_in_object;
   }
   return contacts;
 }
@@ -95,8 +92,7 @@ TrackComparison CompareTracking(const fs::path& session) {
   if (!fs::exists(fingers_path, ec)) return comparison;
   const PoseSequence true_fingers = ReadPosesYaml(layout.GroundTruth().FingertipPoses());
   const PoseSequence fingers = ReadPosesYaml(fingers_path);
-  const auto true_contacts =
-      TrueContacts(layout.GroundTruth().dir / "contact_forces.csv");
+  const auto true_contacts = TrueContacts(layout.TrueContactForces());
   std::vector<ContactRow> contacts;
   if (fs::exists(layout.Results().Contacts(), ec)) {
     contacts = ReadContactsCsv(layout.Results().Contacts());
