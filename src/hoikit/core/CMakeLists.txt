@@ -5,4 +5,5 @@ hoikit_library(core LAYER 0
 
 hoikit_test(core
   SOURCES error_test.cc parallel_test.cc atomic_file_test.cc random_test.cc
-  DEPS core)
+          error_stats_test.cc median_test.cc
+  DEPS core testing)

@@ -6,7 +6,7 @@
 hoikit_library(io LAYER 6
   SOURCES calibration/camera_yaml.cc calibration/intrinsics_yaml.cc
           calibration/rig_yaml.cc calibration/marker_map_csv.cc calibration/corners_csv.cc
-          calibration/reprojection_stats.cc calibration/board_visibility_csv.cc
+          calibration/board_visibility_csv.cc
           tracking/pose_check.cc tracking/pose_yaml.cc tracking/contacts_csv.cc
           tracking/meshlab_project.cc tracking/step_finger_key.cc
           tracking/track_summary_json.cc
@@ -25,7 +25,6 @@ hoikit_library(io LAYER 6
 hoikit_test(io
   SOURCES calibration/intrinsics_yaml_test.cc calibration/rig_yaml_test.cc
           calibration/marker_map_csv_test.cc calibration/corners_csv_test.cc
-          calibration/reprojection_stats_test.cc
           tracking/pose_yaml_test.cc tracking/track_files_test.cc
           tracking/track_summary_json_test.cc
           physics/forces_csv_test.cc physics/mass_properties_yaml_test.cc
@@ -34,4 +33,4 @@ hoikit_test(io
           hands/sync_files_test.cc
           benchmarks/eval_files_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
-  DEPS io)
+  DEPS io testing)
