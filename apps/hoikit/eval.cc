@@ -1,5 +1,5 @@
 // hoikit eval <what>: the field's benchmark metrics on prediction files, numerically
-// equal to each benchmark's own evaluation code (issue 6). Each target has its own file
+// equal to each benchmark's own evaluation code. Each target has its own file
 // (eval_<what>.cc).
 #include "commands.h"
 #include "common.h"

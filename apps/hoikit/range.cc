@@ -1,4 +1,4 @@
-// hoikit range: monocular hand ranging and floating touch (seed 000, issue 5).
+// hoikit range: monocular hand ranging and floating touch (seed 000).
 //   hoikit range --camera CAM.yaml --keypoints FILE.jsonl   stream (range_stream.cc)
 //   hoikit range calibrate ...                              subject (range_calibrate.cc)
 //   hoikit range eval DIR                                   benchmark (range_eval.cc)

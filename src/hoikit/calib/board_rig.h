@@ -1,4 +1,4 @@
-// Extrinsics from a shared board (issue 3 §3): several cameras see the same board at
+// Extrinsics from a shared board: several cameras see the same board at
 // the same moments (views with the same name); every camera's pose relative to the
 // first (reference) camera comes from a joint bundle adjustment over the board poses,
 // the intrinsics and the extrinsics.

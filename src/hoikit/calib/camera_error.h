@@ -1,4 +1,4 @@
-// How far an estimated camera is from the true one, in the terms issue 3 measures:
+// How far an estimated camera is from the true one, in the terms the calibration targets use:
 // relative focal-length errors, principal-point errors in pixels, and the largest pixel
 // displacement between the true and the estimated distortion over the image.
 #pragma once

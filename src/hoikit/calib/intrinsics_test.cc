@@ -39,7 +39,7 @@ SyntheticViewsOptions Synth(std::uint32_t seed, int num_views = 30) {
   return synth;
 }
 
-// Issue 3 "Done when" tolerances.
+// The calibration targets (fx, fy, cx, cy, distortion) as tolerances.
 void ExpectWithinTolerances(const Camera& truth, const IntrinsicsSummary& summary) {
   const IntrinsicsError error = CompareIntrinsics(truth, summary.camera);
   EXPECT_LE(error.fx_rel_err, 1e-3);

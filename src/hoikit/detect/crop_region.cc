@@ -40,7 +40,7 @@ cv::Mat CropToBlob(const cv::Mat& rgb, const CropRegion& region, int size,
                    int border_mode) {
   assert(rgb.type() == CV_8UC3 && size > 0);
   // Tensor pixel u has normalised coordinate (u + 0.5) / size, so
-  // p = center + R * (((u + 0.5) / size - 0.5) * extent): affine in u.
+  // p = centre + R * (((u + 0.5) / size - 0.5) * extent): affine in u.
   const Eigen::Matrix2d r = RotationMatrix(region.rotation);
   Eigen::Matrix2d lin =
       r * Eigen::Vector2d(region.width / size, region.height / size).asDiagonal();

@@ -4,7 +4,7 @@
 // Pixels follow OpenCV (DESIGN.md): (0,0) is the centre of the top-left pixel. A point
 // of the crop is given by normalised crop coordinates a in [0,1]^2 ((0,0) the crop's
 // top-left corner, (1,1) its bottom-right), and
-//   p_in_image = center + R(rotation) * ((a - 0.5) .* (width, height)),
+//   p_in_image = centre + R(rotation) * ((a - 0.5) .* (width, height)),
 //   R(r) = [cos r, -sin r; sin r, cos r]   (image y points down: r > 0 turns clockwise).
 // The models' outputs in tensor units t in [0, S] are a = t / S.
 #pragma once

@@ -209,7 +209,7 @@ TriangulationStatus CheckInput(std::span<const Matrix34d> cams_from_world,
   return TriangulationStatus::kSuccess;
 }
 
-// The chosen method's point; kDegenerate unless it is finite. `centers` (the camera
+// The chosen method's point; kDegenerate unless it is finite. `centres` (the camera
 // centres) are needed by kConditionedDlt only.
 TriangulationStatus Solve(std::span<const Matrix34d> cams_from_world,
                           std::span<const Eigen::Vector2d> points_normalised,

@@ -21,7 +21,7 @@ using testing::Uniform;
 using Matrix34d = Eigen::Matrix<double, 3, 4>;
 constexpr double kPi = std::numbers::pi;
 
-// cam_from_world of an OpenCV camera at `center` whose z axis points at `target`.
+// cam_from_world of an OpenCV camera at `centre` whose z axis points at `target`.
 Matrix34d LookAt(const Eigen::Vector3d& center, const Eigen::Vector3d& target,
                  std::mt19937& rng) {
   const Eigen::Vector3d z = (target - center).normalized();

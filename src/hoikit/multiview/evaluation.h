@@ -1,4 +1,4 @@
-// Triangulation measured against ground truth (issue 7 §5): MPJPE of the robust result
+// Triangulation measured against ground truth: MPJPE of the robust result
 // and of the oracle (the same refinement on the true inlier set: the limit any outlier
 // rejection can reach), and how well the validity flags separate gross errors from
 // good detections.

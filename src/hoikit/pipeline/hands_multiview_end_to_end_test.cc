@@ -1,4 +1,4 @@
-// The issue 7 "Done when" figures on the default synthetic session, in memory:
+// The multi-view hands figures on the default synthetic session, in memory:
 // simulate -> synchronise (events + most matches) -> gather -> triangulate -> evaluate.
 #include <gtest/gtest.h>
 

@@ -144,7 +144,7 @@ void RemoveDetectorBias(double contraction_px, PalmObservation* obs) {
     if (!(r > 1e-9)) continue;
     const double scale = std::max(0.0, 1.0 + contraction_px / r);
     obs->pixel[i] = c + scale * offset;
-    obs->normalized[i] = {
+    obs->normalised[i] = {
         (obs->pixel[i].x() - obs->principal_point.x()) / obs->focal_xy.x(),
         (obs->pixel[i].y() - obs->principal_point.y()) / obs->focal_xy.y()};
   }

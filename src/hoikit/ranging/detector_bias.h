@@ -1,5 +1,5 @@
 // The keypoint detector's size bias, learned from frames with known distances and
-// removed before hoikit's metric solution (issue 5).
+// removed before hoikit's metric solution.
 //
 // Why: a detector running on a resampled crop reports the hand slightly smaller than it
 // is (blur erodes the silhouette, and the outline keypoints land inside it). The part of

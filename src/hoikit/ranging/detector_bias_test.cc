@@ -84,7 +84,7 @@ TEST(DetectorBias, RemovalMovesUsableKeypointsAwayFromThePalmCentre) {
   for (int i : {kWrist, kIndexMcp, kMiddleMcp, kPinkyMcp}) c += before.pixel[i] / 4.0;
   for (int i : {kWrist, kIndexMcp, kMiddleMcp, kPinkyMcp}) {
     EXPECT_NEAR((obs.pixel[i] - c).norm() - (before.pixel[i] - c).norm(), 2.0, 1e-9);
-    EXPECT_NEAR(obs.normalized[i].x(), (obs.pixel[i].x() - 639.5) / 800.0, 1e-12);
+    EXPECT_NEAR(obs.normalised[i].x(), (obs.pixel[i].x() - 639.5) / 800.0, 1e-12);
   }
   EXPECT_EQ(obs.pixel[kRingMcp], before.pixel[kRingMcp]);  // unusable: untouched
   RemoveDetectorBias(-2.0, &obs);  // back, up to the centroid's own small shift

@@ -75,7 +75,7 @@ PalmObservation ObservePalm(const HandDetection& detection, const Camera& camera
     const Keypoint2D& k = detection.keypoints[i];
     obs.score[i] = k.score;
     obs.usable[i] = false;
-    obs.normalized[i].setZero();
+    obs.normalised[i].setZero();
     obs.pixel[i].setZero();
     const bool palm =
         i == kWrist || i == kIndexTip || (i >= kIndexMcp && (i - 1) % 4 == 0);
@@ -86,7 +86,7 @@ PalmObservation ObservePalm(const HandDetection& detection, const Camera& camera
     }
     const std::optional<Eigen::Vector2d> n = camera.CamFromImg(k.pixel);
     if (!n) continue;
-    obs.normalized[i] = *n;
+    obs.normalised[i] = *n;
     obs.pixel[i] = {camera.fx() * n->x() + camera.cx(),
                     camera.fy() * n->y() + camera.cy()};
     obs.usable[i] = true;

@@ -44,7 +44,7 @@ struct PalmObservation {
   double hand_score = 0.0;
   double focal = 0.0;  // mean focal length (fx + fy) / 2, pixels
   // Normalised, undistorted image coordinates (X/Z, Y/Z) of each keypoint.
-  std::array<Eigen::Vector2d, kNumHandKeypoints> normalized;
+  std::array<Eigen::Vector2d, kNumHandKeypoints> normalised;
   // The same as undistorted pixels of a pinhole camera with the camera's fx, fy, cx, cy.
   std::array<Eigen::Vector2d, kNumHandKeypoints> pixel;
   std::array<double, kNumHandKeypoints> score{};

@@ -205,7 +205,7 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
     const int k = kPalmKeypoints[j];
     if (!obs.usable[k]) continue;
     p.x[p.n] = layout[j];
-    p.m[p.n] = obs.normalized[k];
+    p.m[p.n] = obs.normalised[k];
     // Confident keypoints (score >= full_weight_score) count fully; below it the
     // weight falls quadratically to zero at the observation's min_keypoint_score, so
     // guessed (occluded) keypoints barely pull on the pose.

@@ -11,7 +11,7 @@
 // remaining keypoints still miss by more than that on RMS (e.g. three left, one of them
 // grossly displaced) or that lies behind the camera is kNoSolution, not a distance.
 //
-// Why not Ceres here: the whole per-frame ranging must cost under 10 µs (issue 5), and
+// Why not Ceres here: the whole per-frame ranging must cost under 10 µs, and
 // building a ceres::Problem alone costs more. The solver is a 6-parameter problem with
 // analytic Jacobians; palm_pose_test.cc checks it against a Ceres solution of the same
 // objective.

@@ -123,7 +123,7 @@ TEST(PalmPose, SameOptimumAsCeres) {
     for (int j = 0; j < 5; ++j) {
       problem.AddResidualBlock(
           new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 3, 3>(
-              new ReprojectionCost{s.layout[j], obs.normalized[kPalmKeypoints[j]]}),
+              new ReprojectionCost{s.layout[j], obs.normalised[kPalmKeypoints[j]]}),
           new ceres::CauchyLoss(scale), angle_axis, t);
     }
     ceres::Solver::Options so;

@@ -191,7 +191,7 @@ TEST(Algorithm1, RejectsOffCentreAndUnconfidentFrames) {
   EXPECT_NEAR(grown, 2.0 * 0.4 / 800, 0.3e-3);  // the centroid moves a little too
 }
 
-// Issue 5: a frame with fewer than three usable palm keypoints gives no distance in any
+// A frame with fewer than three usable palm keypoints gives no distance in any
 // model, and the status says why; non-finite coordinates make a keypoint unusable.
 TEST(RangeStatus, EveryModelSaysWhyWithoutThreeUsablePalmKeypoints) {
   const Camera camera =

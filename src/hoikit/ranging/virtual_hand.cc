@@ -60,7 +60,7 @@ CalibrationFrame BackProject(const PalmObservation& obs, const HandDetection& de
   CalibrationFrame out;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (int j = 0; j < 5; ++j) {
-    const Eigen::Vector2d& n = obs.normalized[kPalmKeypoints[j]];
+    const Eigen::Vector2d& n = obs.normalised[kPalmKeypoints[j]];
     out.planar[j] = Eigen::Vector3d(n.x(), n.y(), 1.0) * distance;
     centroid += out.planar[j] / 5.0;
   }

@@ -11,7 +11,7 @@
 //     know how far the hand is. hoikit asks for the calibration distance (the user
 //     holds the frontal hand at a marked depth, e.g. 40 cm), and back-projects the
 //     keypoints onto that plane: X = D · (x_n, y_n, 1).
-//   * Eq. 15 prints A·σ / L_max. The text calls the factor a scaling "normalized by real
+//   * Eq. 15 prints A·σ / L_max. The text calls the factor a scaling "normalised by real
 //     physical lengths", and the purpose is to pick the least foreshortened edge, whose
 //     pixels-per-metre A / σ is largest. A·σ simply prefers long edges, so we implement
 //     A · L_max / σ (the edge's length if it were as long as the longest edge) and keep

@@ -69,7 +69,7 @@ void PrintDemoTable(const CalibrateSummary& calibrate, const LocateSummary& loca
       out,
       "(seed 004 reported about 2 px for Table 6.1 and 3 px for Table 6.2 on its GoPro "
       "rig, without ground truth; rms = calibration RMS, det = RMS of the detected "
-      "corners against the true ones, ratio = rms / det, issue 3 asks <= 1.2)\n");
+      "corners against the true ones, ratio = rms / det, target <= 1.2)\n");
 }
 
 }  // namespace

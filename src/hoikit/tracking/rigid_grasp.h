@@ -1,4 +1,4 @@
-// The rigid-grasp solve (issue 4): during a rotation sequence the fingers other than
+// The rigid-grasp solve: during a rotation sequence the fingers other than
 // the spring-loaded thumb do not move on the object, so one object_from_finger for
 // all steps is solved jointly from every step's observations (Eq. 5.6 summed over the
 // steps, each view chained through that step's object pose). How far the per-step

@@ -133,7 +133,7 @@ RangingCalibrationFile ParseRangingCalibration(const std::string& text,
         s.layout[k][c] = p[c].get<double>();
       }
     }
-    // Optional (files before issue 5's detector-bias correction lack it).
+    // Optional (files written before the detector-bias correction lack it).
     if (sj.contains("detector_contraction_px")) {
       s.detector_contraction_px = Get(sj, "detector_contraction_px", source, "subject.");
     }
