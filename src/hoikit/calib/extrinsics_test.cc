@@ -5,7 +5,7 @@
 #include <random>
 
 #include "hoikit/calib/camera_error.h"
-#include "hoikit/testing/look_at.h"
+#include "hoikit/geometry/look_at.h"
 
 namespace hoikit {
 namespace {
@@ -21,7 +21,7 @@ Camera WideRadTan() {
 // z axis up unless the camera looks along it.
 Rigid3d LookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
   const bool vertical = std::abs((target - position).normalized().z()) > 0.9;
-  return testing::LookAt(position, target,
+  return CamFromWorldLookingAt(position, target,
                          vertical ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ());
 }
 

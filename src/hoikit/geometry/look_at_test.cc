@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "hoikit/geometry/testing.h"
+#include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {

@@ -5,5 +5,5 @@
 # (marker_box.h, point_batch.h, hand_models.h) are header-only, and the test that
 # includes one links the library it names.
 hoikit_test_library(testing
-  SOURCES temp_dir.cc look_at.cc ring_rig.cc meshes.cc
+  SOURCES temp_dir.cc ring_rig.cc meshes.cc
   DEPS camera)

@@ -3,7 +3,7 @@
 // object with two markers per face, four cube-like fingertips with markers on four
 // faces, a rotation sequence about the box's y axis, and exact marker projections
 // (with optional noise and corruption) for a chosen set of cameras. Header-only: the
-// test that includes it links hoikit_tracking (and hoikit_testing for LookAt).
+// test that includes it links hoikit_tracking.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -16,7 +16,7 @@
 
 #include "hoikit/camera/rig.h"
 #include "hoikit/markers/marker_map.h"
-#include "hoikit/testing/look_at.h"
+#include "hoikit/geometry/look_at.h"
 #include "hoikit/tracking/body_views.h"
 
 namespace hoikit::testing {
@@ -36,7 +36,7 @@ inline Rig MakeTestRig() {
     rc.camera =
         Camera::Pinhole(CameraModel::kOpenCV, 1920, 1080, 1040.0, 1042.0, 963.5, 536.0);
     rc.camera.SetDistortion({-0.12, 0.03, 0.0004, -0.0003, 0.0});
-    rc.cam_from_rig = LookAt(c.eye, Eigen::Vector3d::Zero(), c.up);
+    rc.cam_from_rig = CamFromWorldLookingAt(c.eye, Eigen::Vector3d::Zero(), c.up);
   }
   return rig;
 }

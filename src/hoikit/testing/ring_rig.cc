@@ -4,7 +4,7 @@
 #include <numbers>
 #include <string>
 
-#include "hoikit/testing/look_at.h"
+#include "hoikit/geometry/look_at.h"
 
 namespace hoikit::testing {
 
@@ -19,7 +19,7 @@ Rig RingRig(int n, double radius, double k1) {
     camera.camera =
         Camera::Pinhole(CameraModel::kOpenCV, 1920, 1200, 1400, 1400, 959.5, 599.5);
     camera.camera.SetDistortion({k1, 0.01, 0.0, 0.0, 0.0});
-    camera.cam_from_rig = LookAt(center, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+    camera.cam_from_rig = CamFromWorldLookingAt(center, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
     rig.cameras.push_back(camera);
   }
   return rig;
