@@ -5,7 +5,8 @@
 #include <limits>
 
 #include "hoikit/io/physics/mass_properties_truth_yaml.h"
-#include "hoikit/io/test_util.h"
+#include "hoikit/testing/errors.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {

@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "hoikit/io/calibration/board_visibility_csv.h"
-#include "hoikit/io/test_util.h"
+#include "hoikit/testing/errors.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {

@@ -7,7 +7,8 @@
 #include <fstream>
 
 #include "hoikit/core/error.h"
-#include "hoikit/io/test_util.h"
+#include "hoikit/testing/errors.h"
+#include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
