@@ -25,12 +25,12 @@ hoikit_test(pipeline_sessions
 # Every file each synthetic world writes, read back through hoikit's own readers.
 hoikit_test(pipeline_readback
   SOURCES simulated_sessions_readback_test.cc simulated_hands_readback_test.cc
-  DEPS pipeline)
+  DEPS pipeline testing)
 
 # The brief reports of the sync, hands, range and eval stages' summaries.
 hoikit_test(pipeline_brief_reports
   SOURCES brief_report_test.cc
-  DEPS pipeline)
+  DEPS pipeline testing)
 
 hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV
   SOURCES real_images_test.cc
