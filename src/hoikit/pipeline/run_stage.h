@@ -2,7 +2,7 @@
 // track (when locate wrote a rig). A camera that fails calibrate or locate, or a step
 // at which the track stage finds no object pose, is reported in its stage's summary
 // and the stages go on with the rest; NumFailed() counts them. A stage that cannot
-// run at all (a missing or malformed session file) throws, as alone.
+// run at all (a missing or malformed session file) throws, as it does alone.
 #pragma once
 
 #include <filesystem>
