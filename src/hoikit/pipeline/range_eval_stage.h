@@ -1,7 +1,7 @@
 // The range eval stage (`hoikit range eval DIR`): every ranging model (seed 000's
 // model1-4 and hoikit's palm PnP) and the physical limit (Cramér-Rao bound of the palm
 // pose) against the ground truth of a hands-mono session (written by `hoikit simulate
-// hands-mono`, read by pipeline/simulate_hands_mono_stage.h): MRE (seed 000 Eq. 25)
+// hands-mono`, read by io/ranging/hands_mono_files.h): MRE (seed 000 Eq. 25)
 // per distance and condition in the layout of Tables 2-4
 // (ranging/session_evaluation.h).
 #pragma once
