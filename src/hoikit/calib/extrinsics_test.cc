@@ -5,8 +5,8 @@
 #include <random>
 
 #include "hoikit/calib/camera_error.h"
+#include "hoikit/geometry/look_at.h"
 #include "hoikit/testing/cameras.h"
-#include "hoikit/testing/look_at.h"
 
 namespace hoikit {
 namespace {
@@ -17,8 +17,8 @@ using testing::WideRadTan;
 // z axis up unless the camera looks along it.
 Rigid3d LookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
   const bool vertical = std::abs((target - position).normalized().z()) > 0.9;
-  return testing::LookAt(position, target,
-                         vertical ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ());
+  return CamFromWorldLookingAt(position, target,
+                               vertical ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ());
 }
 
 // An open-topped box 0.5 m wide: floor z = 0 and four walls, each a 4x4 grid of 6 cm

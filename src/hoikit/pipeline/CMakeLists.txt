@@ -1,21 +1,35 @@
 # One stage per command: each takes options and paths, reads and writes the session's
 # files through io/, calls the algorithms and returns a summary.
 hoikit_library(pipeline LAYER 7
-  SOURCES calibrate_stage.cc locate_stage.cc compare_stage.cc board_rig_stage.cc
-          image_pairing.cc track_stage.cc track_outputs.cc track_report.cc
-          track_compare.cc
+  SOURCES calibrate_stage.cc calibrate_images_stage.cc locate_stage.cc compare_stage.cc
+          board_rig_stage.cc image_pairing.cc track_stage.cc track_outputs.cc
+          track_compare.cc run_stage.cc demo_stage.cc summary_text.cc
           simulate_box_stage.cc simulate_box_files.cc simulate_board_rig_stage.cc
           simulate_hands_multiview_stage.cc simulate_hands_mono_stage.cc
+          sync_stage.cc hands_import_stage.cc hands_detect_stage.cc
+          hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
+          range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
   DEPS calib tracking detect io sim
   EXTERNAL ${OpenCV_LIBS})
 
 hoikit_test(pipeline
   SOURCES calibrate_stage_test.cc locate_stage_test.cc image_pairing_test.cc
+          stage_brief_report_test.cc
   DEPS pipeline testing)
 
 # The stages on small rendered sessions: shared-board rig, tracking, multi-view hands.
 hoikit_test(pipeline_sessions
   SOURCES board_rig_stage_test.cc track_stage_test.cc hands_multiview_end_to_end_test.cc
+  DEPS pipeline testing)
+
+# Every file each synthetic world writes, read back through hoikit's own readers.
+hoikit_test(pipeline_readback
+  SOURCES simulated_sessions_readback_test.cc simulated_hands_readback_test.cc
+  DEPS pipeline testing)
+
+# The brief reports of the sync, hands, range and eval stages' summaries.
+hoikit_test(pipeline_brief_reports
+  SOURCES brief_report_test.cc
   DEPS pipeline testing)
 
 hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV

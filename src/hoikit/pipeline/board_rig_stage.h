@@ -1,7 +1,7 @@
-// Shared-board extrinsics for `hoikit calibrate --images` with several cameras (issue 3
-// §3): image files with the same name in two cameras' folders are the same moment, or,
+// Shared-board extrinsics for `hoikit calibrate --images` with several cameras:
+// image files with the same name in two cameras' folders are the same moment, or,
 // when no name is shared, files with the same number in their names
-// (pipeline/moment_names.h: left01.jpg and right01.jpg).
+// (image_pairing.h: left01.jpg and right01.jpg).
 // Runs calib/board_rig.h on the calibrate stage's detections and intrinsics and
 // writes one rig YAML (frame "ref", the first camera named being the reference).
 #pragma once
@@ -20,6 +20,11 @@ struct BoardRigStageResult {
   std::string failure;  // why no rig was estimated (when !ok)
   MomentMatch moments_matched_by = MomentMatch::kNone;  // how views were paired
   BoardRigSummary rig;
+
+  // One paragraph: cameras posed relative to the reference, board poses, the
+  // reprojection RMS, how views were paired, the cameras left out; or why there is no
+  // rig.
+  std::string BriefReport() const;
 };
 
 // Uses the cameras that calibrated; the first of them is the reference.

@@ -1,5 +1,7 @@
 #include "hoikit/pipeline/calibrate_stage.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <opencv2/calib3d.hpp>
@@ -14,14 +16,12 @@
 #include "hoikit/io/calibration/corners_csv.h"
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/pipeline/stage_clock.h"
+#include "hoikit/pipeline/summary_text.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 struct ImageDetection {
   bool readable = false;
@@ -156,6 +156,27 @@ void CalibrateOptions::Check() const {
 int CalibrateSummary::NumFailed() const {
   return static_cast<int>(
       std::count_if(cameras.begin(), cameras.end(), [](const auto& c) { return !c.ok; }));
+}
+
+std::string CalibrateSummary::BriefReport() const {
+  CameraTally tally;
+  int views_used = 0, views_rejected = 0;
+  for (const CameraCalibrationResult& c : cameras) {
+    if (!c.ok) {
+      tally.AddFailed(c.name, c.failure);
+      continue;
+    }
+    tally.AddOk(c.intrinsics.stats.rms_px);
+    views_used += c.intrinsics.views_used;
+    views_rejected += c.intrinsics.views_rejected;
+  }
+  std::string report =
+      fmt::format("Calibrate: {} of {} cameras calibrated", tally.ok, cameras.size());
+  if (tally.ok > 0) {
+    report += fmt::format(" from {} views ({} rejected), reprojection RMS {}", views_used,
+                          views_rejected, tally.Range("px"));
+  }
+  return report + tally.FailedClause() + fmt::format("; {:.2f} s.", seconds);
 }
 
 CalibrateSummary CalibrateCameras(

@@ -1,5 +1,7 @@
 #include "hoikit/pipeline/locate_stage.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <opencv2/imgcodecs.hpp>
@@ -14,14 +16,12 @@
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/calibrate_stage.h"
+#include "hoikit/pipeline/stage_clock.h"
+#include "hoikit/pipeline/summary_text.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Ids of the moving bodies' markers (object, fingertips), when their maps exist.
 std::set<int> OtherBodyIds(const SessionLayout& layout) {
@@ -50,6 +50,29 @@ void LocateOptions::Check() const {
 int LocateSummary::NumFailed() const {
   return static_cast<int>(
       std::count_if(cameras.begin(), cameras.end(), [](const auto& c) { return !c.ok; }));
+}
+
+std::string LocateSummary::BriefReport() const {
+  CameraTally tally;
+  int markers = 0;
+  for (const CameraLocateResult& c : cameras) {
+    if (!c.ok) {
+      tally.AddFailed(c.name, c.failure);
+      continue;
+    }
+    tally.AddOk(c.extrinsics.stats.mean_px);
+    markers += c.extrinsics.num_markers;
+  }
+  std::string report =
+      fmt::format("Locate: {} of {} cameras located", tally.ok, cameras.size());
+  if (tally.ok > 0) {
+    report += fmt::format(" from {} markers, mean reprojection error {}", markers,
+                          tally.Range("px"));
+  }
+  report += tally.FailedClause();
+  if (!output.empty()) report += "; wrote " + output.string();
+  return report + fmt::format("; {:.2f} s (detection {:.2f} s, solve {:.2f} s).", seconds,
+                              detect_s, solve_s);
 }
 
 LocateSummary LocateSession(const fs::path& session, const LocateOptions& options_in) {

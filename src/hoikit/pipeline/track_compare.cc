@@ -1,15 +1,19 @@
 #include "hoikit/pipeline/track_compare.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 
 #include "hoikit/core/error.h"
 #include "hoikit/geometry/rigid3.h"
-#include "hoikit/io/tracking/contacts_csv.h"
-#include "hoikit/io/base/csv.h"
-#include "hoikit/io/tracking/pose_yaml.h"
+#include "hoikit/io/physics/contact_forces_csv.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/io/tracking/contacts_csv.h"
+#include "hoikit/io/tracking/pose_yaml.h"
+#include "hoikit/io/tracking/track_summary_json.h"
+#include "hoikit/pipeline/track_outputs.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
@@ -62,44 +66,10 @@ std::map<std::pair<int, std::string>, Eigen::Vector3d> TrueContacts(
   std::map<std::pair<int, std::string>, Eigen::Vector3d> contacts;
   std::error_code ec;
   if (!fs::exists(path, ec)) return contacts;
-  const CsvTable table = CsvTable::Read(path);
-  table.RequireColumns({"step", "finger", "px", "py", "pz"});
-  for (std::size_t row = 0; row < table.num_rows(); ++row) {
-    contacts[{table.Int(row, "step"), table.String(row, "finger")}] = Eigen::Vector3d(
-        table.Double(row, "px"), table.Double(row, "py"), table.Double(row, "pz"));
+  for (const ContactForceRow& row : ReadContactForcesCsv(path)) {
+    contacts[{row.step, row.finger}] = row.point_in_object;
   }
   return contacts;
-}
-
-nlohmann::json BodyJson(const BodyTrackComparison& c, bool fingertip) {
-  nlohmann::json j = {{"rot_err_deg_max", c.rot_err_deg_max},
-                      {"trans_err_mm_max", c.trans_err_mm_max},
-                      {"rot_err_deg_rms", c.rot_err_deg_rms},
-                      {"trans_err_mm_rms", c.trans_err_mm_rms},
-                      {"steps_tracked", c.steps_tracked}};
-  if (c.reproj_mean_px) j["reproj_mean_px"] = *c.reproj_mean_px;
-  nlohmann::json steps = nlohmann::json::array();
-  for (const BodyTrackComparison::Step& s : c.steps) {
-    nlohmann::json sj = {{"step", s.step},
-                         {"num_cameras", s.num_cameras},
-                         {"rot_err_deg", s.rot_err_deg},
-                         {"trans_err_mm", s.trans_err_mm}};
-    if (s.rot_sigma_deg >= 0.0) {
-      sj["rot_sigma_deg"] = s.rot_sigma_deg;
-      sj["trans_sigma_mm"] = s.trans_sigma_mm;
-    }
-    steps.push_back(sj);
-  }
-  j["per_step"] = steps;
-  if (fingertip) {
-    j["steps_multiview"] = c.steps_multiview;
-    j["rot_err_deg_max_multiview"] = c.rot_err_deg_max_multiview;
-    j["trans_err_mm_max_multiview"] = c.trans_err_mm_max_multiview;
-    if (c.contact_err_mm_max) j["contact_err_mm_max"] = *c.contact_err_mm_max;
-  } else {
-    j["steps_total"] = c.steps_total;
-  }
-  return j;
 }
 
 }  // namespace
@@ -114,36 +84,23 @@ TrackComparison CompareTracking(const fs::path& session) {
   const PoseSequence object = ReadPosesYaml(layout.Results().ObjectPoses());
   comparison.object = CompareBody(true_object, object, "");
 
-  nlohmann::json summary;
-  const fs::path summary_path = layout.Results().dir / "track_summary.json";
-  if (fs::exists(summary_path, ec)) {
-    try {
-      std::ifstream in(summary_path);
-      summary = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      ThrowBadInput(std::string("malformed JSON: ") + e.what(), {summary_path.string()});
-    }
-  }
-  if (summary.contains("object") && summary["object"].contains("reproj_mean_px")) {
-    comparison.object.reproj_mean_px = summary["object"]["reproj_mean_px"].get<double>();
-  }
+  const TrackSummaryReprojection reprojection =
+      ReadTrackSummaryReprojection(TrackSummaryPath(layout));
+  comparison.object.reproj_mean_px = reprojection.object_mean_px;
 
   const fs::path fingers_path = layout.Results().FingertipPoses();
   if (!fs::exists(fingers_path, ec)) return comparison;
   const PoseSequence true_fingers = ReadPosesYaml(layout.GroundTruth().FingertipPoses());
   const PoseSequence fingers = ReadPosesYaml(fingers_path);
-  const auto true_contacts =
-      TrueContacts(layout.GroundTruth().dir / "contact_forces.csv");
+  const auto true_contacts = TrueContacts(layout.TrueContactForces());
   std::vector<ContactRow> contacts;
   if (fs::exists(layout.Results().Contacts(), ec)) {
     contacts = ReadContactsCsv(layout.Results().Contacts());
   }
   for (const std::string& part : true_fingers.parts) {
     BodyTrackComparison c = CompareBody(true_fingers, fingers, part);
-    if (summary.contains("fingertips") && summary["fingertips"].contains(part) &&
-        summary["fingertips"][part].contains("reproj_mean_px")) {
-      c.reproj_mean_px = summary["fingertips"][part]["reproj_mean_px"].get<double>();
-    }
+    const auto reproj = reprojection.fingertip_mean_px.find(part);
+    if (reproj != reprojection.fingertip_mean_px.end()) c.reproj_mean_px = reproj->second;
     for (const ContactRow& row : contacts) {
       if (row.finger != part) continue;
       const auto it = true_contacts.find({row.step, part});
@@ -156,15 +113,22 @@ TrackComparison CompareTracking(const fs::path& session) {
   return comparison;
 }
 
-nlohmann::json TrackComparisonJson(const TrackComparison& comparison) {
-  nlohmann::json j = nlohmann::json::object();
-  if (!comparison.has_results) return j;
-  j["object"] = BodyJson(comparison.object, false);
-  j["fingertips"] = nlohmann::json::object();
-  for (const auto& [finger, c] : comparison.fingertips) {
-    j["fingertips"][finger] = BodyJson(c, true);
+std::string TrackComparison::BriefReport() const {
+  if (!has_results) return "Tracking: not compared (the session has not been tracked).";
+  double rot = 0.0, trans = 0.0;
+  for (const auto& [finger, c] : fingertips) {
+    rot = std::max(rot, c.rot_err_deg_max);
+    trans = std::max(trans, c.trans_err_mm_max);
   }
-  return j;
+  std::string report = fmt::format(
+      "Tracking: the object at {} of {} steps, at most {:.3f} deg and {:.3f} mm off",
+      object.steps_tracked, object.steps_total, object.rot_err_deg_max,
+      object.trans_err_mm_max);
+  if (!fingertips.empty()) {
+    report +=
+        fmt::format("; the fingertips at most {:.3f} deg and {:.3f} mm", rot, trans);
+  }
+  return report + ".";
 }
 
 }  // namespace hoikit
