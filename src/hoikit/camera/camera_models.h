@@ -6,8 +6,8 @@
 // coefficients in OpenCV's order, so `params + 4` can be handed to OpenCV as-is.
 //
 // To add a model: add an enumerator to CameraModel, a struct below with kNumParams,
-// kName and a templated ImgFromCam, and a case in each switch of camera_models.cc /
-// ImgFromCamWithModel.
+// kName and a templated ImgFromCam (a pinhole model derives it from PinholeModel and
+// gives Distort), and a case in each switch of camera_models.cc / ImgFromCamWithModel.
 #pragma once
 
 #include <cmath>
@@ -21,19 +21,6 @@ enum class CameraModel {
   kFisheye,         // Kannala-Brandt equidistant: k1..k4 (cv::fisheye::projectPoints)
 };
 
-// The projection of the pinhole models: normalised coordinates (X/Z, Y/Z), distorted by
-// Model::Distort with the coefficients at params + 4, then scaled by fx, fy and
-// shifted by cx, cy.
-template <typename Model, typename T>
-void PinholeImgFromCam(const T* params, const T* x_in_cam, T* pixel) {
-  const T x = x_in_cam[0] / x_in_cam[2];
-  const T y = x_in_cam[1] / x_in_cam[2];
-  T xd, yd;
-  Model::Distort(params + 4, x, y, &xd, &yd);
-  pixel[0] = params[0] * xd + params[2];
-  pixel[1] = params[1] * yd + params[3];
-}
-
 // OpenCV's distortion of (x, y) given the radial factor at r2 = x² + y²: the radial
 // scaling plus the tangential terms p1 = k[2], p2 = k[3].
 template <typename T>
@@ -43,8 +30,31 @@ void ApplyRadialTangential(const T* k, const T& x, const T& y, const T& r2,
   *yd = y * radial + k[2] * (r2 + T(2) * y * y) + T(2) * k[3] * x * y;
 }
 
+// OpenCV's radial polynomial 1 + k1 r² + k2 r⁴ + k3 r⁶ (k1 = k[0], k2 = k[1],
+// k3 = k[4]).
+template <typename T>
+T OpenCVRadial(const T* k, const T& r2) {
+  return T(1) + r2 * (k[0] + r2 * (k[1] + r2 * k[4]));
+}
+
+// The projection of the pinhole models, Model::ImgFromCam: normalised coordinates
+// (X/Z, Y/Z), distorted by Model::Distort with the coefficients at params + 4, then
+// scaled by fx, fy and shifted by cx, cy.
+template <typename Model>
+struct PinholeModel {
+  template <typename T>
+  static void ImgFromCam(const T* params, const T* x_in_cam, T* pixel) {
+    const T x = x_in_cam[0] / x_in_cam[2];
+    const T y = x_in_cam[1] / x_in_cam[2];
+    T xd, yd;
+    Model::Distort(params + 4, x, y, &xd, &yd);
+    pixel[0] = params[0] * xd + params[2];
+    pixel[1] = params[1] * yd + params[3];
+  }
+};
+
 // Pinhole with OpenCV's radial-tangential distortion, 5 coefficients.
-struct OpenCVModel {
+struct OpenCVModel : PinholeModel<OpenCVModel> {
   static constexpr int kNumParams = 9;
   static constexpr std::string_view kName = "opencv";
 
@@ -52,34 +62,21 @@ struct OpenCVModel {
   template <typename T>
   static void Distort(const T* k, const T& x, const T& y, T* xd, T* yd) {
     const T r2 = x * x + y * y;
-    const T radial = T(1) + r2 * (k[0] + r2 * (k[1] + r2 * k[4]));
-    ApplyRadialTangential(k, x, y, r2, radial, xd, yd);
-  }
-
-  template <typename T>
-  static void ImgFromCam(const T* params, const T* x_in_cam, T* pixel) {
-    PinholeImgFromCam<OpenCVModel>(params, x_in_cam, pixel);
+    ApplyRadialTangential(k, x, y, r2, OpenCVRadial(k, r2), xd, yd);
   }
 };
 
 // OpenCV's rational model (CALIB_RATIONAL_MODEL): radial (1+k1r²+k2r⁴+k3r⁶) /
 // (1+k4r²+k5r⁴+k6r⁶), coefficients in OpenCV order k1, k2, p1, p2, k3, k4, k5, k6.
-struct OpenCVRationalModel {
+struct OpenCVRationalModel : PinholeModel<OpenCVRationalModel> {
   static constexpr int kNumParams = 12;
   static constexpr std::string_view kName = "opencv_rational";
 
   template <typename T>
   static void Distort(const T* k, const T& x, const T& y, T* xd, T* yd) {
     const T r2 = x * x + y * y;
-    const T num = T(1) + r2 * (k[0] + r2 * (k[1] + r2 * k[4]));
     const T den = T(1) + r2 * (k[5] + r2 * (k[6] + r2 * k[7]));
-    const T radial = num / den;
-    ApplyRadialTangential(k, x, y, r2, radial, xd, yd);
-  }
-
-  template <typename T>
-  static void ImgFromCam(const T* params, const T* x_in_cam, T* pixel) {
-    PinholeImgFromCam<OpenCVRationalModel>(params, x_in_cam, pixel);
+    ApplyRadialTangential(k, x, y, r2, OpenCVRadial(k, r2) / den, xd, yd);
   }
 };
 
