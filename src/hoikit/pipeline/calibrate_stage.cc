@@ -1,4 +1,5 @@
 #include "hoikit/pipeline/calibrate_stage.h"
+#include "hoikit/io/base/image_file.h"
 
 #include <fmt/format.h>
 
@@ -33,11 +34,7 @@ struct ImageDetection {
 ImageDetection DetectInFile(const fs::path& path, const Chessboard& board,
                             const ChessboardDetectionOptions& options) {
   ImageDetection detection;
-  cv::Mat gray;
-  try {
-    gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-  }
+  const cv::Mat gray = ReadImage(path, ImageColour::kGray);
   if (gray.empty()) {
     detection.problem = "cannot be decoded (corrupt, truncated or not an image)";
     return detection;
@@ -53,7 +50,7 @@ ImageDetection DetectInFile(const fs::path& path, const Chessboard& board,
 std::string GuessBoardSize(const std::vector<fs::path>& images, const Chessboard& board) {
   int tried = 0;
   for (const fs::path& path : images) {
-    cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+    cv::Mat gray = ReadImage(path, ImageColour::kGray);
     if (gray.empty()) continue;
     const double scale = std::min(1.0, 1000.0 / gray.cols);
     if (scale < 1.0) cv::resize(gray, gray, cv::Size(), scale, scale, cv::INTER_AREA);

@@ -1,4 +1,5 @@
 #include "hoikit/pipeline/hands_detect_stage.h"
+#include "hoikit/io/base/image_file.h"
 
 #include <fmt/format.h>
 
@@ -99,7 +100,7 @@ void RunImages(HandTracker& tracker, const std::vector<std::pair<fs::path, Frame
   for (const auto& [path, meta] : items) {
     if (Stopped(callbacks)) break;
     Frame f = meta;
-    f.bgr = cv::imread(path.string(), cv::IMREAD_COLOR);
+    f.bgr = ReadImage(path, ImageColour::kBgr);
     if (f.bgr.empty()) {
       totals.unreadable.push_back(path.string());
       if (callbacks.on_unreadable) callbacks.on_unreadable(path.string());

@@ -1,4 +1,5 @@
 #include "hoikit/pipeline/locate_stage.h"
+#include "hoikit/io/base/image_file.h"
 
 #include <fmt/format.h>
 
@@ -119,12 +120,8 @@ LocateSummary LocateSession(const fs::path& session, const LocateOptions& option
       const int step = static_cast<int>(j % spec.num_steps);
       progress.Tick();
       if (!have_intrinsics[c]) return;
-      cv::Mat gray;
-      try {
-        gray = cv::imread(layout.CaptureImage(step, spec.cameras[c]).string(),
-                          cv::IMREAD_GRAYSCALE);
-      } catch (const cv::Exception&) {
-      }
+      const cv::Mat gray =
+          ReadImage(layout.CaptureImage(step, spec.cameras[c]), ImageColour::kGray);
       if (gray.empty()) return;
       readable[c][step] = true;
       // The calibrated camera lets the corner refinement fit the marker sides as

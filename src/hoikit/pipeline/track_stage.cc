@@ -1,4 +1,5 @@
 #include "hoikit/pipeline/track_stage.h"
+#include "hoikit/io/base/image_file.h"
 
 #include <fmt/format.h>
 
@@ -121,11 +122,7 @@ TrackStageSummary TrackSession(const fs::path& session,
       progress.Tick();
       const fs::path path =
           layout.CaptureImage(static_cast<int>(s), input.rig.cameras[c].name);
-      cv::Mat gray;
-      try {
-        gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-      } catch (const cv::Exception&) {
-      }
+      const cv::Mat gray = ReadImage(path, ImageColour::kGray);
       if (gray.empty()) return;
       // With the camera, the marker sides are fitted as straight lines in
       // undistorted coordinates (marker_edge_refinement.h).
