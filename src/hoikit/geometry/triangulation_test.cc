@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hoikit/core/error.h"
+#include "hoikit/testing/matchers.h"
 #include "hoikit/testing/random.h"
 
 namespace hoikit {
@@ -75,7 +76,7 @@ TEST(TriangulatePoint, RecoversKnownPointsExactly) {
     const Scene s = RandomScene(rng, 2 + trial % 7, Eigen::Vector3d::Zero());
     const TriangulationResult r = TriangulatePoint(s.cams_from_world, s.observations);
     ASSERT_TRUE(r.ok()) << ToString(r.status);
-    EXPECT_LT((r.point_in_world - s.point).norm(), 1e-10);
+    EXPECT_THAT(r.point_in_world, testing::EigenNear(s.point, 1e-10));
     EXPECT_LT(r.rms_reprojection_error, 1e-11);
     EXPECT_GT(r.max_ray_angle, 0.0);
     EXPECT_LE(r.max_ray_angle, kPi);
@@ -89,7 +90,7 @@ TEST(TriangulatePoint, ConditionedFarFromTheOrigin) {
     const Scene s = RandomScene(rng, 2 + trial % 4, far);
     const TriangulationResult r = TriangulatePoint(s.cams_from_world, s.observations);
     ASSERT_TRUE(r.ok()) << ToString(r.status);
-    EXPECT_LT((r.point_in_world - s.point).norm(), 1e-7);
+    EXPECT_THAT(r.point_in_world, testing::EigenNear(s.point, 1e-7));
   }
 }
 
@@ -153,7 +154,7 @@ TEST(TriangulatePoint, NormalEquationsRecoverKnownPointsExactly) {
     const TriangulationResult r =
         TriangulatePoint(s.cams_from_world, s.observations, options);
     ASSERT_TRUE(r.ok()) << ToString(r.status);
-    EXPECT_LT((r.point_in_world - s.point).norm(), 1e-10);
+    EXPECT_THAT(r.point_in_world, testing::EigenNear(s.point, 1e-10));
     EXPECT_LT(r.rms_reprojection_error, 1e-11);
   }
 }
@@ -219,7 +220,7 @@ TEST(TriangulatePoint, RigidOverloadMatches) {
   }
   const TriangulationResult r = TriangulatePoint(rigids, s.observations);
   ASSERT_TRUE(r.ok());
-  EXPECT_LT((r.point_in_world - s.point).norm(), 1e-10);
+  EXPECT_THAT(r.point_in_world, testing::EigenNear(s.point, 1e-10));
 }
 
 void ExpectFailure(const TriangulationResult& r, TriangulationStatus status) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hoikit/core/error.h"
+#include "hoikit/testing/matchers.h"
 #include "hoikit/testing/ring_rig.h"
 
 namespace hoikit {
@@ -35,7 +36,7 @@ TEST_F(RobustPointTest, ExactDetectionsGiveTheExactPointAndAllViewsValid) {
   const std::vector<ViewObservation> observations = Observe();
   const RobustPoint point = TriangulateRobust(views_, observations, {});
   ASSERT_TRUE(point.ok());
-  EXPECT_LT((point.point_in_rig - truth_).norm(), 1e-9);
+  EXPECT_THAT(point.point_in_rig, testing::EigenNear(truth_, 1e-9));
   EXPECT_EQ(point.num_valid, 12);
   EXPECT_EQ(point.valid, (std::uint64_t{1} << 12) - 1);
   EXPECT_LT(point.reprojection_error_px, 1e-6);
@@ -118,7 +119,7 @@ TEST_F(RobustPointTest, ScoresWeightTheRefinement) {
   observations[2].score = 1e-12;  // a 6 px error that the detector doubts
   const RobustPoint weighted = TriangulateRobust(views_, observations, {});
   ASSERT_TRUE(weighted.ok());
-  EXPECT_LT((weighted.point_in_rig - truth_).norm(), 1e-6);
+  EXPECT_THAT(weighted.point_in_rig, testing::EigenNear(truth_, 1e-6));
   RobustTriangulationOptions unweighted;
   unweighted.refinement.weight_by_score = false;
   const RobustPoint plain = TriangulateRobust(views_, observations, unweighted);
@@ -130,7 +131,7 @@ TEST_F(RobustPointTest, StrongDistortionIsModelledExactly) {
   views_ = ViewSet::FromRig(testing::RingRig(6, 1.0, -0.25));
   const RobustPoint point = TriangulateRobust(views_, Observe({}, 6), {});
   ASSERT_TRUE(point.ok());
-  EXPECT_LT((point.point_in_rig - truth_).norm(), 1e-9);
+  EXPECT_THAT(point.point_in_rig, testing::EigenNear(truth_, 1e-9));
 }
 
 TEST(RobustOptionsTest, CheckNamesTheField) {

@@ -7,3 +7,7 @@
 hoikit_test_library(testing
   SOURCES temp_dir.cc ring_rig.cc cameras.cc meshes.cc
   DEPS camera)
+
+hoikit_test(testing
+  SOURCES matchers_test.cc temp_dir_test.cc
+  DEPS testing)

@@ -6,6 +6,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/testing/marker_box.h"
+#include "hoikit/testing/matchers.h"
 #include "hoikit/tracking/body_views.h"
 
 namespace hoikit {
@@ -23,8 +24,7 @@ TEST(BodyPose, ExactObservationsGiveTheExactPose) {
     const BodyPoseResult r =
         EstimateBodyPose(ObjectViews(s, step), {}, BodyPoseOptions());
     ASSERT_TRUE(r.ok) << r.failure;
-    EXPECT_LT(RotationDistance(r.ref_from_body, s.box_from_object[step]), 1e-8);
-    EXPECT_LT(TranslationDistance(r.ref_from_body, s.box_from_object[step]), 1e-9);
+    EXPECT_THAT(r.ref_from_body, testing::IsNearRigid(s.box_from_object[step], 1e-8, 1e-9));
     EXPECT_LT(r.rms_px, 1e-6);
     EXPECT_GE(r.num_cameras, 3);
     EXPECT_EQ(r.num_outliers, 0);
@@ -38,8 +38,8 @@ TEST(BodyPose, NoisyCornersStayNearTheNoiseFloor) {
     const BodyPoseResult r =
         EstimateBodyPose(ObjectViews(s, step), {}, BodyPoseOptions());
     ASSERT_TRUE(r.ok) << r.failure;
-    EXPECT_LT(RotationDistance(r.ref_from_body, s.box_from_object[step]) * kDeg, 0.1);
-    EXPECT_LT(TranslationDistance(r.ref_from_body, s.box_from_object[step]), 2e-4);
+    EXPECT_THAT(r.ref_from_body, testing::IsNearRigid(s.box_from_object[step],
+                                                      testing::Degrees(0.1), 2e-4));
     // 0.2 px per coordinate: corner RMS ~ 0.2 * sqrt(2).
     EXPECT_NEAR(r.rms_px, 0.2 * std::sqrt(2.0), 0.1);
     EXPECT_EQ(r.residuals.size(), static_cast<std::size_t>(4 * r.num_markers));
@@ -53,8 +53,8 @@ TEST(BodyPose, OneCameraStillGivesAFlaggedPose) {
         EstimateBodyPose(ObjectViews(s, step), {}, BodyPoseOptions());
     ASSERT_TRUE(r.ok) << r.failure;
     EXPECT_TRUE(r.single_view());
-    EXPECT_LT(RotationDistance(r.ref_from_body, s.box_from_object[step]) * kDeg, 2.0);
-    EXPECT_LT(TranslationDistance(r.ref_from_body, s.box_from_object[step]), 5e-3);
+    EXPECT_THAT(r.ref_from_body, testing::IsNearRigid(s.box_from_object[step],
+                                                      testing::Degrees(2.0), 5e-3));
   }
 }
 
