@@ -38,6 +38,14 @@ class Rng {
   explicit Rng(std::uint64_t seed, std::uint64_t stream = 0)
       : state_(Mix64(seed * 0x9e3779b97f4a7c15ULL + Mix64(stream + 1))) {}
 
+  // A generator whose SplitMix64 state starts at `state` as given (no mixing), for a
+  // caller that derives its own streams.
+  static Rng FromState(std::uint64_t state) {
+    Rng rng(0);
+    rng.state_ = state;
+    return rng;
+  }
+
   // The stream (seed, stream) with the linear seeding state = seed * phi XOR
   // (stream + 1) * c (phi = 0x9e37..., c = 0xd1b5...), without the finaliser.
   static Rng FromXorSeed(std::uint64_t seed, std::uint64_t stream) {

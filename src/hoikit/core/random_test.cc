@@ -41,5 +41,13 @@ TEST(Rng, BelowStaysInRange) {
   for (const int c : counts) EXPECT_NEAR(c, 1000, 150);
 }
 
+TEST(Rng, FromStateIsSplitMix64) {
+  // SplitMix64's published first outputs from state 0.
+  Rng rng = Rng::FromState(0);
+  EXPECT_EQ(rng.Next(), 0xe220a8397b1dcdafULL);
+  EXPECT_EQ(rng.Next(), 0x6e789e6aa1b965f4ULL);
+  EXPECT_EQ(rng.Next(), 0x06c45d188009454fULL);
+}
+
 }  // namespace
 }  // namespace hoikit

@@ -8,31 +8,13 @@
 #include <utility>
 
 #include "hoikit/core/check.h"
+#include "hoikit/core/random.h"
 #include "hoikit/geometry/triangulation.h"
 
 namespace hoikit {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-// SplitMix64: a small, fast, seedable generator; the same stream gives the same order.
-class SplitMix {
- public:
-  explicit SplitMix(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t Next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  // Uniform integer in [0, n).
-  std::uint32_t Below(std::uint32_t n) {
-    return static_cast<std::uint32_t>((Next() >> 32) * n >> 32);
-  }
-
- private:
-  std::uint64_t state_;
-};
 
 struct Support {
   std::uint64_t mask = 0;
@@ -202,7 +184,8 @@ RobustPoint TriangulateRansac(const ViewSet& views,
   }
   const bool exhaustive = num_pairs <= options.exhaustive_pairs;
   const int budget = exhaustive ? num_pairs : std::min(num_pairs, options.max_hypotheses);
-  SplitMix rng(stream * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL);
+  // The same stream gives the same pair order.
+  Rng rng = Rng::FromState(stream * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL);
   const double log_miss = std::log(1.0 - options.confidence);
   const auto radius_of = [&](const ViewObservation&) { return options.inlier_radius_px; };
 
@@ -211,8 +194,9 @@ RobustPoint TriangulateRansac(const ViewSet& views,
   int needed = budget;
   for (int k = 0; k < budget && k < needed; ++k) {
     if (!exhaustive) {
-      const int pick =
-          k + static_cast<int>(rng.Below(static_cast<std::uint32_t>(num_pairs - k)));
+      // Uniform in [k, num_pairs): the top 32 random bits scaled by the count.
+      const std::uint64_t count = static_cast<std::uint64_t>(num_pairs - k);
+      const int pick = k + static_cast<int>((rng.Next() >> 32) * count >> 32);
       std::swap(pairs[k], pairs[pick]);
     }
     const auto [a, b] = pairs[k];
