@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "hoikit/core/median.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/metrics/hand_eval.h"
 #include "hoikit/metrics/object_eval.h"
@@ -43,11 +44,6 @@ Eigen::Matrix3d RandomRotation(std::mt19937& rng) {
   return Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng))
       .normalized()
       .toRotationMatrix();
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 // Wall seconds of each repetition; `cpu` gets the process CPU seconds (all threads) of
@@ -117,10 +113,10 @@ int main(int argc, char** argv) {
       "hands: %d frames x (21 keypoints + 778 vertices), all metrics, F@5/F@15 "
       "before and after alignment, %d threads: median %.3f s (min %.3f, max %.3f, "
       "%d repetitions)\n",
-      frames, threads, Median(hand_times),
+      frames, threads, hoikit::UpperMedian(hand_times),
       *std::min_element(hand_times.begin(), hand_times.end()),
       *std::max_element(hand_times.begin(), hand_times.end()), repetitions);
-  std::printf("  CPU time: median %.3f s (all threads)\n", Median(hand_cpu));
+  std::printf("  CPU time: median %.3f s (all threads)\n", hoikit::UpperMedian(hand_cpu));
   std::printf("  pa_mpjpe %.2f mm, pa_mpvpe %.2f mm, f@5 %.3f, f@15 %.3f\n",
               hand_summary.keypoints_pa.mean * 1e3, hand_summary.vertices_pa->mean * 1e3,
               hand_summary.fscore[0], hand_summary.fscore[1]);
@@ -155,10 +151,10 @@ int main(int argc, char** argv) {
   std::printf(
       "objects: %d poses, 2000-point models, ADD + ADD-S + RE/TE + AUC, %d "
       "threads: median %.3f s (min %.3f, max %.3f)\n",
-      poses, threads, Median(object_times),
+      poses, threads, hoikit::UpperMedian(object_times),
       *std::min_element(object_times.begin(), object_times.end()),
       *std::max_element(object_times.begin(), object_times.end()));
-  std::printf("  CPU time: median %.3f s (all threads)\n", Median(object_cpu));
+  std::printf("  CPU time: median %.3f s (all threads)\n", hoikit::UpperMedian(object_cpu));
   std::printf("  adds_auc %.4f, add_auc %.4f\n", object_summary.all.adds_auc,
               object_summary.all.add_auc);
   return 0;

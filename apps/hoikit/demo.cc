@@ -2,32 +2,17 @@
 // acquisition-box session (as `hoikit simulate box` does), then runs calibrate,
 // locate and track on it and compares the results with its ground truth
 // (pipeline/demo_stage.h).
-#include <unistd.h>
-
 #include <cstdio>
 
 #include "commands.h"
 #include "common.h"
+#include "hoikit/core/progress.h"
 #include "hoikit/pipeline/demo_stage.h"
 #include "hoikit/report/demo_report.h"
+#include "hoikit/report/simulate_report.h"
 #include "simulate_box.h"
 
 namespace hoikit::cli {
-namespace {
-
-// Runs `print` with its stdout sent to stderr, so that stdout holds only the JSON.
-int WithStdoutOnStderr(const std::function<int()>& print) {
-  std::fflush(stdout);
-  const int saved_stdout = dup(STDOUT_FILENO);
-  dup2(STDERR_FILENO, STDOUT_FILENO);
-  const int code = print();
-  std::fflush(stdout);
-  dup2(saved_stdout, STDOUT_FILENO);
-  close(saved_stdout);
-  return code;
-}
-
-}  // namespace
 
 int RunDemo(int argc, char** argv) {
   CLI::App app(
@@ -49,13 +34,12 @@ int RunDemo(int argc, char** argv) {
     std::fprintf(json ? stderr : stdout,
                  "hoikit demo: simulating the default acquisition-box session "
                  "(seed 1, 1920x1080, 4 cameras, 20 steps)\n");
-    int simulated = 0;
-    const DemoSummary summary = DemoSession(args.out, [&] {
-      const auto simulate = [&] { return RunBoxSimulation(args, "hoikit demo"); };
-      simulated = json ? WithStdoutOnStderr(simulate) : simulate();
-      return simulated == 0;
-    });
-    if (!summary.simulated) return simulated;
+    BoxSessionOptions simulation = PrepareBoxSimulation(args, "hoikit demo");
+    Progress progress("rendering", NumBoxSessionImages(args));
+    simulation.on_image = [&progress] { progress.Tick(); };
+    const DemoSummary summary = DemoSession(args.out, simulation);
+    // With --json, stdout holds only the JSON.
+    PrintBoxSimulation(args.out, simulation, summary.simulation, json ? stderr : stdout);
     PrintDemoReport(summary, json, stdout);
     return summary.NumFailed() > 0 ? 3 : 0;
   });

@@ -1,6 +1,5 @@
 // hoikit simulate board-rig: a shared-board calibration sequence of a multi-camera rig
 // with ground truth, as plain image folders for `hoikit calibrate --images`.
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -9,7 +8,7 @@
 #include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/progress.h"
-#include "hoikit/pipeline/simulate_board_rig_stage.h"
+#include "hoikit/report/simulate_report.h"
 
 namespace hoikit::cli {
 namespace {
@@ -47,36 +46,7 @@ int Run(const BoardRigArgs& args) {
   options.on_image = [&progress] { progress.Tick(); };
   const BoardRigSessionSummary s = WriteBoardRigSession(out, options);
 
-  std::printf("wrote %s\n", out.string().c_str());
-  std::printf("  cameras       %d (cam0 = reference), %dx%d, mixed lenses on an arc\n",
-              s.cameras, args.width, args.height);
-  std::printf(
-      "  moments       %d (%d in the shared volume, %d pushed to one camera's image "
-      "edges); board %s\n",
-      s.moments, s.shared_moments, s.moments - s.shared_moments,
-      options.world.board.board.ToString().c_str());
-  std::printf("  whole board   in every camera at %d moments; per camera:",
-              s.moments_seen_by_all);
-  for (int c = 0; c < s.cameras; ++c) std::printf(" cam%d %d", c, s.full_views[c]);
-  std::printf("\n");
-  std::printf(
-      "  images        %d PNG under images/<camera>/, %.1f MB, %zu visible corners\n",
-      s.images, s.bytes_written / 1e6, s.board_corners);
-  std::printf(
-      "  ground truth  ground_truth/ (rig.yaml with cam_from_ref, intrinsics, board "
-      "poses, corners of every image, visibility.csv)\n");
-  std::printf("  calibrate     hoikit calibrate");
-  for (int c = 0; c < s.cameras; ++c) {
-    std::printf(" --images cam%d=%s/images/cam%d", c, out.string().c_str(), c);
-  }
-  std::printf(" --board %s --out %s/results/rig.yaml\n",
-              options.world.board.board.ToString().c_str(), out.string().c_str());
-  std::printf(
-      "  compare       hoikit compare --rig %s/results/rig.yaml --truth "
-      "%s/ground_truth/rig.yaml\n",
-      out.string().c_str(), out.string().c_str());
-  std::printf("timing (wall s): world %.2f, render %.2f, total %.2f\n", s.seconds_world,
-              s.seconds_render, s.seconds_total);
+  PrintBoardRigSimulation(out, options, s, stdout);
   return 0;
 }
 

@@ -10,15 +10,11 @@
 #include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/progress.h"
-#include "hoikit/pipeline/simulate_box_stage.h"
+#include "hoikit/report/simulate_report.h"
 
 namespace hoikit::cli {
-namespace {
 
 namespace fs = std::filesystem;
-
-
-}  // namespace
 
 void AddBoxSimulationOptions(CLI::App& app, BoxSimulationArgs* args) {
   app.add_option("--seed", args->seed,
@@ -45,11 +41,10 @@ void AddBoxSimulationOptions(CLI::App& app, BoxSimulationArgs* args) {
       ->capture_default_str();
 }
 
-int RunBoxSimulation(const BoxSimulationArgs& args, const std::string& command) {
-  const fs::path out(args.out);
-  PrepareOutputFolder(out, args.force, "session.yaml",
+BoxSessionOptions PrepareBoxSimulation(const BoxSimulationArgs& args,
+                                       const std::string& command) {
+  PrepareOutputFolder(fs::path(args.out), args.force, "session.yaml",
                       {"session.yaml", "markers", "calib", "capture", "ground_truth", "results"});
-
   BoxSessionOptions options;
   options.world.seed = args.seed;
   options.world.steps = args.steps;
@@ -58,39 +53,11 @@ int RunBoxSimulation(const BoxSimulationArgs& args, const std::string& command) 
   options.calib.views = args.calib_views;
   options.render.noise_sigma = args.noise;
   options.source = command;
-  const std::size_t total = static_cast<std::size_t>(4) * (args.steps + args.calib_views);
-  Progress progress("rendering", total);
-  options.on_image = [&progress] { progress.Tick(); };
-  const BoxSessionSummary s = WriteBoxSession(out, options);
+  return options;
+}
 
-  const double pixels = static_cast<double>(s.images) * args.width * args.height;
-  std::printf("wrote %s\n", out.string().c_str());
-  std::printf("  cameras       %d (left, right, top, front), %dx%d, wide-angle lens\n",
-              s.cameras, args.width, args.height);
-  std::printf(
-      "  calibration   %d images (%d chessboard views per camera, board %s), "
-      "%zu board corners\n",
-      s.cameras * s.calib_views, s.calib_views, options.calib.board.ToString().c_str(),
-      s.board_corners);
-  std::printf(
-      "  capture       %d images (%d steps x %.1f deg), %zu visible marker "
-      "corners\n",
-      s.cameras * s.steps, s.steps, 360.0 / s.steps, s.marker_corners);
-  std::printf(
-      "  forces        capture/forces.csv (4 fingertips x %d steps; smallest "
-      "true force %.2f N)\n",
-      s.steps, s.min_normal_force_n);
-  std::printf(
-      "  ground truth  ground_truth/ (intrinsics, rig, object and fingertip "
-      "poses, mass properties, contact forces, corners of every image)\n");
-  std::printf("  images        %d PNG, %.1f MB, %.1f %% of pixels supersampled\n",
-              s.images, s.bytes_written / 1e6, 100.0 * s.pixels_supersampled / pixels);
-  std::printf(
-      "timing (wall s): world %.2f, camera rays %.2f, calibration %.2f, "
-      "capture %.2f, total %.2f\n",
-      s.seconds_world, s.seconds_rays, s.seconds_calib, s.seconds_capture,
-      s.seconds_total);
-  return 0;
+std::size_t NumBoxSessionImages(const BoxSimulationArgs& args) {
+  return static_cast<std::size_t>(4) * (args.steps + args.calib_views);
 }
 
 void AddSimulateBox(CLI::App& group, SubcommandAction* action) {
@@ -107,8 +74,13 @@ void AddSimulateBox(CLI::App& group, SubcommandAction* action) {
                 "Write into a non-empty folder, replacing an earlier session there");
   sub->callback([action, args] {
     *action = [args] {
-      return RunBoxSimulation(*args,
-                              "hoikit simulate box --seed " + std::to_string(args->seed));
+      BoxSessionOptions options = PrepareBoxSimulation(
+          *args, "hoikit simulate box --seed " + std::to_string(args->seed));
+      Progress progress("rendering", NumBoxSessionImages(*args));
+      options.on_image = [&progress] { progress.Tick(); };
+      const BoxSessionSummary summary = WriteBoxSession(args->out, options);
+      PrintBoxSimulation(args->out, options, summary, stdout);
+      return 0;
     };
   });
 }

@@ -1,9 +1,12 @@
 // Shared by `hoikit simulate box` and `hoikit demo`: the box simulation's options as
-// the command line gives them, and the run that writes the session and reports it.
+// the command line gives them.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+
+#include "hoikit/pipeline/simulate_box_stage.h"
 
 namespace CLI {
 class App;
@@ -25,9 +28,13 @@ struct BoxSimulationArgs {
 // Adds --seed, --width, --height, --steps, --calib-views, --noise-px to `app`.
 void AddBoxSimulationOptions(CLI::App& app, BoxSimulationArgs* args);
 
-// Checks and prepares the output folder, writes the session, prints what it wrote and
-// the timing report on stdout (progress on stderr). Returns the exit code; throws
-// hoikit::Error for the caller's RunGuarded.
-int RunBoxSimulation(const BoxSimulationArgs& args, const std::string& command);
+// Prepares the output folder (refusing a non-empty one without --force) and returns
+// the session options the command line gives; `command` is recorded in session.yaml.
+// Throws hoikit::Error for the caller's RunGuarded.
+BoxSessionOptions PrepareBoxSimulation(const BoxSimulationArgs& args,
+                                       const std::string& command);
+
+// How many images the session has (the progress bar's total).
+std::size_t NumBoxSessionImages(const BoxSimulationArgs& args);
 
 }  // namespace hoikit::cli

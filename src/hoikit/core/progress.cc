@@ -17,7 +17,7 @@ Progress::Progress(std::string label, std::size_t total)
       last_draw_(start_) {}
 
 Progress::~Progress() {
-  if (enabled_) Draw(true);
+  if (enabled_ && !finished_) Draw(true);
 }
 
 void Progress::Tick(std::size_t n) {
@@ -28,7 +28,9 @@ void Progress::Tick(std::size_t n) {
   if (!lock.owns_lock()) return;
   if (now - last_draw_ < std::chrono::milliseconds(100) && done_ < total_) return;
   last_draw_ = now;
-  Draw(false);
+  if (finished_) return;
+  finished_ = done_ >= total_;
+  Draw(finished_);
 }
 
 void Progress::Draw(bool final) {

@@ -1,6 +1,7 @@
 // A progress bar on stderr for long loops. It draws only when stderr is a terminal and
 // logging is not quiet, so logs and CI output stay clean. Thread-safe: Tick() may be
-// called from parallel workers.
+// called from parallel workers. The bar ends its line when `total` is reached (or at
+// destruction), so a later bar starts on a line of its own.
 #pragma once
 
 #include <atomic>
@@ -29,6 +30,7 @@ class Progress {
   std::atomic<std::size_t> done_{0};
   bool enabled_;
   std::mutex mutex_;
+  bool finished_ = false;  // the final line (at `total`) is drawn; guarded by mutex_
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;
 };

@@ -7,7 +7,7 @@
 namespace hoikit {
 
 std::map<std::string, double> DemoSummary::Timing() const {
-  return {{"simulate", simulate_s},
+  return {{"simulate", simulation.seconds_total},
           {"calibrate", stages.calibrate.seconds},
           {"locate", stages.locate.seconds},
           {"track", stages.track.seconds},
@@ -19,20 +19,16 @@ int DemoSummary::NumFailed() const {
 }
 
 std::string DemoSummary::BriefReport() const {
-  if (!simulated) return "Demo: the session could not be simulated.";
-  return fmt::format("Demo: simulated in {:.2f} s. ", simulate_s) + stages.BriefReport() +
+  return fmt::format("Demo: simulated in {:.2f} s. ", simulation.seconds_total) + stages.BriefReport() +
          " " + compare.BriefReport();
 }
 
 DemoSummary DemoSession(const std::filesystem::path& session,
-                        const std::function<bool()>& write_session) {
+                        const BoxSessionOptions& simulation) {
   DemoSummary summary;
-  auto start = std::chrono::steady_clock::now();
-  summary.simulated = write_session();
-  if (!summary.simulated) return summary;
-  summary.simulate_s = SecondsSince(start);
+  summary.simulation = WriteBoxSession(session, simulation);
   summary.stages = RunSession(session, {});
-  start = std::chrono::steady_clock::now();
+  const auto start = std::chrono::steady_clock::now();
   summary.compare = CompareSession(session);
   summary.compare_s = SecondsSince(start);
   return summary;

@@ -2,9 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <iostream>
-
 #include "hoikit/core/check.h"
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
@@ -53,14 +50,7 @@ RangeStreamSummary RangeKeypointStream(const std::filesystem::path& camera_yaml,
     ThrowUsage("model4 needs a subject: --calibration CAL.json");
   if (cal.subject) params.subject = cal.subject;
 
-  std::ifstream file;
-  std::istream* in = &std::cin;
-  if (keypoints != "-") {
-    file.open(keypoints);
-    if (!file) ThrowIo("cannot read", {keypoints});
-    in = &file;
-  }
-  KeypointLineReader reader(*in, keypoints == "-" ? "stdin" : keypoints);
+  KeypointStream reader(keypoints);
   OneEuroFilter filter(options.filter);
   TouchTracker touch(options.touch);
   const PalmCalibration* subject = cal.subject ? &*cal.subject : nullptr;

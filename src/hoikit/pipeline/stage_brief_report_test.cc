@@ -167,9 +167,7 @@ TEST(BriefReport, BoardRigAndImageFolders) {
 
 TEST(BriefReport, Demo) {
   DemoSummary summary;
-  EXPECT_EQ(summary.BriefReport(), "Demo: the session could not be simulated.");
-  summary.simulated = true;
-  summary.simulate_s = 5.0;
+  summary.simulation.seconds_total = 5.0;
   EXPECT_EQ(summary.BriefReport(), "Demo: simulated in 5.00 s. " +
                                        summary.stages.BriefReport() + " " +
                                        summary.compare.BriefReport());

@@ -5,7 +5,7 @@ hoikit_library(sim LAYER 6
           mass_model.cc grasp_forces.cc box_panels.cc gripper.cc box_world.cc
           visible_corners.cc calib_views.cc board_rig_world.cc
           hands_mono.cc hands_mono_detector.cc
-          camera_rigs.cc hand_motion.cc hands_multiview_world.cc
+          hand_motion.cc hands_multiview_world.cc
   DEPS io_base markers ranging multiview
   EXTERNAL opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)
 

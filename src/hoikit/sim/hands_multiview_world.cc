@@ -6,7 +6,7 @@
 #include "hoikit/core/check.h"
 #include "hoikit/core/random.h"
 #include "hoikit/multiview/view_set.h"
-#include "hoikit/sim/camera_rigs.h"
+#include "hoikit/camera/camera_rigs.h"
 #include "hoikit/sim/hand_motion.h"
 
 namespace hoikit {

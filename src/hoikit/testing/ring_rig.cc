@@ -1,28 +1,23 @@
 #include "hoikit/testing/ring_rig.h"
 
-#include <cmath>
-#include <numbers>
-#include <string>
-
-#include "hoikit/geometry/look_at.h"
+#include "hoikit/camera/camera_rigs.h"
 
 namespace hoikit::testing {
 
 Rig RingRig(int n, double radius, double k1) {
-  Rig rig;
-  for (int i = 0; i < n; ++i) {
-    const double angle = 2.0 * std::numbers::pi * i / n;
-    const Eigen::Vector3d center(radius * std::cos(angle), radius * std::sin(angle),
-                                 i % 2 == 0 ? 0.5 : 0.9);
-    RigCamera camera;
-    camera.name = "cam" + std::to_string(i);
-    camera.camera =
-        Camera::Pinhole(CameraModel::kOpenCV, 1920, 1200, 1400, 1400, 959.5, 599.5);
-    camera.camera.SetDistortion({k1, 0.01, 0.0, 0.0, 0.0});
-    camera.cam_from_rig = CamFromWorldLookingAt(center, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
-    rig.cameras.push_back(camera);
-  }
-  return rig;
+  RingRigOptions options;
+  options.num_cameras = n;
+  options.radius_m = radius;
+  options.low_height_m = 0.5;
+  options.high_height_m = 0.9;
+  options.target = Eigen::Vector3d::Zero();
+  options.width = 1920;
+  options.height = 1200;
+  options.focal_px = 1400.0;
+  options.k1 = k1;
+  options.k2 = 0.01;
+  options.name_digits = 1;
+  return hoikit::RingRig(options);
 }
 
 }  // namespace hoikit::testing

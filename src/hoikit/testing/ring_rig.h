@@ -1,4 +1,5 @@
-// A ring of test cameras around the origin.
+// A ring of test cameras around the origin: camera/camera_rigs.h's RingRig with the
+// fixtures' settings.
 #pragma once
 
 #include "hoikit/camera/rig.h"

@@ -32,7 +32,7 @@ std::vector<double> Numbers(const std::string& cell, const std::string& path, in
 
 json ParseJsonFile(const std::string& path) {
   try {
-    return json::parse(ReadWholeFile(path));
+    return json::parse(ReadNonEmptyFile(path));
   } catch (const json::parse_error& e) {
     ThrowBadInput(std::string("not valid JSON: ") + e.what(), ErrorLocation(path));
   }
@@ -42,7 +42,7 @@ json ParseJsonFile(const std::string& path) {
 
 std::vector<PoseRecord> ReadBopResultsCsv(const std::string& path,
                                                    bool mm_to_m) {
-  std::istringstream in(ReadWholeFile(path));
+  std::istringstream in(ReadNonEmptyFile(path));
   std::string line;
   std::vector<PoseRecord> out;
   const double unit = mm_to_m ? 1e-3 : 1.0;

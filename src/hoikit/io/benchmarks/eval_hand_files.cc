@@ -1,11 +1,11 @@
 #include "hoikit/io/benchmarks/eval_hand_files.h"
 
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/whole_file.h"
 
 namespace hoikit {
 namespace {
@@ -27,7 +27,7 @@ void ReplaceNonFiniteTokens(std::string* text) {
 }
 
 json ParseJson(const std::string& path) {
-  std::string text = ReadWholeFile(path);
+  std::string text = ReadNonEmptyFile(path);
   ReplaceNonFiniteTokens(&text);
   try {
     return json::parse(text);
@@ -72,12 +72,8 @@ std::vector<Eigen::Matrix3Xd> FrameList(const json& frames, const std::string& p
 
 }  // namespace
 
-std::string ReadWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowIo("cannot open the file", ErrorLocation(path));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
+std::string ReadNonEmptyFile(const std::string& path) {
+  std::string text = ReadWholeFile(path, "cannot open the file");
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     ThrowBadInput("the file is empty", ErrorLocation(path));
   }
@@ -132,7 +128,7 @@ void Ho3dToHoikit(std::vector<HandFrame>* frames) {
 }
 
 DexYcbResults ReadDexYcbText(const std::string& path) {
-  std::istringstream in(ReadWholeFile(path));
+  std::istringstream in(ReadNonEmptyFile(path));
   DexYcbResults r;
   std::string line;
   for (int line_no = 1; std::getline(in, line); ++line_no) {

@@ -11,7 +11,7 @@ namespace hoikit {
 std::vector<FieldFrame> ReadFieldsJson(const std::string& path) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(ReadWholeFile(path));
+    j = nlohmann::json::parse(ReadNonEmptyFile(path));
   } catch (const nlohmann::json::parse_error& e) {
     ThrowBadInput(std::string("not valid JSON: ") + e.what(), ErrorLocation(path));
   }

@@ -133,7 +133,7 @@ class Reader {
 }  // namespace
 
 TriangleMesh ReadPly(const std::string& path, double scale) {
-  const std::string data = ReadWholeFile(path);
+  const std::string data = ReadNonEmptyFile(path);
   std::size_t pos = 0;
   auto next_line = [&](std::string* line) {
     const std::size_t end = data.find('\n', pos);

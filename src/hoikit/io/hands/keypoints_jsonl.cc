@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "hoikit/core/atomic_file.h"
@@ -143,6 +144,20 @@ std::optional<KeypointFrame> KeypointLineReader::Next(bool* has_time) {
   }
   return std::nullopt;
 }
+
+namespace {
+
+std::istream& OpenOrStdin(const std::string& path, std::ifstream& file) {
+  if (path == "-") return std::cin;
+  file.open(path, std::ios::binary);
+  if (!file) ThrowIo("cannot read keypoints", {path});
+  return file;
+}
+
+}  // namespace
+
+KeypointStream::KeypointStream(const std::string& path)
+    : reader_(OpenOrStdin(path, file_), path == "-" ? "stdin" : path) {}
 
 KeypointFile ReadKeypointsJsonl(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

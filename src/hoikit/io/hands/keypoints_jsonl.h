@@ -15,6 +15,7 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <istream>
 #include <optional>
 #include <string>
@@ -50,6 +51,23 @@ class KeypointLineReader {
   std::istream& in_;
   std::string source_;
   int line_ = 0;
+};
+
+// A keypoint stream read line by line from a file, or from standard input when
+// `path` is "-" (named "stdin" in errors). A missing or unreadable file is
+// Error(kIo) naming it. Next() as for KeypointLineReader.
+class KeypointStream {
+ public:
+  explicit KeypointStream(const std::string& path);
+  KeypointStream(const KeypointStream&) = delete;  // the reader refers to file_
+  KeypointStream& operator=(const KeypointStream&) = delete;
+  std::optional<KeypointFrame> Next(bool* has_time = nullptr) {
+    return reader_.Next(has_time);
+  }
+
+ private:
+  std::ifstream file_;
+  KeypointLineReader reader_;
 };
 
 // A whole keypoint file: the frames of its good lines, in file order, and the

@@ -1,12 +1,12 @@
 #include "hoikit/io/ranging/hands_mono_files.h"
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/whole_file.h"
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
 
@@ -52,9 +52,8 @@ void WriteLines(const std::filesystem::path& keypoints,
 }
 
 std::vector<std::string> ReadLines(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in)
-    ThrowIo("cannot read", {path.string()}, "is this a hands-mono session folder?");
+  std::istringstream in(
+      ReadWholeFile(path, "cannot read", "is this a hands-mono session folder?"));
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line)) lines.push_back(line);
@@ -62,12 +61,9 @@ std::vector<std::string> ReadLines(const std::filesystem::path& path) {
 }
 
 json ReadJson(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in)
-    ThrowIo("cannot read", {path.string()}, "run hoikit simulate hands-mono --out DIR");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const json j = json::parse(buffer.str(), nullptr, false);
+  const json j = json::parse(
+      ReadWholeFile(path, "cannot read", "run hoikit simulate hands-mono --out DIR"),
+      nullptr, false);
   if (j.is_discarded() || !j.is_object())
     ThrowBadInput("not a JSON object", {path.string()});
   return j;

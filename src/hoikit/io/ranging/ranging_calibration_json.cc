@@ -1,12 +1,11 @@
 #include "hoikit/io/ranging/ranging_calibration_json.h"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/whole_file.h"
 
 namespace hoikit {
 namespace {
@@ -185,11 +184,8 @@ void WriteRangingCalibration(const std::filesystem::path& path,
 }
 
 RangingCalibrationFile ReadRangingCalibration(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) ThrowIo("cannot read the ranging calibration", {path.string()});
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return ParseRangingCalibration(buffer.str(), path.string());
+  return ParseRangingCalibration(
+      ReadWholeFile(path, "cannot read the ranging calibration"), path.string());
 }
 
 }  // namespace hoikit

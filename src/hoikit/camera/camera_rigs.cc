@@ -1,4 +1,4 @@
-#include "hoikit/sim/camera_rigs.h"
+#include "hoikit/camera/camera_rigs.h"
 
 #include <cmath>
 #include <cstdio>

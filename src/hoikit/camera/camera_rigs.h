@@ -1,5 +1,5 @@
-// The camera rigs of the synthetic worlds, in memory (the production rig helper; test
-// fixtures build their rings with RingRig too):
+// Standard camera rigs, in memory: the synthetic worlds' rigs and the test fixtures'
+// (testing/ring_rig.h is RingRig with the fixtures' settings):
 //
 //   RingRig   cameras on a circle around a table, alternately low and high, all looking
 //             at one point (TACO's 12 allocentric cameras); OpenCV cameras with radial
