@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace hoikit {
 namespace {
@@ -23,6 +24,25 @@ void PrintRow(FILE* out, const std::string& name, const std::string& a,
   std::fprintf(out, "  %-26s %12s %12s\n", name.c_str(), a.c_str(), b.c_str());
 }
 
+// The point errors of a hand evaluation in print order: the JSON key's stem and the
+// table's label. Vertex errors only when the files have vertices.
+struct HandError {
+  const char* key;
+  const char* label;
+  const PointErrorSummary* error;
+};
+
+std::vector<HandError> HandErrors(const HandEvalSummary& s) {
+  std::vector<HandError> errors = {
+      {"mpjpe", "MPJPE (mm)", &s.keypoints},
+      {"rr_mpjpe", "MPJPE root-relative (mm)", &s.keypoints_root_relative},
+      {"pa_mpjpe", "PA-MPJPE (mm)", &s.keypoints_pa},
+      {"sc_tr_mpjpe", "MPJPE scale-transl. (mm)", &s.keypoints_scale_translation}};
+  if (s.vertices) errors.push_back({"mpvpe", "MPVPE (mm)", &*s.vertices});
+  if (s.vertices_pa) errors.push_back({"pa_mpvpe", "PA-MPVPE (mm)", &*s.vertices_pa});
+  return errors;
+}
+
 }  // namespace
 
 json EvalHandJson(const EvalHandSummary& summary) {
@@ -34,16 +54,10 @@ json EvalHandJson(const EvalHandSummary& summary) {
   j["failed_frame_count"] = s.failed_frames.size();
   j["failed_frames"] = s.failed_frames;
   j["pa_alignment"] = PaConventionName(s.pa_convention);
-  auto put = [&](const std::string& name, const PointErrorSummary& e) {
-    j[name + "_mm"] = e.mean * 1e3;
-    j[name + "_auc"] = e.auc;
-  };
-  put("mpjpe", s.keypoints);
-  put("rr_mpjpe", s.keypoints_root_relative);
-  put("pa_mpjpe", s.keypoints_pa);
-  put("sc_tr_mpjpe", s.keypoints_scale_translation);
-  if (s.vertices) put("mpvpe", *s.vertices);
-  if (s.vertices_pa) put("pa_mpvpe", *s.vertices_pa);
+  for (const HandError& e : HandErrors(s)) {
+    j[std::string(e.key) + "_mm"] = e.error->mean * 1e3;
+    j[std::string(e.key) + "_auc"] = e.error->auc;
+  }
   j["auc_range_mm"] = {s.keypoints.thresholds.front() * 1e3,
                        s.keypoints.thresholds.back() * 1e3};
   if (s.has_vertices) {
@@ -72,15 +86,9 @@ void PrintEvalHand(const EvalHandSummary& summary, FILE* out) {
                PaConventionName(s.pa_convention),
                Fixed(s.keypoints.thresholds.back() * 1e3, 0).c_str());
   PrintRow(out, "metric", "value", "AUC");
-  auto row = [out](const std::string& name, const PointErrorSummary& e) {
-    PrintRow(out, name, Fixed(e.mean * 1e3, 2), Fixed(e.auc, 4));
-  };
-  row("MPJPE (mm)", s.keypoints);
-  row("MPJPE root-relative (mm)", s.keypoints_root_relative);
-  row("PA-MPJPE (mm)", s.keypoints_pa);
-  row("MPJPE scale-transl. (mm)", s.keypoints_scale_translation);
-  if (s.vertices) row("MPVPE (mm)", *s.vertices);
-  if (s.vertices_pa) row("PA-MPVPE (mm)", *s.vertices_pa);
+  for (const HandError& e : HandErrors(s)) {
+    PrintRow(out, e.label, Fixed(e.error->mean * 1e3, 2), Fixed(e.error->auc, 4));
+  }
   for (std::size_t k = 0; k < s.fscore_thresholds.size(); ++k) {
     const std::string mm = Fixed(s.fscore_thresholds[k] * 1e3, 0);
     PrintRow(out, "F@" + mm + "mm (aligned)", Fixed(s.fscore[k], 4));

@@ -1,7 +1,7 @@
 # The small base every file format is written with: CSV, YAML/FileStorage helpers,
 # JSON documents, PLY and PNG, line-numbered issues, whole-file reading.
 hoikit_library(io_base LAYER 1
-  SOURCES csv.cc file_storage.cc image_file.cc json_documents.cc ply_writer.cc png_file.cc
+  SOURCES csv.cc csv_keys.cc file_storage.cc image_file.cc json_documents.cc ply_writer.cc png_file.cc
           whole_file.cc
   DEPS core
   EXTERNAL Eigen3::Eigen opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)

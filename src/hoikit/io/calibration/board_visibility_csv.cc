@@ -1,11 +1,9 @@
 #include "hoikit/io/calibration/board_visibility_csv.h"
 
-#include <map>
-#include <utility>
-
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/base/csv.h"
+#include "hoikit/io/base/csv_keys.h"
 #include "hoikit/io/base/file_storage.h"
 #include "hoikit/io/session/session.h"
 
@@ -38,7 +36,7 @@ std::vector<BoardVisibilityRow> ReadBoardVisibilityCsv(
   const CsvTable table = CsvTable::Read(path);
   table.RequireColumns({"moment", "camera", "target", "corners_visible", "full_view"});
   std::vector<BoardVisibilityRow> rows(table.num_rows());
-  std::map<std::pair<int, std::string>, int> first_line;
+  NumberNameKeys keys;
   for (std::size_t row = 0; row < table.num_rows(); ++row) {
     BoardVisibilityRow& r = rows[row];
     r.moment = table.Int(row, "moment");
@@ -63,13 +61,7 @@ std::vector<BoardVisibilityRow> ReadBoardVisibilityCsv(
       ThrowBadInput("expected 0 or 1", table.Where(row, "full_view"));
     }
     r.full_view = full == 1;
-    const auto [it, inserted] =
-        first_line.emplace(std::make_pair(r.moment, r.camera), table.Line(row));
-    if (!inserted) {
-      ThrowBadInput("moment " + std::to_string(r.moment) + " of " + r.camera +
-                        " given twice (first on line " + std::to_string(it->second) + ")",
-                    table.Where(row, "moment"));
-    }
+    keys.Read(table, row, "moment", r.moment, r.camera);
   }
   return rows;
 }

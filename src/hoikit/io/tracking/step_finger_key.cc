@@ -14,19 +14,12 @@ StepFinger StepFingerKeys::Read(const CsvTable& table, std::size_t row) {
     ThrowBadInput("'" + key.finger + "' is not a finger name", table.Where(row, "finger"),
                   "use the part names of markers/fingertips.csv");
   }
-  const auto [it, inserted] =
-      first_line_.emplace(std::make_pair(key.step, key.finger), table.Line(row));
-  if (!inserted) {
-    ThrowBadInput("step " + std::to_string(key.step) + " of " + key.finger +
-                      " given twice (first on line " + std::to_string(it->second) + ")",
-                  table.Where(row, "step"));
-  }
+  keys_.Read(table, row, "step", key.step, key.finger);
   return key;
 }
 
 bool StepFingerKeys::Add(int step, const std::string& finger) {
-  return step >= 0 && IsPlainName(finger) &&
-         first_line_.emplace(std::make_pair(step, finger), 0).second;
+  return step >= 0 && IsPlainName(finger) && keys_.Add(step, finger);
 }
 
 }  // namespace hoikit

@@ -4,11 +4,10 @@
 #pragma once
 
 #include <cstddef>
-#include <map>
 #include <string>
-#include <utility>
 
 #include "hoikit/io/base/csv.h"
+#include "hoikit/io/base/csv_keys.h"
 
 namespace hoikit {
 
@@ -28,7 +27,7 @@ class StepFingerKeys {
   bool Add(int step, const std::string& finger);
 
  private:
-  std::map<std::pair<int, std::string>, int> first_line_;  // key -> line (0: written)
+  NumberNameKeys keys_;
 };
 
 }  // namespace hoikit
