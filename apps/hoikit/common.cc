@@ -2,12 +2,27 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "hoikit/core/error.h"
 #include "hoikit/core/logging.h"
 #include "hoikit/core/parallel.h"
 
 namespace hoikit::cli {
+namespace {
+
+// libstdc++'s "filesystem error: cannot create directories: Not a directory [a/b]"
+// without its first words: what failed, why, and the path.
+std::string FileSystemErrorText(const std::filesystem::filesystem_error& e) {
+  const std::string_view prefix = "filesystem error: ";
+  std::string text = e.what();
+  if (text.starts_with(prefix)) text.erase(0, prefix.size());
+  return text;
+}
+
+}  // namespace
 
 void AddCommonFlags(CLI::App& app, CommonFlags* flags) {
   app.add_option("--threads", flags->threads, "Worker threads (0 = all cores)")
@@ -40,6 +55,11 @@ int RunGuarded(CLI::App& app, int argc, char** argv, const std::function<int()>&
   } catch (const Error& e) {
     std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
     return e.exit_code();
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A file-system call outside hoikit's own checks: an I/O failure on a path the
+    // user named, not a bug.
+    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), FileSystemErrorText(e).c_str());
+    return static_cast<int>(ErrorKind::kIo);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: internal error: %s\n", name.c_str(), e.what());
     return 1;

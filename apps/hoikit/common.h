@@ -21,7 +21,8 @@ void AddCommonFlags(CLI::App& app, CommonFlags* flags);
 void ApplyCommonFlags(const CommonFlags& flags);
 
 // Parses argv with `app` and runs `body`, mapping CLI11 errors to usage (exit 2),
-// hoikit::Error to its category's exit code, and anything else to 1. Errors are one
+// hoikit::Error to its category's exit code, std::filesystem::filesystem_error to 4 (I/O)
+// with its path, and anything else to 1. Errors are one
 // line on stderr: "hoikit <command>: <message>".
 int RunGuarded(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 

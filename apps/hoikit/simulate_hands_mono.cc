@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "output_folder.h"
 #include "hoikit/pipeline/simulate_hands_mono_stage.h"
 
 namespace hoikit::cli {
@@ -17,10 +18,11 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
     std::string out;
     HandsMonoOptions options;
     double indoor_sigma = -1, outdoor_sigma = -1, indoor_blur = -1, outdoor_blur = -1;
-    bool json = false;
+    bool json = false, force = false;
   };
   auto f = std::make_shared<Flags>();
-  sub->add_option("--out", f->out, "Output session folder")->required();
+  sub->add_option("--out", f->out, "Output session folder (created; must be empty)")
+      ->required();
   sub->add_option("--seed", f->options.seed, "Random seed (same seed, same bytes)");
   sub->add_option("--subjects", f->options.subjects, "Test subjects")
       ->check(CLI::PositiveNumber);
@@ -45,6 +47,8 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
   sub->add_option("--calibration-frames", f->options.calibration_frames,
                   "Frames of each subject's Algorithm 1 sequence");
   sub->add_option("--fit-frames", f->options.fit_frames, "Frames for the SNN fit");
+  sub->add_flag("--force", f->force,
+                "Write into a non-empty folder, replacing an earlier session there");
   sub->add_flag("--json", f->json, "Print a JSON summary");
   sub->callback([action, f] {
     *action = [f] {
@@ -54,6 +58,9 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
       if (f->outdoor_blur >= 0) f->options.outdoor.bias_px = f->outdoor_blur;
       HandsMonoSessionOptions options;
       options.world = f->options;
+      options.Check();  // before the folder is touched
+      PrepareOutputFolder(f->out, f->force, "session.json",
+                          {"session.json", "camera.yaml", "keypoints", "ground_truth"});
       const HandsMonoSessionSummary s = WriteHandsMonoSession(f->out, options);
       if (f->json) {
         std::printf(

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/simulate_hands_multiview_stage.h"
 
@@ -16,7 +17,7 @@ namespace {
 struct Args {
   std::string out, rig = "ring";
   HandsMultiviewOptions options;
-  bool json = false;
+  bool json = false, force = false;
 };
 
 int Simulate(const Args& args) {
@@ -29,6 +30,9 @@ int Simulate(const Args& args) {
   } else {
     ThrowUsage("--rig " + args.rig + ": use ring or box");
   }
+  options.Check();  // before the folder is touched
+  PrepareOutputFolder(args.out, args.force, "ground_truth/keypoints3d.jsonl",
+                      {"rig.yaml", "timestamps", "sync", "keypoints", "ground_truth", "hands"});
   const HandsMultiviewSessionSummary s = WriteHandsMultiviewSession(args.out, options);
   const long views = s.hand_views, gross_views = s.gross_error_views;
   const nlohmann::json summary = {
@@ -57,7 +61,8 @@ void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action) {
       "hands-multiview", "Two hands seen by a camera ring (TACO) or the box, with truth");
   auto args = std::make_shared<Args>();
   HandsMultiviewOptions& o = args->options;
-  sub->add_option("--out", args->out, "Output session folder")->required();
+  sub->add_option("--out", args->out, "Output session folder (created; must be empty)")
+      ->required();
   sub->add_option("--rig", args->rig, "ring (12 cameras around a table) or box (4)")
       ->capture_default_str();
   sub->add_option("--cameras", o.num_cameras, "Cameras in the ring")
@@ -79,6 +84,8 @@ void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action) {
       ->capture_default_str();
   sub->add_option("--wrist-speed", o.wrist_speed, "Mean wrist speed, m/s")
       ->capture_default_str();
+  sub->add_flag("--force", args->force,
+                "Write into a non-empty folder, replacing an earlier session there");
   sub->add_flag("--json", args->json, "Print a JSON summary on stdout");
   sub->callback([action, args] { *action = [args] { return Simulate(*args); }; });
 }

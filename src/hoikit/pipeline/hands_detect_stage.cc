@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "hoikit/core/check.h"
+#include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/core/progress.h"
@@ -209,6 +210,8 @@ HandsDetectSummary DetectHands(const HandsDetectInput& input,
   if (NumThreads() > 0) cv::setNumThreads(NumThreads());
   options.Check();
   tracker_options.Check();
+  // The drawings' folder before any work: one that cannot be created fails at once.
+  if (!options.draw.empty()) CreateOutputFolder(options.draw);
 
   // A session gets SESSION/keypoints/<camera>.jsonl; anything else one stream.
   const bool to_callback = !session && (options.out.empty() || options.out == "-");

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "hoikit/core/atomic_file.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
 #include "hoikit/io/hands/sync_files.h"
@@ -33,7 +34,7 @@ MultiviewTruth ToMultiviewTruth(const HandsMultiviewWorld& world) {
 
 void WriteHandsMultiviewWorld(const fs::path& dir, const HandsMultiviewWorld& world) {
   for (const char* sub : {"timestamps", "sync", "keypoints", "ground_truth/labels"}) {
-    fs::create_directories(dir / sub);
+    CreateOutputFolder(dir / sub);
   }
   RigFile rig;
   rig.rig = world.rig;

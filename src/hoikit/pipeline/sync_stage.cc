@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/hands/sync_files.h"
@@ -77,6 +78,16 @@ SyncResult SynchroniseSession(const fs::path& session,
     return ia != ib ? ia < ib : a < b;
   });
   if (names.empty()) ThrowBadInput("no timestamp files", {dir.string()});
+  if (!camera_order.empty()) {
+    for (const std::string& name : names) {
+      if (std::find(camera_order.begin(), camera_order.end(), name) ==
+          camera_order.end()) {
+        ThrowBadInput("timestamps of camera '" + name + "', which the rig lacks",
+                      {(dir / (name + ".csv")).string()},
+                      "remove the file (left from another session?) or fix the rig");
+      }
+    }
+  }
   std::vector<FrameTimes> streams;
   for (const std::string& name : names) {
     streams.push_back(ReadTimestampsCsv(dir / (name + ".csv"), name));
@@ -102,7 +113,17 @@ SyncResult SynchroniseSession(const fs::path& session,
 
 namespace {
 
-SyncTruthErrors CompareWithTruth(const SyncResult& result, const MultiviewTruth& truth) {
+SyncTruthErrors CompareWithTruth(const SyncResult& result, const MultiviewTruth& truth,
+                                 const fs::path& session) {
+  for (const StreamSync& stream : result.streams) {
+    if (truth.cameras.count(stream.camera) == 0) {
+      ThrowBadInput("camera '" + stream.camera + "' has timestamps but is not in the "
+                    "ground truth",
+                    {(session / "ground_truth" / "cameras.csv").string()},
+                    "remove timestamps/" + stream.camera +
+                        ".csv if it is left from another session");
+    }
+  }
   const StreamSync& ref = result.streams[result.reference];
   const CameraTruth& ref_truth = truth.cameras.at(ref.camera);
   SyncTruthErrors out;
@@ -135,7 +156,7 @@ SyncSummary SummariseSync(SyncResult result, const fs::path& session,
   summary.result = std::move(result);
   summary.tolerance_s = tolerance_s;
   if (HasMultiviewTruth(session)) {
-    summary.truth = CompareWithTruth(summary.result, ReadMultiviewTruth(session));
+    summary.truth = CompareWithTruth(summary.result, ReadMultiviewTruth(session), session);
   }
   return summary;
 }
@@ -151,11 +172,12 @@ SyncSummary SyncSession(const fs::path& session, const SyncStageOptions& options
       options.events.empty() ? session / "sync" / "events.csv" : options.events;
   SyncResult result =
       SynchroniseSession(session, order, options.reference, options.sync, events_path);
-  const fs::path out_dir = options.out.empty() ? session / "sync" : options.out;
-  fs::create_directories(out_dir);
-  WriteMatchesCsv(out_dir / "matches.csv", result);
-  WriteOffsetsCsv(out_dir / "offsets.csv", result);
+  // Against the truth before anything is written: a camera the truth lacks is an error.
   SyncSummary summary = SummariseSync(std::move(result), session, options.sync.tolerance);
+  const fs::path out_dir = options.out.empty() ? session / "sync" : options.out;
+  CreateOutputFolder(out_dir);
+  WriteMatchesCsv(out_dir / "matches.csv", summary.result);
+  WriteOffsetsCsv(out_dir / "offsets.csv", summary.result);
   summary.matches_csv = out_dir / "matches.csv";
   summary.offsets_csv = out_dir / "offsets.csv";
   return summary;

@@ -62,16 +62,19 @@ struct SyncSummary {
   std::string BriefReport() const;
 };
 
-// Reads SESSION/timestamps/*.csv (order: `camera_order` first, then by name) and, when
+// Reads SESSION/timestamps/*.csv (in `camera_order`'s order, else by name) and, when
 // `events_path` is not empty and exists, the shared event; synchronises to `reference`
 // (a camera name, empty = the first). Writes nothing. Throws hoikit::Error (kBadInput)
-// when there are no timestamp files, (kUsage) when `reference` has none.
+// when there are no timestamp files or, with a non-empty `camera_order` (the rig's
+// cameras), a file names a camera not in it; (kUsage) when `reference` has none.
 SyncResult SynchroniseSession(const std::filesystem::path& session,
                               const std::vector<std::string>& camera_order,
                               const std::string& reference, const SyncOptions& options,
                               const std::filesystem::path& events_path);
 
 // The summary of `result`, with the truth's errors when SESSION has ground truth.
+// Throws Error(kBadInput) naming ground_truth/cameras.csv when a synchronised camera is
+// not in the truth (a timestamps file left from another session).
 SyncSummary SummariseSync(SyncResult result, const std::filesystem::path& session,
                           double tolerance_s);
 

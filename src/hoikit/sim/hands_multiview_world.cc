@@ -28,6 +28,11 @@ GrossKind DrawGross(Rng& random, double fraction) {
                    : GrossKind::kHandSwap;
 }
 
+// max_late_start limited to a quarter of the frames (hands_multiview_world.h).
+int LateStartLimit(const HandsMultiviewOptions& options) {
+  return std::min(options.max_late_start, (options.num_frames - 1) / 4);
+}
+
 }  // namespace
 
 void HandsMultiviewOptions::Check() const {
@@ -47,8 +52,7 @@ void HandsMultiviewOptions::Check() const {
   HOIKIT_CHECK_OPTION(HandsMultiviewOptions, jitter_s, jitter_s >= 0.0);
   HOIKIT_CHECK_OPTION(HandsMultiviewOptions, drop_fraction,
                       drop_fraction >= 0.0 && drop_fraction < 0.5);
-  HOIKIT_CHECK_OPTION(HandsMultiviewOptions, max_late_start,
-                      max_late_start >= 0 && max_late_start < num_frames / 2);
+  HOIKIT_CHECK_OPTION(HandsMultiviewOptions, max_late_start, max_late_start >= 0);
 }
 
 HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options) {
@@ -82,14 +86,15 @@ HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options
     world.truth[k] = {hands[0][k], hands[1][k]};
 
   const int event_frame = options.num_frames / 3;
+  const int late_start = LateStartLimit(options);
   for (int c = 0; c < views.size(); ++c) {
     Rng random = Rng::FromXorSeed(options.seed, 100 + static_cast<std::uint64_t>(c));
     const View& view = views.views[c];
     CameraCapture capture;
     capture.times.camera = view.name;
     capture.offset_s = random.Uniform(-options.max_offset_s, options.max_offset_s);
-    capture.first_true_frame = random.Below(options.max_late_start + 1);
-    const int last = options.num_frames - 1 - random.Below(options.max_late_start + 1);
+    capture.first_true_frame = random.Below(late_start + 1);
+    const int last = options.num_frames - 1 - random.Below(late_start + 1);
     for (int k = capture.first_true_frame; k <= last; ++k) {
       const bool near_event = std::abs(k - event_frame) <= 1;
       if (!near_event && random.Uniform() < options.drop_fraction) continue;

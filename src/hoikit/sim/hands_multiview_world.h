@@ -44,7 +44,10 @@ struct HandsMultiviewOptions {
   double max_offset_s = 0.08;   // constant clock offsets, uniform in +-this
   double jitter_s = 0.001;      // timestamp jitter, standard deviation
   double drop_fraction = 0.01;  // frames lost
-  int max_late_start = 5;       // cameras start up to this many frames late
+  // Cameras start up to this many frames late and stop up to this many early, at most
+  // a quarter of num_frames ((num_frames - 1) / 4, so that every camera sees the
+  // shared event at num_frames / 3 and most frames): 10 frames allow 2.
+  int max_late_start = 5;
 
   // Throws hoikit::Error (kUsage) naming the violated constraint.
   void Check() const;

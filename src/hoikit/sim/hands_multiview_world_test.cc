@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "hoikit/multiview/view_set.h"
 
 namespace hoikit {
@@ -90,6 +92,33 @@ TEST(HandsMultiviewWorldTest, TheBoxHasFourCamerasThatSeeTheHands) {
     for (const KeypointFrame& frame : capture.keypoints) hands += frame.hands.size();
     EXPECT_GT(hands, static_cast<int>(capture.keypoints.size())) << capture.times.camera;
   }
+}
+
+// Ten frames with the default late start (5): the late start shrinks to a quarter of
+// the frames, and every camera still captures most frames and the shared event.
+TEST(HandsMultiviewWorldTest, TenFramesMakeASession) {
+  HandsMultiviewOptions options;
+  options.num_frames = 10;
+  options.drop_fraction = 0.0;
+  const HandsMultiviewWorld world = MakeHandsMultiviewWorld(options);
+  ASSERT_EQ(world.truth.size(), 10u);
+  ASSERT_EQ(world.cameras.size(), 12u);
+  for (const CameraCapture& capture : world.cameras) {
+    EXPECT_LE(capture.first_true_frame, 2) << capture.times.camera;
+    EXPECT_GE(capture.times.frames.size(), 6u) << capture.times.camera;
+    EXPECT_EQ(world.event_times.count(capture.times.camera), 1u) << capture.times.camera;
+  }
+}
+
+// The default 300 frames keep the full late start of 5 frames.
+TEST(HandsMultiviewWorldTest, LongSessionsKeepTheLateStart) {
+  const HandsMultiviewWorld world = MakeHandsMultiviewWorld(HandsMultiviewOptions());
+  int latest = 0;
+  for (const CameraCapture& capture : world.cameras) {
+    latest = std::max(latest, capture.first_true_frame);
+  }
+  EXPECT_GT(latest, 2);
+  EXPECT_LE(latest, 5);
 }
 
 }  // namespace

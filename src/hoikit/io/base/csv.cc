@@ -6,6 +6,7 @@
 #include <cmath>
 #include <system_error>
 
+#include "hoikit/core/input_file.h"
 #include "hoikit/io/base/whole_file.h"
 
 namespace hoikit {
@@ -111,10 +112,7 @@ CsvTable CsvTable::Parse(std::string_view text, std::string source) {
 }
 
 CsvTable CsvTable::Read(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    ThrowIo("no such file", {path.string()}, "check the path");
-  }
+  RequireInputFile(path);
   return Parse(ReadWholeFile(path), path.string());
 }
 

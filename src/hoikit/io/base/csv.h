@@ -26,7 +26,8 @@ class CsvTable {
   // for an empty table (no header), an empty or repeated column name, an unterminated
   // quote, or a row with the wrong number of fields.
   static CsvTable Parse(std::string_view text, std::string source);
-  // Reads and parses a file; a missing or unreadable file is Error(kIo) naming it.
+  // Reads and parses a file; a missing file is Error(kBadInput), an unreadable one
+  // Error(kIo), naming it (core/input_file.h).
   static CsvTable Read(const std::filesystem::path& path);
 
   const std::string& source() const { return source_; }

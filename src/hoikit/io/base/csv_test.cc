@@ -81,9 +81,9 @@ TEST(CsvTable, StructuralErrors) {
             std::string::npos);
 }
 
-TEST(CsvTable, MissingFileIsAnIoError) {
+TEST(CsvTable, MissingFileIsBadInput) {
   EXPECT_EQ(
-      ErrorMessage([] { CsvTable::Read("/nonexistent/hoikit.csv"); }, ErrorKind::kIo),
+      ErrorMessage([] { CsvTable::Read("/nonexistent/hoikit.csv"); }, ErrorKind::kBadInput),
       "/nonexistent/hoikit.csv: no such file (hint: check the path)");
 }
 

@@ -7,6 +7,7 @@
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/input_file.h"
 
 namespace hoikit {
 namespace {
@@ -101,11 +102,7 @@ void YamlWriter::String(const std::string& key, const std::string& value) {
 void YamlWriter::Commit() { WriteFileAtomic(path_, fs_.releaseAndGetString()); }
 
 YamlFile::YamlFile(const std::filesystem::path& path) : path_(path.string()) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    ThrowIo("no such file", {path_}, "check the path");
-  }
-  if (!std::ifstream(path).good()) ThrowIo("cannot read the file", {path_});
+  RequireInputFile(path);
   try {
     fs_ = std::make_unique<cv::FileStorage>(
         path_, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);

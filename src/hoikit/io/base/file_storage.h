@@ -48,8 +48,9 @@ class YamlWriter {
 // An open YAML file: keeps the storage alive for the nodes read from it.
 class YamlFile {
  public:
-  // Opens `path`. A missing or unreadable file is Error(kIo); a file FileStorage cannot
-  // parse is Error(kBadInput) naming the file with OpenCV's reason.
+  // Opens `path`. A missing file is Error(kBadInput), an unreadable one Error(kIo)
+  // (core/input_file.h); a file FileStorage cannot parse is Error(kBadInput) naming
+  // the file with OpenCV's reason.
   explicit YamlFile(const std::filesystem::path& path);
   const std::string& path() const { return path_; }
   const cv::FileStorage& fs() const { return *fs_; }

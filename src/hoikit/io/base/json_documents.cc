@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hoikit/core/error.h"
+#include "hoikit/core/input_file.h"
 #include "hoikit/io/base/whole_file.h"
 
 namespace hoikit {
@@ -42,7 +43,7 @@ JsonDocuments ReadJsonDocuments(const std::filesystem::path& path) {
     }
     return out;
   }
-  if (!std::filesystem::exists(path, error)) ThrowIo("no such file", {path.string()});
+  RequireInputFile(path);
   const std::string text = ReadWholeFile(path, "cannot read");
   try {
     out.documents.push_back({nlohmann::json::parse(text), path.string(), std::nullopt});

@@ -26,8 +26,9 @@ struct JsonDocuments {
   std::vector<LineIssue> skipped;       // malformed lines of a JSON-lines file
 };
 
-// Throws Error(kIo) when the path does not exist or cannot be read; a folder without
-// .json files or a file that is neither JSON nor JSON lines is Error(kBadInput).
+// Throws Error(kBadInput) when the path does not exist, Error(kIo) when it cannot be
+// read (core/input_file.h); a folder without .json files or a file that is neither
+// JSON nor JSON lines is Error(kBadInput).
 JsonDocuments ReadJsonDocuments(const std::filesystem::path& path);
 
 // The last run of decimal digits in a file name's stem, if any.

@@ -6,6 +6,7 @@
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/input_file.h"
 
 namespace hoikit {
 
@@ -21,10 +22,7 @@ std::size_t WritePng(const std::filesystem::path& path, const cv::Mat& image,
 }
 
 cv::Mat ReadPng(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    ThrowIo("no such file", {path.string()}, "check the path");
-  }
+  RequireInputFile(path);
   cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (image.empty()) ThrowBadInput("not a readable image", {path.string()});
   return image;

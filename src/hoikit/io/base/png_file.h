@@ -16,8 +16,8 @@ std::size_t WritePng(const std::filesystem::path& path, const cv::Mat& image,
                      int compression);
 
 // The image in `path` as stored (IMREAD_UNCHANGED: the simulators' greyscale images
-// come back as CV_8UC1). A missing file is Error(kIo); one that does not decode is
-// Error(kBadInput) naming it.
+// come back as CV_8UC1). A missing file or one that does not decode is
+// Error(kBadInput) naming it; an unreadable one Error(kIo) (core/input_file.h).
 cv::Mat ReadPng(const std::filesystem::path& path);
 
 }  // namespace hoikit

@@ -19,11 +19,11 @@ TEST(ReadWholeFile, GivesTheBytesAsTheyAre) {
   EXPECT_EQ(ReadWholeFile(dir / "empty"), "");
 }
 
-TEST(ReadWholeFile, AMissingFileIsAnIoErrorWithTheCallersWords) {
+TEST(ReadWholeFile, AMissingFileIsBadInputWithTheCallersWords) {
   const testing::TempDir dir;
   const std::string message = testing::ErrorMessage(
       [&] { ReadWholeFile(dir / "missing.json", "cannot read the calibration"); },
-      ErrorKind::kIo);
+      ErrorKind::kBadInput);
   EXPECT_NE(message.find("cannot read the calibration"), std::string::npos) << message;
   EXPECT_NE(message.find("missing.json"), std::string::npos) << message;
 }

@@ -44,7 +44,7 @@ std::vector<PoseRecord> ReadBopGroundTruth(const fs::path& gt, int scene_id,
 
 std::map<int, ObjectModel> ReadBopModels(const fs::path& dir, bool mm_to_m,
                                          const std::set<int>& needed) {
-  if (!fs::is_directory(dir)) ThrowIo("not a folder", ErrorLocation(dir.string()));
+  if (!fs::is_directory(dir)) ThrowBadInput("not a folder", ErrorLocation(dir.string()));
   std::map<int, BopModelInfo> info;
   const fs::path info_path = dir / "models_info.json";
   if (fs::exists(info_path)) info = ReadBopModelsInfo(info_path.string(), mm_to_m);

@@ -22,8 +22,8 @@ std::vector<PoseRecord> ReadBopGroundTruth(const std::filesystem::path& gt, int 
                                            bool mm_to_m);
 
 // The models of the objects in `needed` (others are not read), with the diameter and
-// symmetry of models_info.json when present. Throws Error(kIo) when `dir` is not a
-// folder.
+// symmetry of models_info.json when present. Throws Error(kBadInput) when `dir` is not
+// a folder.
 std::map<int, ObjectModel> ReadBopModels(const std::filesystem::path& dir, bool mm_to_m,
                                          const std::set<int>& needed);
 

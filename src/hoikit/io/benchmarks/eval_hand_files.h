@@ -46,8 +46,8 @@ DexYcbResults ReadDexYcbText(const std::string& path);
 // hoikit's JSON.
 std::vector<HandFrame> ReadHoikitHandJson(const std::string& path);
 
-// Reads a whole benchmark file (io/base/whole_file.h); throws Error(kIo) naming it
-// when it cannot be read, and Error(kBadInput) when it is empty or only white space.
+// Reads a whole benchmark file (io/base/whole_file.h: kBadInput when missing, kIo when
+// unreadable), and Error(kBadInput) when it is empty or only white space.
 std::string ReadNonEmptyFile(const std::string& path);
 
 }  // namespace hoikit

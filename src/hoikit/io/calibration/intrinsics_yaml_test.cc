@@ -182,7 +182,7 @@ TEST(IntrinsicsYaml, BadFilesNameFileAndKey) {
             std::string::npos);
 
   EXPECT_EQ(
-      ErrorMessage([&] { ReadIntrinsicsYaml(dir / "missing.yaml"); }, ErrorKind::kIo),
+      ErrorMessage([&] { ReadIntrinsicsYaml(dir / "missing.yaml"); }, ErrorKind::kBadInput),
       (dir / "missing.yaml").string() + ": no such file (hint: check the path)");
 }
 

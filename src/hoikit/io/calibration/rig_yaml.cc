@@ -1,6 +1,7 @@
 #include "hoikit/io/calibration/rig_yaml.h"
 
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "hoikit/core/error.h"
@@ -80,6 +81,16 @@ RigFile ReadRigYaml(const std::filesystem::path& path) {
     camera.name = name;
     camera.camera = std::move(intrinsics.camera);
     camera.cam_from_rig = ReadRigidMatrix(node, "cam_from_" + out.frame);
+    // Metres: a camera further than this from the rig's origin is a unit mistake or a
+    // corrupt value (1e300), not a rig hoikit can measure with.
+    constexpr double kMaxTranslationM = 1e3;
+    const double distance_m = camera.cam_from_rig.translation.stableNorm();
+    if (!(distance_m <= kMaxTranslationM)) {
+      std::ostringstream what;
+      what << "translation of " << distance_m << " m: more than " << kMaxTranslationM
+           << " m from the rig origin";
+      node.Fail("cam_from_" + out.frame, what.str(), "translations are in metres");
+    }
     if (intrinsics.stats) out.calibration[name] = *intrinsics.stats;
     if (node.Has("locate_statistics")) {
       out.locate[name] = ReadReprojectionStats(node.Child("locate_statistics"));

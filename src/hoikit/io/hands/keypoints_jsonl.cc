@@ -7,6 +7,7 @@
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/input_file.h"
 
 namespace hoikit {
 namespace {
@@ -150,7 +151,7 @@ namespace {
 std::istream& OpenOrStdin(const std::string& path, std::ifstream& file) {
   if (path == "-") return std::cin;
   file.open(path, std::ios::binary);
-  if (!file) ThrowIo("cannot read keypoints", {path});
+  if (!file) ThrowCannotRead(path, "cannot read keypoints");
   return file;
 }
 
@@ -161,7 +162,7 @@ KeypointStream::KeypointStream(const std::string& path)
 
 KeypointFile ReadKeypointsJsonl(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowIo("cannot read keypoints", {path.string()});
+  if (!in) ThrowCannotRead(path, "cannot read keypoints");
   KeypointFile file;
   KeypointLineReader reader(in, path.string());
   while (true) {

@@ -54,8 +54,9 @@ class KeypointLineReader {
 };
 
 // A keypoint stream read line by line from a file, or from standard input when
-// `path` is "-" (named "stdin" in errors). A missing or unreadable file is
-// Error(kIo) naming it. Next() as for KeypointLineReader.
+// `path` is "-" (named "stdin" in errors). A missing file is Error(kBadInput), an
+// unreadable one Error(kIo), naming it (core/input_file.h). Next() as for
+// KeypointLineReader.
 class KeypointStream {
  public:
   explicit KeypointStream(const std::string& path);
@@ -78,7 +79,8 @@ struct KeypointFile {
   std::vector<LineIssue> skipped;  // malformed lines, not read
 };
 
-// Reads a file; a missing or unreadable file is Error(kIo) naming it.
+// Reads a file; a missing file is Error(kBadInput), an unreadable one Error(kIo),
+// naming it (core/input_file.h).
 KeypointFile ReadKeypointsJsonl(const std::filesystem::path& path);
 
 // Writes atomically, one line per frame.

@@ -6,6 +6,7 @@
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/input_file.h"
 #include "hoikit/io/base/csv.h"
 
 namespace hoikit {
@@ -80,7 +81,7 @@ MultiviewTruth ReadMultiviewTruth(const fs::path& dir) {
   }
   const fs::path path = PointsJsonl(dir);
   std::ifstream in(path);
-  if (!in) ThrowIo("cannot read ground truth", {path.string()});
+  if (!in) ThrowCannotRead(path, "cannot read ground truth");
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {

@@ -5,13 +5,14 @@
 #include <string>
 
 #include "hoikit/core/error.h"
+#include "hoikit/core/input_file.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
 
 namespace hoikit {
 
 std::vector<HandDetection> ReadFirstHandPerLine(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) ThrowIo("cannot read", {path.string()});
+  if (!in) ThrowCannotRead(path);
   KeypointLineReader reader(in, path.string());
   std::vector<HandDetection> hands;
   while (auto frame = reader.Next()) {
@@ -23,7 +24,7 @@ std::vector<HandDetection> ReadFirstHandPerLine(const std::filesystem::path& pat
 RangingFitTruth ReadRangingFitTruth(const std::filesystem::path& path) {
   const std::string source = path.string();
   std::ifstream in(path);
-  if (!in) ThrowIo("cannot read", {source});
+  if (!in) ThrowCannotRead(path);
   RangingFitTruth t;
   std::string line;
   int n = 0;

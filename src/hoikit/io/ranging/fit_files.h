@@ -16,8 +16,8 @@
 
 namespace hoikit {
 
-// The first hand of every line. Throws Error(kIo) when the file cannot be read,
-// (kBadInput) naming the line of a malformed one.
+// The first hand of every line. Throws Error(kBadInput) when the file is missing,
+// (kIo) when it cannot be read, (kBadInput) naming the line of a malformed one.
 std::vector<HandDetection> ReadFirstHandPerLine(const std::filesystem::path& path);
 
 struct RangingFitTruth {
@@ -25,7 +25,8 @@ struct RangingFitTruth {
   std::vector<int> hand;         // whose hand per line; empty unless every line says
 };
 
-// Throws Error(kIo) when the file cannot be read, (kBadInput) naming the line and key
+// Throws Error(kBadInput) when the file is missing, (kIo) when it cannot be read,
+// (kBadInput) naming the line and key
 // of a missing or non-numeric "distance_m" or a non-integer "subject".
 RangingFitTruth ReadRangingFitTruth(const std::filesystem::path& path);
 

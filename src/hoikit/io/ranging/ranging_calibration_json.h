@@ -34,7 +34,7 @@ std::string RangingCalibrationToJson(const RangingCalibrationFile& file);
 // Parses the text; errors (kBadInput) name `source` and the key.
 RangingCalibrationFile ParseRangingCalibration(const std::string& text,
                                                const std::string& source);
-// Atomic write / read (kIo when missing or unwritable).
+// Atomic write / read (kBadInput when missing, kIo when unreadable or unwritable).
 void WriteRangingCalibration(const std::filesystem::path& path,
                              const RangingCalibrationFile& file);
 RangingCalibrationFile ReadRangingCalibration(const std::filesystem::path& path);
