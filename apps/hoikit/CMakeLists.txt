@@ -57,3 +57,11 @@ add_test(NAME cli.run
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_run_test)
 set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "cli run: ok")
+
+# What users hand hoikit: --force of the hands simulators, a 10-frame session, sync's
+# unknown camera, the exit-code rule for missing / unreadable inputs and unwritable
+# folders, a rig with an absurd translation, --out through links, FIFOs and '-'.
+add_test(NAME cli.inputs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_inputs_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_inputs_test)
+set_tests_properties(cli.inputs PROPERTIES PASS_REGULAR_EXPRESSION "cli inputs: ok")

@@ -41,10 +41,12 @@ int Import(const ImportArgs& args) {
   const HandsImportSummary summary = ImportHandKeypoints(
       args.input, args.out, options,
       [&](const LineIssue& issue) { LogSkippedImportRecord(issue, args.input); });
+  // With the keypoints on stdout (--out -), the summary goes to stderr.
+  FILE* where = args.out == "-" ? stderr : stdout;
   if (args.json) {
-    std::printf("%s\n", HandsImportJson(summary).dump(2).c_str());
+    std::fprintf(where, "%s\n", HandsImportJson(summary).dump(2).c_str());
   } else {
-    PrintHandsImport(summary, stdout);
+    PrintHandsImport(summary, where);
   }
   return 0;
 }
@@ -61,7 +63,10 @@ void AddHandsImport(CLI::App& group, SubcommandAction* action) {
       ->required();
   sub->add_option("--camera", args->camera, "Camera name written into every frame")
       ->required();
-  sub->add_option("--out", args->out, "Output keypoint JSON lines")->required();
+  sub->add_option("--out", args->out,
+                  "Output keypoint JSON lines; '-' = stdout (the summary then goes to "
+                  "stderr)")
+      ->required();
   sub->add_option("--rig", args->rig, "Rig YAML: image size of the camera, and a check");
   sub->add_option("--width", args->width, "Image width, pixels (MediaPipe)");
   sub->add_option("--height", args->height, "Image height, pixels (MediaPipe)");

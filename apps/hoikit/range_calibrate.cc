@@ -35,7 +35,10 @@ void AddRangeCalibrate(CLI::App& group, SubcommandAction* action) {
                   "One {\"distance_m\": d} per --fit-keypoints line");
   sub->add_option("--device", f->device,
                   "Device orientation yaw,pitch,roll in degrees (intrinsic z-y-x)");
-  sub->add_option("--out", f->out, "Calibration JSON to write")->required();
+  sub->add_option("--out", f->out,
+                  "Calibration JSON to write; '-' = stdout (the summary then goes to "
+                  "stderr)")
+      ->required();
   sub->add_flag("--json", f->json, "Print a JSON summary");
   sub->callback([action, f] {
     *action = [f] {
@@ -45,10 +48,12 @@ void AddRangeCalibrate(CLI::App& group, SubcommandAction* action) {
       if (!f->fit_keypoints.empty()) options.device = ParseDevice(f->device);
       const RangeCalibrateSummary summary = CalibrateRanging(
           {f->camera, f->keypoints, f->fit_keypoints, f->fit_truth, f->out}, options);
+      // With the calibration on stdout (--out -), the summary goes to stderr.
+      FILE* where = f->out == "-" ? stderr : stdout;
       if (f->json) {
-        std::printf("%s\n", RangeCalibrateJson(summary).dump(2).c_str());
+        std::fprintf(where, "%s\n", RangeCalibrateJson(summary).dump(2).c_str());
       } else {
-        PrintRangeCalibrate(summary, stdout);
+        PrintRangeCalibrate(summary, where);
       }
       return 0;
     };

@@ -1,5 +1,4 @@
 #include "hoikit/pipeline/locate_stage.h"
-#include "hoikit/io/base/image_file.h"
 
 #include <fmt/format.h>
 
@@ -17,6 +16,7 @@
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/calibrate_stage.h"
+#include "hoikit/pipeline/capture_images.h"
 #include "hoikit/pipeline/stage_clock.h"
 #include "hoikit/pipeline/summary_text.h"
 
@@ -85,6 +85,7 @@ LocateSummary LocateSession(const fs::path& session, const LocateOptions& option
   options.Check();
   const MarkerMap box = ReadMarkerMapCsv(layout.BoxMarkers());
   const std::set<int> other_ids = OtherBodyIds(layout);
+  RequireCaptureImages(layout, spec.num_steps, spec.cameras);
 
   LocateSummary summary;
   const std::size_t num_cameras = spec.cameras.size();
@@ -106,8 +107,7 @@ LocateSummary LocateSession(const fs::path& session, const LocateOptions& option
 
   // Detection, parallel over every (camera, step) image.
   std::vector<CameraMarkerViews> views(num_cameras);
-  std::vector<std::vector<bool>> readable(num_cameras,
-                                          std::vector<bool>(spec.num_steps, false));
+  std::vector<CaptureImageRecord> records(num_cameras * spec.num_steps);
   for (std::size_t c = 0; c < num_cameras; ++c) {
     views[c].name = spec.cameras[c];
     views[c].camera = intrinsics[c].camera;
@@ -120,27 +120,30 @@ LocateSummary LocateSession(const fs::path& session, const LocateOptions& option
       const int step = static_cast<int>(j % spec.num_steps);
       progress.Tick();
       if (!have_intrinsics[c]) return;
-      const cv::Mat gray =
-          ReadImage(layout.CaptureImage(step, spec.cameras[c]), ImageColour::kGray);
+      const cv::Mat gray = ReadCaptureImage(layout.CaptureImage(step, spec.cameras[c]),
+                                            spec.cameras[c], views[c].camera, &records[j]);
       if (gray.empty()) return;
-      readable[c][step] = true;
       // The calibrated camera lets the corner refinement fit the marker sides as
       // straight lines in undistorted coordinates (marker_edge_refinement.h).
       views[c].images[step] = DetectArucoMarkers(gray, options.aruco, &views[c].camera);
     });
   }
   summary.detect_s = SecondsSince(start);
+  summary.warnings = CaptureImageWarnings(records, spec, layout);
 
   std::vector<CameraMarkerViews> to_locate;
   std::vector<std::size_t> index;
   for (std::size_t c = 0; c < num_cameras; ++c) {
     CameraLocateResult& result = summary.cameras[c];
+    int used = 0;
     for (int step = 0; step < spec.num_steps; ++step) {
       if (!have_intrinsics[c]) break;
-      if (!readable[c][step]) {
-        result.unreadable.push_back(layout.CaptureImage(step, spec.cameras[c]).string());
+      const CaptureImageRecord& record = records[c * spec.num_steps + step];
+      if (!record.skipped.empty()) {
+        result.unreadable.push_back(record.path);
         continue;
       }
+      ++used;
       std::vector<MarkerCornerPx> corners;
       auto& detections = views[c].images[step];
       for (const MarkerDetection& d : detections) {
@@ -157,6 +160,11 @@ LocateSummary LocateSession(const fs::path& session, const LocateOptions& option
       detections.erase(moving, detections.end());
     }
     if (!have_intrinsics[c]) continue;
+    if (used == 0) {
+      result.failure = "none of its " + std::to_string(spec.num_steps) +
+                       " capture images could be used (see the warnings)";
+      continue;
+    }
     to_locate.push_back(views[c]);
     index.push_back(c);
   }

@@ -6,7 +6,10 @@
 // and capture/step_NNN/<camera>.png. Markers of the object and fingertip maps are set
 // aside (they move); any other id the box map lacks is ignored and counted. A camera
 // without intrinsics or without enough markers fails alone; the others are written.
-// Detected marker corners go to results/capture/step_NNN/<camera>.csv.
+// Detected marker corners go to results/capture/step_NNN/<camera>.csv. A capture image
+// that is missing, empty, not decodable or of another size than the camera's
+// intrinsics is skipped with a warning (pipeline/capture_images.h); a camera with no
+// usable image fails; a session without any capture image is Error(kBadInput).
 #pragma once
 
 #include <filesystem>
@@ -30,13 +33,18 @@ struct CameraLocateResult {
   bool ok = false;
   std::string failure;                  // when !ok
   CameraExtrinsics extrinsics;          // valid when ok
-  std::vector<std::string> unreadable;  // capture images that could not be decoded
+  // Capture images not used (missing, empty, not decodable or of another size than
+  // the intrinsics; the reasons are in LocateSummary::warnings).
+  std::vector<std::string> unreadable;
   int other_body_detections = 0;        // markers of the object / fingertips, set aside
 };
 
 struct LocateSummary {
   std::vector<CameraLocateResult> cameras;  // session order
   std::filesystem::path output;             // results/rig.yaml, empty when none written
+  // For stderr: the skipped capture images with their reasons, and capture images
+  // whose size differs from session.yaml's (pipeline/capture_images.h).
+  std::vector<std::string> warnings;
   double detect_s = 0.0;
   double solve_s = 0.0;
   double seconds = 0.0;

@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/pipeline/simulate_box_stage.h"
 #include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
@@ -34,6 +38,79 @@ TEST(LocateSession, MalformedMarkerMapNamesFileAndLine) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
     EXPECT_NE(std::string(e.what()).find("box.csv:3"), std::string::npos) << e.what();
+  }
+}
+
+// A small rendered session with the true intrinsics as results/intrinsics (as if
+// calibrated), copied fresh for every test.
+class LocateImagesTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    source_ = new testing::TempDir("locate_stage_session");
+    BoxSessionOptions options;
+    options.world.steps = 2;
+    options.world.lens.width = 640;
+    options.world.lens.height = 360;
+    options.calib.views = 1;
+    options.source = "locate_stage_test";
+    WriteBoxSession(source_->path(), options);
+    const SessionLayout layout(source_->path());
+    for (const std::string& camera : ReadSessionSpec(layout.SessionYaml()).cameras) {
+      fs::create_directories(layout.Results().Intrinsics(camera).parent_path());
+      fs::copy_file(layout.GroundTruth().Intrinsics(camera),
+                    layout.Results().Intrinsics(camera));
+    }
+  }
+  static void TearDownTestSuite() { delete source_; }
+  void SetUp() override { fs::copy(source_->path(), dir_, fs::copy_options::recursive); }
+
+  static testing::TempDir* source_;
+  const testing::TempDir temp_;
+  const fs::path dir_ = temp_.path();
+  const SessionLayout layout_{dir_};
+};
+
+testing::TempDir* LocateImagesTest::source_ = nullptr;
+
+bool AnyContains(const std::vector<std::string>& lines, const std::string& a,
+                 const std::string& b) {
+  for (const std::string& line : lines) {
+    if (line.find(a) != std::string::npos && line.find(b) != std::string::npos) return true;
+  }
+  return false;
+}
+
+// An empty image and one of another size than the intrinsics: both skipped with a
+// warning naming the file and the reason; the camera, left without images, fails.
+TEST_F(LocateImagesTest, SkippedImagesAreWarnedAboutAndACameraWithoutImagesFails) {
+  const std::string camera = ReadSessionSpec(layout_.SessionYaml()).cameras[0];
+  const fs::path empty = layout_.CaptureImage(0, camera);
+  const fs::path small = layout_.CaptureImage(1, camera);
+  std::ofstream(empty, std::ios::trunc).close();
+  cv::imwrite(small.string(), cv::Mat(180, 320, CV_8UC1, cv::Scalar(128)));
+  const LocateSummary summary = LocateSession(dir_, {});
+  std::string all;
+  for (const std::string& w : summary.warnings) all += w + "\n";
+  EXPECT_TRUE(AnyContains(summary.warnings, empty.string(), "empty file (0 bytes)")) << all;
+  EXPECT_TRUE(AnyContains(summary.warnings, small.string(), "320x180 pixels")) << all;
+  EXPECT_TRUE(AnyContains(summary.warnings, small.string(), "calibrated for 640x360"))
+      << all;
+  const CameraLocateResult& result = summary.cameras[0];
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.failure.find("none of its 2 capture images"), std::string::npos)
+      << result.failure;
+  EXPECT_EQ(result.unreadable.size(), 2u);
+}
+
+TEST_F(LocateImagesTest, ASessionWithoutCaptureImagesIsBadInput) {
+  fs::remove_all(layout_.CaptureDir());
+  try {
+    LocateSession(dir_, {});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+    EXPECT_NE(std::string(e.what()).find("no capture images"), std::string::npos)
+        << e.what();
   }
 }
 

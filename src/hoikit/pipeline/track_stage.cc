@@ -1,5 +1,4 @@
 #include "hoikit/pipeline/track_stage.h"
-#include "hoikit/io/base/image_file.h"
 
 #include <fmt/format.h>
 
@@ -14,6 +13,7 @@
 #include "hoikit/io/calibration/marker_map_csv.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/pipeline/capture_images.h"
 #include "hoikit/pipeline/stage_clock.h"
 #include "hoikit/pipeline/track_outputs.h"
 
@@ -106,6 +106,7 @@ TrackStageSummary TrackSession(const fs::path& session,
   for (const std::string& name : spec.cameras) {
     if (input.rig.Find(name) == nullptr) summary.not_in_rig.push_back(name);
   }
+  RequireCaptureImages(layout, spec.num_steps, summary.cameras);
 
   // Detection, parallel over every (step, camera) image.
   const std::size_t num_cameras = input.rig.cameras.size();
@@ -115,6 +116,7 @@ TrackStageSummary TrackSession(const fs::path& session,
     input.steps[s].step = static_cast<int>(s);
     input.steps[s].cameras.resize(num_cameras);
   }
+  std::vector<CaptureImageRecord> records(num_steps * num_cameras);
   {
     Progress progress("track markers", num_steps * num_cameras);
     ParallelFor(0, num_steps * num_cameras, [&](std::size_t j) {
@@ -122,7 +124,8 @@ TrackStageSummary TrackSession(const fs::path& session,
       progress.Tick();
       const fs::path path =
           layout.CaptureImage(static_cast<int>(s), input.rig.cameras[c].name);
-      const cv::Mat gray = ReadImage(path, ImageColour::kGray);
+      const cv::Mat gray = ReadCaptureImage(path, input.rig.cameras[c].name,
+                                            input.rig.cameras[c].camera, &records[j]);
       if (gray.empty()) return;
       // With the camera, the marker sides are fitted as straight lines in
       // undistorted coordinates (marker_edge_refinement.h).
@@ -142,6 +145,15 @@ TrackStageSummary TrackSession(const fs::path& session,
     }
   }
   summary.detect_s = SecondsSince(start);
+  summary.warnings = CaptureImageWarnings(records, spec, layout);
+  if (NumUsedImages(records) == 0) {
+    ThrowBadInput("none of the " + std::to_string(records.size()) +
+                      " capture images of the rig's cameras could be used: " +
+                      records.front().path + ": " + records.front().skipped,
+                  {layout.CaptureDir().string()},
+                  "check the images against the rig's image sizes (" +
+                      summary.rig.string() + ")");
+  }
 
   const auto solve_start = std::chrono::steady_clock::now();
   summary.result = TrackSequence(input, options.track);

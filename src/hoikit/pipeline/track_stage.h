@@ -12,8 +12,10 @@
 //   scene.mlp                                (MeshLab project, one layer per body and
 //                                             step; step 0 visible)
 //   track_summary.json                       (io/tracking/track_summary_json.h)
-// A missing or unreadable image is skipped and listed; a step where a body is seen
-// by no camera has no pose for it (listed); never NaN.
+// A capture image that is missing, empty, not decodable or of another size than its
+// rig camera is skipped and listed (missing_images) with its reason (warnings); a step
+// where a body is seen by no camera has no pose for it (listed); never NaN. A session
+// without any usable capture image is Error(kBadInput).
 #pragma once
 
 #include <filesystem>
@@ -45,6 +47,9 @@ struct TrackStageOptions {
 // contact points.
 struct TrackStageSummary : TrackRunRecord {
   std::vector<ContactPoint> contacts;
+  // For stderr: the skipped capture images with their reasons, and capture images
+  // whose size differs from session.yaml's (pipeline/capture_images.h).
+  std::vector<std::string> warnings;
 
   // Steps at which the object has no pose (the step's images are missing or show
   // too few of its markers).
@@ -55,8 +60,8 @@ struct TrackStageSummary : TrackRunRecord {
 };
 
 // Throws Error(kBadInput) for a missing or malformed session file, a fingertip map with
-// duplicate ids (from the reader, naming file and ids) or an id used by both the object
-// and the fingertip map.
+// duplicate ids (from the reader, naming file and ids), an id used by both the object
+// and the fingertip map, or no usable capture image.
 TrackStageSummary TrackSession(const std::filesystem::path& session,
                                const TrackStageOptions& options);
 

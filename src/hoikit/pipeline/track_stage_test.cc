@@ -1,10 +1,12 @@
 // The track stage on a small rendered session (3 steps, 960x540), tracked with the
-// ground-truth rig: outputs, a missing image, and bad fingertip maps.
+// ground-truth rig: outputs, missing, empty and wrongly sized images, a session without
+// images, and bad fingertip maps.
 #include "hoikit/pipeline/track_stage.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
@@ -169,6 +171,93 @@ TEST_F(TrackStageTest, RefusesAFingertipMapWithDuplicateIds) {
     const std::string message = FormatError(e);
     EXPECT_NE(message.find("fingertips.csv"), std::string::npos) << message;
     EXPECT_NE(message.find(id), std::string::npos) << message;
+  }
+}
+
+// True when one of `warnings` contains every one of `parts`.
+bool Warned(const std::vector<std::string>& warnings,
+            std::initializer_list<std::string> parts) {
+  for (const std::string& w : warnings) {
+    bool all = true;
+    for (const std::string& part : parts) all &= w.find(part) != std::string::npos;
+    if (all) return true;
+  }
+  return false;
+}
+
+std::string Joined(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const std::string& line : lines) out += line + "\n";
+  return out;
+}
+
+TEST_F(TrackStageTest, AnEmptyImageIsSkippedWithAWarningNamingIt) {
+  const SessionLayout layout(dir_);
+  const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
+  const fs::path empty = layout.CaptureImage(1, spec.cameras[1]);
+  std::ofstream(empty, std::ios::trunc).close();
+  const TrackStageSummary summary = Track();
+  ASSERT_EQ(summary.missing_images.size(), 1u);
+  EXPECT_EQ(summary.missing_images[0], empty.string());
+  EXPECT_TRUE(Warned(summary.warnings, {empty.string(), "empty file (0 bytes)"}))
+      << Joined(summary.warnings);
+}
+
+// An image of another size than its camera's calibration would be measured with the
+// wrong rays: skipped, with both sizes in the warning.
+TEST_F(TrackStageTest, AnImageOfAnotherSizeIsSkippedWithAWarning) {
+  const SessionLayout layout(dir_);
+  const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
+  const fs::path small = layout.CaptureImage(2, spec.cameras[0]);
+  cv::imwrite(small.string(), cv::Mat(270, 480, CV_8UC1, cv::Scalar(128)));
+  const TrackStageSummary summary = Track();
+  ASSERT_EQ(summary.missing_images.size(), 1u);
+  EXPECT_EQ(summary.missing_images[0], small.string());
+  EXPECT_TRUE(Warned(summary.warnings,
+                     {small.string(), "480x270 pixels", spec.cameras[0], "960x540"}))
+      << Joined(summary.warnings);
+  EXPECT_TRUE(summary.result.steps[2].object.ok);
+}
+
+TEST_F(TrackStageTest, SessionYamlSizesThatDifferFromTheImagesAreReported) {
+  const SessionLayout layout(dir_);
+  SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
+  spec.image_width = 1920;
+  spec.image_height = 1080;
+  WriteSessionSpec(layout.SessionYaml(), spec);
+  const TrackStageSummary summary = Track();
+  EXPECT_TRUE(summary.missing_images.empty());  // the rig's size is the one that counts
+  EXPECT_TRUE(Warned(summary.warnings, {"session.yaml", "1920x1080", "960x540"}))
+      << Joined(summary.warnings);
+  EXPECT_EQ(summary.result.ObjectStepsTracked(), 3);
+}
+
+TEST_F(TrackStageTest, ASessionWithoutCaptureImagesIsBadInput) {
+  fs::remove_all(SessionLayout(dir_).CaptureDir());
+  try {
+    Track();
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+    EXPECT_NE(std::string(e.what()).find("no capture images"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(TrackStageTest, NoUsableCaptureImageIsBadInput) {
+  const SessionLayout layout(dir_);
+  const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
+  for (int step = 0; step < spec.num_steps; ++step) {
+    for (const std::string& camera : spec.cameras) {
+      std::ofstream(layout.CaptureImage(step, camera), std::ios::trunc).close();
+    }
+  }
+  try {
+    Track();
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+    EXPECT_NE(std::string(e.what()).find("could be used"), std::string::npos) << e.what();
   }
 }
 

@@ -22,7 +22,7 @@ void PrintLocate(const LocateSummary& summary, FILE* out) {
   }
   for (const CameraLocateResult& c : summary.cameras) {
     if (!c.unreadable.empty()) {
-      std::fprintf(out, "  %s: skipped unreadable images: %s\n", c.name.c_str(),
+      std::fprintf(out, "  %s: skipped capture images: %s\n", c.name.c_str(),
                    JoinShortened(c.unreadable).c_str());
     }
     if (!c.extrinsics.unknown_ids.empty()) {
@@ -73,6 +73,9 @@ void PrintLocateReport(const LocateSummary& summary, bool json, FILE* out, FILE*
     std::fprintf(out, "%s\n", LocateJson(summary).dump(2).c_str());
   } else {
     PrintLocate(summary, out);
+  }
+  for (const std::string& warning : summary.warnings) {
+    std::fprintf(err, "hoikit locate: warning: %s\n", warning.c_str());
   }
   for (const CameraLocateResult& c : summary.cameras) {
     if (!c.ok) {

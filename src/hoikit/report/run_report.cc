@@ -35,6 +35,12 @@ void PrintRunReport(const RunSummary& summary, bool json, FILE* out) {
   } else {
     PrintRun(summary, out);
   }
+  for (const std::string& warning : summary.locate.warnings) {
+    std::fprintf(stderr, "hoikit run: locate: warning: %s\n", warning.c_str());
+  }
+  for (const std::string& warning : summary.track.warnings) {
+    std::fprintf(stderr, "hoikit run: track: warning: %s\n", warning.c_str());
+  }
 }
 
 }  // namespace hoikit

@@ -127,6 +127,9 @@ void PrintTrackReport(const TrackStageSummary& summary, bool json, FILE* out, FI
   } else {
     PrintTrack(summary, out);
   }
+  for (const std::string& warning : summary.warnings) {
+    std::fprintf(err, "hoikit track: warning: %s\n", warning.c_str());
+  }
   if (summary.NumStepsWithoutObjectPose() > 0) {
     std::fprintf(err, "hoikit track: the object has no pose at %d of %d steps\n",
                  summary.NumStepsWithoutObjectPose(), summary.steps_total);
