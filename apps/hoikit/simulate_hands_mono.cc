@@ -5,8 +5,8 @@
 
 #include "commands.h"
 #include "common.h"
-#include "output_folder.h"
 #include "hoikit/pipeline/simulate_hands_mono_stage.h"
+#include "output_folder.h"
 
 namespace hoikit::cli {
 

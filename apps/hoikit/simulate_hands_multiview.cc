@@ -7,9 +7,9 @@
 
 #include "commands.h"
 #include "common.h"
-#include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/simulate_hands_multiview_stage.h"
+#include "output_folder.h"
 
 namespace hoikit::cli {
 namespace {
@@ -31,8 +31,9 @@ int Simulate(const Args& args) {
     ThrowUsage("--rig " + args.rig + ": use ring or box");
   }
   options.Check();  // before the folder is touched
-  PrepareOutputFolder(args.out, args.force, "ground_truth/keypoints3d.jsonl",
-                      {"rig.yaml", "timestamps", "sync", "keypoints", "ground_truth", "hands"});
+  PrepareOutputFolder(
+      args.out, args.force, "ground_truth/keypoints3d.jsonl",
+      {"rig.yaml", "timestamps", "sync", "keypoints", "ground_truth", "hands"});
   const HandsMultiviewSessionSummary s = WriteHandsMultiviewSession(args.out, options);
   const long views = s.hand_views, gross_views = s.gross_error_views;
   const nlohmann::json summary = {

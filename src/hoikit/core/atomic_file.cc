@@ -47,7 +47,8 @@ void WriteStandardOutput(std::string_view content) {
 // truncated or renamed.
 void WriteThrough(const fs::path& path, std::string_view content) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  if (fd < 0) ThrowIo(std::string("cannot open: ") + std::strerror(errno), {path.string()});
+  if (fd < 0)
+    ThrowIo(std::string("cannot open: ") + std::strerror(errno), {path.string()});
   if (!WriteAll(fd, content)) {
     const std::string reason = std::strerror(errno);
     ::close(fd);

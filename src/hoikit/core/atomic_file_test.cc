@@ -1,7 +1,7 @@
 #include "hoikit/core/atomic_file.h"
 
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -79,7 +79,8 @@ std::string WriteToFifoAndRead(const fs::path& fifo, const fs::path& write_to) {
   WriteFileAtomic(write_to, "through the fifo");
   std::string received;
   char buffer[64];
-  for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) > 0;) received.append(buffer, n);
+  for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) > 0;)
+    received.append(buffer, n);
   ::close(fd);
   return received;
 }

@@ -20,7 +20,8 @@ std::string JoinFiles(const std::vector<std::string>& paths) {
   for (std::size_t i = 0; i < paths.size() && i < kMaxNamed; ++i) {
     out += (i ? ", " : "") + paths[i];
   }
-  if (paths.size() > kMaxNamed) out += fmt::format(" and {} more", paths.size() - kMaxNamed);
+  if (paths.size() > kMaxNamed)
+    out += fmt::format(" and {} more", paths.size() - kMaxNamed);
   return out;
 }
 
@@ -47,8 +48,9 @@ cv::Mat ReadCaptureImage(const fs::path& path, const std::string& name,
   record->height = gray.rows;
   if (camera.width > 0 && camera.height > 0 &&
       (gray.cols != camera.width || gray.rows != camera.height)) {
-    record->skipped = fmt::format("{}x{} pixels, but camera {} is calibrated for {}x{}",
-                                  gray.cols, gray.rows, name, camera.width, camera.height);
+    record->skipped =
+        fmt::format("{}x{} pixels, but camera {} is calibrated for {}x{}", gray.cols,
+                    gray.rows, name, camera.width, camera.height);
     return {};
   }
   return gray;
@@ -69,9 +71,9 @@ void RequireCaptureImages(const SessionLayout& layout, int num_steps,
       "the images go to capture/step_NNN/<camera>.png (docs/formats.md)");
 }
 
-std::vector<std::string> CaptureImageWarnings(const std::vector<CaptureImageRecord>& records,
-                                              const SessionSpec& spec,
-                                              const SessionLayout& layout) {
+std::vector<std::string> CaptureImageWarnings(
+    const std::vector<CaptureImageRecord>& records, const SessionSpec& spec,
+    const SessionLayout& layout) {
   std::map<std::string, std::vector<std::string>> by_reason;
   std::vector<std::string> reasons;  // first-seen order
   const CaptureImageRecord* first_other_size = nullptr;
@@ -89,7 +91,8 @@ std::vector<std::string> CaptureImageWarnings(const std::vector<CaptureImageReco
   for (const std::string& reason : reasons) {
     const std::vector<std::string>& paths = by_reason[reason];
     warnings.push_back(fmt::format("skipped {} capture image{} ({}): {}", paths.size(),
-                                   paths.size() == 1 ? "" : "s", reason, JoinFiles(paths)));
+                                   paths.size() == 1 ? "" : "s", reason,
+                                   JoinFiles(paths)));
   }
   if (first_other_size != nullptr) {
     warnings.push_back(fmt::format(
@@ -104,7 +107,8 @@ std::vector<std::string> CaptureImageWarnings(const std::vector<CaptureImageReco
 
 int NumUsedImages(const std::vector<CaptureImageRecord>& records) {
   int used = 0;
-  for (const CaptureImageRecord& r : records) used += !r.path.empty() && r.skipped.empty();
+  for (const CaptureImageRecord& r : records)
+    used += !r.path.empty() && r.skipped.empty();
   return used;
 }
 

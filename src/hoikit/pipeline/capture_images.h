@@ -39,9 +39,9 @@ void RequireCaptureImages(const SessionLayout& layout, int num_steps,
 // One line per reason of the skipped images (up to 6 files named, then a count), and
 // one when images that were used differ in size from session.yaml's (which names the
 // file, the sizes and the first such image). Empty when all is well.
-std::vector<std::string> CaptureImageWarnings(const std::vector<CaptureImageRecord>& records,
-                                              const SessionSpec& spec,
-                                              const SessionLayout& layout);
+std::vector<std::string> CaptureImageWarnings(
+    const std::vector<CaptureImageRecord>& records, const SessionSpec& spec,
+    const SessionLayout& layout);
 
 // The number of records of images that were used.
 int NumUsedImages(const std::vector<CaptureImageRecord>& records);

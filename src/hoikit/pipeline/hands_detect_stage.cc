@@ -1,5 +1,4 @@
 #include "hoikit/pipeline/hands_detect_stage.h"
-#include "hoikit/io/base/image_file.h"
 
 #include <fmt/format.h>
 
@@ -12,12 +11,13 @@
 #include <opencv2/videoio.hpp>
 #include <utility>
 
-#include "hoikit/core/check.h"
 #include "hoikit/core/atomic_file.h"
+#include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/core/progress.h"
 #include "hoikit/detect/draw_hands.h"
+#include "hoikit/io/base/image_file.h"
 #include "hoikit/io/hands/detection_drawing.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
 #include "hoikit/io/session/session.h"

@@ -120,8 +120,9 @@ LocateSummary LocateSession(const fs::path& session, const LocateOptions& option
       const int step = static_cast<int>(j % spec.num_steps);
       progress.Tick();
       if (!have_intrinsics[c]) return;
-      const cv::Mat gray = ReadCaptureImage(layout.CaptureImage(step, spec.cameras[c]),
-                                            spec.cameras[c], views[c].camera, &records[j]);
+      const cv::Mat gray =
+          ReadCaptureImage(layout.CaptureImage(step, spec.cameras[c]), spec.cameras[c],
+                           views[c].camera, &records[j]);
       if (gray.empty()) return;
       // The calibrated camera lets the corner refinement fit the marker sides as
       // straight lines in undistorted coordinates (marker_edge_refinement.h).

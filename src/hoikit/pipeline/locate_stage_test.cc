@@ -75,7 +75,8 @@ testing::TempDir* LocateImagesTest::source_ = nullptr;
 bool AnyContains(const std::vector<std::string>& lines, const std::string& a,
                  const std::string& b) {
   for (const std::string& line : lines) {
-    if (line.find(a) != std::string::npos && line.find(b) != std::string::npos) return true;
+    if (line.find(a) != std::string::npos && line.find(b) != std::string::npos)
+      return true;
   }
   return false;
 }
@@ -91,7 +92,8 @@ TEST_F(LocateImagesTest, SkippedImagesAreWarnedAboutAndACameraWithoutImagesFails
   const LocateSummary summary = LocateSession(dir_, {});
   std::string all;
   for (const std::string& w : summary.warnings) all += w + "\n";
-  EXPECT_TRUE(AnyContains(summary.warnings, empty.string(), "empty file (0 bytes)")) << all;
+  EXPECT_TRUE(AnyContains(summary.warnings, empty.string(), "empty file (0 bytes)"))
+      << all;
   EXPECT_TRUE(AnyContains(summary.warnings, small.string(), "320x180 pixels")) << all;
   EXPECT_TRUE(AnyContains(summary.warnings, small.string(), "calibrated for 640x360"))
       << all;

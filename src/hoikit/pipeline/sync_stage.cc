@@ -117,8 +117,9 @@ SyncTruthErrors CompareWithTruth(const SyncResult& result, const MultiviewTruth&
                                  const fs::path& session) {
   for (const StreamSync& stream : result.streams) {
     if (truth.cameras.count(stream.camera) == 0) {
-      ThrowBadInput("camera '" + stream.camera + "' has timestamps but is not in the "
-                    "ground truth",
+      ThrowBadInput("camera '" + stream.camera +
+                        "' has timestamps but is not in the "
+                        "ground truth",
                     {(session / "ground_truth" / "cameras.csv").string()},
                     "remove timestamps/" + stream.camera +
                         ".csv if it is left from another session");
@@ -156,7 +157,8 @@ SyncSummary SummariseSync(SyncResult result, const fs::path& session,
   summary.result = std::move(result);
   summary.tolerance_s = tolerance_s;
   if (HasMultiviewTruth(session)) {
-    summary.truth = CompareWithTruth(summary.result, ReadMultiviewTruth(session), session);
+    summary.truth =
+        CompareWithTruth(summary.result, ReadMultiviewTruth(session), session);
   }
   return summary;
 }

@@ -147,12 +147,12 @@ TrackStageSummary TrackSession(const fs::path& session,
   summary.detect_s = SecondsSince(start);
   summary.warnings = CaptureImageWarnings(records, spec, layout);
   if (NumUsedImages(records) == 0) {
-    ThrowBadInput("none of the " + std::to_string(records.size()) +
-                      " capture images of the rig's cameras could be used: " +
-                      records.front().path + ": " + records.front().skipped,
-                  {layout.CaptureDir().string()},
-                  "check the images against the rig's image sizes (" +
-                      summary.rig.string() + ")");
+    ThrowBadInput(
+        "none of the " + std::to_string(records.size()) +
+            " capture images of the rig's cameras could be used: " +
+            records.front().path + ": " + records.front().skipped,
+        {layout.CaptureDir().string()},
+        "check the images against the rig's image sizes (" + summary.rig.string() + ")");
   }
 
   const auto solve_start = std::chrono::steady_clock::now();

@@ -12,11 +12,11 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "hoikit/core/error.h"
-#include "hoikit/io/tracking/contacts_csv.h"
 #include "hoikit/io/base/csv.h"
-#include "hoikit/io/tracking/pose_yaml.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/io/tracking/contacts_csv.h"
+#include "hoikit/io/tracking/pose_yaml.h"
 #include "hoikit/pipeline/simulate_box_stage.h"
 #include "hoikit/testing/temp_dir.h"
 

@@ -82,9 +82,9 @@ TEST(CsvTable, StructuralErrors) {
 }
 
 TEST(CsvTable, MissingFileIsBadInput) {
-  EXPECT_EQ(
-      ErrorMessage([] { CsvTable::Read("/nonexistent/hoikit.csv"); }, ErrorKind::kBadInput),
-      "/nonexistent/hoikit.csv: no such file (hint: check the path)");
+  EXPECT_EQ(ErrorMessage([] { CsvTable::Read("/nonexistent/hoikit.csv"); },
+                         ErrorKind::kBadInput),
+            "/nonexistent/hoikit.csv: no such file (hint: check the path)");
 }
 
 TEST(CsvWriter, QuotesWhatNeedsQuotingAndParsesBack) {

@@ -181,9 +181,9 @@ TEST(IntrinsicsYaml, BadFilesNameFileAndKey) {
             }).find(p + ": not a valid OpenCV YAML file"),
             std::string::npos);
 
-  EXPECT_EQ(
-      ErrorMessage([&] { ReadIntrinsicsYaml(dir / "missing.yaml"); }, ErrorKind::kBadInput),
-      (dir / "missing.yaml").string() + ": no such file (hint: check the path)");
+  EXPECT_EQ(ErrorMessage([&] { ReadIntrinsicsYaml(dir / "missing.yaml"); },
+                         ErrorKind::kBadInput),
+            (dir / "missing.yaml").string() + ": no such file (hint: check the path)");
 }
 
 TEST(IntrinsicsYaml, RefusesToWriteNonFiniteValues) {

@@ -129,8 +129,9 @@ TEST(MarkerMapCsv, MalformedRowsNameFileLineAndField) {
       p + ":3: part: empty part name (hint: every row of a multi-part map names its "
           "part (e.g. thumb))");
 
-  EXPECT_EQ(ErrorMessage([&] { ReadMarkerMapCsv(dir / "none.csv"); }, ErrorKind::kBadInput),
-            (dir / "none.csv").string() + ": no such file (hint: check the path)");
+  EXPECT_EQ(
+      ErrorMessage([&] { ReadMarkerMapCsv(dir / "none.csv"); }, ErrorKind::kBadInput),
+      (dir / "none.csv").string() + ": no such file (hint: check the path)");
 }
 
 TEST(MarkerMapCsv, RefusesToWriteNonFiniteCorners) {
