@@ -1,4 +1,5 @@
 #include "hoikit/pipeline/hands_detect_stage.h"
+#include "hoikit/io/base/image_file.h"
 
 #include <fmt/format.h>
 
@@ -17,7 +18,6 @@
 #include "hoikit/core/parallel.h"
 #include "hoikit/core/progress.h"
 #include "hoikit/detect/draw_hands.h"
-#include "hoikit/io/base/image_file.h"
 #include "hoikit/io/hands/detection_drawing.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
 #include "hoikit/io/session/session.h"

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "hoikit/core/error.h"
-#include "hoikit/io/base/file_storage.h"
 #include "hoikit/io/calibration/camera_yaml.h"
+#include "hoikit/io/base/file_storage.h"
 #include "hoikit/io/tracking/pose_check.h"
 
 namespace hoikit {
