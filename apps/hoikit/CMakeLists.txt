@@ -28,6 +28,14 @@ add_test(NAME cli.hands_detect.photo
 set_tests_properties(cli.hands_detect.photo PROPERTIES
   PASS_REGULAR_EXPRESSION "\"frames_with_hands\":1,\"hands\":1,"
   SKIP_REGULAR_EXPRESSION "hand model not found")
+# hoikit hands detect --images: lines name their image, no time, one drawing per input.
+add_test(NAME cli.hands_detect.images
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_detect_test.sh $<TARGET_FILE:hoikit>
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_detect_test
+          ${PROJECT_SOURCE_DIR}/tests/data/hands/left_palm_a.jpg)
+set_tests_properties(cli.hands_detect.images PROPERTIES
+  PASS_REGULAR_EXPRESSION "cli hands detect: ok"
+  SKIP_REGULAR_EXPRESSION "skipped: hand model not found")
 add_test(NAME cli.hands_detect.bad_video COMMAND hoikit hands detect --video /nonexistent/clip.mp4)
 set_tests_properties(cli.hands_detect.bad_video PROPERTIES
   PASS_REGULAR_EXPRESSION "/nonexistent/clip.mp4: cannot open the video")

@@ -70,8 +70,8 @@ int RunDetect(const DetectArgs& args) {
   options.draw = args.draw;
   HandsDetectCallbacks callbacks;
   // Keypoints on stdout line by line, flushed, so that they can be read as they come.
-  callbacks.on_frame = [](const KeypointFrame& frame) {
-    std::fputs((KeypointFrameToJson(frame) + "\n").c_str(), stdout);
+  callbacks.on_frame = [](const KeypointFrame& frame, bool timed) {
+    std::fputs((KeypointFrameToJson(frame, timed) + "\n").c_str(), stdout);
     std::fflush(stdout);
   };
   callbacks.on_unreadable = LogUnreadableImage;

@@ -32,6 +32,7 @@ struct KeypointFrame {
   std::int64_t frame = 0;
   std::string camera;
   double t = 0.0;  // seconds
+  std::string image;  // the still image the frame was detected in; empty for a stream
   std::vector<HandDetection> hands;
 };
 

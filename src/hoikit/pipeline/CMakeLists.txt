@@ -6,7 +6,7 @@ hoikit_library(pipeline LAYER 7
           track_compare.cc run_stage.cc demo_stage.cc summary_text.cc
           simulate_box_stage.cc simulate_box_files.cc simulate_board_rig_stage.cc
           simulate_hands_multiview_stage.cc simulate_hands_mono_stage.cc
-          sync_stage.cc hands_import_stage.cc hands_detect_stage.cc
+          sync_stage.cc hands_import_stage.cc hands_detect_stage.cc drawing_names.cc
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
   DEPS calib tracking detect io sim
@@ -14,7 +14,7 @@ hoikit_library(pipeline LAYER 7
 
 hoikit_test(pipeline
   SOURCES calibrate_stage_test.cc locate_stage_test.cc image_pairing_test.cc
-          stage_brief_report_test.cc
+          stage_brief_report_test.cc drawing_names_test.cc
   DEPS pipeline testing)
 
 # The stages on small rendered sessions: shared-board rig, tracking, multi-view hands.

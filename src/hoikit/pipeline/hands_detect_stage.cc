@@ -1,5 +1,4 @@
 #include "hoikit/pipeline/hands_detect_stage.h"
-#include "hoikit/io/base/image_file.h"
 
 #include <fmt/format.h>
 
@@ -17,9 +16,11 @@
 #include "hoikit/core/parallel.h"
 #include "hoikit/core/progress.h"
 #include "hoikit/detect/draw_hands.h"
+#include "hoikit/io/base/image_file.h"
 #include "hoikit/io/hands/detection_drawing.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/pipeline/drawing_names.h"
 
 namespace hoikit {
 namespace {
@@ -37,22 +38,24 @@ struct Frame {
 // Where the frames go: the callback, or collected for a file written at the end.
 class FrameSink {
  public:
-  FrameSink(fs::path path, const std::function<void(const KeypointFrame&)>* callback)
-      : path_(std::move(path)), callback_(callback) {}
+  // `timed`: the frames have capture times (not so for still images).
+  FrameSink(fs::path path, const HandsDetectCallbacks::FrameCallback* callback, bool timed)
+      : path_(std::move(path)), callback_(callback), timed_(timed) {}
   void Add(const KeypointFrame& frame) {
     if (callback_ != nullptr) {
-      if (*callback_) (*callback_)(frame);
+      if (*callback_) (*callback_)(frame, timed_);
     } else {
       frames_.push_back(frame);
     }
   }
   void Finish() const {
-    if (callback_ == nullptr) WriteKeypointsJsonl(path_, frames_);
+    if (callback_ == nullptr) WriteKeypointsJsonl(path_, frames_, timed_);
   }
 
  private:
   fs::path path_;
-  const std::function<void(const KeypointFrame&)>* callback_;
+  const HandsDetectCallbacks::FrameCallback* callback_;
+  bool timed_;
   std::vector<KeypointFrame> frames_;
 };
 
@@ -148,6 +151,7 @@ std::vector<std::pair<fs::path, Frame>> ListInputs(const HandsDetectInput& input
     Frame f;
     f.keypoints.frame = frame;
     f.keypoints.camera = camera;
+    f.keypoints.image = path.string();
     f.draw_name = std::move(draw);
     items.emplace_back(path, std::move(f));
   };
@@ -163,9 +167,9 @@ std::vector<std::pair<fs::path, Frame>> ListInputs(const HandsDetectInput& input
     }
     std::sort(files.begin(), files.end());
     if (files.empty()) ThrowBadInput("no images in the folder", ErrorLocation(path));
+    const std::vector<std::string> drawings = StillImageDrawingNames(files);
     for (std::size_t i = 0; i < files.size(); ++i) {
-      add(files[i], static_cast<long>(i), options.camera_name,
-          files[i].stem().string() + ".png");
+      add(files[i], static_cast<long>(i), options.camera_name, drawings[i]);
     }
   } else if (input.kind == Kind::kSession) {
     const SessionLayout layout(input.path);
@@ -212,12 +216,13 @@ HandsDetectSummary DetectHands(const HandsDetectInput& input,
 
   // A session gets SESSION/keypoints/<camera>.jsonl; anything else one stream.
   const bool to_callback = !session && (options.out.empty() || options.out == "-");
-  FrameSink sink(options.out, to_callback ? &callbacks.on_frame : nullptr);
+  const bool still = input.kind == Kind::kImage || input.kind == Kind::kImages;
+  FrameSink sink(options.out, to_callback ? &callbacks.on_frame : nullptr, !still);
   std::map<std::string, FrameSink> per_camera;
   auto sink_for = [&](const std::string& camera) -> FrameSink& {
     if (!session) return sink;
     const fs::path path = input.path / "keypoints" / (camera + ".jsonl");
-    return per_camera.try_emplace(camera, path, nullptr).first->second;
+    return per_camera.try_emplace(camera, path, nullptr, true).first->second;
   };
   HandsDetectSummary summary;
   if (stream) {

@@ -11,7 +11,9 @@
 //   - otherwise `out`, written atomically at the end; or, when `out` is empty or "-",
 //     each frame to the `on_frame` callback as it is processed (a live stream).
 // Drawings of the detections go to `draw` as PNG files (io/hands/detection_drawing.h):
-// <image stem>.png, frame_NNNNNN.png for a stream, <camera>/step_NNN.png for a session.
+// <image stem>.png (drawing_names.h), frame_NNNNNN.png for a stream,
+// <camera>/step_NNN.png for a session. Lines of still images name their image file
+// ("image") and carry no time.
 #pragma once
 
 #include <atomic>
@@ -51,8 +53,11 @@ struct HandsDetectOptions {
 };
 
 struct HandsDetectCallbacks {
+  // A processed frame and whether it has a capture time (a video or camera frame; a
+  // still image has none, so its line carries no "t").
+  using FrameCallback = std::function<void(const KeypointFrame& frame, bool timed)>;
   // Each processed frame when the lines are not written to a file (see above).
-  std::function<void(const KeypointFrame&)> on_frame;
+  FrameCallback on_frame;
   // Each image that could not be decoded (skipped), as it is found.
   std::function<void(const std::string& path)> on_unreadable;
   // Polled before each frame: when it becomes true (Ctrl-C) the stage stops and writes

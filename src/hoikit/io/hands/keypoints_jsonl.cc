@@ -34,6 +34,7 @@ std::string KeypointFrameToJson(const KeypointFrame& frame, bool write_time) {
   j["frame"] = frame.frame;
   if (!frame.camera.empty()) j["camera"] = frame.camera;
   if (write_time) j["t"] = frame.t;
+  if (!frame.image.empty()) j["image"] = frame.image;
   j["hands"] = json::array();
   for (const HandDetection& h : frame.hands) {
     json hj;
@@ -67,6 +68,10 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
   if (j.contains("camera")) {
     if (!j["camera"].is_string()) Bad("not a string", source, line_number, "camera");
     frame.camera = j["camera"].get<std::string>();
+  }
+  if (j.contains("image")) {
+    if (!j["image"].is_string()) Bad("not a string", source, line_number, "image");
+    frame.image = j["image"].get<std::string>();
   }
   const bool timed = j.contains("t") && !j["t"].is_null();
   if (timed) frame.t = Number(j["t"], source, line_number, "t");

@@ -3,7 +3,8 @@
 //   {"frame": 12, "camera": "left", "t": 0.400, "hands": [{"side": "right",
 //    "score": 0.98, "keypoints": [[x, y, score], … 21], "world": [[x, y, z], … 21]}]}
 // pixels in the image (OpenCV convention), `world` optional (metres), "t" optional
-// (seconds in the camera's clock; absent or null when unknown). A keypoint written as
+// (seconds in the camera's clock; absent or null when unknown, as for still images),
+// "image" optional (the still image file the frame comes from). A keypoint written as
 // `null` is read as not detected (score 0).
 //
 // Reading is line by line so a stream (stdin) can be ranged as it arrives, and a bad

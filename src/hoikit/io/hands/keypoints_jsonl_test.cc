@@ -117,6 +117,18 @@ TEST(KeypointsJsonl, TimeIsOptionalAndNullKeypointsAreNotDetected) {
   EXPECT_DOUBLE_EQ(edge.hands[0].keypoints[0].pixel.x(), -0.25);
 }
 
+TEST(KeypointsJsonl, StillImageLinesNameTheirImage) {
+  KeypointFrame f = Sample();
+  f.image = "photos/a b.jpg";
+  const std::string line = KeypointFrameToJson(f, /*write_time=*/false);
+  EXPECT_EQ(line.find("\"t\""), std::string::npos);
+  const KeypointFrame g = ParseKeypointLine(line, "x", 1);
+  EXPECT_EQ(g.image, "photos/a b.jpg");
+  EXPECT_EQ(ParseKeypointLine(KeypointFrameToJson(Sample()), "x", 1).image, "");
+  EXPECT_THROW(ParseKeypointLine(Replace(line, "\"photos/a b.jpg\"", "3"), "x", 1),
+               Error);
+}
+
 TEST(RangingCalibrationJson, RoundTrips) {
   RangingCalibrationFile file;
   PalmCalibration s;
