@@ -3,7 +3,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 # The command-line program: one file per subcommand group, each parsing its options,
 # calling one pipeline stage and printing through report/.
 add_executable(hoikit
-  main.cc common.cc output_folder.cc version.cc
+  main.cc common.cc option_checks.cc output_folder.cc version.cc
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
   calibrate.cc locate.cc compare.cc run.cc track.cc
@@ -28,6 +28,12 @@ add_test(NAME cli.hands_detect.photo
 set_tests_properties(cli.hands_detect.photo PROPERTIES
   PASS_REGULAR_EXPRESSION "\"frames_with_hands\":1,\"hands\":1,"
   SKIP_REGULAR_EXPRESSION "hand model not found")
+# What people read: option-range errors, the common flags after a subcommand, help.
+add_test(NAME cli.messages
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_messages_test.sh $<TARGET_FILE:hoikit>
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_messages_test)
+set_tests_properties(cli.messages PROPERTIES PASS_REGULAR_EXPRESSION "cli messages: ok")
+
 # hoikit hands detect --images: lines name their image, no time, one drawing per input.
 add_test(NAME cli.hands_detect.images
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_detect_test.sh $<TARGET_FILE:hoikit>

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/pipeline/eval_fields_stage.h"
 #include "hoikit/report/eval_report.h"
 
@@ -41,7 +42,7 @@ void AddEvalFields(CLI::App& group, SubcommandAction* action) {
   sub->add_option("--pred", a->pred, "Predicted fields (hoikit fields JSON)")->required();
   sub->add_option("--gt", a->gt, "True fields (hoikit fields JSON)")->required();
   sub->add_option("--fps", a->fps, "Frame rate for the acceleration error (m/s^2)")
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
   sub->add_flag("--json", a->json, "Print a JSON summary on stdout");
   sub->callback([action, a] { *action = [a] { return Run(*a); }; });
 }

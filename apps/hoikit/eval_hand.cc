@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/eval_hand_stage.h"
 #include "hoikit/report/eval_report.h"
@@ -66,7 +67,7 @@ void AddEvalHand(CLI::App& group, SubcommandAction* action) {
                 "Accept a non-MANO vertex count (F-scores only, as FreiHAND)");
   sub->add_option("--fps", a->fps,
                   "Frames form one sequence at this rate: acceleration errors")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   sub->callback([action, a] { *action = [a] { return Run(*a); }; });
 }
 

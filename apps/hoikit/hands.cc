@@ -12,6 +12,9 @@ int RunHands(int argc, char** argv) {
   AddCommonFlags(app, &flags);
   SubcommandAction action;
   for (const AddSubcommandFn add : kHandsCommands) add(app, &action);
+  // The common flags also after the subcommand, and in its --help.
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    AddCommonFlags(*sub, &flags);
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
     return action();

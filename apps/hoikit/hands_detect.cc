@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/logging.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
@@ -103,24 +104,29 @@ void AddHandsDetect(CLI::App& group, SubcommandAction* action) {
   sub->add_option("--video", a->video,
                   "A video file (hands tracked from frame to frame)");
   sub->add_option("--camera", a->camera, "A live camera by index (Ctrl-C stops)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   sub->add_option("--out", a->out,
-                  "Keypoint JSON lines (DESIGN.md); '-' or none = stdout");
+                  "Keypoint JSON lines (docs/formats.md); '-' or none = stdout");
   sub->add_option("--draw", a->draw, "Folder for drawings of the detections (PNG)");
   sub->add_option("--model", a->model, "full (more accurate) or lite (faster)")
       ->check(CLI::IsMember({"full", "lite"}));
   sub->add_option("--models", a->models,
                   "Folder of the converted models (default: build tree)");
   sub->add_option("--max-hands", a->max_hands, "At most this many hands per frame")
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1))
+      ->capture_default_str();
   sub->add_option("--min-detection", a->min_detection, "Palm probability for a new hand")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(Between(0, 1))
+      ->capture_default_str();
   sub->add_option("--min-presence", a->min_presence,
                   "Presence probability to keep a hand")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(Between(0, 1))
+      ->capture_default_str();
   sub->add_option("--camera-name", a->camera_name, "The \"camera\" of the JSON lines");
-  sub->add_option("--max-frames", a->max_frames, "Stop a video or camera after N frames")
-      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-frames", a->max_frames,
+                  "Stop a video or camera after N frames (0: no limit)")
+      ->check(AtLeast(0))
+      ->capture_default_str();
   sub->add_flag("--mirrored", a->mirrored,
                 "Input is a mirrored (selfie) view: sides swap");
   sub->add_flag("--no-track", a->no_track, "Video: detect palms on every frame");

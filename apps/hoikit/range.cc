@@ -9,7 +9,8 @@ namespace hoikit::cli {
 
 int RunRange(int argc, char** argv) {
   CLI::App app(
-      "Monocular hand ranging and floating touch (seed 000). Without a "
+      "Monocular hand ranging and floating touch (the models of \"A Monocular "
+      "Ranging Method in Floating Touch System\" and hoikit's own). Without a "
       "subcommand: stream keypoints to distances and touch events.",
       "hoikit range");
   app.require_subcommand(0, 1);
@@ -18,6 +19,9 @@ int RunRange(int argc, char** argv) {
   SubcommandAction stream, action;
   AddRangeStream(app, &stream);
   for (const AddSubcommandFn add : kRangeCommands) add(app, &action);
+  // The common flags also after the subcommand, and in its --help.
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    AddCommonFlags(*sub, &flags);
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
     return action ? action() : stream();

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/pipeline/range_calibrate_stage.h"
 #include "hoikit/report/range_report.h"
 #include "range_common.h"
@@ -28,7 +29,7 @@ void AddRangeCalibrate(CLI::App& group, SubcommandAction* action) {
   sub->add_option("--distance", f->distance,
                   "Metres from the lens to the frontal palm during the sequence")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
   sub->add_option("--fit-keypoints", f->fit_keypoints,
                   "Frames with known distances for the SNN (JSON lines)");
   sub->add_option("--fit-truth", f->fit_truth,

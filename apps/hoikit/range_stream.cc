@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/range_stream_stage.h"
 #include "hoikit/report/range_report.h"
@@ -79,15 +80,30 @@ void AddRangeStream(CLI::App& group, SubcommandAction* action) {
   group.add_option("--calibration", f->calibration,
                    "Calibration JSON from hoikit range calibrate");
   group.add_option("--model", f->model,
-                   "hoikit (default), model1, model2, model3, model4");
+                   "hoikit (ours) or model1..model4 (the floating-touch paper's models, "
+                   "docs/ranging.md)")
+      ->check(CLI::IsMember({"hoikit", "model1", "model2", "model3", "model4"}))
+      ->capture_default_str();
   group.add_option("--device", f->device,
                    "Device orientation yaw,pitch,roll in degrees (intrinsic z-y-x)");
-  group.add_option("--hover", f->touch.hover_distance, "Hover below this distance (m)");
-  group.add_option("--press", f->touch.press_distance, "Press below this distance (m)");
+  group.add_option("--hover", f->touch.hover_distance, "Hover below this distance, metres")
+      ->check(Above(0))
+      ->capture_default_str();
+  group.add_option("--press", f->touch.press_distance, "Press below this distance, metres")
+      ->check(Above(0))
+      ->capture_default_str();
   group.add_option("--release", f->touch.release_distance,
-                   "Release above this distance (m, > --press: hysteresis)");
-  group.add_option("--min-cutoff", f->filter.min_cutoff, "One-Euro cutoff at rest (Hz)");
-  group.add_option("--beta", f->filter.beta, "One-Euro speed coefficient");
+                   "Release above this distance, metres (> --press: hysteresis)")
+      ->check(Above(0))
+      ->capture_default_str();
+  group.add_option("--min-cutoff", f->filter.min_cutoff,
+                   "One-Euro filter cutoff at rest, Hz")
+      ->check(Above(0))
+      ->capture_default_str();
+  group.add_option("--beta", f->filter.beta,
+                   "One-Euro filter speed coefficient: cutoff increase in Hz per m/s of speed (1/m)")
+      ->check(AtLeast(0))
+      ->capture_default_str();
   group.add_flag("--no-filter", f->no_filter, "Raw per-frame distances");
   *action = [f] { return Stream(*f); };
 }

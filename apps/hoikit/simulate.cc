@@ -13,6 +13,9 @@ int RunSimulate(int argc, char** argv) {
   AddCommonFlags(app, &flags);
   SubcommandAction action;
   for (const AddSubcommandFn add : kSimulateWorlds) add(app, &action);
+  // The common flags also after the subcommand, and in its --help.
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    AddCommonFlags(*sub, &flags);
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
     return action();

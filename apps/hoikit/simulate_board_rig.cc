@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/progress.h"
@@ -65,23 +66,23 @@ void AddSimulateBoardRig(CLI::App& group, SubcommandAction* action) {
                   "Random seed (integer); the same seed gives byte-identical files")
       ->capture_default_str();
   sub->add_option("--cameras", args->cameras, "Number of cameras on the arc")
-      ->check(CLI::Range(2, 8))
+      ->check(Between(2, 8))
       ->capture_default_str();
   sub->add_option("--width", args->width, "Image width, pixels")
-      ->check(CLI::Range(64, 8192))
+      ->check(Between(64, 8192))
       ->capture_default_str();
   sub->add_option("--height", args->height, "Image height, pixels")
-      ->check(CLI::Range(64, 8192))
+      ->check(Between(64, 8192))
       ->capture_default_str();
   sub->add_option("--views", args->views,
                   "Board positions (moments), i.e. images per camera; one in three in "
                   "the shared volume")
-      ->check(CLI::Range(3, 1000))
+      ->check(Between(3, 1000))
       ->capture_default_str();
   sub->add_option("--noise-px", args->noise,
                   "Sensor noise per pixel: standard deviation of additive Gaussian "
                   "noise, in 8-bit grey levels (0-255)")
-      ->check(CLI::Range(0.0, 50.0))
+      ->check(Between(0, 50))
       ->capture_default_str();
   sub->add_flag("--force", args->force,
                 "Write into a non-empty folder, replacing an earlier sequence there");

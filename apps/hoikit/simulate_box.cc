@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/progress.h"
@@ -21,23 +22,23 @@ void AddBoxSimulationOptions(CLI::App& app, BoxSimulationArgs* args) {
                  "Random seed (integer); the same seed gives byte-identical files")
       ->capture_default_str();
   app.add_option("--width", args->width, "Image width, pixels")
-      ->check(CLI::Range(64, 8192))
+      ->check(Between(64, 8192))
       ->capture_default_str();
   app.add_option("--height", args->height, "Image height, pixels")
-      ->check(CLI::Range(64, 8192))
+      ->check(Between(64, 8192))
       ->capture_default_str();
   app.add_option("--steps", args->steps,
                  "Gripper rotation steps over 360 degrees (20 steps = 18 degrees each)")
-      ->check(CLI::Range(1, 3600))
+      ->check(Between(1, 3600))
       ->capture_default_str();
   app.add_option("--calib-views", args->calib_views,
                  "Chessboard calibration views per camera")
-      ->check(CLI::Range(1, 1000))
+      ->check(Between(1, 1000))
       ->capture_default_str();
   app.add_option("--noise-px", args->noise,
                  "Sensor noise per pixel: standard deviation of additive Gaussian noise, "
                  "in 8-bit grey levels (0-255)")
-      ->check(CLI::Range(0.0, 50.0))
+      ->check(Between(0, 50))
       ->capture_default_str();
 }
 
@@ -63,7 +64,8 @@ std::size_t NumBoxSessionImages(const BoxSimulationArgs& args) {
 void AddSimulateBox(CLI::App& group, SubcommandAction* action) {
   CLI::App* sub = group.add_subcommand(
       "box",
-      "The acquisition box of seed 004 §4: four wide-angle cameras, marker panels, the "
+      "The acquisition box of the mass-distribution thesis (docs/sim_box.md): four "
+      "wide-angle cameras, marker panels, the "
       "modular object in the hand-shaped gripper, chessboard views, forces, and the "
       "exact ground truth");
   auto args = std::make_shared<BoxSimulationArgs>();

@@ -67,8 +67,8 @@ void PrintDemoTable(const CalibrateSummary& calibrate, const LocateSummary& loca
   }
   std::fprintf(
       out,
-      "(seed 004 reported about 2 px for Table 6.1 and 3 px for Table 6.2 on its GoPro "
-      "rig, without ground truth; rms = calibration RMS, det = RMS of the detected "
+      "(the mass-distribution thesis reported about 2 px for its Table 6.1 and 3 px for "
+      "its Table 6.2 on its GoPro rig, without ground truth; rms = calibration RMS, det = RMS of the detected "
       "corners against the true ones, ratio = rms / det, target <= 1.2)\n");
 }
 

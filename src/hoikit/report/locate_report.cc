@@ -6,7 +6,8 @@ namespace hoikit {
 
 void PrintLocate(const LocateSummary& summary, FILE* out) {
   std::fprintf(out,
-               "Camera pose estimation - reprojection error (px), seed 004 Table 6.2\n");
+               "Camera pose estimation - reprojection error (px), as the mass-distribution "
+               "thesis' Table 6.2\n");
   std::fprintf(out, "%-10s %7s %7s %7s %7s %8s %8s %8s %8s\n", "camera", "mean", "median",
                "std", "rms", "markers", "distinct", "unknown", "outlier");
   for (const CameraLocateResult& c : summary.cameras) {

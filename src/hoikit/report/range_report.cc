@@ -204,7 +204,7 @@ void PrintRangeEval(const RangeEvalSummary& summary, FILE* out) {
                eval.detector_bias.frames, eval.detector_bias.hands);
   std::fprintf(out,
                "\nMeasured distance (mean, cm) per true distance and condition; MRE = "
-               "seed 000 Eq. 25\n");
+               "the floating-touch paper's Eq. 25\n");
   for (int m = 0; m < 6; ++m) {
     if (const ModelErrors* e = eval.table.Find(kRows[m]))
       PrintTable(kModelTitles[m], *e, m < 5, out);
