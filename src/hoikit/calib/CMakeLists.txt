@@ -1,5 +1,6 @@
 hoikit_library(calib LAYER 5
   SOURCES coverage.cc intrinsics_init.cc intrinsics.cc camera_error.cc synthetic_views.cc
+          board_rig_adjustment.cc
           extrinsics.cc board_rig.cc projection_uncertainty.cc
   DEPS markers
   EXTERNAL Ceres::ceres ${OpenCV_LIBS})

@@ -1,46 +1,100 @@
 #include "hoikit/calib/board_rig.h"
 
-#include <ceres/loss_function.h>
-#include <ceres/manifold.h>
-#include <ceres/problem.h>
-#include <ceres/solver.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <optional>
+#include <set>
 
-#include "hoikit/geometry/pose_block.h"
-#include "hoikit/calib/adjustment_options.h"
-#include "hoikit/calib/reprojection_cost.h"
+#include "hoikit/calib/board_rig_adjustment.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
 
 namespace hoikit {
 namespace {
 
-// Per camera: moment name -> index of the used view.
-using ViewIndex = std::map<std::string, std::size_t>;
-
-// Distance used to compare pose estimates: 1 per degree plus 1 per centimetre.
-double PoseDistance(const Rigid3d& a, const Rigid3d& b) {
-  return RotationDistance(a, b) * 180.0 / M_PI + TranslationDistance(a, b) * 100.0;
-}
-
-// The estimate with the most others within 1 unit (1 deg + 1 cm), ties broken by the
-// summed capped distance: robust to a few wrong moments.
-Rigid3d Medoid(const std::vector<Rigid3d>& candidates) {
-  std::size_t best = 0;
-  double best_score = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    double score = 0.0;
-    for (const Rigid3d& other : candidates) score += std::min(PoseDistance(candidates[i], other), 1.0);
-    if (score < best_score) {
-      best_score = score;
-      best = i;
+// Judges every shared moment of `adjustment` by its worst view (board_rig.h).
+std::vector<BoardRigMoment> JudgeMoments(const std::vector<BoardRigCamera>& cameras,
+                                         const RigAdjustment& adjustment,
+                                         const BoardRigOptions& options) {
+  std::map<std::string, BoardRigMoment> by_name;
+  std::map<std::string, const RigViewFit*> worst_other;  // worst non-anchor view
+  for (const RigViewFit& fit : adjustment.views) {
+    BoardRigMoment& moment = by_name[fit.moment];
+    moment.name = fit.moment;
+    ++moment.num_cameras;
+    const double alone = cameras[fit.camera].intrinsics.stats.rms_px;
+    const double threshold =
+        std::max(options.max_view_rms_factor * alone, options.min_disagreement_px);
+    const double disagreement = fit.rms_px / threshold;
+    if (moment.num_cameras == 1 || disagreement > moment.disagreement) {
+      moment.camera = cameras[fit.camera].name;
+      moment.rms_px = fit.rms_px;
+      moment.alone_rms_px = alone;
+      moment.disagreement = disagreement;
+    }
+    if (fit.anchor != fit.camera) {
+      const RigViewFit*& other = worst_other[fit.moment];
+      if (other == nullptr || fit.rms_px > other->rms_px) other = &fit;
     }
   }
-  return candidates[best];
+  std::vector<BoardRigMoment> moments;
+  for (auto& [name, moment] : by_name) {
+    const RigViewFit* pair = worst_other.at(name);  // a shared moment has one
+    const std::string& anchor = cameras[pair->anchor].name;
+    moment.other = moment.camera == anchor ? cameras[pair->camera].name : anchor;
+    moment.rotation_deg = pair->rotation_rad * 180.0 / M_PI;
+    moment.translation_m = pair->translation_m;
+    moments.push_back(moment);
+  }
+  return moments;
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " and " : ", ";
+    out += names[i];
+  }
+  return out;
+}
+
+// "views of left and right do not show the same board pose: are they paired? ..."
+std::string RejectionText(const std::vector<BoardRigMoment>& moments,
+                          std::size_t num_disagreeing, const BoardRigOptions& options) {
+  std::vector<std::string> cameras;
+  for (const BoardRigMoment& m : moments) {
+    if (m.disagreement <= 1.0) continue;
+    for (const std::string& name : {m.other, m.camera}) {
+      if (std::find(cameras.begin(), cameras.end(), name) == cameras.end()) {
+        cameras.push_back(name);
+      }
+    }
+  }
+  std::string text = fmt::format(
+      "views of {} do not show the same board pose: are they paired? {} of {} shared "
+      "moments disagree (a view fits the rig worse than {:g} x its camera's RMS alone "
+      "and {:g} px); the worst:",
+      JoinNames(cameras), num_disagreeing, moments.size(), options.max_view_rms_factor,
+      options.min_disagreement_px);
+  const std::size_t shown = std::min<std::size_t>(3, num_disagreeing);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const BoardRigMoment& m = moments[i];
+    text += fmt::format(
+        "{} moment {} ({}'s view {:.3g} px in the rig against {:.3g} px alone; the "
+        "{}-from-{} pose {:.3g} deg and {:.3g} m from the rig's)",
+        i == 0 ? "" : ";", m.name, m.camera, m.rms_px, m.alone_rms_px, m.camera, m.other,
+        m.rotation_deg, m.translation_m);
+  }
+  return text;
+}
+
+void SortWorstFirst(std::vector<BoardRigMoment>* moments) {
+  std::stable_sort(moments->begin(), moments->end(),
+                   [](const BoardRigMoment& a, const BoardRigMoment& b) {
+                     return a.disagreement > b.disagreement;
+                   });
 }
 
 }  // namespace
@@ -49,6 +103,13 @@ void BoardRigOptions::Check() const {
   HOIKIT_CHECK_OPTION(BoardRigOptions, huber_px, huber_px > 0.0);
   HOIKIT_CHECK_OPTION(BoardRigOptions, max_iterations, max_iterations > 0);
   HOIKIT_CHECK_OPTION(BoardRigOptions, num_threads, num_threads >= 1);
+  HOIKIT_CHECK_OPTION(BoardRigOptions, max_view_rms_factor, max_view_rms_factor > 1.0);
+  HOIKIT_CHECK_OPTION(BoardRigOptions, min_disagreement_px, min_disagreement_px >= 0.0);
+}
+
+int BoardRigSummary::NumMomentsLeftOut() const {
+  return static_cast<int>(std::count_if(moments.begin(), moments.end(),
+                                        [](const BoardRigMoment& m) { return !m.used; }));
 }
 
 BoardRigSummary CalibrateBoardRig(const std::vector<BoardRigCamera>& cameras,
@@ -56,165 +117,54 @@ BoardRigSummary CalibrateBoardRig(const std::vector<BoardRigCamera>& cameras,
   options.Check();
   board.Check();
   if (cameras.size() < 2) ThrowBadInput("a shared-board rig needs at least two cameras");
-  const std::size_t n = cameras.size();
-  const int num_corners = board.NumCorners();
-  // board_from_flipped_board: the corner order rotated by 180 degrees maps corner i to
-  // corner N-1-i, i.e. (x, y) -> (W - x, H - y).
-  const Rigid3d flip(Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ())),
-                     Eigen::Vector3d((board.cols - 1) * board.square_m,
-                                     (board.rows - 1) * board.square_m, 0.0));
-  std::vector<ViewIndex> index(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    const auto& views = cameras[c].intrinsics.views;
-    for (std::size_t v = 0; v < views.size() && v < cameras[c].views.size(); ++v) {
-      if (views[v].used && static_cast<int>(cameras[c].views[v].pixels.size()) == num_corners) {
-        index[c][cameras[c].views[v].name] = v;
-      }
+  std::set<std::string> left_out;
+  std::vector<BoardRigMoment> dropped;  // judged when they were left out
+  std::size_t num_shared = 0;           // shared moments of the whole input
+  RigAdjustment adjustment;
+  std::vector<BoardRigMoment> judged;
+  for (int round = 0;; ++round) {
+    try {
+      adjustment = AdjustBoardRig(cameras, board, options, left_out);
+    } catch (const Error&) {
+      if (round == 0) throw;
+      // Leaving the disagreeing moments out disconnected the rig: judge the previous
+      // round's moments.
+      break;
+    }
+    judged = JudgeMoments(cameras, adjustment, options);
+    if (round == 0) num_shared = judged.size();
+    double worst = 0.0;
+    for (const BoardRigMoment& m : judged) worst = std::max(worst, m.disagreement);
+    if (worst <= 1.0) {
+      BoardRigSummary summary = std::move(adjustment.summary);
+      summary.moments = judged;
+      for (BoardRigMoment& m : dropped) summary.moments.push_back(m);
+      SortWorstFirst(&summary.moments);
+      return summary;
+    }
+    std::vector<BoardRigMoment> worst_moments;
+    for (const BoardRigMoment& m : judged) {
+      if (m.disagreement > 1.0 && m.disagreement >= 0.5 * worst) worst_moments.push_back(m);
+    }
+    if (2 * (judged.size() - worst_moments.size()) <= num_shared) break;
+    for (BoardRigMoment& m : worst_moments) {
+      m.used = false;
+      left_out.insert(m.name);
+      dropped.push_back(m);
     }
   }
-  auto pose_of = [&](std::size_t c, std::size_t v) {
-    return cameras[c].intrinsics.views[v].cam_from_board;
-  };
-
-  // Placement by breadth-first growth from the reference camera.
-  std::vector<std::optional<Rigid3d>> cam_from_ref(n);
-  std::vector<std::map<std::string, bool>> flipped(n);  // per camera and moment
-  cam_from_ref[0] = Rigid3d();
-  for (const auto& [moment, v] : index[0]) flipped[0][moment] = false;
-  auto assign_flips = [&](std::size_t b) {
-    for (const auto& [moment, v] : index[b]) {
-      bool flip_b = false;
-      for (std::size_t p = 0; p < n; ++p) {
-        if (p == b || !cam_from_ref[p] || !flipped[p].count(moment)) continue;
-        const Rigid3d board_pose = cam_from_ref[p]->Inverse() * pose_of(p, index[p].at(moment)) *
-                                   (flipped[p].at(moment) ? flip : Rigid3d());
-        const Rigid3d predicted = *cam_from_ref[b] * board_pose;
-        const Rigid3d plain = pose_of(b, v);
-        flip_b = PoseDistance(plain * flip, predicted) < PoseDistance(plain, predicted);
-        break;
-      }
-      flipped[b][moment] = flip_b;
-    }
-  };
-  for (;;) {
-    std::size_t best_a = 0, best_b = 0;
-    int best_shared = 0;
-    for (std::size_t a = 0; a < n; ++a) {
-      if (!cam_from_ref[a]) continue;
-      for (std::size_t b = 0; b < n; ++b) {
-        if (cam_from_ref[b]) continue;
-        int shared = 0;
-        for (const auto& [moment, v] : index[b]) shared += index[a].count(moment);
-        if (shared > best_shared) {
-          best_shared = shared;
-          best_a = a;
-          best_b = b;
-        }
-      }
-    }
-    if (best_shared == 0) break;
-    std::vector<Rigid3d> candidates;
-    for (const auto& [moment, vb] : index[best_b]) {
-      const auto it = index[best_a].find(moment);
-      if (it == index[best_a].end()) continue;
-      const Rigid3d a_from_board =
-          pose_of(best_a, it->second) * (flipped[best_a].at(moment) ? flip : Rigid3d());
-      candidates.push_back(pose_of(best_b, vb) * a_from_board.Inverse());
-      candidates.push_back(pose_of(best_b, vb) * flip * a_from_board.Inverse());
-    }
-    cam_from_ref[best_b] = Medoid(candidates) * *cam_from_ref[best_a];
-    assign_flips(best_b);
+  // Rejected: the last adjustment's judgement of its moments, and those left out before.
+  BoardRigSummary summary = std::move(adjustment.summary);
+  for (BoardRigMoment& m : judged) {
+    if (left_out.count(m.name)) continue;  // judged again below, when it was left out
+    m.used = m.disagreement <= 1.0;
+    summary.moments.push_back(m);
   }
-  if (std::none_of(cam_from_ref.begin() + 1, cam_from_ref.end(),
-                   [](const auto& p) { return p.has_value(); })) {
-    ThrowBadInput("camera " + cameras[0].name +
-                      " shares no board view (same image name) with any other camera",
-                  {}, "capture the board with several cameras at the same moments");
-  }
-
-  // Board poses in the reference frame, from the first placed camera seeing each.
-  std::map<std::string, PoseBlock> boards;
-  for (std::size_t c = 0; c < n; ++c) {
-    if (!cam_from_ref[c]) continue;
-    for (const auto& [moment, v] : index[c]) {
-      if (boards.count(moment)) continue;
-      boards[moment] = PoseBlock(cam_from_ref[c]->Inverse() * pose_of(c, v) *
-                                 (flipped[c].at(moment) ? flip : Rigid3d()));
-    }
-  }
-
-  std::vector<PoseBlock> extrinsics(n);
-  std::vector<std::vector<double>> params(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    params[c] = cameras[c].intrinsics.camera.params;
-    if (cam_from_ref[c]) extrinsics[c] = PoseBlock(*cam_from_ref[c]);
-  }
-  ceres::Problem problem(CallerOwnedProblemOptions());
-  ceres::HuberLoss loss(options.huber_px);
-  ceres::EigenQuaternionManifold manifold;
-  auto point_of = [&](std::size_t c, const std::string& moment, int i) {
-    return board.CornerInBoard(flipped[c].at(moment) ? num_corners - 1 - i : i);
-  };
-  for (std::size_t c = 0; c < n; ++c) {
-    if (!cam_from_ref[c]) continue;
-    const CameraModel model = cameras[c].intrinsics.camera.model;
-    for (const auto& [moment, v] : index[c]) {
-      PoseBlock& pose = boards.at(moment);
-      const BoardView& view = cameras[c].views[v];
-      for (int i = 0; i < num_corners; ++i) {
-        if (c == 0) {
-          problem.AddResidualBlock(CreateReprojectionCost(model, view.pixels[i], point_of(c, moment, i)),
-                                   &loss, params[c].data(), pose.q, pose.t);
-        } else {
-          problem.AddResidualBlock(
-              CreateChainedReprojectionCost(model, view.pixels[i], point_of(c, moment, i)), &loss,
-              params[c].data(), extrinsics[c].q, extrinsics[c].t, pose.q, pose.t);
-        }
-      }
-      problem.SetManifold(pose.q, &manifold);
-    }
-    if (c > 0) problem.SetManifold(extrinsics[c].q, &manifold);
-    if (!options.refine_intrinsics) problem.SetParameterBlockConstant(params[c].data());
-  }
-  const ceres::Solver::Options solver_options = AdjustmentSolverOptions(
-      ceres::SPARSE_SCHUR, options.max_iterations, options.num_threads);
-  ceres::Solver::Summary solve;
-  ceres::Solve(solver_options, &problem, &solve);
-
-  BoardRigSummary summary;
-  summary.converged = solve.termination_type == ceres::CONVERGENCE;
-  summary.num_moments = static_cast<int>(boards.size());
-  std::vector<double> all_errors;
-  for (std::size_t c = 0; c < n; ++c) {
-    BoardRigCameraResult& result = summary.cameras.emplace_back();
-    result.name = cameras[c].name;
-    result.camera = cameras[c].intrinsics.camera;
-    result.connected = cam_from_ref[c].has_value();
-    if (!result.connected) {
-      summary.unconnected.push_back(result.name);
-      continue;
-    }
-    result.camera.params = params[c];
-    result.cam_from_ref = c == 0 ? Rigid3d() : extrinsics[c].ToRigid3d();
-    result.baseline_m = result.cam_from_ref.Inverse().translation.norm();
-    std::vector<double> errors;
-    for (const auto& [moment, v] : index[c]) {
-      for (std::size_t p = 0; p < n; ++p) {
-        if (p != c && cam_from_ref[p] && index[p].count(moment)) {
-          ++result.shared_views;
-          break;
-        }
-      }
-      const Rigid3d cam_from_board = result.cam_from_ref * boards.at(moment).ToRigid3d();
-      for (int i = 0; i < num_corners; ++i) {
-        const Eigen::Vector3d x = cam_from_board * point_of(c, moment, i);
-        errors.push_back((result.camera.ImgFromCam(x) - cameras[c].views[v].pixels[i]).norm());
-      }
-    }
-    all_errors.insert(all_errors.end(), errors.begin(), errors.end());
-    result.stats = ComputeErrorStats(std::move(errors));
-  }
-  summary.stats = ComputeErrorStats(std::move(all_errors));
+  for (BoardRigMoment& m : dropped) summary.moments.push_back(m);
+  SortWorstFirst(&summary.moments);
+  summary.rejection =
+      RejectionText(summary.moments, static_cast<std::size_t>(summary.NumMomentsLeftOut()),
+                    options);
   return summary;
 }
 

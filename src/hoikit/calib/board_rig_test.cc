@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -93,6 +94,56 @@ TEST(CalibrateBoardRig, RecoversRelativePoses) {
     EXPECT_NEAR(result.baseline_m, scene.cam_from_ref[c].Inverse().translation.norm(), 5e-4);
     EXPECT_LT(result.stats.rms_px, 0.1) << result.name;  // flipped views were matched
   }
+  EXPECT_TRUE(summary.Accepted()) << summary.rejection;
+  EXPECT_EQ(summary.NumMomentsLeftOut(), 0);
+  ASSERT_FALSE(summary.moments.empty());
+  EXPECT_LT(summary.moments.front().disagreement, 1.0);  // the worst moment agrees
+}
+
+// Camera 1's views named one moment off (its view of moment k called k+1): no board
+// pose per moment fits both cameras, whatever the rig.
+TEST(CalibrateBoardRig, RejectsViewsPairedOneMomentOff) {
+  RigScene scene = MakeRigScene(16);
+  scene.input.resize(2);
+  std::vector<BoardView>& views = scene.input[1].views;
+  const std::string first = views.front().name;
+  for (std::size_t v = 0; v + 1 < views.size(); ++v) views[v].name = views[v + 1].name;
+  views.back().name = first;
+  const BoardRigSummary summary = CalibrateBoardRig(scene.input, scene.board, {});
+  ASSERT_FALSE(summary.Accepted());
+  EXPECT_NE(summary.rejection.find("views of cam0 and cam1 do not show the same board "
+                                   "pose: are they paired?"),
+            std::string::npos)
+      << summary.rejection;
+  // The worst moment is named, with its figures.
+  ASSERT_FALSE(summary.moments.empty());
+  EXPECT_NE(summary.rejection.find(summary.moments.front().name), std::string::npos);
+  EXPECT_GT(summary.moments.front().disagreement, 1.0);
+  EXPECT_GT(summary.NumMomentsLeftOut() * 2, static_cast<int>(summary.moments.size()));
+}
+
+// Two of camera 1's views swapped: those two moments disagree and are left out; the
+// rest give the true rig.
+TEST(CalibrateBoardRig, LeavesOutAFewDisagreeingMoments) {
+  RigScene scene = MakeRigScene(16);
+  scene.input.resize(2);
+  std::vector<BoardView>& views = scene.input[1].views;
+  ASSERT_GE(views.size(), 8u);
+  const std::string a = views[3].name, b = views[7].name;
+  std::swap(views[3].name, views[7].name);
+  const BoardRigSummary summary = CalibrateBoardRig(scene.input, scene.board, {});
+  ASSERT_TRUE(summary.Accepted()) << summary.rejection;
+  ASSERT_EQ(summary.NumMomentsLeftOut(), 2);
+  std::vector<std::string> left_out;
+  for (const BoardRigMoment& m : summary.moments) {
+    if (!m.used) left_out.push_back(m.name);
+  }
+  std::sort(left_out.begin(), left_out.end());
+  EXPECT_EQ(left_out, (std::vector<std::string>{std::min(a, b), std::max(a, b)}));
+  const PoseError error = ComparePoses(scene.cam_from_ref[1], summary.cameras[1].cam_from_ref);
+  EXPECT_LE(error.rot_err_deg, 0.05);
+  EXPECT_LE(error.trans_err_mm, 0.5);
+  EXPECT_EQ(summary.cameras[1].views.count(a), 0u);
 }
 
 TEST(CalibrateBoardRig, ReportsCamerasThatNeverShareAView) {

@@ -2,6 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+#include "hoikit/core/error.h"
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 
 namespace hoikit {
@@ -13,11 +18,76 @@ void WriteIntrinsics(const fs::path& path, const CameraCalibrationResult& c) {
   WriteIntrinsicsYaml(path, c.intrinsics.camera, &stats);
 }
 
+constexpr const char* kLeftOutReason =
+    "left out of the rig: the cameras' views of this moment disagree";
+
+// The rig's joint intrinsics become the camera's (`alone` keeps its own calibration),
+// with the statistics of the joint adjustment, so that the rig file, the table and the
+// JSON show one set (calibrate_images_stage.h).
+void UseJointIntrinsics(const BoardRigSummary& rig, const CoverageOptions& coverage,
+                        CalibrateSummary* calibration) {
+  // The moment keys of the calibrated cameras' images, as board_rig_stage.h paired them.
+  std::vector<CameraCalibrationResult*> calibrated;
+  std::vector<std::vector<std::string>> file_names;
+  for (CameraCalibrationResult& c : calibration->cameras) {
+    if (!c.ok) continue;
+    calibrated.push_back(&c);
+    std::vector<std::string>& names = file_names.emplace_back();
+    for (const fs::path& image : c.images) names.push_back(image.filename().string());
+  }
+  const MomentNames moments = MatchMoments(file_names);
+  for (std::size_t k = 0; k < calibrated.size(); ++k) {
+    CameraCalibrationResult& c = *calibrated[k];
+    const auto joint = std::find_if(rig.cameras.begin(), rig.cameras.end(),
+                                    [&](const auto& r) { return r.name == c.name; });
+    if (joint == rig.cameras.end() || !joint->connected) continue;
+    std::map<std::string, std::string> moment_of_file;
+    for (std::size_t i = 0; i < c.images.size(); ++i) {
+      moment_of_file[file_names[k][i]] = moments.keys[k][i];
+    }
+    c.alone = c.intrinsics;
+    IntrinsicsSummary& s = c.intrinsics;
+    s.camera = joint->camera;
+    s.stats = joint->stats;
+    s.views_used = 0;
+    s.views_rejected = 0;
+    std::vector<Eigen::Vector2d> used_corners;
+    for (std::size_t i = 0, v = 0; i < c.images.size(); ++i) {
+      if (c.corners[i].empty()) continue;
+      ViewResult& view = s.views.at(v++);
+      const auto fit = joint->views.find(moment_of_file.at(view.name));
+      if (view.used && fit == joint->views.end()) {
+        view.used = false;
+        view.reject_reason = kLeftOutReason;
+      } else if (view.used) {
+        view.rms_px = fit->second.rms_px;
+        view.cam_from_board = fit->second.cam_from_board;
+        used_corners.insert(used_corners.end(), c.corners[i].begin(), c.corners[i].end());
+      }
+      ++(view.used ? s.views_used : s.views_rejected);
+    }
+    s.coverage =
+        ComputeCoverage(used_corners, s.camera.width, s.camera.height, coverage);
+  }
+}
+
 }  // namespace
 
 void CalibrateImagesOptions::Check() const {
   calibrate.Check();
   board_rig.Check();
+}
+
+void CheckCalibrationOutPath(const fs::path& out) {
+  std::string ext = out.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  if (ext == ".yaml" || ext == ".yml") return;
+  ThrowUsage("--out " + out.string() + ": calibration files are OpenCV YAML; " +
+                 (ext.empty() ? "the name has no extension"
+                              : "'" + out.extension().string() + "' is not a YAML name"),
+             "name the file .yaml or .yml, e.g. --out " +
+                 (out.parent_path() / (out.stem().string() + ".yaml")).string());
 }
 
 bool CalibrateImagesSummary::Complete() const {
@@ -39,6 +109,7 @@ CalibrateImagesSummary CalibrateImageFolders(const std::vector<CameraFolder>& fo
                                              const Chessboard& board, const fs::path& out,
                                              const CalibrateImagesOptions& options) {
   options.Check();
+  CheckCalibrationOutPath(out);
   std::vector<std::pair<std::string, std::vector<fs::path>>> cameras;
   for (const auto& [name, dir] : folders) cameras.emplace_back(name, ListImages(dir));
   CalibrateImagesSummary summary;
@@ -55,6 +126,11 @@ CalibrateImagesSummary CalibrateImageFolders(const std::vector<CameraFolder>& fo
   summary.has_board_rig = true;
   summary.board_rig =
       CalibrateRigFromBoard(summary.calibration, board, options.board_rig);
+  if (summary.board_rig.ok && !summary.board_rig.rig.Accepted()) {
+    // The views do not show one board pose per moment: the rig is garbage.
+    summary.board_rig.ok = false;
+    summary.board_rig.failure = summary.board_rig.rig.rejection;
+  }
   if (!summary.board_rig.ok) {
     // No rig, but the cameras that calibrated are not lost: FILE_<camera>.yaml each.
     for (const CameraCalibrationResult& c : summary.calibration.cameras) {
@@ -66,6 +142,8 @@ CalibrateImagesSummary CalibrateImageFolders(const std::vector<CameraFolder>& fo
     }
     return summary;
   }
+  UseJointIntrinsics(summary.board_rig.rig, options.calibrate.intrinsics.coverage,
+                     &summary.calibration);
   WriteBoardRigYaml(out, summary.calibration, summary.board_rig);
   summary.wrote_out = true;
   return summary;

@@ -5,8 +5,20 @@
 // calibrates. Several cameras: the shared-board extrinsics (board_rig_stage.h) of the
 // cameras that calibrated, written with their intrinsics as one rig YAML to FILE.yaml
 // (frame "ref", the first calibrated camera being the reference). When no rig can be
-// estimated, the intrinsics of every camera that calibrated go next to FILE.yaml as
-// FILE_<camera>.yaml instead, so they are not lost.
+// estimated, or the rig is rejected because the cameras' views of a moment do not
+// show one board pose (calib/board_rig.h: mis-paired or unsynchronised views), the
+// intrinsics of every camera that calibrated go next to FILE.yaml as
+// FILE_<camera>.yaml instead, so they are not lost, and no rig is written.
+//
+// Which intrinsics: with a rig, the joint ones. The rig's adjustment refines every
+// camera's intrinsics together with the extrinsics, and the extrinsics are only
+// consistent with those values, so they are what the rig file holds, with the
+// statistics of the joint adjustment, and what the summary's `calibration` holds
+// (each camera's own calibration, which initialised the rig, is kept in
+// CameraCalibrationResult::alone). Without a rig, each camera's own.
+//
+// FILE must be named .yaml or .yml (the files are OpenCV YAML): another extension is
+// Error(kUsage) before any image is read.
 #pragma once
 
 #include <filesystem>
@@ -47,6 +59,9 @@ struct CalibrateImagesSummary {
   // written, the wall time.
   std::string BriefReport() const;
 };
+
+// Error(kUsage) unless `out` ends in .yaml or .yml (any case).
+void CheckCalibrationOutPath(const std::filesystem::path& out);
 
 // Throws Error(kIo) when a folder does not exist or a file cannot be written; a
 // camera that cannot be calibrated fails alone (see the summary).

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,6 +37,10 @@ struct CameraCalibrationResult {
   std::string failure;                        // why no intrinsics were written (when !ok)
   std::string hint;                           // what to do about it, may be empty
   IntrinsicsSummary intrinsics;               // valid when ok
+  // Set when a shared-board rig refined this camera (calibrate_images_stage.h): the
+  // camera calibrated alone, which initialised the rig. `intrinsics` then holds the
+  // rig's joint values and their statistics, the ones written to the rig file.
+  std::optional<IntrinsicsSummary> alone;
   std::vector<std::filesystem::path> images;  // every image considered, sorted
   std::vector<std::string> unreadable;        // file names that could not be decoded
   std::vector<std::string> board_not_found;   // file names without the board

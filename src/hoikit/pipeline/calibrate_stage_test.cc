@@ -3,80 +3,21 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
+#include "hoikit/core/error.h"
+#include "hoikit/pipeline/calibrate_images_stage.h"
+#include "hoikit/testing/rendered_board.h"
 #include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr int kPxPerSquare = 40;
-
-// A pinhole view of a chessboard with cols x rows inner corners, rendered exactly
-// through the plane's homography (OpenCV pixel centres), then slightly blurred.
-cv::Mat RenderBoard(const Chessboard& board, const Eigen::Matrix3d& k,
-                    const Rigid3d& cam_from_board) {
-  const int squares_x = board.cols + 1, squares_y = board.rows + 1;
-  cv::Mat texture((squares_y + 2) * kPxPerSquare, (squares_x + 2) * kPxPerSquare, CV_8U,
-                  cv::Scalar(230));
-  for (int r = 0; r < squares_y; ++r) {
-    for (int c = 0; c < squares_x; ++c) {
-      if ((r + c) % 2 == 0) {
-        cv::rectangle(texture,
-                      cv::Rect((c + 1) * kPxPerSquare, (r + 1) * kPxPerSquare,
-                               kPxPerSquare, kPxPerSquare),
-                      cv::Scalar(25), cv::FILLED);
-      }
-    }
-  }
-  // Texture pixel (u, v) -> board point: the first inner corner lies between texture
-  // pixels 2 * kPxPerSquare - 1 and 2 * kPxPerSquare, i.e. at u = 2 * kPxPerSquare - 0.5.
-  const double p = board.square_m / kPxPerSquare, o = 2 * kPxPerSquare - 0.5;
-  Eigen::Matrix3d board_from_texture;
-  board_from_texture << p, 0, -o * p, 0, p, -o * p, 0, 0, 1;
-  const Eigen::Matrix3d r = cam_from_board.RotationMatrix();
-  Eigen::Matrix3d rt;
-  rt << r.col(0), r.col(1), cam_from_board.translation;
-  const Eigen::Matrix3d h = k * rt * board_from_texture;
-  cv::Mat hm(3, 3, CV_64F);
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) hm.at<double>(i, j) = h(i, j);
-  }
-  cv::Mat image;
-  cv::warpPerspective(texture, image, hm, cv::Size(640, 480), cv::INTER_AREA,
-                      cv::BORDER_CONSTANT, cv::Scalar(128));
-  cv::GaussianBlur(image, image, cv::Size(0, 0), 0.7);
-  return image;
-}
-
 class CalibrateStageTest : public ::testing::Test {
  protected:
   // `n` views of board_ in folder `name`, at varied tilts and positions.
   std::vector<fs::path> WriteViews(const std::string& name, int n) {
-    Eigen::Matrix3d k;
-    k << 600, 0, 319.5, 0, 600, 239.5, 0, 0, 1;
-    const fs::path folder = dir_ / name;
-    fs::create_directories(folder);
-    std::vector<fs::path> paths;
-    const Eigen::Vector3d centre((board_.cols - 1) * board_.square_m / 2,
-                                 (board_.rows - 1) * board_.square_m / 2, 0);
-    for (int i = 0; i < n; ++i) {
-      const double a = 2 * M_PI * i / n;
-      const Eigen::Matrix3d r =
-          (Eigen::AngleAxisd(0.45 * std::cos(a), Eigen::Vector3d::UnitY()) *
-           Eigen::AngleAxisd(0.45 * std::sin(a), Eigen::Vector3d::UnitX()) *
-           Eigen::AngleAxisd(0.2 * i, Eigen::Vector3d::UnitZ()))
-              .toRotationMatrix();
-      const Eigen::Vector3d at(0.08 * std::cos(a), 0.05 * std::sin(a), 0.45 + 0.02 * i);
-      char file[16];
-      std::snprintf(file, sizeof(file), "%03d.png", i);
-      paths.push_back(folder / file);
-      cv::imwrite(paths.back().string(),
-                  RenderBoard(board_, k, Rigid3d(r, at - r * centre)));
-    }
-    return paths;
+    return testing::WriteBoardViews(dir_ / name, board_, n);
   }
 
   Chessboard board_{7, 5, 0.03};
@@ -125,6 +66,57 @@ TEST_F(CalibrateStageTest, WrongBoardSizeGivesAHint) {
   EXPECT_NE(result.failure.find("not found in any"), std::string::npos) << result.failure;
   EXPECT_NE(result.hint.find("wrong COLSxROWS"), std::string::npos) << result.hint;
   EXPECT_NE(result.hint.find("7x5"), std::string::npos) << result.hint;
+}
+
+// The right camera's views named one moment off (its view of moment k saved as k+1):
+// no board pose per moment fits both, so no rig may be written (calib/board_rig.h);
+// each camera's own intrinsics are.
+TEST_F(CalibrateStageTest, MisPairedStereoFoldersWriteNoRig) {
+  const int n = 8;
+  testing::WriteBoardViews(dir_ / "left", board_, n, 0);
+  const std::vector<fs::path> right = testing::WriteBoardViews(dir_ / "tmp", board_, n, 1);
+  fs::create_directories(dir_ / "right");
+  for (int i = 0; i < n; ++i) {
+    fs::rename(right[i], dir_ / "right" / right[(i + 1) % n].filename());
+  }
+  const fs::path out = dir_ / "out" / "rig.yaml";
+  const CalibrateImagesSummary summary = CalibrateImageFolders(
+      {{"left", dir_ / "left"}, {"right", dir_ / "right"}}, board_, out, {});
+  ASSERT_EQ(summary.calibration.NumFailed(), 0);
+  EXPECT_FALSE(summary.board_rig.ok);
+  EXPECT_FALSE(summary.Complete());
+  EXPECT_NE(summary.board_rig.failure.find(
+                "views of left and right do not show the same board pose: are they "
+                "paired?"),
+            std::string::npos)
+      << summary.board_rig.failure;
+  EXPECT_FALSE(summary.wrote_out);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "rig_left.yaml"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "rig_right.yaml"));
+  // Paired as rendered, the same images give the rig (60 mm baseline).
+  fs::remove_all(dir_ / "right");
+  testing::WriteBoardViews(dir_ / "right", board_, n, 1);
+  const CalibrateImagesSummary paired = CalibrateImageFolders(
+      {{"left", dir_ / "left"}, {"right", dir_ / "right"}}, board_, out, {});
+  ASSERT_TRUE(paired.board_rig.ok) << paired.board_rig.failure;
+  EXPECT_TRUE(paired.Complete());
+  EXPECT_NEAR(paired.board_rig.rig.cameras[1].baseline_m, 0.06, 1e-3);
+  EXPECT_TRUE(fs::exists(out));
+}
+
+TEST(CheckCalibrationOutPath, AcceptsOnlyYamlNames) {
+  EXPECT_NO_THROW(CheckCalibrationOutPath("rig.yaml"));
+  EXPECT_NO_THROW(CheckCalibrationOutPath("dir/left.YML"));
+  for (const char* name : {"rig.json", "rig.xml", "rig", "rig.yaml.txt"}) {
+    try {
+      CheckCalibrationOutPath(name);
+      ADD_FAILURE() << name << " accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kUsage) << name;
+      EXPECT_NE(e.message().find(name), std::string::npos) << e.message();
+    }
+  }
 }
 
 }  // namespace

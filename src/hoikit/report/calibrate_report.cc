@@ -16,6 +16,25 @@ void PrintFailedCameras(const CalibrateSummary& summary, FILE* err) {
   }
 }
 
+// The moments an accepted rig left out, worst first.
+void PrintMomentsLeftOut(const BoardRigSummary& rig, FILE* err) {
+  const int n = rig.NumMomentsLeftOut();
+  if (n == 0) return;
+  std::string names;
+  const BoardRigMoment* worst = nullptr;
+  for (const BoardRigMoment& m : rig.moments) {
+    if (m.used) continue;
+    if (worst == nullptr) worst = &m;
+    names += (names.empty() ? "" : ", ") + m.name;
+  }
+  std::fprintf(err,
+               "hoikit calibrate: %d of %zu shared moments left out of the rig, their "
+               "views disagree (are they of the same moment?): %s; the worst: %s's view "
+               "%.3g px in the rig against %.3g px alone\n",
+               n, rig.moments.size(), names.c_str(), worst->camera.c_str(), worst->rms_px,
+               worst->alone_rms_px);
+}
+
 }  // namespace
 
 void PrintCalibrate(const CalibrateSummary& summary, FILE* out) {
@@ -41,6 +60,15 @@ void PrintCalibrate(const CalibrateSummary& summary, FILE* out) {
                "(corner1s: 1-sigma of the projection at the image corners, px, where the "
                "distortion is extrapolated beyond the outermost board corner)\n");
   for (const CameraCalibrationResult& c : summary.cameras) {
+    if (c.ok && c.alone) {
+      const IntrinsicsSummary& a = *c.alone;
+      std::fprintf(out,
+                   "  %s: the joint values of the shared-board rig (what the rig file "
+                   "holds; corner1s from the camera alone); calibrated alone: rms %.4f, "
+                   "fx %.3f, fy %.3f, cx %.3f, cy %.3f\n",
+                   c.name.c_str(), a.stats.rms_px, a.camera.fx(), a.camera.fy(),
+                   a.camera.cx(), a.camera.cy());
+    }
     if (!c.ok && !c.hint.empty())
       std::fprintf(out, "  %s: hint: %s\n", c.name.c_str(), c.hint.c_str());
     if (!c.unreadable.empty()) {
@@ -87,7 +115,19 @@ nlohmann::json CalibrateJson(const CalibrateSummary& summary) {
                                {"cy", JsonNumberOrNull(s.camera.cy())},
                                {"dist", dist},
                                {"views_used", s.views_used},
-                               {"views_rejected", s.views_rejected}};
+                               {"views_rejected", s.views_rejected},
+                               {"intrinsics", c.alone ? "joint" : "alone"}};
+    if (c.alone) {
+      const IntrinsicsSummary& a = *c.alone;
+      nlohmann::json alone_dist = nlohmann::json::array();
+      for (double d : a.camera.Distortion()) alone_dist.push_back(JsonNumberOrNull(d));
+      json["cameras"][c.name]["alone"] = {{"rms_px", JsonNumberOrNull(a.stats.rms_px)},
+                                          {"fx", JsonNumberOrNull(a.camera.fx())},
+                                          {"fy", JsonNumberOrNull(a.camera.fy())},
+                                          {"cx", JsonNumberOrNull(a.camera.cx())},
+                                          {"cy", JsonNumberOrNull(a.camera.cy())},
+                                          {"dist", alone_dist}};
+    }
     nlohmann::json rejected = nlohmann::json::object();
     for (const ViewResult& v : s.views) {
       if (!v.used) rejected[v.name] = v.reject_reason;
@@ -137,12 +177,34 @@ nlohmann::json BoardRigJson(const BoardRigSummary& rig) {
   }
   return json;
 }
+nlohmann::json BoardRigMomentsJson(const BoardRigSummary& rig) {
+  nlohmann::json json = nlohmann::json::array();
+  for (const BoardRigMoment& m : rig.moments) {
+    json.push_back({{"moment", m.name},
+                    {"used", m.used},
+                    {"cameras", m.num_cameras},
+                    {"worst_camera", m.camera},
+                    {"rms_px", JsonNumberOrNull(m.rms_px)},
+                    {"alone_rms_px", JsonNumberOrNull(m.alone_rms_px)},
+                    {"disagreement", JsonNumberOrNull(m.disagreement)},
+                    {"other_camera", m.other},
+                    {"rotation_deg", JsonNumberOrNull(m.rotation_deg)},
+                    {"translation_m", JsonNumberOrNull(m.translation_m)}});
+  }
+  return json;
+}
+
 nlohmann::json CalibrateImagesJson(const CalibrateImagesSummary& summary) {
   nlohmann::json json = CalibrateJson(summary.calibration);
-  if (summary.has_board_rig && summary.board_rig.ok) {
-    json["extrinsics"] = BoardRigJson(summary.board_rig.rig);
-    json["moments_matched_by"] = MomentMatchName(summary.board_rig.moments_matched_by);
+  if (!summary.has_board_rig) return json;
+  const BoardRigStageResult& rig = summary.board_rig;
+  json["moments_matched_by"] = MomentMatchName(rig.moments_matched_by);
+  if (rig.ok) {
+    json["extrinsics"] = BoardRigJson(rig.rig);
+  } else {
+    json["extrinsics_failure"] = rig.failure;
   }
+  if (!rig.rig.moments.empty()) json["moments"] = BoardRigMomentsJson(rig.rig);
   return json;
 }
 
@@ -175,6 +237,7 @@ void PrintCalibrateImagesReport(const CalibrateImagesSummary& summary, bool json
                    "= right01.jpg)\n");
     }
     if (!json) PrintBoardRig(rig.rig, out);
+    PrintMomentsLeftOut(rig.rig, err);
     for (const std::string& name : rig.rig.unconnected) {
       std::fprintf(err,
                    "hoikit calibrate: camera %s never sees the board together with "
