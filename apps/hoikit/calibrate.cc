@@ -2,6 +2,8 @@
 //   hoikit calibrate SESSION
 //   hoikit calibrate --images NAME=DIR [--images NAME=DIR ...] --board
 //       chessboard:COLSxROWS:SQUARE_M --out FILE.yaml
+// Several --images folders give a shared-board rig (pipeline/calibrate_images_stage.h),
+// written only when every moment's views agree (calib/board_rig.h).
 #include <cstdio>
 
 #include "commands.h"
@@ -57,13 +59,16 @@ int RunCalibrate(int argc, char** argv) {
   std::vector<std::string> images, models;
   std::string board_text, out;
   std::string detector(ToString(ChessboardDetectionOptions().detector));
+  BoardRigOptions rig_options;
   bool json = false;
   app.add_option("session", session, "Session folder (calib/<camera>/ and session.yaml)");
   app.add_option("--images", images, "NAME=DIR: a camera's folder of board images")
       ->take_all();
   app.add_option("--board", board_text,
                  "chessboard:COLSxROWS:SQUARE_M (inner corners, m)");
-  app.add_option("--out", out, "Output YAML (with --images)");
+  app.add_option("--out", out,
+                 "Output file (with --images), OpenCV YAML: the name must end in .yaml or "
+                 ".yml. Several cameras: the rig; FILE_<camera>.yaml each when no rig");
   app.add_option("--model", models,
                  "Distortion model: opencv (default), opencv_rational, fisheye; or "
                  "CAMERA=MODEL for one camera");
@@ -74,10 +79,20 @@ int RunCalibrate(int argc, char** argv) {
                  "without a whole board), auto (classic when a quick check sees a "
                  "board, else sb). Corners are refined with cornerSubPix either way")
       ->check(CLI::IsMember({"sb", "classic", "auto"}));
+  app.add_option("--disagree-factor", rig_options.max_view_rms_factor,
+                 "Several cameras: a view disagrees with the others of its moment when it "
+                 "fits the rig worse than this many times its camera's RMS alone (and "
+                 "--disagree-px); a minority of such moments is left out, more reject "
+                 "the rig (exit 3). Default 3 (the per-camera outlier-view rule)")
+      ->check(CLI::Range(1.0, 1e6));
+  app.add_option("--disagree-px", rig_options.min_disagreement_px,
+                 "Several cameras: ... and worse than this RMS, pixels. Default 0.5")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--json", json, "Print a JSON summary on stdout");
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
     CalibrateImagesOptions options;
+    options.board_rig = rig_options;
     ParseModelOptions(models, &options.calibrate);
     ParseChessboardDetector(detector, &options.calibrate.detection.detector);
     if (session.empty() == images.empty()) {

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "commands.h"
+#include "hoikit/geometry/ceres_logging.h"
 
 namespace hoikit::cli {
 namespace {
@@ -44,6 +45,7 @@ void PrintUsage(FILE* out) {
 
 int main(int argc, char** argv) {
   using namespace hoikit::cli;
+  hoikit::RouteCeresLogging(argv[0]);  // Ceres' glog lines into hoikit's logger
   if (argc < 2) {
     PrintUsage(stderr);
     return 2;

@@ -103,7 +103,7 @@ void BoardRigOptions::Check() const {
   HOIKIT_CHECK_OPTION(BoardRigOptions, huber_px, huber_px > 0.0);
   HOIKIT_CHECK_OPTION(BoardRigOptions, max_iterations, max_iterations > 0);
   HOIKIT_CHECK_OPTION(BoardRigOptions, num_threads, num_threads >= 1);
-  HOIKIT_CHECK_OPTION(BoardRigOptions, max_view_rms_factor, max_view_rms_factor > 1.0);
+  HOIKIT_CHECK_OPTION(BoardRigOptions, max_view_rms_factor, max_view_rms_factor >= 1.0);
   HOIKIT_CHECK_OPTION(BoardRigOptions, min_disagreement_px, min_disagreement_px >= 0.0);
 }
 

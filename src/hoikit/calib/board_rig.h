@@ -51,7 +51,7 @@ struct BoardRigOptions {
   // Moment consistency (file comment). The defaults are the outlier-view rule of the
   // per-camera calibration (intrinsics.h: 3 x, 0.5 px): a view the rig fits that much
   // worse than the camera alone fits its views is not explained by corner noise.
-  double max_view_rms_factor = 3.0;   // > 1, times the camera's RMS alone
+  double max_view_rms_factor = 3.0;   // >= 1, times the camera's RMS alone
   double min_disagreement_px = 0.5;   // >= 0, pixels (RMS of the view's corners)
 
   void Check() const;

@@ -10,3 +10,8 @@ hoikit_library(report LAYER 8
 hoikit_test(report
   SOURCES report_test.cc
   DEPS report)
+
+# A stereo calibration's rig file read back against its table and JSON.
+hoikit_test(report_calibrate
+  SOURCES calibrate_report_test.cc
+  DEPS report testing)
