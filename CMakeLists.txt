@@ -29,6 +29,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nanoflann REQUIRED)
+find_package(JPEG REQUIRED)  # io/base/image_file: libjpeg's messages per file
+find_package(PNG REQUIRED)   # and libpng's
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -26,7 +26,8 @@ namespace {
 
 struct ImageDetection {
   bool readable = false;
-  std::string problem;  // why it was not readable
+  std::string problem;                // why it was not readable
+  std::vector<std::string> warnings;  // the decoder's, for a readable image
   cv::Size size;
   std::optional<std::vector<Eigen::Vector2d>> corners;
 };
@@ -34,12 +35,14 @@ struct ImageDetection {
 ImageDetection DetectInFile(const fs::path& path, const Chessboard& board,
                             const ChessboardDetectionOptions& options) {
   ImageDetection detection;
-  const cv::Mat gray = ReadImage(path, ImageColour::kGray);
+  DecodedImage decoded = DecodeImageFile(path, ImageColour::kGray);
+  const cv::Mat& gray = decoded.image;
   if (gray.empty()) {
-    detection.problem = "cannot be decoded (corrupt, truncated or not an image)";
+    detection.problem = "cannot be decoded: " + decoded.problem;
     return detection;
   }
   detection.readable = true;
+  detection.warnings = std::move(decoded.warnings);
   detection.size = gray.size();
   detection.corners = DetectChessboard(gray, board, options);
   return detection;
@@ -50,7 +53,7 @@ ImageDetection DetectInFile(const fs::path& path, const Chessboard& board,
 std::string GuessBoardSize(const std::vector<fs::path>& images, const Chessboard& board) {
   int tried = 0;
   for (const fs::path& path : images) {
-    cv::Mat gray = ReadImage(path, ImageColour::kGray);
+    cv::Mat gray = DecodeImageFile(path, ImageColour::kGray).image;
     if (gray.empty()) continue;
     const double scale = std::min(1.0, 1000.0 / gray.cols);
     if (scale < 1.0) cv::resize(gray, gray, cv::Size(), scale, scale, cv::INTER_AREA);
@@ -85,6 +88,9 @@ void Finish(const Chessboard& board, const CalibrateOptions& options,
     if (!d.readable) {
       result->unreadable.push_back(file + ": " + d.problem);
       continue;
+    }
+    for (const std::string& warning : d.warnings) {
+      result->decode_warnings.push_back(file + ": " + warning);
     }
     if (size.area() == 0) size = d.size;
     if (d.size != size) {

@@ -42,7 +42,10 @@ struct CameraCalibrationResult {
   // rig's joint values and their statistics, the ones written to the rig file.
   std::optional<IntrinsicsSummary> alone;
   std::vector<std::filesystem::path> images;  // every image considered, sorted
-  std::vector<std::string> unreadable;        // file names that could not be decoded
+  std::vector<std::string> unreadable;        // "FILE: why", files not decoded
+  // "FILE: warning": images decoded with the decoder's complaints (a truncated or
+  // corrupt JPEG, io/base/image_file.h), used as they came out.
+  std::vector<std::string> decode_warnings;
   std::vector<std::string> board_not_found;   // file names without the board
   // Detected corners per image (empty when not found), CornerInBoard order.
   std::vector<std::vector<Eigen::Vector2d>> corners;

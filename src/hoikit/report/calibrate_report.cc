@@ -75,6 +75,10 @@ void PrintCalibrate(const CalibrateSummary& summary, FILE* out) {
       std::fprintf(out, "  %s: skipped unreadable images: %s\n", c.name.c_str(),
                    JoinShortened(c.unreadable).c_str());
     }
+    if (!c.decode_warnings.empty()) {
+      std::fprintf(out, "  %s: images decoded with warnings (used as decoded): %s\n",
+                   c.name.c_str(), JoinShortened(c.decode_warnings).c_str());
+    }
     if (!c.board_not_found.empty()) {
       std::fprintf(out, "  %s: board not found in %zu of %zu images: %s\n",
                    c.name.c_str(), c.board_not_found.size(), c.images.size(),
@@ -144,6 +148,7 @@ nlohmann::json CalibrateJson(const CalibrateSummary& summary) {
         {"corner_sigma_px", JsonNumberOrNull(s.corner_sigma_px)},
         {"board_not_found", c.board_not_found},
         {"unreadable", c.unreadable},
+        {"decode_warnings", c.decode_warnings},
         {"rejected_views", rejected},
         {"warnings", s.warnings}};
   }
