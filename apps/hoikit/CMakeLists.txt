@@ -57,3 +57,12 @@ add_test(NAME cli.run
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_run_test)
 set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "cli run: ok")
+
+# hoikit calibrate --images on OpenCV's real stereo sample (opencv-doc): the rig and its
+# one set of intrinsics, mis-paired and unsynchronised views refused (exit 3, no rig),
+# --out extensions, no library messages on stderr. Skipped without the samples.
+add_test(NAME cli.calibrate
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_calibrate_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_test)
+set_tests_properties(cli.calibrate PROPERTIES PASS_REGULAR_EXPRESSION "cli calibrate: ok"
+                     SKIP_RETURN_CODE 77)
