@@ -86,7 +86,8 @@ int RunCalibrate(int argc, char** argv) {
                  "the rig (exit 3). Default 3 (the per-camera outlier-view rule)")
       ->check(CLI::Range(1.0, 1e6));
   app.add_option("--disagree-px", rig_options.min_disagreement_px,
-                 "Several cameras: ... and worse than this RMS, pixels. Default 0.5")
+                 "Several cameras: the least RMS, pixels, of a view that disagrees, "
+                 "whatever --disagree-factor allows. Default 0.5 px")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--json", json, "Print a JSON summary on stdout");
   return RunGuarded(app, argc, argv, [&] {

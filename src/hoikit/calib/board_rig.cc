@@ -113,7 +113,8 @@ int BoardRigSummary::NumMomentsLeftOut() const {
 }
 
 BoardRigSummary CalibrateBoardRig(const std::vector<BoardRigCamera>& cameras,
-                                  const Chessboard& board, const BoardRigOptions& options) {
+                                  const Chessboard& board,
+                                  const BoardRigOptions& options) {
   options.Check();
   board.Check();
   if (cameras.size() < 2) ThrowBadInput("a shared-board rig needs at least two cameras");
@@ -144,7 +145,8 @@ BoardRigSummary CalibrateBoardRig(const std::vector<BoardRigCamera>& cameras,
     }
     std::vector<BoardRigMoment> worst_moments;
     for (const BoardRigMoment& m : judged) {
-      if (m.disagreement > 1.0 && m.disagreement >= 0.5 * worst) worst_moments.push_back(m);
+      if (m.disagreement > 1.0 && m.disagreement >= 0.5 * worst)
+        worst_moments.push_back(m);
     }
     if (2 * (judged.size() - worst_moments.size()) <= num_shared) break;
     for (BoardRigMoment& m : worst_moments) {
@@ -162,9 +164,8 @@ BoardRigSummary CalibrateBoardRig(const std::vector<BoardRigCamera>& cameras,
   }
   for (BoardRigMoment& m : dropped) summary.moments.push_back(m);
   SortWorstFirst(&summary.moments);
-  summary.rejection =
-      RejectionText(summary.moments, static_cast<std::size_t>(summary.NumMomentsLeftOut()),
-                    options);
+  summary.rejection = RejectionText(
+      summary.moments, static_cast<std::size_t>(summary.NumMomentsLeftOut()), options);
   return summary;
 }
 

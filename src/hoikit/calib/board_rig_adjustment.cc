@@ -34,7 +34,8 @@ Rigid3d Medoid(const std::vector<Rigid3d>& candidates) {
   double best_score = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     double score = 0.0;
-    for (const Rigid3d& other : candidates) score += std::min(PoseDistance(candidates[i], other), 1.0);
+    for (const Rigid3d& other : candidates)
+      score += std::min(PoseDistance(candidates[i], other), 1.0);
     if (score < best_score) {
       best_score = score;
       best = i;
@@ -44,7 +45,6 @@ Rigid3d Medoid(const std::vector<Rigid3d>& candidates) {
 }
 
 }  // namespace
-
 
 RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
                              const Chessboard& board, const BoardRigOptions& options,
@@ -61,7 +61,8 @@ RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
   for (std::size_t c = 0; c < n; ++c) {
     const auto& views = cameras[c].intrinsics.views;
     for (std::size_t v = 0; v < views.size() && v < cameras[c].views.size(); ++v) {
-      if (views[v].used && static_cast<int>(cameras[c].views[v].pixels.size()) == num_corners &&
+      if (views[v].used &&
+          static_cast<int>(cameras[c].views[v].pixels.size()) == num_corners &&
           !left_out.count(cameras[c].views[v].name)) {
         index[c][cameras[c].views[v].name] = v;
       }
@@ -81,7 +82,8 @@ RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
       bool flip_b = false;
       for (std::size_t p = 0; p < n; ++p) {
         if (p == b || !cam_from_ref[p] || !flipped[p].count(moment)) continue;
-        const Rigid3d board_pose = cam_from_ref[p]->Inverse() * pose_of(p, index[p].at(moment)) *
+        const Rigid3d board_pose = cam_from_ref[p]->Inverse() *
+                                   pose_of(p, index[p].at(moment)) *
                                    (flipped[p].at(moment) ? flip : Rigid3d());
         const Rigid3d predicted = *cam_from_ref[b] * board_pose;
         const Rigid3d plain = pose_of(b, v);
@@ -158,12 +160,14 @@ RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
       const BoardView& view = cameras[c].views[v];
       for (int i = 0; i < num_corners; ++i) {
         if (c == 0) {
-          problem.AddResidualBlock(CreateReprojectionCost(model, view.pixels[i], point_of(c, moment, i)),
-                                   &loss, params[c].data(), pose.q, pose.t);
-        } else {
           problem.AddResidualBlock(
-              CreateChainedReprojectionCost(model, view.pixels[i], point_of(c, moment, i)), &loss,
-              params[c].data(), extrinsics[c].q, extrinsics[c].t, pose.q, pose.t);
+              CreateReprojectionCost(model, view.pixels[i], point_of(c, moment, i)),
+              &loss, params[c].data(), pose.q, pose.t);
+        } else {
+          problem.AddResidualBlock(CreateChainedReprojectionCost(model, view.pixels[i],
+                                                                 point_of(c, moment, i)),
+                                   &loss, params[c].data(), extrinsics[c].q,
+                                   extrinsics[c].t, pose.q, pose.t);
         }
       }
       problem.SetManifold(pose.q, &manifold);
@@ -199,13 +203,15 @@ RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
       double sum_sq = 0.0;
       for (int i = 0; i < num_corners; ++i) {
         const Eigen::Vector3d x = cam_from_board * point_of(c, moment, i);
-        const double e = (result.camera.ImgFromCam(x) - cameras[c].views[v].pixels[i]).norm();
+        const double e =
+            (result.camera.ImgFromCam(x) - cameras[c].views[v].pixels[i]).norm();
         errors.push_back(e);
         sum_sq += e * e;
       }
       // In the camera's own corner order, as its calibration alone gives it.
-      result.views[moment] = {std::sqrt(sum_sq / num_corners),
-                              cam_from_board * (flipped[c].at(moment) ? flip : Rigid3d())};
+      result.views[moment] = {
+          std::sqrt(sum_sq / num_corners),
+          cam_from_board * (flipped[c].at(moment) ? flip : Rigid3d())};
     }
     all_errors.insert(all_errors.end(), errors.begin(), errors.end());
     result.stats = ComputeErrorStats(std::move(errors));
@@ -231,7 +237,8 @@ RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
       fit.rms_px = summary.cameras[c].views.at(moment).rms_px;
       fit.anchor = seeing.front();
       if (fit.anchor == c) continue;
-      const Rigid3d implied = own_pose(c, moment) * own_pose(fit.anchor, moment).Inverse();
+      const Rigid3d implied =
+          own_pose(c, moment) * own_pose(fit.anchor, moment).Inverse();
       const Rigid3d rig = summary.cameras[c].cam_from_ref *
                           summary.cameras[fit.anchor].cam_from_ref.Inverse();
       fit.rotation_rad = RotationDistance(implied, rig);

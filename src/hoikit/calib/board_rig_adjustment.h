@@ -29,7 +29,7 @@ struct RigViewFit {
 };
 
 struct RigAdjustment {
-  BoardRigSummary summary;       // cameras, unconnected, num_moments, stats, converged
+  BoardRigSummary summary;        // cameras, unconnected, num_moments, stats, converged
   std::vector<RigViewFit> views;  // every view of a shared moment
 };
 

@@ -66,8 +66,7 @@ void UseJointIntrinsics(const BoardRigSummary& rig, const CoverageOptions& cover
       }
       ++(view.used ? s.views_used : s.views_rejected);
     }
-    s.coverage =
-        ComputeCoverage(used_corners, s.camera.width, s.camera.height, coverage);
+    s.coverage = ComputeCoverage(used_corners, s.camera.width, s.camera.height, coverage);
   }
 }
 
@@ -98,6 +97,12 @@ bool CalibrateImagesSummary::Complete() const {
 std::string CalibrateImagesSummary::BriefReport() const {
   std::string report = calibration.BriefReport();
   if (has_board_rig) report += " " + board_rig.BriefReport();
+  const int left_out =
+      has_board_rig && board_rig.ok ? board_rig.rig.NumMomentsLeftOut() : 0;
+  if (left_out > 0) {
+    report +=
+        fmt::format(" {} moments left out of the rig: their views disagree.", left_out);
+  }
   if (wrote_out) report += fmt::format(" Wrote {}.", out.string());
   for (const auto& [camera, path] : intrinsics_written) {
     report += fmt::format(" Wrote the intrinsics of {} to {}.", camera, path.string());

@@ -72,7 +72,8 @@ TEST(CalibrateImagesReport, RigFileTableAndJsonShowTheSameIntrinsics) {
     EXPECT_NE(printed.at("alone").at("fx").get<double>(), camera.camera.fx());
   }
   // The rig's extrinsics fit these intrinsics: the rendered 60 mm baseline.
-  EXPECT_NEAR(json.at("extrinsics").at("right").at("baseline_m").get<double>(), 0.06, 1e-3);
+  EXPECT_NEAR(json.at("extrinsics").at("right").at("baseline_m").get<double>(), 0.06,
+              1e-3);
 }
 
 }  // namespace

@@ -65,9 +65,9 @@ inline Eigen::Matrix3d StereoK(int camera) {
   return k;
 }
 inline Rigid3d StereoCam1FromCam0() {
-  return Rigid3d(Eigen::Matrix3d(Eigen::AngleAxisd(-4.0 * M_PI / 180.0,
-                                                   Eigen::Vector3d::UnitY())),
-                 Eigen::Vector3d(-0.06, 0.0, 0.0));
+  return Rigid3d(
+      Eigen::Matrix3d(Eigen::AngleAxisd(-4.0 * M_PI / 180.0, Eigen::Vector3d::UnitY())),
+      Eigen::Vector3d(-0.06, 0.0, 0.0));
 }
 
 // cam0_from_board of view i of n: varied tilts and positions 0.45-0.6 m away.
@@ -75,10 +75,11 @@ inline Rigid3d BoardPose(const Chessboard& board, int i, int n) {
   const Eigen::Vector3d centre((board.cols - 1) * board.square_m / 2,
                                (board.rows - 1) * board.square_m / 2, 0);
   const double a = 2 * M_PI * i / n;
-  const Eigen::Matrix3d r = (Eigen::AngleAxisd(0.45 * std::cos(a), Eigen::Vector3d::UnitY()) *
-                             Eigen::AngleAxisd(0.45 * std::sin(a), Eigen::Vector3d::UnitX()) *
-                             Eigen::AngleAxisd(0.2 * i, Eigen::Vector3d::UnitZ()))
-                                .toRotationMatrix();
+  const Eigen::Matrix3d r =
+      (Eigen::AngleAxisd(0.45 * std::cos(a), Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(0.45 * std::sin(a), Eigen::Vector3d::UnitX()) *
+       Eigen::AngleAxisd(0.2 * i, Eigen::Vector3d::UnitZ()))
+          .toRotationMatrix();
   const Eigen::Vector3d at(0.08 * std::cos(a), 0.05 * std::sin(a), 0.45 + 0.02 * i);
   return Rigid3d(r, at - r * centre);
 }

@@ -21,14 +21,32 @@ bool StartsWith(const std::string& bytes, const char* signature, std::size_t n) 
 
 void ApplyExifOrientation(int orientation, cv::Mat* image) {
   switch (orientation) {
-    case 2: cv::flip(*image, *image, 1); break;
-    case 3: cv::flip(*image, *image, -1); break;
-    case 4: cv::flip(*image, *image, 0); break;
-    case 5: cv::transpose(*image, *image); break;
-    case 6: cv::transpose(*image, *image); cv::flip(*image, *image, 1); break;
-    case 7: cv::transpose(*image, *image); cv::flip(*image, *image, -1); break;
-    case 8: cv::transpose(*image, *image); cv::flip(*image, *image, 0); break;
-    default: break;
+    case 2:
+      cv::flip(*image, *image, 1);
+      break;
+    case 3:
+      cv::flip(*image, *image, -1);
+      break;
+    case 4:
+      cv::flip(*image, *image, 0);
+      break;
+    case 5:
+      cv::transpose(*image, *image);
+      break;
+    case 6:
+      cv::transpose(*image, *image);
+      cv::flip(*image, *image, 1);
+      break;
+    case 7:
+      cv::transpose(*image, *image);
+      cv::flip(*image, *image, -1);
+      break;
+    case 8:
+      cv::transpose(*image, *image);
+      cv::flip(*image, *image, 0);
+      break;
+    default:
+      break;
   }
 }
 
@@ -36,7 +54,8 @@ DecodedImage DecodeImageFile(const std::filesystem::path& path, ImageColour colo
   DecodedImage out;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    out.problem = std::filesystem::exists(path, ec) ? "not a regular file" : "no such file";
+    out.problem =
+        std::filesystem::exists(path, ec) ? "not a regular file" : "no such file";
     return out;
   }
   std::string bytes;
@@ -56,10 +75,11 @@ DecodedImage DecodeImageFile(const std::filesystem::path& path, ImageColour colo
   }
   if (StartsWith(bytes, "\xff\xd8\xff", 3) && DecodeJpeg(bytes, colour, &out)) return out;
   // Any other format (or a CMYK JPEG): OpenCV's decoders, as cv::imread reads them.
-  const int flags = colour == ImageColour::kGray ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR;
+  const int flags =
+      colour == ImageColour::kGray ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR;
   try {
-    out.image = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, bytes.data()),
-                             flags);
+    out.image = cv::imdecode(
+        cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, bytes.data()), flags);
   } catch (const cv::Exception&) {
     out.image.release();
   }

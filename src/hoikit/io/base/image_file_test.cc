@@ -5,11 +5,11 @@
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <algorithm>
-#include <cstdio>
 #include <random>
 #include <sstream>
 
@@ -57,13 +57,15 @@ std::string InsertPngChunk(const std::string& bytes, const std::string& type,
 class ImageFileTest : public ::testing::Test {
  protected:
   // A 37x23 PNG written with libpng itself: `colour_type` at `bit_depth`, optionally
-  // interlaced; samples from a fixed pattern (a 16-entry palette for PNG_COLOR_TYPE_PALETTE).
+  // interlaced; samples from a fixed pattern (a 16-entry palette for
+  // PNG_COLOR_TYPE_PALETTE).
   fs::path WriteWithLibpng(const std::string& name, int colour_type, int bit_depth,
                            bool interlaced) {
     const fs::path path = temp_ / name;
     const int width = 37, height = 23;
     FILE* file = std::fopen(path.string().c_str(), "wb");
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_structp png =
+        png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png_create_info_struct(png);
     png_init_io(png, file);
     png_set_IHDR(png, info, width, height, bit_depth, colour_type,
@@ -74,7 +76,8 @@ class ImageFileTest : public ::testing::Test {
       palette[i] = {static_cast<png_byte>(i * 16), static_cast<png_byte>(255 - i * 9),
                     static_cast<png_byte>(i * i)};
     }
-    if (colour_type == PNG_COLOR_TYPE_PALETTE) png_set_PLTE(png, info, palette.data(), 16);
+    if (colour_type == PNG_COLOR_TYPE_PALETTE)
+      png_set_PLTE(png, info, palette.data(), 16);
     png_write_info(png, info);
     const int samples = colour_type == PNG_COLOR_TYPE_RGB ? 3 : 1;
     const int max = (1 << bit_depth) - 1;
@@ -104,7 +107,8 @@ class ImageFileTest : public ::testing::Test {
     return path;
   }
   // ReadImage with stderr captured: what hoikit's callers get, and what reached stderr.
-  cv::Mat ReadCapturingStderr(const fs::path& path, ImageColour colour, std::string* err) {
+  cv::Mat ReadCapturingStderr(const fs::path& path, ImageColour colour,
+                              std::string* err) {
     ::testing::internal::CaptureStderr();
     cv::Mat image = ReadImage(path, colour);
     *err = ::testing::internal::GetCapturedStderr();
@@ -122,10 +126,14 @@ TEST_F(ImageFileTest, DecodesAsCvImread) {
   gray.convertTo(gray16, CV_16U, 257.0);
   bgr.convertTo(bgr16, CV_16U, 250.0);
   std::vector<fs::path> files = {
-      Write("bgr.png", bgr), Write("gray.png", gray), Write("bgra.png", bgra),
-      Write("gray16.png", gray16), Write("bgr16.png", bgr16),
+      Write("bgr.png", bgr),
+      Write("gray.png", gray),
+      Write("bgra.png", bgra),
+      Write("gray16.png", gray16),
+      Write("bgr16.png", bgr16),
       Write("bgr.jpg", bgr, {cv::IMWRITE_JPEG_QUALITY, 80}),
-      Write("gray.jpg", gray), Write("progressive.jpg", bgr, {cv::IMWRITE_JPEG_PROGRESSIVE, 1}),
+      Write("gray.jpg", gray),
+      Write("progressive.jpg", bgr, {cv::IMWRITE_JPEG_PROGRESSIVE, 1}),
       Write("bgr.bmp", bgr)};
   // A PNG named .jpg is read as what it is.
   fs::copy_file(files[0], temp_ / "png_named.jpg");
@@ -139,8 +147,9 @@ TEST_F(ImageFileTest, DecodesAsCvImread) {
     if (fs::exists(path)) files.push_back(path);
   }
   for (const fs::path& file : files) {
-    for (const auto& [colour, flags] : {std::pair{ImageColour::kGray, cv::IMREAD_GRAYSCALE},
-                                        std::pair{ImageColour::kBgr, cv::IMREAD_COLOR}}) {
+    for (const auto& [colour, flags] :
+         {std::pair{ImageColour::kGray, cv::IMREAD_GRAYSCALE},
+          std::pair{ImageColour::kBgr, cv::IMREAD_COLOR}}) {
       SCOPED_TRACE(file.string() + (colour == ImageColour::kGray ? " gray" : " bgr"));
       const DecodedImage decoded = DecodeImageFile(file, colour);
       EXPECT_EQ(decoded.problem, "");
@@ -157,7 +166,8 @@ TEST_F(ImageFileTest, AppliesTheJpegExifOrientation) {
   std::string jpeg(encoded.begin(), encoded.end());
   // APP1: "Exif\0\0", a little-endian TIFF header, IFD0 with one entry:
   // orientation (0x0112), SHORT, 1 value, 6.
-  const std::string tiff("II*\0\x08\0\0\0\x01\0\x12\x01\x03\0\x01\0\0\0\x06\0\0\0\0\0\0\0", 26);
+  const std::string tiff(
+      "II*\0\x08\0\0\0\x01\0\x12\x01\x03\0\x01\0\0\0\x06\0\0\0\0\0\0\0", 26);
   const std::string payload = std::string("Exif\0\0", 6) + tiff;
   const std::size_t length = payload.size() + 2;
   const std::string app1 = std::string("\xff\xe1", 2) + static_cast<char>(length >> 8) +
@@ -179,10 +189,9 @@ TEST_F(ImageFileTest, TruncatedJpegWarnsThroughHoikitNotStderr) {
   const DecodedImage decoded = DecodeImageFile(temp_ / "cut.jpg", ImageColour::kGray);
   EXPECT_EQ(decoded.problem, "");
   EXPECT_EQ(decoded.image.size(), cv::Size(320, 240));
-  EXPECT_TRUE(std::any_of(decoded.warnings.begin(), decoded.warnings.end(),
-                          [](const std::string& w) {
-                            return w.find("Premature end of JPEG file") == 0;
-                          }))
+  EXPECT_TRUE(std::any_of(
+      decoded.warnings.begin(), decoded.warnings.end(),
+      [](const std::string& w) { return w.find("Premature end of JPEG file") == 0; }))
       << ::testing::PrintToString(decoded.warnings);
 
   std::ostringstream logged;
@@ -195,8 +204,9 @@ TEST_F(ImageFileTest, TruncatedJpegWarnsThroughHoikitNotStderr) {
   spdlog::set_default_logger(previous);
   EXPECT_FALSE(image.empty());
   EXPECT_EQ(err, "");
-  EXPECT_NE(logged.str().find((temp_ / "cut.jpg").string() + ": Premature end of JPEG file"),
-            std::string::npos)
+  EXPECT_NE(
+      logged.str().find((temp_ / "cut.jpg").string() + ": Premature end of JPEG file"),
+      std::string::npos)
       << logged.str();
 }
 
@@ -205,7 +215,8 @@ TEST_F(ImageFileTest, TruncatedJpegWarnsThroughHoikitNotStderr) {
 TEST_F(ImageFileTest, PngMetadataWarningsAreDropped) {
   const cv::Mat bgr = TestImage();
   const std::string png = ReadText(Write("clean.png", bgr));
-  std::string damaged = InsertPngChunk(png, "tEXt", std::string("Comment\0hi", 10), 0xdeadbeef);
+  std::string damaged =
+      InsertPngChunk(png, "tEXt", std::string("Comment\0hi", 10), 0xdeadbeef);
   damaged = InsertPngChunk(damaged, "iCCP", std::string("p\0\0xx", 5), 0x12345678);
   WriteText(temp_ / "damaged.png", damaged);
   const DecodedImage decoded = DecodeImageFile(temp_ / "damaged.png", ImageColour::kBgr);
@@ -213,7 +224,8 @@ TEST_F(ImageFileTest, PngMetadataWarningsAreDropped) {
   EXPECT_TRUE(decoded.warnings.empty());
   EXPECT_TRUE(SamePixels(decoded.image, bgr));
   std::string err;
-  EXPECT_FALSE(ReadCapturingStderr(temp_ / "damaged.png", ImageColour::kBgr, &err).empty());
+  EXPECT_FALSE(
+      ReadCapturingStderr(temp_ / "damaged.png", ImageColour::kBgr, &err).empty());
   EXPECT_EQ(err, "");
 }
 
@@ -227,8 +239,10 @@ TEST_F(ImageFileTest, UndecodableFilesSayWhyAndStayOffStderr) {
   const struct {
     const char* file;
     const char* problem;
-  } cases[] = {{"cut.png", "truncated"},     {"empty.png", "empty"},
-               {"text.jpg", "not an image"}, {"header_only.jpg", "JPEG: "},
+  } cases[] = {{"cut.png", "truncated"},
+               {"empty.png", "empty"},
+               {"text.jpg", "not an image"},
+               {"header_only.jpg", "JPEG: "},
                {"missing.png", "no such file"}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);

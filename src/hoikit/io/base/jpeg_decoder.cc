@@ -3,17 +3,18 @@
 // and the Exif orientation of an APP1 segment is applied. libjpeg's warnings (data
 // damaged but decoded on) are collected; its errors end the decoding (setjmp /
 // longjmp, libjpeg's own way out of an error).
-// jpeglib.h needs size_t and FILE declared first.
-#include <cstddef>
-#include <cstdio>
-
-#include <jpeglib.h>
-#include <jerror.h>  // JWRN_JPEG_EOF
-
 #include <algorithm>
 #include <csetjmp>
+#include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
+
+// After <cstddef> and <cstdio>: jpeglib.h uses size_t and FILE without including them.
+// clang-format off
+#include <jpeglib.h>
+#include <jerror.h>  // JWRN_JPEG_EOF
+// clang-format on
 
 #include "hoikit/io/base/image_decoders.h"
 
@@ -57,7 +58,8 @@ int ExifOrientation(const jpeg_saved_marker_ptr markers) {
   for (jpeg_saved_marker_ptr m = markers; m != nullptr; m = m->next) {
     const unsigned char* p = m->data;
     const std::size_t n = m->data_length;
-    if (m->marker != JPEG_APP0 + 1 || n < 14 || std::string(p, p + 6) != std::string("Exif\0\0", 6)) {
+    if (m->marker != JPEG_APP0 + 1 || n < 14 ||
+        std::string(p, p + 6) != std::string("Exif\0\0", 6)) {
       continue;
     }
     const unsigned char* tiff = p + 6;
@@ -116,7 +118,8 @@ bool DecodeJpeg(const std::string& bytes, ImageColour colour, DecodedImage* out)
     std::longjmp(errors.jump, 1);
   }
   out->image.create(static_cast<int>(cinfo.output_height),
-                    static_cast<int>(cinfo.output_width), channels == 1 ? CV_8UC1 : CV_8UC3);
+                    static_cast<int>(cinfo.output_width),
+                    channels == 1 ? CV_8UC1 : CV_8UC3);
   while (cinfo.output_scanline < cinfo.output_height) {
     JSAMPROW row = out->image.ptr(static_cast<int>(cinfo.output_scanline));
     jpeg_read_scanlines(&cinfo, &row, 1);
