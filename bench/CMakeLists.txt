@@ -41,3 +41,9 @@ target_include_directories(hoikit_track_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_executable(hoikit_track_session_bench track_session_bench.cc)
 target_link_libraries(hoikit_track_session_bench PRIVATE hoikit_report)
 target_include_directories(hoikit_track_session_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# The smooth triangulation: hand frames per second per core, 100-3000 frames.
+add_executable(hoikit_smooth_triangulation_bench smooth_triangulation_bench.cc)
+target_link_libraries(hoikit_smooth_triangulation_bench PRIVATE hoikit_multiview
+                      hoikit_testing benchmark::benchmark)
+target_include_directories(hoikit_smooth_triangulation_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -2,7 +2,8 @@
 // 3D keypoints in the rig frame, by RANSAC over view pairs with a validity flag per
 // view (seed 003 C.2, Eq. 3), refined by weighted least squares; measured against the
 // ground truth of a synthetic session when it has one
-// (pipeline/hands_triangulate_stage.h).
+// (pipeline/hands_triangulate_stage.h). --smooth refines the points over time with
+// constant bone lengths (multiview/smooth_triangulation.h).
 #include <cstdio>
 #include <memory>
 
@@ -20,6 +21,9 @@ struct TriangulateArgs {
   double radius_px = 30.0, min_score = 0.05, tolerance = 0.017;
   bool scale_radius = false, no_adaptive = false, json = false;
   std::uint64_t seed = 0;
+  bool smooth = false, no_bones = false, no_palm_edges = false;
+  std::string formulation = "hoikit", loss = "cauchy";
+  SmoothTriangulationOptions smoothing;
 };
 
 int Triangulate(const TriangulateArgs& args) {
@@ -38,6 +42,20 @@ int Triangulate(const TriangulateArgs& args) {
   options.batch.min_score = args.min_score;
   options.sync.tolerance = args.tolerance;
   options.reference = args.reference;
+  options.smooth = args.smooth;
+  options.smoothing = args.smoothing;
+  options.smoothing.bone_lengths = !args.no_bones;
+  options.smoothing.palm_edges = !args.no_palm_edges;
+  if (!ParseSmoothLoss(args.loss, &options.smoothing.loss)) {
+    ThrowUsage("--smooth-loss " + args.loss + ": use trivial, huber, cauchy or anipose");
+  }
+  if (args.formulation != "hoikit" && args.formulation != "anipose" &&
+      args.formulation != "anipose-ransac") {
+    ThrowUsage("--smooth-formulation " + args.formulation +
+               ": use hoikit, anipose or anipose-ransac");
+  }
+  options.anipose_formulation = args.formulation != "hoikit";
+  options.anipose.init_ransac = args.formulation == "anipose-ransac";
   const HandsTriangulateSummary summary =
       TriangulateHandSession(args.session, options, {LogSkippedKeypointLine});
   if (args.json) {
@@ -46,6 +64,56 @@ int Triangulate(const TriangulateArgs& args) {
     PrintHandsTriangulate(summary, stdout);
   }
   return 0;
+}
+
+void AddSmoothOptions(CLI::App* sub, TriangulateArgs* args) {
+  SmoothTriangulationOptions& o = args->smoothing;
+  sub->add_flag("--smooth", args->smooth,
+                "Refine the points over time: motion prior, constant bone lengths, "
+                "robust reprojection on the valid views; fills short bracketed gaps");
+  sub->add_option("--smooth-formulation", args->formulation,
+                  "hoikit; anipose: aniposelib's triangulate_optim defaults (velocity "
+                  "prior from the data, soft-l1 15 px on every detection, no bones); "
+                  "anipose-ransac: the same on the views RANSAC kept")
+      ->capture_default_str();
+  sub->add_option("--accel-sigma", o.acceleration_sigma,
+                  "Motion prior: acceleration standard deviation per axis, m/s^2")
+      ->capture_default_str();
+  sub->add_option("--smooth-order", o.temporal_order,
+                  "Motion prior on the 2nd difference (2), the 1st (1) or none (0)")
+      ->capture_default_str();
+  sub->add_option("--velocity-sigma", o.velocity_sigma,
+                  "Velocity standard deviation per axis with --smooth-order 1, m/s")
+      ->capture_default_str();
+  sub->add_option("--bone-sigma", o.bone_sigma_m,
+                  "Bone length standard deviation about its constant value, m")
+      ->capture_default_str();
+  sub->add_flag("--no-bones", args->no_bones, "No constant bone lengths");
+  sub->add_flag("--no-palm-edges", args->no_palm_edges,
+                "Bones only, not the palm's MCP-MCP edges");
+  sub->add_option("--smooth-sigma-px", o.sigma_px,
+                  "Detector noise per axis, px (0: each view's estimate)")
+      ->capture_default_str();
+  sub->add_option("--smooth-loss", args->loss,
+                  "Robust 2D loss: trivial, huber, cauchy or anipose (per-axis soft-l1)")
+      ->capture_default_str();
+  sub->add_option("--loss-scale", o.loss_scale,
+                  "Scale of the robust loss, in noise standard deviations")
+      ->capture_default_str();
+  sub->add_flag("--smooth-all-views", o.all_views,
+                "2D term on every detection, not only the views RANSAC kept");
+  sub->add_option("--reclassify-rounds", o.reclassify_rounds,
+                  "Re-classify the views against the smoothed points and solve again")
+      ->capture_default_str();
+  sub->add_option("--max-gap-frames", o.max_gap_frames,
+                  "Longest run of missing frames of a keypoint that is filled")
+      ->capture_default_str();
+  sub->add_option("--max-gap-s", o.tracks.max_gap_s,
+                  "Frames further apart than this start a new segment, s")
+      ->capture_default_str();
+  sub->add_option("--frame-interval", o.tracks.frame_interval_s,
+                  "Seconds between rows when the rows carry no times")
+      ->capture_default_str();
 }
 
 }  // namespace
@@ -78,6 +146,7 @@ void AddHandsTriangulate(CLI::App& group, SubcommandAction* action) {
       ->capture_default_str();
   sub->add_option("--reference", args->reference, "Sync reference camera");
   sub->add_option("--seed", args->seed, "Seed of the RANSAC pair order");
+  AddSmoothOptions(sub, args.get());
   sub->add_flag("--json", args->json, "Print a JSON summary on stdout");
   sub->callback([action, args] { *action = [args] { return Triangulate(*args); }; });
 }

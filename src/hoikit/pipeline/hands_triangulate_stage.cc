@@ -148,7 +148,10 @@ TriangulationTruth TruthFor(const MultiviewTruth& truth, const ViewSet& views,
 
 }  // namespace
 
-void HandsTriangulateOptions::Check() const { triangulation.Check(); }
+void HandsTriangulateOptions::Check() const {
+  triangulation.Check();
+  if (smooth) smoothing.Check();
+}
 
 double HandsTriangulateSummary::ValidFraction() const {
   const BatchTriangulationSummary& s = triangulation;
@@ -177,6 +180,20 @@ std::string HandsTriangulateSummary::BriefReport() const {
         "rejected {:.1f} %, good views rejected {:.2f} %",
         evaluation->mpjpe_mm, evaluation->oracle_mpjpe_mm, evaluation->num_points,
         100.0 * evaluation->outlier_rejection, 100.0 * evaluation->false_rejection);
+  }
+  if (smooth) {
+    out += fmt::format(
+        ". Smoothed {} hand frames in {} segments at {:.0f} frames/s: {} points refined, "
+        "{} filled, {} missing, {} frames skipped",
+        smooth->hand_frames, smooth->segments, smooth->FramesPerSecond(),
+        smooth->measured_points, smooth->filled_points, smooth->missing_points,
+        smooth->skipped_frames);
+  }
+  if (smooth_evaluation) {
+    out += fmt::format("; smoothed MPJPE {:.3f} mm (oracle {:.3f} mm), filled {:.3f} mm",
+                       smooth_evaluation->refined.mpjpe_mm,
+                       smooth_evaluation->refined.oracle_mpjpe_mm,
+                       smooth_evaluation->filled_mpjpe_mm);
   }
   return out + ".";
 }
@@ -216,16 +233,38 @@ HandsTriangulateSummary TriangulateHandSession(
   summary.inlier_radius_px = triangulation.point.inlier_radius_px;
   summary.threads = NumThreads();
 
+  std::optional<SmoothTriangulation> smooth;
+  if (options.smooth) {
+    summary.smoothing =
+        options.anipose_formulation
+            ? AniposeLikeOptions(batch, matches.row_time, result, options.anipose)
+            : options.smoothing;
+    summary.anipose_formulation = options.anipose_formulation;
+    smooth =
+        SmoothTriangulate(views, batch, matches.row_time, result, *summary.smoothing);
+    summary.smooth = smooth->summary;
+    for (std::size_t i = 0; i < smooth->tracks.size(); ++i) {
+      summary.edge_length_m.push_back({smooth->tracks[i].side, smooth->edge_length_m[i]});
+    }
+  }
+
   summary.out =
       options.out.empty() ? session / "hands" / "keypoints3d.jsonl" : options.out;
   if (summary.out.has_parent_path()) fs::create_directories(summary.out.parent_path());
-  WriteHands3dJsonl(summary.out, Hands3dLines(views, matches, reference, batch, result));
+  WriteHands3dJsonl(summary.out, Hands3dLines(views, matches, reference, batch,
+                                              smooth ? smooth->result : result));
 
   if (HasMultiviewTruth(session)) {
     const MultiviewTruth truth = ReadMultiviewTruth(session);
-    summary.evaluation = EvaluateTriangulation(
-        views, batch.batch, result, TruthFor(truth, views, matches, reference, batch),
-        triangulation.point.refinement);
+    const TriangulationTruth point_truth =
+        TruthFor(truth, views, matches, reference, batch);
+    summary.evaluation = EvaluateTriangulation(views, batch.batch, result, point_truth,
+                                               triangulation.point.refinement);
+    if (smooth) {
+      summary.smooth_evaluation = EvaluateSmoothTriangulation(
+          views, batch, *smooth, point_truth, triangulation.point.refinement,
+          summary.smoothing->palm_edges);
+    }
   }
   return summary;
 }

@@ -9,7 +9,10 @@
 //   2. SESSION/timestamps/ ("timestamps"), synchronised here (pipeline/sync_stage.h);
 //   3. the keypoints' own "t" when every line has one ("keypoint times");
 //   4. equal frame numbers ("frame numbers").
-// Writes hands/keypoints3d.jsonl (io/hands/hands3d_jsonl.h). On a synthetic session
+// Writes hands/keypoints3d.jsonl (io/hands/hands3d_jsonl.h). With `smooth` the
+// per-frame points are refined over time with constant bone lengths
+// (multiview/smooth_triangulation.h) and the file holds the refined points; a keypoint
+// filled from its neighbouring frames has valid_views 0. On a synthetic session
 // (`hoikit simulate hands-multiview`) the result is measured against the truth: the
 // true points and the labels of gross errors (multiview/evaluation.h).
 #pragma once
@@ -21,9 +24,12 @@
 #include <vector>
 
 #include "hoikit/io/base/line_issue.h"
+#include "hoikit/multiview/anipose_formulation.h"
 #include "hoikit/multiview/batch_triangulation.h"
 #include "hoikit/multiview/evaluation.h"
 #include "hoikit/multiview/hand_batch.h"
+#include "hoikit/multiview/smooth_evaluation.h"
+#include "hoikit/multiview/smooth_triangulation.h"
 #include "hoikit/pipeline/sync_stage.h"
 
 namespace hoikit {
@@ -43,6 +49,13 @@ struct HandsTriangulateOptions {
   // by name (empty: the first). Checked only then.
   SyncOptions sync;
   std::string reference;
+  // Refine over time (multiview/smooth_triangulation.h) with these options, or with
+  // aniposelib's triangulate_optim defaults (multiview/anipose_formulation.h) for
+  // comparison.
+  bool smooth = false;
+  SmoothTriangulationOptions smoothing;
+  bool anipose_formulation = false;
+  AniposeDefaults anipose;  // init_ransac: its 2D term on the valid views only
 
   // Throws hoikit::Error (kUsage) naming the violated constraint.
   void Check() const;
@@ -64,7 +77,15 @@ struct HandsTriangulateSummary {
   double inlier_radius_px = 0.0;            // after scaling
   std::vector<SkippedKeypointLine> skipped_lines;
   int threads = 1;
-  std::optional<TriangulationEvaluation> evaluation;  // with ground truth
+  std::optional<TriangulationEvaluation> evaluation;  // with ground truth, per frame
+  // With `smooth`: the options used (aniposelib's when asked), the summary, the
+  // constant edge lengths per hand side (HandLengthEdges order, metres), and with ground
+  // truth the evaluation of the refined points.
+  std::optional<SmoothTriangulationOptions> smoothing;
+  bool anipose_formulation = false;
+  std::optional<SmoothTriangulationSummary> smooth;
+  std::vector<std::pair<HandSide, std::vector<double>>> edge_length_m;
+  std::optional<SmoothEvaluation> smooth_evaluation;
   std::filesystem::path out;
 
   // Valid observations / observations (0 without observations).
@@ -72,7 +93,8 @@ struct HandsTriangulateSummary {
   // Points per second of triangulation, over all threads.
   double KeypointsPerSecond() const;
   // One paragraph: points triangulated, method, sync source, valid views, speed and,
-  // with ground truth, MPJPE against the oracle and the outlier rejection.
+  // with ground truth, MPJPE against the oracle and the outlier rejection; with
+  // smoothing, what it filled and its MPJPE.
   std::string BriefReport() const;
 };
 

@@ -91,6 +91,7 @@ json HandsTriangulateJson(const HandsTriangulateSummary& summary) {
   j["noise_sigma_px"] = noise;
   j["radius_px"] = radius;
   if (summary.sync) j["sync_summary"] = SyncJson(*summary.sync);
+  if (summary.smooth) j["smooth"] = HandsSmoothJson(summary);
   if (summary.evaluation) {
     const TriangulationEvaluation& e = *summary.evaluation;
     j["mpjpe_mm"] = e.mpjpe_mm;
@@ -102,6 +103,65 @@ json HandsTriangulateJson(const HandsTriangulateSummary& summary) {
     j["missing_with_truth"] = e.num_missing;
     j["gross_observations"] = e.num_gross;
     j["good_observations"] = e.num_good;
+  }
+  return j;
+}
+
+json HandsSmoothJson(const HandsTriangulateSummary& summary) {
+  if (!summary.smooth || !summary.smoothing) return nullptr;
+  const SmoothTriangulationOptions& o = *summary.smoothing;
+  const SmoothTriangulationSummary& s = *summary.smooth;
+  json j = {{"formulation", !summary.anipose_formulation ? "hoikit"
+                            : o.all_views                ? "anipose"
+                                                         : "anipose-ransac"},
+            {"loss", std::string(ToString(o.loss))},
+            {"loss_scale", o.loss_scale},
+            {"sigma_px", o.sigma_px},
+            {"all_views", o.all_views},
+            {"temporal_order", o.temporal_order},
+            {"acceleration_sigma_m_s2", o.acceleration_sigma},
+            {"velocity_sigma_m_s", o.velocity_sigma},
+            {"bone_lengths", o.bone_lengths},
+            {"palm_edges", o.palm_edges},
+            {"bone_sigma_m", o.bone_sigma_m},
+            {"max_gap_frames", o.max_gap_frames},
+            {"max_gap_s", o.tracks.max_gap_s},
+            {"reclassify_rounds", o.reclassify_rounds},
+            {"hand_frames", s.hand_frames},
+            {"segments", s.segments},
+            {"measured_points", s.measured_points},
+            {"filled_points", s.filled_points},
+            {"missing_points", s.missing_points},
+            {"skipped_frames", s.skipped_frames},
+            {"valid_before", s.valid_before},
+            {"valid_after", s.valid_after},
+            {"iterations", s.iterations},
+            {"initial_cost", s.initial_cost},
+            {"final_cost", s.final_cost},
+            {"row_times", s.row_times},
+            {"seconds", s.seconds},
+            {"frames_per_s", s.FramesPerSecond()}};
+  json lengths = json::object();
+  for (const auto& [side, edges] : summary.edge_length_m) {
+    json mm = json::array();
+    for (const double l : edges) mm.push_back(1e3 * l);
+    lengths[std::string(HandSideName(side))] = mm;
+  }
+  j["edge_length_mm"] = lengths;
+  if (summary.smooth_evaluation) {
+    const SmoothEvaluation& e = *summary.smooth_evaluation;
+    j["mpjpe_mm"] = e.refined.mpjpe_mm;
+    j["oracle_mpjpe_mm"] = e.refined.oracle_mpjpe_mm;
+    j["mpjpe_over_oracle"] = e.refined.oracle_mpjpe_mm > 0
+                                 ? e.refined.mpjpe_mm / e.refined.oracle_mpjpe_mm
+                                 : 0.0;
+    if (summary.evaluation) j["per_frame_mpjpe_mm"] = summary.evaluation->mpjpe_mm;
+    j["evaluated_points"] = e.refined.num_points;
+    j["outlier_rejection"] = e.refined.outlier_rejection;
+    j["false_rejection"] = e.refined.false_rejection;
+    j["filled_points_with_truth"] = e.filled_points;
+    j["filled_mpjpe_mm"] = e.filled_mpjpe_mm;
+    j["edge_length_error_mm"] = e.edge_length_error_mm;
   }
   return j;
 }
@@ -121,6 +181,22 @@ void PrintHandsTriangulate(const HandsTriangulateSummary& summary, FILE* out) {
                  summary.evaluation->mpjpe_mm, summary.evaluation->oracle_mpjpe_mm,
                  100.0 * summary.evaluation->outlier_rejection,
                  100.0 * summary.evaluation->false_rejection);
+  }
+  if (summary.smooth) {
+    const SmoothTriangulationSummary& m = *summary.smooth;
+    std::fprintf(out,
+                 "smoothed %d hand frames (%d segments) at %.0f frames/s: %d points "
+                 "refined, %d filled, %d missing, %d frames skipped\n",
+                 m.hand_frames, m.segments, m.FramesPerSecond(), m.measured_points,
+                 m.filled_points, m.missing_points, m.skipped_frames);
+  }
+  if (summary.smooth_evaluation) {
+    const SmoothEvaluation& e = *summary.smooth_evaluation;
+    std::fprintf(out,
+                 "smoothed MPJPE %.3f mm (oracle %.3f mm), filled points %.3f mm, bone "
+                 "lengths off by %.3f mm\n",
+                 e.refined.mpjpe_mm, e.refined.oracle_mpjpe_mm, e.filled_mpjpe_mm,
+                 e.edge_length_error_mm);
   }
   std::fprintf(out, "wrote %s\n", summary.out.c_str());
 }

@@ -33,8 +33,14 @@ void LogUnreadableImage(const std::string& path);
 // ("sync_summary", report/sync_report.h) when made here, and with ground truth
 // "mpjpe_mm", "oracle_mpjpe_mm", "mpjpe_over_oracle", "outlier_rejection",
 // "false_rejection", "evaluated_points", "missing_with_truth", "gross_observations",
-// "good_observations".
+// "good_observations"; with --smooth a "smooth" object (HandsSmoothJson).
 nlohmann::json HandsTriangulateJson(const HandsTriangulateSummary& summary);
+// The smoothing: its options with units in the keys ("acceleration_sigma_m_s2",
+// "bone_sigma_m", ...), its counts ("filled_points", "missing_points", "skipped_frames",
+// ...), "frames_per_s", "edge_length_mm" per side, and with ground truth "mpjpe_mm",
+// "oracle_mpjpe_mm", "mpjpe_over_oracle" (on the per-frame triangulated points),
+// "per_frame_mpjpe_mm", "filled_mpjpe_mm", "edge_length_error_mm". Null without it.
+nlohmann::json HandsSmoothJson(const HandsTriangulateSummary& summary);
 // Points triangulated, valid views, speed, MPJPE with ground truth, the file written.
 void PrintHandsTriangulate(const HandsTriangulateSummary& summary, FILE* out);
 // The warning about a malformed keypoint line that was skipped.
