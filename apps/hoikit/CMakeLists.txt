@@ -57,3 +57,10 @@ add_test(NAME cli.run
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_run_test)
 set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "cli run: ok")
+
+# hoikit hands triangulate --smooth: below the per-frame oracle on a short box session,
+# no NaN written, aniposelib's formulation, bad weights as usage errors.
+add_test(NAME cli.hands_smooth
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_smooth_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_smooth_test)
+set_tests_properties(cli.hands_smooth PROPERTIES PASS_REGULAR_EXPRESSION "cli hands smooth: ok")

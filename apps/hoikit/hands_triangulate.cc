@@ -66,6 +66,16 @@ int Triangulate(const TriangulateArgs& args) {
   return 0;
 }
 
+// "--accel-sigma: must be > 0, not 0" rather than CLI11's range message.
+const CLI::Validator kPositive(
+    [](std::string& value) {
+      double x = 0.0;
+      return CLI::detail::lexical_cast(value, x) && x > 0.0
+                 ? std::string()
+                 : "must be > 0, not " + value;
+    },
+    "> 0");
+
 void AddSmoothOptions(CLI::App* sub, TriangulateArgs* args) {
   SmoothTriangulationOptions& o = args->smoothing;
   sub->add_flag("--smooth", args->smooth,
@@ -75,45 +85,57 @@ void AddSmoothOptions(CLI::App* sub, TriangulateArgs* args) {
                   "hoikit; anipose: aniposelib's triangulate_optim defaults (velocity "
                   "prior from the data, soft-l1 15 px on every detection, no bones); "
                   "anipose-ransac: the same on the views RANSAC kept")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hoikit", "anipose", "anipose-ransac"}));
   sub->add_option("--accel-sigma", o.acceleration_sigma,
                   "Motion prior: acceleration standard deviation per axis, m/s^2")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
   sub->add_option("--smooth-order", o.temporal_order,
                   "Motion prior on the 2nd difference (2), the 1st (1) or none (0)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 2));
   sub->add_option("--velocity-sigma", o.velocity_sigma,
                   "Velocity standard deviation per axis with --smooth-order 1, m/s")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
   sub->add_option("--bone-sigma", o.bone_sigma_m,
                   "Bone length standard deviation about its constant value, m")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
   sub->add_flag("--no-bones", args->no_bones, "No constant bone lengths");
   sub->add_flag("--no-palm-edges", args->no_palm_edges,
                 "Bones only, not the palm's MCP-MCP edges");
   sub->add_option("--smooth-sigma-px", o.sigma_px,
                   "Detector noise per axis, px (0: each view's estimate)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--smooth-loss", args->loss,
                   "Robust 2D loss: trivial, huber, cauchy or anipose (per-axis soft-l1)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"trivial", "huber", "cauchy", "anipose"}));
   sub->add_option("--loss-scale", o.loss_scale,
                   "Scale of the robust loss, in noise standard deviations")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
   sub->add_flag("--smooth-all-views", o.all_views,
                 "2D term on every detection, not only the views RANSAC kept");
   sub->add_option("--reclassify-rounds", o.reclassify_rounds,
                   "Re-classify the views against the smoothed points and solve again")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--max-gap-frames", o.max_gap_frames,
                   "Longest run of missing frames of a keypoint that is filled")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--max-gap-s", o.tracks.max_gap_s,
                   "Frames further apart than this start a new segment, s")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
   sub->add_option("--frame-interval", o.tracks.frame_interval_s,
                   "Seconds between rows when the rows carry no times")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
 }
 
 }  // namespace
