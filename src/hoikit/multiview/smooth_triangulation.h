@@ -36,8 +36,27 @@
 // with a block-Jacobi preconditioner: the 2D term dominates each point's 3x3 block, so
 // a few tens of products with the Jacobian suffice. A sparse Cholesky factorisation
 // (SPARSE_NORMAL_CHOLESKY) is exact but its fronts span two frames of 63 unknowns once
-// bones couple a frame's keypoints; measured 3-4 times slower on 300 frames, both
-// linear in frames (bench/smooth_triangulation_bench.cc).
+// bones couple a frame's keypoints; measured 2-4 times slower, both linear in frames
+// (bench/smooth_triangulation_bench.cc).
+//
+// Measured (`hoikit simulate hands-multiview`, 300 frames at 30 fps, 2 px noise, 20 %
+// gross errors, wrist 0.15 m/s unless said; MPJPE in mm over the points the per-frame
+// triangulation had; default options unless said; "anipose" is aniposelib's formulation
+// run by this solver, anipose_formulation.h):
+//                        per-frame oracle smooth no-bones sigma_a=1 anipose +ransac
+//   ring 12, seed 1        0.876   0.876  0.641   0.674    0.523    2.451   0.670
+//   box 4, seed 1          1.967   1.128  0.737   0.799    0.603    3.194   0.992
+//   ring 12, seed 2        0.889   0.885  0.651   0.686    0.535    2.560   0.681
+//   box 4, seed 2          1.671   1.193  0.763   0.832    0.621    3.729   0.974
+//   ring, wrist 0.5 m/s    0.856   0.855  0.652   0.683    0.579    3.905   0.819
+//   box, wrist 0.5 m/s     3.221   2.973  1.279   1.580    1.209    8.416   4.462
+//   ring, wrist 1 m/s      2.759   1.628  0.940   1.051    0.939    8.041   2.045
+//   box, wrist 1 m/s       7.329   7.036  3.179   3.937    7.498   20.157  13.476
+// A stronger prior (sigma_a = 1 m/s^2) gains 15-20 % on smooth motion but fails on the
+// fastest (the box at 1 m/s, where the hand leaves the cameras' overlap): hence 2 m/s^2.
+// Speed: 400-750 hand frames/s per core with conjugate gradients, 190-220 with sparse
+// Cholesky, flat from 100 to 3000 frames (bench/smooth_triangulation_bench.cc, 12
+// views, on a loaded 2-core machine).
 //
 // Against aniposelib (aniposelib/cameras.py, CameraGroup.optim_points):
 //   - 2D term: aniposelib transforms each pixel residual per axis by
