@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "hoikit/core/atomic_file.h"
@@ -33,6 +34,7 @@ std::string KeypointFrameToJson(const KeypointFrame& frame, bool write_time) {
   j["frame"] = frame.frame;
   if (!frame.camera.empty()) j["camera"] = frame.camera;
   if (write_time) j["t"] = frame.t;
+  if (!frame.image.empty()) j["image"] = frame.image;
   j["hands"] = json::array();
   for (const HandDetection& h : frame.hands) {
     json hj;
@@ -66,6 +68,10 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
   if (j.contains("camera")) {
     if (!j["camera"].is_string()) Bad("not a string", source, line_number, "camera");
     frame.camera = j["camera"].get<std::string>();
+  }
+  if (j.contains("image")) {
+    if (!j["image"].is_string()) Bad("not a string", source, line_number, "image");
+    frame.image = j["image"].get<std::string>();
   }
   const bool timed = j.contains("t") && !j["t"].is_null();
   if (timed) frame.t = Number(j["t"], source, line_number, "t");
@@ -143,6 +149,20 @@ std::optional<KeypointFrame> KeypointLineReader::Next(bool* has_time) {
   }
   return std::nullopt;
 }
+
+namespace {
+
+std::istream& OpenOrStdin(const std::string& path, std::ifstream& file) {
+  if (path == "-") return std::cin;
+  file.open(path, std::ios::binary);
+  if (!file) ThrowIo("cannot read keypoints", {path});
+  return file;
+}
+
+}  // namespace
+
+KeypointStream::KeypointStream(const std::string& path)
+    : reader_(OpenOrStdin(path, file_), path == "-" ? "stdin" : path) {}
 
 KeypointFile ReadKeypointsJsonl(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
