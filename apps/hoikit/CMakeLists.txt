@@ -80,3 +80,10 @@ add_test(NAME cli.calibrate
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_test)
 set_tests_properties(cli.calibrate PROPERTIES PASS_REGULAR_EXPRESSION "cli calibrate: ok"
                      SKIP_RETURN_CODE 77)
+
+# hoikit hands triangulate --smooth: below the per-frame oracle on a short box session,
+# no NaN written, aniposelib's formulation, bad weights as usage errors.
+add_test(NAME cli.hands_smooth
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_smooth_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_smooth_test)
+set_tests_properties(cli.hands_smooth PROPERTIES PASS_REGULAR_EXPRESSION "cli hands smooth: ok")
