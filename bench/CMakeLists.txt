@@ -41,3 +41,9 @@ target_include_directories(hoikit_track_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_executable(hoikit_track_session_bench track_session_bench.cc)
 target_link_libraries(hoikit_track_session_bench PRIVATE hoikit_report)
 target_include_directories(hoikit_track_session_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# The hand mesh model's forward pass: skeleton, 21 keypoints, the 778-vertex mesh
+# (MANO's sizes), and the keypoints with Ceres Jets.
+add_executable(hoikit_hand_mesh_bench hand_mesh_bench.cc)
+target_link_libraries(hoikit_hand_mesh_bench PRIVATE hoikit_hand benchmark::benchmark)
+target_include_directories(hoikit_hand_mesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

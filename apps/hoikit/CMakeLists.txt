@@ -7,7 +7,7 @@ add_executable(hoikit
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
   calibrate.cc locate.cc compare.cc run.cc track.cc
-  sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc
+  sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc hand_model.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
@@ -57,3 +57,16 @@ add_test(NAME cli.run
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_run_test)
 set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "cli run: ok")
+
+# hoikit hand-model make-standin / info and refused model files; hand-model import on
+# MANO-style pickles made without chumpy (tools/mano/import_mano_test.py; skipped,
+# exit 77, without numpy).
+add_test(NAME cli.hand_model
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hand_model_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_hand_model_test)
+set_tests_properties(cli.hand_model PROPERTIES PASS_REGULAR_EXPRESSION "cli hand-model: ok")
+add_test(NAME cli.hand_model_import
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/mano/import_mano_test.py
+                 $<TARGET_FILE:hoikit> ${CMAKE_CURRENT_BINARY_DIR}/hand_model_import_test)
+set_tests_properties(cli.hand_model_import PROPERTIES SKIP_RETURN_CODE 77
+                     PASS_REGULAR_EXPRESSION "hand-model import: ok")

@@ -25,6 +25,7 @@ int RunVersion(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
 int RunSync(int argc, char** argv);
 int RunHands(int argc, char** argv);
+int RunHandModel(int argc, char** argv);
 int RunDemo(int argc, char** argv);
 int RunRange(int argc, char** argv);
 int RunEval(int argc, char** argv);

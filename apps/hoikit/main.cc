@@ -14,6 +14,7 @@ constexpr Command kCommands[] = {
     {"simulate", RunSimulate, "Write a synthetic capture session with ground truth"},
     {"sync", RunSync, "Match the cameras' frames by timestamps; clock offsets"},
     {"hands", RunHands, "Hand keypoints: import from other tools, triangulate in 3D"},
+    {"hand-model", RunHandModel, "Hand mesh models: import MANO, make the stand-in"},
     {"range", RunRange, "Monocular hand distance and floating touch (seed 000)"},
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},

@@ -117,8 +117,7 @@ std::optional<HandMeshArraysIssue> FindHandMeshArraysIssue(const HandMeshArrays&
 
 HandMeshModel::HandMeshModel(HandMeshArrays arrays) : arrays_(std::move(arrays)) {
   if (const auto issue = FindHandMeshArraysIssue(arrays_)) {
-    ThrowBadInput("hand mesh model: " + issue->field + " " + issue->what,
-                  ErrorLocation({}, 0, issue->field));
+    ThrowBadInput("hand mesh model: " + issue->what, ErrorLocation({}, 0, issue->field));
   }
   joint_template_ = arrays_.template_vertices * arrays_.joint_regressor.transpose();
   const int v = num_vertices();

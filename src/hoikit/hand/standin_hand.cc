@@ -204,7 +204,8 @@ StandInGeometry ShapedStandInGeometry(const StandInGeometry& base, int direction
 HandMeshArrays StandInHandArrays(HandSide side) {
   const StandInGeometry base = StandInRestGeometry();
   const StandInFrames frames = StandInFramesOf(base);
-  const StandInMesh mesh = BuildStandInMesh(base, frames);
+  StandInMesh mesh = BuildStandInMesh(base, frames);
+  mesh.regressor[13] = EnclosingTetrahedron(mesh.vertices, base.joints[kThumbCmc]);
   const int num_vertices = static_cast<int>(mesh.vertices.size());
   HandMeshArrays a;
   a.description =

@@ -160,8 +160,8 @@ Eigen::Vector3d WristPoint(const StandInGeometry& g, int column) {
           -g.wrist_half_thickness * std::sin(psi_deg * kDegree)};
 }
 
-// The thumb CMC's regressor: the tetrahedron of nearby vertices that holds the CMC
-// most centrally (largest smallest barycentric weight).
+}  // namespace
+
 std::vector<std::pair<int, double>> EnclosingTetrahedron(
     const std::vector<Eigen::Vector3d>& vertices, const Eigen::Vector3d& target) {
   std::vector<int> order(vertices.size());
@@ -195,8 +195,6 @@ std::vector<std::pair<int, double>> EnclosingTetrahedron(
   assert(!result.empty() && "the thumb CMC lies outside every nearby tetrahedron");
   return result;
 }
-
-}  // namespace
 
 StandInFrames StandInFramesOf(const StandInGeometry& g) {
   StandInFrames frames;
@@ -312,8 +310,6 @@ StandInMesh BuildStandInMesh(const StandInGeometry& g, const StandInFrames& fram
     b.TipFan(previous, tip_vertex);
     b.mesh().tip_vertices[f] = tip_vertex;
   }
-  b.mesh().regressor[kManoFinger[0][0]] =
-      EnclosingTetrahedron(b.mesh().vertices, g.joints[kThumbCmc]);
   return std::move(b.mesh());
 }
 

@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "hoikit/hand/mano_layout.h"
@@ -61,9 +62,16 @@ struct StandInMesh {
   std::array<int, kMeshTips> tip_vertices{};  // thumb .. pinky
 };
 
-// The same vertex and face order for every geometry; the thumb CMC's regressor (a
-// tetrahedron of vertices around it, barycentric weights) is chosen for `geometry`.
+// The same vertex and face order for every geometry. The regressor rows are those of
+// the ring joints; the thumb CMC's (13), which lies in no ring, is left empty for
+// EnclosingTetrahedron.
 StandInMesh BuildStandInMesh(const StandInGeometry& geometry,
                              const StandInFrames& frames);
+
+// Barycentric weights (positive, summing to 1) of `target` in the tetrahedron of four
+// of its 24 nearest vertices that holds it most centrally (the largest smallest
+// weight): a regressor row for a joint inside no ring.
+std::vector<std::pair<int, double>> EnclosingTetrahedron(
+    const std::vector<Eigen::Vector3d>& vertices, const Eigen::Vector3d& target);
 
 }  // namespace hoikit

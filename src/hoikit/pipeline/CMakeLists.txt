@@ -9,8 +9,12 @@ hoikit_library(pipeline LAYER 7
           sync_stage.cc hands_import_stage.cc hands_detect_stage.cc
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
+          hand_model_stage.cc hand_model_python.cc
   DEPS calib tracking detect io sim
   EXTERNAL ${OpenCV_LIBS})
+# Where hand_model_python.cc finds tools/mano/ in a build that is not installed.
+set_source_files_properties(hand_model_python.cc PROPERTIES
+  COMPILE_DEFINITIONS HOIKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 hoikit_test(pipeline
   SOURCES calibrate_stage_test.cc locate_stage_test.cc image_pairing_test.cc
