@@ -12,9 +12,10 @@ file. What is converted (MANO's key -> .hkm array):
   root's 2^32 - 1 becomes -1); --tips -> tip_vertices.
   J, bs_style ("lbs"), bs_type ("lrotmin"), hands_coeffs are not needed and are left out.
 Left hands: MANO_LEFT's shapedirs are MANO_RIGHT's with the x components not mirrored
-(smplx issue 48), so a beta shapes the two hands differently. Like ARCTIC, InterHand2.6M
-and DexYCB's advice, the importer negates shapedirs[:, 0, :] of a left model (flag bit
-2 in the file) unless --keep-left-shapedirs.
+(smplx issue 48), so a beta shapes the two hands differently. As InterHand2.6M's code
+and DexYCB's maintainers do, the importer negates shapedirs[:, 0, :] (the x component
+of every direction) of a left model (flag bit 2 in the file) unless
+--keep-left-shapedirs.
 
 Exit codes: 0 done (a JSON summary on stdout), 3 not a MANO model or wrong sizes,
 4 a file cannot be read or written, 10 numpy is missing. Errors are one line on
@@ -33,6 +34,7 @@ except ImportError:
                      "(apt-get install python3-numpy, as scripts/setup.sh does)\n")
     sys.exit(10)
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hkm  # noqa: E402
 import mano_pickle  # noqa: E402

@@ -21,6 +21,7 @@ except ImportError:
     print("skipped: numpy is missing")
     sys.exit(77)
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hkm  # noqa: E402
 

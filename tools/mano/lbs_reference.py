@@ -22,6 +22,7 @@ except ImportError:
     sys.stderr.write("numpy is missing\n")
     sys.exit(10)
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hkm  # noqa: E402
 
