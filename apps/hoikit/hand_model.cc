@@ -29,7 +29,8 @@ HandSide ParseSideOption(const std::string& side) {
 }
 
 struct ImportArgs {
-  std::string pickle, out, side, python = "/usr/bin/python3", tools, tips = "smplx";
+  std::string pickle, out, side, python = "/usr/bin/python3", tools, tips = "smplx",
+                                 right_model;
   bool keep_left_shapedirs = false, json = false;
 };
 
@@ -45,6 +46,11 @@ void AddImport(CLI::App& group, SubcommandAction* action, const std::string& exe
   sub->add_flag("--keep-left-shapedirs", args->keep_left_shapedirs,
                 "Keep MANO_LEFT's shapedirs as released (default: negate their x "
                 "components, the smplx issue 48 fix)");
+  sub->add_option(
+      "--right-model", args->right_model,
+      "A left import: MANO_RIGHT.pkl of the same release; shapedirs are fixed "
+      "only if their x components equal its (default: the RIGHT file beside "
+      "the LEFT one, if any)");
   sub->add_option("--tips", args->tips,
                   "Fingertip vertices: smplx (744,320,443,554,671; HaMeR), manotorch, "
                   "or five comma-separated ids")
@@ -63,6 +69,7 @@ void AddImport(CLI::App& group, SubcommandAction* action, const std::string& exe
       options.executable_dir = exe_dir;
       if (!args->side.empty()) options.side = ParseSideOption(args->side);
       options.keep_left_shapedirs = args->keep_left_shapedirs;
+      options.right_model = args->right_model;
       options.tips = args->tips;
       const HandModelImportSummary summary =
           ImportManoModel(args->pickle, args->out, options);

@@ -1,7 +1,7 @@
 """Converts a MANO model pickle (MANO_RIGHT.pkl / MANO_LEFT.pkl, MANO v1.2 from
 mano.is.tue.mpg.de) into hoikit's hand mesh model file (.hkm), with numpy only.
 
-  usage: import_mano.py MODEL.pkl OUT.hkm --side right|left
+  usage: import_mano.py MODEL.pkl OUT.hkm --side right|left [--right MANO_RIGHT.pkl]
                         [--keep-left-shapedirs] [--tips smplx|manotorch|I,I,I,I,I]
 
 `hoikit hand-model import` runs this with Debian's /usr/bin/python3, then reads OUT.hkm
@@ -15,7 +15,9 @@ Left hands: MANO_LEFT's shapedirs are MANO_RIGHT's with the x components not mir
 (smplx issue 48), so a beta shapes the two hands differently. As InterHand2.6M's code
 and DexYCB's maintainers do, the importer negates shapedirs[:, 0, :] (the x component
 of every direction) of a left model (flag bit 2 in the file) unless
---keep-left-shapedirs.
+--keep-left-shapedirs. With --right (the same release's MANO_RIGHT.pkl), it does so only
+when the check InterHand2.6M's code makes finds the bug, sum |left x - right x| < 1
+(a left file someone already fixed is left alone).
 
 Exit codes: 0 done (a JSON summary on stdout), 3 not a MANO model or wrong sizes,
 4 a file cannot be read or written, 10 numpy is missing. Errors are one line on
@@ -72,7 +74,29 @@ def expect_shape(name, array, shape):
         raise BadModel(f"{name} is {got}, expected {want}")
 
 
-def convert(model, side, keep_left_shapedirs, tips):
+def left_fix(side, keep_left_shapedirs, shapedirs, right_path):
+    """(negate?, why) for the x components of a left model's shapedirs."""
+    if side != "left":
+        return False, "a right hand"
+    if keep_left_shapedirs:
+        return False, "kept as released (--keep-left-shapedirs)"
+    if right_path is None:
+        return True, "MANO_LEFT as released (no MANO_RIGHT to compare with)"
+    try:
+        right = np.asarray(mano_pickle.load_mano_pickle(right_path).get("shapedirs"),
+                           dtype=np.float64)
+    except mano_pickle.NotManoError as e:
+        raise BadModel(f"--right {right_path}: {e}") from None
+    if right.shape != shapedirs.shape:
+        raise BadModel(f"--right {right_path}: its shapedirs are {right.shape}, "
+                       f"the left's {shapedirs.shape}")
+    difference = float(np.abs(shapedirs[:, 0, :] - right[:, 0, :]).sum())
+    if difference < 1.0:
+        return True, f"x components equal MANO_RIGHT's (sum |difference| {difference:.3g})"
+    return False, f"already mirrored against MANO_RIGHT (sum |difference| {difference:.3g})"
+
+
+def convert(model, side, keep_left_shapedirs, tips, right_path=None):
     missing = [k for k in REQUIRED if k not in model]
     if missing:
         raise BadModel("not a MANO model: it has no " + ", ".join(missing) +
@@ -102,14 +126,14 @@ def convert(model, side, keep_left_shapedirs, tips):
     for name, value in arrays.items():
         if not np.all(np.isfinite(value)):
             raise BadModel(f"{name} has a value that is not finite")
-    fixed = side == "left" and not keep_left_shapedirs
+    fixed, why = left_fix(side, keep_left_shapedirs, arrays["shapedirs"], right_path)
     if fixed:
         arrays["shapedirs"] = arrays["shapedirs"].copy()
         arrays["shapedirs"][:, 0, :] *= -1.0
     flags = hkm.FLAG_MANO | (hkm.FLAG_LEFT if side == "left" else 0) | (
         hkm.FLAG_LEFT_SHAPEDIRS_FIXED if fixed else 0)
     left_out = sorted(k for k in model if k not in REQUIRED)
-    return arrays, flags, fixed, left_out
+    return arrays, flags, (fixed, why), left_out
 
 
 def main():
@@ -118,14 +142,15 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--side", choices=["right", "left"], required=True)
     parser.add_argument("--keep-left-shapedirs", action="store_true")
+    parser.add_argument("--right", help="MANO_RIGHT.pkl of the same release (left only)")
     parser.add_argument("--tips", default="smplx")
     args = parser.parse_args()
     try:
         model = mano_pickle.load_mano_pickle(args.model)
-        arrays, flags, fixed, left_out = convert(model, args.side,
-                                                 args.keep_left_shapedirs, args.tips)
+        arrays, flags, (fixed, why), left_out = convert(
+            model, args.side, args.keep_left_shapedirs, args.tips, args.right)
     except OSError as e:
-        sys.stderr.write(f"{args.model}: cannot read the file: {e.strerror}\n")
+        sys.stderr.write(f"{e.filename or args.model}: cannot read the file: {e.strerror}\n")
         return 4
     except (mano_pickle.NotManoError, BadModel) as e:
         sys.stderr.write(f"{args.model}: {e}\n")
@@ -143,6 +168,7 @@ def main():
                       "shape": int(arrays["shapedirs"].shape[2]),
                       "pca_components": int(arrays["hands_components"].shape[0]),
                       "side": args.side, "left_shapedirs_fixed": fixed,
+                      "left_shapedirs_reason": why,
                       "left_out": left_out}))
     return 0
 

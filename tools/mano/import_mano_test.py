@@ -184,8 +184,10 @@ def main():
     left_pkl = os.path.join(work, "MANO_LEFT.pkl")
     python2_pickle(mano_pickle(arrays), left_pkl)
     left = os.path.join(work, "left.hkm")
-    result = run(hoikit, left_pkl, "--out", left, "--tips", "manotorch")
+    result = run(hoikit, left_pkl, "--out", left, "--tips", "manotorch", "--json")
     check(result.returncode == 0, f"left import exits 0 ({result.stderr})")
+    check("x components equal MANO_RIGHT" in result.stdout,
+          f"compared with MANO_RIGHT.pkl beside it ({result.stdout})")
     if result.returncode == 0:
         model = hkm.read_hkm(left)
         fixed = arrays["shapedirs"].copy()
@@ -198,6 +200,22 @@ def main():
     if result.returncode == 0:
         check(np.array_equal(hkm.read_hkm(left)["shapedirs"], arrays["shapedirs"]),
               "--keep-left-shapedirs keeps them")
+
+    # A left file someone already fixed, beside its right one: left alone.
+    fixed_dir = os.path.join(work, "fixed")
+    os.makedirs(fixed_dir, exist_ok=True)
+    python2_pickle(mano_pickle(arrays), os.path.join(fixed_dir, "MANO_RIGHT.pkl"))
+    mirrored = dict(arrays)
+    mirrored["shapedirs"] = arrays["shapedirs"].copy()
+    mirrored["shapedirs"][:, 0, :] *= -1.0
+    python2_pickle(mano_pickle(mirrored), os.path.join(fixed_dir, "MANO_LEFT.pkl"))
+    result = run(hoikit, os.path.join(fixed_dir, "MANO_LEFT.pkl"), "--out", left, "--json")
+    check(result.returncode == 0 and "already mirrored against MANO_RIGHT" in result.stdout,
+          f"a fixed left beside its right is recognised ({result.stdout} {result.stderr})")
+    if result.returncode == 0:
+        model = hkm.read_hkm(left)
+        check(np.array_equal(model["shapedirs"], mirrored["shapedirs"]), "and kept as it is")
+        check(model["flags"] == hkm.FLAG_MANO | hkm.FLAG_LEFT, "not flagged as fixed")
 
     # Bad input: each a clear error naming the file, exit 3.
     def expect_bad(name, obj, text, extra=()):

@@ -9,6 +9,9 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <utility>
 
 #include "hoikit/core/error.h"
 #include "hoikit/geometry/triangle_mesh.h"
@@ -52,6 +55,21 @@ bool IsFiveIds(const std::string& text) {
     begin = end + 1;
   }
   return count == kMeshTips;
+}
+
+// MANO_RIGHT.pkl beside MANO_LEFT.pkl (RIGHT for LEFT in the name, in the same case),
+// or empty when there is none.
+std::filesystem::path RightSibling(const std::filesystem::path& left) {
+  std::string name = left.filename().string();
+  for (const auto& [from, to] : {std::pair{"LEFT", "RIGHT"}, std::pair{"left", "right"},
+                                 std::pair{"Left", "Right"}}) {
+    const std::size_t at = name.find(from);
+    if (at == std::string::npos) continue;
+    name.replace(at, std::strlen(from), to);
+    const std::filesystem::path right = left.parent_path() / name;
+    return std::filesystem::is_regular_file(right) ? right : std::filesystem::path();
+  }
+  return {};
 }
 
 }  // namespace
@@ -113,7 +131,12 @@ std::string HandModelImportSummary::BriefReport() const {
       input.filename().string(), model.path.string(), HandSideName(model.side),
       model.vertices, model.faces, model.closed ? "closed" : "open", model.shape,
       model.pca_components, fmt::join(model.tip_vertices, " "),
-      model.left_shapedirs_fixed ? "; left shapedirs x negated (smplx issue 48)" : "");
+      model.side == HandSide::kLeft
+          ? "; left shapedirs: " +
+                std::string(model.left_shapedirs_fixed ? "x negated (smplx issue 48), "
+                                                       : "kept, ") +
+                left_shapedirs_reason
+          : std::string());
 }
 
 std::optional<HandSide> HandSideFromFileName(const std::filesystem::path& path) {
@@ -157,6 +180,13 @@ HandModelImportSummary ImportManoModel(const std::filesystem::path& pickle,
       summary.script.string(),          pickle.string(), converted.string(), "--side",
       std::string(HandSideName(*side)), "--tips",        options.tips};
   if (options.keep_left_shapedirs) arguments.push_back("--keep-left-shapedirs");
+  if (*side == HandSide::kLeft && !options.keep_left_shapedirs) {
+    summary.right_model =
+        options.right_model.empty() ? RightSibling(pickle) : options.right_model;
+    if (!summary.right_model.empty()) {
+      arguments.insert(arguments.end(), {"--right", summary.right_model.string()});
+    }
+  }
   const ProcessResult run = RunProcess(
       options.python, arguments,
       "install Debian's python3 and python3-numpy (scripts/setup.sh), or give --python");
@@ -190,6 +220,12 @@ HandModelImportSummary ImportManoModel(const std::filesystem::path& pickle,
   }
   std::filesystem::remove(converted, ignored);
   WriteHandMeshFile(out, arrays);
+  try {
+    summary.left_shapedirs_reason = nlohmann::json::parse(LastLine(run.standard_output))
+                                        .value("left_shapedirs_reason", "");
+  } catch (const nlohmann::json::exception&) {
+    // the reason is informative only; the file itself carries the flag
+  }
   summary.model = DescribeHandModel(arrays, out);
   summary.model.file_bytes = FileBytes(out);
   summary.seconds = SecondsSince(start);

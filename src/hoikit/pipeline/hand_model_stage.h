@@ -51,6 +51,10 @@ struct HandModelImportOptions {
   std::optional<HandSide> side;
   // Keep MANO_LEFT's shapedirs as released instead of negating their x components.
   bool keep_left_shapedirs = false;
+  // MANO_RIGHT.pkl of the same release, for a left import: the x components are negated
+  // only when they equal the right model's (the bug). Empty: the file beside the left
+  // one with RIGHT for LEFT in its name, when it exists; else they are negated.
+  std::filesystem::path right_model;
   // Fingertip vertices: "smplx" (744, 320, 443, 554, 671; HaMeR), "manotorch", or five
   // comma-separated vertex ids.
   std::string tips = "smplx";
@@ -65,6 +69,8 @@ struct HandModelImportSummary {
   HandModelInfo model;  // of the file written
   std::filesystem::path python;
   std::filesystem::path script;
+  std::filesystem::path right_model;  // compared with for a left import, if any
+  std::string left_shapedirs_reason;  // why they were negated or not (the converter's)
   double seconds = 0.0;
 
   // "MANO_RIGHT.pkl -> right.hkm: right hand, 778 vertices, ...".

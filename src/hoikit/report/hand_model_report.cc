@@ -57,6 +57,8 @@ nlohmann::ordered_json HandModelImportJson(const HandModelImportSummary& s) {
   return {{"input", s.input.string()},
           {"python", s.python.string()},
           {"script", s.script.string()},
+          {"right_model", s.right_model.string()},
+          {"left_shapedirs_reason", s.left_shapedirs_reason},
           {"seconds", s.seconds},
           {"model", HandModelInfoJson(s.model)}};
 }

@@ -17,7 +17,8 @@ nlohmann::ordered_json HandModelInfoJson(const HandModelInfo& info);
 // A few lines: the description, sizes, tips, extent, closedness, the licence.
 void PrintHandModelInfo(const HandModelInfo& info, FILE* out);
 
-// {"input", "python", "script", "seconds", "model": HandModelInfoJson}.
+// {"input", "python", "script", "right_model", "left_shapedirs_reason", "seconds",
+//  "model": HandModelInfoJson}.
 nlohmann::ordered_json HandModelImportJson(const HandModelImportSummary& summary);
 void PrintHandModelImport(const HandModelImportSummary& summary, FILE* out);
 
