@@ -4,6 +4,7 @@
 //   BM_Skeleton       full pose from 45 axis-angles, rest joints, rigid transforms
 //   BM_Keypoints      the skeleton and the 21 keypoints (5 tip vertices skinned)
 //   BM_Mesh           the skeleton and every vertex: what "the forward pass" means
+//                     (/0 dense weights, /2 four weights per vertex, /1 the stand-in)
 //   BM_PoseBlendOnly  the pose blend product alone (3V x 135 times 135), for scale
 //   BM_KeypointsJet   BM_Keypoints with ceres::Jet<double, 61> (every parameter)
 // Run: build/bench/hoikit_hand_mesh_bench --benchmark_repetitions=9
@@ -12,6 +13,7 @@
 #include <ceres/jet.h>
 
 #include <array>
+#include <fmt/format.h>
 
 #include "hoikit/hand/mesh_skinning.h"
 #include "hoikit/hand/standin_hand.h"
@@ -22,9 +24,16 @@ namespace {
 
 constexpr int kParameters = 3 + 45 + 10 + 3;
 
+// 0: MANO's sizes, dense weights; 1: the stand-in; 2: MANO's sizes, 4 weights per vertex.
 HandMeshModel Model(int which) {
-  return HandMeshModel(which == 0 ? testing::RandomManoSizedArrays(1)
-                                  : StandInHandArrays(HandSide::kRight));
+  switch (which) {
+    case 1:
+      return HandMeshModel(StandInHandArrays(HandSide::kRight));
+    case 2:
+      return HandMeshModel(testing::RandomManoSizedArrays(1, 4));
+    default:
+      return HandMeshModel(testing::RandomManoSizedArrays(1));
+  }
 }
 
 Eigen::Matrix<double, kParameters, 1> Parameters() {
@@ -36,7 +45,9 @@ Eigen::Matrix<double, kParameters, 1> Parameters() {
 }
 
 void Label(benchmark::State& state, const HandMeshModel& model) {
-  state.SetLabel(std::to_string(model.num_vertices()) + " vertices");
+  state.SetLabel(std::to_string(model.num_vertices()) + " vertices, " +
+                 fmt::format("{:.1f}", model.mean_weights_per_vertex()) +
+                 " weights per vertex");
 }
 
 void BM_Skeleton(benchmark::State& state) {
@@ -64,7 +75,7 @@ void BM_Keypoints(benchmark::State& state) {
   }
   Label(state, model);
 }
-BENCHMARK(BM_Keypoints)->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Keypoints)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 void BM_Mesh(benchmark::State& state) {
   const HandMeshModel model = Model(static_cast<int>(state.range(0)));
@@ -78,7 +89,7 @@ void BM_Mesh(benchmark::State& state) {
   }
   Label(state, model);
 }
-BENCHMARK(BM_Mesh)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Mesh)->Arg(0)->Arg(2)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_PoseBlendOnly(benchmark::State& state) {
   const HandMeshModel model = Model(0);

@@ -128,9 +128,21 @@ HandMeshModel::HandMeshModel(HandMeshArrays arrays) : arrays_(std::move(arrays))
     const auto coordinate_rows = Eigen::Map<const RowMatrixXd, 0, Eigen::OuterStride<>>(
         arrays_.shape_dirs.data() + k * s, v, s, Eigen::OuterStride<>(3 * s));
     const RowMatrixXd joint_rows = arrays_.joint_regressor * coordinate_rows;  // 16 x S
-    for (int j = 0; j < kMeshJoints; ++j)
+    for (int j = 0; j < kMeshJoints; ++j) {
       joint_shape_dirs_.row(3 * j + k) = joint_rows.row(j);
+    }
   }
+  weight_begin_.reserve(v + 1);
+  for (int vertex = 0; vertex < v; ++vertex) {
+    weight_begin_.push_back(static_cast<int>(weight_values_.size()));
+    for (int j = 0; j < kMeshJoints; ++j) {
+      const double w = arrays_.skinning_weights(j, vertex);
+      if (w == 0.0) continue;
+      weight_joints_.push_back(j);
+      weight_values_.push_back(w);
+    }
+  }
+  weight_begin_.push_back(static_cast<int>(weight_values_.size()));
 }
 
 }  // namespace hoikit

@@ -20,6 +20,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "hoikit/hand/mano_layout.h"
 #include "hoikit/hand/skeleton.h"
@@ -96,10 +97,24 @@ class HandMeshModel {
   }
   const RowMatrixXd& joint_shape_dirs() const { return joint_shape_dirs_; }
 
+  // The nonzero skinning weights of each vertex: entries weight_begin(v) ..
+  // weight_begin(v + 1) - 1 of weight_joints() / weight_values(). Skipping zero weights
+  // changes no result (a zero weight adds exactly zero).
+  int weight_begin(int vertex) const { return weight_begin_[vertex]; }
+  const std::vector<int>& weight_joints() const { return weight_joints_; }
+  const std::vector<double>& weight_values() const { return weight_values_; }
+  // Nonzero weights per vertex, on average (16 = dense).
+  double mean_weights_per_vertex() const {
+    return static_cast<double>(weight_values_.size()) / num_vertices();
+  }
+
  private:
   HandMeshArrays arrays_;
   Eigen::Matrix<double, 3, kMeshJoints> joint_template_;
   RowMatrixXd joint_shape_dirs_;
+  std::vector<int> weight_begin_;
+  std::vector<int> weight_joints_;
+  std::vector<double> weight_values_;
 };
 
 }  // namespace hoikit

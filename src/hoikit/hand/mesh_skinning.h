@@ -158,9 +158,9 @@ Vector3T<T> PosedHandVertex(const HandMeshModel& model,
       RowsTimesVector<3>(a.pose_dirs, 3 * vertex, skeleton.pose_feature.data());
   Eigen::Matrix<T, 3, 3> rotation = Eigen::Matrix<T, 3, 3>::Zero();
   Vector3T<T> offset = Vector3T<T>::Zero();
-  for (int j = 0; j < kMeshJoints; ++j) {
-    const double w = a.skinning_weights(j, vertex);
-    if (w == 0.0) continue;  // exact: a zero weight adds exactly nothing
+  for (int i = model.weight_begin(vertex); i < model.weight_begin(vertex + 1); ++i) {
+    const double w = model.weight_values()[i];
+    const int j = model.weight_joints()[i];
     rotation += w * skeleton.rotations[j];
     offset += w * skeleton.offsets[j];
   }
@@ -168,8 +168,9 @@ Vector3T<T> PosedHandVertex(const HandMeshModel& model,
 }
 
 // Steps 1, 4 and 6 for every vertex (3 x V, model frame, metres). With doubles: two
-// matrix-vector products for the blend shapes and one 12 x 16 by 16 x V product for
-// the blended transforms; with Jets: PosedHandVertex for each vertex.
+// matrix-vector products for the blend shapes, and the blended transforms as one
+// 12 x 16 by 16 x V product (dense weights, more than 8 per vertex) or from the nonzero
+// weights only; with Jets: PosedHandVertex for each vertex.
 template <typename T>
 Eigen::Matrix<T, 3, Eigen::Dynamic> PosedHandVertices(
     const HandMeshModel& model, const PosedHandSkeleton<T>& skeleton, const T* betas) {
@@ -192,11 +193,23 @@ Eigen::Matrix<T, 3, Eigen::Dynamic> PosedHandVertices(
           Eigen::Map<const Eigen::Matrix<double, 9, 1>>(skeleton.rotations[j].data());
       transforms.col(j).tail<3>() = skeleton.offsets[j];
     }
-    const Eigen::Matrix<double, 12, Eigen::Dynamic> blended =
-        transforms * a.skinning_weights;
+    // Dense weights: one 12 x 16 by 16 x V product; sparse ones (a skinned mesh has a
+    // few per vertex): only the nonzero terms.
+    const bool dense = model.mean_weights_per_vertex() > 8.0;
+    Eigen::Matrix<double, 12, Eigen::Dynamic> product;
+    if (dense) product.noalias() = transforms * a.skinning_weights;
     for (int v = 0; v < num_vertices; ++v) {
-      const Eigen::Map<const Eigen::Matrix3d> rotation(blended.col(v).data());
-      vertices.col(v) = rotation * rest.segment<3>(3 * v) + blended.col(v).tail<3>();
+      Eigen::Matrix<double, 12, 1> blended;
+      if (dense) {
+        blended = product.col(v);
+      } else {
+        blended.setZero();
+        for (int i = model.weight_begin(v); i < model.weight_begin(v + 1); ++i) {
+          blended += model.weight_values()[i] * transforms.col(model.weight_joints()[i]);
+        }
+      }
+      const Eigen::Map<const Eigen::Matrix3d> rotation(blended.data());
+      vertices.col(v) = rotation * rest.segment<3>(3 * v) + blended.tail<3>();
     }
   }
   return vertices;

@@ -1,7 +1,7 @@
 // A random hand mesh model with MANO's array sizes (778 vertices, 1538 faces, 10 shape
 // directions, 135 pose blend shapes, 45 x 45 PCA basis), for the forward pass's
-// benchmark and the comparison with numpy: every array dense and random, so nothing
-// is cheaper than in MANO (its skinning weights are dense here, its regressor too).
+// benchmark and the comparison with numpy: every array random and (by default) dense,
+// so nothing is cheaper than in MANO.
 // Header-only: the test or benchmark that includes it links hoikit_hand.
 #pragma once
 
@@ -11,7 +11,9 @@
 
 namespace hoikit::testing {
 
-inline HandMeshArrays RandomManoSizedArrays(unsigned seed) {
+// `weights_per_vertex` nonzero skinning weights per vertex (16: dense; a skinned hand
+// mesh has a few per vertex).
+inline HandMeshArrays RandomManoSizedArrays(unsigned seed, int weights_per_vertex = 16) {
   constexpr int kVertices = 778, kFaces = 1538, kShape = 10;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -38,6 +40,13 @@ inline HandMeshArrays RandomManoSizedArrays(unsigned seed) {
     a.skinning_weights.data()[i] = unit(rng);
   }
   for (int v = 0; v < kVertices; ++v) {
+    for (int zeroed = 0; zeroed < kMeshJoints - weights_per_vertex;) {
+      double& w = a.skinning_weights(vertex(rng) % kMeshJoints, v);
+      if (w != 0.0) {
+        w = 0.0;
+        ++zeroed;
+      }
+    }
     a.skinning_weights.col(v) /= a.skinning_weights.col(v).sum();
   }
   a.shape_dirs = random(3 * kVertices, kShape, 0.003);
