@@ -143,6 +143,10 @@ int RunHandModel(int argc, char** argv) {
   AddImport(app, &action, ExecutableDir(argv[0]).string());
   AddMakeStandIn(app, &action);
   AddInfo(app, &action);
+  // The common flags also after the subcommand, and in its --help.
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    AddCommonFlags(*sub, &flags);
+  }
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
     return action();
