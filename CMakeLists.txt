@@ -37,6 +37,8 @@ pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 enable_testing()
 include(cmake/hoikit.cmake)
 
+# The acquisition box's firmware core: outside the hoikit layers (firmware/CMakeLists.txt).
+add_subdirectory(firmware)
 add_subdirectory(src/hoikit)
 add_subdirectory(apps/hoikit)
 add_subdirectory(bench)
