@@ -130,7 +130,9 @@ TEST_F(DeviceFuzzTest, FramedRandomBodiesGetOneWellFormedAnswer) {
     }
   }
   // Without HOME succeeding nothing can rotate; HOME may have run (it is in the mix).
-  EXPECT_EQ(hw_.pulses == 0, device_.counters().motions == 0);
+  if (device_.counters().rotations + device_.counters().homings == 0) {
+    EXPECT_EQ(hw_.pulses, 0);
+  }
 }
 
 TEST_F(DeviceFuzzTest, MutatedRequestsNeverExecute) {

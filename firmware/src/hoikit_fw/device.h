@@ -31,13 +31,14 @@
 namespace hoikit::firmware {
 
 inline constexpr int kProtocolVersion = 1;
+inline constexpr const char* kFirmwareVersion = "0.3.0";
 inline constexpr double kMaxVelocity = 500.0;         // steps/s (ROT, HOME)
 inline constexpr double kMaxAcceleration = 5000.0;    // steps/s^2 (ROT)
 inline constexpr std::int32_t kMaxRotateSteps = 1000000;  // |STEPS| of one ROT
 inline constexpr int kMaxStreamRate = 200;            // Hz
 
 struct DeviceConfig {
-  const char* firmware_version = "0.3.0";  // free text without spaces
+  const char* firmware_version = kFirmwareVersion;  // free text without spaces
   const char* serial = "HOIKIT-0000";      // unique id without spaces
   std::int32_t steps_per_rev = 3200;       // motor steps per gripper revolution
   const char* panel_names[kPanels] = {"left", "right", "top", "front"};
@@ -60,7 +61,8 @@ struct DeviceCounters {
   std::uint32_t requests = 0;      // requests executed
   std::uint32_t replays = 0;       // replies sent again for a repeated SEQ
   std::uint32_t frame_errors = 0;  // ERR 1 and ERR 2 sent with SEQ 0
-  std::uint32_t motions = 0;       // ROT and HOME started
+  std::uint32_t rotations = 0;     // ROT motions started
+  std::uint32_t homings = 0;       // HOME motions started
 };
 
 class Device {
@@ -82,6 +84,8 @@ class Device {
   std::uint32_t MicrosUntilNextEvent(std::uint32_t limit_us) const;
 
   std::int32_t position() const { return position_; }  // steps, 0 = home
+  // Where the running motion (phase) comes to rest; position() when idle.
+  std::int32_t rest_position() const { return StopPosition(); }
   bool moving() const { return phase_ != Phase::kIdle; }
   bool homed() const { return homed_; }
   std::uint8_t faults() const { return faults_; }

@@ -113,7 +113,7 @@ void Device::Rotate(const Request& request) {
     return Fail(6, "fault: see STATUS; HOME clears it");
   }
   if (!homed_) return Fail(8, "not homed: HOME first");
-  ++counters_.motions;
+  ++counters_.rotations;
   velocity_limit_ = velocity;
   StartMotion(Phase::kRotate, steps, velocity, acceleration);
   writer_.AddText("OK").AddInt(position_ + steps);
@@ -129,7 +129,7 @@ void Device::Home(const Request& request) {
   if (moving()) return Fail(5, "busy: the gripper is moving");
   faults_ = hardware_->Faults();  // HOME clears the latched faults
   if (faults_ & kFaultDriver) return Fail(6, "fault: the stepper driver reports a fault");
-  ++counters_.motions;
+  ++counters_.homings;
   homed_ = false;
   home_found_ = false;
   velocity_limit_ = velocity;
