@@ -210,7 +210,7 @@ TEST_F(DeviceTest, ArgumentsAreChecked) {
   for (const char* bad : {"ROT", "ROT 10 300", "ROT 10 300 1500 1", "ROT x 300 1500",
                           "ROT 1000001 300 1500", "ROT 10 0 1500", "ROT 10 500.5 1500",
                           "ROT 10 300 0", "ROT 10 300 5001", "HOME 0", "HOME", "LIGHT top",
-                          "LIGHT back 50", "LIGHT top 101", "STREAM 201", "STREAM -1",
+                          "LIGHT back 50", "LIGHT top 101", "STREAM 101", "STREAM -1",
                           "FSRCAL 5", "FSRCAL ring", "HELLO one"}) {
     const Lines reply = Send(std::string("11 ") + bad);
     ASSERT_EQ(reply.size(), 1u) << bad;

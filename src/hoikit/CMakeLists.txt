@@ -17,5 +17,6 @@ add_subdirectory(ranging)    # 5
 add_subdirectory(metrics)    # 5
 add_subdirectory(io)         # 6
 add_subdirectory(sim)        # 6
+add_subdirectory(device)     # 7: the simulated acquisition box (firmware core)
 add_subdirectory(pipeline)   # 7
 add_subdirectory(report)     # 8

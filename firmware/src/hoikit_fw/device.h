@@ -35,7 +35,9 @@ inline constexpr const char* kFirmwareVersion = "0.3.0";
 inline constexpr double kMaxVelocity = 500.0;         // steps/s (ROT, HOME)
 inline constexpr double kMaxAcceleration = 5000.0;    // steps/s^2 (ROT)
 inline constexpr std::int32_t kMaxRotateSteps = 1000000;  // |STEPS| of one ROT
-inline constexpr int kMaxStreamRate = 200;            // Hz
+// Hz. An EVT F line is up to 75 bytes: 100 Hz use 65 % of a 115200-baud link, so
+// replies still leave within a line's time (docs/protocol.md).
+inline constexpr int kMaxStreamRate = 100;
 
 struct DeviceConfig {
   const char* firmware_version = kFirmwareVersion;  // free text without spaces

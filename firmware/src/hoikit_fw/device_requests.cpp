@@ -198,7 +198,7 @@ void Device::Trigger(const Request& request) {
 void Device::Stream(const Request& request) {
   std::int32_t rate = 0;
   if (!HasArgs(request, 1) || !ParseInt(request.args[0], 0, kMaxStreamRate, &rate)) {
-    return Fail(4, "RATE_HZ: an integer in 0-200");
+    return Fail(4, "RATE_HZ: an integer in 0-100");
   }
   stream_rate_hz_ = rate;
   stream_period_us_ = rate == 0 ? 0 : 1000000u / static_cast<std::uint32_t>(rate);
