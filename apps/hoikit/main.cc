@@ -22,6 +22,7 @@ constexpr Command kCommands[] = {
     {"compare", RunCompare, "Compare a synthetic session's results with its ground truth"},
     {"eval", RunEval, "Benchmark metrics: FreiHAND/HO-3D/DexYCB hands, BOP/YCB-V objects"},
     {"demo", RunDemo, "Simulate the default session and show what hoikit makes of it"},
+    {"device-sim", RunDeviceSim, "Simulate the acquisition box's device on a terminal"},
     {"version", RunVersion, "Print the version"},
 };
 
