@@ -53,6 +53,29 @@ TEST_F(DeviceTest, HandshakeAndIdentity) {
   EXPECT_EQ(Send("5 ID 1"), Lines{Frame("5 ERR 4 ID takes no arguments")});
 }
 
+TEST(DeviceExample, TheProtocolDocumentsExampleByteForByte) {
+  // docs/protocol.md "Example", with its checksums.
+  testing::FakeHardware hw;
+  DeviceConfig config;
+  config.serial = "ESP32-7C9EBD0A1B2C";
+  Device device(&hw, config);
+  device.Begin();
+  const auto exchange = [&](const std::string& line) {
+    hw.TakeLines();
+    device.Receive(line.data(), line.size());
+    return hw.TakeLines();
+  };
+  EXPECT_EQ(exchange("1 HELLO 1*B18E\n"),
+            Lines{"1 OK hoikit-box 1 0.3.0 ESP32-7C9EBD0A1B2C*BA2E\n"});
+  EXPECT_EQ(exchange("2 ID*7C93\n"),
+            Lines{"2 OK hoikit-box 1 0.3.0 ESP32-7C9EBD0A1B2C 3200 left,right,top,front "
+                  "thumb,index,middle,pinky*1B96\n"});
+  hw.physical_position = 300;
+  EXPECT_EQ(exchange("3 HOME 300*6B8F\n"), Lines{"3 OK*516E\n"});
+  testing::RunUntilIdle(device, hw);
+  EXPECT_EQ(exchange("4 ROT 160 300 1500*C0B8\n"), Lines{"4 OK 160 733*10E4\n"});
+}
+
 TEST_F(DeviceTest, FramingErrorsAnswerWithSeqZero) {
   hw_.TakeLines();
   const std::string no_crc = "1 HELLO 1\n";
