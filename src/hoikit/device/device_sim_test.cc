@@ -105,20 +105,30 @@ TEST(DeviceSim, ASessionAsTheHostSeesIt) {
   EXPECT_EQ(port.Request(3, "ROT 160 300 1500").value_or(""), "3 ERR 8 not homed: HOME first");
   Home(port, 4);
 
-  // Motion in real time: from the reply to EVT DONE takes the planned 733 ms.
+  // Motion in real time: EVT DONE comes the planned 733 ms after the ROT, never
+  // sooner. Measured on the device's clock from a STATUS just before the ROT, so the
+  // host's own scheduling does not count; typically 1-2 ms over the plan (the
+  // request's round trip and the rounding of 733.3), the bound allows for a loaded
+  // build machine's scheduling.
+  const std::vector<std::string> before = Fields(port.Request(5, "STATUS").value_or(""));
+  ASSERT_EQ(before.size(), 7u);
   const Clock::time_point sent = Clock::now();
-  EXPECT_EQ(port.Request(5, "ROT 160 300 1500").value_or(""), "5 OK 160 733");
-  const std::vector<std::string> moving = Fields(port.Request(6, "STATUS").value_or(""));
+  EXPECT_EQ(port.Request(6, "ROT 160 300 1500").value_or(""), "6 OK 160 733");
+  const std::vector<std::string> moving = Fields(port.Request(60, "STATUS").value_or(""));
   ASSERT_EQ(moving.size(), 7u);
   EXPECT_EQ(moving[3], "1");  // moving
   const auto done = port.WaitForEvent("DONE", 3000);
-  const double took_ms =
+  const double host_ms =
       std::chrono::duration<double, std::milli>(Clock::now() - sent).count();
   ASSERT_TRUE(done.has_value());
-  EXPECT_EQ(Fields(*done)[3], "160");
-  EXPECT_NEAR(took_ms, 733.3, 15.0);
-  std::printf("ROT 160 300 1500: EVT DONE %.1f ms after the request (plan 733.3 ms)\n",
-              took_ms);
+  const std::vector<std::string> done_fields = Fields(*done);
+  EXPECT_EQ(done_fields[3], "160");
+  const double device_ms = std::stod(done_fields[4]) - std::stod(before[6]);
+  EXPECT_GE(device_ms, 733.3 - 1.0);
+  EXPECT_LE(device_ms, 733.3 + 100.0);
+  std::printf("ROT 160 300 1500 (plan 733.3 ms): EVT DONE %.0f ms after the STATUS before "
+              "it on the device's clock, %.1f ms after the ROT on the host's\n",
+              device_ms, host_ms);
   const std::vector<std::string> status = Fields(port.Request(7, "STATUS").value_or(""));
   ASSERT_EQ(status.size(), 7u);
   EXPECT_EQ(status[2], "160");  // position
