@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/core/error.h"
 #include "hoikit/detect/chessboard_detection.h"
 #include "hoikit/pipeline/calibrate_images_stage.h"
@@ -88,7 +89,7 @@ int RunCalibrate(int argc, char** argv) {
   app.add_option("--disagree-px", rig_options.min_disagreement_px,
                  "Several cameras: the least RMS, pixels, of a view that disagrees, "
                  "whatever --disagree-factor allows. Default 0.5 px")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   app.add_flag("--json", json, "Print a JSON summary on stdout");
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);

@@ -18,6 +18,9 @@ no_long_numbers() {
 expect 2 "$hoikit" hands detect --image x.jpg --max-hands 0
 grep -q -- "--max-hands: must be at least 1, got 0" "$tmp/err" || fail "max-hands: $(cat "$tmp/err")"
 no_long_numbers
+expect 2 "$hoikit" demo --threads -1
+grep -q -- "--threads: must be at least 0, got -1" "$tmp/err" || fail "threads: $(cat "$tmp/err")"
+no_long_numbers
 expect 2 "$hoikit" simulate box --out "$tmp/b" --width 10
 grep -q -- "--width: must be from 64 to 8192, got 10" "$tmp/err" || fail "width: $(cat "$tmp/err")"
 expect 2 "$hoikit" range --hover -0.5

@@ -9,6 +9,7 @@
 #include "hoikit/core/error.h"
 #include "hoikit/core/logging.h"
 #include "hoikit/core/parallel.h"
+#include "option_checks.h"
 
 namespace hoikit::cli {
 namespace {
@@ -26,7 +27,7 @@ std::string FileSystemErrorText(const std::filesystem::filesystem_error& e) {
 
 void AddCommonFlags(CLI::App& app, CommonFlags* flags) {
   app.add_option("--threads", flags->threads, "Worker threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   app.add_flag("-q,--quiet", flags->quiet, "Only warnings and errors; no progress bars");
   app.add_flag("-v,--verbose", flags->verbose, "Debug messages");
 }

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/device/device_sim.h"
 #include "hoikit/report/device_sim_report.h"
 
@@ -76,11 +77,11 @@ int RunDeviceSim(int argc, char** argv) {
   app.add_option("--disconnect-after", options.disconnect_after,
                  "Execute the N-th request without answering, hang up and open a new "
                  "terminal (its path printed, --link moved); once; 0 = never")
-      ->check(CLI::NonNegativeNumber)
+      ->check(AtLeast(0))
       ->capture_default_str();
   app.add_option("--stall", options.stall_at_rotation,
                  "The K-th ROT stalls half-way (fault 01 until HOME); once; 0 = never")
-      ->check(CLI::NonNegativeNumber)
+      ->check(AtLeast(0))
       ->capture_default_str();
   app.add_flag("--json", json, "Print the summary at the end as JSON");
   return RunGuarded(app, argc, argv, [&] {

@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/hands_triangulate_stage.h"
 #include "hoikit/report/hands_report.h"
@@ -109,7 +110,7 @@ void AddSmoothOptions(CLI::App* sub, TriangulateArgs* args) {
   sub->add_option("--smooth-sigma-px", o.sigma_px,
                   "Detector noise per axis, px (0: each view's estimate)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   sub->add_option("--smooth-loss", args->loss,
                   "Robust 2D loss: trivial, huber, cauchy or anipose (per-axis soft-l1)")
       ->capture_default_str()
@@ -123,11 +124,11 @@ void AddSmoothOptions(CLI::App* sub, TriangulateArgs* args) {
   sub->add_option("--reclassify-rounds", o.reclassify_rounds,
                   "Re-classify the views against the smoothed points and solve again")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   sub->add_option("--max-gap-frames", o.max_gap_frames,
                   "Longest run of missing frames of a keypoint that is filled")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   sub->add_option("--max-gap-s", o.tracks.max_gap_s,
                   "Frames further apart than this start a new segment, s")
       ->capture_default_str()

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/pipeline/simulate_hands_mono_stage.h"
 #include "output_folder.h"
 
@@ -25,10 +26,10 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
       ->required();
   sub->add_option("--seed", f->options.seed, "Random seed (same seed, same bytes)");
   sub->add_option("--subjects", f->options.subjects, "Test subjects")
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   sub->add_option("--frames-per-distance", f->options.frames_per_sequence,
                   "Frames per subject, distance, environment and occlusion")
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   sub->add_option("--distances-cm", f->options.distances_cm,
                   "True distances (cm), e.g. 20,30,40")
       ->delimiter(',');
