@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/device/device_sim.h"
 #include "hoikit/report/device_sim_report.h"
 
@@ -48,39 +49,39 @@ int RunDeviceSim(int argc, char** argv) {
   app.add_option("--world-steps", options.world.steps,
                  "Rotation steps of the box world over 360 degrees (as `hoikit simulate "
                  "box --steps`): the grasp of the nearest step is felt")
-      ->check(CLI::Range(1, 3600))
+      ->check(Between(1, 3600))
       ->capture_default_str();
   app.add_option("--steps-per-rev", options.steps_per_rev,
                  "Motor steps per gripper revolution (after microstepping and gearing)")
-      ->check(CLI::Range(200, 1000000))
+      ->check(Between(200, 1000000))
       ->capture_default_str();
   app.add_option("--start-position", options.start_position,
                  "Gripper position at power-on, motor steps from home (HOME finds it)")
       ->capture_default_str();
   app.add_option("--noise-n", options.world.forces.noise_n,
                  "Force sensor noise, standard deviation, newtons")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Between(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--garble-rate", options.faults.garble_rate,
                  "Probability that a reply has one byte changed (0-1)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Between(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--drop-rate", options.faults.drop_rate,
                  "Probability that a reply is not sent (0-1)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Between(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--latency-ms", options.faults.latency_ms,
                  "Delay of every line from the device, milliseconds")
-      ->check(CLI::Range(0, 10000))
+      ->check(Between(0, 10000))
       ->capture_default_str();
   app.add_option("--disconnect-after", options.disconnect_after,
                  "Execute the N-th request without answering, hang up and open a new "
                  "terminal (its path printed, --link moved); once; 0 = never")
-      ->check(CLI::NonNegativeNumber)
+      ->check(AtLeast(0))
       ->capture_default_str();
   app.add_option("--stall", options.stall_at_rotation,
                  "The K-th ROT stalls half-way (fault 01 until HOME); once; 0 = never")
-      ->check(CLI::NonNegativeNumber)
+      ->check(AtLeast(0))
       ->capture_default_str();
   app.add_flag("--json", json, "Print the summary at the end as JSON");
   return RunGuarded(app, argc, argv, [&] {
