@@ -70,6 +70,9 @@ TEST(MotionProfile, MatchesTheClosedFormAndStaysWithinLimitsOnAGrid) {
                     1e-12 * profile.duration_s());
         EXPECT_LE(profile.peak_velocity(), vmax * (1 + kRelative));
         ExpectWithinLimits(profile, vmax, accel);
+        // The last step ends the motion: s reaches N - epsilon/2 a moment before T.
+        EXPECT_LE(profile.duration_s() - profile.StepTime(steps),
+                  std::sqrt(1e-9 / accel) * 1.01 + 1e-12);
       }
     }
   }

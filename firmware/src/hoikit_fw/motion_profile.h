@@ -9,9 +9,11 @@
 // and the pulse train never runs faster than the velocity limit (the mean velocity
 // between two steps is that of s) nor changes its rate faster than the acceleration
 // limit. Measured (motion_profile_test): over 1-20000 steps and the protocol's whole
-// velocity and acceleration ranges, the step intervals stay within the limits to
-// 1e-9 relative and the last step lands at the planned duration minus the final
-// step's share (at most 1/v of the last interval).
+// velocity and acceleration ranges, every step interval is within the velocity limit
+// to 1e-9 relative and every change of rate within the acceleration limit to 1e-6;
+// the last step is made at the planned duration (to sqrt(1e-9 / accel) s, under 1 us
+// from 1000 steps/s^2 on), the durations equal the closed forms N/v + v/a and
+// 2 sqrt(N/a) to 1e-12 relative.
 //
 // Stopping early (STOP, the home switch) keeps the time origin: the profile up to
 // the stop time is unchanged and a deceleration segment from the velocity there
