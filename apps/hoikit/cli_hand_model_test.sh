@@ -27,7 +27,7 @@ grep -q "fingertip vertices" "$tmp/out" || fail "info: tips"
 expect 0 "$hoikit" hand-model info "$tmp/left.hkm" --json
 grep -q '"side":"left"' "$tmp/out" || fail "info --json: side"
 
-expect 4 "$hoikit" hand-model info "$tmp/missing.hkm"
+expect 3 "$hoikit" hand-model info "$tmp/missing.hkm"
 grep -q "$tmp/missing.hkm" "$tmp/err" || fail "missing file not named"
 printf 'v 0 0 0\n' >"$tmp/mesh.obj"
 expect 3 "$hoikit" hand-model info "$tmp/mesh.obj"

@@ -191,9 +191,9 @@ TEST(HandMeshFile, RefusesValuesOutOfRange) {
             std::string::npos);
 }
 
-TEST(HandMeshFile, AMissingFileIsAnIoErrorNamingIt) {
+TEST(HandMeshFile, AMissingFileIsBadInputNamingIt) {
   const std::string message = testing::ErrorMessage(
-      [] { ReadHandMeshFile("/nonexistent/right.hkm"); }, ErrorKind::kIo);
+      [] { ReadHandMeshFile("/nonexistent/right.hkm"); }, ErrorKind::kBadInput);
   EXPECT_NE(message.find("/nonexistent/right.hkm"), std::string::npos);
   EXPECT_NE(message.find("hand-model make-standin"), std::string::npos);
 }
