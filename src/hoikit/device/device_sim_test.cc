@@ -220,8 +220,8 @@ TEST(DeviceSim, DisconnectHangsUpAndReopensAtTheLink) {
     EXPECT_FALSE(port.Request(3, "LIGHT all 80", 250, 1).has_value());
     EXPECT_TRUE(port.hung_up());
   }
+  // A new pty is opened; the kernel may give it the number the closed one had.
   const std::string second = sim.Port(1);
-  EXPECT_NE(second, first);
   EXPECT_EQ(std::filesystem::read_symlink(options.link).string(), second);
   DevicePort port(options.link);
   ASSERT_TRUE(port.Request(1, "HELLO 1").has_value());
