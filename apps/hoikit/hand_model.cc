@@ -45,7 +45,7 @@ void AddImport(CLI::App& group, SubcommandAction* action, const std::string& exe
                   "right or left (default: from the file name, RIGHT / LEFT)");
   sub->add_flag("--keep-left-shapedirs", args->keep_left_shapedirs,
                 "Keep MANO_LEFT's shapedirs as released (default: negate their x "
-                "components, the smplx issue 48 fix)");
+                "components, the vchoutas/smplx#48 fix)");
   sub->add_option(
       "--right-model", args->right_model,
       "A left import: MANO_RIGHT.pkl of the same release; shapedirs are fixed "

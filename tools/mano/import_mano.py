@@ -12,7 +12,7 @@ file. What is converted (MANO's key -> .hkm array):
   root's 2^32 - 1 becomes -1); --tips -> tip_vertices.
   J, bs_style ("lbs"), bs_type ("lrotmin"), hands_coeffs are not needed and are left out.
 Left hands: MANO_LEFT's shapedirs are MANO_RIGHT's with the x components not mirrored
-(smplx issue 48), so a beta shapes the two hands differently. As InterHand2.6M's code
+(vchoutas/smplx#48), so a beta shapes the two hands differently. As InterHand2.6M's code
 and DexYCB's maintainers do, the importer negates shapedirs[:, 0, :] (the x component
 of every direction) of a left model (flag bit 2 in the file) unless
 --keep-left-shapedirs. With --right (the same release's MANO_RIGHT.pkl), it does so only

@@ -180,7 +180,7 @@ def main():
         check(model["tip_vertices"].tolist() == [744, 320, 443, 554, 671], "smplx tips")
         check(model["flags"] == hkm.FLAG_MANO, f"flags MANO, right ({model['flags']})")
 
-    # The left hand: shapedirs' x negated (smplx issue 48), unless asked not to.
+    # The left hand: shapedirs' x negated (vchoutas/smplx#48), unless asked not to.
     left_pkl = os.path.join(work, "MANO_LEFT.pkl")
     python2_pickle(mano_pickle(arrays), left_pkl)
     left = os.path.join(work, "left.hkm")

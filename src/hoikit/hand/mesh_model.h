@@ -38,7 +38,7 @@ struct HandMeshArrays {
   std::string description;  // free text: the source file, the tool that made it
   HandSide side = HandSide::kRight;
   HandMeshOrigin origin = HandMeshOrigin::kStandIn;
-  // MANO_LEFT's x components of shapedirs were negated on import (smplx issue 48, see
+  // MANO_LEFT's x components of shapedirs were negated on import (vchoutas/smplx#48, see
   // docs/hand_model.md "Left hands").
   bool left_shapedirs_fixed = false;
 

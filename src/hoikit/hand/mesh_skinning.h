@@ -19,9 +19,11 @@
 // global rotation (3), the hand pose (45 axis-angles or C PCA coefficients), the shape
 // (S betas) and the translation (3).
 //
-// Cost (measured in bench/hand_mesh_bench.cc, MANO's sizes, one core): the skeleton and
-// the 21 keypoints are a few microseconds; the full 778-vertex mesh is dominated by the
-// pose blend, whose 2.5 MB of posedirs are read once per pass.
+// Cost (bench/hand_mesh_bench.cc, one core, MANO's sizes, median CPU time on a shared
+// machine; docs/hand_model.md): skeleton 1.1 us, the 21 keypoints 2.4 us (464 us with
+// Jets of all 61 parameters), the full 778-vertex mesh 94-118 us, of which the pose
+// blend product is 53-67 us: posedirs is 2.5 MB of doubles, read once per pass, so a
+// fit should evaluate only the vertices it needs (PosedHandVertex).
 #pragma once
 
 #include <Eigen/Core>

@@ -133,7 +133,7 @@ std::string HandModelImportSummary::BriefReport() const {
       model.pca_components, fmt::join(model.tip_vertices, " "),
       model.side == HandSide::kLeft
           ? "; left shapedirs: " +
-                std::string(model.left_shapedirs_fixed ? "x negated (smplx issue 48), "
+                std::string(model.left_shapedirs_fixed ? "x negated (vchoutas/smplx#48), "
                                                        : "kept, ") +
                 left_shapedirs_reason
           : std::string());

@@ -41,7 +41,7 @@ void PrintHandModelInfo(const HandModelInfo& i, FILE* out) {
       "components%s\n",
       std::string(HandSideName(i.side)).c_str(), i.vertices, i.faces,
       i.closed ? "closed" : "open: no inside", i.shape, i.pca_components,
-      i.left_shapedirs_fixed ? ", left shapedirs x negated (smplx issue 48)" : "");
+      i.left_shapedirs_fixed ? ", left shapedirs x negated (vchoutas/smplx#48)" : "");
   std::fprintf(out, "  fingertip vertices %d %d %d %d %d (thumb..pinky)\n",
                i.tip_vertices[0], i.tip_vertices[1], i.tip_vertices[2], i.tip_vertices[3],
                i.tip_vertices[4]);
