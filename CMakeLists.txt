@@ -29,6 +29,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nanoflann REQUIRED)
+find_package(JPEG REQUIRED)  # io/base/image_file: libjpeg's messages per file
+find_package(PNG REQUIRED)   # and libpng's
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -37,6 +39,8 @@ pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 enable_testing()
 include(cmake/hoikit.cmake)
 
+# The acquisition box's firmware core: outside the hoikit layers (firmware/CMakeLists.txt).
+add_subdirectory(firmware)
 add_subdirectory(src/hoikit)
 add_subdirectory(apps/hoikit)
 add_subdirectory(bench)

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "commands.h"
+#include "hoikit/geometry/ceres_logging.h"
 
 namespace hoikit::cli {
 namespace {
@@ -23,6 +24,7 @@ constexpr Command kCommands[] = {
     {"compare", RunCompare, "Compare a synthetic session's results with its ground truth"},
     {"eval", RunEval, "Benchmark metrics: FreiHAND/HO-3D/DexYCB hands, BOP/YCB-V objects"},
     {"demo", RunDemo, "Simulate the default session and show what hoikit makes of it"},
+    {"device-sim", RunDeviceSim, "Simulate the acquisition box's device on a terminal"},
     {"version", RunVersion, "Print the version"},
 };
 
@@ -45,6 +47,7 @@ void PrintUsage(FILE* out) {
 
 int main(int argc, char** argv) {
   using namespace hoikit::cli;
+  hoikit::RouteCeresLogging(argv[0]);  // Ceres' glog lines into hoikit's logger
   if (argc < 2) {
     PrintUsage(stderr);
     return 2;

@@ -11,6 +11,7 @@
 #include <opencv2/videoio.hpp>
 #include <utility>
 
+#include "hoikit/core/atomic_file.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
@@ -213,6 +214,8 @@ HandsDetectSummary DetectHands(const HandsDetectInput& input,
   if (NumThreads() > 0) cv::setNumThreads(NumThreads());
   options.Check();
   tracker_options.Check();
+  // The drawings' folder before any work: one that cannot be created fails at once.
+  if (!options.draw.empty()) CreateOutputFolder(options.draw);
 
   // A session gets SESSION/keypoints/<camera>.jsonl; anything else one stream.
   const bool to_callback = !session && (options.out.empty() || options.out == "-");
