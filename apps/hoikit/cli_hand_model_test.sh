@@ -1,7 +1,7 @@
 #!/bin/sh
 # CLI test of `hoikit hand-model make-standin | info` and of model files the reader
-# refuses: a missing file (exit 4), a file that is not a model (3), a truncated one
-# (3), each naming the file. (`hand-model import` is tested by
+# refuses: a missing file, a file that is not a model, a truncated one (each exit 3,
+# naming the file). (`hand-model import` is tested by
 # tools/mano/import_mano_test.py.)
 # Usage: cli_hand_model_test.sh HOIKIT TMPDIR
 set -u

@@ -245,6 +245,11 @@ def main():
     evil = b"\x80\x02cposix\nsystem\nq\x00X\x04\x00\x00\x00trueq\x01\x85q\x02Rq\x03."
     expect_bad("evil_RIGHT.pkl", evil, "refers to posix.system")
 
+    missing = os.path.join(work, "nowhere", "MANO_RIGHT.pkl")
+    result = run(hoikit, missing, "--out", os.path.join(work, "x.hkm"))
+    check(result.returncode == 3 and missing in result.stderr,
+          f"a missing pickle: exit 3 naming it ({result.returncode}: {result.stderr})")
+
     # No side in the name: a usage error (2) asking for --side.
     plain = os.path.join(work, "model.pkl")
     python2_pickle(mano_pickle(arrays), plain)

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "hoikit/core/error.h"
+#include "hoikit/core/input_file.h"
 #include "hoikit/geometry/triangle_mesh.h"
 #include "hoikit/hand/mesh_skinning.h"
 #include "hoikit/hand/standin_hand.h"
@@ -154,10 +155,10 @@ HandModelImportSummary ImportManoModel(const std::filesystem::path& pickle,
                                        const HandModelImportOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   options.Check();
-  if (!std::filesystem::is_regular_file(pickle)) {
-    ThrowIo("cannot read the MANO model: no such file", ErrorLocation(pickle.string()),
-            "download MANO_RIGHT.pkl / MANO_LEFT.pkl from mano.is.tue.mpg.de (models/)");
-  }
+  RequireInputFile(pickle,
+                   "download MANO_RIGHT.pkl / MANO_LEFT.pkl from "
+                   "mano.is.tue.mpg.de (models/)");
+  if (!options.right_model.empty()) RequireInputFile(options.right_model);
   const std::optional<HandSide> side =
       options.side ? options.side : HandSideFromFileName(pickle);
   if (!side) {

@@ -83,8 +83,9 @@ std::optional<HandSide> HandSideFromFileName(const std::filesystem::path& path);
 // Converts `pickle` with the Python tool, reads the result back with hoikit's reader
 // (every check of io/hands/hand_mesh_file.h) and writes `out` atomically. Throws
 // hoikit::Error: kUsage when the side is not given and the name does not say it;
-// kBadInput naming the pickle when it is not a MANO model or its arrays do not agree;
-// kIo when Python, numpy or the tools are missing or a file cannot be read or written.
+// kBadInput naming the pickle when it does not exist, is not a MANO model or its arrays
+// do not agree; kIo when Python, numpy or the tools are missing or a file exists but
+// cannot be read, or cannot be written.
 HandModelImportSummary ImportManoModel(const std::filesystem::path& pickle,
                                        const std::filesystem::path& out,
                                        const HandModelImportOptions& options);

@@ -45,10 +45,10 @@ TEST(HandModelStage, WritesAndDescribesTheStandIn) {
   EXPECT_LT(read.weights_sum_error, 1e-12);
 }
 
-TEST(HandModelStage, AMissingPickleIsNamed) {
+TEST(HandModelStage, AMissingPickleIsBadInputNamingIt) {
   const std::string message = testing::ErrorMessage(
       [] { ImportManoModel("/nonexistent/MANO_RIGHT.pkl", "/tmp/x.hkm", {}); },
-      ErrorKind::kIo);
+      ErrorKind::kBadInput);
   EXPECT_NE(message.find("/nonexistent/MANO_RIGHT.pkl"), std::string::npos);
 }
 

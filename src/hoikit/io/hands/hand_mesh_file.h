@@ -60,7 +60,8 @@ HandMeshArrays DecodeHandMeshFile(std::string_view bytes,
 // Atomic write (core/atomic_file.h); throws as EncodeHandMeshFile, or Error (kIo).
 void WriteHandMeshFile(const std::filesystem::path& path, const HandMeshArrays& arrays);
 
-// Throws Error (kIo) when the file cannot be read, else as DecodeHandMeshFile.
+// Throws Error (kBadInput) when the file does not exist, (kIo) when it exists but cannot
+// be read, else as DecodeHandMeshFile.
 HandMeshArrays ReadHandMeshFile(const std::filesystem::path& path);
 
 }  // namespace hoikit
