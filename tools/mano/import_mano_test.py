@@ -180,7 +180,7 @@ def main():
         check(model["tip_vertices"].tolist() == [744, 320, 443, 554, 671], "smplx tips")
         check(model["flags"] == hkm.FLAG_MANO, f"flags MANO, right ({model['flags']})")
 
-    # The left hand: shapedirs' x negated (smplx issue 48), unless asked not to.
+    # The left hand: shapedirs' x negated (vchoutas/smplx#48), unless asked not to.
     left_pkl = os.path.join(work, "MANO_LEFT.pkl")
     python2_pickle(mano_pickle(arrays), left_pkl)
     left = os.path.join(work, "left.hkm")
@@ -244,6 +244,11 @@ def main():
     # A pickle that would run a command when loaded by pickle.load is refused by name.
     evil = b"\x80\x02cposix\nsystem\nq\x00X\x04\x00\x00\x00trueq\x01\x85q\x02Rq\x03."
     expect_bad("evil_RIGHT.pkl", evil, "refers to posix.system")
+
+    missing = os.path.join(work, "nowhere", "MANO_RIGHT.pkl")
+    result = run(hoikit, missing, "--out", os.path.join(work, "x.hkm"))
+    check(result.returncode == 3 and missing in result.stderr,
+          f"a missing pickle: exit 3 naming it ({result.returncode}: {result.stderr})")
 
     # No side in the name: a usage error (2) asking for --side.
     plain = os.path.join(work, "model.pkl")
