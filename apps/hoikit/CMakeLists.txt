@@ -116,3 +116,10 @@ add_test(NAME cli.device_sim
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_device_sim_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_device_sim_test)
 set_tests_properties(cli.device_sim PROPERTIES PASS_REGULAR_EXPRESSION "cli device-sim: ok")
+
+# The JSON readers on malformed values (overflow, wrong types): exit 3 naming file and
+# key, never an internal error.
+add_test(NAME cli.json_inputs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_json_inputs_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_json_inputs_test)
+set_tests_properties(cli.json_inputs PROPERTIES PASS_REGULAR_EXPRESSION "cli json inputs: ok")

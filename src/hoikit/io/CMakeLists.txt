@@ -32,6 +32,6 @@ hoikit_test(io
           physics/contact_forces_csv_test.cc
           hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc
           hands/sync_files_test.cc hands/hand_mesh_file_test.cc hands/hand_mesh_numpy_test.cc
-          benchmarks/eval_files_test.cc
+          benchmarks/eval_files_test.cc json_types_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
   DEPS io testing)

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/json_value.h"
 #include "hoikit/io/benchmarks/eval_hand_files.h"
 
 namespace hoikit {
@@ -31,11 +32,7 @@ std::vector<double> Numbers(const std::string& cell, const std::string& path, in
 }
 
 json ParseJsonFile(const std::string& path) {
-  try {
-    return json::parse(ReadNonEmptyFile(path));
-  } catch (const json::parse_error& e) {
-    ThrowBadInput(std::string("not valid JSON: ") + e.what(), ErrorLocation(path));
-  }
+  return ParseJsonText(ReadNonEmptyFile(path), ErrorLocation(path));
 }
 
 }  // namespace
@@ -99,22 +96,27 @@ std::vector<PoseRecord> ReadBopSceneGt(const std::string& path, int scene_id,
     } catch (const std::exception&) {
       ThrowBadInput("image key is not a number", ErrorLocation(path, 0, key));
     }
+    JsonArray(list, ErrorLocation(path, 0, key));
     for (std::size_t k = 0; k < list.size(); ++k) {
       const json& g = list[k];
-      const std::string field = key + "[" + std::to_string(k) + "]";
-      if (!g.contains("cam_R_m2c") || !g.contains("cam_t_m2c") || !g.contains("obj_id") ||
-          g["cam_R_m2c"].size() != 9 || g["cam_t_m2c"].size() != 3) {
-        ThrowBadInput("expected cam_R_m2c (9), cam_t_m2c (3) and obj_id",
-                      ErrorLocation(path, 0, field));
-      }
+      const ErrorLocation at(path, 0, key + "[" + std::to_string(k) + "]");
+      const json& rotation = JsonArray(JsonMember(g, "cam_R_m2c", at),
+                                       JsonKey(at, "cam_R_m2c"), 9);
+      const json& translation = JsonArray(JsonMember(g, "cam_t_m2c", at),
+                                          JsonKey(at, "cam_t_m2c"), 3);
       PoseRecord r;
       r.scene_id = scene_id;
       r.image_id = image_id;
-      r.object_id = g["obj_id"].get<int>();
-      for (int i = 0; i < 9; ++i)
-        r.pose.rotation(i / 3, i % 3) = g["cam_R_m2c"][i].get<double>();
-      for (int i = 0; i < 3; ++i)
-        r.pose.translation[i] = g["cam_t_m2c"][i].get<double>() * unit;
+      r.object_id = static_cast<int>(JsonInteger(JsonMember(g, "obj_id", at),
+                                                 JsonKey(at, "obj_id")));
+      for (int i = 0; i < 9; ++i) {
+        r.pose.rotation(i / 3, i % 3) =
+            JsonDouble(rotation[i], JsonIndex(JsonKey(at, "cam_R_m2c"), i));
+      }
+      for (int i = 0; i < 3; ++i) {
+        r.pose.translation[i] =
+            JsonDouble(translation[i], JsonIndex(JsonKey(at, "cam_t_m2c"), i)) * unit;
+      }
       out.push_back(r);
     }
   }
@@ -123,11 +125,15 @@ std::vector<PoseRecord> ReadBopSceneGt(const std::string& path, int scene_id,
 
 std::map<int, BopModelInfo> ReadBopModelsInfo(const std::string& path, bool mm_to_m) {
   const json j = ParseJsonFile(path);
+  JsonObject(j, ErrorLocation(path));
   std::map<int, BopModelInfo> out;
   for (const auto& [key, info] : j.items()) {
     BopModelInfo m;
-    if (info.contains("diameter"))
-      m.diameter = info["diameter"].get<double>() * (mm_to_m ? 1e-3 : 1.0);
+    JsonObject(info, ErrorLocation(path, 0, key));
+    if (info.contains("diameter")) {
+      m.diameter = JsonDouble(info["diameter"], ErrorLocation(path, 0, key + ".diameter")) *
+                   (mm_to_m ? 1e-3 : 1.0);
+    }
     m.symmetric =
         (info.contains("symmetries_discrete") && !info["symmetries_discrete"].empty()) ||
         (info.contains("symmetries_continuous") &&

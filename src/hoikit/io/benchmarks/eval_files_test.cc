@@ -42,6 +42,20 @@ TEST(PredJson, ReadsFramesAndPythonNaN) {
   EXPECT_THROW(ReadPredJson("/nonexistent/pred.json"), Error);
 }
 
+TEST(DexYcbText, RefusesAnImageIdThatIsNoIntOrNotFinite) {
+  for (const std::string id : {"1e300", "-1", "nan", "inf", "2.5"}) {
+    std::string line = id;
+    for (int i = 0; i < 63; ++i) line += ",0";
+    try {
+      ReadDexYcbText(Write("dex_id.txt", line + "\n"));
+      ADD_FAILURE() << id;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.where().line, 1) << id;
+      EXPECT_EQ(e.where().field, "value 0") << id;
+    }
+  }
+}
+
 TEST(Ho3dToHoikit, FlipsYAndZAndReordersJoints) {
   HandFrame f;
   f.keypoints.resize(3, 21);

@@ -1,10 +1,12 @@
 #include "hoikit/io/benchmarks/eval_hand_files.h"
 
+#include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/json_value.h"
 #include "hoikit/io/base/whole_file.h"
 
 namespace hoikit {
@@ -29,11 +31,7 @@ void ReplaceNonFiniteTokens(std::string* text) {
 json ParseJson(const std::string& path) {
   std::string text = ReadNonEmptyFile(path);
   ReplaceNonFiniteTokens(&text);
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    ThrowBadInput(std::string("not valid JSON: ") + e.what(), ErrorLocation(path));
-  }
+  return ParseJsonText(text, ErrorLocation(path));
 }
 
 double Number(const json& v, const std::string& path, const std::string& field) {
@@ -150,6 +148,11 @@ DexYcbResults ReadDexYcbText(const std::string& path) {
       ThrowBadInput("expected 64 comma-separated values (image id, 21 x 3 mm), found " +
                         std::to_string(values.size()),
                     ErrorLocation(path, line_no));
+    }
+    if (!(values[0] >= 0 && values[0] <= std::numeric_limits<int>::max()) ||
+        values[0] != std::floor(values[0])) {
+      ThrowBadInput("the image id must be a non-negative integer",
+                    ErrorLocation(path, line_no, "value 0"));
     }
     r.image_ids.push_back(static_cast<int>(values[0]));
     Eigen::Matrix3Xd k(3, 21);

@@ -4,17 +4,13 @@
 #include <nlohmann/json.hpp>
 
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/json_value.h"
 #include "hoikit/io/benchmarks/eval_hand_files.h"
 
 namespace hoikit {
 
 std::vector<FieldFrame> ReadFieldsJson(const std::string& path) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(ReadNonEmptyFile(path));
-  } catch (const nlohmann::json::parse_error& e) {
-    ThrowBadInput(std::string("not valid JSON: ") + e.what(), ErrorLocation(path));
-  }
+  const nlohmann::json j = ParseJsonText(ReadNonEmptyFile(path), ErrorLocation(path));
   if (!j.is_object() || !j.contains("frames") || !j["frames"].is_array()) {
     ThrowBadInput("expected {\"frames\": [...]}", ErrorLocation(path));
   }
@@ -26,12 +22,18 @@ std::vector<FieldFrame> ReadFieldsJson(const std::string& path) {
       ThrowBadInput("no fields", ErrorLocation(path, 0, field));
     }
     FieldFrame ff;
-    ff.frame = f.value("frame", static_cast<int>(i));
+    const ErrorLocation at(path, 0, field);
+    ff.frame = f.contains("frame")
+                   ? static_cast<int>(JsonInteger(f["frame"], JsonKey(at, "frame")))
+                   : static_cast<int>(i);
     for (const auto& [name, list] : f["fields"].items()) {
+      const ErrorLocation list_at = JsonKey(JsonKey(at, "fields"), name);
+      JsonArray(list, list_at);
       Eigen::VectorXd d(list.size());
       for (std::size_t k = 0; k < list.size(); ++k) {
-        d[k] = list[k].is_number() ? list[k].get<double>()
-                                   : std::numeric_limits<double>::quiet_NaN();
+        // null: a distance the writer could not compute.
+        d[k] = list[k].is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                 : JsonDouble(list[k], JsonIndex(list_at, k));
       }
       ff.fields[name] = d;
     }

@@ -97,14 +97,20 @@ std::vector<LabelledFrame> ReadLabelled(const std::filesystem::path& dir,
                                     : Environment::kIndoor;
       l.condition.occluded = t.at("occluded").get<bool>();
       const auto c = t.at("palm_in_cam_m").get<std::vector<double>>();
-      l.palm_in_cam = {c.at(0), c.at(1), c.at(2)};
+      if (c.size() != 3) {
+        ThrowBadInput("must be [x, y, z]", {gt.string(), line, "palm_in_cam_m"});
+      }
+      l.palm_in_cam = {c[0], c[1], c[2]};
       l.noise_px = t.at("noise_px").get<double>();
       const auto occluded = t.at("occluded_keypoints").get<std::vector<int>>();
       const auto& pts = t.at("keypoints_in_cam_m");
       for (int idx : kPalmKeypoints) {
         if (std::find(occluded.begin(), occluded.end(), idx) != occluded.end()) continue;
         const auto p = pts.at(idx).get<std::vector<double>>();
-        l.visible_palm_in_cam.emplace_back(p.at(0), p.at(1), p.at(2));
+        if (p.size() != 3) {
+          ThrowBadInput("must be [x, y, z]", {gt.string(), line, "keypoints_in_cam_m"});
+        }
+        l.visible_palm_in_cam.emplace_back(p[0], p[1], p[2]);
       }
       out.push_back(std::move(l));
     } catch (const json::exception& e) {

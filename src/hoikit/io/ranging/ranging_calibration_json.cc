@@ -5,6 +5,7 @@
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/json_value.h"
 #include "hoikit/io/base/whole_file.h"
 
 namespace hoikit {
@@ -113,7 +114,9 @@ RangingCalibrationFile ParseRangingCalibration(const std::string& text,
       ThrowBadInput("must be \"left\" or \"right\"", {source, 0, "subject.side"});
     s.side = *side;
     s.distance = Get(sj, "distance_m", source, "subject.");
-    s.frames = static_cast<int>(Get(sj, "frames", source, "subject."));
+    s.frames = static_cast<int>(
+        JsonInteger(JsonMember(sj, "frames", {source, 0, "subject"}),
+                    {source, 0, "subject.frames"}, 0));
     s.triangle = {Get(sj, "sigma_m", source, "subject."),
                   Get(sj, "mu_m", source, "subject."),
                   Get(sj, "eta_m", source, "subject.")};
@@ -153,7 +156,8 @@ RangingCalibrationFile ParseRangingCalibration(const std::string& text,
     if (pj.contains("snn")) {
       const json& sj = pj["snn"];
       PolynomialModel m;
-      m.degree = static_cast<int>(Get(sj, "degree", source, "paper.snn."));
+      m.degree = static_cast<int>(JsonInteger(JsonMember(sj, "degree", {source, 0, "paper.snn"}),
+                                              {source, 0, "paper.snn.degree"}, 0, 64));
       m.coefficients = GetArray(sj, "coefficients", source, "paper.snn.");
       if (m.degree < 0 || static_cast<int>(m.coefficients.size()) != m.degree + 1) {
         ThrowBadInput("needs degree + 1 coefficients",

@@ -5,6 +5,7 @@
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/json_value.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
@@ -179,12 +180,15 @@ TrackSummaryReprojection ReadTrackSummaryReprojection(const fs::path& path) {
     ThrowBadInput(std::string("malformed JSON: ") + e.what(), {path.string()});
   }
   if (summary.contains("object") && summary["object"].contains("reproj_mean_px")) {
-    reprojection.object_mean_px = summary["object"]["reproj_mean_px"].get<double>();
+    reprojection.object_mean_px = JsonDouble(summary["object"]["reproj_mean_px"],
+                                             {path.string(), 0, "object.reproj_mean_px"});
   }
   if (summary.contains("fingertips") && summary["fingertips"].is_object()) {
     for (const auto& [finger, body] : summary["fingertips"].items()) {
       if (body.contains("reproj_mean_px")) {
-        reprojection.fingertip_mean_px[finger] = body["reproj_mean_px"].get<double>();
+        reprojection.fingertip_mean_px[finger] = JsonDouble(
+            body["reproj_mean_px"],
+            {path.string(), 0, "fingertips." + finger + ".reproj_mean_px"});
       }
     }
   }
