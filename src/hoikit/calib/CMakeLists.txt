@@ -7,5 +7,5 @@ hoikit_library(calib LAYER 5
 
 hoikit_test(calib
   SOURCES coverage_test.cc intrinsics_test.cc extrinsics_test.cc board_rig_test.cc
-          projection_uncertainty_test.cc synthetic_views_test.cc
+          projection_uncertainty_test.cc synthetic_views_test.cc intrinsics_degenerate_test.cc
   DEPS calib testing)

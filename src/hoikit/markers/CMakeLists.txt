@@ -4,5 +4,5 @@ hoikit_library(markers LAYER 3
   EXTERNAL Ceres::ceres opencv_aruco opencv_calib3d opencv_core)
 
 hoikit_test(markers
-  SOURCES marker_map_test.cc chessboard_test.cc marker_pnp_test.cc
+  SOURCES marker_map_test.cc chessboard_test.cc marker_pnp_test.cc marker_pnp_degenerate_test.cc
   DEPS markers testing)

@@ -8,5 +8,5 @@ hoikit_library(multiview LAYER 5
 
 hoikit_test(multiview
   SOURCES robust_point_test.cc batch_triangulation_test.cc hand_batch_test.cc
-          smooth_triangulation_test.cc
+          smooth_triangulation_test.cc robust_point_degenerate_test.cc
   DEPS multiview testing)

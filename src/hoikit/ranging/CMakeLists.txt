@@ -7,5 +7,6 @@ hoikit_library(ranging LAYER 5
 
 hoikit_test(ranging
   SOURCES triangle_ranging_test.cc palm_pose_test.cc touch_test.cc detector_bias_test.cc
+          ranging_degenerate_test.cc
   DEPS ranging)
 target_link_libraries(hoikit_ranging_test PRIVATE Ceres::ceres)

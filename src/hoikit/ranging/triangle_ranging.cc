@@ -38,6 +38,24 @@ double FuseEstimates(double shallow, double deep, double confidence,
   return (ws * shallow + wd * deep) / (ws + wd);
 }
 
+namespace {
+
+// The triangle's smallest height over its longest edge (Heron's area): 0 for three
+// collinear points, 0.87 for an equilateral triangle, about 0.6 for a frontal palm.
+double TriangleFlatness(const PalmTriangle& t) {
+  const double s = (t.sigma + t.mu + t.eta) / 2.0;
+  const double area = std::sqrt(std::max(0.0, s * (s - t.sigma) * (s - t.mu) * (s - t.eta)));
+  const double longest = std::max({t.sigma, t.mu, t.eta});
+  return longest > 0.0 ? 2.0 * area / (longest * longest) : 0.0;
+}
+
+// Below this the image triangle is a palm seen within ~5 degrees of edge-on: its mean
+// edge no longer measures the palm's size, and every model's distance would be wrong
+// by tens of percent (35 % for a 90-degree tilt at 0.5 m), so no distance is given.
+constexpr double kMinTriangleFlatness = 0.05;
+
+}  // namespace
+
 PaperRange RangePaperModel(PaperModel model, const PalmObservation& obs,
                            const PaperRangingParams& params) {
   PaperRange r;
@@ -45,6 +63,10 @@ PaperRange RangePaperModel(PaperModel model, const PalmObservation& obs,
   if (!px) {
     r.status = obs.NumUsablePalmKeypoints() < 3 ? RangeStatus::kTooFewKeypoints
                                                 : RangeStatus::kMissingTriangle;
+    return r;
+  }
+  if (!(TriangleFlatness(*px) >= kMinTriangleFlatness)) {
+    r.status = RangeStatus::kNoSolution;  // degenerate: the palm seen edge-on
     return r;
   }
   if (model == PaperModel::kModel4 && !params.subject) {

@@ -7,5 +7,5 @@ hoikit_library(tracking LAYER 5
   EXTERNAL Ceres::ceres)
 
 hoikit_test(tracking
-  SOURCES body_pose_test.cc track_sequence_test.cc track_stats_test.cc
+  SOURCES body_pose_test.cc track_sequence_test.cc track_stats_test.cc body_pose_degenerate_test.cc
   DEPS tracking testing)
