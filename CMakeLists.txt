@@ -19,6 +19,16 @@ endif()
 if(HOIKIT_WERROR)
   add_compile_options(-Werror)
 endif()
+# Sanitizer builds, each in its own build folder (Makefile: `make test-asan`, `make
+# fuzz`): HOIKIT_SANITIZE=address,undefined; any report aborts the program.
+set(HOIKIT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+if(HOIKIT_SANITIZE)
+  add_compile_options(-fsanitize=${HOIKIT_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${HOIKIT_SANITIZE})
+endif()
+# libFuzzer targets of the readers (clang only; tests/fuzz/CMakeLists.txt).
+option(HOIKIT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco dnn videoio)
@@ -44,3 +54,4 @@ add_subdirectory(firmware)
 add_subdirectory(src/hoikit)
 add_subdirectory(apps/hoikit)
 add_subdirectory(bench)
+add_subdirectory(tests/fuzz)

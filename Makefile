@@ -27,3 +27,28 @@ format:
 
 clean:
 	rm -rf $(BUILD_DIR)
+
+# Fuzzing the readers (tests/fuzz, docs/fuzzing.md): clang-14 + libFuzzer with
+# AddressSanitizer and UndefinedBehaviorSanitizer on the readers in $(FUZZ_DIR); each target runs for
+# FUZZ_SECONDS from the seed corpora in tests/data/fuzz/corpus.
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= csv yaml keypoints eval ply ranging device_line
+DEBUG_FLAGS = -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+
+.PHONY: fuzz test-asan
+fuzz:
+	cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
+	  -DHOIKIT_FUZZ=ON $(DEBUG_FLAGS)
+	ninja -C $(FUZZ_DIR) -j $(JOBS) $(addprefix hoikit_fuzz_,$(FUZZ_TARGETS))
+	./scripts/run_fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
+# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer (GCC, -O1
+# -g1) in $(ASAN_DIR). Slow: about an hour of building on 2 cores.
+ASAN_DIR ?= build-asan
+test-asan:
+	cmake -S . -B $(ASAN_DIR) -G Ninja $(DEBUG_FLAGS) -DHOIKIT_SANITIZE=address,undefined
+	ninja -C $(ASAN_DIR) -j $(JOBS)
+	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
