@@ -15,6 +15,7 @@ PACKAGES=(
   libjpeg-dev libpng-dev  # io/base/image_file decodes JPEG and PNG itself
   python3-flatbuffers python3-onnx python3-numpy  # tools/models: TFLite -> ONNX
   opencv-doc  # OpenCV's real stereo chessboard images, for pipeline_real_images_test
+  clang-14 libclang-rt-14-dev  # only for `make fuzz` (libFuzzer; docs/fuzzing.md)
 )
 
 missing=()
