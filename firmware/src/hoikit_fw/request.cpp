@@ -73,8 +73,8 @@ bool ParseReal(const Field& field, double min, double max, double* value) {
   std::int64_t whole = 0;
   int whole_digits = 0;
   for (; i < field.size && field.data[i] >= '0' && field.data[i] <= '9'; ++i) {
+    if (++whole_digits > 9) return false;  // before the product can overflow
     whole = whole * 10 + (field.data[i] - '0');
-    ++whole_digits;
   }
   if (whole_digits == 0 || whole_digits > 9) return false;
   std::int64_t fraction = 0, scale = 1;
@@ -82,9 +82,9 @@ bool ParseReal(const Field& field, double min, double max, double* value) {
     ++i;
     int decimals = 0;
     for (; i < field.size && field.data[i] >= '0' && field.data[i] <= '9'; ++i) {
+      if (++decimals > 6) return false;
       fraction = fraction * 10 + (field.data[i] - '0');
       scale *= 10;
-      ++decimals;
     }
     if (decimals == 0 || decimals > 6) return false;
   }
