@@ -130,6 +130,16 @@ class Reader {
   const std::string& path_;
 };
 
+// A list length or vertex index read as a double: an integer in [0, 2^31).
+int ListIndex(double value, const std::string& path, const std::string& element) {
+  if (!(value >= 0.0 && value < 2147483648.0)) {
+    ThrowBadInput("a list length or index of element '" + element +
+                      "' is negative or too large",
+                  ErrorLocation(path));
+  }
+  return static_cast<int>(value);
+}
+
 }  // namespace
 
 TriangleMesh ReadPly(const std::string& path, double scale) {
@@ -191,6 +201,15 @@ TriangleMesh ReadPly(const std::string& path, double scale) {
       elements.back().properties.push_back(p);
     }
   }
+  for (const Element& e : elements) {
+    // Every element takes at least a byte: a larger count is a corrupt header (and
+    // would allocate without bound).
+    if (e.count < 0 || static_cast<std::size_t>(e.count) > data.size()) {
+      ThrowBadInput("element '" + e.name + "' count " + std::to_string(e.count) +
+                        " exceeds the file's size",
+                    ErrorLocation(path));
+    }
+  }
   Reader reader(data, pos, binary, path);
   TriangleMesh mesh;
   std::vector<Eigen::Vector3i> faces;
@@ -199,9 +218,13 @@ TriangleMesh ReadPly(const std::string& path, double scale) {
     for (long i = 0; i < e.count; ++i) {
       for (const Property& p : e.properties) {
         if (p.is_list) {
-          const int n = static_cast<int>(reader.Read(p.count_type));
+          const int n = ListIndex(reader.Read(p.count_type), path, e.name);
+          if (static_cast<std::size_t>(n) > data.size()) {
+            ThrowBadInput("a list of element '" + e.name + "' is longer than the file",
+                          ErrorLocation(path));
+          }
           std::vector<int> idx(n);
-          for (int k = 0; k < n; ++k) idx[k] = static_cast<int>(reader.Read(p.type));
+          for (int k = 0; k < n; ++k) idx[k] = ListIndex(reader.Read(p.type), path, e.name);
           if (e.name == "face" &&
               (p.name == "vertex_indices" || p.name == "vertex_index")) {
             for (int k = 1; k + 1 < n; ++k)
