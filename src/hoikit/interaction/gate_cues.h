@@ -1,0 +1,98 @@
+// The cues of seed 002 §3's hand–object proximity test for one hand and one object in
+// one frame (the gate, proximity_gate.h, adds their persistence and hysteresis):
+//
+//   overlap   the share of the object's box the hand's box covers (the paper's
+//             "intersection of bounding boxes"), against min_overlap;
+//   depth     the paper's depth proximity ("the depth of both the hand and object is
+//             within close range (less than 0.5 cm)"). The paper does not say which
+//             depths; a hand holding an object wraps around it, so their median
+//             depths differ by up to the object's radius even in contact. hoikit
+//             compares depth intervals (DepthTest::kInterval, default): the hand's is
+//             [near, far] of the depth at its confident keypoints, the object's that
+//             of the pixels of its box the hand does not cover (hand_mask.h: its own
+//             surface, not the hand in front of it); the gap between the two
+//             intervals is 0 when they overlap. kMedian compares the two medians, the
+//             literal reading. No depth image, or too few valid pixels (an object
+//             the hand hides entirely): the cue is unknown and does not veto (unless
+//             require_depth);
+//   geometry  the hand reaches the object: at least min_keypoints_in_reach confident
+//             hand keypoints inside the object's box grown by reach_fraction, and an
+//             object box no larger than max_area_ratio hand boxes (a table or a
+//             person is not handed over).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "hoikit/interaction/box_depth.h"
+#include "hoikit/interaction/pixel_mask.h"
+#include "hoikit/interaction/observations.h"
+
+namespace hoikit {
+
+enum class DepthTest { kInterval, kMedian };
+
+struct GateOptions {
+  double min_overlap = 0.05;  // covered share of the object's box, [0, 1]
+  // The overlap must have persisted this many consecutive frames (this one included).
+  int overlap_frames = 3;
+  // Seed 002's depth proximity: "less than 0.5 cm". Metres. Real sensors need more
+  // (docs/handover.md "Depth proximity").
+  double depth_proximity_m = 0.005;
+  DepthTest depth_test = DepthTest::kInterval;
+  bool require_depth = false;  // true: a frame without usable depth never gates
+  double reach_fraction = 0.15;  // object box grown by this share of its size per side
+  int min_keypoints_in_reach = 2;
+  double min_keypoint_score = 0.5;  // hand keypoints below this are not used
+  double max_area_ratio = 4.0;      // object box area / hand box area
+  // Hysteresis: this many consecutive frames with every cue met switch the gate on,
+  // this many without switch it off.
+  int on_frames = 2;
+  int off_frames = 3;
+  // A hand or object missing from the detections keeps its gate state this long.
+  int hold_frames = 5;
+  BoxDepthOptions depth;
+
+  // Throws hoikit::Error (kUsage) naming the violated constraint.
+  void Check() const;
+};
+
+enum class DepthCue { kClose, kFar, kUnknown };
+
+struct PairCues {
+  int hand = -1;    // index in the frame's hands
+  int object = -1;  // index in the frame's objects
+  int track = -1;   // the object's track id
+  double overlap = 0.0;
+  int overlap_frames = 0;  // filled in by the gate
+  DepthCue depth = DepthCue::kUnknown;
+  std::optional<double> depth_gap_m;  // with depth
+  std::string depth_note;             // why the depth cue is unknown
+  DepthSummary hand_depth, object_depth;
+  int keypoints_in_reach = 0;
+  double area_ratio = 0.0;
+  bool overlap_ok = false;  // overlap >= min_overlap for overlap_frames frames
+  bool depth_ok = false;    // close, or unknown and not required
+  bool geometry_ok = false;
+  bool raw = false;  // every cue met in this frame
+  bool on = false;   // the gate's state for this pair after hysteresis
+};
+
+// What the pairs of one hand share: the pixels it covers and its depth interval.
+struct HandCues {
+  PixelMask mask;
+  DepthSummary depth;  // ok = false without a depth image
+};
+HandCues MeasureHandCues(const HandObservation& hand, const DepthImage* depth,
+                         const GateOptions& options);
+
+// The cues of one frame (overlap_frames, overlap_ok, raw and on are left to the gate).
+PairCues MeasurePairCues(const HandObservation& hand, const HandCues& hand_cues,
+                         const ObjectObservation& object, const DepthImage* depth,
+                         const GateOptions& options);
+
+// "cup#3: overlap 0.42 for 5 frames, depth gap 0.000 m, 6 keypoints in reach: on".
+std::string DescribePairCues(const PairCues& cues, const std::string& class_name,
+                             const GateOptions& options);
+
+}  // namespace hoikit

@@ -1,0 +1,103 @@
+#include "hoikit/interaction/proximity_gate.h"
+
+#include <set>
+
+namespace hoikit {
+
+std::string_view GateDecisionName(GateDecision decision) {
+  switch (decision) {
+    case GateDecision::kNoHand:
+      return "no_hand";
+    case GateDecision::kHandOnly:
+      return "hand_only";
+    case GateDecision::kHandObject:
+      return "hand_object";
+  }
+  return "unknown";
+}
+
+ProximityGate::ProximityGate(const GateOptions& options) : options_(options) {
+  options_.Check();
+}
+
+GateResult ProximityGate::Update(const InteractionFrame& frame,
+                                 const std::vector<int>& tracks) {
+  GateResult result;
+  std::set<Key> seen;
+  for (int h = 0; h < static_cast<int>(frame.hands.size()); ++h) {
+    const HandObservation& hand = frame.hands[h];
+    const HandCues hand_cues = frame.objects.empty()
+                                   ? HandCues{}
+                                   : MeasureHandCues(hand, frame.depth, options_);
+    for (int o = 0; o < static_cast<int>(frame.objects.size()); ++o) {
+      PairCues cues =
+          MeasurePairCues(hand, hand_cues, frame.objects[o], frame.depth, options_);
+      cues.hand = h;
+      cues.object = o;
+      cues.track = tracks[o];
+      const Key key(static_cast<int>(hand.side), tracks[o]);
+      seen.insert(key);
+      PairState& state = states_[key];
+      state.missing = 0;
+      state.overlap_run = cues.overlap >= options_.min_overlap ? state.overlap_run + 1 : 0;
+      cues.overlap_frames = state.overlap_run;
+      cues.overlap_ok = state.overlap_run >= options_.overlap_frames;
+      cues.raw = cues.overlap_ok && cues.depth_ok && cues.geometry_ok;
+      if (cues.raw) {
+        ++state.met_run;
+        state.unmet_run = 0;
+      } else {
+        ++state.unmet_run;
+        state.met_run = 0;
+      }
+      if (!state.on && state.met_run >= options_.on_frames) state.on = true;
+      if (state.on && state.unmet_run >= options_.off_frames) state.on = false;
+      cues.on = state.on;
+      if (cues.overlap > 0.0 || cues.on) {
+        result.reasons.push_back(
+            DescribePairCues(cues, frame.objects[o].class_name, options_));
+      }
+      result.pairs.push_back(std::move(cues));
+    }
+  }
+  // Pairs not seen in this frame keep their state for hold_frames frames.
+  const PairState* held = nullptr;
+  int held_track = -1;
+  for (auto it = states_.begin(); it != states_.end();) {
+    if (seen.count(it->first)) {
+      ++it;
+      continue;
+    }
+    if (++it->second.missing > options_.hold_frames) {
+      it = states_.erase(it);
+      continue;
+    }
+    if (it->second.on && held == nullptr) {
+      held = &it->second;
+      held_track = it->first.second;
+      result.reasons.push_back("track " + std::to_string(held_track) +
+                               ": not detected in this frame, held for " +
+                               std::to_string(it->second.missing) + " of " +
+                               std::to_string(options_.hold_frames) + " frames");
+    }
+    ++it;
+  }
+  const PairCues* best = nullptr;
+  for (const PairCues& cues : result.pairs) {
+    if (cues.on && (best == nullptr || cues.overlap > best->overlap)) best = &cues;
+  }
+  if (best != nullptr) {
+    result.decision = GateDecision::kHandObject;
+    result.hand = best->hand;
+    result.object = best->object;
+    result.track = best->track;
+  } else if (held != nullptr) {
+    result.decision = GateDecision::kHandObject;
+    result.track = held_track;
+  } else {
+    result.decision = frame.hands.empty() ? GateDecision::kNoHand : GateDecision::kHandOnly;
+  }
+  return result;
+}
+
+}  // namespace hoikit
