@@ -19,7 +19,10 @@ hoikit_library(io LAYER 6
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
           benchmarks/ply_reader.cc benchmarks/fields_file.cc
           session/session.cc session/session_yaml.cc session/board_rig_folder.cc
-  DEPS io_base markers ranging metrics multiview sync tracking
+          handover/json_fields.cc handover/depth_png.cc handover/object_classes_csv.cc
+          handover/detections_jsonl.cc handover/robot_jsonl.cc handover/truth_jsonl.cc
+          handover/handover_session.cc handover/results_jsonl.cc
+  DEPS io_base markers ranging metrics multiview sync tracking interaction object_pose
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
 hoikit_test(io
@@ -33,4 +36,5 @@ hoikit_test(io
           hands/sync_files_test.cc
           benchmarks/eval_files_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
+          handover/handover_io_test.cc
   DEPS io testing)
