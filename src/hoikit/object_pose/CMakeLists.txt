@@ -2,7 +2,7 @@
 # box keypoints, EPnP starts, confidence-weighted robust Levenberg–Marquardt (Ceres),
 # covariance, rejection of inconsistent keypoints, ambiguity.
 hoikit_library(object_pose LAYER 5
-  SOURCES box_keypoints.cc keypoint_pose.cc epnp_start.cc keypoint_refinement.cc
+  SOURCES box_keypoints.cc object_classes.cc keypoint_pose.cc epnp_start.cc keypoint_refinement.cc
           pose_covariance.cc pose_ambiguity.cc
   DEPS camera
   EXTERNAL Ceres::ceres opencv_calib3d opencv_core)

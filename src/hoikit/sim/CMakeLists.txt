@@ -6,7 +6,8 @@ hoikit_library(sim LAYER 6
           visible_corners.cc calib_views.cc board_rig_world.cc
           hands_mono.cc hands_mono_detector.cc
           hand_motion.cc hands_multiview_world.cc
-  DEPS io_base markers ranging multiview
+          handover_scene.cc handover_render.cc handover_detector.cc handover_world.cc
+  DEPS io_base markers ranging multiview interaction object_pose
   EXTERNAL opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)
 
 hoikit_test(sim
@@ -14,3 +15,8 @@ hoikit_test(sim
           board_rig_world_test.cc hands_mono_test.cc hands_multiview_world_test.cc
   DEPS sim)
 target_link_libraries(hoikit_sim_test PRIVATE opencv_aruco opencv_calib3d)
+
+# The handover world: its script visits every state, distractors stay out of reach.
+hoikit_test(sim_handover
+  SOURCES handover_world_test.cc
+  DEPS sim)

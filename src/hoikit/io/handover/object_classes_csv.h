@@ -1,5 +1,5 @@
-// The object classes a handover session knows, with each class's 3D box size: what
-// turns the 9 box keypoints' pose (object_pose/keypoint_pose.h) into metres. CSV
+// The object classes of a handover session and their 3D box sizes
+// (object_pose/object_classes.h) as CSV
 // (io/base/csv.h dialect), one class per row, extents along the object frame's axes
 // in Objectron's convention (+y up, +z towards the object's front), metres:
 //
@@ -9,21 +9,15 @@
 //   bottle,0.07,0.22,0.07
 //
 // Class names are the detector's labels, compared exactly (lower case by
-// convention). DefaultObjectClasses() is hoikit's table of typical household
-// objects (Objectron's cup, camera and shoe among them), written by `hoikit simulate
-// handover` as the session's objects.csv; measure your own objects and edit it.
+// convention). `hoikit simulate handover` writes DefaultObjectClasses()
+// (object_pose/object_classes.h) as the session's objects.csv.
 #pragma once
 
-#include <Eigen/Core>
 #include <filesystem>
-#include <map>
-#include <string>
+
+#include "hoikit/object_pose/object_classes.h"
 
 namespace hoikit {
-
-using ObjectClasses = std::map<std::string, Eigen::Vector3d>;  // name → (x, y, z) m
-
-ObjectClasses DefaultObjectClasses();
 
 // Throws hoikit::Error: kIo for a missing file; kBadInput naming the line and column
 // for a missing column, an empty or repeated class, a size that is not a positive
@@ -32,8 +26,5 @@ ObjectClasses ReadObjectClassesCsv(const std::filesystem::path& path);
 
 // Writes atomically, with the comment line above.
 void WriteObjectClassesCsv(const std::filesystem::path& path, const ObjectClasses& classes);
-
-// "bottle, box, cup" (for error messages).
-std::string ObjectClassList(const ObjectClasses& classes);
 
 }  // namespace hoikit
