@@ -51,7 +51,7 @@ DepthSummary SummariseDepths(std::vector<double> depths_m, int holes,
 }
 
 DepthSummary DepthOfBox(const DepthImage& depth, const PixelBox& box,
-                        const BoxDepthOptions& options, const PixelMask* exclude,
+                        const BoxDepthOptions& options, const DepthSelection& select,
                         bool whole_box_fallback) {
   DepthSummary none;
   if (depth.empty() || !box.IsValid()) return none;
@@ -61,14 +61,21 @@ DepthSummary DepthOfBox(const DepthImage& depth, const PixelBox& box,
   PixelRange(inner.y0, inner.y1, depth.height, &y_lo, &y_hi);
   if (x_lo > x_hi || y_lo > y_hi) return none;
   for (const bool use_exclusion : {true, false}) {
-    if (use_exclusion && exclude == nullptr) continue;
+    if (use_exclusion && select.mask == nullptr && select.within == nullptr) continue;
+    const bool by_depth = select.near_m <= select.far_m;
     std::vector<double> values;
     values.reserve(static_cast<std::size_t>(x_hi - x_lo + 1) * (y_hi - y_lo + 1));
     int holes = 0;
     for (int y = y_lo; y <= y_hi; ++y) {
       for (int x = x_lo; x <= x_hi; ++x) {
-        if (use_exclusion && exclude->Contains(x, y)) continue;
         const std::uint16_t mm = depth.at(x, y);
+        if (use_exclusion) {
+          if (select.within != nullptr && !select.within->Contains(x, y)) continue;
+          if (select.mask != nullptr && select.mask->Contains(x, y)) {
+            const double z = 1e-3 * mm;
+            if (!by_depth || mm == 0 || (z >= select.near_m && z <= select.far_m)) continue;
+          }
+        }
         if (mm == 0) {
           ++holes;
         } else {

@@ -39,12 +39,24 @@ struct DepthSummary {
   bool excluded = false;  // the pixels of the exclusion mask were left out
 };
 
-// The depth of `box` (clipped to the image). Pixels of `exclude` (when given) are
-// left out; when that leaves fewer than min_valid_pixels, the whole inner box counts
-// (excluded = false) if `whole_box_fallback`, else the result is not ok. An empty
+// Which pixels of a box count for its depth: only those of `within` (when given), and
+// not those of `mask` whose depth lies within [near_m, far_m] (metres) — every pixel of
+// the mask when near_m > far_m (the default). For an object next to a hand: the
+// object's pixels around the hand, without the hand's own, told from what is seen
+// between and behind its fingers by their depth.
+struct DepthSelection {
+  const PixelMask* mask = nullptr;
+  double near_m = 1.0;
+  double far_m = 0.0;
+  const PixelMask* within = nullptr;
+};
+
+// The depth of `box` (clipped to the image), of the pixels `select` keeps; when that
+// leaves fewer than min_valid_pixels, the whole inner box counts (excluded = false)
+// if `whole_box_fallback`, else the result is not ok. An empty
 // image or a box outside it gives ok = false.
 DepthSummary DepthOfBox(const DepthImage& depth, const PixelBox& box,
-                        const BoxDepthOptions& options, const PixelMask* exclude = nullptr,
+                        const BoxDepthOptions& options, const DepthSelection& select = {},
                         bool whole_box_fallback = true);
 
 // The median of the valid depths in the (2 radius + 1)² window around `pixel`, metres;

@@ -49,14 +49,28 @@ TEST(BoxDepth, ExclusionLeavesOutTheCoveringBoxUnlessTooLittleRemains) {
   // The background box [0, 99] x [0, 29] excluding the top half: still background.
   const PixelBox top{0, 0, 99, 29}, left{0, 0, 49, 29};
   const PixelMask left_mask = PixelMask::FromBox(left);
-  const DepthSummary s = DepthOfBox(d, top, options, &left_mask);
+  const DepthSummary s = DepthOfBox(d, top, options, {&left_mask});
   EXPECT_TRUE(s.excluded);
   EXPECT_EQ(s.pixels, 50 * 30);
   const PixelBox all{-10, -10, 200, 200};
   const PixelMask all_mask = PixelMask::FromBox(all);
-  const DepthSummary fallback = DepthOfBox(d, top, options, &all_mask);
+  const DepthSummary fallback = DepthOfBox(d, top, options, {&all_mask});
   EXPECT_FALSE(fallback.excluded);
   EXPECT_EQ(fallback.pixels, 100 * 30);
+}
+
+TEST(BoxDepth, ADepthRangeKeepsWhatIsSeenBehindTheMask) {
+  const DepthImage d = Scene();
+  BoxDepthOptions options;
+  options.inner_fraction = 1.0;
+  // A mask over the whole image, excluding only depths of 0.4-0.6 m: the square goes,
+  // the background stays.
+  const PixelMask all = PixelMask::FromBox({-10, -10, 200, 200});
+  const DepthSummary s = DepthOfBox(d, PixelBox{30, 20, 69, 59}, options, {&all, 0.4, 0.6}, false);
+  ASSERT_TRUE(s.ok);
+  EXPECT_EQ(s.valid, 40 * 40 - 400);
+  EXPECT_DOUBLE_EQ(s.near_m, 1.5);
+  EXPECT_FALSE(DepthOfBox(d, PixelBox{45, 30, 59, 49}, options, {&all, 0.4, 0.6}, false).ok);
 }
 
 TEST(BoxDepth, NoDepthOutsideTheImageOrInAnEmptyOne) {

@@ -9,12 +9,25 @@
 //             depths differ by up to the object's radius even in contact. hoikit
 //             compares depth intervals (DepthTest::kInterval, default): the hand's is
 //             [near, far] of the depth at its confident keypoints, the object's that
-//             of the pixels of its box the hand does not cover (hand_mask.h: its own
-//             surface, not the hand in front of it); the gap between the two
-//             intervals is 0 when they overlap. kMedian compares the two medians, the
-//             literal reading. No depth image, or too few valid pixels (an object
-//             the hand hides entirely): the cue is unknown and does not veto (unless
-//             require_depth);
+//             of the pixels of its box the hand does not cover (hand_mask.h), or
+//             covers but that lie outside the hand's depth range (seen between or
+//             behind its fingers): its own surface, not the hand in front of it. A depth image shows the hand's
+//             front; its body extends hand_thickness_m behind, so the hand's interval
+//             is [near, far + hand_thickness_m]: a finger lying on the object's front
+//             then has a gap of ~0, not its thickness. The gap between the two
+//             intervals is 0 when they overlap. The object's interval is its
+//             interquartile range (object_near_quantile, object_far_quantile): another
+//             object in front of it in the image must not pull its near end forward.
+//             Where the hand and the object meet is what matters (a box's far side is
+//             deeper than the face a finger lies on): the object's pixels around the
+//             hand (HandCues::around) are used when there are enough. kMedian compares the two medians, the
+//             literal reading. The hand's interval comes from its keypoints within
+//             the object's reach (see geometry) when at least two have depth: a hand
+//             reaching in depth spans more than the object, and only where they meet
+//             in the image does their depth say whether they touch. No depth image, or too few valid pixels (an object the
+//             hand hides entirely): the cue is unknown and does not veto (unless
+//             require_depth); in a frame without a depth image the gate keeps the
+//             pair's last known depth verdict;
 //   geometry  the hand reaches the object: at least min_keypoints_in_reach confident
 //             hand keypoints inside the object's box grown by reach_fraction, and an
 //             object box no larger than max_area_ratio hand boxes (a table or a
@@ -40,6 +53,12 @@ struct GateOptions {
   // (docs/handover.md "Depth proximity").
   double depth_proximity_m = 0.005;
   DepthTest depth_test = DepthTest::kInterval;
+  // How far the hand extends behind the surface the depth camera sees of it (a
+  // finger's thickness), metres.
+  double hand_thickness_m = 0.02;
+  // The object's depth interval: these quantiles of its own pixels.
+  double object_near_quantile = 0.25;
+  double object_far_quantile = 0.75;
   bool require_depth = false;  // true: a frame without usable depth never gates
   double reach_fraction = 0.15;  // object box grown by this share of its size per side
   int min_keypoints_in_reach = 2;
@@ -66,7 +85,8 @@ struct PairCues {
   double overlap = 0.0;
   int overlap_frames = 0;  // filled in by the gate
   DepthCue depth = DepthCue::kUnknown;
-  std::optional<double> depth_gap_m;  // with depth
+  std::optional<double> depth_gap_m;  // with depth (or held: depth_held)
+  bool depth_held = false;            // the verdict of an earlier frame (see above)
   std::string depth_note;             // why the depth cue is unknown
   DepthSummary hand_depth, object_depth;
   int keypoints_in_reach = 0;
@@ -80,13 +100,20 @@ struct PairCues {
 
 // What the pairs of one hand share: the pixels it covers and its depth interval.
 struct HandCues {
-  PixelMask mask;
-  DepthSummary depth;  // ok = false without a depth image
+  PixelMask mask;       // the hand's pixels (hand_mask.h)
+  PixelMask around;     // and those around it: the mask 3x as wide
+  DepthSummary depth;   // ok = false without a depth image
 };
 HandCues MeasureHandCues(const HandObservation& hand, const DepthImage* depth,
                          const GateOptions& options);
+// The hand's pixels to leave out of an object's depth: its mask, where the depth lies
+// within [near - hand_thickness, far + 2 hand_thickness] of the hand's interval (the
+// whole mask when the hand has no depth). `around`: only the pixels around the hand.
+DepthSelection HandPixels(const HandCues& hand_cues, const GateOptions& options,
+                          bool around = false);
 
-// The cues of one frame (overlap_frames, overlap_ok, raw and on are left to the gate).
+// The cues of one frame (overlap_frames, overlap_ok, depth_ok, depth_held, raw and on
+// are left to the gate).
 PairCues MeasurePairCues(const HandObservation& hand, const HandCues& hand_cues,
                          const ObjectObservation& object, const DepthImage* depth,
                          const GateOptions& options);

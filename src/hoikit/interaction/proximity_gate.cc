@@ -41,6 +41,17 @@ GateResult ProximityGate::Update(const InteractionFrame& frame,
       state.missing = 0;
       state.overlap_run = cues.overlap >= options_.min_overlap ? state.overlap_run + 1 : 0;
       cues.overlap_frames = state.overlap_run;
+      const bool no_image = frame.depth == nullptr || frame.depth->empty();
+      if (no_image && state.depth != DepthCue::kUnknown) {
+        cues.depth = state.depth;
+        cues.depth_gap_m = state.depth_gap_m;
+        cues.depth_held = true;
+      } else if (cues.depth != DepthCue::kUnknown) {
+        state.depth = cues.depth;
+        state.depth_gap_m = *cues.depth_gap_m;
+      }
+      cues.depth_ok = cues.depth == DepthCue::kClose ||
+                      (cues.depth == DepthCue::kUnknown && !options_.require_depth);
       cues.overlap_ok = state.overlap_run >= options_.overlap_frames;
       cues.raw = cues.overlap_ok && cues.depth_ok && cues.geometry_ok;
       if (cues.raw) {

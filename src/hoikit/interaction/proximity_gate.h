@@ -41,6 +41,8 @@ class ProximityGate {
 
  private:
   struct PairState {
+    DepthCue depth = DepthCue::kUnknown;  // the last known depth verdict
+    double depth_gap_m = 0.0;
     int overlap_run = 0;
     int met_run = 0;
     int unmet_run = 0;

@@ -99,23 +99,46 @@ TEST(ProximityGate, ADistractorBehindTheHandNeverGates) {
   EXPECT_TRUE(cues.overlap_ok);
   EXPECT_TRUE(cues.geometry_ok);
   EXPECT_EQ(cues.depth, DepthCue::kFar);
-  EXPECT_NEAR(*cues.depth_gap_m, 0.25, 1e-9);
-  EXPECT_THAT(run.results.back().reasons[0], ::testing::HasSubstr("depth gap 0.250 m >"));
+  // The hand's interval [0.600, 0.600 + hand_thickness 0.020], the object's 0.850.
+  EXPECT_NEAR(*cues.depth_gap_m, 0.23, 1e-9);
+  EXPECT_THAT(run.results.back().reasons[0], ::testing::HasSubstr("depth gap 0.230 m >"));
 }
 
-TEST(ProximityGate, WithoutDepthTheOtherCuesDecideUnlessDepthIsRequired) {
-  EXPECT_GT(FirstOn(SlideOnto(600, 850, false, 40)), 0);
-  GateOptions options;
-  options.require_depth = true;
-  EXPECT_EQ(FirstOn(SlideOnto(600, 600, false, 40, options)), -1);
+TEST(ProximityGate, AFingerOnTheObjectIsInContactDespiteItsThickness) {
+  // The hand's front 15 mm before the object's: a finger lying on it.
+  EXPECT_GT(FirstOn(SlideOnto(600, 615, true, 40)), 0);
+  GateOptions thin;
+  thin.hand_thickness_m = 0.0;
+  EXPECT_EQ(FirstOn(SlideOnto(600, 615, true, 40, thin)), -1);
 }
 
-TEST(ProximityGate, TheMedianTestIsTheLiteralReading) {
-  GateOptions options;
-  options.depth_test = DepthTest::kMedian;
-  options.depth_proximity_m = 0.03;
-  EXPECT_GT(FirstOn(SlideOnto(600, 620, true, 40, options)), 0);
-  EXPECT_EQ(FirstOn(SlideOnto(600, 640, true, 40, options)), -1);
+TEST(ProximityGate, AFrameWithoutDepthKeepsThePairsLastDepthVerdict) {
+  ProximityGate gate;
+  const PixelBox object{120, 100, 160, 150}, hand{110, 90, 160, 160};
+  const DepthImage depth = Depth(hand, 600, object, 850);
+  InteractionFrame frame;
+  frame.hands = {Hand(hand)};
+  frame.objects = {Object(object)};
+  frame.depth = &depth;
+  // Seen 25 cm behind the hand, then frames without depth.
+  for (int f = 0; f < 5; ++f) gate.Update(frame, {0});
+  frame.depth = nullptr;
+  for (int f = 0; f < 10; ++f) {
+    const GateResult r = gate.Update(frame, {0});
+    EXPECT_EQ(r.decision, GateDecision::kHandOnly);
+    EXPECT_TRUE(r.pairs[0].depth_held);
+    EXPECT_EQ(r.pairs[0].depth, DepthCue::kFar);
+  }
+}
+
+TEST(ProximityGate, AnObjectSeenBetweenTheFingersIsNotTakenForTheHand) {
+  // The hand's box covers the object's entirely; its mask does not cover it all, and
+  // what the mask covers at the object's depth (25 cm behind) is the object.
+  const GateRun run = SlideOnto(600, 850, true, 40);
+  const PairCues& cues = run.results.back().pairs[0];
+  EXPECT_DOUBLE_EQ(cues.overlap, 1.0);
+  EXPECT_TRUE(cues.object_depth.ok);
+  EXPECT_NEAR(cues.object_depth.median_m, 0.85, 1e-9);
 }
 
 TEST(ProximityGate, HysteresisAndMissedDetectionsKeepTheGateOn) {

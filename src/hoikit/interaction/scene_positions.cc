@@ -30,7 +30,8 @@ std::optional<Eigen::Vector3d> AtDepth(const Camera& camera, const Eigen::Vector
 
 std::optional<Eigen::Vector3d> PalmInCam(const Camera& camera, const HandObservation& hand,
                                          const DepthImage* depth,
-                                         const ScenePositionOptions& options) {
+                                         const ScenePositionOptions& options, bool* from_depth) {
+  if (from_depth) *from_depth = false;
   std::vector<double> depths;
   Eigen::Vector2d pixel_sum = Eigen::Vector2d::Zero();
   int n = 0;
@@ -48,6 +49,7 @@ std::optional<Eigen::Vector3d> PalmInCam(const Camera& camera, const HandObserva
   if (n == 0) return std::nullopt;
   const Eigen::Vector2d pixel = pixel_sum / n;
   if (!depths.empty()) {
+    if (from_depth) *from_depth = true;
     return AtDepth(camera, pixel, Median(std::move(depths)) + options.palm_depth_offset_m);
   }
   const Keypoint2D& wrist = hand.keypoints[0];
@@ -64,13 +66,18 @@ std::optional<Eigen::Vector3d> ObjectCentreInCam(const Camera& camera,
                                                  const ObjectObservation& object,
                                                  const Eigen::Vector3d* size_m,
                                                  const DepthImage* depth,
-                                                 const PixelMask* hand_mask,
-                                                 const ScenePositionOptions& options) {
+                                                 const DepthSelection& hand_pixels,
+                                                 const ScenePositionOptions& options,
+                                                 bool* from_depth) {
+  if (from_depth) *from_depth = false;
   const Eigen::Vector2d centre = object.box.Centre();
   const double half_depth = size_m ? 0.25 * (size_m->x() + size_m->z()) : 0.0;
   if (depth != nullptr) {
-    const DepthSummary s = DepthOfBox(*depth, object.box, options.depth, hand_mask);
-    if (s.ok) return AtDepth(camera, centre, s.median_m + half_depth);
+    const DepthSummary s = DepthOfBox(*depth, object.box, options.depth, hand_pixels, false);
+    if (s.ok) {
+      if (from_depth) *from_depth = true;
+      return AtDepth(camera, centre, s.median_m + half_depth);
+    }
   }
   if (size_m == nullptr) return std::nullopt;
   const double side_px = 0.5 * (object.box.Width() + object.box.Height());

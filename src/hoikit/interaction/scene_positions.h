@@ -9,9 +9,10 @@
 //                 the ray through their mean pixel; without depth, at the range where
 //                 the wrist–middle-MCP length in pixels is palm_length_m;
 //   object centre the median depth of the object's own pixels (its box without the
-//                 hand's pixels, box_depth.h) plus half its mean horizontal extent, on the ray
-//                 through the box centre; without depth, at the range where its mean
-//                 extent spans the box's mean side. The keypoint pose's translation,
+//                 hand's pixels, box_depth.h) plus half its mean horizontal extent, on
+//                 the ray through the box centre; without depth, or with too few of its
+//                 own pixels (the hand hides it), at the range where its mean extent
+//                 spans the box's mean side. The keypoint pose's translation,
 //                 when there is one, is better than either (the caller prefers it).
 #pragma once
 
@@ -34,17 +35,20 @@ struct ScenePositionOptions {
   void Check() const;
 };
 
+// `from_depth`, when given, says whether the depth image gave the depth.
 std::optional<Eigen::Vector3d> PalmInCam(const Camera& camera, const HandObservation& hand,
                                          const DepthImage* depth,
-                                         const ScenePositionOptions& options);
+                                         const ScenePositionOptions& options,
+                                         bool* from_depth = nullptr);
 
 // `size_m`: the object's box extents (x, y, z, metres), when its class is known;
-// `hand_mask`: the pixels of the hand that may cover it (hand_mask.h).
+// `hand_pixels`: the pixels of the hand that may cover it (hand_mask.h, box_depth.h).
 std::optional<Eigen::Vector3d> ObjectCentreInCam(const Camera& camera,
                                                  const ObjectObservation& object,
                                                  const Eigen::Vector3d* size_m,
                                                  const DepthImage* depth,
-                                                 const PixelMask* hand_mask,
-                                                 const ScenePositionOptions& options);
+                                                 const DepthSelection& hand_pixels,
+                                                 const ScenePositionOptions& options,
+                                                 bool* from_depth = nullptr);
 
 }  // namespace hoikit

@@ -46,7 +46,7 @@ struct HandoverRenderOptions {
   double edge_hole_probability = 0.4;
   double dropout_probability = 0.005;
   double finger_radius_m = 0.009;
-  double palm_radius_m = 0.024;
+  double palm_radius_m = 0.015;  // a palm ~3 cm thick
 };
 
 // `objects_in_cam[i]` is the pose of scene.objects[i] at this instant.

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace hoikit {
@@ -92,7 +93,7 @@ HandoverScript::HandoverScript(const HandoverScene& scene, Rng& rng) {
   shape_ = SubjectHandShape(rng.Uniform(0.9, 1.1), 0.03, normal);
   relaxed_ = PresetArticulation(HandPosePreset::kRelaxed, 0.03, normal);
   open_ = PresetArticulation(HandPosePreset::kOpen, 0.03, normal);
-  grip_ = Blend(open_, PresetArticulation(HandPosePreset::kFist, 0.03, normal), 0.6);
+  grip_ = Blend(open_, PresetArticulation(HandPosePreset::kFist, 0.03, normal), 0.45);
   for (double& p : tremor_phase_) p = rng.Uniform(0.0, 2.0 * std::numbers::pi);
 
   // Key poses. Waiting: fingers up, palm away from the camera, left of the view.
@@ -101,15 +102,30 @@ HandoverScript::HandoverScript(const HandoverScene& scene, Rng& rng) {
   const Eigen::Matrix3d waiting = HandAxes({0.2, 0.0, 1.0}, {0.9, 0.4, 0.0});
   hand_rest_ = Rigid3d(waiting, rest);
   hand_outside_ = Rigid3d(waiting, rest + Eigen::Vector3d(-0.32, 0.05, 0.0));
-  // Grasping the target from its left front: palm towards +x +z, thumb up, fingers
-  // across its front.
+  // Grasping the target from its left front: the palm on the box's side face that
+  // looks most towards the hand (-x -z), thumb up, the finger joints 1 cm off the face
+  // (a finger's half thickness), the fingers curling round the face's edge.
   const HandoverSceneObject& target = scene.objects.front();
   target_rest_ = target.rest;
-  const Eigen::Vector3d palmar = Eigen::Vector3d(0.707, 0.0, 0.707);
-  const double radius = 0.5 * std::max(target.size_m.x(), target.size_m.z());
-  const Eigen::Vector3d palm = target.rest.translation - palmar * (radius + 0.025) +
+  const Eigen::Matrix3d object_axes = target.rest.RotationMatrix();
+  const Eigen::Vector3d towards_hand = Eigen::Vector3d(-0.707, 0.0, -0.707);
+  int face = 0;
+  double best = -2.0;
+  for (const int axis : {0, 2}) {  // the vertical faces: object x and z
+    for (const double sign : {-1.0, 1.0}) {
+      const double score = sign * object_axes.col(axis).dot(towards_hand);
+      if (score > best) {
+        best = score;
+        face = sign > 0 ? axis + 1 : -(axis + 1);
+      }
+    }
+  }
+  const int axis = std::abs(face) - 1;
+  const Eigen::Vector3d face_normal = (face > 0 ? 1.0 : -1.0) * object_axes.col(axis);
+  const Eigen::Vector3d palm = target.rest.translation +
+                               face_normal * (0.5 * target.size_m[axis] + 0.011) +
                                Eigen::Vector3d(0.0, -0.1 * target.size_m.y(), 0.0);
-  hand_grasp_ = Rigid3d(HandAxes(palmar, {0.0, -1.0, 0.0}), palm);
+  hand_grasp_ = Rigid3d(HandAxes(-face_normal, {0.0, -1.0, 0.0}), palm);
   hand_from_target_ = hand_grasp_.Inverse() * target_rest_;
   target_offer_ = Upright(Eigen::Vector3d(rng.Uniform(-0.04, 0.04), rng.Uniform(-0.09, -0.04),
                                           rng.Uniform(0.46, 0.52)),
