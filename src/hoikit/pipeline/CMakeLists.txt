@@ -9,6 +9,8 @@ hoikit_library(pipeline LAYER 7
           sync_stage.cc hands_import_stage.cc hands_detect_stage.cc drawing_names.cc
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
+          simulate_handover_stage.cc handover_inputs.cc handover_processor.cc
+          handover_evaluation.cc handover_stage.cc
   DEPS calib tracking detect io sim
   EXTERNAL ${OpenCV_LIBS})
 
@@ -34,4 +36,9 @@ hoikit_test(pipeline_brief_reports
 
 hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV
   SOURCES real_images_test.cc
+  DEPS pipeline testing)
+
+# The handover stage on a small simulated session: the done-when bars, bad input.
+hoikit_test(pipeline_handover
+  SOURCES handover_stage_test.cc
   DEPS pipeline testing)

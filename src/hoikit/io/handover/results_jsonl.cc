@@ -16,6 +16,11 @@ json Optional3(const std::optional<Eigen::Vector3d>& v) {
   return v ? Vector3Json(*v) : json();
 }
 
+// [near, median, far] of a depth summary, metres; null when it has no depth.
+json DepthJson(const DepthSummary& d) {
+  return d.ok ? json::array({d.near_m, d.median_m, d.far_m}) : json();
+}
+
 json EventJson(const HandoverEvent& e) {
   json j = {{"event", e.kind}};
   if (e.kind == "state") {
@@ -63,6 +68,7 @@ std::string HandoverFrameToJson(const HandoverFrameResult& r) {
             {"state_duration_s", r.step.state_duration_s}};
   json gate = {{"decision", std::string(GateDecisionName(r.gate.decision))},
                {"track", r.gate.track},
+               {"box", r.gated_box ? BoxJson(*r.gated_box) : json()},
                {"reasons", r.gate.reasons}};
   json pairs = json::array();
   for (const PairCues& c : r.gate.pairs) {
@@ -75,6 +81,9 @@ std::string HandoverFrameToJson(const HandoverFrameResult& r) {
          {"overlap_frames", c.overlap_frames},
          {"depth_gap_m", c.depth_gap_m ? json(*c.depth_gap_m) : json()},
          {"depth_note", c.depth_note},
+         {"depth_held", c.depth_held},
+         {"hand_depth_m", DepthJson(c.hand_depth)},
+         {"object_depth_m", DepthJson(c.object_depth)},
          {"keypoints_in_reach", c.keypoints_in_reach},
          {"overlap_ok", c.overlap_ok},
          {"depth_ok", c.depth_ok},

@@ -3,9 +3,12 @@
 //
 //   {"sequence": "seq000", "frame": 12, "t": 0.400, "state": "grasp",
 //    "state_duration_s": 0.53,
-//    "gate": {"decision": "hand_object", "track": 3, "reasons": ["cup#3: ..."],
+//    "gate": {"decision": "hand_object", "track": 3, "box": [x0, y0, x1, y1] | null,
+//             "reasons": ["cup#3: ..."],
 //             "pairs": [{"track": 3, "class": "cup", "overlap": 0.42,
 //                        "overlap_frames": 12, "depth_gap_m": 0.0, "depth_note": "",
+//                        "depth_held": false, "hand_depth_m": [near, median, far],
+//                        "object_depth_m": [near, median, far],
 //                        "keypoints_in_reach": 6, "overlap_ok": true, "depth_ok": true,
 //                        "geometry_ok": true, "on": true}]},
 //    "object_pose": {"track": 3, "class": "cup", "status": "ok", "message": "",
@@ -47,6 +50,7 @@ struct HandoverFrameResult {
   std::int64_t frame = 0;
   double t = 0.0;
   GateResult gate;
+  std::optional<PixelBox> gated_box;        // the gated object's (last) box
   std::vector<std::string> object_classes;  // the frame's objects, by index
   HandoverStep step;
   std::optional<ObjectPoseRecord> pose;
