@@ -9,7 +9,8 @@ add_executable(hoikit
   calibrate.cc locate.cc compare.cc run.cc track.cc
   sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
-  eval.cc eval_hand.cc eval_object.cc eval_fields.cc)
+  eval.cc eval_hand.cc eval_object.cc eval_fields.cc
+  handover.cc simulate_handover.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)

@@ -33,6 +33,7 @@ int RunLocate(int argc, char** argv);
 int RunTrack(int argc, char** argv);
 int RunCompare(int argc, char** argv);
 int RunRun(int argc, char** argv);
+int RunHandover(int argc, char** argv);
 
 // A group with sub-subcommands (hoikit simulate box, hoikit simulate hands-mono): each
 // lives in its own file and adds itself to the group's CLI::App, setting `action` to
@@ -44,8 +45,10 @@ void AddSimulateBox(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action);
 void AddSimulateBoardRig(CLI::App& group, SubcommandAction* action);
+void AddSimulateHandover(CLI::App& group, SubcommandAction* action);
 inline constexpr AddSubcommandFn kSimulateWorlds[] = {
-    AddSimulateBox, AddSimulateHandsMono, AddSimulateHandsMultiview, AddSimulateBoardRig};
+    AddSimulateBox, AddSimulateHandsMono, AddSimulateHandsMultiview, AddSimulateBoardRig,
+    AddSimulateHandover};
 
 // hoikit hands <step>: one file per step (hands_<step>.cc).
 void AddHandsImport(CLI::App& group, SubcommandAction* action);

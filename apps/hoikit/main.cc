@@ -15,6 +15,7 @@ constexpr Command kCommands[] = {
     {"sync", RunSync, "Match the cameras' frames by timestamps; clock offsets"},
     {"hands", RunHands, "Hand keypoints: import from other tools, triangulate in 3D"},
     {"range", RunRange, "Monocular hand distance and floating touch (seed 000)"},
+    {"handover", RunHandover, "Handover perception: gate, object pose, state (seed 002)"},
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},
     {"track", RunTrack, "Object and fingertip poses per step from their markers"},

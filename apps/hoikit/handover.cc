@@ -1,0 +1,158 @@
+// hoikit handover SESSION: seed 002's handover perception on a handover session — the
+// proximity gate with its reasons, the gated object's pose from its 9 keypoints with
+// 1 sigma, the handover state and events, as JSON lines per frame; with ground truth,
+// the accuracy (pipeline/handover_stage.h; docs/handover.md).
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "commands.h"
+#include "common.h"
+#include "hoikit/core/error.h"
+#include "hoikit/pipeline/handover_stage.h"
+#include "hoikit/report/handover_report.h"
+
+namespace hoikit::cli {
+namespace {
+
+struct HandoverArgs {
+  std::string session, depth, objects, out, zone, depth_test = "interval", loss = "cauchy";
+  bool no_depth = false, json = false;
+  HandoverStageOptions options;
+  CommonFlags common;
+};
+
+HandoverZone ParseZone(const std::string& text) {
+  std::istringstream in(text);
+  double v[6];
+  char comma = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (!(in >> v[i]) || (i < 5 && (!(in >> comma) || comma != ','))) {
+      ThrowUsage("--zone must be xmin,ymin,zmin,xmax,ymax,zmax in metres (camera frame)");
+    }
+  }
+  HandoverZone zone;
+  zone.min_m = {v[0], v[1], v[2]};
+  zone.max_m = {v[3], v[4], v[5]};
+  if (!(zone.max_m.array() > zone.min_m.array()).all()) {
+    ThrowUsage("--zone: each max must exceed its min");
+  }
+  return zone;
+}
+
+int Run(HandoverArgs& a) {
+  ApplyCommonFlags(a.common);
+  HandoverStageOptions& o = a.options;
+  o.depth_dir = a.depth;
+  o.use_depth = !a.no_depth;
+  o.objects_csv = a.objects;
+  o.out_dir = a.out;
+  o.processing.gate.depth_test = a.depth_test == "median" ? DepthTest::kMedian
+                                                          : DepthTest::kInterval;
+  o.processing.pose.loss = a.loss == "huber"  ? RobustLoss::kHuber
+                           : a.loss == "none" ? RobustLoss::kNone
+                                              : RobustLoss::kCauchy;
+  if (!a.zone.empty()) {
+    o.processing.states.zone = ParseZone(a.zone);
+    o.zone_from_session = false;
+  }
+  HandoverStageCallbacks callbacks;
+  callbacks.on_warning = [&](const std::string& w) {
+    if (!a.common.quiet) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  };
+  const HandoverStageSummary summary = RunHandover(a.session, o, callbacks);
+  if (a.json) {
+    std::printf("%s\n", HandoverJson(summary).dump(2).c_str());
+  } else {
+    PrintHandover(summary, stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int RunHandover(int argc, char** argv) {
+  CLI::App app("Handover perception (seed 002): proximity gate, object pose from 9 "
+               "keypoints, handover state and events, per frame",
+               "hoikit handover");
+  auto a = std::make_shared<HandoverArgs>();
+  AddCommonFlags(app, &a->common);
+  GateOptions& g = a->options.processing.gate;
+  HandoverOptions& s = a->options.processing.states;
+  KeypointPoseOptions& p = a->options.processing.pose;
+  app.add_option("SESSION", a->session,
+                 "Handover session folder (handover.json; hoikit simulate handover)")
+      ->required();
+  app.add_option("--depth", a->depth,
+                 "Aligned 16-bit depth PNGs in mm replacing the session's: "
+                 "DIR/<sequence>/NNNNNN.png, or DIR/NNNNNN.png");
+  app.add_flag("--no-depth", a->no_depth, "Ignore depth: gate and positions without it");
+  app.add_option("--objects", a->objects,
+                 "Object class table (CSV class,size_x_m,size_y_m,size_z_m; default: the "
+                 "session's objects.csv)");
+  app.add_option("--out", a->out, "Output folder for <sequence>.jsonl (default SESSION/handover)");
+  app.add_option("--overlap-frames", g.overlap_frames,
+                 "Frames the hand and object boxes must overlap before gating")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--min-overlap", g.min_overlap,
+                 "Share of the object's box the hand's box must cover")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--depth-proximity", g.depth_proximity_m,
+                 "Largest hand-object depth gap that gates, metres (seed 002: 0.005; "
+                 "real sensors: see docs/handover.md)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--depth-test", a->depth_test,
+                 "interval: gap between the hand's and the object's depth ranges; "
+                 "median: difference of their median depths")
+      ->check(CLI::IsMember({"interval", "median"}))
+      ->capture_default_str();
+  app.add_flag("--require-depth", g.require_depth,
+               "Never gate a frame without usable depth (default: the other cues decide)");
+  app.add_option("--on-frames", g.on_frames, "Frames with every cue met to switch the gate on")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--off-frames", g.off_frames, "Frames without to switch it off")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--approach-distance", s.approach_distance_m,
+                 "Palm to object centre below which the hand approaches, metres")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--leave-distance", s.leave_distance_m,
+                 "... above which it has left (hysteresis), metres")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--zone", a->zone,
+                 "Handover zone xmin,ymin,zmin,xmax,ymax,zmax, metres, camera frame "
+                 "(default: the session's)");
+  app.add_option("--still-speed", s.still_speed_mps,
+                 "Offer: the held object's speed below this, m/s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--moving-speed", s.moving_speed_mps,
+                 "... and moving again above this, m/s (hysteresis)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--gripper-reach", s.gripper_reach_m,
+                 "Transfer without a contact signal: gripper within this of the object, m")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--keypoint-sigma", p.sigma_px,
+                 "Object keypoint noise of a confidence-1 keypoint, pixels")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--min-confidence", p.min_confidence,
+                 "Object keypoints below this confidence are rejected")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--loss", a->loss, "Robust loss of the keypoint pose: cauchy, huber, none")
+      ->check(CLI::IsMember({"cauchy", "huber", "none"}))
+      ->capture_default_str();
+  app.add_flag("--json", a->json, "Print a JSON summary (with ground truth: the accuracy)");
+  return RunGuarded(app, argc, argv, [a] { return Run(*a); });
+}
+
+}  // namespace hoikit::cli
