@@ -3,14 +3,14 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 # The command-line program: one file per subcommand group, each parsing its options,
 # calling one pipeline stage and printing through report/.
 add_executable(hoikit
-  main.cc common.cc output_folder.cc version.cc
+  main.cc common.cc option_checks.cc output_folder.cc version.cc
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
   calibrate.cc locate.cc compare.cc run.cc track.cc
-  sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc
+  sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc hand_model.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
-  handover.cc simulate_handover.cc)
+  device_sim.cc handover.cc simulate_handover.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
@@ -29,6 +29,12 @@ add_test(NAME cli.hands_detect.photo
 set_tests_properties(cli.hands_detect.photo PROPERTIES
   PASS_REGULAR_EXPRESSION "\"frames_with_hands\":1,\"hands\":1,"
   SKIP_REGULAR_EXPRESSION "hand model not found")
+# What people read: option-range errors, the common flags after a subcommand, help.
+add_test(NAME cli.messages
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_messages_test.sh $<TARGET_FILE:hoikit>
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_messages_test)
+set_tests_properties(cli.messages PROPERTIES PASS_REGULAR_EXPRESSION "cli messages: ok")
+
 # hoikit hands detect --images: lines name their image, no time, one drawing per input.
 add_test(NAME cli.hands_detect.images
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_detect_test.sh $<TARGET_FILE:hoikit>
@@ -66,3 +72,47 @@ add_test(NAME cli.run
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_run_test)
 set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "cli run: ok")
+
+# hoikit calibrate --images on OpenCV's real stereo sample (opencv-doc): the rig and its
+# one set of intrinsics, mis-paired and unsynchronised views refused (exit 3, no rig),
+# --out extensions, no library messages on stderr. Skipped without the samples.
+add_test(NAME cli.calibrate
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_calibrate_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_test)
+set_tests_properties(cli.calibrate PROPERTIES PASS_REGULAR_EXPRESSION "cli calibrate: ok"
+                     SKIP_RETURN_CODE 77)
+
+# hoikit hands triangulate --smooth: below the per-frame oracle on a short box session,
+# no NaN written, aniposelib's formulation, bad weights as usage errors.
+add_test(NAME cli.hands_smooth
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_smooth_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_smooth_test)
+set_tests_properties(cli.hands_smooth PROPERTIES PASS_REGULAR_EXPRESSION "cli hands smooth: ok")
+
+# What users hand hoikit: --force of the hands simulators, a 10-frame session, sync's
+# unknown camera, the exit-code rule for missing / unreadable inputs and unwritable
+# folders, a rig with an absurd translation, --out through links, FIFOs and '-'.
+add_test(NAME cli.inputs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_inputs_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_inputs_test)
+set_tests_properties(cli.inputs PROPERTIES PASS_REGULAR_EXPRESSION "cli inputs: ok")
+
+# hoikit hand-model make-standin / info and refused model files; hand-model import on
+# MANO-style pickles made without chumpy (tools/mano/import_mano_test.py; skipped,
+# exit 77, without numpy).
+add_test(NAME cli.hand_model
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hand_model_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_hand_model_test)
+set_tests_properties(cli.hand_model PROPERTIES PASS_REGULAR_EXPRESSION "cli hand-model: ok")
+add_test(NAME cli.hand_model_import
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/mano/import_mano_test.py
+                 $<TARGET_FILE:hoikit> ${CMAKE_CURRENT_BINARY_DIR}/hand_model_import_test)
+set_tests_properties(cli.hand_model_import PROPERTIES SKIP_RETURN_CODE 77
+                     PASS_REGULAR_EXPRESSION "hand-model import: ok")
+
+# hoikit device-sim: the terminal's path, --link, a framed HELLO, a clean SIGINT stop
+# with its summary, usage errors.
+add_test(NAME cli.device_sim
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_device_sim_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_device_sim_test)
+set_tests_properties(cli.device_sim PROPERTIES PASS_REGULAR_EXPRESSION "cli device-sim: ok")

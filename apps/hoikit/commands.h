@@ -25,6 +25,7 @@ int RunVersion(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
 int RunSync(int argc, char** argv);
 int RunHands(int argc, char** argv);
+int RunHandModel(int argc, char** argv);
 int RunDemo(int argc, char** argv);
 int RunRange(int argc, char** argv);
 int RunEval(int argc, char** argv);
@@ -33,6 +34,7 @@ int RunLocate(int argc, char** argv);
 int RunTrack(int argc, char** argv);
 int RunCompare(int argc, char** argv);
 int RunRun(int argc, char** argv);
+int RunDeviceSim(int argc, char** argv);
 int RunHandover(int argc, char** argv);
 
 // A group with sub-subcommands (hoikit simulate box, hoikit simulate hands-mono): each

@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/handover_stage.h"
 #include "hoikit/report/handover_report.h"
@@ -72,7 +73,7 @@ int Run(HandoverArgs& a) {
 }  // namespace
 
 int RunHandover(int argc, char** argv) {
-  CLI::App app("Handover perception (seed 002): proximity gate, object pose from 9 "
+  CLI::App app("Handover perception: proximity gate, object pose from 9 "
                "keypoints, handover state and events, per frame",
                "hoikit handover");
   auto a = std::make_shared<HandoverArgs>();
@@ -93,60 +94,77 @@ int RunHandover(int argc, char** argv) {
   app.add_option("--out", a->out, "Output folder for <sequence>.jsonl (default SESSION/handover)");
   app.add_option("--overlap-frames", g.overlap_frames,
                  "Frames the hand and object boxes must overlap before gating")
-      ->check(CLI::Range(1, 1000))
+      ->check(Between(1, 1000))
       ->capture_default_str();
   app.add_option("--min-overlap", g.min_overlap,
                  "Share of the object's box the hand's box must cover")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Between(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--depth-proximity", g.depth_proximity_m,
-                 "Largest hand-object depth gap that gates, metres (seed 002: 0.005; "
+                 "Largest hand-object depth gap that gates, metres (the handover paper: 0.005; "
                  "real sensors: see docs/handover.md)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(AtLeast(0.0))
       ->capture_default_str();
   app.add_option("--depth-test", a->depth_test,
                  "interval: gap between the hand's and the object's depth ranges; "
                  "median: difference of their median depths")
       ->check(CLI::IsMember({"interval", "median"}))
       ->capture_default_str();
+  app.add_option("--reach", g.reach_fraction,
+                 "Geometric cue: the object's box grown by this share of its size per side "
+                 "must hold --min-keypoints confident hand keypoints")
+      ->check(AtLeast(0.0))
+      ->capture_default_str();
+  app.add_option("--min-keypoints", g.min_keypoints_in_reach,
+                 "Confident hand keypoints inside the grown object box for the geometric cue")
+      ->check(Between(0, 21))
+      ->capture_default_str();
+  app.add_option("--min-hand-score", g.min_keypoint_score,
+                 "Hand keypoints below this score are not used by the gate")
+      ->check(Between(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--hand-thickness", g.hand_thickness_m,
+                 "How far the hand extends behind the surface the depth camera sees, metres")
+      ->check(AtLeast(0.0))
+      ->capture_default_str();
   app.add_flag("--require-depth", g.require_depth,
                "Never gate a frame without usable depth (default: the other cues decide)");
   app.add_option("--on-frames", g.on_frames, "Frames with every cue met to switch the gate on")
-      ->check(CLI::Range(1, 100))
+      ->check(Between(1, 100))
       ->capture_default_str();
   app.add_option("--off-frames", g.off_frames, "Frames without to switch it off")
-      ->check(CLI::Range(1, 100))
+      ->check(Between(1, 100))
       ->capture_default_str();
   app.add_option("--approach-distance", s.approach_distance_m,
                  "Palm to object centre below which the hand approaches, metres")
-      ->check(CLI::PositiveNumber)
+      ->check(Above(0.0))
       ->capture_default_str();
   app.add_option("--leave-distance", s.leave_distance_m,
                  "... above which it has left (hysteresis), metres")
-      ->check(CLI::PositiveNumber)
+      ->check(Above(0.0))
       ->capture_default_str();
   app.add_option("--zone", a->zone,
                  "Handover zone xmin,ymin,zmin,xmax,ymax,zmax, metres, camera frame "
                  "(default: the session's)");
   app.add_option("--still-speed", s.still_speed_mps,
                  "Offer: the held object's speed below this, m/s")
-      ->check(CLI::PositiveNumber)
+      ->check(Above(0.0))
       ->capture_default_str();
   app.add_option("--moving-speed", s.moving_speed_mps,
                  "... and moving again above this, m/s (hysteresis)")
-      ->check(CLI::PositiveNumber)
+      ->check(Above(0.0))
       ->capture_default_str();
   app.add_option("--gripper-reach", s.gripper_reach_m,
                  "Transfer without a contact signal: gripper within this of the object, m")
-      ->check(CLI::PositiveNumber)
+      ->check(Above(0.0))
       ->capture_default_str();
   app.add_option("--keypoint-sigma", p.sigma_px,
                  "Object keypoint noise of a confidence-1 keypoint, pixels")
-      ->check(CLI::PositiveNumber)
+      ->check(Above(0.0))
       ->capture_default_str();
   app.add_option("--min-confidence", p.min_confidence,
                  "Object keypoints below this confidence are rejected")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Between(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--loss", a->loss, "Robust loss of the keypoint pose: cauchy, huber, none")
       ->check(CLI::IsMember({"cauchy", "huber", "none"}))

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "commands.h"
+#include "hoikit/geometry/ceres_logging.h"
 
 namespace hoikit::cli {
 namespace {
@@ -14,8 +15,9 @@ constexpr Command kCommands[] = {
     {"simulate", RunSimulate, "Write a synthetic capture session with ground truth"},
     {"sync", RunSync, "Match the cameras' frames by timestamps; clock offsets"},
     {"hands", RunHands, "Hand keypoints: import from other tools, triangulate in 3D"},
-    {"range", RunRange, "Monocular hand distance and floating touch (seed 000)"},
-    {"handover", RunHandover, "Handover perception: gate, object pose, state (seed 002)"},
+    {"hand-model", RunHandModel, "Hand mesh models: import MANO, make the stand-in"},
+    {"range", RunRange, "Monocular hand distance and floating touch"},
+    {"handover", RunHandover, "Handover perception: gate, object pose, state"},
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},
     {"track", RunTrack, "Object and fingertip poses per step from their markers"},
@@ -23,6 +25,7 @@ constexpr Command kCommands[] = {
     {"compare", RunCompare, "Compare a synthetic session's results with its ground truth"},
     {"eval", RunEval, "Benchmark metrics: FreiHAND/HO-3D/DexYCB hands, BOP/YCB-V objects"},
     {"demo", RunDemo, "Simulate the default session and show what hoikit makes of it"},
+    {"device-sim", RunDeviceSim, "Simulate the acquisition box's device on a terminal"},
     {"version", RunVersion, "Print the version"},
 };
 
@@ -45,6 +48,7 @@ void PrintUsage(FILE* out) {
 
 int main(int argc, char** argv) {
   using namespace hoikit::cli;
+  hoikit::RouteCeresLogging(argv[0]);  // Ceres' glog lines into hoikit's logger
   if (argc < 2) {
     PrintUsage(stderr);
     return 2;

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "output_folder.h"
 #include "hoikit/pipeline/simulate_handover_stage.h"
 #include "hoikit/report/handover_report.h"
@@ -14,7 +15,7 @@ namespace hoikit::cli {
 
 void AddSimulateHandover(CLI::App& group, SubcommandAction* action) {
   CLI::App* sub = group.add_subcommand(
-      "handover", "Hand-to-robot handover sequences with depth and distractors (seed 002)");
+      "handover", "Hand-to-robot handover sequences with depth and distractors");
   struct Flags {
     std::string out;
     bool force = false, json = false;
@@ -27,35 +28,35 @@ void AddSimulateHandover(CLI::App& group, SubcommandAction* action) {
   sub->add_option("--seed", w.seed, "Random seed (the same seed gives the same files)")
       ->capture_default_str();
   sub->add_option("--sequences", w.sequences, "Handover sequences (~9 s each at 30 fps)")
-      ->check(CLI::Range(1, 100))
+      ->check(Between(1, 100))
       ->capture_default_str();
   sub->add_option("--fps", w.fps, "Frame rate, frames per second")
-      ->check(CLI::Range(5.0, 240.0))
+      ->check(Between(5.0, 240.0))
       ->capture_default_str();
   sub->add_option("--distractors", w.distractors,
                   "Objects behind the hand's path (overlapping it in the image, >= 0.38 m "
                   "behind it)")
-      ->check(CLI::Range(0, 6))
+      ->check(Between(0, 6))
       ->capture_default_str();
   sub->add_option("--depth-drop", w.depth_drop_probability,
                   "Share of frames whose depth image is missing")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Between(0.0, 1.0))
       ->capture_default_str();
   sub->add_option("--hand-miss", w.detector.hand_miss_probability,
                   "Share of frames in which the hand detector misses the hand")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Between(0.0, 1.0))
       ->capture_default_str();
   sub->add_option("--object-miss", w.detector.object_miss_probability,
                   "Share of frames in which a fully visible object is missed")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Between(0.0, 1.0))
       ->capture_default_str();
   sub->add_option("--keypoint-noise", w.detector.keypoint_noise,
                   "Object keypoint noise, fraction of the object's box diagonal (1 sigma)")
-      ->check(CLI::Range(0.0, 0.5))
+      ->check(Between(0.0, 0.5))
       ->capture_default_str();
   sub->add_option("--outliers", w.detector.outlier_probability,
                   "Share of object detections with one grossly wrong keypoint")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Between(0.0, 1.0))
       ->capture_default_str();
   sub->add_flag("--json", f->json, "Print a JSON summary");
   sub->callback([action, f] {

@@ -9,14 +9,19 @@ hoikit_library(pipeline LAYER 7
           sync_stage.cc hands_import_stage.cc hands_detect_stage.cc drawing_names.cc
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
+          capture_images.cc
+          hand_model_stage.cc hand_model_python.cc
           simulate_handover_stage.cc handover_inputs.cc handover_processor.cc
           handover_evaluation.cc handover_stage.cc
   DEPS calib tracking detect io sim
   EXTERNAL ${OpenCV_LIBS})
+# Where hand_model_python.cc finds tools/mano/ in a build that is not installed.
+set_source_files_properties(hand_model_python.cc PROPERTIES
+  COMPILE_DEFINITIONS HOIKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 hoikit_test(pipeline
   SOURCES calibrate_stage_test.cc locate_stage_test.cc image_pairing_test.cc
-          stage_brief_report_test.cc drawing_names_test.cc
+          stage_brief_report_test.cc hand_model_stage_test.cc drawing_names_test.cc
   DEPS pipeline testing)
 
 # The stages on small rendered sessions: shared-board rig, tracking, multi-view hands.

@@ -34,7 +34,9 @@ HandoverDetections ToDetections(const HandoverSimFrame& f) {
   return d;
 }
 
-HandoverTruth ToTruth(const HandoverSimFrame& f) {
+}  // namespace
+
+HandoverTruth TruthOfSimFrame(const HandoverSimFrame& f) {
   HandoverTruth t;
   t.frame = f.frame;
   t.t = f.t;
@@ -50,8 +52,6 @@ HandoverTruth ToTruth(const HandoverSimFrame& f) {
   }
   return t;
 }
-
-}  // namespace
 
 HandoverSimSessionSummary WriteHandoverSimSession(const std::filesystem::path& dir,
                                                   const HandoverSimSessionOptions& options) {
@@ -89,7 +89,7 @@ HandoverSimSessionSummary WriteHandoverSimSession(const std::filesystem::path& d
           }
           detections.push_back(ToDetections(f));
           robot.push_back({f.frame, f.t, f.gripper_in_cam, f.contact});
-          truth.push_back(ToTruth(f));
+          truth.push_back(TruthOfSimFrame(f));
         });
     const std::string& name = info.name;
     WriteDetectionsJsonl(dir / "detections" / (name + ".jsonl"), detections);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hoikit/io/handover/truth_jsonl.h"
 #include "hoikit/sim/handover_world.h"
 
 namespace hoikit {
@@ -29,6 +30,9 @@ struct HandoverSimSessionSummary {
   std::size_t depth_bytes = 0;
   double seconds = 0.0;    // wall time
 };
+
+// A simulated frame's ground truth as the session's truth file holds it.
+HandoverTruth TruthOfSimFrame(const HandoverSimFrame& frame);
 
 // Writes the session under `dir` (created if missing; files with the same names are
 // replaced). Throws Error(kIo) naming the path when it cannot be written.
