@@ -31,7 +31,7 @@
 //     ambiguous with the alternative. A set whose thinnest extent is below
 //     planar_ratio of its widest is reported planar.
 //
-// Measured (object_pose_bench, 640×480, box of 10×12×10 cm at 0.35–0.8 m, 2 px noise,
+// Measured (keypoint_pose_test, box of 10×12×10 cm at 0.35–0.8 m, 2 px noise,
 // one gross outlier): see docs/handover.md "Object pose from keypoints".
 #pragma once
 

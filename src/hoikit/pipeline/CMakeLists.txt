@@ -45,5 +45,5 @@ hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs 
 
 # The handover stage on a small simulated session: the done-when bars, bad input.
 hoikit_test(pipeline_handover
-  SOURCES handover_stage_test.cc
+  SOURCES handover_stage_test.cc handover_accuracy_test.cc
   DEPS pipeline testing)

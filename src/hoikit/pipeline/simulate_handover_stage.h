@@ -1,6 +1,6 @@
 // hoikit simulate handover as a stage: simulates the handover sequences of
 // sim/handover_world.h and writes them as a handover session folder
-// (io/handover/handover_session.h, docs/formats.md "Handover session"), which
+// (io/handover/handover_session.h, docs/handover.md "Handover session"), which
 // `hoikit handover` reads (pipeline/handover_stage.h).
 #pragma once
 

@@ -1,7 +1,7 @@
 // Depth frames as 16-bit PNG files, one per colour frame, in millimetres, aligned to
 // the colour image (the RealSense convention: what librealsense's align-to-colour
 // gives and its viewer saves); 0 = no depth. A file named by the frame number,
-// zero-padded to 6 digits: DIR/000012.png (docs/formats.md "Handover session").
+// zero-padded to 6 digits: DIR/000012.png (docs/handover.md "Handover session").
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Per-frame detections of a handover sequence, JSON lines (docs/formats.md "Handover
+// Per-frame detections of a handover sequence, JSON lines (docs/handover.md "Handover
 // session"): one object per colour frame,
 //
 //   {"frame": 12, "t": 0.400,

@@ -45,7 +45,7 @@ HandoverSessionFiles ReadHandoverSession(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / kHandoverSessionFile;
   const std::string text =
       ReadWholeFile(path, "not a handover session (no handover.json)",
-                    "write one with hoikit simulate handover, see docs/formats.md");
+                    "write one with hoikit simulate handover, see docs/handover.md");
   const JsonWhere w{path.string(), 0, "Handover session"};
   const json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) BadJsonField(w, "", "not a JSON object");

@@ -1,4 +1,4 @@
-// A handover session folder (docs/formats.md "Handover session"), written by `hoikit
+// A handover session folder (docs/handover.md "Handover session"), written by `hoikit
 // simulate handover` and read by `hoikit handover`:
 //
 //   DIR/handover.json            what is where: {"format": "hoikit-handover",

@@ -11,7 +11,7 @@ using nlohmann::json;
 void BadJsonField(const JsonWhere& where, const std::string& field,
                   const std::string& what) {
   ThrowBadInput(what, {where.source, where.line, field},
-                "see docs/formats.md \"" + where.format + "\"");
+                "see docs/handover.md \"" + where.format + "\"");
 }
 
 json ParseJsonLine(std::string_view line, const JsonWhere& where) {

@@ -1,7 +1,7 @@
 // Reading and writing the typed fields of the handover JSON-lines formats
 // (detections, robot, ground truth, results): each reader names the source, line and
 // field of a bad value ("detections/seq000.jsonl:12: objects[1].box: not a finite
-// number"), with a hint pointing at docs/formats.md.
+// number"), with a hint pointing at docs/handover.md.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,7 +17,7 @@ namespace hoikit {
 struct JsonWhere {
   std::string source;  // file name
   int line = 0;        // 1-based
-  std::string format;  // the docs/formats.md section, for the hint
+  std::string format;  // the docs/handover.md section, for the hint
 };
 
 [[noreturn]] void BadJsonField(const JsonWhere& where, const std::string& field,

@@ -1,4 +1,4 @@
-// What `hoikit handover` writes per frame, JSON lines (docs/formats.md "Handover
+// What `hoikit handover` writes per frame, JSON lines (docs/handover.md "Handover
 // results"): OUT/<seq>.jsonl with one object per frame,
 //
 //   {"sequence": "seq000", "frame": 12, "t": 0.400, "state": "grasp",

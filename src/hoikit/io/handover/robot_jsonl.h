@@ -1,5 +1,5 @@
 // The robot's side of a handover, JSON lines, one object per colour frame (or fewer:
-// frames without a line have no robot data), docs/formats.md "Handover session":
+// frames without a line have no robot data), docs/handover.md "Handover session":
 //
 //   {"frame": 12, "t": 0.400, "gripper_in_cam_m": [x, y, z], "contact": false}
 //

@@ -1,5 +1,5 @@
 // The ground truth of a simulated handover sequence, JSON lines, one object per frame
-// in the order of the detections (docs/formats.md "Handover session"):
+// in the order of the detections (docs/handover.md "Handover session"):
 //
 //   {"frame": 12, "t": 0.400, "state": "grasp", "gate": "hand_object", "target": 0,
 //    "hand_visible": true, "palm_in_cam_m": [x, y, z], "hand_object_distance_m": 0.08,
