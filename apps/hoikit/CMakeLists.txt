@@ -116,3 +116,8 @@ add_test(NAME cli.device_sim
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_device_sim_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_device_sim_test)
 set_tests_properties(cli.device_sim PROPERTIES PASS_REGULAR_EXPRESSION "cli device-sim: ok")
+
+add_test(NAME cli.handover
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_handover_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_handover_test)
+set_tests_properties(cli.handover PROPERTIES PASS_REGULAR_EXPRESSION "cli handover: ok")

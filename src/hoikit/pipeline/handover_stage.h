@@ -75,8 +75,8 @@ struct HandoverStageCallbacks {
   std::function<void(const HandoverFrameResult&)> on_frame;
 };
 
-// Throws hoikit::Error: kIo when the session's manifest, camera, class table or a
-// sequence's detections cannot be read; kBadInput when they are malformed.
+// Throws hoikit::Error: kBadInput when the session's manifest, camera, class table or a
+// sequence's detections are missing or malformed; kIo when they cannot be read.
 HandoverStageSummary RunHandover(const std::filesystem::path& session,
                                  const HandoverStageOptions& options,
                                  const HandoverStageCallbacks& callbacks = {});

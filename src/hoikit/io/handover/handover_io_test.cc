@@ -196,7 +196,7 @@ TEST(HandoverSession, RoundTripAndErrors) {
   EXPECT_THAT(ErrorMessage([&] { ReadHandoverSession(dir.path()); }),
               HasSubstr("version: unsupported version"));
   TempDir empty("handover_session_empty");
-  EXPECT_THAT(ErrorMessage([&] { ReadHandoverSession(empty.path()); }, ErrorKind::kIo),
+  EXPECT_THAT(ErrorMessage([&] { ReadHandoverSession(empty.path()); }, ErrorKind::kBadInput),
               HasSubstr("not a handover session"));
 }
 

@@ -51,8 +51,8 @@ struct HandoverSessionFiles {
 };
 
 void WriteHandoverSession(const std::filesystem::path& dir, const HandoverSessionFiles& files);
-// Throws Error: kIo when DIR/handover.json is missing; kBadInput naming the field for a
-// wrong format or version, a missing key, a path that leaves the folder.
+// Throws Error(kBadInput): DIR/handover.json missing (core/input_file.h), or naming the
+// field for a wrong format or version, a missing key, a path that leaves the folder.
 HandoverSessionFiles ReadHandoverSession(const std::filesystem::path& dir);
 
 }  // namespace hoikit
