@@ -14,12 +14,17 @@ expect 0 "$hoikit" simulate handover --out "$tmp/s" --sequences 1 --fps 10 --dep
 grep -q '"seq000"' "$tmp/out" || fail "simulate: $(cat "$tmp/out")"
 [ -f "$tmp/s/handover.json" ] || fail "no handover.json"
 
+# A depth frame of the wrong type: a warning naming it, every frame still processed.
+cp "$tmp/s/handover.json" "$tmp/s/depth/seq000/000004.png"
 expect 0 "$hoikit" handover "$tmp/s" --json
+grep -q "000004.png" "$tmp/err" || fail "bad depth not reported: $(cat "$tmp/err")"
 for key in state_accuracy transition_latency_frames gate_recall gate_precision frames_per_s; do
   grep -q "\"$key\"" "$tmp/out" || fail "handover --json lacks $key"
 done
 lines=$(wc -l <"$tmp/s/handover/seq000.jsonl")
+frames=$(grep -o '"frames": [0-9]*' "$tmp/s/handover.json" | head -1 | grep -o '[0-9]*$')
 [ "$lines" -gt 50 ] || fail "only $lines frame lines"
+[ "$lines" -eq "$frames" ] || fail "$lines frame lines for $frames frames"
 grep -q '"decision":"hand_object"' "$tmp/s/handover/seq000.jsonl" || fail "never gated"
 
 expect 0 "$hoikit" handover --help
@@ -32,10 +37,4 @@ expect 2 "$hoikit" handover "$tmp/s" --overlap-frames 0
 grep -q -- "--overlap-frames: must be" "$tmp/err" || fail "overlap-frames: $(cat "$tmp/err")"
 expect 3 "$hoikit" handover "$tmp/nowhere"
 
-# A depth frame of the wrong type: a warning naming it, every frame still processed.
-cp "$tmp/s/handover.json" "$tmp/s/depth/seq000/000004.png"
-expect 0 "$hoikit" handover "$tmp/s" --out "$tmp/o2"
-grep -q "000004.png" "$tmp/err" || fail "bad depth not reported: $(cat "$tmp/err")"
-lines2=$(wc -l <"$tmp/o2/seq000.jsonl")
-[ "$lines2" -eq "$lines" ] || fail "$lines2 lines after a bad depth frame, $lines before"
 echo "cli handover: ok"
