@@ -45,7 +45,8 @@ fuzz:
 	./scripts/run_fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer (GCC, -O1
-# -g1) in $(ASAN_DIR). Slow: about an hour of building on 2 cores.
+# -g1) in $(ASAN_DIR). Slow: the libraries alone took ~6 min to build and ~10 to test
+# at -O0 on 2 idle cores (issue measurement); not in .ci/run.
 ASAN_DIR ?= build-asan
 test-asan:
 	cmake -S . -B $(ASAN_DIR) -G Ninja $(DEBUG_FLAGS) -DHOIKIT_SANITIZE=address,undefined
