@@ -1,0 +1,112 @@
+#include "hoikit/handfit/contact.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "hoikit/handfit/hand_fit.h"
+#include "hoikit/testing/errors.h"
+#include "hoikit/testing/hand_fit_scene.h"
+#include "hoikit/testing/meshes.h"
+
+namespace hoikit {
+namespace {
+
+// A sphere of radius r about `centre`: the octahedron subdivided `levels` times,
+// vertices pushed onto the sphere (orientation kept: outward).
+TriangleMesh Sphere(double r, const Eigen::Vector3d& centre, int levels) {
+  TriangleMesh mesh = testing::Octahedron(1.0);
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<int, int>, int> middle;
+    std::vector<Eigen::Vector3d> vertices;
+    for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v) vertices.push_back(mesh.vertices.col(v));
+    const auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto it = middle.find(key);
+      if (it != middle.end()) return it->second;
+      vertices.push_back(0.5 * (vertices[a] + vertices[b]));
+      return middle[key] = static_cast<int>(vertices.size()) - 1;
+    };
+    std::vector<Eigen::Vector3i> faces;
+    for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
+      const int a = mesh.faces(0, f), b = mesh.faces(1, f), c = mesh.faces(2, f);
+      const int ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      faces.push_back({a, ab, ca});
+      faces.push_back({ab, b, bc});
+      faces.push_back({ca, bc, c});
+      faces.push_back({ab, bc, ca});
+    }
+    mesh.vertices.resize(3, vertices.size());
+    for (std::size_t v = 0; v < vertices.size(); ++v) mesh.vertices.col(v) = vertices[v];
+    mesh.faces.resize(3, faces.size());
+    for (std::size_t f = 0; f < faces.size(); ++f) mesh.faces.col(f) = faces[f];
+  }
+  for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v) {
+    mesh.vertices.col(v) = centre + r * mesh.vertices.col(v).normalized();
+  }
+  return mesh;
+}
+
+// Eq. 11 on a sphere: a point 3 mm inside is 3 mm deep (to the chord's sagitta), one
+// outside is 0; Eq. 10's pairs: within 1 cm attract, farther not.
+TEST(Contact, PenetrationDepthAndAttractionOnASphere) {
+  const TriangleMesh sphere = Sphere(0.05, Eigen::Vector3d::Zero(), 4);
+  const ObjectSurface object =
+      PlaceObjectSurface(sphere, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+  Eigen::Matrix3Xd points(3, 3);
+  points.col(0) = Eigen::Vector3d(0, 0, 0.047);  // inside, below the apex vertex
+  points.col(1) = Eigen::Vector3d(0, 0, -0.055);  // outside, 5 mm
+  points.col(2) = Eigen::Vector3d(0.065, 0, 0);  // outside, 15 mm
+  const std::vector<ContactPair> pairs = FindContactPairs(points, object, 0.02, 0.01);
+  ASSERT_EQ(pairs.size(), 3u);
+  EXPECT_NEAR(PenetrationSum(points, pairs), 0.003, 1e-9);
+  EXPECT_TRUE(pairs[0].attract);
+  EXPECT_TRUE(pairs[1].attract);
+  EXPECT_FALSE(pairs[2].attract);
+  EXPECT_TRUE(FindContactPairs(points, object, 0.001, 0.001).empty());
+}
+
+TEST(Contact, AnOpenObjectMeshIsRejected) {
+  TriangleMesh open = testing::Octahedron(0.05);
+  open.faces = open.faces.leftCols(open.faces.cols() - 1).eval();
+  const std::string message = testing::ErrorMessage([&] {
+    PlaceObjectSurface(open, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+  });
+  EXPECT_NE(message.find("not closed"), std::string::npos) << message;
+}
+
+// The hand's keypoints say its fingertips are 4 mm inside a ball; with the object the
+// fit (Eq. 5) pushes them out: Eq. 11's sum drops to a fraction of the fit without it.
+TEST(Contact, PenetrationTermPushesTheHandOut) {
+  testing::HandFitSceneOptions so;
+  so.num_frames = 3;
+  so.noise_px = 0.5;
+  so.noise_3d_m = 0.001;
+  const testing::HandFitScene scene = testing::MakeHandFitScene(so);
+  // A ball whose surface lies 4 mm inside the middle fingertip of every frame.
+  std::vector<std::optional<ObjectSurface>> objects;
+  const PosedHandMesh& first = scene.true_meshes[0];
+  const Eigen::Vector3d tip = first.keypoints[12];
+  const Eigen::Vector3d centre = tip + 0.031 * (first.keypoints[0] - tip).normalized();
+  const TriangleMesh ball = Sphere(0.035, centre, 4);
+  for (std::size_t f = 0; f < scene.frames.size(); ++f) {
+    objects.push_back(PlaceObjectSurface(ball, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()));
+  }
+  HandFitOptions options;
+  options.estimate_shape = false;
+  options.fixed_shape = scene.shape;
+  options.contact_rounds = 0;  // measured, not enforced
+  const HandFit without = FitHandSequence(scene.model, scene.cameras, scene.frames, options, objects);
+  options.contact_rounds = 3;
+  const HandFit with = FitHandSequence(scene.model, scene.cameras, scene.frames, options, objects);
+  double p_without = 0.0, p_with = 0.0;
+  for (std::size_t f = 0; f < scene.frames.size(); ++f) {
+    p_without += without.frames[f]->penetration_m;
+    p_with += with.frames[f]->penetration_m;
+  }
+  EXPECT_GT(p_without, 0.01);  // several vertices millimetres deep
+  EXPECT_LT(p_with, 0.2 * p_without) << p_with << " vs " << p_without;
+}
+
+}  // namespace
+}  // namespace hoikit
