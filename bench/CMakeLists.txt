@@ -52,3 +52,9 @@ target_include_directories(hoikit_smooth_triangulation_bench PRIVATE ${PROJECT_S
 add_executable(hoikit_hand_mesh_bench hand_mesh_bench.cc)
 target_link_libraries(hoikit_hand_mesh_bench PRIVATE hoikit_hand benchmark::benchmark)
 target_include_directories(hoikit_hand_mesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# The multi-view hand fit: sequential warm-started and joint over a sequence, 12 views.
+add_executable(hoikit_hand_fit_bench hand_fit_bench.cc)
+target_link_libraries(hoikit_hand_fit_bench PRIVATE hoikit_handfit hoikit_testing
+                      benchmark::benchmark)
+target_include_directories(hoikit_hand_fit_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -7,7 +7,7 @@ add_executable(hoikit
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
   calibrate.cc locate.cc compare.cc run.cc track.cc
-  sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc hand_model.cc
+  sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_fit.cc hands_detect.cc hand_model.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
   device_sim.cc)

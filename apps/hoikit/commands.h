@@ -53,8 +53,9 @@ inline constexpr AddSubcommandFn kSimulateWorlds[] = {
 void AddHandsImport(CLI::App& group, SubcommandAction* action);
 void AddHandsTriangulate(CLI::App& group, SubcommandAction* action);
 void AddHandsDetect(CLI::App& group, SubcommandAction* action);
+void AddHandsFit(CLI::App& group, SubcommandAction* action);
 inline constexpr AddSubcommandFn kHandsCommands[] = {AddHandsDetect, AddHandsImport,
-                                                     AddHandsTriangulate};
+                                                     AddHandsTriangulate, AddHandsFit};
 
 // hoikit eval <what>: one file per target (eval_<what>.cc).
 void AddEvalHand(CLI::App& group, SubcommandAction* action);

@@ -17,12 +17,16 @@ namespace {
 struct Args {
   std::string out, rig = "ring";
   HandsMultiviewOptions options;
-  bool json = false, force = false;
+  bool json = false, force = false, keypoint_hands = false;
+  std::string left_model, right_model;
 };
 
 int Simulate(const Args& args) {
   HandsMultiviewSessionOptions options;
   options.world = args.options;
+  options.world.mesh_hands = !args.keypoint_hands;
+  options.left_model = args.left_model;
+  options.right_model = args.right_model;
   if (args.rig == "ring") {
     options.world.rig = RigKind::kRing;
   } else if (args.rig == "box") {
@@ -45,7 +49,9 @@ int Simulate(const Args& args) {
       {"noise_px", options.world.noise_px},
       {"hand_views", views},
       {"gross_error_views", gross_views},
-      {"gross_fraction", views > 0 ? static_cast<double>(gross_views) / views : 0.0}};
+      {"gross_fraction", views > 0 ? static_cast<double>(gross_views) / views : 0.0},
+      {"mesh_hands", s.mesh_hands},
+      {"hand_models", s.mesh_hands ? nlohmann::json(s.hand_models) : nlohmann::json()}};
   if (args.json) {
     std::printf("%s\n", summary.dump(2).c_str());
   } else {
@@ -87,6 +93,14 @@ void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action) {
       ->capture_default_str();
   sub->add_flag("--force", args->force,
                 "Write into a non-empty folder, replacing an earlier session there");
+  sub->add_flag("--keypoint-hands", args->keypoint_hands,
+                "Drive the hands by the kinematic 21-keypoint hand instead of a hand "
+                "mesh model (no mesh truth)");
+  sub->add_option("--left-model", args->left_model,
+                  "Left hand's model file (.hkm, hoikit hand-model import; default: "
+                  "hoikit's stand-in)");
+  sub->add_option("--right-model", args->right_model,
+                  "Right hand's model file (.hkm; default: hoikit's stand-in)");
   sub->add_flag("--json", args->json, "Print a JSON summary on stdout");
   sub->callback([action, args] { *action = [args] { return Simulate(*args); }; });
 }

@@ -14,13 +14,13 @@ hoikit_library(io LAYER 6
           physics/mass_properties_truth_yaml.cc physics/contact_forces_csv.cc
           hands/keypoints_jsonl.cc hands/keypoint_import.cc hands/sync_files.cc
           hands/hands3d_jsonl.cc hands/multiview_truth.cc hands/detection_drawing.cc
-          hands/hand_mesh_file.cc
+          hands/hand_mesh_file.cc hands/mesh_truth_jsonl.cc hands/hand_fit_jsonl.cc
           ranging/ranging_calibration_json.cc ranging/hands_mono_files.cc
           ranging/fit_files.cc
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
           benchmarks/ply_reader.cc benchmarks/fields_file.cc
           session/session.cc session/session_yaml.cc session/board_rig_folder.cc
-  DEPS io_base markers hand ranging metrics multiview sync tracking
+  DEPS io_base markers hand handfit ranging metrics multiview sync tracking
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
 hoikit_test(io

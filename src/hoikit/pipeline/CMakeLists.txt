@@ -10,7 +10,7 @@ hoikit_library(pipeline LAYER 7
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
           capture_images.cc
-          hand_model_stage.cc hand_model_python.cc
+          hand_model_stage.cc hand_model_python.cc hands_fit_stage.cc
   DEPS calib tracking detect io sim
   EXTERNAL ${OpenCV_LIBS})
 # Where hand_model_python.cc finds tools/mano/ in a build that is not installed.
@@ -25,6 +25,7 @@ hoikit_test(pipeline
 # The stages on small rendered sessions: shared-board rig, tracking, multi-view hands.
 hoikit_test(pipeline_sessions
   SOURCES board_rig_stage_test.cc track_stage_test.cc hands_multiview_end_to_end_test.cc
+          hands_fit_stage_test.cc
   DEPS pipeline testing)
 
 # Every file each synthetic world writes, read back through hoikit's own readers.

@@ -198,7 +198,7 @@ std::string HandsTriangulateSummary::BriefReport() const {
   return out + ".";
 }
 
-HandsTriangulateSummary TriangulateHandSession(
+TriangulatedHandSession TriangulateHandSessionInMemory(
     const fs::path& session, const HandsTriangulateOptions& options,
     const HandsTriangulateCallbacks& callbacks) {
   options.Check();
@@ -207,18 +207,22 @@ HandsTriangulateSummary TriangulateHandSession(
   if (rig.rig.cameras.size() > static_cast<std::size_t>(kMaxViewsPerPoint)) {
     ThrowBadInput("the rig has more than 64 cameras", {rig_path.string()});
   }
-  const ViewSet views = ViewSet::FromRig(rig.rig);
+  TriangulatedHandSession t;
+  t.views = ViewSet::FromRig(rig.rig);
+  const ViewSet& views = t.views;
   Streams streams =
       ReadStreams(options.keypoints.empty() ? session / "keypoints" : options.keypoints,
                   views, callbacks);
-  HandsTriangulateSummary summary;
+  HandsTriangulateSummary& summary = t.summary;
   summary.method = options.triangulation.point.method;
   summary.skipped_lines = std::move(streams.skipped);
   for (const View& v : views.views) summary.cameras.push_back(v.name);
-  const SyncMatches matches = Synchronised(options, session, views, streams, &summary);
+  t.matches = Synchronised(options, session, views, streams, &summary);
+  const SyncMatches& matches = t.matches;
   summary.rows = matches.row_time.size();
-  const int reference = ReferenceColumn(matches);
-  const HandBatch batch = BuildHandBatch(views, streams.frames, matches, options.batch);
+  t.reference = ReferenceColumn(matches);
+  t.batch = BuildHandBatch(views, streams.frames, matches, options.batch);
+  const HandBatch& batch = t.batch;
 
   BatchTriangulationOptions triangulation = options.triangulation;
   if (options.scale_radius) {
@@ -228,12 +232,13 @@ HandsTriangulateSummary TriangulateHandSession(
     std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
     triangulation.point.inlier_radius_px *= widths[widths.size() / 2] / 4096.0;
   }
-  const BatchTriangulation result = TriangulateBatch(views, batch.batch, triangulation);
+  t.result = TriangulateBatch(views, batch.batch, triangulation);
+  const BatchTriangulation& result = t.result;
   summary.triangulation = result.summary;
   summary.inlier_radius_px = triangulation.point.inlier_radius_px;
   summary.threads = NumThreads();
 
-  std::optional<SmoothTriangulation> smooth;
+  std::optional<SmoothTriangulation>& smooth = t.smooth;
   if (options.smooth) {
     summary.smoothing =
         options.anipose_formulation
@@ -248,16 +253,10 @@ HandsTriangulateSummary TriangulateHandSession(
     }
   }
 
-  summary.out =
-      options.out.empty() ? session / "hands" / "keypoints3d.jsonl" : options.out;
-  if (summary.out.has_parent_path()) fs::create_directories(summary.out.parent_path());
-  WriteHands3dJsonl(summary.out, Hands3dLines(views, matches, reference, batch,
-                                              smooth ? smooth->result : result));
-
   if (HasMultiviewTruth(session)) {
     const MultiviewTruth truth = ReadMultiviewTruth(session);
     const TriangulationTruth point_truth =
-        TruthFor(truth, views, matches, reference, batch);
+        TruthFor(truth, views, matches, t.reference, batch);
     summary.evaluation = EvaluateTriangulation(views, batch.batch, result, point_truth,
                                                triangulation.point.refinement);
     if (smooth) {
@@ -266,6 +265,19 @@ HandsTriangulateSummary TriangulateHandSession(
           summary.smoothing->palm_edges);
     }
   }
+  return t;
+}
+
+HandsTriangulateSummary TriangulateHandSession(
+    const fs::path& session, const HandsTriangulateOptions& options,
+    const HandsTriangulateCallbacks& callbacks) {
+  TriangulatedHandSession t = TriangulateHandSessionInMemory(session, options, callbacks);
+  HandsTriangulateSummary summary = std::move(t.summary);
+  summary.out =
+      options.out.empty() ? session / "hands" / "keypoints3d.jsonl" : options.out;
+  if (summary.out.has_parent_path()) fs::create_directories(summary.out.parent_path());
+  WriteHands3dJsonl(summary.out,
+                    Hands3dLines(t.views, t.matches, t.reference, t.batch, t.written()));
   return summary;
 }
 

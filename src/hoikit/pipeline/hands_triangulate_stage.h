@@ -107,4 +107,20 @@ HandsTriangulateSummary TriangulateHandSession(
     const std::filesystem::path& session, const HandsTriangulateOptions& options,
     const HandsTriangulateCallbacks& callbacks = {});
 
+// The same in memory, writing nothing (summary.out empty): what `hands fit` builds on.
+struct TriangulatedHandSession {
+  ViewSet views;
+  SyncMatches matches;
+  int reference = 0;  // the matches column whose frames name the rows
+  HandBatch batch;
+  BatchTriangulation result;                // per frame
+  std::optional<SmoothTriangulation> smooth;  // with options.smooth
+  HandsTriangulateSummary summary;
+  // The result written: the smoothed one with options.smooth.
+  const BatchTriangulation& written() const { return smooth ? smooth->result : result; }
+};
+TriangulatedHandSession TriangulateHandSessionInMemory(
+    const std::filesystem::path& session, const HandsTriangulateOptions& options,
+    const HandsTriangulateCallbacks& callbacks = {});
+
 }  // namespace hoikit

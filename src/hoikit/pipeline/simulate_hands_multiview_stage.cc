@@ -3,8 +3,11 @@
 #include <string>
 
 #include "hoikit/core/atomic_file.h"
+#include "hoikit/core/error.h"
 #include "hoikit/io/calibration/rig_yaml.h"
+#include "hoikit/io/hands/hand_mesh_file.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
+#include "hoikit/io/hands/mesh_truth_jsonl.h"
 #include "hoikit/io/hands/sync_files.h"
 
 namespace hoikit {
@@ -48,16 +51,50 @@ void WriteHandsMultiviewWorld(const fs::path& dir, const HandsMultiviewWorld& wo
     WriteKeypointsJsonl(dir / "keypoints" / (name + ".jsonl"), capture.keypoints);
   }
   WriteMultiviewTruth(dir, ToMultiviewTruth(world));
+  if (!world.mesh_truth.empty()) {
+    MeshTruthFrames frames(world.mesh_truth.size());
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      for (int s = 0; s < 2; ++s) {
+        const HandMeshModel& model = *world.hand_models[s];
+        MeshHandTruth truth;
+        truth.model = model.arrays().description;
+        truth.parameters = world.mesh_truth[k][s];
+        truth.vertices = PoseHandMesh(model, HandPoseSpace{}, truth.parameters).vertices;
+        frames[k][s] = std::move(truth);
+      }
+    }
+    WriteMeshTruthJsonl(dir, world.true_time, frames);
+  }
 }
 
 HandsMultiviewSessionSummary WriteHandsMultiviewSession(
     const fs::path& dir, const HandsMultiviewSessionOptions& options) {
   options.Check();
-  const HandsMultiviewWorld world = MakeHandsMultiviewWorld(options.world);
+  HandsMultiviewOptions world_options = options.world;
+  if (world_options.mesh_hands) {
+    const fs::path* files[2] = {&options.left_model, &options.right_model};
+    for (int s = 0; s < 2; ++s) {
+      if (world_options.hand_models[s] || files[s]->empty()) continue;
+      HandMeshArrays arrays = ReadHandMeshFile(*files[s]);
+      const HandSide side = s == 0 ? HandSide::kLeft : HandSide::kRight;
+      if (arrays.side != side) {
+        ThrowBadInput(std::string("a ") + (s == 0 ? "right" : "left") +
+                          "-hand model given for the " + (s == 0 ? "left" : "right") +
+                          " hand",
+                      {files[s]->string()});
+      }
+      world_options.hand_models[s] = std::make_shared<const HandMeshModel>(std::move(arrays));
+    }
+  }
+  const HandsMultiviewWorld world = MakeHandsMultiviewWorld(world_options);
   WriteHandsMultiviewWorld(dir, world);
   HandsMultiviewSessionSummary summary;
   summary.cameras = static_cast<int>(world.rig.cameras.size());
   summary.frames = static_cast<int>(world.truth.size());
+  summary.mesh_hands = !world.mesh_truth.empty();
+  for (int s = 0; s < 2 && summary.mesh_hands; ++s) {
+    summary.hand_models[s] = world.hand_models[s]->arrays().description;
+  }
   for (const CameraCapture& capture : world.cameras) {
     for (std::size_t i = 0; i < capture.keypoints.size(); ++i) {
       for (const HandDetection& hand : capture.keypoints[i].hands) {

@@ -8,6 +8,9 @@
 //   camera keypoints/<camera>.jsonl       2D keypoints (io/hands/keypoints_jsonl.h)
 //   ground_truth/                  keypoints3d.jsonl, cameras.csv, labels/<camera>.csv
 //                                  (io/hands/multiview_truth.h, which reads them back)
+//                                  and, with mesh hands, hand_meshes.jsonl: each hand's
+//                                  true shape, pose and vertices
+//                                  (io/hands/mesh_truth_jsonl.h)
 #pragma once
 
 #include <filesystem>
@@ -19,6 +22,9 @@ namespace hoikit {
 
 struct HandsMultiviewSessionOptions {
   HandsMultiviewOptions world;
+  // Mesh hands: .hkm model files for the left and right hands (hoikit hand-model
+  // import); empty: hoikit's stand-in (world.hand_models, when set, win).
+  std::filesystem::path left_model, right_model;
 
   // Throws hoikit::Error (kUsage) naming the violated constraint.
   void Check() const;
@@ -29,6 +35,8 @@ struct HandsMultiviewSessionSummary {
   int frames = 0;              // true capture instants
   long hand_views = 0;         // hands reported over all cameras and frames
   long gross_error_views = 0;  // of which at least one keypoint is a gross error
+  bool mesh_hands = false;       // hands driven by a mesh model (truth has meshes)
+  std::array<std::string, 2> hand_models;  // left, right: the models' descriptions
 };
 
 // Builds the world and writes it under `dir` (created if missing; files with the same

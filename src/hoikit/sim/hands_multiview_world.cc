@@ -7,6 +7,7 @@
 #include "hoikit/core/random.h"
 #include "hoikit/multiview/view_set.h"
 #include "hoikit/camera/camera_rigs.h"
+#include "hoikit/hand/standin_hand.h"
 #include "hoikit/sim/hand_motion.h"
 
 namespace hoikit {
@@ -79,7 +80,20 @@ HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options
                         : Eigen::Vector3d(0.14 * sign, 0.0, 0.15);
     motion.forward = Eigen::Vector3d(-sign, 0.0, 0.0);
     motion.extent = box ? 0.04 : 0.08;
-    hands[side == HandSide::kLeft ? 0 : 1] = HandTrajectory(motion, world.true_time);
+    const int s = side == HandSide::kLeft ? 0 : 1;
+    if (!options.mesh_hands) {
+      hands[s] = HandTrajectory(motion, world.true_time);
+      continue;
+    }
+    world.hand_models[s] = options.hand_models[s]
+                               ? options.hand_models[s]
+                               : std::make_shared<const HandMeshModel>(StandInHandArrays(side));
+    MeshHandMotion mesh = MeshHandTrajectory(motion, *world.hand_models[s], world.true_time);
+    hands[s] = std::move(mesh.keypoints);
+    world.mesh_truth.resize(options.num_frames);
+    for (int k = 0; k < options.num_frames; ++k) {
+      world.mesh_truth[k][s] = std::move(mesh.parameters[k]);
+    }
   }
   world.truth.resize(options.num_frames);
   for (int k = 0; k < options.num_frames; ++k)

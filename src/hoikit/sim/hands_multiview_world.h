@@ -13,11 +13,13 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "hoikit/camera/rig.h"
 #include "hoikit/hand/keypoints.h"
+#include "hoikit/hand/mesh_skinning.h"
 #include "hoikit/sync/frame_times.h"
 
 namespace hoikit {
@@ -48,6 +50,12 @@ struct HandsMultiviewOptions {
   // a quarter of num_frames ((num_frames - 1) / 4, so that every camera sees the
   // shared event at num_frames / 3 and most frames): 10 frames allow 2.
   int max_late_start = 5;
+  // Hands driven by a hand mesh model (sim/hand_motion.h MeshHandTrajectory; the truth
+  // then has each hand's shape, pose and mesh), or by the kinematic keypoint hand of
+  // hand/hand_model.h (HandTrajectory) when false.
+  bool mesh_hands = true;
+  // The models of the left and right hands; null: hoikit's stand-in (hand/standin_hand.h).
+  std::array<std::shared_ptr<const HandMeshModel>, 2> hand_models;
 
   // Throws hoikit::Error (kUsage) naming the violated constraint.
   void Check() const;
@@ -77,6 +85,10 @@ struct HandsMultiviewWorld {
   std::vector<double> true_time;  // per true frame, seconds
   // Per true frame, per side (0 left, 1 right): the 21 keypoints in the rig frame.
   std::vector<std::array<std::array<Eigen::Vector3d, kNumHandKeypoints>, 2>> truth;
+  // With mesh_hands: the models used (left, right) and per true frame and side the
+  // true parameters (45 axis-angles, HandPoseSpace{}; the keypoints above are theirs).
+  std::array<std::shared_ptr<const HandMeshModel>, 2> hand_models;
+  std::vector<std::array<HandMeshParameters, 2>> mesh_truth;
   std::vector<CameraCapture> cameras;         // in rig order
   std::map<std::string, double> event_times;  // a flash, in each camera's clock
 };

@@ -1,0 +1,282 @@
+#include "hoikit/pipeline/hands_fit_stage.h"
+
+#include <fmt/format.h>
+
+#include <map>
+
+#include "hoikit/core/atomic_file.h"
+#include "hoikit/core/error.h"
+#include "hoikit/core/parallel.h"
+#include "hoikit/hand/standin_hand.h"
+#include "hoikit/io/base/ply_writer.h"
+#include "hoikit/io/hands/hand_fit_jsonl.h"
+#include "hoikit/io/hands/hand_mesh_file.h"
+#include "hoikit/io/hands/mesh_truth_jsonl.h"
+#include "hoikit/io/hands/multiview_truth.h"
+#include "hoikit/metrics/hand_eval.h"
+
+namespace hoikit {
+namespace {
+
+namespace fs = std::filesystem;
+
+int SideIndex(HandSide side) { return side == HandSide::kLeft ? 0 : 1; }
+
+std::vector<FitCamera> FitCameras(const ViewSet& views) {
+  std::vector<FitCamera> cameras;
+  for (const View& v : views.views) {
+    FitCamera c;
+    c.rotation = v.rotation;
+    c.translation = v.translation;
+    c.fx = v.camera.fx();
+    c.fy = v.camera.fy();
+    cameras.push_back(c);
+  }
+  return cameras;
+}
+
+// Per side, one fit frame per row: the valid observations and the triangulated points.
+std::array<std::vector<HandFitFrame>, 2> FitFrames(const TriangulatedHandSession& t) {
+  std::array<std::vector<HandFitFrame>, 2> frames;
+  for (auto& side : frames) {
+    side.resize(t.matches.row_time.size());
+    for (std::size_t r = 0; r < side.size(); ++r) side[r].t = t.matches.row_time[r];
+  }
+  const BatchTriangulation& result = t.written();
+  for (std::size_t p = 0; p < t.batch.keys.size(); ++p) {
+    const PointKey& key = t.batch.keys[p];
+    HandFitFrame& frame = frames[SideIndex(key.side)][key.row];
+    const RobustPoint& point = result.points[p];
+    if (!point.ok()) continue;
+    frame.keypoints3d[key.keypoint] = point.point_in_rig;
+    const auto observations = t.batch.batch.Point(p);
+    for (std::size_t i = 0; i < observations.size(); ++i) {
+      if (!(point.valid >> i & 1)) continue;
+      FitObservation o;
+      o.camera = observations[i].view;
+      o.keypoint = key.keypoint;
+      o.normalised = observations[i].normalised;
+      o.score = observations[i].score;
+      frame.observations.push_back(o);
+    }
+  }
+  return frames;
+}
+
+bool HasPoints(const std::vector<HandFitFrame>& frames) {
+  for (const HandFitFrame& f : frames)
+    for (const auto& p : f.keypoints3d)
+      if (p) return true;
+  return false;
+}
+
+double Mean(double sum, int n) { return n > 0 ? sum / n : 0.0; }
+
+}  // namespace
+
+void HandsFitOptions::Check() const {
+  triangulate.Check();
+  fit.Check();
+}
+
+double HandsFitSummary::FramesPerSecond() const {
+  return fit_seconds > 0.0 ? hand_frames / fit_seconds : 0.0;
+}
+
+std::string HandsFitSummary::BriefReport() const {
+  std::string out = fmt::format(
+      "Hands fit: {} hand-frames fitted ({} skipped: too few triangulated keypoints) at "
+      "{:.1f} frames/s",
+      hand_frames, skipped_frames, FramesPerSecond());
+  for (const HandsFitSideSummary& s : sides) {
+    out += fmt::format("; {} hand: reprojection {:.2f} px, {:.2f} mm from the "
+                       "triangulated keypoints",
+                       s.side == HandSide::kLeft ? "left" : "right",
+                       s.mean_reprojection_px, s.mean_keypoint3d_mm);
+  }
+  if (evaluation) {
+    const HandFitEvaluation& e = *evaluation;
+    out += fmt::format(
+        ". Ground truth: MPJPE {:.3f} mm (triangulated {:.3f} mm on the same frames, "
+        "per-frame oracle {:.3f} mm)",
+        e.mpjpe_mm, e.triangulated_mpjpe_mm, e.oracle_mpjpe_mm);
+    if (e.has_mesh) {
+      out += fmt::format(", MPVPE {:.3f} mm, PA-MPVPE {:.3f} mm", e.mpvpe_mm,
+                         e.pa_mpvpe_mm);
+    }
+  }
+  return out + ".";
+}
+
+HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& options,
+                               const HandsTriangulateCallbacks& callbacks) {
+  options.Check();
+  std::array<std::shared_ptr<const HandMeshModel>, 2> models;
+  for (int s = 0; s < 2; ++s) {
+    const HandSide side = s == 0 ? HandSide::kLeft : HandSide::kRight;
+    if (options.models[s].empty()) {
+      models[s] = std::make_shared<const HandMeshModel>(StandInHandArrays(side));
+      continue;
+    }
+    HandMeshArrays arrays = ReadHandMeshFile(options.models[s]);
+    if (arrays.side != side) {
+      ThrowBadInput(std::string("not a ") + (s == 0 ? "left" : "right") + "-hand model",
+                    {options.models[s].string()});
+    }
+    try {
+      models[s] = std::make_shared<const HandMeshModel>(std::move(arrays));
+    } catch (const Error& e) {
+      ThrowBadInput(e.what(), {options.models[s].string()});
+    }
+  }
+
+  TriangulatedHandSession t = TriangulateHandSessionInMemory(session, options.triangulate,
+                                                            callbacks);
+  HandsFitSummary summary;
+  summary.triangulate = t.summary;
+  const std::vector<FitCamera> cameras = FitCameras(t.views);
+  const std::array<std::vector<HandFitFrame>, 2> frames = FitFrames(t);
+  HandFitOptions fit_options = options.fit;
+  fit_options.threads = NumThreads();
+  std::array<std::optional<HandFit>, 2> fits;
+  for (int s = 0; s < 2; ++s) {
+    if (!HasPoints(frames[s])) continue;
+    try {
+      fits[s] = FitHandSequence(*models[s], cameras, frames[s], fit_options);
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::kBadInput || options.models[s].empty()) throw;
+      ThrowBadInput(e.what(), {options.models[s].string()});
+    }
+    const HandFit& fit = *fits[s];
+    HandsFitSideSummary side;
+    side.side = s == 0 ? HandSide::kLeft : HandSide::kRight;
+    side.model = models[s]->arrays().description;
+    side.fit = fit.summary;
+    side.shape = fit.shape;
+    double reprojection = 0.0, distance = 0.0;
+    for (const auto& f : fit.frames) {
+      if (!f) continue;
+      reprojection += f->reprojection_px;
+      distance += 1000.0 * f->keypoint3d_m;
+    }
+    side.mean_reprojection_px = Mean(reprojection, fit.summary.fitted);
+    side.mean_keypoint3d_mm = Mean(distance, fit.summary.fitted);
+    summary.hand_frames += fit.summary.fitted;
+    // Rows where the hand was seen but not fitted.
+    for (std::size_t r = 0; r < frames[s].size(); ++r) {
+      bool seen = false;
+      for (const auto& p : frames[s][r].keypoints3d) seen |= p.has_value();
+      summary.skipped_frames += seen && !fit.frames[r];
+    }
+    summary.fit_seconds += fit.summary.seconds;
+    summary.sides.push_back(std::move(side));
+  }
+
+  // Outputs.
+  std::vector<FittedRow> rows;
+  summary.out = options.out.empty() ? session / "hands" / "hand_fit.jsonl" : options.out;
+  const fs::path mesh_dir = summary.out.parent_path() / "meshes";
+  if (options.meshes) CreateOutputFolder(mesh_dir);
+  for (std::size_t r = 0; r < t.matches.row_time.size(); ++r) {
+    FittedRow row;
+    row.frame = t.matches.row_frames[r][t.reference];
+    row.t = t.matches.row_time[r];
+    for (int s = 0; s < 2; ++s) {
+      if (!fits[s] || !fits[s]->frames[r]) continue;
+      FittedHandRecord record;
+      record.side = s == 0 ? HandSide::kLeft : HandSide::kRight;
+      record.space = options.fit.space;
+      record.shape = fits[s]->shape;
+      record.fit = *fits[s]->frames[r];
+      if (options.meshes) {
+        const PosedHandMesh mesh =
+            PoseFittedHand(*models[s], options.fit.space, fits[s]->shape, record.fit);
+        PlyMesh ply;
+        for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)
+          ply.vertices.push_back(mesh.vertices.col(v));
+        const Eigen::Matrix3Xi& faces = models[s]->arrays().faces;
+        for (Eigen::Index f = 0; f < faces.cols(); ++f)
+          ply.faces.push_back({faces(0, f), faces(1, f), faces(2, f)});
+        ply.comment = "hoikit hands fit: " + models[s]->arrays().description;
+        WritePlyAscii(mesh_dir / fmt::format("{}_{:06d}.ply", s == 0 ? "left" : "right",
+                                             row.frame),
+                      ply);
+        ++summary.meshes_written;
+      }
+      row.hands.push_back(std::move(record));
+    }
+    if (!row.hands.empty()) rows.push_back(std::move(row));
+  }
+  WriteHandFitJsonl(summary.out, rows);
+
+  // Against the truth.
+  if (!HasMultiviewTruth(session)) return summary;
+  const MultiviewTruth truth = ReadMultiviewTruth(session);
+  const bool with_meshes = HasMeshTruth(session);
+  const MeshTruthFrames mesh_truth =
+      with_meshes ? ReadMeshTruthJsonl(session) : MeshTruthFrames{};
+  const CameraTruth& ref = truth.cameras.at(t.matches.cameras[t.reference]);
+  std::vector<HandFrame> gt, pred;
+  HandFitEvaluation e;
+  e.has_mesh = with_meshes;
+  double triangulated = 0.0;
+  for (std::size_t r = 0; r < t.matches.row_time.size(); ++r) {
+    const std::int64_t f_ref = t.matches.row_frames[r][t.reference];
+    const std::int64_t k = f_ref + ref.first_true_frame;
+    if (f_ref == kNoFrame || k < 0 || k >= static_cast<std::int64_t>(truth.points.size())) {
+      continue;
+    }
+    for (int s = 0; s < 2; ++s) {
+      if (!fits[s] || !fits[s]->frames[r]) continue;
+      const FittedHandFrame& fit = *fits[s]->frames[r];
+      HandFrame g, p;
+      g.keypoints.resize(3, kNumHandKeypoints);
+      p.keypoints.resize(3, kNumHandKeypoints);
+      for (int i = 0; i < kNumHandKeypoints; ++i) {
+        g.keypoints.col(i) = truth.points[k][s][i];
+        p.keypoints.col(i) = fit.keypoints[i];
+        if (frames[s][r].keypoints3d[i]) {
+          triangulated += (*frames[s][r].keypoints3d[i] - truth.points[k][s][i]).norm();
+          ++e.triangulated_points;
+        }
+      }
+      if (with_meshes) {
+        const auto& m = k < static_cast<std::int64_t>(mesh_truth.size())
+                            ? mesh_truth[k][s]
+                            : std::optional<MeshHandTruth>();
+        if (m && m->vertices.cols() == models[s]->num_vertices()) {
+          g.vertices = m->vertices;
+          p.vertices =
+              PoseFittedHand(*models[s], options.fit.space, fits[s]->shape, fit).vertices;
+        } else {
+          e.has_mesh = false;
+        }
+      }
+      gt.push_back(std::move(g));
+      pred.push_back(std::move(p));
+    }
+  }
+  if (gt.empty()) return summary;
+  if (!e.has_mesh) {
+    for (HandFrame& f : gt) f.vertices.resize(3, 0);
+    for (HandFrame& f : pred) f.vertices.resize(3, 0);
+  }
+  const HandEvalSummary eval = EvaluateHands(gt, pred);
+  e.frames = static_cast<int>(gt.size());
+  e.mpjpe_mm = 1000.0 * eval.keypoints.mean;
+  e.pa_mpjpe_mm = 1000.0 * eval.keypoints_pa.mean;
+  e.triangulated_mpjpe_mm = 1000.0 * Mean(triangulated, e.triangulated_points);
+  if (summary.triangulate.evaluation) {
+    e.oracle_mpjpe_mm = summary.triangulate.evaluation->oracle_mpjpe_mm;
+  }
+  if (e.has_mesh && eval.vertices && eval.vertices_pa) {
+    e.mpvpe_mm = 1000.0 * eval.vertices->mean;
+    e.pa_mpvpe_mm = 1000.0 * eval.vertices_pa->mean;
+  } else {
+    e.has_mesh = false;
+  }
+  summary.evaluation = e;
+  return summary;
+}
+
+}  // namespace hoikit
