@@ -89,6 +89,13 @@ add_test(NAME cli.hands_smooth
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_smooth_test)
 set_tests_properties(cli.hands_smooth PROPERTIES PASS_REGULAR_EXPRESSION "cli hands smooth: ok")
 
+# hoikit hands fit: the stand-in mesh fitted on a short box session beats the
+# triangulated keypoints against the mesh truth; bad options and a missing model.
+add_test(NAME cli.hands_fit
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_fit_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_fit_test)
+set_tests_properties(cli.hands_fit PROPERTIES PASS_REGULAR_EXPRESSION "cli hands fit: ok")
+
 # What users hand hoikit: --force of the hands simulators, a 10-frame session, sync's
 # unknown camera, the exit-code rule for missing / unreadable inputs and unwritable
 # folders, a rig with an absurd translation, --out through links, FIFOs and '-'.

@@ -34,7 +34,7 @@ TEST(HandsFitStage, BeatsTriangulationOnARing) {
               "PA-MPVPE %.3f mm, %d hand-frames, %.1f frames/s\n",
               e.mpjpe_mm, e.triangulated_mpjpe_mm, e.oracle_mpjpe_mm, e.mpvpe_mm,
               e.pa_mpvpe_mm, s.hand_frames, s.FramesPerSecond());
-  EXPECT_GT(s.hand_frames, 24);
+  EXPECT_GE(s.hand_frames, 20);  // 2 hands x the rows every camera started (late starts)
   EXPECT_LT(e.mpjpe_mm, 0.9 * e.triangulated_mpjpe_mm);
   EXPECT_LT(e.mpjpe_mm, e.oracle_mpjpe_mm);
   ASSERT_TRUE(e.has_mesh);
