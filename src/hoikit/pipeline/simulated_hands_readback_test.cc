@@ -6,6 +6,7 @@
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
+#include "hoikit/io/hands/mesh_truth_jsonl.h"
 #include "hoikit/io/hands/multiview_truth.h"
 #include "hoikit/io/hands/sync_files.h"
 #include "hoikit/io/ranging/hands_mono_files.h"
@@ -82,6 +83,20 @@ TEST(SimulatedSessionsReadback, HandsMultiviewSession) {
            EXPECT_EQ(camera.first_true_frame, world.cameras[1].first_true_frame);
            EXPECT_EQ(camera.labels.size(), world.cameras[1].labels.size());
            EXPECT_EQ(camera.labels.begin()->second, world.cameras[1].labels.front());
+         }},
+        {"ground_truth/hand_meshes\\.jsonl",
+         [&](const fs::path&) {
+           const MeshTruthFrames meshes = ReadMeshTruthJsonl(dir.path());
+           ASSERT_EQ(meshes.size(), world.mesh_truth.size());
+           const MeshHandTruth& right = *meshes[7][1];
+           const HandMeshParameters& truth = world.mesh_truth[7][1];
+           EXPECT_EQ(right.parameters.hand_pose, truth.hand_pose);
+           EXPECT_EQ(right.parameters.shape, truth.shape);
+           const PosedHandMesh posed =
+               PoseHandMesh(*world.hand_models[1], HandPoseSpace{}, truth);
+           EXPECT_LT((right.vertices - posed.vertices).cwiseAbs().maxCoeff(), 1e-7);
+           // The world's keypoints are the model's.
+           EXPECT_LT((posed.keypoints[8] - world.truth[7][1][8]).norm(), 1e-12);
          }},
     };
     EXPECT_GT(ReadEveryFile(dir.path(), rules), 0);
