@@ -26,7 +26,10 @@
 // with contact pairs found again each round. Frames with fewer than min_keypoints
 // triangulated keypoints are skipped and counted.
 //
-// Units: metres, radians, pixels, seconds. Speed: bench/hand_fit_bench.cc.
+// Units: metres, radians, pixels, seconds. Speed (bench/hand_fit_bench.cc, stand-in
+// model, 12 views, 30 frames, one core, CPU time on a shared machine): the sequential
+// warm-started pass 86 hand-frames/s (12 ms a frame), the whole fit with the joint pass
+// and the shape 23 hand-frames/s.
 #pragma once
 
 #include <Eigen/Core>
