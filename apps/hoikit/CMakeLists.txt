@@ -7,7 +7,7 @@ add_executable(hoikit
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
   calibrate.cc locate.cc compare.cc run.cc track.cc
-  sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc hand_model.cc
+  sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_fit.cc hands_detect.cc hand_model.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
   device_sim.cc handover.cc simulate_handover.cc)
@@ -88,6 +88,13 @@ add_test(NAME cli.hands_smooth
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_smooth_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_smooth_test)
 set_tests_properties(cli.hands_smooth PROPERTIES PASS_REGULAR_EXPRESSION "cli hands smooth: ok")
+
+# hoikit hands fit: the stand-in mesh fitted on a short box session beats the
+# triangulated keypoints against the mesh truth; bad options and a missing model.
+add_test(NAME cli.hands_fit
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_fit_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_fit_test)
+set_tests_properties(cli.hands_fit PROPERTIES PASS_REGULAR_EXPRESSION "cli hands fit: ok")
 
 # What users hand hoikit: --force of the hands simulators, a 10-frame session, sync's
 # unknown camera, the exit-code rule for missing / unreadable inputs and unwritable
