@@ -1,0 +1,17 @@
+#include "hoikit/acquire/crc16.h"
+
+namespace hoikit {
+
+std::uint16_t Crc16CcittFalse(std::string_view bytes) {
+  std::uint16_t crc = 0xFFFF;
+  for (const char c : bytes) {
+    crc ^= static_cast<std::uint16_t>(static_cast<unsigned char>(c) << 8);
+    for (int bit = 0; bit < 8; ++bit) {
+      crc = (crc & 0x8000) ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021)
+                           : static_cast<std::uint16_t>(crc << 1);
+    }
+  }
+  return crc;
+}
+
+}  // namespace hoikit
