@@ -19,6 +19,7 @@ hoikit_library(io LAYER 6
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
           benchmarks/ply_reader.cc benchmarks/fields_file.cc
           session/session.cc session/session_yaml.cc session/board_rig_folder.cc
+          acquisition/capture_manifest.cc acquisition/forces_raw_csv.cc
   DEPS io_base markers ranging metrics multiview sync tracking
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
@@ -33,4 +34,5 @@ hoikit_test(io
           hands/sync_files_test.cc
           benchmarks/eval_files_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
+          acquisition/acquisition_files_test.cc
   DEPS io testing)
