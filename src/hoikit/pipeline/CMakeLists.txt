@@ -9,7 +9,9 @@ hoikit_library(pipeline LAYER 7
           sync_stage.cc hands_import_stage.cc hands_detect_stage.cc
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
-  DEPS calib tracking detect io sim
+          acquire_sim_cameras.cc acquire_session.cc acquire_motion.cc acquire_auto_stage.cc
+          acquire_capture_stage.cc acquire_video.cc acquire_setup.cc
+  DEPS calib tracking detect io sim acquire
   EXTERNAL ${OpenCV_LIBS})
 
 hoikit_test(pipeline
@@ -35,3 +37,10 @@ hoikit_test(pipeline_brief_reports
 hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV
   SOURCES real_images_test.cc
   DEPS pipeline testing)
+
+# hoikit acquire against a fake box on a pseudo-terminal with the virtual cameras:
+# every step once through garbled, dropped and lost lines, disconnections, dropped
+# frames; resuming an interrupted acquisition gives the same files.
+hoikit_test(pipeline_acquire
+  SOURCES acquire_auto_stage_test.cc acquire_capture_stage_test.cc
+  DEPS pipeline acquire_testing testing)

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -58,6 +59,7 @@ std::string Join(const std::vector<std::string>& items) {
 
 FakeBoxDevice::FakeBoxDevice(FakeBoxOptions options) : options_(std::move(options)) {
   start_s_ = NowS();
+  rng_ = 0x9e3779b97f4a7c15ULL * (options_.seed + 1);
   OpenTerminal();
   thread_ = std::thread([this] { Run(); });
 }
@@ -99,6 +101,12 @@ void FakeBoxDevice::CloseTerminal() {
   if (slave_ >= 0) close(slave_);
   if (master_ >= 0) close(master_);
   master_ = slave_ = -1;
+}
+
+bool FakeBoxDevice::Chance(double p) {
+  if (p <= 0) return false;
+  rng_ = rng_ * 6364136223846793005ULL + 1442695040888963407ULL;
+  return static_cast<double>(rng_ >> 11) * 0x1.0p-53 < p;
 }
 
 void FakeBoxDevice::GarbleReplies(int n) {
@@ -218,8 +226,9 @@ void FakeBoxDevice::Advance() {
 
 void FakeBoxDevice::Send(const std::string& body) {
   std::string line = Frame(body);
-  if (garble_ > 0 && body.rfind("0 EVT", 0) != 0) {
-    --garble_;
+  const bool event = body.rfind("0 EVT", 0) == 0;
+  if (!event && (garble_ > 0 || Chance(options_.garble_rate))) {
+    garble_ = std::max(0, garble_ - 1);
     line[line.size() / 2] = line[line.size() / 2] == 'X' ? 'Y' : 'X';
   }
   if (master_ >= 0 && write(master_, line.data(), line.size()) < 0) {
@@ -272,8 +281,8 @@ void FakeBoxDevice::HandleLine(const std::string& raw) {
       return;
     }
   }
-  if (drop_ > 0) {
-    --drop_;
+  if (drop_ > 0 || Chance(options_.drop_rate)) {
+    drop_ = std::max(0, drop_ - 1);
     return;
   }
   Send(reply);

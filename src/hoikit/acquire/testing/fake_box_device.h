@@ -31,6 +31,11 @@ struct FakeBoxOptions {
   std::filesystem::path link;
   // A disconnection reboots the box (not homed, position 0, SEQ memory lost).
   bool reboot_on_disconnect = false;
+  // Random faults, like hoikit device-sim's --garble-rate and --drop-rate: each reply
+  // garbled, each reply dropped with this probability (a seeded generator).
+  double garble_rate = 0.0;
+  double drop_rate = 0.0;
+  unsigned seed = 1;
 };
 
 class FakeBoxDevice {
@@ -88,6 +93,8 @@ class FakeBoxDevice {
 
   // Faults.
   int garble_ = 0, drop_ = 0, ignore_ = 0;
+  std::uint64_t rng_ = 1;
+  bool Chance(double p);
   bool silent_ = false;
   int disconnect_after_ = 0;
   double disconnect_pause_s_ = 0;
