@@ -41,3 +41,10 @@ target_include_directories(hoikit_track_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_executable(hoikit_track_session_bench track_session_bench.cc)
 target_link_libraries(hoikit_track_session_bench PRIVATE hoikit_report)
 target_include_directories(hoikit_track_session_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# Acquisition overhead per step (trigger, capture, forces, write) against the motion
+# time, with the fake box on a pseudo-terminal.
+add_executable(hoikit_acquire_bench acquire_bench.cc)
+target_link_libraries(hoikit_acquire_bench PRIVATE hoikit_pipeline hoikit_acquire_testing
+                      benchmark::benchmark)
+target_include_directories(hoikit_acquire_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

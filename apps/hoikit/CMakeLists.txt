@@ -9,7 +9,8 @@ add_executable(hoikit
   calibrate.cc locate.cc compare.cc run.cc track.cc
   sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
-  eval.cc eval_hand.cc eval_object.cc eval_fields.cc)
+  eval.cc eval_hand.cc eval_object.cc eval_fields.cc
+  acquire.cc acquire_common.cc acquire_menu.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
@@ -57,3 +58,13 @@ add_test(NAME cli.run
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_run_test)
 set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "cli run: ok")
+
+# hoikit acquire's interactive menu through a pseudo-terminal, every action, against a
+# fake box.
+add_executable(hoikit_cli_acquire_menu_test cli_acquire_menu_test.cc)
+target_link_libraries(hoikit_cli_acquire_menu_test PRIVATE hoikit_acquire_testing hoikit_io
+                      hoikit_testing GTest::gtest GTest::gtest_main GTest::gmock util)
+target_include_directories(hoikit_cli_acquire_menu_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+add_dependencies(hoikit_cli_acquire_menu_test hoikit)
+add_test(NAME cli.acquire_menu COMMAND hoikit_cli_acquire_menu_test)
+set_tests_properties(cli.acquire_menu PROPERTIES ENVIRONMENT "HOIKIT_BIN=$<TARGET_FILE:hoikit>")

@@ -11,6 +11,7 @@ namespace {
 
 // One row per subcommand group, in pipeline order (DESIGN.md).
 constexpr Command kCommands[] = {
+    {"acquire", RunAcquire, "Drive the acquisition box over its serial port; capture sessions"},
     {"simulate", RunSimulate, "Write a synthetic capture session with ground truth"},
     {"sync", RunSync, "Match the cameras' frames by timestamps; clock offsets"},
     {"hands", RunHands, "Hand keypoints: import from other tools, triangulate in 3D"},
