@@ -68,3 +68,11 @@ target_include_directories(hoikit_cli_acquire_menu_test PRIVATE ${PROJECT_SOURCE
 add_dependencies(hoikit_cli_acquire_menu_test hoikit)
 add_test(NAME cli.acquire_menu COMMAND hoikit_cli_acquire_menu_test)
 set_tests_properties(cli.acquire_menu PROPERTIES ENVIRONMENT "HOIKIT_BIN=$<TARGET_FILE:hoikit>")
+
+# hoikit acquire against hoikit device-sim: bad input, a session that hoikit run and
+# compare process against the truth, faults counted, kill and resume.
+add_test(NAME cli.acquire
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_acquire_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_acquire_test)
+set_tests_properties(cli.acquire PROPERTIES PASS_REGULAR_EXPRESSION "cli acquire: ok"
+                     SKIP_REGULAR_EXPRESSION "cli acquire: skipped")

@@ -118,6 +118,19 @@ TEST(DeviceClient, ForcesAreReadInSensorOrder) {
   EXPECT_DOUBLE_EQ(cal.a_n, 2.5);
 }
 
+TEST(DeviceClient, StreamsForceSamplesAtTheRate) {
+  FakeBoxDevice box;
+  DeviceClient client = ClientFor(box.port());
+  client.Connect();
+  client.Stream(50);
+  const auto start = SteadyClock::now();
+  int samples = 0;
+  while (client.NextForceSample(start + std::chrono::milliseconds(500))) ++samples;
+  client.Stream(0);
+  EXPECT_NEAR(samples, 25, 4);  // 50 Hz for 0.5 s
+  EXPECT_EQ(client.Status().position, 0);  // requests still work between events
+}
+
 TEST(DeviceClient, DeviceErrorsCarryTheirCode) {
   FakeBoxDevice box;
   DeviceClient client = ClientFor(box.port());

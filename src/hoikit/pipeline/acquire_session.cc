@@ -8,6 +8,7 @@
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/parallel.h"
 #include "hoikit/io/acquisition/forces_raw_csv.h"
 #include "hoikit/io/base/png_file.h"
 #include "hoikit/io/base/whole_file.h"
@@ -146,9 +147,9 @@ void CaptureSession::CommitStep(const CaptureStepRecord& record,
   const std::vector<std::string>& cameras = manifest_.header.cameras;
   const fs::path partial = PartialStepDir(layout_, record.step);
   RemoveAll(partial);
-  for (std::size_t c = 0; c < cameras.size(); ++c) {
+  ParallelFor(0, cameras.size(), [&](std::size_t c) {  // encoding dominates: ~35 ms at 1080p
     WritePng(partial / (cameras[c] + ".png"), images[c], png_compression);
-  }
+  });
   const fs::path final_dir = layout_.StepDir(record.step);
   RemoveAll(final_dir);
   std::error_code ec;

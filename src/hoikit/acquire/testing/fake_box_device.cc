@@ -213,6 +213,19 @@ void FakeBoxDevice::Advance() {
     reopen_at_s_ = -1;
     OpenTerminal();
   }
+  if (stream_period_s_ > 0 && master_ >= 0 && now >= next_sample_s_) {
+    next_sample_s_ += stream_period_s_;
+    std::string event = "0 EVT F " + std::to_string(static_cast<long>((now - start_s_) * 1000));
+    for (std::size_t s = 0; s < options_.sensors.size(); ++s) {
+      event += " " + std::to_string(RawAt(PositionNow(), static_cast<int>(s)));
+    }
+    for (std::size_t s = 0; s < options_.sensors.size(); ++s) {
+      char n[32];
+      std::snprintf(n, sizeof(n), " %.4f", NewtonsAt(PositionNow(), static_cast<int>(s)));
+      event += n;
+    }
+    Send(event);
+  }
   if (moving_ && now >= motion_end_s_) {
     moving_ = false;
     position_ = motion_to_;
@@ -259,8 +272,10 @@ void FakeBoxDevice::HandleLine(const std::string& raw) {
     return;
   }
   std::string reply;
-  if (seq == last_seq_) {
-    reply = last_reply_;  // a retry: not executed again
+  // A retry is not executed again; HELLO always is, and starts a new session
+  // (docs/protocol.md "Reliability").
+  if (seq == last_seq_ && fields[1] != "HELLO") {
+    reply = last_reply_;
   } else {
     const std::string verb = fields[1];
     fields.erase(fields.begin(), fields.begin() + 2);
@@ -381,7 +396,12 @@ std::string FakeBoxDevice::Execute(int, const std::string& verb,
     return "OK " + args[0] + " 2.5 1.2 20";
   }
   if (verb == "TRIG") return "OK " + std::to_string(++triggers_) + " " + std::to_string(t_ms);
-  if (verb == "STREAM") return "OK";
+  if (verb == "STREAM") {
+    if (args.size() != 1 || !ToInt(args[0], &a0) || a0 < 0 || a0 > 100) return "ERR 4 RATE_HZ";
+    stream_period_s_ = a0 > 0 ? 1.0 / static_cast<double>(a0) : 0;
+    next_sample_s_ = NowS();
+    return "OK";
+  }
   return "ERR 3 unknown verb";
 }
 

@@ -110,6 +110,7 @@ class FakeBoxDevice {
   double motion_start_s_ = 0, motion_end_s_ = 0;
   std::map<std::string, int> lights_;
   int triggers_ = 0;
+  double stream_period_s_ = 0, next_sample_s_ = 0;  // STREAM
   int executed_count_ = 0;
   int last_seq_ = -1;
   std::string last_reply_;

@@ -1,0 +1,137 @@
+#!/bin/sh
+# CLI test of `hoikit acquire` against `hoikit device-sim` with the virtual cameras:
+#   - bad input: a port that is not a box, a velocity outside [1, 500], an unwritable
+#     session folder, a resume of nothing (exit codes 2 and 4, messages);
+#   - calib + auto (4 steps, small images), then `hoikit run` and `hoikit compare
+#     --json` on the session: the object's pose error against the truth, and the
+#     forces against the simulator's true contact forces;
+#   - the same acquisition through garbled and dropped lines and one disconnection:
+#     every step once, the faults counted, the same step files;
+#   - an acquisition killed (SIGKILL) after two steps and resumed: the same files.
+# Usage: cli_acquire_test.sh HOIKIT TMPDIR
+set -u
+hoikit=$1
+tmp=$2
+rm -rf "$tmp"
+mkdir -p "$tmp"
+. "$(dirname "$0")/cli_test_lib.sh"
+
+if ! "$hoikit" device-sim --help >/dev/null 2>&1; then
+  echo "cli acquire: skipped (no hoikit device-sim)"
+  exit 0
+fi
+
+sim=""
+start_sim() {  # start_sim NAME [device-sim options]: the box at $tmp/NAME
+  link="$tmp/$1"
+  shift
+  "$hoikit" device-sim --quiet --link "$link" --seed 1 --world-steps 4 "$@" \
+    >"$tmp/sim.out" 2>"$tmp/sim.err" &
+  sim=$!
+  i=0
+  while [ ! -e "$link" ]; do
+    i=$((i + 1))
+    [ "$i" -gt 200 ] && fail "device-sim did not start: $(cat "$tmp/sim.err")"
+    sleep 0.05
+  done
+}
+stop_sim() {
+  kill "$sim" 2>/dev/null
+  wait "$sim" 2>/dev/null
+  sim=""
+}
+trap '[ -n "$sim" ] && kill "$sim" 2>/dev/null' EXIT
+
+cams="--cameras sim --width 640 --height 360 --quiet --timeout-ms 100"
+
+# Bad input.
+expect 4 "$hoikit" acquire --port /dev/null $cams status
+grep -q "/dev/null: not a serial port" "$tmp/err" || fail "a non-terminal port was not refused"
+expect 4 "$hoikit" acquire --port "$tmp/none" $cams status
+grep -q "cannot open the serial port" "$tmp/err" || fail "a missing port was not named"
+start_sim box
+expect 2 "$hoikit" acquire --port "$tmp/box" $cams auto --steps 4 --max-velocity 600 \
+  --out "$tmp/x"
+grep -q -- "--max-velocity = 600 steps/s is outside \[1, 500\]" "$tmp/err" ||
+  fail "a velocity above 500 was not refused"
+expect 2 "$hoikit" acquire --port "$tmp/box" $cams auto --steps 4 --max-velocity 0 --out "$tmp/x"
+expect 2 "$hoikit" acquire --port "$tmp/box" $cams auto --steps 7 --out "$tmp/x"
+grep -q "does not divide" "$tmp/err" || fail "--steps 7 of 3200 was accepted"
+expect 2 "$hoikit" acquire --port "$tmp/box" $cams auto --steps 4 --resume --out "$tmp/x"
+grep -q "nothing to resume" "$tmp/err" || fail "a resume of nothing was accepted"
+touch "$tmp/file"
+expect 4 "$hoikit" acquire --port "$tmp/box" $cams auto --steps 4 --out "$tmp/file/s"
+expect 0 "$hoikit" acquire --port "$tmp/box" $cams status --json
+grep -q '"homed"' "$tmp/out" || fail "status --json lacks the gripper"
+
+# A complete session: calibration views, 4 steps, then run and compare.
+expect 0 "$hoikit" acquire --port "$tmp/box" $cams calib --views 8 --out "$tmp/s"
+expect 0 "$hoikit" acquire --port "$tmp/box" $cams --json auto --steps 4 \
+  --max-velocity 500 --accel 5000 --out "$tmp/s"
+cp "$tmp/out" "$tmp/clean.json"
+grep -q '"steps_captured": 4' "$tmp/out" || fail "auto did not capture 4 steps"
+stop_sim
+expect 0 "$hoikit" run --quiet "$tmp/s"
+expect 0 "$hoikit" compare --json "$tmp/s"
+python3 - "$tmp/out" "$tmp/s" <<'PY' || fail "the session is not accurate: $(cat "$tmp/py")"
+import csv, json, sys
+c = json.load(open(sys.argv[1]))
+o = c["object"]
+assert o["steps_tracked"] == 4, o
+# 640x360 images, 8 views: looser than the demo's full-size 0.1 deg / 0.5 mm.
+assert o["rot_err_deg_rms"] < 0.3 and o["trans_err_mm_rms"] < 1.0, o
+forces = list(csv.DictReader(l for l in open(sys.argv[2] + "/capture/forces.csv") if l[0] != "#"))
+truth = list(csv.DictReader(l for l in open(sys.argv[2] + "/ground_truth/contact_forces.csv")
+                            if l[0] != "#"))
+worst = 0
+for t in truth:
+    measured = float(forces[int(t["step"])][t["finger"] + "_n"])
+    worst = max(worst, abs(measured - float(t["normal_n"])))
+assert worst < 0.1, worst  # sensor noise 0.02 N, 5 samples, ADC and curve
+print("object rms %.3f deg %.3f mm, forces within %.3f N" %
+      (o["rot_err_deg_rms"], o["trans_err_mm_rms"], worst))
+PY
+
+# Faults: garbled and dropped lines, one disconnection.
+start_sim faulty --garble-rate 0.05 --drop-rate 0.02 --disconnect-after 12
+expect 0 "$hoikit" acquire --port "$tmp/faulty" $cams --json auto --steps 4 \
+  --max-velocity 500 --accel 5000 --out "$tmp/f"
+stop_sim
+python3 - "$tmp/out" <<'PY' || fail "the faults were not counted"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["steps_captured"] == 4 and s["complete"], s
+assert s["reconnects"] == 1 and s["retries"] > 0, s
+PY
+[ "$(grep -c '"step"' "$tmp/f/capture/manifest.jsonl")" -eq 4 ] || fail "a step twice"
+for k in 000 001 002 003; do
+  for c in left right top front; do
+    cmp -s "$tmp/s/capture/step_$k/$c.png" "$tmp/f/capture/step_$k/$c.png" ||
+      fail "step $k $c differs after faults"
+  done
+done
+
+# Killed after two steps, resumed: the same files.
+start_sim again
+"$hoikit" acquire --port "$tmp/again" $cams auto --steps 4 --max-velocity 200 --accel 5000 \
+  --out "$tmp/k" >/dev/null 2>&1 &
+run=$!
+i=0
+while [ "$(grep -c '"step"' "$tmp/k/capture/manifest.jsonl" 2>/dev/null || echo 0)" -lt 2 ]; do
+  i=$((i + 1))
+  [ "$i" -gt 600 ] && fail "the acquisition did not reach step 2"
+  sleep 0.05
+done
+kill -9 "$run"
+wait "$run" 2>/dev/null
+expect 0 "$hoikit" acquire --port "$tmp/again" $cams auto --steps 4 --max-velocity 200 \
+  --accel 5000 --resume --json --out "$tmp/k"
+grep -q '"steps_resumed": [23]' "$tmp/out" || fail "the resume did not start from the manifest"
+stop_sim
+for f in capture/forces.csv capture/forces_raw.csv session.yaml ground_truth/object_poses.yaml \
+  capture/step_000/left.png capture/step_002/top.png capture/step_003/front.png; do
+  cmp -s "$tmp/f/$f" "$tmp/k/$f" || fail "$f differs after the resume"
+done
+ls -a "$tmp/k/capture" | grep -q partial && fail "a partial step folder was left"
+rm -rf "$tmp"
+echo "cli acquire: ok"
