@@ -6,6 +6,7 @@
 //   snapshot  one image from all cameras          video   a triggered recording
 //   light     a panel's brightness                 rotate  the gripper by N steps
 //   home      the gripper to its home switch       status  the box's state and forces
+//   forces    the force sensors streamed at a rate, as CSV
 #include <cstdio>
 #include <memory>
 
@@ -233,6 +234,25 @@ void AddDeviceActions(CLI::App& group, const AcquireArgs& args, SubcommandAction
   };
   rotate->callback([move, action] { *action = [move] { return move(false); }; });
   home->callback([move, action] { *action = [move] { return move(true); }; });
+
+  struct ForcesArgs {
+    int rate_hz = 50;
+    double seconds = 2;
+  };
+  auto f = std::make_shared<ForcesArgs>();
+  CLI::App* forces = group.add_subcommand(
+      "forces", "Stream the force sensors (STREAM) and print t_ms, raw counts and newtons "
+                "as CSV on stdout");
+  forces->add_option("--rate", f->rate_hz, "Samples per second (1-100)")->capture_default_str();
+  forces->add_option("--seconds", f->seconds, "How long, seconds")->capture_default_str();
+  forces->callback([&args, f, action] {
+    *action = [&args, f] {
+      std::unique_ptr<DeviceClient> device = ConnectBox(args);
+      PrintForceSamples(device->identity().sensors,
+                        StreamForces(*device, f->rate_hz, f->seconds), stdout);
+      return 0;
+    };
+  });
 
   CLI::App* status = group.add_subcommand("status", "The box: identity, gripper, forces");
   status->callback([&args, action] {

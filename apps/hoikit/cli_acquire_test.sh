@@ -63,6 +63,12 @@ touch "$tmp/file"
 expect 4 "$hoikit" acquire --port "$tmp/box" $cams auto --steps 4 --out "$tmp/file/s"
 expect 0 "$hoikit" acquire --port "$tmp/box" $cams status --json
 grep -q '"homed"' "$tmp/out" || fail "status --json lacks the gripper"
+expect 0 "$hoikit" acquire --port "$tmp/box" $cams forces --rate 20 --seconds 0.5
+grep -q "^t_ms,thumb_raw," "$tmp/out" || fail "forces printed no header"
+[ "$(wc -l <"$tmp/out")" -ge 6 ] || fail "forces streamed fewer than 5 samples in 0.5 s at 20 Hz"
+expect 2 "$hoikit" acquire --port "$tmp/box" $cams light 50 --panel nowhere
+grep -q "no panel \`nowhere\`" "$tmp/err" || fail "an unknown panel was accepted"
+expect 0 "$hoikit" acquire --port "$tmp/box" $cams light 50 --panel left
 
 # A complete session: calibration views, 4 steps, then run and compare.
 expect 0 "$hoikit" acquire --port "$tmp/box" $cams calib --views 8 --out "$tmp/s"

@@ -42,4 +42,23 @@ DeviceState ReadDeviceState(DeviceClient& device) {
   return state;
 }
 
+std::vector<FsrReading> StreamForces(DeviceClient& device, int rate_hz, double seconds) {
+  if (rate_hz < 1 || rate_hz > 100) {
+    ThrowUsage(fmt::format("--rate = {} Hz is outside [1, 100]", rate_hz),
+               "the box streams at most 100 Hz at 115200 baud (docs/protocol.md)");
+  }
+  if (!(seconds > 0 && seconds <= 3600)) {
+    ThrowUsage(fmt::format("--seconds = {} is outside (0, 3600]", seconds));
+  }
+  std::vector<FsrReading> samples;
+  device.Stream(rate_hz);
+  const auto end = SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
+                                            std::chrono::duration<double>(seconds));
+  while (std::optional<FsrReading> sample = device.NextForceSample(end)) {
+    samples.push_back(std::move(*sample));
+  }
+  device.Stream(0);
+  return samples;
+}
+
 }  // namespace hoikit

@@ -30,4 +30,8 @@ struct DeviceState {
 };
 DeviceState ReadDeviceState(DeviceClient& device);
 
+// The force events of `STREAM rate_hz` (1-100 Hz) for `seconds`, then `STREAM 0`.
+// Throws Error(kUsage) for a rate or duration out of range.
+std::vector<FsrReading> StreamForces(DeviceClient& device, int rate_hz, double seconds);
+
 }  // namespace hoikit

@@ -130,6 +130,20 @@ void PrintVideoReport(const VideoSummary& s, bool json, FILE* out) {
                s.achieved_fps, s.error.empty() ? "" : "; stopped: ", s.error.c_str());
 }
 
+void PrintForceSamples(const std::vector<std::string>& sensors,
+                       const std::vector<FsrReading>& samples, FILE* out) {
+  std::string header = "t_ms";
+  for (const std::string& s : sensors) header += "," + s + "_raw";
+  for (const std::string& s : sensors) header += "," + s + "_n";
+  std::fprintf(out, "%s\n", header.c_str());
+  for (const FsrReading& r : samples) {
+    std::string line = std::to_string(r.t_ms);
+    for (const int raw : r.raw) line += "," + std::to_string(raw);
+    for (const double n : r.force_n) line += fmt::format(",{:.4f}", n);
+    std::fprintf(out, "%s\n", line.c_str());
+  }
+}
+
 nlohmann::json DeviceJson(const DeviceState& r) {
   return {{"port", r.port},
           {"protocol", r.identity.protocol},

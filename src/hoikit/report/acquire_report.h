@@ -36,6 +36,10 @@ nlohmann::json VideoJson(const VideoSummary& summary);
 void PrintVideoReport(const VideoSummary& summary, bool json, FILE* out);
 
 // The box: identity, status, one force reading and the link's counters.
+// `t_ms,<sensor>_raw...,<sensor>_n...`, one line per sample.
+void PrintForceSamples(const std::vector<std::string>& sensors,
+                       const std::vector<FsrReading>& samples, FILE* out);
+
 nlohmann::json DeviceJson(const DeviceState& state);
 void PrintDeviceReport(const DeviceState& state, bool json, FILE* out);
 
