@@ -3,14 +3,15 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 # The command-line program: one file per subcommand group, each parsing its options,
 # calling one pipeline stage and printing through report/.
 add_executable(hoikit
-  main.cc common.cc output_folder.cc version.cc
+  main.cc common.cc option_checks.cc output_folder.cc version.cc
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
   calibrate.cc locate.cc compare.cc run.cc track.cc
   sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
-  acquire.cc acquire_common.cc acquire_menu.cc)
+  acquire.cc acquire_common.cc acquire_menu.cc
+  device_sim.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
@@ -29,6 +30,20 @@ add_test(NAME cli.hands_detect.photo
 set_tests_properties(cli.hands_detect.photo PROPERTIES
   PASS_REGULAR_EXPRESSION "\"frames_with_hands\":1,\"hands\":1,"
   SKIP_REGULAR_EXPRESSION "hand model not found")
+# What people read: option-range errors, the common flags after a subcommand, help.
+add_test(NAME cli.messages
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_messages_test.sh $<TARGET_FILE:hoikit>
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_messages_test)
+set_tests_properties(cli.messages PROPERTIES PASS_REGULAR_EXPRESSION "cli messages: ok")
+
+# hoikit hands detect --images: lines name their image, no time, one drawing per input.
+add_test(NAME cli.hands_detect.images
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_detect_test.sh $<TARGET_FILE:hoikit>
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_detect_test
+          ${PROJECT_SOURCE_DIR}/tests/data/hands/left_palm_a.jpg)
+set_tests_properties(cli.hands_detect.images PROPERTIES
+  PASS_REGULAR_EXPRESSION "cli hands detect: ok"
+  SKIP_REGULAR_EXPRESSION "skipped: hand model not found")
 add_test(NAME cli.hands_detect.bad_video COMMAND hoikit hands detect --video /nonexistent/clip.mp4)
 set_tests_properties(cli.hands_detect.bad_video PROPERTIES
   PASS_REGULAR_EXPRESSION "/nonexistent/clip.mp4: cannot open the video")
@@ -76,3 +91,10 @@ add_test(NAME cli.acquire
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_acquire_test)
 set_tests_properties(cli.acquire PROPERTIES PASS_REGULAR_EXPRESSION "cli acquire: ok"
                      SKIP_REGULAR_EXPRESSION "cli acquire: skipped")
+
+# hoikit device-sim: the terminal's path, --link, a framed HELLO, a clean SIGINT stop
+# with its summary, usage errors.
+add_test(NAME cli.device_sim
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_device_sim_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_device_sim_test)
+set_tests_properties(cli.device_sim PROPERTIES PASS_REGULAR_EXPRESSION "cli device-sim: ok")

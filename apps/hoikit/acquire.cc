@@ -14,6 +14,7 @@
 #include "acquire_menu.h"
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/core/logging.h"
 #include "hoikit/pipeline/acquire_auto_stage.h"
 #include "hoikit/pipeline/acquire_capture_stage.h"
@@ -34,6 +35,8 @@ struct AutoArgs {
 };
 
 void AddMotionOptions(CLI::App* sub, MotionOptions* motion) {
+  // Checked by MotionOptions::Check (exit 2 with the range), not by CLI11, so that a
+  // script and the menu get the same message.
   sub->add_option("--max-velocity", motion->max_velocity,
                   "Maximum gripper velocity, motor steps/s (1-500)")
       ->capture_default_str();
@@ -44,22 +47,22 @@ void AddMotionOptions(CLI::App* sub, MotionOptions* motion) {
 void AddAuto(CLI::App& group, const AcquireArgs& args, SubcommandAction* action) {
   CLI::App* sub = group.add_subcommand(
       "auto",
-      "Automatic acquisition (seed 004 §5.1): home the gripper, then per step rotate, "
+      "Automatic acquisition (the thesis' automatic mode): home the gripper, then per step rotate, "
       "trigger and capture every camera, read the forces, and write the step (images, "
       "manifest entry, forces) before the next motion; finally return home");
   auto a = std::make_shared<AutoArgs>();
   sub->add_option("--out", a->out, "Session folder (created; or the one of acquire calib)")
       ->required();
   sub->add_option("--steps", a->steps, "Rotation steps over one revolution (20 = 18 deg)")
-      ->check(CLI::Range(1, 3600))
+      ->check(Between(1, 3600))
       ->capture_default_str();
   AddMotionOptions(sub, &a->motion);
   sub->add_option("--fsr-samples", a->fsr_samples, "Force readings averaged per step")
-      ->check(CLI::Range(1, 1000))
+      ->check(Between(1, 1000))
       ->capture_default_str();
   sub->add_option("--calib-views", a->calib_views,
                   "Capture this many chessboard views first (as acquire calib); 0 = none")
-      ->check(CLI::Range(0, 1000))
+      ->check(Between(0, 1000))
       ->capture_default_str();
   sub->add_flag("--resume", a->resume,
                 "Continue the acquisition in --out after its last complete step");
@@ -122,11 +125,11 @@ void AddCalib(CLI::App& group, const AcquireArgs& args, SubcommandAction* action
   auto a = std::make_shared<CalibArgs>();
   sub->add_option("--out", a->out, "Session folder (created if missing)")->required();
   sub->add_option("--views", a->views, "Chessboard views")
-      ->check(CLI::Range(1, 1000))
+      ->check(Between(1, 1000))
       ->capture_default_str();
   sub->add_option("--interval-s", a->interval_s,
                   "Pause before each view for moving the board, seconds (real cameras)")
-      ->check(CLI::Range(0.0, 600.0))
+      ->check(Between(0.0, 600.0))
       ->capture_default_str();
   sub->add_flag("--force", a->force, "Replace the session's calibration images");
   sub->callback([&args, a, action] {
@@ -177,10 +180,10 @@ void AddSnapshotAndVideo(CLI::App& group, const AcquireArgs& args, SubcommandAct
       "video", "Record triggered frames from every camera into SESSION/video/take_NNN/");
   video->add_option("--out", v->out, "Session folder")->required();
   video->add_option("--seconds", v->seconds, "Recording length, seconds")
-      ->check(CLI::Range(0.001, 86400.0))
+      ->check(Between(0.001, 86400.0))
       ->capture_default_str();
   video->add_option("--fps", v->video.fps, "Triggers per second")
-      ->check(CLI::Range(0.001, 60.0))
+      ->check(Between(0.001, 60.0))
       ->capture_default_str();
   video->callback([&args, v, action] {
     *action = [&args, v] {
@@ -203,7 +206,7 @@ void AddDeviceActions(CLI::App& group, const AcquireArgs& args, SubcommandAction
   CLI::App* light = group.add_subcommand("light", "Set a light panel's brightness");
   light->add_option("percent", l->percent, "Brightness, percent (0-100)")
       ->required()
-      ->check(CLI::Range(0, 100));
+      ->check(Between(0, 100));
   light->add_option("--panel", l->panel, "A panel of the box (see status) or `all`")
       ->capture_default_str();
   light->callback([&args, l, action] {
@@ -243,8 +246,12 @@ void AddDeviceActions(CLI::App& group, const AcquireArgs& args, SubcommandAction
   CLI::App* forces = group.add_subcommand(
       "forces", "Stream the force sensors (STREAM) and print t_ms, raw counts and newtons "
                 "as CSV on stdout");
-  forces->add_option("--rate", f->rate_hz, "Samples per second (1-100)")->capture_default_str();
-  forces->add_option("--seconds", f->seconds, "How long, seconds")->capture_default_str();
+  forces->add_option("--rate", f->rate_hz, "Samples per second (1-100)")
+      ->check(Between(1, 100))
+      ->capture_default_str();
+  forces->add_option("--seconds", f->seconds, "How long, seconds")
+      ->check(Between(0.001, 3600))
+      ->capture_default_str();
   forces->callback([&args, f, action] {
     *action = [&args, f] {
       std::unique_ptr<DeviceClient> device = ConnectBox(args);
@@ -286,6 +293,9 @@ int RunAcquire(int argc, char** argv) {
   CLI::App* menu = app.add_subcommand("menu", "The interactive menu (also without an action)");
   menu->add_option("--out", menu_out, "Session folder the menu's captures go to")
       ->capture_default_str();
+  // The common flags also after the action, and in its --help.
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    AddCommonFlags(*sub, &flags);
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
     if (action) return action();

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "hoikit/core/logging.h"
+#include "option_checks.h"
 
 namespace hoikit::cli {
 namespace {
@@ -33,16 +34,16 @@ void AddAcquireOptions(CLI::App& app, AcquireArgs* a) {
                  "every serial port and keeps the one that answers HELLO")
       ->capture_default_str();
   app.add_option("--timeout-ms", a->timeout_ms, "Wait for a reply per attempt, milliseconds")
-      ->check(CLI::Range(1, 60000))
+      ->check(Between(1, 60000))
       ->capture_default_str();
   app.add_option("--retries", a->retries,
                  "Re-sends of a request (same sequence number) before the box counts as "
                  "disconnected")
-      ->check(CLI::Range(0, 100))
+      ->check(Between(0, 100))
       ->capture_default_str();
   app.add_option("--reconnect-s", a->reconnect_s,
                  "After a disconnection, keep reopening the port for this long, seconds")
-      ->check(CLI::Range(0.0, 3600.0))
+      ->check(Between(0.0, 3600.0))
       ->capture_default_str();
   app.add_option("--cameras", a->cameras,
                  "Camera sources: `sim` (the simulator's virtual cameras: the box world at "
@@ -56,16 +57,16 @@ void AddAcquireOptions(CLI::App& app, AcquireArgs* a) {
                  "(board, markers, fingertips, camera names), for v4l2 cameras");
   app.add_option("--width", a->width,
                  "Image width, pixels (sim: default 1920; v4l2: default the template's)")
-      ->check(CLI::Range(0, 8192));
+      ->check(Between(0, 8192));
   app.add_option("--height", a->height,
                  "Image height, pixels (sim: default 1080; v4l2: default the template's)")
-      ->check(CLI::Range(0, 8192));
+      ->check(Between(0, 8192));
   app.add_option("--exposure-ms", a->exposure_ms,
                  "v4l2 exposure time, milliseconds; 0 keeps auto exposure")
-      ->check(CLI::Range(0.0, 10000.0))
+      ->check(Between(0.0, 10000.0))
       ->capture_default_str();
   app.add_option("--camera-fps", a->camera_fps, "v4l2 frame rate; 0 keeps the default")
-      ->check(CLI::Range(0.0, 1000.0))
+      ->check(Between(0.0, 1000.0))
       ->capture_default_str();
   app.add_option("--sim-seed", a->sim_seed,
                  "Seed of the virtual cameras' box world (as hoikit simulate box --seed; "
@@ -73,19 +74,19 @@ void AddAcquireOptions(CLI::App& app, AcquireArgs* a) {
       ->capture_default_str();
   app.add_option("--sim-noise-px", a->sim_noise,
                  "Virtual cameras' sensor noise, standard deviation in 8-bit grey levels")
-      ->check(CLI::Range(0.0, 50.0))
+      ->check(Between(0.0, 50.0))
       ->capture_default_str();
   app.add_option("--camera-drop-rate", a->camera_drop_rate,
                  "Fault injection: each camera drops this fraction of its frames (0-1), "
                  "which are retriggered")
-      ->check(CLI::Range(0.0, 0.99))
+      ->check(Between(0.0, 0.99))
       ->capture_default_str();
   app.add_option("--max-retriggers", a->max_retriggers,
                  "Triggers fired again for a camera that dropped its frame, per capture")
-      ->check(CLI::Range(0, 100))
+      ->check(Between(0, 100))
       ->capture_default_str();
   app.add_option("--png-compression", a->png_compression, "PNG zlib level 0-9")
-      ->check(CLI::Range(0, 9))
+      ->check(Between(0, 9))
       ->capture_default_str();
   app.add_flag("--json", a->json, "Print the summary as JSON on stdout");
 }

@@ -7,7 +7,8 @@
 #     forces against the simulator's true contact forces;
 #   - the same acquisition through garbled and dropped lines and one disconnection:
 #     every step once, the faults counted, the same step files;
-#   - an acquisition killed (SIGKILL) after two steps and resumed: the same files.
+#   - an acquisition killed (SIGKILL) after two steps and resumed: the same images,
+#     session.yaml and truth, the forces within the sensor noise (fresh readings).
 # Usage: cli_acquire_test.sh HOIKIT TMPDIR
 set -u
 hoikit=$1
@@ -98,8 +99,9 @@ print("object rms %.3f deg %.3f mm, forces within %.3f N" %
       (o["rot_err_deg_rms"], o["trans_err_mm_rms"], worst))
 PY
 
-# Faults: garbled and dropped lines, one disconnection.
-start_sim faulty --garble-rate 0.05 --drop-rate 0.02 --disconnect-after 12
+# Faults: garbled and dropped lines, latency, one disconnection, one stall.
+start_sim faulty --garble-rate 0.05 --drop-rate 0.02 --latency-ms 5 --disconnect-after 12 \
+  --stall 2
 expect 0 "$hoikit" acquire --port "$tmp/faulty" $cams --json auto --steps 4 \
   --max-velocity 500 --accel 5000 --out "$tmp/f"
 stop_sim
@@ -108,6 +110,7 @@ import json, sys
 s = json.load(open(sys.argv[1]))
 assert s["steps_captured"] == 4 and s["complete"], s
 assert s["reconnects"] == 1 and s["retries"] > 0, s
+assert s["motion"]["stalls"] == 1 and s["motion"]["recoveries"] >= 1, s
 PY
 [ "$(grep -c '"step"' "$tmp/f/capture/manifest.jsonl")" -eq 4 ] || fail "a step twice"
 for k in 000 001 002 003; do
@@ -134,10 +137,20 @@ expect 0 "$hoikit" acquire --port "$tmp/again" $cams auto --steps 4 --max-veloci
   --accel 5000 --resume --json --out "$tmp/k"
 grep -q '"steps_resumed": [23]' "$tmp/out" || fail "the resume did not start from the manifest"
 stop_sim
-for f in capture/forces.csv capture/forces_raw.csv session.yaml ground_truth/object_poses.yaml \
-  capture/step_000/left.png capture/step_002/top.png capture/step_003/front.png; do
+for f in session.yaml ground_truth/object_poses.yaml ground_truth/contact_forces.csv \
+  capture/step_000/left.png capture/step_001/right.png capture/step_002/top.png \
+  capture/step_003/front.png; do
   cmp -s "$tmp/f/$f" "$tmp/k/$f" || fail "$f differs after the resume"
 done
+# The forces are fresh readings of the simulated sensors (new noise): within noise.
+python3 - "$tmp/f" "$tmp/k" <<'PY' || fail "the resumed forces differ beyond the noise"
+import csv, sys
+def rows(d):
+    return list(csv.DictReader(l for l in open(d + "/capture/forces.csv") if l[0] != "#"))
+a, b = rows(sys.argv[1]), rows(sys.argv[2])
+assert [r["step"] for r in a] == [r["step"] for r in b] == ["0", "1", "2", "3"]
+assert all(abs(float(x[k]) - float(y[k])) < 0.1 for x, y in zip(a, b) for k in x if k.endswith("_n"))
+PY
 ls -a "$tmp/k/capture" | grep -q partial && fail "a partial step folder was left"
 rm -rf "$tmp"
 echo "cli acquire: ok"

@@ -15,7 +15,7 @@ constexpr Command kCommands[] = {
     {"simulate", RunSimulate, "Write a synthetic capture session with ground truth"},
     {"sync", RunSync, "Match the cameras' frames by timestamps; clock offsets"},
     {"hands", RunHands, "Hand keypoints: import from other tools, triangulate in 3D"},
-    {"range", RunRange, "Monocular hand distance and floating touch (seed 000)"},
+    {"range", RunRange, "Monocular hand distance and floating touch"},
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},
     {"track", RunTrack, "Object and fingertip poses per step from their markers"},
@@ -23,6 +23,7 @@ constexpr Command kCommands[] = {
     {"compare", RunCompare, "Compare a synthetic session's results with its ground truth"},
     {"eval", RunEval, "Benchmark metrics: FreiHAND/HO-3D/DexYCB hands, BOP/YCB-V objects"},
     {"demo", RunDemo, "Simulate the default session and show what hoikit makes of it"},
+    {"device-sim", RunDeviceSim, "Simulate the acquisition box's device on a terminal"},
     {"version", RunVersion, "Print the version"},
 };
 
