@@ -26,7 +26,8 @@ sim=""
 start_sim() {  # start_sim NAME [device-sim options]: the box at $tmp/NAME
   link="$tmp/$1"
   shift
-  "$hoikit" device-sim --quiet --link "$link" --seed 1 --world-steps 4 "$@" \
+  "$hoikit" device-sim --quiet --link "$link" --seed 1 --world-steps 4 --steps-per-rev 400 \
+    --start-position 50 "$@" \
     >"$tmp/sim.out" 2>"$tmp/sim.err" &
   sim=$!
   i=0
@@ -57,7 +58,7 @@ grep -q -- "--max-velocity = 600 steps/s is outside \[1, 500\]" "$tmp/err" ||
   fail "a velocity above 500 was not refused"
 expect 2 "$hoikit" acquire --port "$tmp/box" $cams auto --steps 4 --max-velocity 0 --out "$tmp/x"
 expect 2 "$hoikit" acquire --port "$tmp/box" $cams auto --steps 7 --out "$tmp/x"
-grep -q "does not divide" "$tmp/err" || fail "--steps 7 of 3200 was accepted"
+grep -q "does not divide" "$tmp/err" || fail "--steps 7 of 400 was accepted"
 expect 2 "$hoikit" acquire --port "$tmp/box" $cams auto --steps 4 --resume --out "$tmp/x"
 grep -q "nothing to resume" "$tmp/err" || fail "a resume of nothing was accepted"
 touch "$tmp/file"
@@ -126,7 +127,11 @@ start_sim again
   --out "$tmp/k" >/dev/null 2>&1 &
 run=$!
 i=0
-while [ "$(grep -c '"step"' "$tmp/k/capture/manifest.jsonl" 2>/dev/null || echo 0)" -lt 2 ]; do
+steps_in() {  # steps_in SESSION: the steps its manifest lists
+  n=$(grep -c '"step"' "$1/capture/manifest.jsonl" 2>/dev/null)
+  echo "${n:-0}"
+}
+while [ "$(steps_in "$tmp/k")" -lt 2 ]; do
   i=$((i + 1))
   [ "$i" -gt 600 ] && fail "the acquisition did not reach step 2"
   sleep 0.05

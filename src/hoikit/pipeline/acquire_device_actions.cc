@@ -25,6 +25,12 @@ DeviceStatus MoveGripper(DeviceClient& device, std::int64_t steps, bool home_onl
   motion.Check();
   MotionStats stats;
   DeviceStatus status = device.Status();
+  if (status.moving) {
+    status = device.WaitForMotion(
+        SteadyClock::now(),
+        SteadyClock::now() + std::chrono::seconds(static_cast<int>(
+                                 2.0 * device.identity().steps_per_rev / motion.max_velocity + 5)));
+  }
   if (home_only || !status.homed || status.faults != 0) {
     status = HomeGripper(device, motion, &stats);
   }

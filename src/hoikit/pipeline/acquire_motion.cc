@@ -40,10 +40,14 @@ void MotionOptions::Check() const {
 DeviceStatus HomeGripper(DeviceClient& device, const MotionOptions& options,
                          MotionStats* stats) {
   const auto start = SteadyClock::now();
-  const DeviceStatus before = device.Status();
+  const int rev = device.identity().steps_per_rev;
+  DeviceStatus before = device.Status();
+  if (before.moving) {  // a motion of an earlier run (killed) or before a reconnection
+    before = device.WaitForMotion(SteadyClock::now(),
+                                  After(2.0 * rev / options.max_velocity + 5.0));
+  }
   device.Home(options.max_velocity);
   ++stats->homings;
-  const int rev = device.identity().steps_per_rev;
   const double expected =
       ProfileSeconds(static_cast<double>(before.position), options.max_velocity, options.accel);
   const DeviceStatus status =

@@ -33,7 +33,7 @@ struct MotionStats {
   double seconds = 0;  // wall time in motion requests and waiting
 };
 
-// HOME and wait; returns the status at home.
+// HOME and wait (after the end of a motion still running); returns the status at home.
 DeviceStatus HomeGripper(DeviceClient& device, const MotionOptions& options,
                          MotionStats* stats);
 // ROT by `steps` (signed) and wait; returns the status where it stopped.
