@@ -9,5 +9,5 @@ hoikit_library(report LAYER 8
   EXTERNAL nlohmann_json::nlohmann_json)
 
 hoikit_test(report
-  SOURCES report_test.cc
+  SOURCES report_test.cc acquire_report_test.cc
   DEPS report)
