@@ -42,5 +42,5 @@ hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs 
 # every step once through garbled, dropped and lost lines, disconnections, dropped
 # frames; resuming an interrupted acquisition gives the same files.
 hoikit_test(pipeline_acquire
-  SOURCES acquire_auto_stage_test.cc acquire_capture_stage_test.cc
+  SOURCES acquire_auto_stage_test.cc acquire_capture_stage_test.cc acquire_setup_test.cc
   DEPS pipeline acquire_testing testing)
