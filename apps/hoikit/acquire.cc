@@ -135,7 +135,7 @@ void AddCalib(CLI::App& group, const AcquireArgs& args, SubcommandAction* action
   sub->callback([&args, a, action] {
     *action = [&args, a] {
       std::unique_ptr<DeviceClient> device = ConnectBox(args);
-      CameraSetup setup = OpenCameras(args, 20, a->views);
+      CameraSetup setup = OpenCameras(args, SessionSteps(a->out, 20), a->views);
       CalibCaptureOptions options;
       options.views = a->views;
       options.capture.max_retriggers = args.max_retriggers;

@@ -1,13 +1,15 @@
 #include "acquire_common.h"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
-#include <unistd.h>
-
 #include <cstdio>
+#include <filesystem>
 
 #include "hoikit/core/logging.h"
+#include "hoikit/io/session/session.h"
 #include "option_checks.h"
 
 namespace hoikit::cli {
@@ -123,6 +125,14 @@ CameraSetup OpenCameras(const AcquireArgs& args, int steps, int calib_views) {
   options.template_dir = args.template_dir;
   options.drop_rate = args.camera_drop_rate;
   return MakeCameras(options);
+}
+
+int SessionSteps(const std::string& session, int fallback) {
+  const SessionLayout layout(session);
+  std::error_code ec;
+  if (!std::filesystem::exists(layout.SessionYaml(), ec)) return fallback;
+  const int steps = ReadSessionSpec(layout.SessionYaml()).num_steps;
+  return steps > 0 ? steps : fallback;
 }
 
 void InstallInterruptHandler() {

@@ -45,6 +45,11 @@ std::unique_ptr<DeviceClient> ConnectBox(const AcquireArgs& args);
 // calibration views (the virtual cameras' world is built for them).
 CameraSetup OpenCameras(const AcquireArgs& args, int steps, int calib_views);
 
+// The steps of the acquisition in `session` (its session.yaml), or `fallback` when it
+// has none: the virtual cameras' world of a calibration capture must be that of the
+// session's acquisition, whose ground truth it rewrites.
+int SessionSteps(const std::string& session, int fallback);
+
 // Ctrl-C: the first asks the running acquisition to stop after its current step (the
 // session stays resumable); a second one ends the program at once.
 void InstallInterruptHandler();

@@ -178,6 +178,7 @@ class Menu {
 
   void Calibration() {
     views_ = static_cast<int>(AskNumber("views", 1, 1000, views_));
+    steps_ = SessionSteps(session_, steps_);  // the world of the session's acquisition
     const std::optional<std::string> replace = Ask("replace existing views? [n]");
     CameraSources& cameras = Cameras();
     CalibCaptureOptions options;

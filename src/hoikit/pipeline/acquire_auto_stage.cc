@@ -113,6 +113,8 @@ AcquireSummary AcquireAuto(const std::filesystem::path& session, DeviceClient& d
     s.num_steps = options.steps;
     s.step_rotation_rad = 2 * std::numbers::pi / options.steps;
     s.source = options.source;
+    // The views an earlier `acquire calib` wrote, not the cameras' world's.
+    s.calib_views = static_cast<int>(layout.ListCalibImages(header.cameras.front()).size());
   });
   summary.steps_resumed = static_cast<int>(capture.manifest().steps.size());
 

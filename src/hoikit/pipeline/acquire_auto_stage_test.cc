@@ -33,7 +33,9 @@ class AcquireAuto : public ::testing::Test {
     FakeBoxOptions fake;
     fake.time_scale = 0.02;
     FakeBoxDevice device(fake);
-    std::unique_ptr<DeviceClient> client = testing::ConnectTo(device);
+    DeviceClientOptions patient = testing::FastClientOptions();
+    patient.timeout_s = 1.0;  // no retry on a loaded machine: the run is fault-free
+    std::unique_ptr<DeviceClient> client = testing::ConnectTo(device, patient);
     reference_ = new AcquireSummary(Run(*client, Reference(), {}));
     reference_rot_ = device.Executed("ROT");
     reference_home_ = device.Executed("HOME");
