@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "commands.h"
+#include "hoikit/geometry/ceres_logging.h"
 
 namespace hoikit::cli {
 namespace {
@@ -15,6 +16,7 @@ constexpr Command kCommands[] = {
     {"simulate", RunSimulate, "Write a synthetic capture session with ground truth"},
     {"sync", RunSync, "Match the cameras' frames by timestamps; clock offsets"},
     {"hands", RunHands, "Hand keypoints: import from other tools, triangulate in 3D"},
+    {"hand-model", RunHandModel, "Hand mesh models: import MANO, make the stand-in"},
     {"range", RunRange, "Monocular hand distance and floating touch"},
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},
@@ -46,6 +48,7 @@ void PrintUsage(FILE* out) {
 
 int main(int argc, char** argv) {
   using namespace hoikit::cli;
+  hoikit::RouteCeresLogging(argv[0]);  // Ceres' glog lines into hoikit's logger
   if (argc < 2) {
     PrintUsage(stderr);
     return 2;

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,8 +37,15 @@ struct CameraCalibrationResult {
   std::string failure;                        // why no intrinsics were written (when !ok)
   std::string hint;                           // what to do about it, may be empty
   IntrinsicsSummary intrinsics;               // valid when ok
+  // Set when a shared-board rig refined this camera (calibrate_images_stage.h): the
+  // camera calibrated alone, which initialised the rig. `intrinsics` then holds the
+  // rig's joint values and their statistics, the ones written to the rig file.
+  std::optional<IntrinsicsSummary> alone;
   std::vector<std::filesystem::path> images;  // every image considered, sorted
-  std::vector<std::string> unreadable;        // file names that could not be decoded
+  std::vector<std::string> unreadable;        // "FILE: why", files not decoded
+  // "FILE: warning": images decoded with the decoder's complaints (a truncated or
+  // corrupt JPEG, io/base/image_file.h), used as they came out.
+  std::vector<std::string> decode_warnings;
   std::vector<std::string> board_not_found;   // file names without the board
   // Detected corners per image (empty when not found), CornerInBoard order.
   std::vector<std::vector<Eigen::Vector2d>> corners;

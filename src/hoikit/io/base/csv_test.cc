@@ -81,10 +81,10 @@ TEST(CsvTable, StructuralErrors) {
             std::string::npos);
 }
 
-TEST(CsvTable, MissingFileIsAnIoError) {
-  EXPECT_EQ(
-      ErrorMessage([] { CsvTable::Read("/nonexistent/hoikit.csv"); }, ErrorKind::kIo),
-      "/nonexistent/hoikit.csv: no such file (hint: check the path)");
+TEST(CsvTable, MissingFileIsBadInput) {
+  EXPECT_EQ(ErrorMessage([] { CsvTable::Read("/nonexistent/hoikit.csv"); },
+                         ErrorKind::kBadInput),
+            "/nonexistent/hoikit.csv: no such file (hint: check the path)");
 }
 
 TEST(CsvWriter, QuotesWhatNeedsQuotingAndParsesBack) {
