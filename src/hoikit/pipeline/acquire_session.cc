@@ -28,11 +28,8 @@ fs::path PartialStepDir(const SessionLayout& layout, int step) {
 }
 
 void CopyTree(const fs::path& from, const fs::path& to) {
-  std::error_code ec;
-  if (!fs::is_directory(from, ec)) return;
-  for (const fs::directory_entry& entry : fs::recursive_directory_iterator(from)) {
-    if (!entry.is_regular_file()) continue;
-    WriteFileAtomic(to / fs::relative(entry.path(), from), ReadWholeFile(entry.path()));
+  for (const fs::path& file : FilesBelow(from)) {
+    WriteFileAtomic(to / file, ReadWholeFile(from / file));
   }
 }
 
@@ -43,6 +40,18 @@ void RemoveAll(const fs::path& path) {
 }
 
 }  // namespace
+
+std::vector<fs::path> FilesBelow(const fs::path& dir) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return files;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_regular_file(ec)) files.push_back(it->path().lexically_relative(dir));
+  }
+  if (ec) ThrowIo("cannot list the folder: " + ec.message(), {dir.string()});
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 SessionFilesWriter CopySessionFiles(const fs::path& dir, bool with_truth) {
   return [dir, with_truth](const SessionLayout& layout, int) {
@@ -125,10 +134,12 @@ CaptureSession::CaptureSession(const SessionLayout& layout,
     const std::vector<CaptureStepRecord> steps = std::move(manifest_.steps);
     manifest_.header = header;
     manifest_.steps = steps;
-    for (const fs::directory_entry& entry : fs::directory_iterator(layout_.CaptureDir())) {
-      const std::string name = entry.path().filename().string();
-      if (entry.is_directory() && name.starts_with(".step_")) RemoveAll(entry.path());
+    for (fs::directory_iterator it(layout_.CaptureDir(), ec), end; !ec && it != end;
+         it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (name.starts_with(".step_")) RemoveAll(it->path());
     }
+    if (ec) ThrowIo("cannot list the folder: " + ec.message(), {layout_.CaptureDir().string()});
     for (const int step : layout_.ListSteps()) {
       if (!HasStep(step)) RemoveAll(layout_.StepDir(step));
     }

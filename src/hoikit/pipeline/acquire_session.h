@@ -39,6 +39,10 @@ SessionFilesWriter CopySessionFiles(const std::filesystem::path& dir, bool with_
 SessionSpec UpdateSessionYaml(const SessionLayout& layout, SessionSpec spec,
                        const std::function<void(SessionSpec&)>& update);
 
+// The regular files below `dir`, relative to it, sorted; empty when `dir` does not
+// exist. Throws Error(kIo) naming the folder when it cannot be read.
+std::vector<std::filesystem::path> FilesBelow(const std::filesystem::path& dir);
+
 // "2025-03-01T10:15:02.125Z": now, UTC.
 std::string UtcTimestamp();
 

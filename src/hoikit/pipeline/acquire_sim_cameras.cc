@@ -6,6 +6,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/core/random.h"
+#include "hoikit/pipeline/acquire_session.h"
 #include "hoikit/pipeline/simulate_box_files.h"
 #include "hoikit/sim/calib_views.h"
 #include "hoikit/sim/render.h"
@@ -52,13 +53,11 @@ class VirtualCamera final : public CameraSource {
 
 // Moves every file under `from` to the same place under `to` (one rename each).
 void MoveFiles(const fs::path& from, const fs::path& to) {
-  std::error_code ec;
-  if (!fs::exists(from, ec)) return;
-  for (const fs::directory_entry& entry : fs::recursive_directory_iterator(from)) {
-    if (!entry.is_regular_file()) continue;
-    const fs::path target = to / fs::relative(entry.path(), from);
+  for (const fs::path& file : FilesBelow(from)) {
+    const fs::path target = to / file;
+    std::error_code ec;
     fs::create_directories(target.parent_path(), ec);
-    fs::rename(entry.path(), target, ec);
+    if (!ec) fs::rename(from / file, target, ec);
     if (ec) ThrowIo("cannot move the ground truth into place: " + ec.message(), {target.string()});
   }
 }
