@@ -210,6 +210,10 @@ TEST_F(AcquireAuto, AnInterruptedAcquisitionResumesToTheSameFiles) {
   const SessionLayout layout(dir / "s");
   testing::WriteText(layout.CaptureDir() / ".step_002.partial" / "left.png", "torn");
   testing::WriteText(layout.StepDir(3) / "left.png", "stale");
+  // And the temporary files of atomic writes killed before their rename.
+  testing::WriteText(layout.CaptureDir() / "manifest.jsonl.tmpA1b2C3", "{\"step\": 2");
+  testing::WriteText(layout.root / "session.yaml.tmpZz09yY", "num_");
+  testing::WriteText(layout.GroundTruth().dir / "object_poses.yaml.tmpQ7w8E9", "");
 
   AutoAcquireOptions again;
   again.resume = true;
@@ -218,6 +222,46 @@ TEST_F(AcquireAuto, AnInterruptedAcquisitionResumesToTheSameFiles) {
   EXPECT_EQ(b.steps_resumed, 2);
   EXPECT_EQ(b.steps_captured, 2);
   EXPECT_FALSE(fs::exists(layout.CaptureDir() / ".step_002.partial"));
+  for (const fs::path& file : FilesBelow(layout.root)) {
+    EXPECT_THAT(file.string(), ::testing::Not(HasSubstr(".tmp"))) << "a half-written file";
+  }
+  EXPECT_THAT(DifferFromReference(dir / "s"), ::testing::IsEmpty());
+}
+
+TEST_F(AcquireAuto, AFailedWriteKeepsTheCommittedStepsAndResumes) {
+  // The disk fills up while step 2 is committed: its images are in place but the
+  // manifest cannot be written (here: a folder in its place; a full disk leaves the
+  // old manifest intact in the same way, core/atomic_file.h).
+  testing::TempDir dir;
+  FakeBoxOptions fake;
+  fake.time_scale = 0.02;
+  FakeBoxDevice device(fake);
+  std::unique_ptr<DeviceClient> client = testing::ConnectTo(device);
+  const SessionLayout layout(dir / "s");
+  const fs::path manifest = layout.CaptureDir() / "manifest.jsonl";
+  std::string committed;
+  AutoAcquireOptions options;
+  options.on_progress = [&](const AcquireProgress& p) {
+    if (p.event != AcquireProgress::Event::kStepDone || p.step != 1) return;
+    committed = testing::ReadText(manifest);
+    fs::remove(manifest);
+    fs::create_directory(manifest);
+  };
+  const std::string message =
+      testing::ErrorMessage([&] { Run(*client, dir / "s", options); }, ErrorKind::kIo);
+  EXPECT_THAT(message, HasSubstr("manifest.jsonl"));
+  EXPECT_TRUE(fs::exists(layout.StepDir(2))) << "the failure came after step 2's images";
+  EXPECT_EQ(ReadForcesCsv(layout.Forces()).steps.size(), 2u);
+
+  fs::remove(manifest);  // space again: the manifest as the failed write left it
+  testing::WriteText(manifest, committed);
+  EXPECT_EQ(ReadCaptureManifest(manifest).steps.size(), 2u);
+  AutoAcquireOptions resume;
+  resume.resume = true;
+  const AcquireSummary s = Run(*client, dir / "s", resume);
+  EXPECT_TRUE(s.complete);
+  EXPECT_EQ(s.steps_resumed, 2);
+  EXPECT_EQ(s.steps_captured, 2);
   EXPECT_THAT(DifferFromReference(dir / "s"), ::testing::IsEmpty());
 }
 

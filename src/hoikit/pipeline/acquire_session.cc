@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <ctime>
 
@@ -37,6 +38,15 @@ void RemoveAll(const fs::path& path) {
   std::error_code ec;
   fs::remove_all(path, ec);
   if (ec) ThrowIo("cannot remove: " + ec.message(), {path.string()});
+}
+
+// The temporary file core/atomic_file leaves when killed between creating and renaming
+// it: the target's name + ".tmp" + the six characters mkstemp(3) chose.
+bool IsAtomicWriteLeftover(const fs::path& file) {
+  const std::string name = file.filename().string();
+  constexpr std::size_t kTail = 10;  // ".tmpXXXXXX"
+  if (name.size() <= kTail || name.compare(name.size() - kTail, 4, ".tmp") != 0) return false;
+  return std::all_of(name.end() - 6, name.end(), [](unsigned char c) { return std::isalnum(c); });
 }
 
 }  // namespace
@@ -142,6 +152,9 @@ CaptureSession::CaptureSession(const SessionLayout& layout,
     if (ec) ThrowIo("cannot list the folder: " + ec.message(), {layout_.CaptureDir().string()});
     for (const int step : layout_.ListSteps()) {
       if (!HasStep(step)) RemoveAll(layout_.StepDir(step));
+    }
+    for (const fs::path& file : FilesBelow(layout_.root)) {
+      if (IsAtomicWriteLeftover(file)) RemoveAll(layout_.root / file);
     }
   }
   WriteCaptureManifest(path, manifest_);

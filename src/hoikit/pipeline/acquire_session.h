@@ -6,7 +6,8 @@
 // step is complete from that moment — and forces.csv and forces_raw.csv are rewritten
 // from the manifest. A crash at any point leaves a session whose manifest lists only
 // complete steps; on resuming, partial folders and step folders the manifest does not
-// list are removed, and forces.csv is written again from the manifest.
+// list are removed, so are the temporary files of atomic writes that were killed
+// (core/atomic_file.h), and forces.csv is written again from the manifest.
 #pragma once
 
 #include <filesystem>
@@ -51,7 +52,8 @@ class CaptureSession {
   // A new acquisition (resume false): refuses (Error(kUsage)) a session that already
   // holds a manifest or capture steps. resume true: reads the manifest (Error(kUsage)
   // when there is none, or its steps, steps per revolution, cameras or sensors differ
-  // from `header`'s), removes partial and unlisted step folders, writes the force files
+  // from `header`'s), removes partial and unlisted step folders and the temporary files
+  // of killed atomic writes anywhere in the session, writes the force files
   // from it. Writes the manifest's header either way.
   CaptureSession(const SessionLayout& layout, const CaptureManifestHeader& header,
                  bool resume);
