@@ -84,13 +84,19 @@ add_dependencies(hoikit_cli_acquire_menu_test hoikit)
 add_test(NAME cli.acquire_menu COMMAND hoikit_cli_acquire_menu_test)
 set_tests_properties(cli.acquire_menu PROPERTIES ENVIRONMENT "HOIKIT_BIN=$<TARGET_FILE:hoikit>")
 
-# hoikit acquire against hoikit device-sim: bad input, a session that hoikit run and
-# compare process against the truth, faults counted, kill and resume.
-add_test(NAME cli.acquire
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_acquire_test.sh $<TARGET_FILE:hoikit>
-                 ${CMAKE_CURRENT_BINARY_DIR}/cli_acquire_test)
-set_tests_properties(cli.acquire PROPERTIES PASS_REGULAR_EXPRESSION "cli acquire: ok"
-                     SKIP_REGULAR_EXPRESSION "cli acquire: skipped")
+# hoikit acquire against hoikit device-sim: bad input and the device actions; a session
+# that hoikit run and compare process against the truth; faults counted, no motion
+# twice, kill and resume.
+foreach(part IN ITEMS "" _session _faults)
+  add_test(NAME cli.acquire${part}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_acquire${part}_test.sh
+                   $<TARGET_FILE:hoikit> ${CMAKE_CURRENT_BINARY_DIR}/cli_acquire${part}_test)
+endforeach()
+set_tests_properties(cli.acquire PROPERTIES PASS_REGULAR_EXPRESSION "cli acquire: ok")
+set_tests_properties(cli.acquire_session PROPERTIES
+                     PASS_REGULAR_EXPRESSION "cli acquire session: ok")
+set_tests_properties(cli.acquire_faults PROPERTIES
+                     PASS_REGULAR_EXPRESSION "cli acquire faults: ok")
 
 # hoikit calibrate --images on OpenCV's real stereo sample (opencv-doc): the rig and its
 # one set of intrinsics, mis-paired and unsynchronised views refused (exit 3, no rig),

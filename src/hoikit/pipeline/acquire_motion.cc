@@ -46,8 +46,8 @@ DeviceStatus HomeGripper(DeviceClient& device, const MotionOptions& options,
     before = device.WaitForMotion(SteadyClock::now(),
                                   After(2.0 * rev / options.max_velocity + 5.0));
   }
+  ++stats->homings;  // counted before it is sent: a reconnection may lose only the reply
   device.Home(options.max_velocity);
-  ++stats->homings;
   const double expected =
       ProfileSeconds(static_cast<double>(before.position), options.max_velocity, options.accel);
   const DeviceStatus status =
@@ -60,8 +60,8 @@ DeviceStatus HomeGripper(DeviceClient& device, const MotionOptions& options,
 DeviceStatus RotateGripper(DeviceClient& device, std::int64_t steps,
                            const MotionOptions& options, MotionStats* stats) {
   const auto start = SteadyClock::now();
-  const MotionPlan plan = device.Rotate(steps, options.max_velocity, options.accel);
   ++stats->motions;
+  const MotionPlan plan = device.Rotate(steps, options.max_velocity, options.accel);
   const DeviceStatus status = device.WaitForMotion(
       After(plan.duration_s + options.event_margin_s), After(2 * plan.duration_s + 5.0));
   stats->seconds += SecondsSince(start);

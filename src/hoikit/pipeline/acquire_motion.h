@@ -26,7 +26,9 @@ struct MotionOptions {
 
 // What the motions cost and how often a target needed a second attempt.
 struct MotionStats {
-  int motions = 0;     // ROT requests that moved
+  // Requests sent (retries of one request with its SEQ count once): the box executes
+  // each at most once, also when a disconnection lost its reply.
+  int motions = 0;     // ROT requests
   int homings = 0;     // HOME requests
   int recoveries = 0;  // attempts repeated after a reconnection, fault or stall
   int stalls = 0;      // motions that ended short with the stall fault
