@@ -53,11 +53,12 @@ void AddAuto(CLI::App& group, const AcquireArgs& args, SubcommandAction* action)
   auto a = std::make_shared<AutoArgs>();
   sub->add_option("--out", a->out, "Session folder (created; or the one of acquire calib)")
       ->required();
-  sub->add_option("--steps", a->steps, "Rotation steps over one revolution (20 = 18 deg)")
+  sub->add_option("--steps", a->steps, "Rotation steps over one revolution (20 = 18 deg each); must divide the box's motor "
+                  "steps per revolution (status shows them; 3200 for the box)")
       ->check(Between(1, 3600))
       ->capture_default_str();
   AddMotionOptions(sub, &a->motion);
-  sub->add_option("--fsr-samples", a->fsr_samples, "Force readings averaged per step")
+  sub->add_option("--fsr-samples", a->fsr_samples, "Force readings (FSR) averaged per step, readings")
       ->check(Between(1, 1000))
       ->capture_default_str();
   sub->add_option("--calib-views", a->calib_views,

@@ -56,7 +56,7 @@ void AddAcquireOptions(CLI::App& app, AcquireArgs* a) {
       ->capture_default_str();
   app.add_option("--template", a->template_dir,
                  "A session folder whose session.yaml and markers/ describe the box "
-                 "(board, markers, fingertips, camera names), for v4l2 cameras");
+                 "(board, markers, fingertips, camera names), for v4l2 cameras; default: none");
   app.add_option("--width", a->width,
                  "Image width, pixels (sim: default 1920; v4l2: default the template's)")
       ->check(Between(0, 8192));
@@ -87,7 +87,7 @@ void AddAcquireOptions(CLI::App& app, AcquireArgs* a) {
                  "Triggers fired again for a camera that dropped its frame, per capture")
       ->check(Between(0, 100))
       ->capture_default_str();
-  app.add_option("--png-compression", a->png_compression, "PNG zlib level 0-9")
+  app.add_option("--png-compression", a->png_compression, "PNG zlib level of the images written, 0-9 (0: none, fastest; 9: smallest, slowest)")
       ->check(Between(0, 9))
       ->capture_default_str();
   app.add_flag("--json", a->json, "Print the summary as JSON on stdout");

@@ -172,14 +172,12 @@ TEST(DeviceClient, ReconnectsThroughARecreatedLinkAndResendsAQuery) {
   FakeBoxDevice box(options);
   DeviceClient client = ClientFor(box.port());
   client.Connect();
-  const std::string first_pts = std::filesystem::read_symlink(options.link);
   box.DisconnectAfter(3, 0.2);  // HELLO, ID, then this STATUS
   const DeviceStatus status = client.Status();
   EXPECT_EQ(status.position, 0);
   EXPECT_EQ(client.counters().reconnects, 1);
   EXPECT_EQ(box.Executed("HELLO"), 2);
   EXPECT_EQ(client.port_name(), options.link.string());
-  (void)first_pts;
 }
 
 TEST(DeviceClient, AMotionInterruptedByADisconnectIsNotRepeated) {
