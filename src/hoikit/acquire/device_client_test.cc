@@ -150,7 +150,6 @@ TEST(DeviceClient, ASilentDeviceIsReportedAsStoppedAnswering) {
   DeviceClient client = ClientFor(box.port());
   client.Connect();
   box.SetSilent(true);
-  const auto start = SteadyClock::now();
   try {
     client.Status();
     FAIL() << "a silent device answered";
@@ -159,10 +158,12 @@ TEST(DeviceClient, ASilentDeviceIsReportedAsStoppedAnswering) {
     EXPECT_THAT(e.message(), HasSubstr("stopped answering"));
     EXPECT_THAT(e.message(), HasSubstr("STATUS"));
   }
-  // 4 attempts of 50 ms, then reopening for 1 s (each reopening says HELLO 4 times).
-  EXPECT_LT(std::chrono::duration<double>(SteadyClock::now() - start).count(), 4.0);
+  // 4 attempts of 50 ms, then reopening for 1 s: each reopening says HELLO 4 times and
+  // takes at least 0.22 s, so 1 to 5 reopenings start before the deadline (no clock
+  // in the test: a loaded machine only makes fewer).
   EXPECT_EQ(client.counters().timeouts % 4, 0);
-  EXPECT_GE(client.counters().timeouts, 8);
+  EXPECT_GE(client.counters().timeouts, 4 + 4);
+  EXPECT_LE(client.counters().timeouts, 4 + 4 * 5);
 }
 
 TEST(DeviceClient, ReconnectsThroughARecreatedLinkAndResendsAQuery) {
