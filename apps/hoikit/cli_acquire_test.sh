@@ -4,7 +4,9 @@
 #   - a port that echoes (the wrong handshake): exit 4 naming it;
 #   - a velocity outside [1, 500]: exit 2; an output folder below a file: exit 4;
 #     nothing moved;
-#   - status --json, forces streamed at a rate, light on a panel and on no panel.
+#   - status --json, forces streamed at a rate, light on no panel (a
+#     panel's light: cli_acquire_menu_test.cc);
+#   - Ctrl-C (SIGINT) during auto: exit 4 after the step in progress, then --resume.
 # The sessions (accuracy, faults, kill and resume) are cli_acquire_session_test.sh and
 # cli_acquire_faults_test.sh.
 # Usage: cli_acquire_test.sh HOIKIT TMPDIR
@@ -51,7 +53,26 @@ grep -q "^t_ms,thumb_raw," "$tmp/out" || fail "forces printed no header"
 [ "$(wc -l <"$tmp/out")" -ge 6 ] || fail "forces streamed fewer than 5 samples in 0.5 s at 20 Hz"
 expect 2 "$hoikit" acquire --port "$tmp/box" $cams light 50 --panel nowhere
 grep -q "no panel \`nowhere\`" "$tmp/err" || fail "an unknown panel was accepted"
-expect 0 "$hoikit" acquire --port "$tmp/box" $cams light 50 --panel left
+
+# Ctrl-C during an automatic acquisition: it stops after the step in progress, says how
+# to continue (exit 4), and --resume completes the session.
+"$hoikit" acquire --port "$tmp/box" $cams auto --steps 4 --max-velocity 100 --accel 5000 \
+  --out "$tmp/c" >"$tmp/c.out" 2>"$tmp/c.err" &
+run=$!
+i=0
+while ! grep -q '"step"' "$tmp/c/capture/manifest.jsonl" 2>/dev/null; do
+  i=$((i + 1))
+  [ "$i" -gt 400 ] && fail "the acquisition did not reach step 1"
+  sleep 0.05
+done
+kill -INT "$run"
+wait "$run"
+rc=$?
+[ "$rc" -eq 4 ] || fail "Ctrl-C: exit $rc, not 4: $(cat "$tmp/c.err")"
+grep -q "interrupted with [1-3] of 4 steps" "$tmp/c.err" || fail "Ctrl-C: $(cat "$tmp/c.err")"
+expect 0 "$hoikit" acquire --port "$tmp/box" $cams --json auto --steps 4 --max-velocity 500 \
+  --accel 5000 --resume --out "$tmp/c"
+grep -q '"complete": true' "$tmp/out" || fail "the interrupted acquisition was not completed"
 stop_sim
 rm -rf "$tmp"
 echo "cli acquire: ok"
