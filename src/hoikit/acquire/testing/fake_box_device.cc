@@ -5,10 +5,13 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -47,12 +50,6 @@ double TrapezoidS(double distance, double vmax, double accel) {
   distance = std::abs(distance);
   if (distance * accel >= vmax * vmax) return distance / vmax + vmax / accel;
   return 2 * std::sqrt(distance / accel);
-}
-
-std::string Join(const std::vector<std::string>& items) {
-  std::string joined;
-  for (const std::string& item : items) joined += (joined.empty() ? "" : ",") + item;
-  return joined;
 }
 
 }  // namespace
@@ -109,22 +106,10 @@ bool FakeBoxDevice::Chance(double p) {
   return static_cast<double>(rng_ >> 11) * 0x1.0p-53 < p;
 }
 
-void FakeBoxDevice::GarbleReplies(int n) {
-  std::lock_guard lock(mutex_);
-  garble_ = n;
-}
-void FakeBoxDevice::DropReplies(int n) {
-  std::lock_guard lock(mutex_);
-  drop_ = n;
-}
-void FakeBoxDevice::IgnoreRequests(int n) {
-  std::lock_guard lock(mutex_);
-  ignore_ = n;
-}
-void FakeBoxDevice::SetSilent(bool silent) {
-  std::lock_guard lock(mutex_);
-  silent_ = silent;
-}
+void FakeBoxDevice::GarbleReplies(int n) { std::lock_guard lock(mutex_); garble_ = n; }
+void FakeBoxDevice::DropReplies(int n) { std::lock_guard lock(mutex_); drop_ = n; }
+void FakeBoxDevice::IgnoreRequests(int n) { std::lock_guard lock(mutex_); ignore_ = n; }
+void FakeBoxDevice::SetSilent(bool silent) { std::lock_guard lock(mutex_); silent_ = silent; }
 void FakeBoxDevice::Disconnect(double pause_s) {
   std::lock_guard lock(mutex_);
   disconnect_pause_s_ = pause_s;
@@ -135,10 +120,7 @@ void FakeBoxDevice::DisconnectAfter(int request, double pause_s) {
   disconnect_after_ = request;
   disconnect_pause_s_ = pause_s;
 }
-void FakeBoxDevice::StallNextMotion() {
-  std::lock_guard lock(mutex_);
-  stall_next_ = true;
-}
+void FakeBoxDevice::StallNextMotion() { std::lock_guard lock(mutex_); stall_next_ = true; }
 
 int FakeBoxDevice::Executed(const std::string& verb) const {
   std::lock_guard lock(mutex_);
@@ -316,9 +298,9 @@ std::string FakeBoxDevice::Execute(int, const std::string& verb,
            " 0.1.0-fake " + options_.serial;
   }
   if (verb == "ID") {
-    return "OK " + options_.identity + " " + std::to_string(options_.protocol) +
-           " 0.1.0-fake " + options_.serial + " " + std::to_string(options_.steps_per_rev) +
-           " " + Join(options_.panels) + " " + Join(options_.sensors);
+    return fmt::format("OK {} {} 0.1.0-fake {} {} {} {}", options_.identity, options_.protocol,
+                       options_.serial, options_.steps_per_rev, fmt::join(options_.panels, ","),
+                       fmt::join(options_.sensors, ","));
   }
   if (verb == "STATUS") {
     char faults[16];
