@@ -3,8 +3,8 @@
 # (4 steps, 320x180 virtual cameras):
 #   - garbled and dropped replies, latency, one disconnection and one stall: every step
 #     captured once, the faults counted in the summary, and no motion executed twice
-#     (device-sim's count of ROT and HOME motions started equals the host's, one
-#     trigger per step at the step's position);
+#     (device-sim's count of ROT and HOME motions started is at most the host's
+#     requests), the triggers at the steps' positions;
 #   - a run killed (SIGKILL) after two steps and resumed: the same images,
 #     session.yaml and truth as the faulty run, the forces within the sensor noise
 #     (fresh readings), no partial step folder and no half-written file left.
@@ -47,8 +47,11 @@ for box, host in (("rotations", "motions"), ("homings", "homings")):
     sent = s["motion"][host]
     assert sent - s["reconnects"] <= device[box] <= sent, (box, device, s["motion"])
 assert device["replays"] > 0 and device["disconnects"] == 1, device
-# One trigger per step, each at its step's position (50 motor steps of 200 apart).
-assert [t["position_steps"] for t in device["triggers"]] == [0, 50, 100, 150], device
+# The triggers at the steps' positions (50 motor steps of 200 apart), in order; a
+# TRIG whose reply the disconnection cut off is sent again (a query), so one more.
+positions = [t["position_steps"] for t in device["triggers"]]
+assert len(positions) <= 4 + s["reconnects"], device
+assert sorted(set(positions)) == [0, 50, 100, 150] and positions == sorted(positions), device
 PY
 [ "$(grep -c '"step"' "$tmp/f/capture/manifest.jsonl")" -eq 4 ] || fail "a step twice"
 
