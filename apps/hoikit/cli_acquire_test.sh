@@ -50,7 +50,13 @@ assert s["serial"] == "SIM-00000001" and s["steps_per_rev"] == 400, s
 PY
 expect 0 "$hoikit" acquire --port "$tmp/box" $cams forces --rate 20 --seconds 0.5
 grep -q "^t_ms,thumb_raw," "$tmp/out" || fail "forces printed no header"
-[ "$(wc -l <"$tmp/out")" -ge 6 ] || fail "forces streamed fewer than 5 samples in 0.5 s at 20 Hz"
+# How many of the 10 samples arrive in 0.5 s depends on the machine's load: at least 2,
+# in the box's time order.
+/usr/bin/python3 - "$tmp/out" <<'PY' || fail "forces: $(cat "$tmp/out")"
+import csv, sys
+t = [int(r["t_ms"]) for r in csv.DictReader(open(sys.argv[1]))]
+assert len(t) >= 2 and t == sorted(t), t
+PY
 expect 2 "$hoikit" acquire --port "$tmp/box" $cams light 50 --panel nowhere
 grep -q "no panel \`nowhere\`" "$tmp/err" || fail "an unknown panel was accepted"
 

@@ -124,10 +124,16 @@ TEST(DeviceClient, StreamsForceSamplesAtTheRate) {
   client.Connect();
   client.Stream(50);
   const auto start = SteadyClock::now();
-  int samples = 0;
-  while (client.NextForceSample(start + std::chrono::milliseconds(500))) ++samples;
+  std::vector<std::uint32_t> t_ms;
+  while (const auto sample = client.NextForceSample(start + std::chrono::milliseconds(500))) {
+    t_ms.push_back(sample->t_ms);
+  }
   client.Stream(0);
-  EXPECT_NEAR(samples, 25, 4);  // 50 Hz for 0.5 s
+  // 50 Hz on the box's clock (how many arrive in 0.5 s depends on the machine's load).
+  ASSERT_GE(t_ms.size(), 2u);
+  for (std::size_t i = 1; i < t_ms.size(); ++i) {
+    EXPECT_NEAR(static_cast<double>(t_ms[i] - t_ms[i - 1]), 20.0, 1.0) << i;  // rounding
+  }
   EXPECT_EQ(client.Status().position, 0);  // requests still work between events
 }
 

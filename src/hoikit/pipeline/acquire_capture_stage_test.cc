@@ -5,6 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "hoikit/pipeline/acquire_test_rig.h"
 #include "hoikit/pipeline/acquire_video.h"
 #include "hoikit/testing/errors.h"
@@ -70,7 +73,14 @@ TEST(VideoRecorder, RecordsTriggeredFramesWithTheBoxClock) {
   CameraSources cameras = MakeVirtualCameras(box);
   VideoOptions options;
   options.fps = 10;
-  const VideoSummary s = RecordVideo(dir.path(), *client, cameras, options, 0.6);
+  // Until the box has fired two triggers, however long a loaded machine takes to
+  // render them (no clock in the test).
+  VideoRecorder recorder(dir.path(), *client, cameras, options);
+  recorder.Start();
+  for (int i = 0; i < 3000 && device.triggers() < 2 && recorder.running(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const VideoSummary s = recorder.Stop();
   EXPECT_TRUE(s.error.empty()) << s.error;
   EXPECT_GE(s.triggers, 2);
   EXPECT_EQ(s.frames, 4 * s.triggers);

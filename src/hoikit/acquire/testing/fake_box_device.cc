@@ -196,8 +196,9 @@ void FakeBoxDevice::Advance() {
     OpenTerminal();
   }
   if (stream_period_s_ > 0 && master_ >= 0 && now >= next_sample_s_) {
+    const double sampled_s = next_sample_s_;  // the sample's time, however late it is sent
     next_sample_s_ += stream_period_s_;
-    std::string event = "0 EVT F " + std::to_string(static_cast<long>((now - start_s_) * 1000));
+    std::string event = "0 EVT F " + std::to_string(std::lround((sampled_s - start_s_) * 1000));
     for (std::size_t s = 0; s < options_.sensors.size(); ++s) {
       event += " " + std::to_string(RawAt(PositionNow(), static_cast<int>(s)));
     }
