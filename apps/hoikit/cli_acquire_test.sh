@@ -30,7 +30,7 @@ grep -q "$tmp/echo" "$tmp/err" || fail "the refused port was not named"
 stop_ports
 
 # Bad options against the box (the others: acquire_auto_stage_test.cc); nothing moves.
-start_sim box 4 400
+start_sim box 4 200
 expect 2 "$hoikit" acquire --port "$tmp/box" $cams auto --steps 4 --max-velocity 600 \
   --out "$tmp/x"
 grep -q -- "--max-velocity = 600 steps/s is outside \[1, 500\]" "$tmp/err" ||
@@ -46,7 +46,7 @@ import json, sys
 s = json.load(open(sys.argv[1]))
 # Nothing moved above: the gripper is not homed and has made no step since power-on.
 assert s["homed"] is False and s["position"] == 0 and not s["moving"], s
-assert s["serial"] == "SIM-00000001" and s["steps_per_rev"] == 400, s
+assert s["serial"] == "SIM-00000001" and s["steps_per_rev"] == 200, s
 PY
 expect 0 "$hoikit" acquire --port "$tmp/box" $cams forces --rate 20 --seconds 0.5
 grep -q "^t_ms,thumb_raw," "$tmp/out" || fail "forces printed no header"
