@@ -11,7 +11,7 @@ add_executable(hoikit
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
   acquire.cc acquire_common.cc acquire_menu.cc
-  device_sim.cc)
+  device_sim.cc handover.cc simulate_handover.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
@@ -141,3 +141,8 @@ add_test(NAME cli.device_sim
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_device_sim_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_device_sim_test)
 set_tests_properties(cli.device_sim PROPERTIES PASS_REGULAR_EXPRESSION "cli device-sim: ok")
+
+add_test(NAME cli.handover
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_handover_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_handover_test)
+set_tests_properties(cli.handover PROPERTIES PASS_REGULAR_EXPRESSION "cli handover: ok")

@@ -18,6 +18,7 @@ constexpr Command kCommands[] = {
     {"hands", RunHands, "Hand keypoints: import from other tools, triangulate in 3D"},
     {"hand-model", RunHandModel, "Hand mesh models: import MANO, make the stand-in"},
     {"range", RunRange, "Monocular hand distance and floating touch"},
+    {"handover", RunHandover, "Handover perception: gate, object pose, state"},
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},
     {"track", RunTrack, "Object and fingertip poses per step from their markers"},

@@ -13,6 +13,8 @@ hoikit_library(pipeline LAYER 7
           hand_model_stage.cc hand_model_python.cc
           acquire_sim_cameras.cc acquire_session.cc acquire_motion.cc acquire_auto_stage.cc
           acquire_capture_stage.cc acquire_video.cc acquire_setup.cc acquire_device_actions.cc
+          simulate_handover_stage.cc handover_inputs.cc handover_processor.cc
+          handover_evaluation.cc handover_stage.cc
   DEPS calib tracking detect io sim acquire
   EXTERNAL ${OpenCV_LIBS})
 # Where hand_model_python.cc finds tools/mano/ in a build that is not installed.
@@ -49,3 +51,8 @@ hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs 
 hoikit_test(pipeline_acquire
   SOURCES acquire_auto_stage_test.cc acquire_capture_stage_test.cc acquire_setup_test.cc
   DEPS pipeline acquire_testing testing)
+
+# The handover stage on a small simulated session: the done-when bars, bad input.
+hoikit_test(pipeline_handover
+  SOURCES handover_stage_test.cc handover_accuracy_test.cc
+  DEPS pipeline testing)
