@@ -34,6 +34,7 @@ int RunLocate(int argc, char** argv);
 int RunTrack(int argc, char** argv);
 int RunCompare(int argc, char** argv);
 int RunRun(int argc, char** argv);
+int RunAcquire(int argc, char** argv);
 int RunDeviceSim(int argc, char** argv);
 int RunHandover(int argc, char** argv);
 

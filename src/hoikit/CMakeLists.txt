@@ -15,6 +15,7 @@ add_subdirectory(tracking)   # 5
 add_subdirectory(multiview)  # 5
 add_subdirectory(ranging)    # 5
 add_subdirectory(metrics)    # 5
+add_subdirectory(acquire)    # 5
 add_subdirectory(object_pose)  # 5
 add_subdirectory(interaction)  # 5
 add_subdirectory(handfit)    # 5: hand mesh fitting (seed 003 C.3)

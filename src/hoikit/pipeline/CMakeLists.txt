@@ -11,9 +11,11 @@ hoikit_library(pipeline LAYER 7
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
           capture_images.cc
           hand_model_stage.cc hand_model_python.cc hands_fit_stage.cc
+          acquire_sim_cameras.cc acquire_session.cc acquire_motion.cc acquire_auto_stage.cc
+          acquire_capture_stage.cc acquire_video.cc acquire_setup.cc acquire_device_actions.cc
           simulate_handover_stage.cc handover_inputs.cc handover_processor.cc
           handover_evaluation.cc handover_stage.cc
-  DEPS calib tracking detect io sim
+  DEPS calib tracking detect io sim acquire
   EXTERNAL ${OpenCV_LIBS})
 # Where hand_model_python.cc finds tools/mano/ in a build that is not installed.
 set_source_files_properties(hand_model_python.cc PROPERTIES
@@ -43,6 +45,13 @@ hoikit_test(pipeline_brief_reports
 hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV
   SOURCES real_images_test.cc
   DEPS pipeline testing)
+
+# hoikit acquire against a fake box on a pseudo-terminal with the virtual cameras:
+# every step once through garbled, dropped and lost lines, disconnections, dropped
+# frames; resuming an interrupted acquisition gives the same files.
+hoikit_test(pipeline_acquire
+  SOURCES acquire_auto_stage_test.cc acquire_capture_stage_test.cc acquire_setup_test.cc
+  DEPS pipeline acquire_testing testing)
 
 # The handover stage on a small simulated session: the done-when bars, bad input.
 hoikit_test(pipeline_handover
