@@ -5,6 +5,7 @@ add_subdirectory(core)       # 0
 add_subdirectory(geometry)   # 1
 add_subdirectory(io/base)    # 1
 add_subdirectory(camera)     # 2
+add_subdirectory(physics)    # 2
 add_subdirectory(testing)    # no layer: test helpers, linked only by tests
 add_subdirectory(markers)    # 3
 add_subdirectory(hand)       # 3
