@@ -12,6 +12,7 @@ hoikit_library(io LAYER 6
           tracking/track_summary_json.cc
           physics/forces_csv.cc physics/mass_properties_yaml.cc
           physics/mass_properties_truth_yaml.cc physics/contact_forces_csv.cc
+          physics/modular_object_yaml.cc
           hands/keypoints_jsonl.cc hands/keypoint_import.cc hands/sync_files.cc
           hands/hands3d_jsonl.cc hands/multiview_truth.cc hands/detection_drawing.cc
           ranging/ranging_calibration_json.cc ranging/hands_mono_files.cc
@@ -19,7 +20,7 @@ hoikit_library(io LAYER 6
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
           benchmarks/ply_reader.cc benchmarks/fields_file.cc
           session/session.cc session/session_yaml.cc session/board_rig_folder.cc
-  DEPS io_base markers ranging metrics multiview sync tracking
+  DEPS io_base markers ranging metrics multiview sync tracking physics
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
 hoikit_test(io
@@ -28,7 +29,7 @@ hoikit_test(io
           tracking/pose_yaml_test.cc tracking/track_files_test.cc
           tracking/track_summary_json_test.cc
           physics/forces_csv_test.cc physics/mass_properties_yaml_test.cc
-          physics/contact_forces_csv_test.cc
+          physics/contact_forces_csv_test.cc physics/modular_object_yaml_test.cc
           hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc
           hands/sync_files_test.cc
           benchmarks/eval_files_test.cc

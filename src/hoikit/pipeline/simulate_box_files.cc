@@ -8,6 +8,7 @@
 #include "hoikit/io/physics/contact_forces_csv.h"
 #include "hoikit/io/physics/forces_csv.h"
 #include "hoikit/io/physics/mass_properties_truth_yaml.h"
+#include "hoikit/io/physics/modular_object_yaml.h"
 #include "hoikit/io/tracking/pose_yaml.h"
 
 namespace hoikit {
@@ -43,7 +44,7 @@ ModularObjectTruth ToModularObjectTruth(const BoxWorld& world) {
                 object.mass.inertia_about_com};
   truth.object_dims_m = object.options.dims;
   truth.shell_mass_kg = object.options.shell_mass_kg;
-  truth.bar_mass_kg = object.options.bar_density * object.options.bar_dims.prod();
+  truth.bar_mass_kg = object.options.BarDensity() * object.options.bar_dims.prod();
   truth.bar_dims_m = object.options.bar_dims;
   truth.cavities_x = object.options.cavities_x;
   truth.cavities_y = object.options.cavities_y;
@@ -82,6 +83,7 @@ void WriteSessionFiles(const SessionLayout& layout, const BoxWorld& world,
   WriteMarkerMapCsv(layout.ObjectMarkers(), world.object_markers);
   WriteMarkerMapCsv(layout.FingertipMarkers(), world.fingertip_markers);
   WriteForcesCsv(layout.Forces(), ToForceReadings(world));
+  WriteModularObjectYaml(layout.ObjectConfig(), world.object.config);
 
   const SessionFiles truth = layout.GroundTruth();
   for (const RigCamera& cam : world.rig.cameras) {

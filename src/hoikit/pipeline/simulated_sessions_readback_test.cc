@@ -15,6 +15,7 @@
 #include "hoikit/io/physics/contact_forces_csv.h"
 #include "hoikit/io/physics/forces_csv.h"
 #include "hoikit/io/physics/mass_properties_truth_yaml.h"
+#include "hoikit/io/physics/modular_object_yaml.h"
 #include "hoikit/io/session/board_rig_folder.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/testing/errors.h"
@@ -140,6 +141,15 @@ TEST(SimulatedSessionsReadback, BoxSession) {
          const ModularObjectTruth truth = ReadModularObjectTruthYaml(p);
          EXPECT_EQ(truth.filled_cavities, world.object.filled);
          EXPECT_EQ(truth.mass.com_in_object, world.object.mass.com_in_object);
+       }},
+      {"object\\.yaml",
+       [&](const fs::path& p) {
+         const ModularObject& object = world.object;
+         const MassProperties mass =
+             ComputeModularObjectMass(ReadModularObjectYaml(p)).total;
+         EXPECT_EQ(mass.mass_kg, object.mass.mass_kg);
+         EXPECT_EQ(mass.com_in_object, object.mass.com_in_object);
+         EXPECT_EQ(mass.inertia_about_com, object.mass.inertia_about_com);
        }},
       {"ground_truth/contact_forces\\.csv",
        [&](const fs::path& p) {

@@ -6,7 +6,7 @@ hoikit_library(sim LAYER 6
           visible_corners.cc calib_views.cc board_rig_world.cc
           hands_mono.cc hands_mono_detector.cc
           camera_rigs.cc hand_motion.cc hands_multiview_world.cc
-  DEPS io_base markers ranging multiview
+  DEPS io_base markers ranging multiview physics
   EXTERNAL opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)
 
 hoikit_test(sim

@@ -12,13 +12,12 @@
 #include <Eigen/Core>
 #include <filesystem>
 
+#include "hoikit/physics/mass_properties.h"
+
 namespace hoikit {
 
-struct ObjectMassProperties {
-  double mass_kg = 0.0;
-  Eigen::Vector3d com_in_object = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d inertia_about_com = Eigen::Matrix3d::Zero();
-};
+// The physics library's MassProperties (mass_kg, com_in_object, inertia_about_com).
+using ObjectMassProperties = MassProperties;
 
 // Writes atomically and exactly; non-finite values or mass <= 0 are Error(kInternal).
 void WriteMassPropertiesYaml(const std::filesystem::path& path,

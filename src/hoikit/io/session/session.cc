@@ -66,6 +66,7 @@ fs::path SessionLayout::TrueBoardPoses(const std::string& camera) const {
 fs::path SessionLayout::TrueContactForces() const {
   return root / "ground_truth" / "contact_forces.csv";
 }
+fs::path SessionLayout::ObjectConfig() const { return root / "object.yaml"; }
 fs::path SessionLayout::Scene() const { return Results().dir / "scene.mlp"; }
 
 std::vector<fs::path> SessionLayout::ListCalibImages(const std::string& camera) const {

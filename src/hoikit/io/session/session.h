@@ -9,6 +9,7 @@
 //     calib/<camera>/NNN.png                chessboard views
 //     capture/step_NNN/<camera>.png         one image per step and camera
 //     capture/forces.csv                    fingertip forces per step
+//     object.yaml                           the modular object's configuration
 //     ground_truth/                         synthetic sessions only (same names as
 //     results/)
 //       intrinsics/<camera>.yaml  rig.yaml  object_poses.yaml  fingertip_poses.yaml
@@ -64,6 +65,9 @@ struct SessionLayout {
   std::filesystem::path StepDir(int step) const;  // capture/step_NNN/
   std::filesystem::path CaptureImage(int step, const std::string& camera) const;
   std::filesystem::path Forces() const;  // capture/forces.csv
+  // object.yaml: the modular object's shell, cavities and inserts
+  // (io/physics/modular_object_yaml.h), what `hoikit mass` reads.
+  std::filesystem::path ObjectConfig() const;
 
   SessionFiles GroundTruth() const;  // ground_truth/
   SessionFiles Results() const;      // results/

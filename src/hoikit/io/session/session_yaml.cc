@@ -60,6 +60,8 @@ void WriteDocumentation(YamlWriter& w) {
      << "capture/step_NNN/<camera>.png: one image per rotation step and camera";
   fs << "forces"
      << "capture/forces.csv: fingertip force readings per step";
+  fs << "object"
+     << "object.yaml: the modular object's configuration (hoikit mass)";
   fs << "ground_truth"
      << "ground_truth/: exact answers of a synthetic session (intrinsics/, "
         "rig.yaml, object_poses.yaml, fingertip_poses.yaml, corners)";
