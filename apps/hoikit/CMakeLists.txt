@@ -9,7 +9,8 @@ add_executable(hoikit
   calibrate.cc locate.cc compare.cc run.cc track.cc
   sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
-  eval.cc eval_hand.cc eval_object.cc eval_fields.cc)
+  eval.cc eval_hand.cc eval_object.cc eval_fields.cc
+  mass.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
@@ -57,3 +58,11 @@ add_test(NAME cli.run
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_run_test)
 set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "cli run: ok")
+
+# hoikit mass on a box session reproduces its ground_truth/mass_properties.yaml; bad
+# configurations (unknown cavity, two inserts in one, unknown material, negative
+# density) exit 3 naming the file and key.
+add_test(NAME cli.mass
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mass_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_mass_test)
+set_tests_properties(cli.mass PROPERTIES PASS_REGULAR_EXPRESSION "cli mass: ok")

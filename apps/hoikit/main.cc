@@ -18,6 +18,7 @@ constexpr Command kCommands[] = {
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},
     {"track", RunTrack, "Object and fingertip poses per step from their markers"},
+    {"mass", RunMass, "Mass, centre of mass and inertia of the object from its configuration"},
     {"run", RunRun, "Run every stage on a session (calibrate, locate, track)"},
     {"compare", RunCompare, "Compare a synthetic session's results with its ground truth"},
     {"eval", RunEval, "Benchmark metrics: FreiHAND/HO-3D/DexYCB hands, BOP/YCB-V objects"},

@@ -1,6 +1,7 @@
 #include "hoikit/physics/mass_properties.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <string>
 
@@ -68,7 +69,15 @@ PrincipalInertia PrincipalAxes(const Eigen::Matrix3d& inertia) {
   PrincipalInertia out;
   out.moments = solver.eigenvalues();  // ascending
   out.axes = solver.eigenvectors();
-  if (out.axes.determinant() < 0) out.axes.col(2) = -out.axes.col(2);
+  // A fixed sign: the largest component of the first two axes positive, the third
+  // their cross product (right-handed); + 0.0 turns -0 into 0 for printing.
+  for (int k = 0; k < 2; ++k) {
+    Eigen::Index largest = 0;
+    out.axes.col(k).cwiseAbs().maxCoeff(&largest);
+    if (out.axes(largest, k) < 0) out.axes.col(k) = -out.axes.col(k);
+  }
+  out.axes.col(2) = out.axes.col(0).cross(out.axes.col(1));
+  out.axes.array() += 0.0;
   return out;
 }
 

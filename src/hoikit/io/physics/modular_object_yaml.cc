@@ -91,7 +91,8 @@ Filling ReadFilling(const YamlNode& node, const Densities& densities) {
 }
 
 ModularShell ReadShell(const YamlNode& root, const Densities& densities,
-                       const fs::path& config_path, const fs::path& mesh_override) {
+                       const fs::path& config_path, const fs::path& mesh_override,
+                       bool repair_orientation) {
   const YamlNode node = root.Child("shell");
   RefuseUnknownKeys(node,
                     {"dims_m", "mass_kg", "material", "mesh", "repair_orientation"});
@@ -101,6 +102,7 @@ ModularShell ReadShell(const YamlNode& root, const Densities& densities,
   if (node.Has("repair_orientation")) {
     shell.repair_mesh_orientation = node.Int("repair_orientation") != 0;
   }
+  shell.repair_mesh_orientation = shell.repair_mesh_orientation || repair_orientation;
   fs::path mesh_path = mesh_override;
   if (mesh_path.empty() && node.Has("mesh")) {
     mesh_path = node.String("mesh");
@@ -200,14 +202,15 @@ void WriteFilling(cv::FileStorage& yaml, const Filling& f, Densities* own,
 }  // namespace
 
 ModularObjectConfig ReadModularObjectYaml(const fs::path& path,
-                                          const fs::path& mesh_override) {
+                                          const fs::path& mesh_override,
+                                          bool repair_orientation) {
   const YamlFile file(path);
   const YamlNode root = YamlNode::Root(file);
   RefuseUnknownKeys(
       root, {"shell", "cavities", "insert_dims_m", "inserts", "cover", "materials"});
   const Densities densities = ReadDensities(root);
   ModularObjectConfig config;
-  config.shell = ReadShell(root, densities, path, mesh_override);
+  config.shell = ReadShell(root, densities, path, mesh_override, repair_orientation);
   config.cavities = ReadCavities(root);
   config.inserts = ReadInserts(root, densities);
   if (root.Has("cover")) {

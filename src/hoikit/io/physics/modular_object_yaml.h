@@ -45,9 +45,11 @@ namespace hoikit {
 // (ModularObjectConfig::Check). Errors (kBadInput) name the file and the key: a cavity
 // that does not exist or already holds an insert, an unknown material, a density that
 // is not positive, a missing or unknown key, a mesh that is not closed.
-// `mesh_override`, when not empty, is the shell's mesh instead of `shell.mesh`.
-ModularObjectConfig ReadModularObjectYaml(
-    const std::filesystem::path& path, const std::filesystem::path& mesh_override = {});
+// `mesh_override`, when not empty, is the shell's mesh instead of `shell.mesh`;
+// `repair_orientation` repairs the mesh's orientation whatever the file says.
+ModularObjectConfig ReadModularObjectYaml(const std::filesystem::path& path,
+                                          const std::filesystem::path& mesh_override = {},
+                                          bool repair_orientation = false);
 
 // Writes atomically and exactly (every double round-trips). Materials are written by
 // name; a density that differs from the table's (or a name it lacks) is written under
