@@ -7,16 +7,15 @@
 
 #include "commands.h"
 #include "common.h"
-#include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/progress.h"
 #include "hoikit/pipeline/simulate_box_stage.h"
+#include "output_folder.h"
 
 namespace hoikit::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
 
 }  // namespace
 
@@ -43,12 +42,19 @@ void AddBoxSimulationOptions(CLI::App& app, BoxSimulationArgs* args) {
                  "in 8-bit grey levels (0-255)")
       ->check(CLI::Range(0.0, 50.0))
       ->capture_default_str();
+  app.add_option("--contact-model", args->contact_model,
+                 "How the fingertips share the load (sim/grasp_forces.h): springs "
+                 "(compliant fingertips, the thumb held by its spring) or min-norm (the "
+                 "minimum-norm share plus the thumb's squeeze)")
+      ->check(CLI::IsMember({"springs", "min-norm"}))
+      ->capture_default_str();
 }
 
 int RunBoxSimulation(const BoxSimulationArgs& args, const std::string& command) {
   const fs::path out(args.out);
-  PrepareOutputFolder(out, args.force, "session.yaml",
-                      {"session.yaml", "markers", "calib", "capture", "ground_truth", "results"});
+  PrepareOutputFolder(
+      out, args.force, "session.yaml",
+      {"session.yaml", "markers", "calib", "capture", "ground_truth", "results"});
 
   BoxSessionOptions options;
   options.world.seed = args.seed;
@@ -57,6 +63,7 @@ int RunBoxSimulation(const BoxSimulationArgs& args, const std::string& command) 
   options.world.lens.height = args.height;
   options.calib.views = args.calib_views;
   options.render.noise_sigma = args.noise;
+  options.world.forces.model = *ContactModelFromName(args.contact_model);
   options.source = command;
   const std::size_t total = static_cast<std::size_t>(4) * (args.steps + args.calib_views);
   Progress progress("rendering", total);

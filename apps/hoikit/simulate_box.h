@@ -18,11 +18,13 @@ struct BoxSimulationArgs {
   int height = 1080;
   int steps = 20;
   int calib_views = 24;
-  double noise = 2.0;  // grey levels
+  double noise = 2.0;                     // grey levels
+  std::string contact_model = "springs";  // sim/grasp_forces.h
   bool force = false;
 };
 
-// Adds --seed, --width, --height, --steps, --calib-views, --noise-px to `app`.
+// Adds --seed, --width, --height, --steps, --calib-views, --noise-px,
+// --contact-model to `app`.
 void AddBoxSimulationOptions(CLI::App& app, BoxSimulationArgs* args);
 
 // Checks and prepares the output folder, writes the session, prints what it wrote and

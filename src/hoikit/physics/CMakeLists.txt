@@ -4,10 +4,11 @@
 # mass and centre of mass (§4.3).
 hoikit_library(physics LAYER 2
   SOURCES mass_properties.cc primitives.cc mesh_topology.cc mesh_mass.cc materials.cc
-          modular_object.cc
+          modular_object.cc grasp_statics.cc equilibrium_check.cc com_from_forces.cc
   DEPS geometry
   EXTERNAL Eigen3::Eigen)
 
 hoikit_test(physics
   SOURCES mass_properties_test.cc mesh_mass_test.cc modular_object_test.cc
+          com_from_forces_test.cc equilibrium_check_test.cc
   DEPS physics testing)

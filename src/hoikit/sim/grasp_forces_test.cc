@@ -9,6 +9,15 @@
 namespace hoikit {
 namespace {
 
+std::vector<Contact> FlatGrasp() {
+  return {
+      {"thumb", {0, 0, -0.025}, {0, 0, 1}},
+      {"index", {0.03, 0, 0.025}, {0, 0, -1}},
+      {"middle", {0, 0, 0.025}, {0, 0, -1}},
+      {"pinky", {-0.03, 0.004, 0.025}, {0, 0, -1}},
+  };
+}
+
 // At every step of the default world the contact forces balance gravity: the net
 // force is -m g and the net moment about the centre of mass is zero; the normal
 // forces push (the grasp never needs a finger to pull), and the readings are the
@@ -44,12 +53,7 @@ TEST(GraspForces, BalanceGravityAtEveryStep) {
 TEST(GraspForces, SqueezeIsInternal) {
   const MassProperties mass{0.2, Eigen::Vector3d(0.01, -0.005, 0.002),
                             Eigen::Matrix3d::Identity() * 1e-4};
-  std::vector<Contact> contacts = {
-      {"thumb", {0, 0, -0.025}, {0, 0, 1}},
-      {"index", {0.03, 0, 0.025}, {0, 0, -1}},
-      {"middle", {0, 0, 0.025}, {0, 0, -1}},
-      {"pinky", {-0.03, 0.004, 0.025}, {0, 0, -1}},
-  };
+  const std::vector<Contact> contacts = FlatGrasp();
   GraspForceOptions a, b;
   a.noise_n = b.noise_n = 0;
   b.squeeze_n = 2 * a.squeeze_n;
@@ -64,6 +68,41 @@ TEST(GraspForces, SqueezeIsInternal) {
   }
   EXPECT_LT((da - db).norm(), 1e-12);
   EXPECT_GT(fb.normal_n[0], fa.normal_n[0] + 1.0);
+}
+
+// Springs: a thumb without tangential stiffness carries no friction, and the stiff
+// fingers share the shear; the minimum-norm model gives the thumb about a quarter.
+TEST(GraspForces, SpringsShareTheShearByStiffness) {
+  const MassProperties mass{0.15, Eigen::Vector3d(0.002, -0.001, 0.0),
+                            Eigen::Matrix3d::Identity() * 1e-4};
+  const Eigen::Vector3d sideways = Eigen::Vector3d(1, 0, -0.2).normalized();
+  GraspForceOptions options;
+  options.noise_n = 0;
+  options.thumb_tangential_stiffness = 0;
+  Rng rng(1);
+  const GraspForces free_thumb =
+      SolveGraspForces(FlatGrasp(), mass, sideways, options, &rng);
+  const Eigen::Vector3d& thumb = free_thumb.force_in_object[0];
+  EXPECT_LT(thumb.head<2>().norm(), 1e-12);  // along its normal only
+  Eigen::Vector3d total = mass.mass_kg * options.gravity * sideways;
+  for (const Eigen::Vector3d& f : free_thumb.force_in_object) total += f;
+  EXPECT_LT(total.norm(), 1e-12);
+  const double shear = mass.mass_kg * options.gravity * sideways.head<2>().norm();
+  options.thumb_tangential_stiffness = options.finger_tangential_stiffness;
+  const GraspForces stiff_thumb =
+      SolveGraspForces(FlatGrasp(), mass, sideways, options, &rng);
+  EXPECT_GT(stiff_thumb.force_in_object[0].head<2>().norm(), 0.15 * shear);
+  options.model = ContactModel::kMinimumNorm;
+  const GraspForces min_norm =
+      SolveGraspForces(FlatGrasp(), mass, sideways, options, &rng);
+  EXPECT_GT(min_norm.force_in_object[0].head<2>().norm(), 0.15 * shear);
+  // The preload is the thumb's push: the fingers' normal forces add up to it (plus
+  // the weight's normal part).
+  double fingers = 0;
+  for (int i = 1; i < 4; ++i) fingers += free_thumb.normal_n[i];
+  EXPECT_NEAR(fingers - free_thumb.normal_n[0],
+              mass.mass_kg * options.gravity * sideways.z(), 1e-12);
+  EXPECT_NEAR(free_thumb.normal_n[0], options.squeeze_n, 0.1);
 }
 
 TEST(MassModel, CentreOfMassAndInertiaFromBars) {
