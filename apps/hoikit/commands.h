@@ -34,6 +34,7 @@ int RunTrack(int argc, char** argv);
 int RunCompare(int argc, char** argv);
 int RunRun(int argc, char** argv);
 int RunMass(int argc, char** argv);
+int RunPhysics(int argc, char** argv);
 
 // A group with sub-subcommands (hoikit simulate box, hoikit simulate hands-mono): each
 // lives in its own file and adds itself to the group's CLI::App, setting `action` to

@@ -10,7 +10,7 @@ void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d* u, Eigen::Vector3d*
   const Eigen::Vector3d a =
       std::abs(n.x()) < 0.6 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   *u = (a - a.dot(n) * n).normalized();
-  *v = n.cross(*u);
+  if (v != nullptr) *v = n.cross(*u);
 }
 
 }  // namespace hoikit

@@ -25,7 +25,8 @@ struct GraspStep {
   std::vector<ContactReading> contacts;
 };
 
-// Two unit vectors spanning the plane normal to `n` (unit), right-handed with it.
+// Two unit vectors spanning the plane normal to `n` (unit), right-handed with it (v
+// may be null).
 void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d* u, Eigen::Vector3d* v);
 
 }  // namespace hoikit

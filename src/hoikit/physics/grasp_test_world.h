@@ -17,19 +17,26 @@ struct GraspWorld {
   double squeeze_n = 4.0;
   double thumb_shear_share = 0.0;  // share of the in-plane weight the thumb carries
   double noise_n = 0.0;
+  // The fingers in one line along x, as on the simulated gripper: they cannot hold a
+  // moment about that line, so the thumb's shear across it (y) does, solved with the
+  // fingers' forces. Otherwise they are spread in y and the thumb has no y shear.
+  bool fingers_in_line = false;
   // Steps: rotations about the object's y axis (the pronation axis of the box world).
   std::vector<double> angles_rad;
 };
 
-// Thumb at (0, 0, -0.025) pushing +z; index, middle, pinky on +z. The thumb's force is
-// its squeeze along +z (plus `thumb_shear_share` of the in-plane weight, opposed); the
-// fingers' 9 force components are the minimum-norm solution of the six equilibrium
-// equations. Readings = normal components (+ noise).
+// Thumb near (0, 0, -0.025) pushing +z; index, middle, pinky on +z along x. The thumb's
+// force is its squeeze along +z (plus `thumb_shear_share` of the in-plane weight,
+// opposed); the fingers' 9 force components are the minimum-norm solution of the six
+// equilibrium equations. Readings = normal components (+ noise).
 inline std::vector<GraspStep> MakeGraspSteps(const GraspWorld& w, std::mt19937* rng) {
+  const double y[3] = {w.fingers_in_line ? 0.001 : 0.006,
+                       w.fingers_in_line ? 0.001 : -0.006,
+                       w.fingers_in_line ? 0.001 : 0.006};
   const Eigen::Vector3d points[4] = {{0.0003, -0.0002, -0.025},
-                                     {0.034, 0.002, 0.025},
-                                     {0.0, -0.001, 0.025},
-                                     {-0.034, 0.003, 0.025}};
+                                     {0.034, y[0], 0.025},
+                                     {0.0, y[1], 0.025},
+                                     {-0.034, y[2], 0.025}};
   const char* names[4] = {"thumb", "index", "middle", "pinky"};
   std::normal_distribution<double> noise(0.0, 1.0);
   std::vector<GraspStep> steps;
@@ -42,8 +49,9 @@ inline std::vector<GraspStep> MakeGraspSteps(const GraspWorld& w, std::mt19937* 
     const Eigen::Vector3d weight = w.body.mass_kg * s.gravity_in_object;
     Eigen::Vector3d thumb(0, 0, w.squeeze_n);
     thumb.head<2>() -= w.thumb_shear_share * weight.head<2>();
-    // Fingers: [I I I; [p1-c]x ...] f = -(weight + thumb, (p0 - c) x thumb).
-    Eigen::Matrix<double, 6, 9> g;
+    // Fingers (and the thumb's y shear when in line):
+    // [I I I (e_y); [p1-c]x ... ([p0-c]x e_y)] f = -(weight + thumb, (p0 - c) x thumb).
+    Eigen::Matrix<double, 6, 10> g = Eigen::Matrix<double, 6, 10>::Zero();
     for (int i = 0; i < 3; ++i) {
       const Eigen::Vector3d r = points[i + 1] - w.body.com_in_object;
       Eigen::Matrix3d skew;
@@ -51,9 +59,15 @@ inline std::vector<GraspStep> MakeGraspSteps(const GraspWorld& w, std::mt19937* 
       g.block<3, 3>(0, 3 * i).setIdentity();
       g.block<3, 3>(3, 3 * i) = skew;
     }
+    if (w.fingers_in_line) {
+      g(1, 9) = 1;
+      g.block<3, 1>(3, 9) =
+          (points[0] - w.body.com_in_object).cross(Eigen::Vector3d::UnitY());
+    }
     Eigen::Matrix<double, 6, 1> rhs;
     rhs << -(weight + thumb), -(points[0] - w.body.com_in_object).cross(thumb);
     const Eigen::VectorXd f = g.completeOrthogonalDecomposition().solve(rhs);
+    thumb.y() += f(9);
     for (int i = 0; i < 4; ++i) {
       ContactReading c;
       c.finger = names[i];

@@ -4,7 +4,7 @@ hoikit_library(report LAYER 8
   SOURCES report_values.cc calibrate_report.cc locate_report.cc compare_report.cc
           track_report.cc run_report.cc demo_report.cc
           sync_report.cc hands_report.cc range_report.cc eval_report.cc
-          mass_report.cc
+          mass_report.cc physics_report.cc
   DEPS pipeline
   EXTERNAL nlohmann_json::nlohmann_json)
 

@@ -228,6 +228,11 @@ ModularObjectConfig ReadModularObjectYaml(const fs::path& path,
   return config;
 }
 
+bool IsModularObjectYaml(const fs::path& path) {
+  const YamlFile file(path);
+  return YamlNode::Root(file).Has("shell");
+}
+
 void WriteModularObjectYaml(const fs::path& path, const ModularObjectConfig& config,
                             const fs::path& mesh_file) {
   if (config.shell.mesh && mesh_file.empty()) {

@@ -51,6 +51,11 @@ ModularObjectConfig ReadModularObjectYaml(const std::filesystem::path& path,
                                           const std::filesystem::path& mesh_override = {},
                                           bool repair_orientation = false);
 
+// True when `path` is a YAML file with a `shell` key (a configuration rather than,
+// say, a mass-properties file). Error like ReadModularObjectYaml when it cannot be
+// read or parsed.
+bool IsModularObjectYaml(const std::filesystem::path& path);
+
 // Writes atomically and exactly (every double round-trips). Materials are written by
 // name; a density that differs from the table's (or a name it lacks) is written under
 // `materials:`. A shell mesh is written as `mesh_file` (the caller writes the PLY);
