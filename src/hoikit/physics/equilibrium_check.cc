@@ -53,18 +53,27 @@ StepEquilibrium CheckStep(const GraspStep& step, const MassProperties& body,
     f.col(2 * i) << push * u, push * inv_l * arm.cross(u);
     f.col(2 * i + 1) << push * v, push * inv_l * arm.cross(v);
   }
-  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(f);
-  const Eigen::VectorXd s = -cod.solve(r);  // minimum-norm friction ratios
+  // Friction ratios by the truncated SVD: a direction that moves the wrench by less
+  // than friction_rank_tolerance of the strongest is not used (reaching along it, e.g.
+  // the normals' direction through the slight tilt of tracked contacts, would take
+  // many times the normal force).
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(f, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  int rank = 0;
+  while (rank < sv.size() && sv(rank) > options.friction_rank_tolerance * sv(0)) ++rank;
+  const Eigen::MatrixXd ur = svd.matrixU().leftCols(rank);
+  const Eigen::VectorXd s =
+      -svd.matrixV().leftCols(rank) * (sv.head(rank).cwiseInverse().asDiagonal() *
+                                       (ur.transpose() * r));
   const Eigen::Matrix<double, 6, 1> e = r + f * s;
   out.residual_force_n = e.head<3>();
   out.residual_torque_nm = options.length_scale_m * e.tail<3>();
   // The residual is r projected off the friction's range: its noise is the readings'
   // noise projected the same way.
-  const Eigen::MatrixXd projector =
-      Eigen::MatrixXd::Identity(6, 6) - f * cod.pseudoInverse();
+  const Eigen::MatrixXd projector = Eigen::MatrixXd::Identity(6, 6) - ur * ur.transpose();
   const Eigen::MatrixXd noise = projector * a * options.reading_sigma_n;
   const Eigen::MatrixXd cov = noise * noise.transpose();
-  out.residual_sigma = std::sqrt(std::max(0.0, e.dot(PseudoInverseSpd(cov, 1e-9) * e)));
+  out.residual_sigma = std::sqrt(std::max(0.0, e.dot(PseudoInverseSpd(cov, 1e-6) * e)));
   for (int i = 0; i < n; ++i) {
     const double ratio = step.contacts[i].normal_n > 0 ? s.segment<2>(2 * i).norm() : 0.0;
     out.friction_needed.push_back(ratio);
@@ -82,6 +91,8 @@ void EquilibriumOptions::Check() const {
   HOIKIT_CHECK_OPTION(EquilibriumOptions, max_residual_sigma, max_residual_sigma > 0);
   HOIKIT_CHECK_OPTION(EquilibriumOptions, friction_coefficient, friction_coefficient > 0);
   HOIKIT_CHECK_OPTION(EquilibriumOptions, length_scale_m, length_scale_m > 0);
+  HOIKIT_CHECK_OPTION(EquilibriumOptions, friction_rank_tolerance,
+                      friction_rank_tolerance > 0 && friction_rank_tolerance < 1);
 }
 
 EquilibriumCheck CheckEquilibrium(const std::vector<GraspStep>& steps,

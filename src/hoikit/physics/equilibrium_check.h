@@ -4,7 +4,8 @@
 // friction in its tangent plane (point contacts with Coulomb friction); the friction
 // is chosen to balance as much of the wrench as it can, spread over the contacts in
 // proportion to their normal forces (the least-squares friction ratios s_i = t_i / N_i,
-// torques weighed by 1 / length_scale_m). What friction cannot balance -- with the
+// torques weighed by 1 / length_scale_m, directions that friction reaches only weakly
+// left out). What friction cannot balance -- with the
 // fingers on two opposite faces, the net force along the normals -- is the residual:
 // a reading off by more than the noise allows, or wrong mass properties. The friction
 // ratio |t_i| / N_i is the friction coefficient contact i needs; above the pads' it
@@ -27,6 +28,11 @@ struct EquilibriumOptions {
   // at 0.5-1 and more; 0.8 is a cautious middle.
   double friction_coefficient = 0.8;
   double length_scale_m = 0.05;  // torques / this length weigh as forces
+  // Friction directions weaker than this share of the strongest are not used (a
+  // truncated SVD): with two parallel faces the normals' direction is out of reach,
+  // and the tracked normals' slight tilt must not bring it within (at 0.3 degrees it
+  // would take 200 times the normal force).
+  double friction_rank_tolerance = 0.05;
 
   void Check() const;
 };

@@ -39,6 +39,28 @@ TEST(EquilibriumCheck, BalancedReadingsPass) {
   }
 }
 
+// Tracked normals tilt by a few tenths of a degree: friction must not "balance" the
+// normal forces through that tilt (it would take hundreds of times the normal force).
+TEST(EquilibriumCheck, TiltedNormalsNeedNoHugeFriction) {
+  GraspWorld w;
+  w.squeeze_n = 6.0;
+  w.noise_n = 0.02;
+  w.angles_rad = Angles(20, 2 * std::numbers::pi);
+  std::mt19937 rng(5);
+  std::vector<GraspStep> steps = MakeGraspSteps(w, &rng);
+  std::normal_distribution<double> tilt(0.0, 0.005);
+  for (GraspStep& s : steps) {
+    for (ContactReading& c : s.contacts) {
+      c.normal_in_object = (c.normal_in_object + Eigen::Vector3d(tilt(rng), tilt(rng), 0))
+                               .normalized();
+    }
+  }
+  const EquilibriumCheck check = CheckEquilibrium(steps, w.body);
+  EXPECT_EQ(check.inconsistent, 0);
+  EXPECT_LT(check.max_friction_needed, 0.5);
+  EXPECT_LT(check.max_residual_sigma, 4.0);
+}
+
 TEST(EquilibriumCheck, FlagsAMisreadStep) {
   GraspWorld w;
   w.squeeze_n = 6.0;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "hoikit/physics/com_from_forces.h"
 #include "hoikit/sim/box_world.h"
 
 namespace hoikit {
@@ -122,6 +123,66 @@ TEST(MassModel, CentreOfMassAndInertiaFromBars) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i).eigenvalues();
   EXPECT_GT(d.minCoeff(), 0);
   EXPECT_LE(d.maxCoeff(), d.sum() - d.maxCoeff() + 1e-15);
+}
+
+// The readings of `steps` steps from `first` with the world's true contacts.
+std::vector<GraspStep> TrueGraspSteps(const BoxWorld& world, int first, int steps) {
+  std::vector<GraspStep> out;
+  for (int k = first; k < first + steps; ++k) {
+    GraspStep step;
+    step.step = k;
+    step.gravity_in_object = world.box_from_object[k].RotationMatrix().transpose() *
+                             Eigen::Vector3d(0, 0, -world.options.forces.gravity);
+    for (int f = 0; f < 4; ++f) {
+      const Contact& c = world.contacts[k][f];
+      step.contacts.push_back(
+          {c.finger, c.point_in_object, c.normal_in_object, world.forces[k].reading_n[f]});
+    }
+    out.push_back(step);
+  }
+  return out;
+}
+
+// The estimate from the forces on the springs' readings (not the estimator's own
+// model) of three configurations over the thesis' 20 x 18 degree sequence: the mass
+// and the CoM along the finger line are identifiable, within 3 mm (and 5 g) of the
+// truth, and 1-sigma covers the error in two of three configurations at least.
+TEST(ComFromForces, RecoversTheBoxWorldsCentreOfMass) {
+  int covered = 0;
+  for (const int seed : {1, 2, 3}) {
+    BoxWorldOptions options;
+    options.seed = seed;
+    options.lens.width = 160;
+    options.lens.height = 90;
+    const BoxWorld world = MakeBoxWorld(options);
+    const ComFromForces e = EstimateComFromForces(TrueGraspSteps(world, 0, 20));
+    ASSERT_TRUE(e.components[0].identifiable) << e.components[0].reason;
+    ASSERT_TRUE(e.components[1].identifiable) << e.components[1].reason;
+    EXPECT_FALSE(e.components[2].identifiable);
+    EXPECT_NEAR(e.components[0].value, world.object.mass.mass_kg, 0.005);
+    const double truth = e.InFingerAxes(world.object.mass.com_in_object).x();
+    const double error = e.components[1].value - truth;
+    EXPECT_LT(std::abs(error), 0.003) << "seed " << seed;
+    covered += std::abs(error) <= e.components[1].sigma ? 1 : 0;
+  }
+  EXPECT_GE(covered, 2);
+}
+
+// Three steps 0.1 degree apart: the CoM's height (along gravity) is not identifiable
+// even when the thumb is assumed to carry no shear along the line.
+TEST(ComFromForces, BoxWorldWithoutRotationLeavesTheHeightOpen) {
+  BoxWorldOptions options;
+  options.steps = 3600;
+  options.lens.width = 160;
+  options.lens.height = 90;
+  const BoxWorld world = MakeBoxWorld(options);
+  ComFromForcesOptions o;
+  o.thumb_shear_along = ThumbShear::kNone;
+  const ComFromForces e = EstimateComFromForces(TrueGraspSteps(world, 0, 3), o);
+  EXPECT_TRUE(e.components[0].identifiable) << e.components[0].reason;
+  EXPECT_FALSE(e.components[3].identifiable);
+  EXPECT_EQ(e.components[3].value, 0.0);
+  EXPECT_NE(e.components[3].reason.find("exceeds"), std::string::npos) << e.components[3].reason;
 }
 
 }  // namespace
