@@ -25,6 +25,7 @@ int RunVersion(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
 int RunSync(int argc, char** argv);
 int RunHands(int argc, char** argv);
+int RunHandModel(int argc, char** argv);
 int RunDemo(int argc, char** argv);
 int RunRange(int argc, char** argv);
 int RunEval(int argc, char** argv);
@@ -35,6 +36,7 @@ int RunCompare(int argc, char** argv);
 int RunRun(int argc, char** argv);
 int RunMass(int argc, char** argv);
 int RunPhysics(int argc, char** argv);
+int RunDeviceSim(int argc, char** argv);
 
 // A group with sub-subcommands (hoikit simulate box, hoikit simulate hands-mono): each
 // lives in its own file and adds itself to the group's CLI::App, setting `action` to

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "hoikit/pipeline/range_calibrate_stage.h"
 #include "hoikit/report/range_report.h"
 #include "range_common.h"
@@ -28,14 +29,17 @@ void AddRangeCalibrate(CLI::App& group, SubcommandAction* action) {
   sub->add_option("--distance", f->distance,
                   "Metres from the lens to the frontal palm during the sequence")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
   sub->add_option("--fit-keypoints", f->fit_keypoints,
                   "Frames with known distances for the SNN (JSON lines)");
   sub->add_option("--fit-truth", f->fit_truth,
                   "One {\"distance_m\": d} per --fit-keypoints line");
   sub->add_option("--device", f->device,
                   "Device orientation yaw,pitch,roll in degrees (intrinsic z-y-x)");
-  sub->add_option("--out", f->out, "Calibration JSON to write")->required();
+  sub->add_option("--out", f->out,
+                  "Calibration JSON to write; '-' = stdout (the summary then goes to "
+                  "stderr)")
+      ->required();
   sub->add_flag("--json", f->json, "Print a JSON summary");
   sub->callback([action, f] {
     *action = [f] {
@@ -45,10 +49,12 @@ void AddRangeCalibrate(CLI::App& group, SubcommandAction* action) {
       if (!f->fit_keypoints.empty()) options.device = ParseDevice(f->device);
       const RangeCalibrateSummary summary = CalibrateRanging(
           {f->camera, f->keypoints, f->fit_keypoints, f->fit_truth, f->out}, options);
+      // With the calibration on stdout (--out -), the summary goes to stderr.
+      FILE* where = f->out == "-" ? stderr : stdout;
       if (f->json) {
-        std::printf("%s\n", RangeCalibrateJson(summary).dump(2).c_str());
+        std::fprintf(where, "%s\n", RangeCalibrateJson(summary).dump(2).c_str());
       } else {
-        PrintRangeCalibrate(summary, stdout);
+        PrintRangeCalibrate(summary, where);
       }
       return 0;
     };

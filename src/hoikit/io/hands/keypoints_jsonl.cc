@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/input_file.h"
 
 namespace hoikit {
 namespace {
@@ -33,6 +35,7 @@ std::string KeypointFrameToJson(const KeypointFrame& frame, bool write_time) {
   j["frame"] = frame.frame;
   if (!frame.camera.empty()) j["camera"] = frame.camera;
   if (write_time) j["t"] = frame.t;
+  if (!frame.image.empty()) j["image"] = frame.image;
   j["hands"] = json::array();
   for (const HandDetection& h : frame.hands) {
     json hj;
@@ -66,6 +69,10 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
   if (j.contains("camera")) {
     if (!j["camera"].is_string()) Bad("not a string", source, line_number, "camera");
     frame.camera = j["camera"].get<std::string>();
+  }
+  if (j.contains("image")) {
+    if (!j["image"].is_string()) Bad("not a string", source, line_number, "image");
+    frame.image = j["image"].get<std::string>();
   }
   const bool timed = j.contains("t") && !j["t"].is_null();
   if (timed) frame.t = Number(j["t"], source, line_number, "t");
@@ -144,9 +151,23 @@ std::optional<KeypointFrame> KeypointLineReader::Next(bool* has_time) {
   return std::nullopt;
 }
 
+namespace {
+
+std::istream& OpenOrStdin(const std::string& path, std::ifstream& file) {
+  if (path == "-") return std::cin;
+  file.open(path, std::ios::binary);
+  if (!file) ThrowCannotRead(path, "cannot read keypoints");
+  return file;
+}
+
+}  // namespace
+
+KeypointStream::KeypointStream(const std::string& path)
+    : reader_(OpenOrStdin(path, file_), path == "-" ? "stdin" : path) {}
+
 KeypointFile ReadKeypointsJsonl(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowIo("cannot read keypoints", {path.string()});
+  if (!in) ThrowCannotRead(path, "cannot read keypoints");
   KeypointFile file;
   KeypointLineReader reader(in, path.string());
   while (true) {

@@ -3,7 +3,8 @@
 //   {"frame": 12, "camera": "left", "t": 0.400, "hands": [{"side": "right",
 //    "score": 0.98, "keypoints": [[x, y, score], … 21], "world": [[x, y, z], … 21]}]}
 // pixels in the image (OpenCV convention), `world` optional (metres), "t" optional
-// (seconds in the camera's clock; absent or null when unknown). A keypoint written as
+// (seconds in the camera's clock; absent or null when unknown, as for still images),
+// "image" optional (the still image file the frame comes from). A keypoint written as
 // `null` is read as not detected (score 0).
 //
 // Reading is line by line so a stream (stdin) can be ranged as it arrives, and a bad
@@ -15,6 +16,7 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <istream>
 #include <optional>
 #include <string>
@@ -52,6 +54,24 @@ class KeypointLineReader {
   int line_ = 0;
 };
 
+// A keypoint stream read line by line from a file, or from standard input when
+// `path` is "-" (named "stdin" in errors). A missing file is Error(kBadInput), an
+// unreadable one Error(kIo), naming it (core/input_file.h). Next() as for
+// KeypointLineReader.
+class KeypointStream {
+ public:
+  explicit KeypointStream(const std::string& path);
+  KeypointStream(const KeypointStream&) = delete;  // the reader refers to file_
+  KeypointStream& operator=(const KeypointStream&) = delete;
+  std::optional<KeypointFrame> Next(bool* has_time = nullptr) {
+    return reader_.Next(has_time);
+  }
+
+ private:
+  std::ifstream file_;
+  KeypointLineReader reader_;
+};
+
 // A whole keypoint file: the frames of its good lines, in file order, and the
 // malformed lines that were skipped.
 struct KeypointFile {
@@ -60,7 +80,8 @@ struct KeypointFile {
   std::vector<LineIssue> skipped;  // malformed lines, not read
 };
 
-// Reads a file; a missing or unreadable file is Error(kIo) naming it.
+// Reads a file; a missing file is Error(kBadInput), an unreadable one Error(kIo),
+// naming it (core/input_file.h).
 KeypointFile ReadKeypointsJsonl(const std::filesystem::path& path);
 
 // Writes atomically, one line per frame.
