@@ -52,3 +52,9 @@ target_include_directories(hoikit_smooth_triangulation_bench PRIVATE ${PROJECT_S
 add_executable(hoikit_hand_mesh_bench hand_mesh_bench.cc)
 target_link_libraries(hoikit_hand_mesh_bench PRIVATE hoikit_hand benchmark::benchmark)
 target_include_directories(hoikit_hand_mesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# hoikit mass and hoikit physics (consistency check, CoM from forces) on a session on
+# disk: the default session's object and forces.
+add_executable(hoikit_physics_bench physics_bench.cc)
+target_link_libraries(hoikit_physics_bench PRIVATE hoikit_pipeline benchmark::benchmark)
+target_include_directories(hoikit_physics_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

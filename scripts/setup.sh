@@ -13,6 +13,7 @@ PACKAGES=(
   libserialport-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libjpeg-dev libpng-dev  # io/base/image_file decodes JPEG and PNG itself
+  libssl-dev  # io/dataset/file_sha256: the dataset manifest's SHA-256 digests
   python3-flatbuffers python3-onnx python3-numpy  # tools/models: TFLite -> ONNX
   opencv-doc  # OpenCV's real stereo chessboard images, for pipeline_real_images_test
 )

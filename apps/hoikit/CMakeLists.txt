@@ -10,7 +10,7 @@ add_executable(hoikit
   sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc hand_model.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
-  mass.cc physics.cc device_sim.cc)
+  mass.cc physics.cc device_sim.cc dataset.cc dataset_export.cc dataset_check.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
@@ -124,3 +124,19 @@ add_test(NAME cli.mass
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mass_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_mass_test)
 set_tests_properties(cli.mass PROPERTIES PASS_REGULAR_EXPRESSION "cli mass: ok")
+
+# hoikit dataset export / check on a 20-step box session: read back with plain Python
+# (cli_dataset_check.py: poses equal results/, labels equal the ground truth in each
+# step's frames, digests), incremental extension, a changed file found, bad input.
+add_test(NAME cli.dataset
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_dataset_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_dataset_test)
+set_tests_properties(cli.dataset PROPERTIES PASS_REGULAR_EXPRESSION "cli dataset: ok")
+
+# hoikit physics reads capture/forces.csv: balance and CoM from the readings of a box
+# session, a changed reading flagged at its step, a malformed file refused naming file,
+# line and column, too little rotation reported not identifiable.
+add_test(NAME cli.physics
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_physics_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_physics_test)
+set_tests_properties(cli.physics PROPERTIES PASS_REGULAR_EXPRESSION "cli physics: ok")

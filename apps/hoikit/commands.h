@@ -36,6 +36,7 @@ int RunCompare(int argc, char** argv);
 int RunRun(int argc, char** argv);
 int RunMass(int argc, char** argv);
 int RunPhysics(int argc, char** argv);
+int RunDataset(int argc, char** argv);
 int RunDeviceSim(int argc, char** argv);
 
 // A group with sub-subcommands (hoikit simulate box, hoikit simulate hands-mono): each
@@ -70,6 +71,11 @@ inline constexpr AddSubcommandFn kEvalTargets[] = {AddEvalHand, AddEvalObject,
 void AddRangeStream(CLI::App& group, SubcommandAction* action);
 void AddRangeCalibrate(CLI::App& group, SubcommandAction* action);
 void AddRangeEval(CLI::App& group, SubcommandAction* action);
+// hoikit dataset <step>: one file per step (dataset_<step>.cc).
+void AddDatasetExport(CLI::App& group, SubcommandAction* action);
+void AddDatasetCheck(CLI::App& group, SubcommandAction* action);
+inline constexpr AddSubcommandFn kDatasetCommands[] = {AddDatasetExport, AddDatasetCheck};
+
 inline constexpr AddSubcommandFn kRangeCommands[] = {AddRangeCalibrate, AddRangeEval};
 
 }  // namespace hoikit::cli

@@ -22,6 +22,7 @@ constexpr Command kCommands[] = {
     {"track", RunTrack, "Object and fingertip poses per step from their markers"},
     {"mass", RunMass, "Mass, centre of mass and inertia of the object from its configuration"},
     {"physics", RunPhysics, "Forces vs poses per step; mass and centre of mass from the forces"},
+    {"dataset", RunDataset, "Export sessions as a learning dataset with inertial labels"},
     {"run", RunRun, "Run every stage on a session (calibrate, locate, track)"},
     {"compare", RunCompare, "Compare a synthetic session's results with its ground truth"},
     {"eval", RunEval, "Benchmark metrics: FreiHAND/HO-3D/DexYCB hands, BOP/YCB-V objects"},

@@ -3,6 +3,8 @@
 # one domain use those of another (the session layout names the calibration files),
 # and libraries of one layer may not link each other. The base it writes with is
 # io/base (layer 1).
+# io/dataset/file_sha256: the dataset manifest's digests (libssl-dev).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 hoikit_library(io LAYER 6
   SOURCES calibration/camera_yaml.cc calibration/intrinsics_yaml.cc
           calibration/rig_yaml.cc calibration/marker_map_csv.cc calibration/corners_csv.cc
@@ -13,6 +15,7 @@ hoikit_library(io LAYER 6
           physics/forces_csv.cc physics/mass_properties_yaml.cc
           physics/mass_properties_truth_yaml.cc physics/contact_forces_csv.cc
           physics/modular_object_yaml.cc
+          dataset/file_sha256.cc dataset/dataset_index.cc dataset/dataset_manifest.cc
           hands/keypoints_jsonl.cc hands/keypoint_import.cc hands/sync_files.cc
           hands/hands3d_jsonl.cc hands/multiview_truth.cc hands/detection_drawing.cc
           hands/hand_mesh_file.cc
@@ -22,7 +25,7 @@ hoikit_library(io LAYER 6
           benchmarks/ply_reader.cc benchmarks/fields_file.cc
           session/session.cc session/session_yaml.cc session/board_rig_folder.cc
   DEPS io_base markers hand ranging metrics multiview sync tracking physics
-  EXTERNAL opencv_core nlohmann_json::nlohmann_json)
+  EXTERNAL opencv_core nlohmann_json::nlohmann_json OpenSSL::Crypto)
 
 hoikit_test(io
   SOURCES calibration/intrinsics_yaml_test.cc calibration/rig_yaml_test.cc

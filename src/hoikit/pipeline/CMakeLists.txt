@@ -11,7 +11,7 @@ hoikit_library(pipeline LAYER 7
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
           capture_images.cc
           hand_model_stage.cc hand_model_python.cc
-          mass_stage.cc physics_stage.cc
+          mass_stage.cc physics_stage.cc dataset_samples.cc dataset_export_stage.cc
   DEPS calib tracking detect io sim
   EXTERNAL ${OpenCV_LIBS})
 # Where hand_model_python.cc finds tools/mano/ in a build that is not installed.

@@ -5,6 +5,7 @@ hoikit_library(report LAYER 8
           track_report.cc run_report.cc demo_report.cc simulate_report.cc
           sync_report.cc hands_report.cc range_report.cc eval_report.cc
           hand_model_report.cc device_sim_report.cc mass_report.cc physics_report.cc
+          dataset_report.cc
   DEPS pipeline device
   EXTERNAL nlohmann_json::nlohmann_json)
 
