@@ -34,6 +34,7 @@ hoikit_test(io
           tracking/track_summary_json_test.cc
           physics/forces_csv_test.cc physics/mass_properties_yaml_test.cc
           physics/contact_forces_csv_test.cc physics/modular_object_yaml_test.cc
+          dataset/dataset_files_test.cc
           hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc
           hands/sync_files_test.cc hands/hand_mesh_file_test.cc hands/hand_mesh_numpy_test.cc
           benchmarks/eval_files_test.cc

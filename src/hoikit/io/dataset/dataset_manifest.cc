@@ -46,18 +46,18 @@ DatasetManifest ReadDatasetManifest(const std::filesystem::path& path) {
   const nlohmann::json j = nlohmann::json::parse(
       ReadWholeFile(path, "cannot read the dataset manifest"), nullptr, false);
   if (!j.is_object()) ThrowBadInput("not a JSON object", {file});
-  if (j.value("format", "") != "hoikit-dataset") {
-    ThrowBadInput("not a hoikit dataset manifest", {file, 0, "format"});
-  }
-  const auto version = j.find("version");
-  if (version == j.end() || !version->is_number_integer() ||
-      version->get<int>() > kDatasetFormatVersion || version->get<int>() < 1) {
-    ThrowBadInput("unknown version (this hoikit writes version " +
-                      std::to_string(kDatasetFormatVersion) + ")",
-                  {file, 0, "version"});
-  }
   DatasetManifest m;
   try {
+    if (j.value("format", "") != "hoikit-dataset") {
+      ThrowBadInput("not a hoikit dataset manifest", {file, 0, "format"});
+    }
+    const auto version = j.find("version");
+    if (version == j.end() || !version->is_number_integer() ||
+        version->get<int>() > kDatasetFormatVersion || version->get<int>() < 1) {
+      ThrowBadInput("unknown version (this hoikit writes version " +
+                        std::to_string(kDatasetFormatVersion) + ")",
+                    {file, 0, "version"});
+    }
     m.samples = j.at("samples").get<int>();
     for (const auto& [name, s] : j.at("sessions").items()) {
       if (!StaysInside(name)) ThrowBadInput("not a name under DIR", {file, 0, "sessions." + name});
