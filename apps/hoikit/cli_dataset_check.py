@@ -103,6 +103,8 @@ def main():
         for camera, image in s["images"].items():
             if not os.path.isfile(os.path.join(export, image)):
                 fail("%s: no image %s" % (s["id"], image))
+        if s["rig"] != s["session"] + "/ground_truth/rig.yaml":
+            fail("%s: rig %r, not the one hoikit track used" % (s["id"], s["rig"]))
         if len(s["images"]) != 4:
             fail("%s: %d images" % (s["id"], len(s["images"])))
         labels = s["labels"]

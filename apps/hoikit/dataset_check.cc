@@ -24,7 +24,8 @@ int Check(const CheckArgs& args) {
     PrintDatasetCheck(summary, stdout);
   }
   if (summary.problems.empty()) return 0;
-  std::fprintf(stderr, "hoikit dataset check: %s: %zu file(s) differ from manifest.json\n",
+  std::fprintf(stderr,
+               "hoikit dataset check: %s: %zu file(s) differ from manifest.json\n",
                args.dir.c_str(), summary.problems.size());
   return 3;
 }

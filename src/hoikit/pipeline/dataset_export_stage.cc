@@ -36,7 +36,8 @@ std::string SessionName(const fs::path& session) {
 }
 
 // The files of `manifest` whose digest under `dir` differs, or that are missing.
-std::vector<std::string> CheckFiles(const fs::path& dir, const DatasetManifest& manifest) {
+std::vector<std::string> CheckFiles(const fs::path& dir,
+                                    const DatasetManifest& manifest) {
   std::vector<std::string> problems;
   for (const auto& [name, digest] : manifest.files) {
     const fs::path path = dir / name;
@@ -67,11 +68,11 @@ Existing ReadExisting(const fs::path& dir) {
   e.manifest = ReadDatasetManifest(dir / kManifest);
   const std::vector<std::string> problems = CheckFiles(dir, e.manifest);
   if (!problems.empty()) {
-    ThrowBadInput(fmt::format("the export differs from its manifest ({} file{}; first: {})",
-                              problems.size(), problems.size() == 1 ? "" : "s",
-                              problems.front()),
-                  {(dir / kManifest).string()},
-                  "hoikit dataset check lists them; export into a new folder");
+    ThrowBadInput(
+        fmt::format("the export differs from its manifest ({} file{}; first: {})",
+                    problems.size(), problems.size() == 1 ? "" : "s", problems.front()),
+        {(dir / kManifest).string()},
+        "hoikit dataset check lists them; export into a new folder");
   }
   e.index = ReadDatasetIndex(dir / kIndex);
   return e;
@@ -121,7 +122,8 @@ DatasetExportSummary ExportDataset(const std::vector<fs::path>& sessions,
   // Read every session before writing anything, so bad input leaves DIR untouched.
   std::vector<SessionSamples> collected;
   for (const fs::path& session : sessions) {
-    collected.push_back(CollectSessionSamples(session, SessionName(session), options.use_truth));
+    collected.push_back(
+        CollectSessionSamples(session, SessionName(session), options.use_truth));
   }
   CreateOutputFolder(dir);
 
@@ -199,8 +201,9 @@ DatasetCheckSummary CheckDataset(const fs::path& dir) {
   if (fs::exists(dir / kIndex)) {
     summary.samples = static_cast<int>(ReadDatasetIndex(dir / kIndex).size());
     if (summary.samples != manifest.samples) {
-      summary.problems.push_back(fmt::format("index.jsonl: {} samples, the manifest says {}",
-                                             summary.samples, manifest.samples));
+      summary.problems.push_back(
+          fmt::format("index.jsonl: {} samples, the manifest says {}", summary.samples,
+                      manifest.samples));
     }
   }
   summary.seconds = SecondsSince(start);

@@ -9,8 +9,9 @@
 //
 // Per session it reads session.yaml, capture/forces.csv, the poses and contacts of
 // results/ (written by `hoikit track`; with use_truth those of ground_truth/), the rig
-// and intrinsics beside them when present, and the labels from object.yaml (computed
-// by physics/modular_object.h, as `hoikit mass` does) or else
+// and intrinsics beside them when present (else the rig that track_summary.json
+// names, when it lies in the session), and the labels from object.yaml (computed by
+// physics/modular_object.h, as `hoikit mass` does) or else
 // ground_truth/mass_properties.yaml. A step without an object pose gives no sample
 // and is listed.
 //

@@ -1,8 +1,10 @@
 #include "hoikit/pipeline/dataset_samples.h"
 
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/whole_file.h"
 #include "hoikit/io/physics/contact_forces_csv.h"
 #include "hoikit/io/physics/forces_csv.h"
 #include "hoikit/io/physics/mass_properties_yaml.h"
@@ -20,11 +22,13 @@ namespace fs = std::filesystem;
 // Collects the files the samples name, as paths under DIR.
 class FileList {
  public:
-  FileList(fs::path root, std::string name) : root_(std::move(root)), name_(std::move(name)) {}
+  FileList(fs::path root, std::string name)
+      : root_(std::move(root)), name_(std::move(name)) {}
 
   // The file's path under DIR ("<name>/<path in the session>"); adds it once.
   std::string Add(const fs::path& file) {
-    const std::string relative = name_ + "/" + file.lexically_relative(root_).generic_string();
+    const std::string relative =
+        name_ + "/" + file.lexically_relative(root_).generic_string();
     if (added_.emplace(relative, file).second) files_.emplace_back(file, relative);
     return relative;
   }
@@ -49,7 +53,8 @@ std::map<std::pair<int, std::string>, DatasetContact> ReadContacts(
     const SessionLayout& layout, bool truth, FileList* files) {
   std::map<std::pair<int, std::string>, DatasetContact> out;
   if (truth) {
-    RequireFile(layout.TrueContactForces(), "a synthetic session has it; leave out --truth");
+    RequireFile(layout.TrueContactForces(),
+                "a synthetic session has it; leave out --truth");
     files->Add(layout.TrueContactForces());
     for (const ContactForceRow& r : ReadContactForcesCsv(layout.TrueContactForces())) {
       out[{r.step, r.finger}] = {r.point_in_object, r.normal_in_object};
@@ -76,14 +81,31 @@ MassProperties ReadLabels(const SessionLayout& layout, FileList* files,
   }
   const fs::path truth = layout.GroundTruth().MassProperties();
   if (!fs::exists(truth)) {
-    ThrowBadInput("no inertial labels: neither object.yaml nor "
-                  "ground_truth/mass_properties.yaml",
-                  {layout.root.string()},
-                  "write the object's configuration to SESSION/object.yaml "
-                  "(docs/physics.md)");
+    ThrowBadInput(
+        "no inertial labels: neither object.yaml nor "
+        "ground_truth/mass_properties.yaml",
+        {layout.root.string()},
+        "write the object's configuration to SESSION/object.yaml "
+        "(docs/physics.md)");
   }
   *source = files->Add(truth);
   return ReadMassPropertiesYaml(truth);
+}
+
+// The rig the poses were tracked with: rig.yaml beside them, or else the rig
+// results/track_summary.json names (`hoikit track --rig`) when it lies in the session.
+fs::path TrackedRig(const SessionLayout& layout, const SessionFiles& poses) {
+  if (fs::is_regular_file(poses.Rig())) return poses.Rig();
+  const fs::path summary = layout.Results().dir / "track_summary.json";
+  if (poses.dir != layout.Results().dir || !fs::is_regular_file(summary)) return {};
+  const nlohmann::json j = nlohmann::json::parse(ReadWholeFile(summary), nullptr, false);
+  if (!j.is_object() || !j.contains("rig") || !j["rig"].is_string()) return {};
+  const fs::path rig = j["rig"].get<std::string>();
+  if (!fs::is_regular_file(rig)) return {};
+  const fs::path root = fs::weakly_canonical(layout.root);
+  const fs::path inside = fs::weakly_canonical(rig).lexically_relative(root);
+  if (inside.empty() || *inside.begin() == "..") return {};
+  return layout.root / inside;
 }
 
 }  // namespace
@@ -113,7 +135,8 @@ SessionSamples CollectSessionSamples(const fs::path& session, const std::string&
     fingers = ReadPosesYaml(poses.FingertipPoses());
   }
   const auto contacts = ReadContacts(layout, use_truth, &files);
-  const std::string rig = files.AddIfExists(poses.Rig());
+  const fs::path rig_file = TrackedRig(layout, poses);
+  const std::string rig = rig_file.empty() ? std::string() : files.Add(rig_file);
   std::map<std::string, std::string> intrinsics;
   for (const std::string& camera : spec.cameras) {
     const std::string path = files.AddIfExists(poses.Intrinsics(camera));

@@ -48,17 +48,17 @@ void PrintDatasetExport(const DatasetExportSummary& s, FILE* out) {
                    e.images_missing);
     }
   }
-  std::fprintf(out, "  files          %d copied (%.1f MB), %d unchanged\n", s.files_copied,
-               s.bytes_copied / 1e6, s.files_kept);
-  std::fprintf(out, "  export         %d samples of %d sessions (index.jsonl, manifest.json)\n",
-               s.samples_total, s.sessions_total);
+  std::fprintf(out, "  files          %d copied (%.1f MB), %d unchanged\n",
+               s.files_copied, s.bytes_copied / 1e6, s.files_kept);
+  std::fprintf(
+      out, "  export         %d samples of %d sessions (index.jsonl, manifest.json)\n",
+      s.samples_total, s.sessions_total);
   std::fprintf(out, "  time           %.2f s\n", s.seconds);
 }
 
 nlohmann::json DatasetCheckJson(const DatasetCheckSummary& s) {
-  return {{"dir", s.dir.string()},     {"ok", s.problems.empty()},
-          {"files", s.files},          {"samples", s.samples},
-          {"sessions", s.sessions},    {"problems", s.problems},
+  return {{"dir", s.dir.string()}, {"ok", s.problems.empty()}, {"files", s.files},
+          {"samples", s.samples},  {"sessions", s.sessions},   {"problems", s.problems},
           {"seconds", s.seconds}};
 }
 

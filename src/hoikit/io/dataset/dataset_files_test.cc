@@ -49,13 +49,14 @@ TEST(DatasetManifest, RoundTripAndRefusals) {
             file + ": files.a.png.sha256: sha256 is not 64 lowercase hex digits");
   WriteText(dir / "bad.json",
             R"({"format": "hoikit-dataset", "version": 1, "samples": 0, "sessions": {},
-                "files": {"../x.png": {"sha256": ")" + std::string(64, 'b') +
-                R"(", "bytes": 1}}})");
+                "files": {"../x.png": {"sha256": ")" +
+                std::string(64, 'b') + R"(", "bytes": 1}}})");
   EXPECT_EQ(ErrorMessage([&] { ReadDatasetManifest(file); }),
             file + ": files.../x.png: not a path under DIR");
   WriteText(dir / "bad.json", R"({"format": "hoikit-dataset", "version": 2})");
-  EXPECT_NE(ErrorMessage([&] { ReadDatasetManifest(file); }).find("version: unknown version"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorMessage([&] { ReadDatasetManifest(file); }).find("version: unknown version"),
+      std::string::npos);
   WriteText(dir / "bad.json", R"({"format": "other"})");
   EXPECT_EQ(ErrorMessage([&] { ReadDatasetManifest(file); }),
             file + ": format: not a hoikit dataset manifest");

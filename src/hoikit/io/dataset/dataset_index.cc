@@ -102,7 +102,8 @@ std::vector<DatasetIndexLine> ReadDatasetIndex(const std::filesystem::path& path
     line.session = session->get<std::string>();
     line.step = step->get<int>();
     if (!seen.insert({line.session, line.step}).second) {
-      ThrowBadInput("sample " + StepId(line.session, line.step) + " appears twice", where);
+      ThrowBadInput("sample " + StepId(line.session, line.step) + " appears twice",
+                    where);
     }
     out.push_back(std::move(line));
   }

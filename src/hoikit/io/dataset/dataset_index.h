@@ -38,18 +38,18 @@ struct DatasetContact {
 };
 
 struct DatasetForce {
-  double reading_n = 0.0;         // the sensor's reading, newtons
-  std::optional<double> raw;      // the sensor's raw value (ADC counts), when recorded
+  double reading_n = 0.0;     // the sensor's reading, newtons
+  std::optional<double> raw;  // the sensor's raw value (ADC counts), when recorded
 };
 
 struct DatasetSample {
   std::string session;  // the session's name in the export (a folder under DIR)
   int step = 0;
-  double rotation_rad = 0.0;                    // gripper rotation at the step
-  std::map<std::string, std::string> images;    // camera -> path under DIR
-  std::string rig;                              // path under DIR, or empty
+  double rotation_rad = 0.0;                      // gripper rotation at the step
+  std::map<std::string, std::string> images;      // camera -> path under DIR
+  std::string rig;                                // path under DIR, or empty
   std::map<std::string, std::string> intrinsics;  // camera -> path under DIR
-  std::string poses;                            // "results" or "ground_truth"
+  std::string poses;                              // "results" or "ground_truth"
   Eigen::Matrix4d box_from_object = Eigen::Matrix4d::Identity();
   std::map<std::string, Eigen::Matrix4d> object_from_finger;
   std::map<std::string, DatasetContact> contacts;

@@ -10,8 +10,7 @@ namespace hoikit {
 namespace {
 
 bool IsHexDigest(const std::string& s) {
-  return s.size() == 64 &&
-         s.find_first_not_of("0123456789abcdef") == std::string::npos;
+  return s.size() == 64 && s.find_first_not_of("0123456789abcdef") == std::string::npos;
 }
 
 bool StaysInside(const std::string& relative) {
@@ -60,15 +59,18 @@ DatasetManifest ReadDatasetManifest(const std::filesystem::path& path) {
     }
     m.samples = j.at("samples").get<int>();
     for (const auto& [name, s] : j.at("sessions").items()) {
-      if (!StaysInside(name)) ThrowBadInput("not a name under DIR", {file, 0, "sessions." + name});
+      if (!StaysInside(name))
+        ThrowBadInput("not a name under DIR", {file, 0, "sessions." + name});
       m.sessions[name] = {s.at("source").get<std::string>(), s.at("samples").get<int>()};
     }
     for (const auto& [name, d] : j.at("files").items()) {
       const std::string key = "files." + name;
       if (!StaysInside(name)) ThrowBadInput("not a path under DIR", {file, 0, key});
-      FileDigest digest{d.at("sha256").get<std::string>(), d.at("bytes").get<std::uintmax_t>()};
+      FileDigest digest{d.at("sha256").get<std::string>(),
+                        d.at("bytes").get<std::uintmax_t>()};
       if (!IsHexDigest(digest.sha256)) {
-        ThrowBadInput("sha256 is not 64 lowercase hex digits", {file, 0, key + ".sha256"});
+        ThrowBadInput("sha256 is not 64 lowercase hex digits",
+                      {file, 0, key + ".sha256"});
       }
       m.files[name] = digest;
     }

@@ -11,7 +11,7 @@
 namespace hoikit {
 
 struct FileDigest {
-  std::string sha256;       // 64 lowercase hex digits
+  std::string sha256;        // 64 lowercase hex digits
   std::uintmax_t bytes = 0;  // file size
 };
 
