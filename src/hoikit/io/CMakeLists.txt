@@ -24,7 +24,10 @@ hoikit_library(io LAYER 6
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
           benchmarks/ply_reader.cc benchmarks/fields_file.cc
           session/session.cc session/session_yaml.cc session/board_rig_folder.cc
-  DEPS io_base markers hand ranging metrics multiview sync tracking physics
+          handover/json_fields.cc handover/depth_png.cc handover/object_classes_csv.cc
+          handover/detections_jsonl.cc handover/robot_jsonl.cc handover/truth_jsonl.cc
+          handover/handover_session.cc handover/results_jsonl.cc
+  DEPS io_base markers hand ranging metrics multiview sync tracking interaction object_pose physics
   EXTERNAL opencv_core nlohmann_json::nlohmann_json OpenSSL::Crypto)
 
 hoikit_test(io
@@ -39,4 +42,5 @@ hoikit_test(io
           hands/sync_files_test.cc hands/hand_mesh_file_test.cc hands/hand_mesh_numpy_test.cc
           benchmarks/eval_files_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
+          handover/handover_io_test.cc
   DEPS io testing)
