@@ -65,3 +65,9 @@ add_executable(hoikit_hand_fit_bench hand_fit_bench.cc)
 target_link_libraries(hoikit_hand_fit_bench PRIVATE hoikit_handfit hoikit_testing
                       benchmark::benchmark)
 target_include_directories(hoikit_hand_fit_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# hoikit mass and hoikit physics (consistency check, CoM from forces) on a session on
+# disk: the default session's object and forces.
+add_executable(hoikit_physics_bench physics_bench.cc)
+target_link_libraries(hoikit_physics_bench PRIVATE hoikit_pipeline benchmark::benchmark)
+target_include_directories(hoikit_physics_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -40,6 +40,12 @@ void AddBoxSimulationOptions(CLI::App& app, BoxSimulationArgs* args) {
                  "in 8-bit grey levels (0-255)")
       ->check(Between(0, 50))
       ->capture_default_str();
+  app.add_option("--contact-model", args->contact_model,
+                 "How the fingertips share the load (sim/grasp_forces.h): springs "
+                 "(compliant fingertips, the thumb held by its spring) or min-norm (the "
+                 "minimum-norm share plus the thumb's squeeze)")
+      ->check(CLI::IsMember({"springs", "min-norm"}))
+      ->capture_default_str();
 }
 
 BoxSessionOptions PrepareBoxSimulation(const BoxSimulationArgs& args,
@@ -53,6 +59,7 @@ BoxSessionOptions PrepareBoxSimulation(const BoxSimulationArgs& args,
   options.world.lens.height = args.height;
   options.calib.views = args.calib_views;
   options.render.noise_sigma = args.noise;
+  options.world.forces.model = *ContactModelFromName(args.contact_model);
   options.source = command;
   return options;
 }

@@ -3,6 +3,8 @@
 # one domain use those of another (the session layout names the calibration files),
 # and libraries of one layer may not link each other. The base it writes with is
 # io/base (layer 1).
+# io/dataset/file_sha256: the dataset manifest's digests (libssl-dev).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 hoikit_library(io LAYER 6
   SOURCES calibration/camera_yaml.cc calibration/intrinsics_yaml.cc
           calibration/rig_yaml.cc calibration/marker_map_csv.cc calibration/corners_csv.cc
@@ -12,6 +14,8 @@ hoikit_library(io LAYER 6
           tracking/track_summary_json.cc
           physics/forces_csv.cc physics/mass_properties_yaml.cc
           physics/mass_properties_truth_yaml.cc physics/contact_forces_csv.cc
+          physics/modular_object_yaml.cc
+          dataset/file_sha256.cc dataset/dataset_index.cc dataset/dataset_manifest.cc
           hands/keypoints_jsonl.cc hands/keypoint_import.cc hands/sync_files.cc
           hands/hands3d_jsonl.cc hands/multiview_truth.cc hands/detection_drawing.cc
           hands/hand_mesh_file.cc hands/mesh_truth_jsonl.cc hands/hand_fit_jsonl.cc
@@ -24,8 +28,8 @@ hoikit_library(io LAYER 6
           handover/json_fields.cc handover/depth_png.cc handover/object_classes_csv.cc
           handover/detections_jsonl.cc handover/robot_jsonl.cc handover/truth_jsonl.cc
           handover/handover_session.cc handover/results_jsonl.cc
-  DEPS io_base markers hand handfit ranging metrics multiview sync tracking interaction object_pose
-  EXTERNAL opencv_core nlohmann_json::nlohmann_json)
+  DEPS io_base markers hand handfit ranging metrics multiview sync tracking interaction object_pose physics
+  EXTERNAL opencv_core nlohmann_json::nlohmann_json OpenSSL::Crypto)
 
 hoikit_test(io
   SOURCES calibration/intrinsics_yaml_test.cc calibration/rig_yaml_test.cc
@@ -33,7 +37,8 @@ hoikit_test(io
           tracking/pose_yaml_test.cc tracking/track_files_test.cc
           tracking/track_summary_json_test.cc
           physics/forces_csv_test.cc physics/mass_properties_yaml_test.cc
-          physics/contact_forces_csv_test.cc
+          physics/contact_forces_csv_test.cc physics/modular_object_yaml_test.cc
+          dataset/dataset_files_test.cc
           hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc
           hands/sync_files_test.cc hands/hand_mesh_file_test.cc hands/hand_mesh_numpy_test.cc
           benchmarks/eval_files_test.cc json_types_test.cc

@@ -13,6 +13,7 @@ hoikit_library(pipeline LAYER 7
           hand_model_stage.cc hand_model_python.cc hands_fit_stage.cc
           acquire_sim_cameras.cc acquire_session.cc acquire_motion.cc acquire_auto_stage.cc
           acquire_capture_stage.cc acquire_video.cc acquire_setup.cc acquire_device_actions.cc
+          mass_stage.cc physics_stage.cc dataset_samples.cc dataset_export_stage.cc
           simulate_handover_stage.cc handover_inputs.cc handover_processor.cc
           handover_evaluation.cc handover_stage.cc
   DEPS calib tracking detect io sim acquire

@@ -6,6 +6,7 @@ hoikit_library(report LAYER 8
           sync_report.cc hands_report.cc range_report.cc eval_report.cc
           hand_model_report.cc acquire_report.cc device_sim_report.cc handover_report.cc
           hand_fit_report.cc
+          mass_report.cc physics_report.cc dataset_report.cc
   DEPS pipeline device
   EXTERNAL nlohmann_json::nlohmann_json)
 
