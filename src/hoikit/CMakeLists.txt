@@ -15,6 +15,7 @@ add_subdirectory(tracking)   # 5
 add_subdirectory(multiview)  # 5
 add_subdirectory(ranging)    # 5
 add_subdirectory(metrics)    # 5
+add_subdirectory(registration)  # 5: object mesh poses from surface markers
 add_subdirectory(io)         # 6
 add_subdirectory(sim)        # 6
 add_subdirectory(device)     # 7: the simulated acquisition box (firmware core)
