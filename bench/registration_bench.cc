@@ -1,0 +1,70 @@
+// Object registration (seed 003 C.1): time and accuracy of the Ceres and Adam solvers
+// of Eq. 2, and the convergence basin. An irregular 10 x 6 x 4 cm blob (1,536 faces),
+// 14 markers at random surface points with 0.5 mm Gaussian noise, a random body pose;
+// the initial pose is the truth turned by the benchmark's argument (degrees) about a
+// random axis and moved 5 mm. Each benchmark iteration runs 20 seeded trials; the
+// counters are per trial: `rot_deg` and `pos_mm` the mean rotation and object-position
+// errors, `ok` the fraction of trials within 3 degrees and 2 mm (the noise-limited
+// accuracy is 1-2 degrees, the reported 1 sigma).
+//
+//   hoikit_registration_bench [--benchmark_filter=Ceres]
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+#include <random>
+
+#include "hoikit/registration/object_registration.h"
+#include "hoikit/testing/meshes.h"
+#include "hoikit/testing/surface_markers.h"
+
+namespace {
+
+using namespace hoikit;  // NOLINT: a benchmark program
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr int kTrials = 20;
+
+template <bool kAdam>
+void BM_Register(benchmark::State& state) {
+  const TriangleMesh mesh = testing::Blob({0.05, 0.03, 0.02}, 24, 32, 0.3);
+  const MeshSurface surface(mesh);
+  const double angle = state.range(0) * kDeg;
+  double rotation = 0.0, position = 0.0, ok = 0.0, trials = 0.0;
+  for (auto _ : state) {
+    std::mt19937 rng(42);
+    for (int t = 0; t < kTrials; ++t) {
+      const auto world = testing::MakeSurfaceMarkers(mesh, 14, 0.0005, rng);
+      const Rigid3d init = testing::PerturbPose(world.object_from_body, angle, 0.005, rng);
+      const ObjectRegistration fit = kAdam
+                                         ? RegisterObjectAdam(surface, world.in_body, init)
+                                         : RegisterObject(surface, world.in_body, init);
+      const double r = RotationDistance(fit.object_from_body, world.object_from_body);
+      const double p = (fit.object_from_body.Inverse().translation -
+                        world.object_from_body.Inverse().translation)
+                           .norm();
+      rotation += r / kDeg;
+      position += p * 1e3;
+      ok += (r < 3 * kDeg && p < 0.002) ? 1.0 : 0.0;
+      trials += 1.0;
+    }
+  }
+  state.counters["rot_deg"] = rotation / trials;
+  state.counters["pos_mm"] = position / trials;
+  state.counters["ok"] = ok / trials;
+  state.counters["trials"] = trials;
+  state.SetItemsProcessed(static_cast<int64_t>(trials));
+}
+
+BENCHMARK_TEMPLATE(BM_Register, false)
+    ->Name("Ceres")
+    ->Arg(5)->Arg(10)->Arg(20)->Arg(30)->Arg(45)->Arg(60)->Arg(90)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Register, true)
+    ->Name("Adam")
+    ->Arg(5)->Arg(10)->Arg(20)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
