@@ -52,3 +52,14 @@ target_include_directories(hoikit_smooth_triangulation_bench PRIVATE ${PROJECT_S
 add_executable(hoikit_hand_mesh_bench hand_mesh_bench.cc)
 target_link_libraries(hoikit_hand_mesh_bench PRIVATE hoikit_hand benchmark::benchmark)
 target_include_directories(hoikit_hand_mesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# Object registration (seed 003 C.1): Ceres against Adam, error and convergence basin.
+add_executable(hoikit_registration_bench registration_bench.cc)
+target_link_libraries(hoikit_registration_bench PRIVATE hoikit_registration hoikit_testing
+                      benchmark::benchmark)
+target_include_directories(hoikit_registration_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# Interaction fields (seed 003 §A): KD-tree against brute force, vertices per second.
+add_executable(hoikit_fields_bench fields_bench.cc)
+target_link_libraries(hoikit_fields_bench PRIVATE hoikit_metrics benchmark::benchmark)
+target_include_directories(hoikit_fields_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -6,7 +6,7 @@ add_executable(hoikit
   main.cc common.cc option_checks.cc output_folder.cc version.cc
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
-  calibrate.cc locate.cc compare.cc run.cc track.cc
+  calibrate.cc locate.cc compare.cc run.cc track.cc locate_points.cc interaction_fields.cc
   sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_detect.cc hand_model.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
@@ -116,3 +116,17 @@ add_test(NAME cli.device_sim
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_device_sim_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_device_sim_test)
 set_tests_properties(cli.device_sim PROPERTIES PASS_REGULAR_EXPRESSION "cli device-sim: ok")
+
+# hoikit locate-points: surveyed points -> rig YAML, a mislabelled point named, a camera
+# without annotations failing alone, duplicate ids and missing columns as bad input.
+add_test(NAME cli.locate_points
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_locate_points_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_locate_points_test)
+set_tests_properties(cli.locate_points PROPERTIES PASS_REGULAR_EXPRESSION "cli locate-points: ok")
+
+# hoikit interaction-fields: two cubes' fields in closed form, read back by eval fields,
+# missing poses and bad mesh letters as bad input.
+add_test(NAME cli.interaction_fields
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_interaction_fields_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_interaction_fields_test)
+set_tests_properties(cli.interaction_fields PROPERTIES PASS_REGULAR_EXPRESSION "cli interaction-fields: ok")

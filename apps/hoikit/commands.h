@@ -31,6 +31,8 @@ int RunRange(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
 int RunLocate(int argc, char** argv);
+int RunLocatePoints(int argc, char** argv);
+int RunInteractionFields(int argc, char** argv);
 int RunTrack(int argc, char** argv);
 int RunCompare(int argc, char** argv);
 int RunRun(int argc, char** argv);

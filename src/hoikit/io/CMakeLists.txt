@@ -6,7 +6,7 @@
 hoikit_library(io LAYER 6
   SOURCES calibration/camera_yaml.cc calibration/intrinsics_yaml.cc
           calibration/rig_yaml.cc calibration/marker_map_csv.cc calibration/corners_csv.cc
-          calibration/board_visibility_csv.cc
+          calibration/board_visibility_csv.cc calibration/surveyed_points_csv.cc
           tracking/pose_check.cc tracking/pose_yaml.cc tracking/contacts_csv.cc
           tracking/meshlab_project.cc tracking/step_finger_key.cc
           tracking/track_summary_json.cc
@@ -18,9 +18,9 @@ hoikit_library(io LAYER 6
           ranging/ranging_calibration_json.cc ranging/hands_mono_files.cc
           ranging/fit_files.cc
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
-          benchmarks/ply_reader.cc benchmarks/fields_file.cc
+          benchmarks/ply_reader.cc benchmarks/fields_file.cc benchmarks/mesh_poses_csv.cc
           session/session.cc session/session_yaml.cc session/board_rig_folder.cc
-  DEPS io_base markers hand ranging metrics multiview sync tracking
+  DEPS io_base markers hand ranging metrics multiview sync tracking calib
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
 hoikit_test(io

@@ -10,7 +10,8 @@ hoikit_library(pipeline LAYER 7
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
           capture_images.cc
-          hand_model_stage.cc hand_model_python.cc
+          hand_model_stage.cc hand_model_python.cc locate_points_stage.cc
+          interaction_fields_stage.cc
   DEPS calib tracking detect io sim
   EXTERNAL ${OpenCV_LIBS})
 # Where hand_model_python.cc finds tools/mano/ in a build that is not installed.

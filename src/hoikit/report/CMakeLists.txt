@@ -4,7 +4,8 @@ hoikit_library(report LAYER 8
   SOURCES report_values.cc calibrate_report.cc locate_report.cc compare_report.cc
           track_report.cc run_report.cc demo_report.cc simulate_report.cc
           sync_report.cc hands_report.cc range_report.cc eval_report.cc
-          hand_model_report.cc device_sim_report.cc
+          hand_model_report.cc device_sim_report.cc locate_points_report.cc
+          interaction_report.cc
   DEPS pipeline device
   EXTERNAL nlohmann_json::nlohmann_json)
 

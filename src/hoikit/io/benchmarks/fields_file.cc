@@ -1,8 +1,10 @@
 #include "hoikit/io/benchmarks/fields_file.h"
 
+#include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/benchmarks/eval_hand_files.h"
 
@@ -39,6 +41,24 @@ std::vector<FieldFrame> ReadFieldsJson(const std::string& path) {
   }
   if (out.empty()) ThrowBadInput("no frames", ErrorLocation(path));
   return out;
+}
+
+void WriteFieldsJson(const std::filesystem::path& path,
+                     const std::vector<FieldFrame>& frames) {
+  nlohmann::json j;
+  j["frames"] = nlohmann::json::array();
+  for (const FieldFrame& frame : frames) {
+    nlohmann::json fields = nlohmann::json::object();
+    for (const auto& [name, d] : frame.fields) {
+      nlohmann::json list = nlohmann::json::array();
+      for (Eigen::Index k = 0; k < d.size(); ++k) {
+        list.push_back(std::isfinite(d[k]) ? nlohmann::json(d[k]) : nlohmann::json());
+      }
+      fields[name] = std::move(list);
+    }
+    j["frames"].push_back({{"frame", frame.frame}, {"fields", std::move(fields)}});
+  }
+  WriteFileAtomic(path, j.dump() + "\n");
 }
 
 }  // namespace hoikit

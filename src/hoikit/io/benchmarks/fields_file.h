@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,5 +18,10 @@ struct FieldFrame {
 };
 
 std::vector<FieldFrame> ReadFieldsJson(const std::string& path);
+
+// Writes atomically, each distance with the shortest text that reads back exactly
+// (ReadFieldsJson gives back the same values). A non-finite distance is written as
+// null (read back as NaN: a failed frame to `hoikit eval fields`).
+void WriteFieldsJson(const std::filesystem::path& path, const std::vector<FieldFrame>& frames);
 
 }  // namespace hoikit
