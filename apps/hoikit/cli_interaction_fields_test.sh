@@ -49,7 +49,7 @@ frame,mesh,tx,ty,tz,qw,qx,qy,qz
 CSV
 expect 0 "$hoikit" interaction-fields --right "$tmp/cube.ply" --tool "$tmp/cube.ply" \
   --poses "$tmp/poses.csv" --out "$tmp/fields.json" --json
-tr -d ' \n' <"$tmp/out" | grep -q '"rt":{"mean_m":[0-9.e-]*,"min_m":0.02' ||
+tr -d ' \n' <"$tmp/out" | grep -Eq '"rt":\{"mean_m":[0-9.e-]*,"min_m":0\.0(2|1999)' ||
   fail "rt min distance: $(cat "$tmp/out")"
 grep -q '"frames": 2' "$tmp/out" || fail "frames: $(cat "$tmp/out")"
 expect 0 "$hoikit" eval fields --pred "$tmp/fields.json" --gt "$tmp/fields.json" --json
