@@ -20,7 +20,11 @@ hoikit_library(io LAYER 6
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
           benchmarks/ply_reader.cc benchmarks/fields_file.cc benchmarks/mesh_poses_csv.cc
           session/session.cc session/session_yaml.cc session/board_rig_folder.cc
-  DEPS io_base markers hand ranging metrics multiview sync tracking calib
+          handover/json_fields.cc handover/depth_png.cc handover/object_classes_csv.cc
+          handover/detections_jsonl.cc handover/robot_jsonl.cc handover/truth_jsonl.cc
+          handover/handover_session.cc handover/results_jsonl.cc
+  DEPS io_base markers hand ranging metrics multiview sync tracking interaction object_pose
+       calib
   EXTERNAL opencv_core nlohmann_json::nlohmann_json)
 
 hoikit_test(io
@@ -32,6 +36,7 @@ hoikit_test(io
           physics/contact_forces_csv_test.cc
           hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc
           hands/sync_files_test.cc hands/hand_mesh_file_test.cc hands/hand_mesh_numpy_test.cc
-          benchmarks/eval_files_test.cc
+          benchmarks/eval_files_test.cc json_types_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
+          handover/handover_io_test.cc
   DEPS io testing)

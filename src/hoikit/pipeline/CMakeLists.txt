@@ -10,8 +10,10 @@ hoikit_library(pipeline LAYER 7
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
           capture_images.cc
-          hand_model_stage.cc hand_model_python.cc locate_points_stage.cc
-          interaction_fields_stage.cc
+          hand_model_stage.cc hand_model_python.cc
+          simulate_handover_stage.cc handover_inputs.cc handover_processor.cc
+          handover_evaluation.cc handover_stage.cc
+          locate_points_stage.cc interaction_fields_stage.cc
   DEPS calib tracking detect io sim
   EXTERNAL ${OpenCV_LIBS})
 # Where hand_model_python.cc finds tools/mano/ in a build that is not installed.
@@ -40,4 +42,9 @@ hoikit_test(pipeline_brief_reports
 
 hoikit_test(pipeline_real_images  # OpenCV's real stereo sample (opencv-doc) vs OpenCV
   SOURCES real_images_test.cc
+  DEPS pipeline testing)
+
+# The handover stage on a small simulated session: the done-when bars, bad input.
+hoikit_test(pipeline_handover
+  SOURCES handover_stage_test.cc handover_accuracy_test.cc
   DEPS pipeline testing)
