@@ -8,7 +8,7 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 hoikit_library(io LAYER 6
   SOURCES calibration/camera_yaml.cc calibration/intrinsics_yaml.cc
           calibration/rig_yaml.cc calibration/marker_map_csv.cc calibration/corners_csv.cc
-          calibration/board_visibility_csv.cc
+          calibration/board_visibility_csv.cc calibration/surveyed_points_csv.cc
           tracking/pose_check.cc tracking/pose_yaml.cc tracking/contacts_csv.cc
           tracking/meshlab_project.cc tracking/step_finger_key.cc
           tracking/track_summary_json.cc
@@ -22,13 +22,14 @@ hoikit_library(io LAYER 6
           ranging/ranging_calibration_json.cc ranging/hands_mono_files.cc
           ranging/fit_files.cc
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
-          benchmarks/ply_reader.cc benchmarks/fields_file.cc
+          benchmarks/ply_reader.cc benchmarks/fields_file.cc benchmarks/mesh_poses_csv.cc
           session/session.cc session/session_yaml.cc session/board_rig_folder.cc
           acquisition/capture_manifest.cc acquisition/forces_raw_csv.cc
           handover/json_fields.cc handover/depth_png.cc handover/object_classes_csv.cc
           handover/detections_jsonl.cc handover/robot_jsonl.cc handover/truth_jsonl.cc
           handover/handover_session.cc handover/results_jsonl.cc
   DEPS io_base markers hand handfit ranging metrics multiview sync tracking interaction object_pose physics
+       calib
   EXTERNAL opencv_core nlohmann_json::nlohmann_json OpenSSL::Crypto)
 
 hoikit_test(io

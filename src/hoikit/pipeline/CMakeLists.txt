@@ -16,6 +16,7 @@ hoikit_library(pipeline LAYER 7
           mass_stage.cc physics_stage.cc dataset_samples.cc dataset_export_stage.cc
           simulate_handover_stage.cc handover_inputs.cc handover_processor.cc
           handover_evaluation.cc handover_stage.cc
+          locate_points_stage.cc interaction_fields_stage.cc
   DEPS calib tracking detect io sim acquire
   EXTERNAL ${OpenCV_LIBS})
 # Where hand_model_python.cc finds tools/mano/ in a build that is not installed.
