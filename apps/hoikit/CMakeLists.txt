@@ -116,3 +116,10 @@ add_test(NAME cli.device_sim
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_device_sim_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_device_sim_test)
 set_tests_properties(cli.device_sim PROPERTIES PASS_REGULAR_EXPRESSION "cli device-sim: ok")
+
+# Names users give: per-camera options naming a camera that does not exist, fingertip
+# names that are not plain names or that session.yaml and the map disagree on.
+add_test(NAME cli.names
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_names_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_names_test)
+set_tests_properties(cli.names PROPERTIES PASS_REGULAR_EXPRESSION "cli names: ok")

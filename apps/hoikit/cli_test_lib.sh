@@ -1,6 +1,6 @@
-# Shared by the CLI tests (sourced): `fail MESSAGE` and `expect CODE command...`, which
+# Shared by the CLI tests (sourced): `fail MESSAGE`, `expect CODE command...`, which
 # runs the command with stdout in $tmp/out and stderr in $tmp/err and fails unless it
-# exits with CODE. The sourcing script sets $tmp.
+# exits with CODE, and `err_has TEXT` (its stderr has TEXT). The sourcing script sets $tmp.
 
 fail() {
   echo "FAIL: $*"
@@ -17,4 +17,8 @@ expect() {  # expect CODE command...
     cat "$tmp/err"
     exit 1
   fi
+}
+
+err_has() {  # err_has TEXT: the last expect's stderr contains TEXT
+  grep -q -F -- "$1" "$tmp/err" || fail "stderr lacks '$1': $(cat "$tmp/err")"
 }

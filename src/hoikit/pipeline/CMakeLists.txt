@@ -9,7 +9,7 @@ hoikit_library(pipeline LAYER 7
           sync_stage.cc hands_import_stage.cc hands_detect_stage.cc drawing_names.cc
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
-          capture_images.cc
+          capture_images.cc camera_choice.cc
           hand_model_stage.cc hand_model_python.cc
   DEPS calib tracking detect io sim
   EXTERNAL ${OpenCV_LIBS})

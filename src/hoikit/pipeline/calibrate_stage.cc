@@ -17,6 +17,7 @@
 #include "hoikit/io/calibration/corners_csv.h"
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/pipeline/camera_choice.h"
 #include "hoikit/pipeline/stage_clock.h"
 #include "hoikit/pipeline/summary_text.h"
 
@@ -187,6 +188,12 @@ CalibrateSummary CalibrateCameras(
     const Chessboard& board, const CalibrateOptions& options) {
   options.Check();
   board.Check();
+  std::vector<std::string> names;
+  for (const auto& camera : cameras) names.push_back(camera.first);
+  for (const auto& [camera, model] : options.model_by_camera) {
+    RequireKnownCamera(camera, names, "the cameras calibrated",
+                       "CalibrateOptions::model_by_camera");
+  }
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (camera, image)
   for (std::size_t c = 0; c < cameras.size(); ++c) {

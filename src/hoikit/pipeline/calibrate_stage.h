@@ -24,7 +24,8 @@ namespace hoikit {
 
 struct CalibrateOptions {
   IntrinsicsOptions intrinsics;  // intrinsics.model is the default model
-  std::map<std::string, CameraModel> model_by_camera;  // per-camera override
+  // Per-camera override; a camera not calibrated here is Error(kUsage).
+  std::map<std::string, CameraModel> model_by_camera;
   ChessboardDetectionOptions detection;
 
   void Check() const;

@@ -11,6 +11,7 @@
 #include "hoikit/io/hands/hands3d_jsonl.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
 #include "hoikit/io/hands/sync_files.h"
+#include "hoikit/pipeline/camera_choice.h"
 #include "hoikit/pipeline/simulate_hands_multiview_stage.h"
 
 namespace hoikit {
@@ -206,6 +207,10 @@ HandsTriangulateSummary TriangulateHandSession(
   const RigFile rig = ReadRigYaml(rig_path);
   if (rig.rig.cameras.size() > static_cast<std::size_t>(kMaxViewsPerPoint)) {
     ThrowBadInput("the rig has more than 64 cameras", {rig_path.string()});
+  }
+  if (!options.reference.empty()) {
+    RequireKnownCamera(options.reference, rig.rig.Names(), "the rig's cameras",
+                       "HandsTriangulateOptions::reference");
   }
   const ViewSet views = ViewSet::FromRig(rig.rig);
   Streams streams =

@@ -46,7 +46,8 @@ struct HandsTriangulateOptions {
   bool scale_radius = false;
   HandBatchOptions batch;  // keypoints scored below min_score are ignored
   // When synchronising here (sources 2 and 3): the tolerance, and the reference camera
-  // by name (empty: the first). Checked only then.
+  // by name (empty: the first). The tolerance is checked only then; a reference the
+  // rig lacks is Error(kUsage) always.
   SyncOptions sync;
   std::string reference;
   // Refine over time (multiview/smooth_triangulation.h) with these options, or with

@@ -10,6 +10,7 @@
 #include "hoikit/core/error.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/hands/sync_files.h"
+#include "hoikit/pipeline/camera_choice.h"
 #include "hoikit/pipeline/simulate_hands_multiview_stage.h"
 
 namespace hoikit {
@@ -94,10 +95,9 @@ SyncResult SynchroniseSession(const fs::path& session,
   }
   SyncOptions opts = options;
   if (!reference.empty()) {
+    RequireKnownCamera(reference, names, "the cameras with timestamps",
+                       "SyncStageOptions::reference");
     const auto it = std::find(names.begin(), names.end(), reference);
-    if (it == names.end()) {
-      ThrowUsage("reference camera '" + reference + "' has no timestamps");
-    }
     opts.reference = static_cast<int>(it - names.begin());
   }
   std::vector<std::optional<double>> events;

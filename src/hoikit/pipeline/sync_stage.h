@@ -66,7 +66,8 @@ struct SyncSummary {
 // `events_path` is not empty and exists, the shared event; synchronises to `reference`
 // (a camera name, empty = the first). Writes nothing. Throws hoikit::Error (kBadInput)
 // when there are no timestamp files or, with a non-empty `camera_order` (the rig's
-// cameras), a file names a camera not in it; (kUsage) when `reference` has none.
+// cameras), a file names a camera not in it; (kUsage) when `reference` has none
+// (naming the cameras that have).
 SyncResult SynchroniseSession(const std::filesystem::path& session,
                               const std::vector<std::string>& camera_order,
                               const std::string& reference, const SyncOptions& options,

@@ -36,6 +36,35 @@ void RefuseSharedIds(const MarkerMap& object, const MarkerMap& fingertips,
   }
 }
 
+// The fingertips session.yaml lists and the parts of markers/fingertips.csv must be
+// the same names: a part it does not list would never be tracked, a fingertip without
+// markers never seen.
+void RequireSameFingers(const std::vector<std::string>& listed, const MarkerMap& markers,
+                        const SessionLayout& layout) {
+  const std::vector<std::string> parts = markers.Parts();
+  const auto names = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (const std::string& n : v) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  };
+  for (const std::string& part : parts) {
+    if (std::find(listed.begin(), listed.end(), part) == listed.end()) {
+      ThrowBadInput("part '" + part + "' is not a fingertip of " +
+                        layout.SessionYaml().string() + " (" + names(listed) + ")",
+                    {layout.FingertipMarkers().string(), 0, "part"},
+                    "name the parts as session.yaml's fingertips, or list it there");
+    }
+  }
+  for (const std::string& finger : listed) {
+    if (std::find(parts.begin(), parts.end(), finger) == parts.end()) {
+      ThrowBadInput("fingertip '" + finger + "' has no markers in " +
+                        layout.FingertipMarkers().string() + " (its parts: " +
+                        names(parts) + ")",
+                    {layout.SessionYaml().string(), 0, "fingertips"});
+    }
+  }
+}
+
 }  // namespace
 
 void TrackStageOptions::Check() const {
@@ -97,6 +126,9 @@ TrackStageSummary TrackSession(const fs::path& session,
   input.object_markers = ReadMarkerMapCsv(layout.ObjectMarkers());
   input.fingertip_markers = ReadMarkerMapCsv(layout.FingertipMarkers());
   RefuseSharedIds(input.object_markers, input.fingertip_markers, layout);
+  if (!spec.fingertips.empty()) {
+    RequireSameFingers(spec.fingertips, input.fingertip_markers, layout);
+  }
   input.fingers =
       spec.fingertips.empty() ? input.fingertip_markers.Parts() : spec.fingertips;
   input.step_rotation_rad = spec.step_rotation_rad;

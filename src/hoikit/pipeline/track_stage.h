@@ -15,7 +15,8 @@
 // A capture image that is missing, empty, not decodable or of another size than its
 // rig camera is skipped and listed (missing_images) with its reason (warnings); a step
 // where a body is seen by no camera has no pose for it (listed); never NaN. A session
-// without any usable capture image is Error(kBadInput).
+// without any usable capture image is Error(kBadInput), and so are fingertips of
+// session.yaml and parts of markers/fingertips.csv that differ.
 #pragma once
 
 #include <filesystem>

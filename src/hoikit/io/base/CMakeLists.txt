@@ -2,11 +2,12 @@
 # JSON documents, PLY and PNG, line-numbered issues, whole-file reading.
 hoikit_library(io_base LAYER 1
   SOURCES csv.cc csv_keys.cc file_storage.cc image_file.cc json_documents.cc ply_writer.cc png_file.cc
+          yaml_key_line.cc
           whole_file.cc jpeg_decoder.cc png_decoder.cc
   DEPS core
   EXTERNAL Eigen3::Eigen opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json
            JPEG::JPEG PNG::PNG)
 
 hoikit_test(io_base
-  SOURCES csv_test.cc whole_file_test.cc image_file_test.cc
+  SOURCES csv_test.cc whole_file_test.cc image_file_test.cc yaml_key_line_test.cc
   DEPS io_base testing)

@@ -9,6 +9,7 @@
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/base/csv.h"
+#include "hoikit/io/base/file_storage.h"
 
 namespace hoikit {
 namespace {
@@ -49,6 +50,13 @@ MarkerMap ReadMarkerMapCsv(const std::filesystem::path& path) {
       if (marker.part.empty()) {
         ThrowBadInput("empty part name", table.Where(row, "part"),
                       "every row of a multi-part map names its part (e.g. thumb)");
+      }
+      if (!IsPlainName(marker.part)) {
+        // A part names a frame in the pose files and the meshes' file names.
+        ThrowBadInput("part name '" + marker.part + "' is not a plain name",
+                      table.Where(row, "part"),
+                      "letters, digits, _ and -, starting with a letter or _ (e.g. "
+                      "thumb_tip)");
       }
     }
     const auto& columns = CornerColumns();

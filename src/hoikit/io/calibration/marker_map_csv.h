@@ -16,8 +16,10 @@ namespace hoikit {
 
 // Reads a marker map. Errors (kBadInput) name file, line and column: missing column,
 // a value that is not a finite number, a negative id, a duplicate id (naming the line
-// of its first use), an empty part; a map with no markers is an error too. Extra
-// columns are ignored. A missing file is Error(kIo).
+// of its first use), an empty part or one that is not a plain name (IsPlainName: a
+// part names a frame of the pose files and a mesh file); a map with no markers is an
+// error too. Extra columns are ignored. A missing file is bad input too
+// (core/input_file.h).
 MarkerMap ReadMarkerMapCsv(const std::filesystem::path& path);
 
 // Writes atomically, with the `part` column when any marker has a part (then every

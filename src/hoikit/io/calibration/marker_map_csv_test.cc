@@ -129,6 +129,13 @@ TEST(MarkerMapCsv, MalformedRowsNameFileLineAndField) {
       p + ":3: part: empty part name (hint: every row of a multi-part map names its "
           "part (e.g. thumb))");
 
+  // A part names a frame and a mesh file: a plain name.
+  WriteText(path, std::string("part,") + kHeader + "thumb," + good +
+                      "thumb tip,2,0,0,0,1,0,0,1,1,0,0,1,0\n");
+  EXPECT_EQ(ErrorMessage([&] { ReadMarkerMapCsv(path); }),
+            p + ":3: part: part name 'thumb tip' is not a plain name (hint: letters, "
+                "digits, _ and -, starting with a letter or _ (e.g. thumb_tip))");
+
   EXPECT_EQ(
       ErrorMessage([&] { ReadMarkerMapCsv(dir / "none.csv"); }, ErrorKind::kBadInput),
       (dir / "none.csv").string() + ": no such file (hint: check the path)");

@@ -145,9 +145,13 @@ void SessionSpec::Check() const {
   }
   std::set<std::string> fingers;
   for (const std::string& f : fingertips) {
-    if (!IsPlainName(f) || !fingers.insert(f).second) {
-      fail("fingertip '" + f + "' is repeated or not a plain name", "fingertips");
+    if (!IsPlainName(f)) {
+      fail("fingertip '" + f +
+               "' is not a plain name (letters, digits, _ and -, starting with a "
+               "letter or _)",
+           "fingertips");
     }
+    if (!fingers.insert(f).second) fail("fingertip '" + f + "' appears twice", "fingertips");
   }
 }
 

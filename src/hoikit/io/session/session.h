@@ -124,7 +124,8 @@ struct SessionSpec {
 // Writes session.yaml atomically (with the documentation keys `units`, `frames`,
 // `files`). Asserts spec.Check() passes.
 void WriteSessionSpec(const std::filesystem::path& path, const SessionSpec& spec);
-// Reads and checks session.yaml. Errors name the file and key. Unknown keys are ignored.
+// Reads and checks session.yaml. Errors name the file and key (with the key's line
+// when it is found in the text). Unknown keys are ignored.
 SessionSpec ReadSessionSpec(const std::filesystem::path& path);
 
 }  // namespace hoikit

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 #include <opencv2/core.hpp>
 
@@ -147,17 +148,38 @@ TEST(SessionSpec, BadFilesNameFileAndKey) {
   const std::string good = ReadText(path);
   const std::string p = path.string();
 
+  // The checks of the values read name the key's line too (io/base/yaml_key_line.h).
+  const auto line_of = [&good](const std::string& key) {
+    const std::size_t at = good.find("\n" + key + ":");
+    EXPECT_NE(at, std::string::npos) << key;
+    return std::to_string(1 + std::count(good.begin(), good.begin() + at + 1, '\n'));
+  };
   std::string text = good;
   text.replace(text.find("cols: 9"), 7, "cols: 1");
   WriteText(path, text);
   EXPECT_EQ(ErrorMessage([&] { ReadSessionSpec(path); }),
-            p + ": board: a chessboard needs at least 2x2 inner corners, got 1x6");
+            p + ":" + line_of("board") +
+                ": board: a chessboard needs at least 2x2 inner corners, got 1x6");
 
   text = good;
   text.replace(text.find("top,"), 4, "left,");
   WriteText(path, text);
   EXPECT_EQ(ErrorMessage([&] { ReadSessionSpec(path); }),
-            p + ": cameras: camera 'left' appears twice");
+            p + ":" + line_of("cameras") + ": cameras: camera 'left' appears twice");
+
+  text = good;
+  text.replace(text.find("[ thumb,"), 8, "[ thumb tip,");
+  WriteText(path, text);
+  EXPECT_EQ(ErrorMessage([&] { ReadSessionSpec(path); }),
+            p + ":" + line_of("fingertips") +
+                ": fingertips: fingertip 'thumb tip' is not a plain name (letters, "
+                "digits, _ and -, starting with a letter or _)");
+
+  text = good;
+  text.replace(text.find("[ thumb,"), 8, "[ index,");
+  WriteText(path, text);
+  EXPECT_EQ(ErrorMessage([&] { ReadSessionSpec(path); }),
+            p + ":" + line_of("fingertips") + ": fingertips: fingertip 'index' appears twice");
 
   text = good;
   text.replace(text.find("num_steps: 20"), 13, "num_steps: many");

@@ -6,6 +6,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/base/file_storage.h"
+#include "hoikit/io/base/yaml_key_line.h"
 #include "hoikit/io/session/session.h"
 
 namespace hoikit {
@@ -161,7 +162,8 @@ SessionSpec ReadSessionSpec(const std::filesystem::path& path) {
   try {
     spec.Check();
   } catch (const Error& e) {
-    ThrowBadInput(e.message(), {file.path(), 0, e.where().field});
+    const std::string& key = e.where().field;
+    ThrowBadInput(e.message(), {file.path(), YamlKeyLineInFile(file.path(), key), key});
   }
   return spec;
 }
