@@ -1,6 +1,7 @@
 # Shared by the CLI tests (sourced): `fail MESSAGE`, `expect CODE command...`, which
 # runs the command with stdout in $tmp/out and stderr in $tmp/err and fails unless it
-# exits with CODE, and `err_has TEXT` (its stderr has TEXT). The sourcing script sets $tmp.
+# exits with CODE, and `err_has TEXT` (that stderr holds TEXT). The sourcing script
+# sets $tmp.
 
 fail() {
   echo "FAIL: $*"
