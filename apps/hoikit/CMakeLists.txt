@@ -3,7 +3,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 # The command-line program: one file per subcommand group, each parsing its options,
 # calling one pipeline stage and printing through report/.
 add_executable(hoikit
-  main.cc common.cc option_checks.cc output_folder.cc version.cc
+  main.cc common.cc option_checks.cc option_names.cc output_folder.cc version.cc
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
   calibrate.cc locate.cc compare.cc run.cc track.cc
@@ -123,3 +123,11 @@ add_test(NAME cli.names
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_names_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_names_test)
 set_tests_properties(cli.names PROPERTIES PASS_REGULAR_EXPRESSION "cli names: ok")
+
+# Option checks of the libraries as the user typed the option ("--pad: must be at
+# least 0 and finite, got -0.5"), never the options struct.
+add_test(NAME cli.option_names
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_option_names_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_option_names_test)
+set_tests_properties(cli.option_names PROPERTIES PASS_REGULAR_EXPRESSION
+                     "cli option names: ok")

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "common.h"
 #include "option_checks.h"
+#include "option_names.h"
 #include "hoikit/core/error.h"
 #include "hoikit/detect/chessboard_detection.h"
 #include "hoikit/pipeline/calibrate_images_stage.h"
@@ -70,9 +71,10 @@ int RunCalibrate(int argc, char** argv) {
   app.add_option("--out", out,
                  "Output file (with --images), OpenCV YAML: the name must end in .yaml or "
                  ".yml. Several cameras: the rig; FILE_<camera>.yaml each when no rig");
-  app.add_option("--model", models,
-                 "Distortion model: opencv (default), opencv_rational, fisheye; or "
-                 "CAMERA=MODEL for one camera");
+  SetsField(app.add_option("--model", models,
+                           "Distortion model: opencv (default), opencv_rational, "
+                           "fisheye; or CAMERA=MODEL for one camera"),
+            "CalibrateOptions::model_by_camera");
   app.add_option("--detector", detector,
                  "Chessboard detector: sb (default; findChessboardCornersSB, the most "
                  "boards found, gives up in well under a second), classic "

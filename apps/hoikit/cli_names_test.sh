@@ -16,7 +16,7 @@ mkdir -p "$tmp"
 expect 0 "$hoikit" simulate box --quiet --out "$tmp/box" --width 320 --height 180 \
   --steps 1 --calib-views 1
 expect 2 "$hoikit" calibrate --quiet "$tmp/box" --model lfet=fisheye
-err_has "no camera 'lfet' among the cameras calibrated: left, right, top, front"
+err_has "--model: no camera 'lfet' among the cameras calibrated: left, right, top, front"
 [ ! -e "$tmp/box/results/intrinsics" ] || fail "calibrate wrote with an unknown camera"
 mkdir -p "$tmp/imgs"
 cp "$tmp/box/calib/left/"* "$tmp/imgs/"
@@ -26,9 +26,9 @@ err_has "no camera 'right' among the cameras calibrated: left"
 
 expect 0 "$hoikit" simulate --quiet hands-multiview --out "$tmp/mv" --frames 10 --cameras 3
 expect 2 "$hoikit" sync --quiet "$tmp/mv" --reference cam9
-err_has "no camera 'cam9' among the cameras with timestamps: cam00, cam01, cam02"
+err_has "--reference: no camera 'cam9' among the cameras with timestamps: cam00, cam01, cam02"
 expect 2 "$hoikit" hands triangulate --quiet "$tmp/mv" --reference cam9
-err_has "no camera 'cam9' among the rig's cameras: cam00, cam01, cam02"
+err_has "--reference: no camera 'cam9' among the rig's cameras: cam00, cam01, cam02"
 [ ! -e "$tmp/mv/hands/keypoints3d.jsonl" ] || fail "triangulate wrote with an unknown camera"
 
 # --- Fingertip names: a part with a space (line 2 of the map holds the first thumb row).

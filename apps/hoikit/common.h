@@ -22,8 +22,9 @@ void ApplyCommonFlags(const CommonFlags& flags);
 
 // Parses argv with `app` and runs `body`, mapping CLI11 errors to usage (exit 2),
 // hoikit::Error to its category's exit code, std::filesystem::filesystem_error to 4 (I/O)
-// with its path, and anything else to 1. Errors are one
-// line on stderr: "hoikit <command>: <message>".
+// with its path, and anything else to 1. Errors are one line on stderr: "hoikit
+// <command>: <message>"; an option check's error names the flag that sets the field
+// (option_names.h).
 int RunGuarded(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
 }  // namespace hoikit::cli

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_names.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/hands_import_stage.h"
 #include "hoikit/report/hands_report.h"
@@ -68,8 +69,10 @@ void AddHandsImport(CLI::App& group, SubcommandAction* action) {
                   "stderr)")
       ->required();
   sub->add_option("--rig", args->rig, "Rig YAML: image size of the camera, and a check");
-  sub->add_option("--width", args->width, "Image width, pixels (MediaPipe)");
-  sub->add_option("--height", args->height, "Image height, pixels (MediaPipe)");
+  SetsField(sub->add_option("--width", args->width, "Image width, pixels (MediaPipe)"),
+            "HandsImportOptions::import.image_width");
+  SetsField(sub->add_option("--height", args->height, "Image height, pixels (MediaPipe)"),
+            "HandsImportOptions::import.image_height");
   sub->add_option("--timestamps", args->timestamps, "CSV frame,timestamp for \"t\"");
   sub->add_option("--fps", args->fps, "Frame rate for \"t\" = frame / fps");
   sub->add_flag("--swap-handedness", args->swap_handedness,

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "common.h"
 #include "option_checks.h"
+#include "option_names.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/hands_triangulate_stage.h"
 #include "hoikit/report/hands_report.h"
@@ -157,8 +158,9 @@ void AddHandsTriangulate(CLI::App& group, SubcommandAction* action) {
                   "Output (default: SESSION/hands/keypoints3d.jsonl)");
   sub->add_option("--method", args->method, "ransac (seed 003) or subset (aniposelib)")
       ->capture_default_str();
-  sub->add_option("--radius-px", args->radius_px, "RANSAC inlier radius, pixels")
-      ->capture_default_str();
+  SetsField(sub->add_option("--radius-px", args->radius_px, "RANSAC inlier radius, pixels")
+                ->capture_default_str(),
+            "RobustTriangulationOptions::inlier_radius_px");
   sub->add_flag("--scale-radius", args->scale_radius,
                 "Scale the radius from TACO's 4096-pixel images to the rig's");
   sub->add_flag("--no-adaptive", args->no_adaptive,
