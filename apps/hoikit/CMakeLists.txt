@@ -131,3 +131,9 @@ add_test(NAME cli.option_names
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_option_names_test)
 set_tests_properties(cli.option_names PROPERTIES PASS_REGULAR_EXPRESSION
                      "cli option names: ok")
+
+# Nothing to show: compare without results, a triangulation without a single point.
+add_test(NAME cli.nothing
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_nothing_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_nothing_test)
+set_tests_properties(cli.nothing PROPERTIES PASS_REGULAR_EXPRESSION "cli nothing: ok")

@@ -128,6 +128,19 @@ CompareSummary CompareSession(const fs::path& session) {
     c.marker_detect_count = markers.count;
   }
   summary.tracking = CompareTracking(session);
+  const bool any_result = std::any_of(
+      summary.cameras.begin(), summary.cameras.end(), [](const CameraComparison& c) {
+        return c.has_intrinsics || c.has_pose || c.calib_detect_count > 0 ||
+               c.marker_detect_count > 0;
+      });
+  if (!any_result && !summary.tracking.has_results) {
+    ThrowBadInput("nothing to compare: the session has no results (no "
+                  "results/intrinsics/<camera>.yaml, results/rig.yaml or "
+                  "results/object_poses.yaml)",
+                  {(layout.root / "results").string()},
+                  "make them first: hoikit run " + layout.root.string() +
+                      " (or hoikit calibrate, hoikit locate and hoikit track)");
+  }
   return summary;
 }
 
@@ -242,7 +255,14 @@ CompareSummary CompareResults(const CompareOptions& options) {
   const BoardRigFolder folder(options.session);
   if (Exists(folder.Description())) {
     // Where the folder's calibrate_command writes the estimate.
-    return CompareRigFiles(folder.root / "results" / "rig.yaml", folder.TrueRig());
+    const fs::path estimate = folder.root / "results" / "rig.yaml";
+    if (!Exists(estimate)) {
+      ThrowBadInput("nothing to compare: the folder has no results/rig.yaml",
+                    {estimate.string()},
+                    "make it first with the calibrate_command of " +
+                        folder.Description().string() + " (hoikit calibrate --images ...)");
+    }
+    return CompareRigFiles(estimate, folder.TrueRig());
   }
   return CompareSession(options.session);
 }

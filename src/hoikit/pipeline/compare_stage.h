@@ -50,8 +50,9 @@ struct CompareSummary {
 // corners): about 1 at the noise floor. NaN when either is unknown.
 double CalibRmsRatio(const CameraComparison& c);
 
-// Throws Error(kBadInput) when the session has no ground truth, or has been tracked
-// but has no true poses (track_compare.h).
+// Throws Error(kBadInput) when the session has no ground truth, has no results at all
+// (naming the files and the commands that make them), or has been tracked but has no
+// true poses (track_compare.h).
 CompareSummary CompareSession(const std::filesystem::path& session);
 
 // `hoikit compare --rig EST.yaml --truth GT.yaml`: a rig YAML (io/rig_yaml.h), e.g. of
@@ -81,7 +82,8 @@ struct CompareOptions {
   void Check() const;
 };
 
-// `hoikit compare`: CompareSession or CompareRigFiles, as `options` say.
+// `hoikit compare`: CompareSession or CompareRigFiles, as `options` say (a board-rig
+// folder without results/rig.yaml is Error(kBadInput) naming its calibrate_command).
 CompareSummary CompareResults(const CompareOptions& options);
 
 }  // namespace hoikit

@@ -147,6 +147,31 @@ TriangulationTruth TruthFor(const MultiviewTruth& truth, const ViewSet& views,
   return out;
 }
 
+// A run that triangulates no point at all is bad input, not an empty success: says
+// why with the counts, before anything is written.
+void RequireSomePoint(const BatchTriangulationSummary& s,
+                      const HandsTriangulateSummary& summary, const fs::path& keypoints) {
+  if (s.num_ok > 0) return;
+  const std::string synced =
+      fmt::format("{} rows synchronised by {}", summary.rows, summary.sync_source);
+  if (summary.rows == 0) {
+    ThrowBadInput("nothing to triangulate: " + synced, {keypoints.string()},
+                  "the cameras' frames never matched: check the timestamps and the "
+                  "synchronisation tolerance");
+  }
+  if (s.num_points == 0) {
+    ThrowBadInput("nothing to triangulate: no hand keypoint in the " + synced,
+                  {keypoints.string()},
+                  "are the keypoint files empty, or every score below the minimum?");
+  }
+  ThrowBadInput(fmt::format("no point triangulated: of {} hand keypoints in the {}, {} "
+                            "had fewer than two views and {} no consensus of two views",
+                            s.num_points, synced, s.num_too_few_views, s.num_no_consensus),
+                {keypoints.string()},
+                "a point needs its keypoint in at least two cameras of one row that agree "
+                "(check the synchronisation, the rig and the inlier radius)");
+}
+
 }  // namespace
 
 void HandsTriangulateOptions::Check() const {
@@ -234,6 +259,8 @@ HandsTriangulateSummary TriangulateHandSession(
     triangulation.point.inlier_radius_px *= widths[widths.size() / 2] / 4096.0;
   }
   const BatchTriangulation result = TriangulateBatch(views, batch.batch, triangulation);
+  RequireSomePoint(result.summary, summary,
+                   options.keypoints.empty() ? session / "keypoints" : options.keypoints);
   summary.triangulation = result.summary;
   summary.inlier_radius_px = triangulation.point.inlier_radius_px;
   summary.threads = NumThreads();

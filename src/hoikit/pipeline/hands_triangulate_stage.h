@@ -14,7 +14,9 @@
 // (multiview/smooth_triangulation.h) and the file holds the refined points; a keypoint
 // filled from its neighbouring frames has valid_views 0. On a synthetic session
 // (`hoikit simulate hands-multiview`) the result is measured against the truth: the
-// true points and the labels of gross errors (multiview/evaluation.h).
+// true points and the labels of gross errors (multiview/evaluation.h). A run that
+// triangulates no point (no synchronised row, no keypoint, no point seen by two views
+// that agree) is Error(kBadInput) with the counts, and writes nothing.
 #pragma once
 
 #include <filesystem>
