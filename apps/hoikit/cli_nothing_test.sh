@@ -20,9 +20,10 @@ err_has "hoikit run $tmp/box"
 [ ! -s "$tmp/out" ] || fail "compare printed a table without results: $(cat "$tmp/out")"
 
 expect 0 "$hoikit" simulate --quiet hands-multiview --out "$tmp/mv" --frames 10 --cameras 3
-# Every keypoint scored below the minimum: no point at all.
+# Every keypoint scored below the minimum: no view of any point is used.
 expect 3 "$hoikit" hands triangulate --quiet "$tmp/mv" --min-score 2
-err_has "nothing to triangulate: no hand keypoint in the 10 rows synchronised by"
+err_has "no point triangulated: of "
+err_has "rows synchronised by timestamps"
 [ ! -e "$tmp/mv/hands/keypoints3d.jsonl" ] || fail "triangulate wrote an empty result"
 # One camera's keypoints only: every point has fewer than two views.
 mkdir -p "$tmp/one"
