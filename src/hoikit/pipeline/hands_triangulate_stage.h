@@ -14,7 +14,9 @@
 // (multiview/smooth_triangulation.h) and the file holds the refined points; a keypoint
 // filled from its neighbouring frames has valid_views 0. On a synthetic session
 // (`hoikit simulate hands-multiview`) the result is measured against the truth: the
-// true points and the labels of gross errors (multiview/evaluation.h).
+// true points and the labels of gross errors (multiview/evaluation.h). A run that
+// triangulates no point (no synchronised row, no keypoint, no point seen by two views
+// that agree) is Error(kBadInput) with the counts, and writes nothing.
 #pragma once
 
 #include <filesystem>
@@ -46,7 +48,8 @@ struct HandsTriangulateOptions {
   bool scale_radius = false;
   HandBatchOptions batch;  // keypoints scored below min_score are ignored
   // When synchronising here (sources 2 and 3): the tolerance, and the reference camera
-  // by name (empty: the first). Checked only then.
+  // by name (empty: the first). The tolerance is checked only then; a reference the
+  // rig lacks is Error(kUsage) always.
   SyncOptions sync;
   std::string reference;
   // Refine over time (multiview/smooth_triangulation.h) with these options, or with
