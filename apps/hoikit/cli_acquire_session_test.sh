@@ -44,5 +44,19 @@ assert worst < 0.05, worst
 print("object rms %.3f deg %.3f mm, forces within %.3f N" %
       (o["rot_err_deg_rms"], o["trans_err_mm_rms"], worst))
 PY
+# The learning export carries each sensor's raw counts from capture/forces_raw.csv.
+expect 0 "$hoikit" dataset export "$tmp/s" --out "$tmp/d" --quiet
+/usr/bin/python3 - "$tmp/d" "$tmp/s" <<'PY' || fail "the export lacks the raw counts"
+import csv, json, sys
+samples = [json.loads(l) for l in open(sys.argv[1] + "/index.jsonl")]
+raw = list(csv.DictReader(l for l in open(sys.argv[2] + "/capture/forces_raw.csv")
+                          if l[0] != "#"))
+assert len(samples) == 2, len(samples)
+for s in samples:
+    row = raw[s["step"]]
+    assert len(s["forces"]) == 4, s["forces"]
+    for finger, f in s["forces"].items():
+        assert f["raw"] == float(row[finger + "_raw"]), (s["step"], finger, f)
+PY
 rm -rf "$tmp"
 echo "cli acquire session: ok"

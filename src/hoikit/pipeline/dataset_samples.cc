@@ -5,6 +5,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/base/whole_file.h"
+#include "hoikit/io/acquisition/forces_raw_csv.h"
 #include "hoikit/io/physics/contact_forces_csv.h"
 #include "hoikit/io/physics/forces_csv.h"
 #include "hoikit/io/physics/mass_properties_yaml.h"
@@ -124,6 +125,19 @@ SessionSamples CollectSessionSamples(const fs::path& session, const std::string&
   RequireFile(layout.Forces(), "");
   files.Add(layout.Forces());
   const ForceReadings readings = ReadForcesCsv(layout.Forces());
+  // The sensors' raw counts, when the session was acquired with the box (hoikit acquire).
+  const fs::path raw_path = layout.CaptureDir() / "forces_raw.csv";
+  RawForceReadings raw;
+  if (fs::exists(raw_path)) {
+    files.Add(raw_path);
+    raw = ReadRawForcesCsv(raw_path);
+  }
+  std::map<std::pair<int, std::string>, double> raw_count;  // (step, sensor) -> counts
+  for (const RawForceStep& step : raw.steps) {
+    for (std::size_t i = 0; i < raw.sensors.size(); ++i) {
+      raw_count[{step.step, raw.sensors[i]}] = step.raw_counts[i];
+    }
+  }
 
   const SessionFiles poses = use_truth ? layout.GroundTruth() : layout.Results();
   RequireFile(poses.ObjectPoses(), use_truth ? "" : "run hoikit track first");
@@ -183,6 +197,9 @@ SessionSamples CollectSessionSamples(const fs::path& session, const std::string&
       s.rotation_rad = readings.steps[row->second].rotation_rad;
       for (const std::string& finger : readings.fingers) {
         s.forces[finger].reading_n = readings.Force(row->second, finger);
+        if (const auto count = raw_count.find({k, finger}); count != raw_count.end()) {
+          s.forces[finger].raw = count->second;
+        }
       }
     }
     s.labels_source = labels_source;
