@@ -95,9 +95,13 @@ class DeviceSimulator {
 };
 
 void DeviceSimulator::OpenPort(const std::function<void(const std::string&)>& on_port) {
-  pty_ = PseudoTerminal::Open();
+  // The link moves to the new terminal before the old one hangs up: a host reopening
+  // the link never resolves a closed terminal's path, which the kernel may already have
+  // given to another process.
+  PseudoTerminal next = PseudoTerminal::Open();
+  if (!options_.link.empty()) PointLinkAt(options_.link, next.path());
+  pty_ = std::move(next);
   summary_.ports.push_back(pty_.path());
-  if (!options_.link.empty()) PointLinkAt(options_.link, pty_.path());
   spdlog::info("device-sim: serving on {}{}", pty_.path(),
                options_.link.empty() ? "" : " (" + options_.link + ")");
   if (on_port) on_port(pty_.path());
@@ -139,8 +143,7 @@ bool DeviceSimulator::Feed(const char* bytes, std::size_t size,
       ++summary_.disconnects;
       link_.DiscardQueued();  // the reply to request N never leaves
       spdlog::info("device-sim: disconnecting after request {}", answered);
-      pty_.Close();
-      OpenPort(on_port);
+      OpenPort(on_port);  // hangs up the current terminal
       return false;
     }
   }

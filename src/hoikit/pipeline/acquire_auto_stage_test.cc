@@ -161,11 +161,11 @@ TEST_F(AcquireAuto, ARebootDuringAStepRepeatsItFromHome) {
   FakeBoxOptions fake;
   fake.time_scale = 0.02;
   fake.reboot_on_disconnect = true;
+  fake.link = dir / "box";
   FakeBoxDevice device(fake);
   std::unique_ptr<DeviceClient> client = testing::ConnectTo(device);
-  // HELLO ID | STATUS HOME STATUS | step 0: STATUS TRIG FSR x3 | step 1: STATUS ROT
-  // STATUS TRIG: the box reboots after that trigger.
-  device.DisconnectAfter(15, 0.1);
+  // The box reboots after step 1's trigger (the second TRIG).
+  device.DisconnectAfter(2, 0.1, "TRIG");
   const AcquireSummary s = Run(*client, dir / "s", {});
   EXPECT_TRUE(s.complete);
   EXPECT_EQ(s.link.reconnects, 1);

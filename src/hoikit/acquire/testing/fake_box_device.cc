@@ -21,6 +21,12 @@
 namespace hoikit::testing {
 namespace {
 
+int CountVerb(const std::vector<std::string>& requests, const std::string& verb) {
+  int n = 0;
+  for (const std::string& r : requests) n += r.substr(0, r.find(' ')) == verb;
+  return n;
+}
+
 double NowS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
@@ -95,6 +101,8 @@ void FakeBoxDevice::OpenTerminal() {
 }
 
 void FakeBoxDevice::CloseTerminal() {
+  // The link goes first, as an unplugged USB node does: the kernel reuses pty numbers.
+  if (!options_.link.empty() && master_ >= 0) std::filesystem::remove(options_.link);
   if (slave_ >= 0) close(slave_);
   if (master_ >= 0) close(master_);
   master_ = slave_ = -1;
@@ -115,18 +123,17 @@ void FakeBoxDevice::Disconnect(double pause_s) {
   disconnect_pause_s_ = pause_s;
   reopen_at_s_ = -2;  // pending
 }
-void FakeBoxDevice::DisconnectAfter(int request, double pause_s) {
+void FakeBoxDevice::DisconnectAfter(int request, double pause_s, const std::string& verb) {
   std::lock_guard lock(mutex_);
   disconnect_after_ = request;
+  disconnect_verb_ = verb;
   disconnect_pause_s_ = pause_s;
 }
 void FakeBoxDevice::StallNextMotion() { std::lock_guard lock(mutex_); stall_next_ = true; }
 
 int FakeBoxDevice::Executed(const std::string& verb) const {
   std::lock_guard lock(mutex_);
-  int n = 0;
-  for (const std::string& r : executed_) n += r.substr(0, r.find(' ')) == verb;
-  return n;
+  return CountVerb(executed_, verb);
 }
 std::vector<std::string> FakeBoxDevice::ExecutedRequests() const {
   std::lock_guard lock(mutex_);
@@ -227,9 +234,8 @@ void FakeBoxDevice::Send(const std::string& body) {
     garble_ = std::max(0, garble_ - 1);
     line[line.size() / 2] = line[line.size() / 2] == 'X' ? 'Y' : 'X';
   }
-  if (master_ >= 0 && write(master_, line.data(), line.size()) < 0) {
-    // The host is gone; it reconnects.
-  }
+  // A failed write: the host is gone, and it reconnects.
+  if (master_ >= 0) (void)!write(master_, line.data(), line.size());
 }
 
 void FakeBoxDevice::HandleLine(const std::string& raw) {
@@ -266,7 +272,10 @@ void FakeBoxDevice::HandleLine(const std::string& raw) {
     last_seq_ = static_cast<int>(seq);
     last_reply_ = reply;
     ++executed_count_;
-    if (disconnect_after_ > 0 && executed_count_ == disconnect_after_) {
+    const int counted =
+        disconnect_verb_.empty() ? executed_count_ : CountVerb(executed_, disconnect_verb_);
+    if (disconnect_after_ > 0 && counted == disconnect_after_ &&
+        (disconnect_verb_.empty() || verb == disconnect_verb_)) {
       disconnect_after_ = 0;
       CloseTerminal();
       reopen_at_s_ = disconnect_pause_s_ < 0 ? 1e300 : NowS() + disconnect_pause_s_;

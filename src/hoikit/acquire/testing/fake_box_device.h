@@ -57,8 +57,10 @@ class FakeBoxDevice {
   // `pause_s` later (re-pointing options.link). Closed for good when pause_s < 0.
   void Disconnect(double pause_s);
   // Disconnects as soon as the request number `request` has been executed (counted
-  // over the box's life, from 1), before its reply is sent.
-  void DisconnectAfter(int request, double pause_s);
+  // over the box's life, from 1; only requests of `verb` when it is given), before its
+  // reply is sent. Counting one verb keeps a test independent of how often a loaded
+  // host polls STATUS.
+  void DisconnectAfter(int request, double pause_s, const std::string& verb = "");
   // The next motion stops halfway with the stall fault set.
   void StallNextMotion();
 
@@ -97,6 +99,7 @@ class FakeBoxDevice {
   bool Chance(double p);
   bool silent_ = false;
   int disconnect_after_ = 0;
+  std::string disconnect_verb_;  // empty: every request counts
   double disconnect_pause_s_ = 0;
   double reopen_at_s_ = -1;  // seconds on the box's clock; < 0: open
   bool stall_next_ = false;
