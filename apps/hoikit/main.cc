@@ -1,4 +1,5 @@
 // hoikit: measuring hands and objects with cameras. `hoikit <command> --help` for each.
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -40,9 +41,11 @@ void PrintUsage(FILE* out) {
                "hoikit - measure hands and objects with cameras\n\n"
                "Usage: hoikit <command> [options]   (hoikit <command> --help)\n\n"
                "Commands:\n");
+  int width = 0;  // the longest name's, so the summaries line up
+  for (const Command& c : kCommands) width = std::max(width, static_cast<int>(c.name.size()));
   for (const Command& c : kCommands) {
-    std::fprintf(out, "  %-12.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
-                 static_cast<int>(c.summary.size()), c.summary.data());
+    std::fprintf(out, "  %-*.*s  %.*s\n", width, static_cast<int>(c.name.size()),
+                 c.name.data(), static_cast<int>(c.summary.size()), c.summary.data());
   }
   std::fprintf(out,
                "\nExit codes: 0 ok, 1 internal error, 2 usage, 3 bad input, "
