@@ -55,3 +55,8 @@ add_subdirectory(src/hoikit)
 add_subdirectory(apps/hoikit)
 add_subdirectory(bench)
 add_subdirectory(tests/fuzz)
+# `import hoikit` (pybind11; build/python, docs/python.md) and the installed CMake
+# package (`cmake --install`, find_package(hoikit); cmake/hoikit_install.cmake).
+add_subdirectory(python)
+hoikit_install_package()
+add_subdirectory(tests/consumer)

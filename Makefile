@@ -2,7 +2,7 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all setup build demo test bench format clean models
+.PHONY: all setup build demo test bench format clean models python
 
 all: build
 
@@ -17,6 +17,10 @@ test: build
 
 bench: build
 	./$(BUILD_DIR)/bench/hoikit_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+# The Python module alone (build/python: PYTHONPATH=build/python python3 -c 'import hoikit').
+python:
+	cmake --build $(BUILD_DIR) --target hoikit_python
 
 # The hand detector's ONNX models (fetched and converted once; setup runs this too).
 models:

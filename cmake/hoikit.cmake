@@ -6,9 +6,14 @@
 #   Helpers that only tests and benchmarks link (src/hoikit/testing/: matchers, test
 #   rigs, temporary folders). It links GoogleTest and gmock, so it stands outside the
 #   layers: it has no layer, and hoikit_library refuses it as a dependency.
+#   Test libraries are not installed.
 # hoikit_test(NAME SOURCES ... DEPS ...)
 #   A GoogleTest executable registered with CTest. DEPS may name hoikit libraries and
 #   test libraries.
+# Every hoikit_library is installed and exported as hoikit::NAME with its headers
+# (cmake/hoikit_install.cmake; `cmake --install`, then find_package(hoikit)).
+
+include(${CMAKE_CURRENT_LIST_DIR}/hoikit_install.cmake)
 
 function(hoikit_library name)
   cmake_parse_arguments(ARG "" "LAYER" "SOURCES;DEPS;EXTERNAL" ${ARGN})
@@ -19,7 +24,7 @@ function(hoikit_library name)
   endif()
   set(target hoikit_${name})
   add_library(${target} STATIC ${ARG_SOURCES})
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  hoikit_install_library(${target} ${name} ${PROJECT_SOURCE_DIR}/src)
   set_property(GLOBAL PROPERTY HOIKIT_LAYER_${name} ${ARG_LAYER})
   foreach(dep ${ARG_DEPS})
     get_property(dep_is_test_library GLOBAL PROPERTY HOIKIT_TEST_LIBRARY_${dep})

@@ -8,7 +8,8 @@ add_library(hoikit_firmware STATIC
   src/hoikit_fw/request.cpp src/hoikit_fw/motion_profile.cpp
   src/hoikit_fw/force_calibration.cpp src/hoikit_fw/device.cpp
   src/hoikit_fw/device_requests.cpp)
-target_include_directories(hoikit_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Installed and exported as hoikit::firmware (cmake/hoikit_install.cmake).
+hoikit_install_library(hoikit_firmware firmware ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The ESP32's toolchain is C++17; keep the host build to the same language, and
 # without exceptions or RTTI as on the microcontroller.
 set_target_properties(hoikit_firmware PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)

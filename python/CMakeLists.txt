@@ -1,0 +1,74 @@
+# The Python module: `import hoikit` on numpy arrays (docs/python.md). Built with
+# Debian's pybind11 for Debian's Python 3 (/usr/bin/python3, which has numpy) into
+# build/python/hoikit/ (the package: _hoikit.*.so, __init__.py, the .pyi stubs), so
+# PYTHONPATH=build/python is all an import needs; `cmake --install` puts the package in
+# <prefix>/lib/python3/dist-packages/hoikit. One binding file per bound area.
+option(HOIKIT_PYTHON "Build the Python module (needs pybind11-dev, python3-dev)" ON)
+if(NOT HOIKIT_PYTHON)
+  return()
+endif()
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 REQUIRED CONFIG)
+
+set(HOIKIT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/hoikit)
+# NO_EXTRAS: no link-time optimisation (minutes of serial LTO on a loaded machine).
+pybind11_add_module(hoikit_python NO_EXTRAS
+  module.cc arrays.cc options.cc errors.cc geometry.cc camera.cc calibration_io.cc
+  triangulation.cc robust_triangulation.cc smoothing.cc markers.cc sync.cc ranging.cc metrics.cc hand.cc)
+target_link_libraries(hoikit_python PRIVATE hoikit_io hoikit_multiview hoikit_tracking
+                      hoikit_metrics hoikit_ranging hoikit_sync hoikit_hand)
+# The symbols of hoikit's static libraries stay inside the module, which exports only
+# its init function.
+target_link_options(hoikit_python PRIVATE -Wl,--exclude-libs,ALL)
+
+# A shared object may contain only position-independent code, and Debian's compiler
+# makes position-independent *executables'* code by default (-fPIE, which assumes that
+# data lives in the program). So the hoikit libraries the module links, and the ones
+# they link, are compiled -fPIC; the others (detect, sim, pipeline, ...) stay as they
+# are. PIC costs nothing measurable on x86-64.
+function(hoikit_python_position_independent target)
+  get_target_property(links ${target} LINK_LIBRARIES)
+  foreach(link ${links})
+    if(link MATCHES "^hoikit_" AND TARGET ${link})
+      get_target_property(done ${link} POSITION_INDEPENDENT_CODE)
+      if(NOT done)
+        set_target_properties(${link} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+        hoikit_python_position_independent(${link})
+      endif()
+    endif()
+  endforeach()
+endfunction()
+hoikit_python_position_independent(hoikit_python)
+set_target_properties(hoikit_python PROPERTIES OUTPUT_NAME _hoikit
+                      LIBRARY_OUTPUT_DIRECTORY ${HOIKIT_PYTHON_DIR})
+
+set(HOIKIT_PYTHON_FILES __init__.py errors.py __init__.pyi _hoikit.pyi py.typed)
+foreach(file ${HOIKIT_PYTHON_FILES})
+  configure_file(hoikit/${file} ${HOIKIT_PYTHON_DIR}/${file} COPYONLY)
+endforeach()
+
+set(HOIKIT_PYTHON_INSTALL_DIR lib/python3/dist-packages/hoikit CACHE STRING
+    "Where `cmake --install` puts the Python package, relative to the prefix")
+install(TARGETS hoikit_python LIBRARY DESTINATION ${HOIKIT_PYTHON_INSTALL_DIR})
+foreach(file ${HOIKIT_PYTHON_FILES})
+  install(FILES ${HOIKIT_PYTHON_DIR}/${file} DESTINATION ${HOIKIT_PYTHON_INSTALL_DIR})
+endforeach()
+
+# The Python tests (unittest, no pytest needed): one CTest per file, each against
+# ground truth or an independent numpy computation; docs/python.md's example runs too.
+foreach(name camera calibration_io triangulation markers sync ranging metrics hand
+        errors)
+  add_test(NAME python.${name}
+           COMMAND ${Python_EXECUTABLE} -m unittest -v ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py)
+  set_tests_properties(python.${name} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HOIKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endforeach()
+add_test(NAME python.docs_example
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_doc_example.py
+                 ${PROJECT_SOURCE_DIR}/docs/python.md)
+set_tests_properties(python.docs_example PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
