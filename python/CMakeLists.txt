@@ -17,10 +17,18 @@ find_package(pybind11 2.10 REQUIRED CONFIG)
 set(HOIKIT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/hoikit)
 # NO_EXTRAS: no link-time optimisation (minutes of serial LTO on a loaded machine).
 pybind11_add_module(hoikit_python NO_EXTRAS
-  module.cc arrays.cc options.cc errors.cc geometry.cc camera.cc calibration_io.cc
-  triangulation.cc robust_triangulation.cc smoothing.cc markers.cc sync.cc ranging.cc metrics.cc hand.cc)
-target_link_libraries(hoikit_python PRIVATE hoikit_io hoikit_multiview hoikit_tracking
-                      hoikit_metrics hoikit_ranging hoikit_sync hoikit_hand)
+  module.cc arrays.cc options.cc errors.cc core.cc geometry.cc camera.cc calibration_io.cc
+  triangulation.cc robust_triangulation.cc smoothing.cc markers.cc sync.cc)
+# The rig and intrinsics files are compiled into the module from io/calibration/ rather
+# than linked from hoikit_io: that library links every algorithm library (its formats
+# store their types), which would all have to be compiled -fPIC (below) for four files.
+target_sources(hoikit_python PRIVATE
+  ${PROJECT_SOURCE_DIR}/src/hoikit/io/calibration/camera_yaml.cc
+  ${PROJECT_SOURCE_DIR}/src/hoikit/io/calibration/intrinsics_yaml.cc
+  ${PROJECT_SOURCE_DIR}/src/hoikit/io/calibration/rig_yaml.cc
+  ${PROJECT_SOURCE_DIR}/src/hoikit/io/tracking/pose_check.cc)
+target_link_libraries(hoikit_python PRIVATE hoikit_io_base hoikit_multiview hoikit_markers
+                      hoikit_sync hoikit_hand)
 # The symbols of hoikit's static libraries stay inside the module, which exports only
 # its init function.
 target_link_options(hoikit_python PRIVATE -Wl,--exclude-libs,ALL)
@@ -60,15 +68,14 @@ endforeach()
 
 # The Python tests (unittest, no pytest needed): one CTest per file, each against
 # ground truth or an independent numpy computation; docs/python.md's example runs too.
-foreach(name camera calibration_io triangulation markers sync ranging metrics hand
-        errors)
+# No bytecode is written into the source tree (tests/helpers.py is imported).
+set(HOIKIT_PYTHON_TEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+foreach(name camera calibration_io triangulation smoothing markers sync errors)
   add_test(NAME python.${name}
-           COMMAND ${Python_EXECUTABLE} -m unittest -v ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py)
-  set_tests_properties(python.${name} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HOIKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py -v)
+  set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV}")
 endforeach()
 add_test(NAME python.docs_example
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_doc_example.py
                  ${PROJECT_SOURCE_DIR}/docs/python.md)
-set_tests_properties(python.docs_example PROPERTIES
-  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+set_tests_properties(python.docs_example PROPERTIES ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV}")

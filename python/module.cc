@@ -5,6 +5,7 @@
 namespace hoikit::python {
 namespace py = pybind11;
 void BindErrors(py::module_& m);
+void BindCore(py::module_& m);
 void BindGeometry(py::module_& m);
 void BindCamera(py::module_& m);
 void BindCalibrationIo(py::module_& m);
@@ -12,15 +13,13 @@ void BindTriangulation(py::module_& m);
 void BindSmoothing(py::module_& m);
 void BindMarkers(py::module_& m);
 void BindSync(py::module_& m);
-void BindRanging(py::module_& m);
-void BindMetrics(py::module_& m);
-void BindHand(py::module_& m);
 }  // namespace hoikit::python
 
 PYBIND11_MODULE(_hoikit, m) {
   namespace hp = hoikit::python;
   m.doc() = "hoikit: measuring hands and objects with cameras (C++ bindings).";
   hp::BindErrors(m);
+  hp::BindCore(m);
   hp::BindGeometry(m);
   hp::BindCamera(m);
   hp::BindCalibrationIo(m);
@@ -28,7 +27,4 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindSmoothing(m);
   hp::BindMarkers(m);
   hp::BindSync(m);
-  hp::BindRanging(m);
-  hp::BindMetrics(m);
-  hp::BindHand(m);
 }
