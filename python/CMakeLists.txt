@@ -18,7 +18,8 @@ set(HOIKIT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/hoikit)
 # NO_EXTRAS: no link-time optimisation (minutes of serial LTO on a loaded machine).
 pybind11_add_module(hoikit_python NO_EXTRAS
   module.cc arrays.cc options.cc errors.cc core.cc geometry.cc camera.cc calibration_io.cc
-  triangulation.cc robust_triangulation.cc smoothing.cc markers.cc sync.cc)
+  triangulation.cc robust_triangulation.cc smoothing.cc markers.cc sync.cc
+  hand.cc)
 # The rig and intrinsics files are compiled into the module from io/calibration/ rather
 # than linked from hoikit_io: that library links every algorithm library (its formats
 # store their types), which would all have to be compiled -fPIC (below) for four files.
@@ -70,7 +71,7 @@ endforeach()
 # ground truth or an independent numpy computation; docs/python.md's example runs too.
 # No bytecode is written into the source tree (tests/helpers.py is imported).
 set(HOIKIT_PYTHON_TEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
-foreach(name camera calibration_io triangulation smoothing markers sync errors)
+foreach(name camera calibration_io triangulation smoothing markers sync hand errors)
   add_test(NAME python.${name}
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV}")

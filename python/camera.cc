@@ -109,14 +109,14 @@ is the centre of the top-left pixel.)doc")
            py::arg("model"), py::arg("width"), py::arg("height"), py::arg("params"),
            "Checked: a wrong parameter count, image size or focal length, or a value "
            "that is not finite, raises BadInputError.")
-      .def_static("pinhole", [](const std::string& model, int width, int height, double fx,
-                                double fy, double cx, double cy) {
+      .def_static("pinhole", [](int width, int height, double fx, double fy, double cx,
+                                double cy, const std::string& model) {
              Camera c = Camera::Pinhole(ModelByName(model), width, height, fx, fy, cx, cy);
              c.Check();
              return c;
            },
-           py::arg("model") = "opencv", py::arg("width"), py::arg("height"),
-           py::arg("fx"), py::arg("fy"), py::arg("cx"), py::arg("cy"),
+           py::arg("width"), py::arg("height"), py::arg("fx"), py::arg("fy"),
+           py::arg("cx"), py::arg("cy"), py::arg("model") = "opencv",
            "A camera with zero distortion for `model`.")
       .def_property_readonly("model", [](const Camera& c) {
              return std::string(CameraModelName(c.model));

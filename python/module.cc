@@ -13,6 +13,7 @@ void BindTriangulation(py::module_& m);
 void BindSmoothing(py::module_& m);
 void BindMarkers(py::module_& m);
 void BindSync(py::module_& m);
+void BindHand(py::module_& m);
 }  // namespace hoikit::python
 
 PYBIND11_MODULE(_hoikit, m) {
@@ -27,4 +28,5 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindSmoothing(m);
   hp::BindMarkers(m);
   hp::BindSync(m);
+  hp::BindHand(m);
 }

@@ -55,8 +55,9 @@ class Camera:
     def __init__(self, model: str, width: int, height: int, params: Sequence[float]) -> None:
         """Raises BadInputError for a wrong parameter count, image size or focal length."""
     @staticmethod
-    def pinhole(model: str = "opencv", *, width: int, height: int, fx: float, fy: float,
-                cx: float, cy: float) -> Camera: ...
+    def pinhole(width: int, height: int, fx: float, fy: float, cx: float, cy: float,
+                model: str = "opencv") -> Camera:
+        """A camera with zero distortion for `model`."""
     model: str
     width: int
     height: int

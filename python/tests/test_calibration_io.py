@@ -51,7 +51,7 @@ class CalibrationIoTest(unittest.TestCase):
 
     def test_rig_built_in_python(self):
         pose = hoikit.Rigid3(np.eye(3), [0.1, 0.0, 0.0])
-        rig = hoikit.Rig([hoikit.RigCamera("a", hoikit.Camera.pinhole("opencv", 640, 480, 500, 500, 320, 240), pose)])
+        rig = hoikit.Rig([hoikit.RigCamera("a", hoikit.Camera.pinhole(640, 480, 500, 500, 320, 240), pose)])
         hoikit.write_rig_yaml(self.path("one.yaml"), rig)
         back, _ = hoikit.read_rig_yaml(self.path("one.yaml"))
         np.testing.assert_array_equal(back.cameras[0].cam_from_rig.translation, [0.1, 0, 0])

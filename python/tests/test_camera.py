@@ -87,7 +87,7 @@ class CameraTest(unittest.TestCase):
             hoikit.Camera("pinhole", 640, 480, [500] * 9)
 
     def test_pinhole_matrix_and_repr(self):
-        cam = hoikit.Camera.pinhole("opencv", 640, 480, 500, 501, 320, 240)
+        cam = hoikit.Camera.pinhole(640, 480, 500, 501, 320, 240)
         np.testing.assert_array_equal(cam.K, [[500, 0, 320], [0, 501, 240], [0, 0, 1]])
         np.testing.assert_array_equal(cam.distortion, np.zeros(5))
         self.assertIn("Camera(model='opencv', width=640", repr(cam))

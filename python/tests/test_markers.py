@@ -40,7 +40,7 @@ class MarkerPnpTest(unittest.TestCase):
         self.assertIn("MarkerPnpResult(ok=True", repr(r))
 
     def test_shapes_are_checked(self):
-        cam = hoikit.Camera.pinhole("opencv", 640, 480, 500, 500, 320, 240)
+        cam = hoikit.Camera.pinhole(640, 480, 500, 500, 320, 240)
         with self.assertRaisesRegex(ValueError, r"corners_px: expected shape \(M, 4, 2\)"):
             hoikit.estimate_pose_from_markers(cam, board(), np.zeros((3, 4, 2)))
         with self.assertRaises(hoikit.UsageError) as caught:
