@@ -12,7 +12,7 @@
 
 #include "acquire_common.h"
 #include "acquire_menu.h"
-#include "commands.h"
+#include "command_group.h"
 #include "common.h"
 #include "option_checks.h"
 #include "hoikit/core/logging.h"
@@ -281,8 +281,6 @@ int RunAcquire(int argc, char** argv) {
       "hoikit acquire");
   app.require_subcommand(0, 1);
   app.fallthrough();
-  CommonFlags flags;
-  AddCommonFlags(app, &flags);
   AcquireArgs args;
   AddAcquireOptions(app, &args);
   SubcommandAction action;
@@ -294,14 +292,8 @@ int RunAcquire(int argc, char** argv) {
   CLI::App* menu = app.add_subcommand("menu", "The interactive menu (also without an action)");
   menu->add_option("--out", menu_out, "Session folder the menu's captures go to")
       ->capture_default_str();
-  // The common flags also after the action, and in its --help.
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    AddCommonFlags(*sub, &flags);
-  return RunGuarded(app, argc, argv, [&] {
-    ApplyCommonFlags(flags);
-    if (action) return action();
-    return RunAcquireMenu(args, menu_out, stdin, stdout);
-  });
+  return RunCommandGroup(app, argc, argv, action,
+                         [&] { return RunAcquireMenu(args, menu_out, stdin, stdout); });
 }
 
 }  // namespace hoikit::cli

@@ -1,8 +1,7 @@
 // hoikit eval <what>: the field's benchmark metrics on prediction files, numerically
 // equal to each benchmark's own evaluation code. Each target has its own file
 // (eval_<what>.cc).
-#include "commands.h"
-#include "common.h"
+#include "command_group.h"
 
 namespace hoikit::cli {
 
@@ -11,18 +10,7 @@ int RunEval(int argc, char** argv) {
       "Benchmark metrics of predictions against ground truth (FreiHAND, HO-3D, "
       "DexYCB, BOP / YCB-Video, interaction fields)",
       "hoikit eval");
-  app.require_subcommand(1);
-  CommonFlags flags;
-  AddCommonFlags(app, &flags);
-  SubcommandAction action;
-  for (const AddSubcommandFn add : kEvalTargets) add(app, &action);
-  // The common flags also after the subcommand, and in its --help.
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    AddCommonFlags(*sub, &flags);
-  return RunGuarded(app, argc, argv, [&] {
-    ApplyCommonFlags(flags);
-    return action();
-  });
+  return RunCommandGroup(app, kEvalTargets, argc, argv);
 }
 
 }  // namespace hoikit::cli

@@ -5,8 +5,7 @@
 #include <memory>
 #include <system_error>
 
-#include "commands.h"
-#include "common.h"
+#include "command_group.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/hand_model_stage.h"
 #include "hoikit/report/hand_model_report.h"
@@ -137,20 +136,11 @@ int RunHandModel(int argc, char** argv) {
   CLI::App app("Hand mesh models (.hkm): import MANO, make the stand-in, describe",
                "hoikit hand-model");
   app.require_subcommand(1);
-  CommonFlags flags;
-  AddCommonFlags(app, &flags);
   SubcommandAction action;
   AddImport(app, &action, ExecutableDir(argv[0]).string());
   AddMakeStandIn(app, &action);
   AddInfo(app, &action);
-  // The common flags also after the subcommand, and in its --help.
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
-    AddCommonFlags(*sub, &flags);
-  }
-  return RunGuarded(app, argc, argv, [&] {
-    ApplyCommonFlags(flags);
-    return action();
-  });
+  return RunCommandGroup(app, argc, argv, action);
 }
 
 }  // namespace hoikit::cli

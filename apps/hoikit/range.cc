@@ -2,8 +2,7 @@
 //   hoikit range --camera CAM.yaml --keypoints FILE.jsonl   stream (range_stream.cc)
 //   hoikit range calibrate ...                              subject (range_calibrate.cc)
 //   hoikit range eval DIR                                   benchmark (range_eval.cc)
-#include "commands.h"
-#include "common.h"
+#include "command_group.h"
 
 namespace hoikit::cli {
 
@@ -14,18 +13,10 @@ int RunRange(int argc, char** argv) {
       "subcommand: stream keypoints to distances and touch events.",
       "hoikit range");
   app.require_subcommand(0, 1);
-  CommonFlags flags;
-  AddCommonFlags(app, &flags);
   SubcommandAction stream, action;
   AddRangeStream(app, &stream);
   for (const AddSubcommandFn add : kRangeCommands) add(app, &action);
-  // The common flags also after the subcommand, and in its --help.
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    AddCommonFlags(*sub, &flags);
-  return RunGuarded(app, argc, argv, [&] {
-    ApplyCommonFlags(flags);
-    return action ? action() : stream();
-  });
+  return RunCommandGroup(app, argc, argv, action, stream);
 }
 
 }  // namespace hoikit::cli
