@@ -36,6 +36,15 @@ DeviceClient ClientFor(const std::string& port,
   return DeviceClient([port] { return OpenSerialPort(port); }, options);
 }
 
+// A client connected to a fake box with the default options.
+class ConnectedClient : public ::testing::Test {
+ protected:
+  void SetUp() override { client.Connect(); }
+
+  FakeBoxDevice box;
+  DeviceClient client = ClientFor(box.port());
+};
+
 std::string ConnectError(const std::string& port) {
   DeviceClient client = ClientFor(port);
   try {
@@ -49,10 +58,7 @@ std::string ConnectError(const std::string& port) {
   return {};
 }
 
-TEST(DeviceClient, HandshakeReadsTheIdentity) {
-  FakeBoxDevice box;
-  DeviceClient client = ClientFor(box.port());
-  client.Connect();
+TEST_F(ConnectedClient, HandshakeReadsTheIdentity) {
   EXPECT_EQ(client.identity().protocol, 1);
   EXPECT_EQ(client.identity().serial, "FAKE-0001");
   EXPECT_EQ(client.identity().steps_per_rev, 3200);
@@ -63,10 +69,7 @@ TEST(DeviceClient, HandshakeReadsTheIdentity) {
   EXPECT_EQ(client.counters().garbled, 0);
 }
 
-TEST(DeviceClient, GarbledRepliesAreRetriedWithTheSameSeq) {
-  FakeBoxDevice box;
-  DeviceClient client = ClientFor(box.port());
-  client.Connect();
+TEST_F(ConnectedClient, GarbledRepliesAreRetriedWithTheSameSeq) {
   client.Home(500);
   client.WaitForMotion(SteadyClock::now(), SteadyClock::now() + std::chrono::seconds(2));
   box.GarbleReplies(2);
@@ -81,10 +84,7 @@ TEST(DeviceClient, GarbledRepliesAreRetriedWithTheSameSeq) {
   EXPECT_FALSE(status.moving);
 }
 
-TEST(DeviceClient, DroppedRepliesTimeOutAndAreRetried) {
-  FakeBoxDevice box;
-  DeviceClient client = ClientFor(box.port());
-  client.Connect();
+TEST_F(ConnectedClient, DroppedRepliesTimeOutAndAreRetried) {
   box.DropReplies(2);
   client.SetLight("left", 80);
   EXPECT_EQ(box.light("left"), 80);
@@ -93,20 +93,14 @@ TEST(DeviceClient, DroppedRepliesTimeOutAndAreRetried) {
   EXPECT_EQ(client.counters().retries, 2);
 }
 
-TEST(DeviceClient, LostRequestsAreSentAgain) {
-  FakeBoxDevice box;
-  DeviceClient client = ClientFor(box.port());
-  client.Connect();
+TEST_F(ConnectedClient, LostRequestsAreSentAgain) {
   box.IgnoreRequests(1);
   EXPECT_EQ(client.Trigger().index, 1u);
   EXPECT_EQ(box.triggers(), 1);
   EXPECT_EQ(client.counters().timeouts, 1);
 }
 
-TEST(DeviceClient, ForcesAreReadInSensorOrder) {
-  FakeBoxDevice box;
-  DeviceClient client = ClientFor(box.port());
-  client.Connect();
+TEST_F(ConnectedClient, ForcesAreReadInSensorOrder) {
   const FsrReading reading = client.ReadFsr();
   ASSERT_EQ(reading.raw.size(), 4u);
   for (int s = 0; s < 4; ++s) {
@@ -118,10 +112,7 @@ TEST(DeviceClient, ForcesAreReadInSensorOrder) {
   EXPECT_DOUBLE_EQ(cal.a_n, 2.5);
 }
 
-TEST(DeviceClient, StreamsForceSamplesAtTheRate) {
-  FakeBoxDevice box;
-  DeviceClient client = ClientFor(box.port());
-  client.Connect();
+TEST_F(ConnectedClient, StreamsForceSamplesAtTheRate) {
   client.Stream(50);
   const auto start = SteadyClock::now();
   std::vector<std::uint32_t> t_ms;
@@ -137,10 +128,7 @@ TEST(DeviceClient, StreamsForceSamplesAtTheRate) {
   EXPECT_EQ(client.Status().position, 0);  // requests still work between events
 }
 
-TEST(DeviceClient, DeviceErrorsCarryTheirCode) {
-  FakeBoxDevice box;
-  DeviceClient client = ClientFor(box.port());
-  client.Connect();
+TEST_F(ConnectedClient, DeviceErrorsCarryTheirCode) {
   try {
     client.Rotate(160, 300, 1500);  // before HOME
     FAIL() << "ROT before HOME was accepted";
@@ -151,10 +139,7 @@ TEST(DeviceClient, DeviceErrorsCarryTheirCode) {
   EXPECT_EQ(client.counters().device_errors, 1);
 }
 
-TEST(DeviceClient, ASilentDeviceIsReportedAsStoppedAnswering) {
-  FakeBoxDevice box;
-  DeviceClient client = ClientFor(box.port());
-  client.Connect();
+TEST_F(ConnectedClient, ASilentDeviceIsReportedAsStoppedAnswering) {
   box.SetSilent(true);
   try {
     client.Status();
@@ -204,10 +189,7 @@ TEST(DeviceClient, AMotionInterruptedByADisconnectIsNotRepeated) {
   EXPECT_EQ(client.counters().reconnects, 1);
 }
 
-TEST(DeviceClient, WaitsForTheEndOfTheMotion) {
-  FakeBoxDevice box;
-  DeviceClient client = ClientFor(box.port());
-  client.Connect();
+TEST_F(ConnectedClient, WaitsForTheEndOfTheMotion) {
   client.Home(500);
   client.WaitForMotion(SteadyClock::now(), SteadyClock::now() + std::chrono::seconds(2));
   const MotionPlan plan = client.Rotate(200, 500, 5000);  // 0.2 + 0.1 s planned

@@ -30,9 +30,7 @@ class AcquireAuto : public ::testing::Test {
     dir_ = new testing::TempDir("acquire_auto");
     box_ = new std::shared_ptr<const VirtualBox>(
         std::make_shared<const VirtualBox>(testing::SmallBoxOptions()));
-    FakeBoxOptions fake;
-    fake.time_scale = 0.02;
-    FakeBoxDevice device(fake);
+    FakeBoxDevice device(FastBox());
     DeviceClientOptions patient = testing::FastClientOptions();
     patient.timeout_s = 1.0;  // no retry on a loaded machine: the run is fault-free
     std::unique_ptr<DeviceClient> client = testing::ConnectTo(device, patient);
@@ -47,6 +45,24 @@ class AcquireAuto : public ::testing::Test {
   }
 
   static fs::path Reference() { return *dir_ / "reference"; }
+
+  // The fake box at 50 times its real speed: the whole run in about a second.
+  static FakeBoxOptions FastBox() {
+    FakeBoxOptions fake;
+    fake.time_scale = 0.02;
+    return fake;
+  }
+
+  // Resumes `session` and expects it complete, with the reference run's files.
+  static AcquireSummary ExpectResumesToReference(DeviceClient& client,
+                                                 const fs::path& session) {
+    AutoAcquireOptions resume;
+    resume.resume = true;
+    const AcquireSummary s = Run(client, session, resume);
+    EXPECT_TRUE(s.complete);
+    EXPECT_THAT(DifferFromReference(session), ::testing::IsEmpty());
+    return s;
+  }
 
   static AcquireSummary Run(DeviceClient& client, const fs::path& session,
                             AutoAcquireOptions options, double drop_rate = 0) {
@@ -137,8 +153,7 @@ TEST_F(AcquireAuto, TheVirtualCamerasSeeWhatTheBoxSimulationRenders) {
 
 TEST_F(AcquireAuto, FaultsAreRetriedAndEveryStepCapturedOnce) {
   testing::TempDir dir;
-  FakeBoxOptions fake;
-  fake.time_scale = 0.02;
+  FakeBoxOptions fake = FastBox();
   fake.garble_rate = 0.1;  // of the ~40 replies
   fake.drop_rate = 0.05;
   fake.link = dir / "box";
@@ -158,8 +173,7 @@ TEST_F(AcquireAuto, FaultsAreRetriedAndEveryStepCapturedOnce) {
 
 TEST_F(AcquireAuto, ARebootDuringAStepRepeatsItFromHome) {
   testing::TempDir dir;
-  FakeBoxOptions fake;
-  fake.time_scale = 0.02;
+  FakeBoxOptions fake = FastBox();
   fake.reboot_on_disconnect = true;
   fake.link = dir / "box";
   FakeBoxDevice device(fake);
@@ -176,9 +190,7 @@ TEST_F(AcquireAuto, ARebootDuringAStepRepeatsItFromHome) {
 
 TEST_F(AcquireAuto, AStallIsRecoveredFromHome) {
   testing::TempDir dir;
-  FakeBoxOptions fake;
-  fake.time_scale = 0.02;
-  FakeBoxDevice device(fake);
+  FakeBoxDevice device(FastBox());
   std::unique_ptr<DeviceClient> client = testing::ConnectTo(device);
   device.StallNextMotion();
   const AcquireSummary s = Run(*client, dir / "s", {});
@@ -190,9 +202,7 @@ TEST_F(AcquireAuto, AStallIsRecoveredFromHome) {
 
 TEST_F(AcquireAuto, AnInterruptedAcquisitionResumesToTheSameFiles) {
   testing::TempDir dir;
-  FakeBoxOptions fake;
-  fake.time_scale = 0.02;
-  FakeBoxDevice device(fake);
+  FakeBoxDevice device(FastBox());
   std::unique_ptr<DeviceClient> client = testing::ConnectTo(device);
   AutoAcquireOptions first;
   int steps_done = 0;
@@ -215,17 +225,13 @@ TEST_F(AcquireAuto, AnInterruptedAcquisitionResumesToTheSameFiles) {
   testing::WriteText(layout.root / "session.yaml.tmpZz09yY", "num_");
   testing::WriteText(layout.GroundTruth().dir / "object_poses.yaml.tmpQ7w8E9", "");
 
-  AutoAcquireOptions again;
-  again.resume = true;
-  const AcquireSummary b = Run(*client, dir / "s", again);
-  EXPECT_TRUE(b.complete);
+  const AcquireSummary b = ExpectResumesToReference(*client, dir / "s");
   EXPECT_EQ(b.steps_resumed, 2);
   EXPECT_EQ(b.steps_captured, 2);
   EXPECT_FALSE(fs::exists(layout.CaptureDir() / ".step_002.partial"));
   for (const fs::path& file : FilesBelow(layout.root)) {
     EXPECT_THAT(file.string(), ::testing::Not(HasSubstr(".tmp"))) << "a half-written file";
   }
-  EXPECT_THAT(DifferFromReference(dir / "s"), ::testing::IsEmpty());
 }
 
 TEST_F(AcquireAuto, AFailedWriteKeepsTheCommittedStepsAndResumes) {
@@ -233,9 +239,7 @@ TEST_F(AcquireAuto, AFailedWriteKeepsTheCommittedStepsAndResumes) {
   // manifest cannot be written (here: a folder in its place; a full disk leaves the
   // old manifest intact in the same way, core/atomic_file.h).
   testing::TempDir dir;
-  FakeBoxOptions fake;
-  fake.time_scale = 0.02;
-  FakeBoxDevice device(fake);
+  FakeBoxDevice device(FastBox());
   std::unique_ptr<DeviceClient> client = testing::ConnectTo(device);
   const SessionLayout layout(dir / "s");
   const fs::path manifest = layout.CaptureDir() / "manifest.jsonl";
@@ -256,20 +260,14 @@ TEST_F(AcquireAuto, AFailedWriteKeepsTheCommittedStepsAndResumes) {
   fs::remove(manifest);  // space again: the manifest as the failed write left it
   testing::WriteText(manifest, committed);
   EXPECT_EQ(ReadCaptureManifest(manifest).steps.size(), 2u);
-  AutoAcquireOptions resume;
-  resume.resume = true;
-  const AcquireSummary s = Run(*client, dir / "s", resume);
-  EXPECT_TRUE(s.complete);
+  const AcquireSummary s = ExpectResumesToReference(*client, dir / "s");
   EXPECT_EQ(s.steps_resumed, 2);
   EXPECT_EQ(s.steps_captured, 2);
-  EXPECT_THAT(DifferFromReference(dir / "s"), ::testing::IsEmpty());
 }
 
 TEST_F(AcquireAuto, ADeviceThatStopsAnsweringLeavesAResumableSession) {
   testing::TempDir dir;
-  FakeBoxOptions fake;
-  fake.time_scale = 0.02;
-  FakeBoxDevice device(fake);
+  FakeBoxDevice device(FastBox());
   DeviceClientOptions client_options = testing::FastClientOptions();
   client_options.reconnect_s = 0.3;
   std::unique_ptr<DeviceClient> client = testing::ConnectTo(device, client_options);
@@ -287,10 +285,7 @@ TEST_F(AcquireAuto, ADeviceThatStopsAnsweringLeavesAResumableSession) {
 
   device.SetSilent(false);
   std::unique_ptr<DeviceClient> again = testing::ConnectTo(device);
-  AutoAcquireOptions resume;
-  resume.resume = true;
-  EXPECT_TRUE(Run(*again, dir / "s", resume).complete);
-  EXPECT_THAT(DifferFromReference(dir / "s"), ::testing::IsEmpty());
+  ExpectResumesToReference(*again, dir / "s");
 }
 
 TEST_F(AcquireAuto, RefusesBadOptionsAndSessions) {
