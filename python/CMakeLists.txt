@@ -18,8 +18,8 @@ set(HOIKIT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/hoikit)
 # NO_EXTRAS: no link-time optimisation (minutes of serial LTO on a loaded machine).
 pybind11_add_module(hoikit_python NO_EXTRAS
   module.cc arrays.cc options.cc errors.cc core.cc geometry.cc camera.cc calibration_io.cc
-  triangulation.cc robust_triangulation.cc smoothing.cc markers.cc sync.cc
-  hand.cc)
+  triangulation.cc robust_triangulation.cc smoothing.cc markers.cc body_pose.cc
+  sync.cc ranging.cc metrics.cc hand.cc)
 # The rig and intrinsics files are compiled into the module from io/calibration/ rather
 # than linked from hoikit_io: that library links every algorithm library (its formats
 # store their types), which would all have to be compiled -fPIC (below) for four files.
@@ -28,8 +28,8 @@ target_sources(hoikit_python PRIVATE
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/calibration/intrinsics_yaml.cc
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/calibration/rig_yaml.cc
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/tracking/pose_check.cc)
-target_link_libraries(hoikit_python PRIVATE hoikit_io_base hoikit_multiview hoikit_markers
-                      hoikit_sync hoikit_hand)
+target_link_libraries(hoikit_python PRIVATE hoikit_io_base hoikit_multiview hoikit_tracking
+                      hoikit_sync hoikit_hand hoikit_ranging hoikit_metrics)
 # The symbols of hoikit's static libraries stay inside the module, which exports only
 # its init function.
 target_link_options(hoikit_python PRIVATE -Wl,--exclude-libs,ALL)
@@ -71,7 +71,8 @@ endforeach()
 # ground truth or an independent numpy computation; docs/python.md's example runs too.
 # No bytecode is written into the source tree (tests/helpers.py is imported).
 set(HOIKIT_PYTHON_TEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
-foreach(name camera calibration_io triangulation smoothing markers sync hand errors)
+foreach(name camera calibration_io triangulation smoothing markers sync ranging metrics hand
+        errors)
   add_test(NAME python.${name}
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV}")

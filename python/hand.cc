@@ -96,8 +96,8 @@ The stand-in model for `side`. pca_components 0: the hand pose is 45 axis-angle 
              out["joints"] = joints;
              return py::module_::import("types").attr("SimpleNamespace")(**out);
            },
-           py::arg("global_rotation") = Eigen::Vector3d::Zero(), py::arg("hand_pose") = py::none(),
-           py::arg("shape") = py::none(), py::arg("translation") = Eigen::Vector3d::Zero(), R"doc(
+           py::arg("global_rotation") = Eigen::Vector3d(0.0, 0.0, 0.0), py::arg("hand_pose") = py::none(),
+           py::arg("shape") = py::none(), py::arg("translation") = Eigen::Vector3d(0.0, 0.0, 0.0), R"doc(
 The forward pass (linear blend skinning): global_rotation (3,) angle-axis radians,
 hand_pose (hand_pose_size,) (None = zeros), shape (num_shape,) betas (None = zeros),
 translation (3,) metres. Returns vertices (V, 3), keypoints (21, 3) in hoikit's order

@@ -29,8 +29,9 @@ std::vector<MarkerCorrespondence> Markers(py::handle corners_3d, py::handle corn
       throw py::value_error("ids: expected one id per marker (" + std::to_string(n) + ")");
     }
   }
+  const bool has_sigmas = !sigmas.is_none();
   Array sigma;
-  if (!sigmas.is_none()) {
+  if (has_sigmas) {
     sigma = AsArray(sigmas, "corner_sigma_px", {n, 4}, "(M, 4)");
     RequireFinite(sigma, "corner_sigma_px");
   }
@@ -40,7 +41,7 @@ std::vector<MarkerCorrespondence> Markers(py::handle corners_3d, py::handle corn
     for (int k = 0; k < 4; ++k) {
       markers[i].corners_in_world[k] = Eigen::Map<const Eigen::Vector3d>(world.data() + (4 * i + k) * 3);
       markers[i].corners_px[k] = Eigen::Map<const Eigen::Vector2d>(px.data() + (4 * i + k) * 2);
-      if (sigma) markers[i].corner_sigma_px[k] = sigma.data()[4 * i + k];
+      if (has_sigmas) markers[i].corner_sigma_px[k] = sigma.data()[4 * i + k];
     }
   }
   return markers;

@@ -22,12 +22,13 @@ std::vector<HandFrame> Frames(py::handle keypoints, py::handle vertices, const c
                               const char* vname) {
   Array k = AsArray(keypoints, kname, {-1, 21, 3}, "(F, 21, 3)");
   const py::ssize_t n = k.shape(0);
+  const bool has_vertices = !vertices.is_none();
   Array v;
-  if (!vertices.is_none()) v = AsArray(vertices, vname, {n, -1, 3}, "(F, V, 3)");
+  if (has_vertices) v = AsArray(vertices, vname, {n, -1, 3}, "(F, V, 3)");
   std::vector<HandFrame> frames(n);
   for (py::ssize_t f = 0; f < n; ++f) {
     frames[f].keypoints = Eigen::Map<const Eigen::Matrix3Xd>(k.data() + f * 63, 3, 21);
-    if (v) {
+    if (has_vertices) {
       const py::ssize_t nv = v.shape(1);
       frames[f].vertices = Eigen::Map<const Eigen::Matrix3Xd>(v.data() + f * nv * 3, 3, nv);
     }

@@ -14,6 +14,9 @@ void BindSmoothing(py::module_& m);
 void BindMarkers(py::module_& m);
 void BindSync(py::module_& m);
 void BindHand(py::module_& m);
+void BindBodyPose(py::module_& m);
+void BindRanging(py::module_& m);
+void BindMetrics(py::module_& m);
 }  // namespace hoikit::python
 
 PYBIND11_MODULE(_hoikit, m) {
@@ -29,4 +32,7 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindMarkers(m);
   hp::BindSync(m);
   hp::BindHand(m);
+  hp::BindBodyPose(m);
+  hp::BindRanging(m);
+  hp::BindMetrics(m);
 }

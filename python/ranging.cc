@@ -54,8 +54,9 @@ void BindRanging(py::module_& m) {
           }
           Array px = AsArray(keypoints_px, "keypoints_px", {-1, kNumHandKeypoints, 2}, "(F, 21, 2)");
           const py::ssize_t frames = px.shape(0);
+          const bool has_scores = !scores.is_none();
           Array sc;
-          if (!scores.is_none()) sc = AsArray(scores, "scores", {frames, kNumHandKeypoints}, "(F, 21)");
+          if (has_scores) sc = AsArray(scores, "scores", {frames, kNumHandKeypoints}, "(F, 21)");
           PaperRangingParams paper;
           paper.population = AveragePalmTriangle();
           paper.angles = CameraAngles{alpha, beta};
@@ -72,7 +73,7 @@ void BindRanging(py::module_& m) {
               for (int k = 0; k < kNumHandKeypoints; ++k) {
                 const double* u = px.data() + (f * kNumHandKeypoints + k) * 2;
                 detection.keypoints[k].pixel = Eigen::Vector2d(u[0], u[1]);
-                detection.keypoints[k].score = sc ? sc.data()[f * kNumHandKeypoints + k] : 1.0;
+                detection.keypoints[k].score = has_scores ? sc.data()[f * kNumHandKeypoints + k] : 1.0;
               }
               const PalmObservation obs = ObservePalm(detection, camera, observation_options);
               if (model == "hoikit") {

@@ -20,8 +20,10 @@ PixelObservations BuildPointBatch(const ViewSet& views, py::handle pixels, py::h
   const py::ssize_t num_views = views.size();
   Array px = AsArray(pixels, "pixels", {-1, num_views, 2}, "(P, V, 2) with V the rig's cameras");
   const py::ssize_t n = px.shape(0);
+  // A default-constructed array_t is an empty array, not a null one: `has_scores` says.
+  const bool has_scores = !scores.is_none();
   Array sc;
-  if (!scores.is_none()) {
+  if (has_scores) {
     sc = AsArray(scores, "scores", {n, num_views}, "(P, V)");
     RequireFinite(sc, "scores");
   }
@@ -36,7 +38,7 @@ PixelObservations BuildPointBatch(const ViewSet& views, py::handle pixels, py::h
       const double* u = d + (p * num_views + v) * 2;
       const bool finite = std::isfinite(u[0]) && std::isfinite(u[1]);
       double score = 1.0;
-      if (sc) {
+      if (has_scores) {
         score = sc.data()[p * num_views + v];
         if (score <= 0.0) continue;
         if (!finite) {

@@ -335,3 +335,172 @@ def synchronise(times: Sequence[ArrayLike], frames: Optional[Sequence[Sequence[i
                 estimate_offsets: bool = True) -> SyncResult:
     """Matches frames of several cameras by timestamps (seed 003 B.2), estimating each
     camera's constant clock offset."""
+
+# tracking/body_pose.h
+class BodyView:
+    """One camera's view of a rigid body: intrinsics, the fixed cam_from_ref, the
+    body's markers: corners in the BODY frame (M, 4, 3) metres, pixels (M, 4, 2), ids,
+    the detector's corner sigmas (M, 4) pixels (0 = unknown)."""
+    def __init__(self, camera: str, intrinsics: Camera, cam_from_ref: Rigid3,
+                 corners_in_body: ArrayLike, corners_px: ArrayLike,
+                 ids: Optional[Sequence[int]] = None,
+                 corner_sigma_px: Optional[ArrayLike] = None) -> None: ...
+    camera: str
+    num_markers: int
+
+class BodyPoseOptions:
+    pnp: MarkerPnpOptions
+    corner_sigma_floor_px: float  # 0.1
+    default_corner_sigma_px: float  # 0.3
+    huber_sigmas: float  # 3
+    outlier_sigmas: float  # 6
+    outlier_px: float  # 2
+    max_obliquity_deg: float  # 75
+    refine_rounds: int  # 3
+    max_iterations: int  # 50
+    per_camera_candidates: bool  # True
+
+class BodyPoseResult:
+    ok: bool
+    failure: str
+    ref_from_body: Rigid3
+    num_cameras: int
+    num_markers: int
+    num_outliers: int
+    rms_px: float
+    mean_px: float
+    inlier: list[list[bool]]
+    iterations: int
+    covariance: Array  # 6x6 of (w radians, dt metres)
+    variance_factor: float
+    rot_sigma_deg: float
+    trans_sigma_mm: float
+
+def estimate_body_pose(views: Sequence[BodyView], guesses: Sequence[Rigid3] = ...,
+                       **options: Any) -> BodyPoseResult:
+    """ref_from_body from markers seen by several cameras (seed 004 §5.2.2): every
+    camera's marker PnP as candidates, scored on all markers, the winner refined over
+    every camera's inliers (whitened, Huber), with its covariance. Keywords:
+    BodyPoseOptions' fields ('pnp_' + MarkerPnpOptions')."""
+
+# hand/mesh_model.h, mesh_skinning.h
+class HandModel:
+    """A hand mesh model with MANO's structure; stand_in() is hoikit's licence-free
+    stand-in (NOT MANO; docs/hand_model.md)."""
+    @staticmethod
+    def stand_in(side: str = "right", pca_components: int = 0,
+                 flat_hand_mean: bool = False) -> HandModel: ...
+    num_vertices: int
+    num_shape: int
+    hand_pose_size: int
+    faces: npt.NDArray[np.int32]  # (F, 3)
+    template_vertices: Array  # (V, 3) metres
+    def forward(self, global_rotation: ArrayLike = ..., hand_pose: Optional[ArrayLike] = None,
+                shape: Optional[ArrayLike] = None, translation: ArrayLike = ...) -> SimpleNamespace:
+        """Linear blend skinning: global_rotation (3,) angle-axis radians, hand_pose
+        (hand_pose_size,), shape (num_shape,), translation (3,) metres. Returns vertices
+        (V, 3), keypoints (21, 3) hoikit's order, joints (16, 3) MANO's."""
+
+# ranging/
+class PalmPoseOptions:
+    robust_scale_px: float  # 3
+    robust_scale_rel: float  # 0.03
+    outlier_factor: float  # 3
+    full_weight_score: float  # 0.6
+    zero_weight_score: float  # 0.25
+    max_iterations: int  # 6
+    leave_one_out: bool  # False
+    ambiguity_ratio: float  # 1.2
+    world_prior_sigma: float  # 0.15 rad
+
+class ObservationOptions:
+    min_keypoint_score: float  # 0.3
+    fingers: bool  # True
+
+def range_hands(camera: Camera, keypoints_px: ArrayLike, scores: Optional[ArrayLike] = None,
+                side: str = "right", model: str = "hoikit", alpha: float = 0.0,
+                beta: float = 0.0, min_keypoint_score: float = 0.3,
+                **options: Any) -> SimpleNamespace:
+    """A hand's distance per frame from its 21 keypoints in one camera (F, 21, 2):
+    'hoikit' (robust palm PnP, the average hand's palm) or 'model1' (seed 000's similar
+    triangles, camera angles alpha, beta radians). Keywords: PalmPoseOptions. Returns
+    distance (F,) metres, palm_in_cam (F, 3), status (F,), ok (F,)."""
+def range_status_names() -> list[str]: ...
+def similar_triangle_distance(physical_length: float, pixel_length: float, focal: float) -> float:
+    """f * L / l (metres)."""
+def camera_pose_ranging(longitudinal: float, image_offset: ArrayLike, focal_xy: ArrayLike,
+                        alpha: float = 0.0, beta: float = 0.0) -> dict[str, float]:
+    """Seed 000 §3.2 (Eq. 9-14): longitudinal H, offsets d (down), d1 (right), distance
+    sqrt(H^2 + d^2 + d1^2), metres."""
+
+# metrics/
+class PaConvention(Enum):
+    freihand_reflection_allowed = 0
+    proper_rotation = 1
+
+class PaOptions:
+    convention: PaConvention  # freihand_reflection_allowed
+    norm_epsilon: float  # 1e-8
+
+class PckOptions:
+    min_threshold: float  # 0 m
+    max_threshold: float  # 0.05 m
+    steps: int  # 100
+
+class HandEvalOptions:
+    pa: PaOptions
+    pck: PckOptions
+    fscore_thresholds: list[float]  # [0.005, 0.015] m
+    root: int  # 0
+    bone_end: int  # 9
+    fps: float  # 0: no acceleration errors
+
+class PointErrorSummary:
+    num_frames: int
+    mean: float  # metres
+    auc: float
+    thresholds: list[float]
+    pck: list[float]
+
+class AccelErrorSummary:
+    mean: float
+    count: int
+    per_frame: list[float]
+
+class HandEvalSummary:
+    num_frames: int
+    num_evaluated: int
+    failed_frames: list[int]
+    pa_convention: PaConvention
+    keypoints: PointErrorSummary
+    keypoints_root_relative: PointErrorSummary
+    keypoints_pa: PointErrorSummary
+    keypoints_scale_translation: PointErrorSummary
+    has_vertices: bool
+    vertices_aligned_on_their_own: bool
+    vertices: Optional[PointErrorSummary]
+    vertices_pa: Optional[PointErrorSummary]
+    fscore_thresholds: list[float]
+    fscore: list[float]
+    fscore_unaligned: list[float]
+    accel_per_frame2: Optional[AccelErrorSummary]
+    accel_per_s2: Optional[AccelErrorSummary]
+
+def evaluate_hands(gt_keypoints: ArrayLike, pred_keypoints: ArrayLike,
+                   gt_vertices: Optional[ArrayLike] = None,
+                   pred_vertices: Optional[ArrayLike] = None, **options: Any) -> HandEvalSummary:
+    """Every hand metric of `hoikit eval hand` (FreiHAND / HO-3D / DexYCB conventions):
+    keypoints (F, 21, 3), vertices (F, V, 3), metres. Keywords: HandEvalOptions'
+    fields, 'pa_' + PaOptions', 'pck_' + PckOptions'."""
+def align_pa(gt: ArrayLike, pred: ArrayLike, convention: PaConvention = ...,
+             norm_epsilon: float = 1e-8) -> Array:
+    """FreiHAND's align_w_scale(gt, pred), (N, 3)."""
+def align_scale_translation(gt: ArrayLike, pred: ArrayLike, root: int = 0,
+                            bone_end: int = 9) -> Array:
+    """HO-3D's align_sc_tr on (21, 3) keypoints."""
+def add_error(r_est: ArrayLike, t_est: ArrayLike, r_gt: ArrayLike, t_gt: ArrayLike,
+              points_in_model: ArrayLike) -> float: """BOP's ADD, metres."""
+def adds_error(r_est: ArrayLike, t_est: ArrayLike, r_gt: ArrayLike, t_gt: ArrayLike,
+               points_in_model: ArrayLike) -> float: """BOP's ADD-S (adi), metres."""
+def rotation_error(r_est: ArrayLike, r_gt: ArrayLike) -> float: """BOP's re, radians."""
+def model_diameter(points: ArrayLike) -> float: """BOP's model diameter, metres."""
