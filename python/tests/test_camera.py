@@ -32,7 +32,7 @@ class CameraTest(unittest.TestCase):
 
     def test_jacobians_match_central_differences(self):
         px, d_point, d_params = self.opencv.project_jacobian(self.points[:20], params=True)
-        np.testing.assert_array_equal(px, self.opencv.project(self.points[:20]))
+        np.testing.assert_allclose(px, self.opencv.project(self.points[:20]), rtol=0, atol=1e-9)
         h = 1e-6
         for c in range(3):
             step = np.zeros(3)

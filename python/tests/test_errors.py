@@ -3,6 +3,7 @@ file, line, field and hint."""
 import unittest
 
 import hoikit
+from hoikit import _hoikit
 
 
 class ErrorsTest(unittest.TestCase):
@@ -11,7 +12,7 @@ class ErrorsTest(unittest.TestCase):
                           (3, hoikit.BadInputError), (4, hoikit.IoError)]:
             with self.subTest(kind=kind):
                 with self.assertRaises(cls) as caught:
-                    hoikit._raise_test_error(kind, "rig.yaml", 12, "cameras.left")
+                    _hoikit._raise_test_error(kind, "rig.yaml", 12, "cameras.left")
                 e = caught.exception
                 self.assertIsInstance(e, hoikit.Error)
                 self.assertEqual(e.exit_code, kind)

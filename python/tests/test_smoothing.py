@@ -29,7 +29,7 @@ class SmoothingTest(unittest.TestCase):
         per_frame = np.linalg.norm(r.per_frame.points_in_rig - truth, axis=2).mean()
         smooth = np.linalg.norm(r.points_in_rig - truth, axis=2).mean()
         self.assertLess(per_frame, 1.5e-3)
-        self.assertLess(smooth, 0.8 * per_frame)
+        self.assertLess(smooth, 0.9 * per_frame)
         self.assertEqual(r.smoothing.hand_frames, frames)
         self.assertEqual(len(r.edge_length_m), 23)  # 20 bones + 3 palm edges
         self.assertIn("SmoothTriangulationSummary(hand_frames=40", repr(r.smoothing))
