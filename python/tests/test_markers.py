@@ -39,6 +39,40 @@ class MarkerPnpTest(unittest.TestCase):
         self.assertLess(r.rms_px, 0.5)
         self.assertIn("MarkerPnpResult(ok=True", repr(r))
 
+    def test_body_pose_from_the_box_cameras(self):
+        """A body carrying a 2 x 2 marker cube face seen by the box's four cameras: the
+        joint solve recovers box_from_body."""
+        rng = np.random.default_rng(12)
+        rig = hoikit.box_rig()
+        angle = 0.5
+        rotation = np.array([[np.cos(angle), -np.sin(angle), 0], [np.sin(angle), np.cos(angle), 0],
+                             [0, 0, 1]])
+        box_from_body = hoikit.Rigid3(rotation, [0.01, 0.02, -0.015])
+        # Markers on three faces of a 6 cm cube, so every camera sees some.
+        face = board(rows=2, cols=2, size=0.02, gap=0.01)
+        faces = [face + [0, 0, 0.03], face @ np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]]).T + [0, -0.03, 0],
+                 face @ np.array([[0, 0, -1], [0, 1, 0], [1, 0, 0]]).T + [-0.03, 0, 0],
+                 face @ np.array([[0, 0, 1], [0, 1, 0], [-1, 0, 0]]).T + [0.03, 0, 0]]
+        corners = np.concatenate(faces)
+        views = []
+        for cam in rig.cameras:
+            cam_from_body = cam.cam_from_rig * box_from_body
+            in_cam = cam_from_body.transform(corners.reshape(-1, 3)).reshape(-1, 4, 3)
+            normals = np.cross(in_cam[:, 1] - in_cam[:, 0], in_cam[:, 3] - in_cam[:, 0])
+            facing = np.einsum("ij,ij->i", normals, in_cam.mean(1)) > 0
+            seen = np.flatnonzero(facing & (in_cam[:, :, 2] > 0).all(1))
+            px = cam.camera.project(in_cam[seen].reshape(-1, 3)).reshape(-1, 4, 2)
+            px += rng.normal(0, 0.2, px.shape)
+            views.append(hoikit.BodyView(cam.name, cam.camera, cam.cam_from_rig,
+                                         corners[seen], px, ids=seen.tolist()))
+        r = hoikit.estimate_body_pose(views)
+        self.assertTrue(r.ok, r.failure)
+        self.assertGreaterEqual(r.num_cameras, 2)
+        np.testing.assert_allclose(r.ref_from_body.translation, box_from_body.translation, atol=5e-4)
+        np.testing.assert_allclose(r.ref_from_body.rotation_matrix, rotation, atol=5e-3)
+        self.assertGreater(r.trans_sigma_mm, 0.0)
+        self.assertIn("BodyPoseResult(ok=True", repr(r))
+
     def test_shapes_are_checked(self):
         cam = hoikit.Camera.pinhole(640, 480, 500, 500, 320, 240)
         with self.assertRaisesRegex(ValueError, r"corners_px: expected shape \(M, 4, 2\)"):
