@@ -19,12 +19,8 @@ include(CMakePackageConfigHelpers)
 set(HOIKIT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/hoikit)
 
 # Installs and exports one library target as hoikit::<export_name>. Its include
-# directory is the source tree when building and <prefix>/include once installed. The
-# library is position-independent code, so that a shared object (the Python module,
-# a consumer's plugin) can link it: Debian's compiler makes position-independent
-# executables by default, whose code a shared object may not contain.
+# directory is the source tree when building and <prefix>/include once installed.
 function(hoikit_install_library target export_name include_dir)
-  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${include_dir}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
