@@ -23,7 +23,7 @@ gt_keypoints = gt_vertices[:, :21] + 0.0
 pred_keypoints = pred_vertices[:, :21] + 0.0
 
 best_wall, best_cpu = np.inf, np.inf
-for _ in range(3):
+for _ in range(int(sys.argv[2]) if len(sys.argv) > 2 else 3):
     wall, cpu = time.perf_counter(), time.process_time()
     summary = hoikit.evaluate_hands(gt_keypoints, pred_keypoints, gt_vertices, pred_vertices)
     best_wall = min(best_wall, time.perf_counter() - wall)
