@@ -6,6 +6,7 @@ add_executable(hoikit
   main.cc command_group.cc common.cc option_checks.cc option_names.cc output_folder.cc version.cc
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
+  batch.cc batch_sessions.cc
   calibrate.cc locate.cc compare.cc run.cc track.cc locate_points.cc interaction_fields.cc
   sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_fit.cc hands_detect.cc hand_model.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc

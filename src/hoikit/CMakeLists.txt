@@ -25,4 +25,5 @@ add_subdirectory(io)         # 6
 add_subdirectory(sim)        # 6
 add_subdirectory(device)     # 7: the simulated acquisition box (firmware core)
 add_subdirectory(pipeline)   # 7
+add_subdirectory(batch)      # 7: many sessions, locally or on Slurm
 add_subdirectory(report)     # 8

@@ -28,6 +28,7 @@ hoikit_library(io LAYER 6
           handover/json_fields.cc handover/depth_png.cc handover/object_classes_csv.cc
           handover/detections_jsonl.cc handover/robot_jsonl.cc handover/truth_jsonl.cc
           handover/handover_session.cc handover/results_jsonl.cc
+          batch/batch_manifest.cc batch/session_files.cc batch/batch_table.cc
   DEPS io_base markers hand handfit ranging metrics multiview sync tracking interaction object_pose physics
        calib
   EXTERNAL opencv_core nlohmann_json::nlohmann_json OpenSSL::Crypto)
@@ -45,5 +46,5 @@ hoikit_test(io
           benchmarks/eval_files_test.cc json_types_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
           acquisition/acquisition_files_test.cc
-          handover/handover_io_test.cc
+          handover/handover_io_test.cc batch/batch_files_test.cc
   DEPS io testing)

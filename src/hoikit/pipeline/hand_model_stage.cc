@@ -15,6 +15,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/core/input_file.h"
+#include "hoikit/core/subprocess.h"
 #include "hoikit/geometry/triangle_mesh.h"
 #include "hoikit/hand/mesh_skinning.h"
 #include "hoikit/hand/standin_hand.h"

@@ -51,6 +51,7 @@ std::string ReadText(const std::filesystem::path& path) {
 }
 
 void WriteText(const std::filesystem::path& path, const std::string& text) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << text;
 }
 

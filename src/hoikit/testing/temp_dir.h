@@ -30,7 +30,7 @@ class TempDir {
 
 // The bytes of the file at `path`; empty when it cannot be read.
 std::string ReadText(const std::filesystem::path& path);
-// Writes `text` to `path` as it is (binary), replacing the file.
+// Writes `text` to `path` as it is (binary), replacing the file; creates its folders.
 void WriteText(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace hoikit::testing
