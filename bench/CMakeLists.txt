@@ -72,3 +72,9 @@ hoikit_bench(hoikit_registration_bench SOURCES registration_bench.cc
 # Interaction fields (seed 003 §A): KD-tree against brute force, vertices per second.
 hoikit_bench(hoikit_fields_bench SOURCES fields_bench.cc
              LIBS hoikit_metrics benchmark::benchmark)
+
+# hoikit batch on this machine against plain runs one after another (docs/batch.md).
+hoikit_bench(hoikit_batch_bench SOURCES batch_bench.cc
+             LIBS hoikit_core benchmark::benchmark)
+target_compile_definitions(hoikit_batch_bench PRIVATE HOIKIT_EXECUTABLE="$<TARGET_FILE:hoikit>")
+add_dependencies(hoikit_batch_bench hoikit)

@@ -220,3 +220,18 @@ add_test(NAME cli.physics
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_physics_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_physics_test)
 set_tests_properties(cli.physics PROPERTIES PASS_REGULAR_EXPRESSION "cli physics: ok")
+
+# hoikit batch on this machine: results equal to plain runs, the table, skipping,
+# a broken session redone alone, a killed batch resumed, bad input.
+add_test(NAME cli.batch
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_batch_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_batch_test)
+set_tests_properties(cli.batch PROPERTIES PASS_REGULAR_EXPRESSION "cli batch: ok" TIMEOUT 600)
+
+# hoikit batch --slurm on a one-node cluster the test starts and stops (skips without
+# Slurm's daemons or root).
+add_test(NAME cli.batch_slurm
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_batch_slurm_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_batch_slurm_test)
+set_tests_properties(cli.batch_slurm PROPERTIES PASS_REGULAR_EXPRESSION "cli batch slurm: ok"
+                     SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)

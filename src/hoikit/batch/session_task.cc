@@ -108,7 +108,8 @@ bool SessionIsUpToDate(const fs::path& session, const BatchRun& run) {
   return SameFiles(StampSessionFiles(session, manifest.files), manifest.files);
 }
 
-BatchSessionResult SessionResultFromManifest(const fs::path& session, const BatchRun& run) {
+BatchSessionResult SessionResultFromManifest(const fs::path& session, const BatchRun& run,
+                                             std::size_t through) {
   BatchSessionResult result;
   result.session = session.string();
   result.status = SessionStatus::kOk;
@@ -117,7 +118,8 @@ BatchSessionResult SessionResultFromManifest(const fs::path& session, const Batc
     return result;
   }
   const BatchManifest manifest = ReadBatchManifest(BatchManifestPath(session));
-  for (const BatchStage* stage : run.stages) {
+  for (std::size_t k = 0; k < run.stages.size() && k <= through; ++k) {
+    const BatchStage* stage = run.stages[k];
     const StageRecord* r =
         manifest.key == run.Key() ? manifest.Find(std::string(stage->name)) : nullptr;
     if (r == nullptr) {
@@ -159,7 +161,7 @@ BatchSessionResult RunSessionStages(const fs::path& session, const BatchRun& run
       r.status = StageStatus::kFailed;
       r.exit_code = 3;
       WriteBatchManifest(manifest_path, manifest);
-      return SessionResultFromManifest(session, run);
+      return SessionResultFromManifest(session, run, first);
     }
   }
   manifest.key = run.Key();
@@ -178,7 +180,7 @@ BatchSessionResult RunSessionStages(const fs::path& session, const BatchRun& run
     if (k + 1 == run.stages.size()) manifest.files = StampSessionFiles(session);
   }
   WriteBatchManifest(manifest_path, manifest);
-  return SessionResultFromManifest(session, run);
+  return SessionResultFromManifest(session, run, last);
 }
 
 }  // namespace hoikit

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -44,10 +45,12 @@ bool SessionIsUpToDate(const std::filesystem::path& session, const BatchRun& run
 BatchSessionResult RunSessionStages(const std::filesystem::path& session, const BatchRun& run,
                                     std::size_t first, std::size_t last);
 
-// The result recorded in `session`'s manifest (for a batch that ran elsewhere, as
-// Slurm's tasks do): failed at the first stage not recorded ok.
+// The result recorded in `session`'s manifest for the run's stages [0, through] (all
+// by default; for a batch that ran elsewhere, as Slurm's tasks do): failed at the first
+// stage not recorded ok.
 BatchSessionResult SessionResultFromManifest(const std::filesystem::path& session,
-                                             const BatchRun& run);
+                                             const BatchRun& run,
+                                             std::size_t through = SIZE_MAX);
 
 // A session the batch could not handle at all (its manifest unreadable, a log that
 // cannot be written): failed with the error's exit code and message.

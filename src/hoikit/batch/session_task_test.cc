@@ -98,7 +98,9 @@ TEST_F(SessionTask, AFailedStageStopsTheChainWithItsMessageAndLog) {
 
 TEST_F(SessionTask, ALaterStageNeedsTheEarlierOneOk) {
   // What Slurm's arrays do: stage 0 in one task, stage 1 in the next.
-  RunSessionStages(dir_ / "a", run_, 0, 0);
+  EXPECT_EQ(RunSessionStages(dir_ / "a", run_, 0, 0).status, SessionStatus::kOk)
+      << "the task's own stage ended ok";
+  EXPECT_EQ(SessionResultFromManifest(dir_ / "a", run_).status, SessionStatus::kFailed);
   EXPECT_FALSE(SessionIsUpToDate(dir_ / "a", run_)) << "locate has not run";
   EXPECT_EQ(RunSessionStages(dir_ / "a", run_, 1, 1).status, SessionStatus::kOk);
   EXPECT_TRUE(SessionIsUpToDate(dir_ / "a", run_));

@@ -72,7 +72,7 @@ ProcessResult RunProcessToFiles(const std::filesystem::path& program,
                                      O_WRONLY | O_TRUNC, 0644);
   }
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int spawned = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) {
     ThrowIo("cannot run " + program.string() + ": " + std::strerror(spawned), {}, hint);

@@ -16,7 +16,8 @@ struct ProcessResult {
   std::string standard_output;  // what it wrote on stdout (RunProcess only)
 };
 
-// Runs `program` with `arguments` and waits for it, capturing both streams. Throws
+// Runs `program` (looked up on PATH when it has no "/") with `arguments` and waits for
+// it, capturing both streams. Throws
 // hoikit::Error (kIo) naming the program when it cannot be started (missing, not
 // executable), with `hint`.
 ProcessResult RunProcess(const std::filesystem::path& program,
