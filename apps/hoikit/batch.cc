@@ -50,7 +50,8 @@ void AddOptions(CLI::App& app, BatchArgs* a) {
                  "process gets --threads cores/jobs");
   app.add_flag("--force", a->force, "Run sessions that are up to date too");
   app.add_option("--out", a->outs,
-                 "Summary table: FILE.csv and/or FILE.json (repeatable)");
+                 "Summary table: FILE.csv and/or FILE.json (repeatable)")
+      ->allow_extra_args(false);  // one file per --out; later words are sessions
   app.add_flag("--json", a->json, "Print the summary table as JSON on stdout");
   app.add_flag("--slurm", a->slurm, "Submit one Slurm job array per stage (sbatch)");
   SlurmOptions& s = a->slurm_options.slurm;
