@@ -234,4 +234,4 @@ add_test(NAME cli.batch_slurm
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_batch_slurm_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_batch_slurm_test)
 set_tests_properties(cli.batch_slurm PROPERTIES PASS_REGULAR_EXPRESSION "cli batch slurm: ok"
-                     SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+                     SKIP_RETURN_CODE 77 TIMEOUT 600)
