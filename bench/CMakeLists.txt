@@ -74,7 +74,7 @@ target_include_directories(hoikit_physics_bench PRIVATE ${PROJECT_SOURCE_DIR}/sr
 
 # Object registration (seed 003 C.1): Ceres against Adam, error and convergence basin.
 add_executable(hoikit_registration_bench registration_bench.cc)
-target_link_libraries(hoikit_registration_bench PRIVATE hoikit_registration hoikit_testing
+target_link_libraries(hoikit_registration_bench PRIVATE hoikit_registration hoikit_sim hoikit_testing
                       benchmark::benchmark)
 target_include_directories(hoikit_registration_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 

@@ -13,7 +13,9 @@
 #include <numbers>
 #include <random>
 
+#include "hoikit/registration/global_registration.h"
 #include "hoikit/registration/object_registration.h"
+#include "hoikit/sim/surface_markers_world.h"
 #include "hoikit/testing/meshes.h"
 #include "hoikit/testing/surface_markers.h"
 
@@ -62,6 +64,56 @@ BENCHMARK_TEMPLATE(BM_Register, false)
 BENCHMARK_TEMPLATE(BM_Register, true)
     ->Name("Adam")
     ->Arg(5)->Arg(10)->Arg(20)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+// Without an initial pose (RegisterObjectGlobally) on the simulated world's shapes
+// (sim/surface_markers_world.h: 14 markers of 4 mm radius, 0.5 mm noise per axis), the
+// error of the best pose or, for the symmetric box, of the alternative nearest the
+// truth. Arguments: shape (0 blob, 1 tool, 2 box), inside_weight (1 or 2). Counters:
+// mean errors, `ok03` the fraction within 0.3 deg and 0.5 mm, `sigma_deg` the mean
+// reported 1 sigma, `alternatives` the mean count of alternatives reported.
+void BM_Global(benchmark::State& state) {
+  const std::string shape = ObjectShapeNames()[state.range(0)];
+  GlobalRegistrationOptions options;
+  options.local.marker_radius = 0.004;
+  options.local.inside_weight = static_cast<double>(state.range(1));
+  double rotation = 0.0, position = 0.0, ok = 0.0, sigma = 0.0, alternatives = 0.0,
+         trials = 0.0;
+  for (auto _ : state) {
+    for (int t = 0; t < kTrials; ++t) {
+      SurfaceMarkersWorldOptions world_options;
+      world_options.shape = shape;
+      world_options.seed = 100 + t;
+      const SurfaceMarkersWorld world = MakeSurfaceMarkersWorld(world_options);
+      const GlobalRegistration g =
+          RegisterObjectGlobally(MeshSurface(world.mesh), world.in_body, options);
+      double r = RotationDistance(g.best.object_from_body, world.object_from_body);
+      Rigid3d nearest = g.best.object_from_body;
+      for (const ObjectRegistration& a : g.alternatives) {
+        const double ra = RotationDistance(a.object_from_body, world.object_from_body);
+        if (ra < r) r = ra, nearest = a.object_from_body;
+      }
+      const double p =
+          (nearest.Inverse().translation - world.object_from_body.Inverse().translation).norm();
+      rotation += r / kDeg;
+      position += p * 1e3;
+      ok += (r < 0.3 * kDeg && p < 0.0005) ? 1.0 : 0.0;
+      sigma += g.best.rotation_sigma / kDeg;
+      alternatives += static_cast<double>(g.alternatives.size());
+      trials += 1.0;
+    }
+  }
+  state.counters["rot_deg"] = rotation / trials;
+  state.counters["pos_mm"] = position / trials;
+  state.counters["ok03"] = ok / trials;
+  state.counters["sigma_deg"] = sigma / trials;
+  state.counters["alternatives"] = alternatives / trials;
+  state.SetItemsProcessed(static_cast<int64_t>(trials));
+}
+BENCHMARK(BM_Global)
+    ->Name("Global")
+    ->ArgsProduct({{0, 1, 2}, {1, 2}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

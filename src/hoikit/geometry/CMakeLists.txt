@@ -1,6 +1,6 @@
 hoikit_library(geometry LAYER 1
   SOURCES rigid3.cc rotation.cc procrustes.cc triangulation.cc triangle_mesh.cc
-          look_at.cc ceres_logging.cc mesh_surface.cc
+          look_at.cc ceres_logging.cc mesh_surface.cc star_mesh.cc
   DEPS core
   EXTERNAL Eigen3::Eigen Ceres::ceres nanoflann::nanoflann)
 

@@ -167,6 +167,19 @@ MeshSurface::~MeshSurface() = default;
 const TriangleMesh& MeshSurface::mesh() const { return impl_->mesh; }
 bool MeshSurface::closed() const { return impl_->closed; }
 
+const Eigen::Matrix3Xd& MeshSurface::vertex_normals() const {
+  return impl_->vertex_normals;
+}
+
+int MeshSurface::NearestVertex(const Eigen::Vector3d& p) const {
+  unsigned nearest = 0;
+  double nearest_sq = 0.0;
+  nanoflann::KNNResultSet<double, unsigned> knn(1);
+  knn.init(&nearest, &nearest_sq);
+  impl_->tree->findNeighbors(knn, p.data(), nanoflann::SearchParams());
+  return static_cast<int>(nearest);
+}
+
 SurfacePoint MeshSurface::Closest(const Eigen::Vector3d& p) const {
   const Impl& m = *impl_;
   unsigned nearest = 0;

@@ -45,6 +45,12 @@ class MeshSurface {
   // IsClosed(mesh): the sign (inside / outside) is only meaningful when true.
   bool closed() const;
 
+  // Unit angle-weighted vertex normals (3 x vertices), outward for a closed mesh.
+  const Eigen::Matrix3Xd& vertex_normals() const;
+  // The index of the vertex nearest to p (the KD-tree alone: ~1 us, against tens of us
+  // for Closest far from the surface, where many faces are candidates). Thread-safe.
+  int NearestVertex(const Eigen::Vector3d& p) const;
+
   // Thread-safe.
   SurfacePoint Closest(const Eigen::Vector3d& p) const;
   // The same answer by testing every face; for tests.

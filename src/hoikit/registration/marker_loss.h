@@ -26,6 +26,12 @@ inline double MarkerLoss(double signed_distance) {
   return signed_distance >= 0.0 ? signed_distance : -2.0 * signed_distance;
 }
 
+// The least-squares residual the Ceres solver uses for a marker: s outside,
+// inside_weight * s inside (inside_weight 2 makes residual^2 = loss^2 of Eq. 1).
+inline double MarkerResidualValue(double signed_distance, double inside_weight) {
+  return signed_distance >= 0.0 ? signed_distance : inside_weight * signed_distance;
+}
+
 // Every marker's fit at `object_from_body` (markers as columns, body frame, metres).
 std::vector<MarkerFit> FitMarkers(const MeshSurface& surface,
                                   const Eigen::Matrix3Xd& markers_in_body,

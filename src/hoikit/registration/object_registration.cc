@@ -28,6 +28,7 @@ struct MarkerResidual {
   const MeshSurface* surface;
   Eigen::Vector3d in_body;
   double marker_radius;
+  double inside_weight;
 
   template <typename T>
   bool operator()(const T* q, const T* t, T* residual) const {
@@ -38,7 +39,7 @@ struct MarkerResidual {
     const SurfacePoint nearest = surface->Closest(value);
     const T s = nearest.direction.cast<T>().dot(x - nearest.point.cast<T>()) -
                 T(marker_radius);
-    residual[0] = Value(s) >= 0.0 ? s : T(2.0) * s;
+    residual[0] = Value(s) >= 0.0 ? s : T(inside_weight) * s;
     return true;
   }
 };
@@ -60,6 +61,7 @@ std::string NearestDistances(const std::vector<MarkerFit>& fits) {
 void ObjectRegistrationOptions::Check() const {
   if (!(alpha > 0.0)) ThrowUsage("alpha must be > 0 metres");
   if (!(marker_radius >= 0.0)) ThrowUsage("marker_radius must be >= 0 metres");
+  if (!(inside_weight >= 1.0)) ThrowUsage("inside_weight must be >= 1");
   if (min_markers < 3) ThrowUsage("min_markers must be >= 3");
   if (max_rounds < 1) ThrowUsage("max_rounds must be >= 1");
   if (max_iterations < 1) ThrowUsage("max_iterations must be >= 1");
@@ -109,7 +111,7 @@ ObjectRegistration RegisterObject(const MeshSurface& surface,
       if (!result.markers[k].used) continue;
       problem.AddResidualBlock(
           new ceres::AutoDiffCostFunction<MarkerResidual, 1, 4, 3>(new MarkerResidual{
-              &surface, markers_in_body.col(k), options.marker_radius}),
+              &surface, markers_in_body.col(k), options.marker_radius, options.inside_weight}),
           nullptr, block.q, block.t);
     }
     problem.SetManifold(block.q, new ceres::EigenQuaternionManifold);
@@ -146,7 +148,7 @@ void AssessRegistration(const MeshSurface& surface, const ObjectRegistrationOpti
   for (const MarkerFit& fit : result->markers) {
     if (!fit.used) continue;
     const Eigen::Vector3d n = surface.Closest(fit.in_object).direction;
-    const double w = fit.signed_distance >= 0.0 ? 1.0 : 2.0;
+    const double w = fit.signed_distance >= 0.0 ? 1.0 : options.inside_weight;
     Eigen::Matrix<double, 1, 6> row;
     row << w * fit.in_object.cross(n).transpose(), w * n.transpose();
     rows.push_back(row);

@@ -40,6 +40,9 @@ namespace hoikit {
 struct ObjectRegistrationOptions {
   double alpha = 0.01;          // metres: Eq. 2's gate on a marker's contact distance
   double marker_radius = 0.0;   // metres: marker centres sit this far outside the surface
+  // Residual factor of a marker inside the surface (Ceres): 2 is Eq. 1 (contact plus
+  // penetration), 1 plain least squares of the signed distances.
+  double inside_weight = 2.0;
   int min_markers = 3;          // markers within alpha needed at the initial pose
   int max_rounds = 10;          // reselections of the markers within alpha (Ceres)
   int max_iterations = 50;      // Levenberg-Marquardt iterations per round (Ceres)

@@ -7,6 +7,7 @@ hoikit_library(sim LAYER 6
           hands_mono.cc hands_mono_detector.cc
           hand_motion.cc hands_multiview_world.cc
           handover_scene.cc handover_render.cc handover_detector.cc handover_world.cc
+          surface_markers_world.cc
   DEPS io_base markers ranging multiview interaction object_pose physics
   EXTERNAL opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)
 

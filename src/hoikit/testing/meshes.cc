@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "hoikit/geometry/star_mesh.h"
+
 namespace hoikit::testing {
 
 TriangleMesh Box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
@@ -34,36 +36,11 @@ TriangleMesh Octahedron(double r) {
 }
 
 TriangleMesh Blob(const Eigen::Vector3d& radii, int rings, int segments, double bump) {
-  const auto point = [&](double theta, double phi) {
-    const Eigen::Vector3d u(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                            std::cos(theta));
+  return StarShapedMesh(rings, segments, [&](const Eigen::Vector3d& u) {
     const double scale =
         1.0 + bump * (u.x() * u.y() + 0.5 * u.z() * u.x() * u.x() + 0.3 * std::pow(u.y(), 3));
     return Eigen::Vector3d(radii.cwiseProduct(u) * scale);
-  };
-  const int n = 2 + (rings - 1) * segments;
-  TriangleMesh m;
-  m.vertices.resize(3, n);
-  m.vertices.col(0) = point(0.0, 0.0);
-  m.vertices.col(n - 1) = point(std::numbers::pi, 0.0);
-  const auto index = [&](int ring, int seg) { return 1 + (ring - 1) * segments + seg % segments; };
-  for (int i = 1; i < rings; ++i) {
-    for (int j = 0; j < segments; ++j) {
-      m.vertices.col(index(i, j)) =
-          point(std::numbers::pi * i / rings, 2.0 * std::numbers::pi * j / segments);
-    }
-  }
-  m.faces.resize(3, 2 * segments * (rings - 1));
-  int f = 0;
-  for (int j = 0; j < segments; ++j) {
-    m.faces.col(f++) = Eigen::Vector3i(0, index(1, j), index(1, j + 1));
-    m.faces.col(f++) = Eigen::Vector3i(n - 1, index(rings - 1, j + 1), index(rings - 1, j));
-    for (int i = 1; i + 1 < rings; ++i) {
-      m.faces.col(f++) = Eigen::Vector3i(index(i, j), index(i + 1, j), index(i + 1, j + 1));
-      m.faces.col(f++) = Eigen::Vector3i(index(i, j), index(i + 1, j + 1), index(i, j + 1));
-    }
-  }
-  return m;
+  });
 }
 
 }  // namespace hoikit::testing
