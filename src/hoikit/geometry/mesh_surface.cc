@@ -141,7 +141,9 @@ MeshSurface::MeshSurface(const TriangleMesh& mesh) : impl_(std::make_unique<Impl
       const double angle =
           denom > 0.0 ? std::acos(std::clamp(e1.dot(e2) / denom, -1.0, 1.0)) : 0.0;
       m.vertex_normals.col(v) += angle * normal;
-      edge_sums[{std::min(u, v), std::max(u, v)}] += normal;
+      // Eigen's default constructor leaves a vector uninitialised: insert zero first.
+      edge_sums.try_emplace({std::min(u, v), std::max(u, v)}, Eigen::Vector3d::Zero())
+          .first->second += normal;
     }
   }
   for (int v = 0; v < n; ++v) {
