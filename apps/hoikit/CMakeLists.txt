@@ -12,7 +12,8 @@ add_executable(hoikit
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
   acquire.cc acquire_common.cc acquire_menu.cc
   mass.cc physics.cc device_sim.cc dataset.cc dataset_export.cc dataset_check.cc
-  handover.cc simulate_handover.cc)
+  handover.cc simulate_handover.cc
+  object.cc object_register.cc simulate_object_markers.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
@@ -163,6 +164,14 @@ add_test(NAME cli.interaction_fields
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_interaction_fields_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_interaction_fields_test)
 set_tests_properties(cli.interaction_fields PROPERTIES PASS_REGULAR_EXPRESSION "cli interaction-fields: ok")
+
+# hoikit object register against hoikit simulate object-markers' truth: exact without
+# an initial pose, within 3 sigma with noise, a box's symmetries reported, four markers
+# undetermined, an open mesh and far markers as bad input.
+add_test(NAME cli.object_register
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_object_register_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_object_register_test)
+set_tests_properties(cli.object_register PROPERTIES PASS_REGULAR_EXPRESSION "cli object register: ok")
 
 # Names users give: per-camera options naming a camera that does not exist, fingertip
 # names that are not plain names or that session.yaml and the map disagree on.

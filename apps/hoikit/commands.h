@@ -42,6 +42,7 @@ int RunPhysics(int argc, char** argv);
 int RunDataset(int argc, char** argv);
 int RunDeviceSim(int argc, char** argv);
 int RunHandover(int argc, char** argv);
+int RunObject(int argc, char** argv);
 
 // A group with sub-subcommands (hoikit simulate box, hoikit simulate hands-mono): each
 // lives in its own file and adds itself to the group's CLI::App, setting `action` to
@@ -54,9 +55,10 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action);
 void AddSimulateBoardRig(CLI::App& group, SubcommandAction* action);
 void AddSimulateHandover(CLI::App& group, SubcommandAction* action);
+void AddSimulateObjectMarkers(CLI::App& group, SubcommandAction* action);
 inline constexpr AddSubcommandFn kSimulateWorlds[] = {
     AddSimulateBox, AddSimulateHandsMono, AddSimulateHandsMultiview, AddSimulateBoardRig,
-    AddSimulateHandover};
+    AddSimulateHandover, AddSimulateObjectMarkers};
 
 // hoikit hands <step>: one file per step (hands_<step>.cc).
 void AddHandsImport(CLI::App& group, SubcommandAction* action);
@@ -82,6 +84,10 @@ void AddRangeEval(CLI::App& group, SubcommandAction* action);
 void AddDatasetExport(CLI::App& group, SubcommandAction* action);
 void AddDatasetCheck(CLI::App& group, SubcommandAction* action);
 inline constexpr AddSubcommandFn kDatasetCommands[] = {AddDatasetExport, AddDatasetCheck};
+
+// hoikit object <step>: one file per step (object_<step>.cc).
+void AddObjectRegister(CLI::App& group, SubcommandAction* action);
+inline constexpr AddSubcommandFn kObjectCommands[] = {AddObjectRegister};
 
 inline constexpr AddSubcommandFn kRangeCommands[] = {AddRangeCalibrate, AddRangeEval};
 

@@ -23,6 +23,7 @@ constexpr Command kCommands[] = {
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},
     {"locate-points", RunLocatePoints, "Camera poses from surveyed points and their pixels"},
+    {"object", RunObject, "Object mesh poses from the markers on its surface"},
     {"track", RunTrack, "Object and fingertip poses per step from their markers"},
     {"mass", RunMass, "Mass, centre of mass and inertia of the object from its configuration"},
     {"physics", RunPhysics, "Forces vs poses per step; mass and centre of mass from the forces"},

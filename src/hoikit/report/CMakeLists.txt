@@ -7,7 +7,7 @@ hoikit_library(report LAYER 8
           hand_model_report.cc acquire_report.cc device_sim_report.cc handover_report.cc
           hand_fit_report.cc
           mass_report.cc physics_report.cc dataset_report.cc
-          locate_points_report.cc interaction_report.cc
+          locate_points_report.cc interaction_report.cc object_register_report.cc
   DEPS pipeline device
   EXTERNAL nlohmann_json::nlohmann_json)
 
