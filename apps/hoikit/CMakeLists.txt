@@ -13,7 +13,7 @@ add_executable(hoikit
   acquire.cc acquire_common.cc acquire_menu.cc
   mass.cc physics.cc device_sim.cc dataset.cc dataset_export.cc dataset_check.cc
   handover.cc simulate_handover.cc
-  object.cc object_register.cc simulate_object_markers.cc)
+  object.cc object_register.cc simulate_object_markers.cc eval_actions.cc eval_motion.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
@@ -172,6 +172,17 @@ add_test(NAME cli.object_register
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_object_register_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_object_register_test)
 set_tests_properties(cli.object_register PROPERTIES PASS_REGULAR_EXPRESSION "cli object register: ok")
+
+# hoikit eval actions (Top-k on a constructed case, ties) and eval motion (Eq. 12 against
+# numpy to 1e-12), their bad input naming file and line.
+add_test(NAME cli.eval_actions
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_eval_actions_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_actions_test)
+set_tests_properties(cli.eval_actions PROPERTIES PASS_REGULAR_EXPRESSION "cli eval actions: ok")
+add_test(NAME cli.eval_motion
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_eval_motion_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_motion_test)
+set_tests_properties(cli.eval_motion PROPERTIES PASS_REGULAR_EXPRESSION "cli eval motion: ok")
 
 # Names users give: per-camera options naming a camera that does not exist, fingertip
 # names that are not plain names or that session.yaml and the map disagree on.

@@ -72,8 +72,11 @@ inline constexpr AddSubcommandFn kHandsCommands[] = {AddHandsDetect, AddHandsImp
 void AddEvalHand(CLI::App& group, SubcommandAction* action);
 void AddEvalObject(CLI::App& group, SubcommandAction* action);
 void AddEvalFields(CLI::App& group, SubcommandAction* action);
+void AddEvalActions(CLI::App& group, SubcommandAction* action);
+void AddEvalMotion(CLI::App& group, SubcommandAction* action);
 inline constexpr AddSubcommandFn kEvalTargets[] = {AddEvalHand, AddEvalObject,
-                                                   AddEvalFields};
+                                                   AddEvalFields, AddEvalActions,
+                                                   AddEvalMotion};
 
 // hoikit range: streaming options on the group itself (range_stream.cc) and one file
 // per subcommand (range_<step>.cc).

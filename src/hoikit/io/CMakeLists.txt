@@ -23,6 +23,7 @@ hoikit_library(io LAYER 6
           ranging/fit_files.cc
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
           benchmarks/ply_reader.cc benchmarks/fields_file.cc benchmarks/mesh_poses_csv.cc
+          benchmarks/action_scores_csv.cc benchmarks/motion_csv.cc
           session/session.cc session/session_yaml.cc session/board_rig_folder.cc
           acquisition/capture_manifest.cc acquisition/forces_raw_csv.cc
           handover/json_fields.cc handover/depth_png.cc handover/object_classes_csv.cc

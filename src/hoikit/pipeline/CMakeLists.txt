@@ -17,7 +17,8 @@ hoikit_library(pipeline LAYER 7
           simulate_handover_stage.cc handover_inputs.cc handover_processor.cc
           handover_evaluation.cc handover_stage.cc
           locate_points_stage.cc interaction_fields_stage.cc
-          object_register_stage.cc simulate_object_markers_stage.cc
+          object_register_stage.cc simulate_object_markers_stage.cc eval_actions_stage.cc
+          eval_motion_stage.cc
   DEPS calib tracking detect io sim acquire registration
   EXTERNAL ${OpenCV_LIBS})
 # Where hand_model_python.cc finds tools/mano/ in a build that is not installed.

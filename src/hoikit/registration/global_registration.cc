@@ -8,6 +8,7 @@
 #include <numbers>
 #include <numeric>
 #include <optional>
+#include <sstream>
 
 #include "hoikit/core/error.h"
 #include "hoikit/geometry/procrustes.h"
@@ -221,9 +222,10 @@ GlobalRegistration RegisterObjectGlobally(const MeshSurface& surface,
     }
   }
   if (minima.empty()) {
-    ThrowBadInput("no start keeps " + std::to_string(local.min_markers) +
-                  " markers within alpha = " + std::to_string(local.alpha * 1e3) +
-                  " mm of the surface: are the markers on this object?");
+    std::ostringstream what;
+    what << "no start keeps " << local.min_markers << " markers within alpha = "
+         << local.alpha * 1e3 << " mm of the surface: are the markers on this object?";
+    ThrowBadInput(what.str());
   }
   std::vector<std::size_t> order(minima.size());
   std::iota(order.begin(), order.end(), 0);

@@ -8,6 +8,7 @@ hoikit_library(report LAYER 8
           hand_fit_report.cc
           mass_report.cc physics_report.cc dataset_report.cc
           locate_points_report.cc interaction_report.cc object_register_report.cc
+          eval_actions_report.cc eval_motion_report.cc
   DEPS pipeline device
   EXTERNAL nlohmann_json::nlohmann_json)
 
