@@ -85,11 +85,11 @@ err_has "not determined"
 # Markers ten times too far out: no start keeps them near the surface.
 /usr/bin/python3 - "$tmp/blob/markers.csv" "$tmp/far.csv" <<'PY' || fail "python"
 import sys
-rows = open(sys.argv[1]).read().split("\n")
+rows = [r for r in open(sys.argv[1]).read().split("\n") if not r.startswith("#")]
 with open(sys.argv[2], "w") as f:
     f.write(rows[0] + "\n")
     for r in rows[1:]:
-        if r:
+        if r and not r.startswith("#"):
             i, *x = r.split(",")
             f.write(",".join([i] + ["%.9f" % (10 * float(v)) for v in x]) + "\n")
 PY

@@ -39,7 +39,7 @@ struct GlobalRegistrationOptions {
   double ambiguity_chi2 = 9.0;          // score margin, in units of sigma^2
   int turns_per_axis = 2;    // extra starts: turns of k/(n+1) * 90 deg about each axis
   int icp_iterations = 60;   // per start (coarse)
-  int refined_minima = 12;   // best distinct coarse poses refined with the gate
+  int refined_minima = 8;    // best distinct coarse poses refined with the gate
   void Check() const;  // throws hoikit::Error (usage) naming the option
 };
 

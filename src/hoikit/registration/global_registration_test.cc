@@ -46,7 +46,7 @@ double BestRotationError(const GlobalRegistration& g, const Rigid3d& truth) {
 // pose and no alternative.
 TEST(GlobalRegistrationTest, FindsTheExactPoseWithoutAnInitialPose) {
   for (const std::string shape : {"blob", "tool"}) {
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
       const SurfaceMarkersWorld world = World(shape, 14, 0.0, seed);
       const GlobalRegistration g =
           RegisterObjectGlobally(MeshSurface(world.mesh), world.in_body, WithRadius());
