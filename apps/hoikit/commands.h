@@ -42,7 +42,11 @@ int RunPhysics(int argc, char** argv);
 int RunDataset(int argc, char** argv);
 int RunDeviceSim(int argc, char** argv);
 int RunHandover(int argc, char** argv);
+<<<<<<< HEAD
 int RunObject(int argc, char** argv);
+=======
+int RunBatch(int argc, char** argv);
+>>>>>>> main
 
 // A group with sub-subcommands (hoikit simulate box, hoikit simulate hands-mono): each
 // lives in its own file and adds itself to the group's CLI::App, setting `action` to
