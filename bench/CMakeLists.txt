@@ -67,7 +67,7 @@ hoikit_bench(hoikit_physics_bench SOURCES physics_bench.cc
 
 # Object registration (seed 003 C.1): Ceres against Adam, error and convergence basin.
 hoikit_bench(hoikit_registration_bench SOURCES registration_bench.cc
-             LIBS hoikit_registration hoikit_testing benchmark::benchmark)
+             LIBS hoikit_registration hoikit_sim hoikit_testing benchmark::benchmark)
 
 # Interaction fields (seed 003 §A): KD-tree against brute force, vertices per second.
 hoikit_bench(hoikit_fields_bench SOURCES fields_bench.cc

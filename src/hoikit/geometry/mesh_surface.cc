@@ -141,7 +141,9 @@ MeshSurface::MeshSurface(const TriangleMesh& mesh) : impl_(std::make_unique<Impl
       const double angle =
           denom > 0.0 ? std::acos(std::clamp(e1.dot(e2) / denom, -1.0, 1.0)) : 0.0;
       m.vertex_normals.col(v) += angle * normal;
-      edge_sums[{std::min(u, v), std::max(u, v)}] += normal;
+      // Eigen's default constructor leaves a vector uninitialised: insert zero first.
+      edge_sums.try_emplace({std::min(u, v), std::max(u, v)}, Eigen::Vector3d::Zero())
+          .first->second += normal;
     }
   }
   for (int v = 0; v < n; ++v) {
@@ -166,6 +168,19 @@ MeshSurface::~MeshSurface() = default;
 
 const TriangleMesh& MeshSurface::mesh() const { return impl_->mesh; }
 bool MeshSurface::closed() const { return impl_->closed; }
+
+const Eigen::Matrix3Xd& MeshSurface::vertex_normals() const {
+  return impl_->vertex_normals;
+}
+
+int MeshSurface::NearestVertex(const Eigen::Vector3d& p) const {
+  unsigned nearest = 0;
+  double nearest_sq = 0.0;
+  nanoflann::KNNResultSet<double, unsigned> knn(1);
+  knn.init(&nearest, &nearest_sq);
+  impl_->tree->findNeighbors(knn, p.data(), nanoflann::SearchParams());
+  return static_cast<int>(nearest);
+}
 
 SurfacePoint MeshSurface::Closest(const Eigen::Vector3d& p) const {
   const Impl& m = *impl_;
