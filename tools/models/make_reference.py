@@ -4,7 +4,8 @@ on a fixed input and writes the input and the outputs for the C++ conversion tes
   usage: make_reference.py MODEL.tflite OUT.bin [IMAGE.ppm]
 
 The input is the binary PPM IMAGE resized (nearest) to the model's input size, or,
-without it, a seeded smooth random image; values in [0, 1] like the detector feeds.
+without it, a seeded smooth random image; values in [0, 1] like the detector feeds, or
+in [-1, 1] for Objectron's SSD detector (its "normalized_input_image_tensor").
 OUT.bin layout (little endian): b"HKRF", uint32 count, then per array: uint32 name
 length, name (UTF-8), uint32 rank, uint32 dims[rank], float32 data (row-major). The
 first array is "input" in NCHW (what the ONNX model takes); the others carry the ONNX
@@ -71,8 +72,10 @@ def main(argv):
         return 2
     g = tflite_reader.read(argv[1])
     x = make_input(g.tensors[g.inputs[0]].shape, argv[3] if len(argv) == 4 else None)
+    if tflite_to_onnx.model_kind(g) == "ssd":
+        x = 2.0 * x - 1.0
     outs = tflite_reference.evaluate(g, [x])
-    names = tflite_to_onnx.OUTPUT_NAMES["palm" if len(outs) == 2 else "landmark"]
+    names = tflite_to_onnx.OUTPUT_NAMES[tflite_to_onnx.model_kind(g)]
     write(argv[2], [("input", x.transpose(0, 3, 1, 2))] + list(zip(names, outs)))
     return 0
 

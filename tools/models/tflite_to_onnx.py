@@ -1,4 +1,4 @@
-"""Converts a MediaPipe hand TFLite model (NHWC, float16 weights) into an ONNX model that
+"""Converts a MediaPipe TFLite model (hands, Objectron's detector and box models) (NHWC, float16 weights) into an ONNX model that
 OpenCV 4.6's DNN module reads: NCHW, float32 initialisers, explicit asymmetric SAME
 padding, and the operator forms that OpenCV 4.6 parses.
 
@@ -13,7 +13,9 @@ OpenCV 4.6 constraints this works around (each checked by the C++ conversion tes
   written at opset 10. Resize is parsed with half-pixel coordinates only at opset 11: a
   model with RESIZE_BILINEAR is written at opset 11 (no model has both).
 - RESHAPE of an NHWC tensor relies on NHWC element order: the tensor is transposed back
-  to NHWC before reshaping.
+  to NHWC before reshaping. A RESHAPE whose result is 4-D (the SSD detector's
+  [1, N, 1, 4] box encodings) gives a tensor in TFLite's own element order ("plain"):
+  it is concatenated and reshaped as it is, never transposed.
 """
 
 import sys
@@ -24,12 +26,29 @@ from onnx import TensorProto, helper, numpy_helper
 
 import tflite_reader
 
-# Output names by model kind, in TFLite output order (MediaPipe's hand_landmark and
-# palm_detection graphs split the output tensors in this order).
+# Output names by model kind, in TFLite output order (MediaPipe's hand_landmark,
+# palm_detection, Objectron's SSD detector and 3D box graphs split the output tensors in
+# this order).
 OUTPUT_NAMES = {
     "landmark": ["landmarks", "presence", "handedness", "world_landmarks"],
     "palm": ["regressors", "scores"],
+    "ssd": ["box_encodings", "class_logits"],
+    "box": ["keypoints", "presence"],
 }
+
+
+def model_kind(graph):
+    """The OUTPUT_NAMES key of `graph`, told apart by its output shapes."""
+    shapes = [graph.tensors[i].shape for i in graph.outputs]
+    if len(shapes) == 4:
+        return "landmark"
+    if len(shapes) == 2 and len(shapes[0]) == 3 and shapes[0][2] == 18:
+        return "palm"
+    if len(shapes) == 2 and len(shapes[0]) == 3 and shapes[0][2] == 4:
+        return "ssd"
+    if len(shapes) == 2 and shapes[0] == (1, 18) and shapes[1] == (1, 1):
+        return "box"
+    raise ValueError(f"no known model has outputs of shapes {shapes}")
 
 
 class _Builder:
@@ -38,7 +57,7 @@ class _Builder:
         self.consts, self.ops = tflite_reader.fold_dequantize(graph)
         self.nodes, self.inits = [], []
         self.names = {}   # tensor index -> ONNX value name
-        self.layout = {}  # tensor index -> "NCHW" (4-D activations) or "PLAIN"
+        self.plain = set()  # 4-D tensors in TFLite's element order (not NCHW)
         self.count = 0
 
     def fresh(self, stem):
@@ -137,18 +156,22 @@ def _emit(b, op):
                [b.out(op)], mode="linear", coordinate_transformation_mode="half_pixel")
     elif op.op == "RESHAPE":
         x = b.value(ins[0])
-        if len(b.g.tensors[ins[0]].shape) == 4:  # back to NHWC element order
+        if len(b.g.tensors[ins[0]].shape) == 4 and ins[0] not in b.plain:  # back to NHWC
             t = b.fresh("nhwc")
             b.node("Transpose", [x], [t], perm=[0, 2, 3, 1])
             x = t
         shape = b.consts[ins[1]] if len(ins) > 1 else np.array(o["new_shape"])
         b.node("Reshape", [x, b.init(shape.astype(np.int64), "shape")], [b.out(op)])
+        if len(b.g.tensors[op.outputs[0]].shape) == 4:
+            b.plain.add(op.outputs[0])
     elif op.op == "CONCATENATION":
         rank = len(b.g.tensors[op.outputs[0]].shape)
-        if rank == 4:
-            raise ValueError("CONCATENATION of 4-D tensors is not supported")
+        if rank == 4 and not all(i in b.plain for i in ins):
+            raise ValueError("CONCATENATION of 4-D NCHW tensors is not supported")
         assert o["act"] == 0
         b.node("Concat", [b.value(i) for i in ins], [b.out(op)], axis=o["axis"] % rank)
+        if rank == 4:
+            b.plain.add(op.outputs[0])
     elif op.op == "MEAN":
         axes = sorted(int(a) for a in b.consts[ins[1]])
         if axes != [1, 2] or o["keep_dims"]:
@@ -183,7 +206,7 @@ def convert(tflite_path):
     b.names[g.inputs[0]] = "input"
     for op in b.ops:
         _emit(b, op)
-    kind = "palm" if len(g.outputs) == 2 else "landmark"
+    kind = model_kind(g)
     outputs = []
     for name, i in zip(OUTPUT_NAMES[kind], g.outputs):
         b.node("Identity", [b.value(i)], [name])

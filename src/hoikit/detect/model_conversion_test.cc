@@ -1,9 +1,11 @@
 // The converted ONNX models, run by OpenCV DNN, against the independent numpy
 // evaluation of the original TFLite graphs (tools/models/tflite_reference.py) on the
-// same inputs: a seeded image and a real hand photograph.
+// same inputs: a seeded image and a real hand photograph. Hand and Objectron models
+// alike; a model that is not there is skipped.
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -13,7 +15,8 @@
 
 #include "hoikit/detect/model_files.h"
 #include "hoikit/detect/palm_detector.h"
-#include "hoikit/testing/hand_models.h"
+#include "hoikit/detect/object_decode.h"
+#include "hoikit/testing/object_models.h"
 
 namespace hoikit {
 namespace {
@@ -58,20 +61,33 @@ void PrintTo(const Case& c, std::ostream* os) {
 
 class ModelConversion : public ::testing::TestWithParam<Case> {};
 
-TEST_P(ModelConversion, OnnxAgreesWithTheTfliteReference) {
-  HOIKIT_SKIP_WITHOUT_MODELS();
-  const Case& c = GetParam();
-  const auto dir = DefaultModelsDir();
-  const auto ref =
-      ReadReference(dir / (std::string(c.model) + ".reference_" + c.input + ".bin"));
-  ASSERT_GE(ref.size(), 3u);
-  ASSERT_EQ(ref[0].first, "input");
-  cv::dnn::Net net = LoadOnnx(dir / (std::string(c.model) + ".onnx"));
-  net.setInput(ref[0].second);
-  std::vector<cv::String> names;
-  for (std::size_t i = 1; i < ref.size(); ++i) names.push_back(ref[i].first);
+// The reference arrays of `c` and OpenCV's outputs of the ONNX model on the same input
+// (in the reference's order, input first, then the outputs).
+struct Evaluated {
+  std::vector<std::pair<std::string, cv::Mat>> ref;
   std::vector<cv::Mat> outs;
-  net.forward(outs, names);
+};
+
+Evaluated Evaluate(const Case& c) {
+  const auto dir = DefaultModelsDir();
+  Evaluated e;
+  e.ref = ReadReference(dir / (std::string(c.model) + ".reference_" + c.input + ".bin"));
+  EXPECT_GE(e.ref.size(), 3u);
+  if (e.ref.size() < 3) return e;
+  EXPECT_EQ(e.ref[0].first, "input");
+  cv::dnn::Net net = LoadOnnx(dir / (std::string(c.model) + ".onnx"));
+  net.setInput(e.ref[0].second);
+  std::vector<cv::String> names;
+  for (std::size_t i = 1; i < e.ref.size(); ++i) names.push_back(e.ref[i].first);
+  net.forward(e.outs, names);
+  return e;
+}
+
+TEST_P(ModelConversion, OnnxAgreesWithTheTfliteReference) {
+  const Case& c = GetParam();
+  if (!testing::ModelPresent(c.model)) GTEST_SKIP() << testing::MissingModelMessage(c.model);
+  const auto [ref, outs] = Evaluate(c);
+  ASSERT_GE(ref.size(), 3u);
   for (std::size_t i = 1; i < ref.size(); ++i) {
     const cv::Mat got = outs[i - 1].reshape(1, 1);
     const cv::Mat want = ref[i].second.reshape(1, 1);
@@ -92,6 +108,11 @@ const std::map<std::string, double> kLandmarkTol = {{"landmarks", 1e-3},
                                                     {"handedness", 1e-5},
                                                     {"world_landmarks", 1e-5}};
 const std::map<std::string, double> kPalmTol = {{"regressors", 1e-3}, {"scores", 1e-3}};
+// Objectron: box encodings are SSD offsets (a box's pixels are checked below), class
+// scores logits; keypoints are in 224-pixel crop units, presence a probability.
+const std::map<std::string, double> kSsdTol = {{"box_encodings", 1e-3},
+                                               {"class_logits", 1e-3}};
+const std::map<std::string, double> kBoxTol = {{"keypoints", 1e-3}, {"presence", 1e-5}};
 
 INSTANTIATE_TEST_SUITE_P(
     AllModels, ModelConversion,
@@ -102,10 +123,44 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"palm_detection_full", "random", kPalmTol},
                       Case{"palm_detection_full", "photo", kPalmTol},
                       Case{"palm_detection_lite", "random", kPalmTol},
-                      Case{"palm_detection_lite", "photo", kPalmTol}),
+                      Case{"palm_detection_lite", "photo", kPalmTol},
+                      Case{"object_detection_oidv4", "random", kSsdTol},
+                      Case{"object_detection_oidv4", "photo", kSsdTol},
+                      Case{"object_detection_3d_cup", "random", kBoxTol},
+                      Case{"object_detection_3d_cup", "photo", kBoxTol},
+                      Case{"object_detection_3d_camera", "random", kBoxTol},
+                      Case{"object_detection_3d_camera", "photo", kBoxTol},
+                      Case{"object_detection_3d_chair", "random", kBoxTol},
+                      Case{"object_detection_3d_chair", "photo", kBoxTol},
+                      Case{"object_detection_3d_sneakers", "random", kBoxTol},
+                      Case{"object_detection_3d_sneakers", "photo", kBoxTol}),
     [](const auto& info) {
       return std::string(info.param.model) + "_" + info.param.input;
     });
+
+// The detector's boxes decoded from both sets of outputs, every anchor's, agree to
+// 1e-3 pixels of its 300x300 input.
+TEST(ObjectDetectorConversion, DecodedBoxesAgreeToAThousandthOfAPixel) {
+  const Case c{"object_detection_oidv4", "photo", kSsdTol};
+  if (!testing::ModelPresent(c.model)) GTEST_SKIP() << testing::MissingModelMessage(c.model);
+  const auto [ref, outs] = Evaluate(c);
+  ASSERT_EQ(ref.size(), 3u);
+  const std::vector<SsdAnchor> anchors = OidV4Anchors();
+  const auto decode = [&](const cv::Mat& boxes, const cv::Mat& logits) {
+    return DecodeObjectBoxes(boxes.ptr<float>(), logits.ptr<float>(), anchors, 24, 0.0);
+  };
+  const auto want = decode(ref[1].second, ref[2].second);
+  const auto got = decode(outs[0], outs[1]);
+  ASSERT_EQ(want.size(), anchors.size());
+  ASSERT_EQ(got.size(), anchors.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    worst = std::max({worst, 300.0 * (got[i].center - want[i].center).cwiseAbs().maxCoeff(),
+                      300.0 * (got[i].size - want[i].size).cwiseAbs().maxCoeff()});
+  }
+  EXPECT_LE(worst, 1e-3);
+  RecordProperty("max_box_diff_px", std::to_string(worst));
+}
 
 }  // namespace
 }  // namespace hoikit

@@ -10,3 +10,10 @@ hoikit_library(object_pose LAYER 5
 hoikit_test(object_pose
   SOURCES box_keypoints_test.cc keypoint_pose_test.cc
   DEPS object_pose metrics testing)
+
+# Objectron's models on real photographs, lifted by the keypoint pose (skipped without
+# the converted models).
+hoikit_test(object_pose_photos
+  SOURCES photo_pose_test.cc
+  DEPS object_pose detect testing)
+target_link_libraries(hoikit_object_pose_photos_test PRIVATE opencv_imgcodecs)

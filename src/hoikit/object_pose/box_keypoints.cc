@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "hoikit/object_pose/keypoint_pose.h"
+
 namespace hoikit {
 
 std::vector<Eigen::Vector3d> BoxKeypointsInObject(const Eigen::Vector3d& size_m) {
@@ -14,6 +16,13 @@ std::vector<Eigen::Vector3d> BoxKeypointsInObject(const Eigen::Vector3d& size_m)
                                 (bits & 1) ? half.z() : -half.z());
   }
   return points;
+}
+
+std::vector<ObjectKeypoint> KeypointsWithPresence(
+    const std::array<Eigen::Vector2d, kNumBoxKeypoints>& pixels, double presence) {
+  std::vector<ObjectKeypoint> keypoints;
+  for (const Eigen::Vector2d& p : pixels) keypoints.push_back({p, presence});
+  return keypoints;
 }
 
 Eigen::Matrix3Xd BoxSurfacePoints(const Eigen::Vector3d& size_m, int per_edge) {

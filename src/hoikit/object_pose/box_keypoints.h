@@ -35,6 +35,13 @@ inline constexpr std::array<std::pair<int, int>, 12> kBoxEdges = {{
 // metres, centred at the origin.
 std::vector<Eigen::Vector3d> BoxKeypointsInObject(const Eigen::Vector3d& size_m);
 
+// The 9 keypoints of a box model that gives one presence probability for the whole box
+// and none per keypoint (Objectron's 3D models, detect/box_keypoint_model.h): each
+// keypoint gets that presence as its confidence, so they weigh alike in the pose.
+struct ObjectKeypoint;
+std::vector<ObjectKeypoint> KeypointsWithPresence(
+    const std::array<Eigen::Vector2d, kNumBoxKeypoints>& pixels, double presence);
+
 // Points spread evenly over the box's six faces (a grid of `per_edge` × `per_edge`
 // on each face, cell centres), object frame, metres: the model points of ADD and
 // ADD-S for an object known only by its box.
