@@ -6,7 +6,7 @@ hoikit_library(detect LAYER 4
           crop_region.cc palm_decode.cc hand_region.cc model_files.cc palm_detector.cc
           landmark_model.cc hand_tracker.cc draw_hands.cc
           object_decode.cc object_detector.cc box_keypoint_model.cc object_model_files.cc
-          object_tracker.cc
+          box_tracker.cc
   DEPS markers hand
   EXTERNAL Eigen3::Eigen ${OpenCV_LIBS})
 # Where scripts/setup.sh and `make models` put the converted models of this build tree.

@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "hoikit/detect/object_tracker.h"
+#include "hoikit/detect/box_tracker.h"
 #include "hoikit/object_pose/box_keypoints.h"
 #include "hoikit/object_pose/keypoint_pose.h"
 #include "hoikit/object_pose/object_classes.h"
@@ -23,8 +23,8 @@ cv::Mat ReadRgb(const std::filesystem::path& path) {
   return rgb;
 }
 
-ObjectTrackerOptions StillImages() {
-  ObjectTrackerOptions options;
+BoxTrackerOptions StillImages() {
+  BoxTrackerOptions options;
   options.track = false;
   return options;
 }
@@ -33,8 +33,8 @@ TEST(ObjectPhotos, TheEspressoCupIsFoundAndLifted) {
   HOIKIT_SKIP_WITHOUT_OBJECT_MODELS();
   const cv::Mat rgb = ReadRgb(testing::TestPhoto("objects", "coffee_300x200.jpg"));
   ASSERT_FALSE(rgb.empty());
-  ObjectTracker tracker(StillImages());
-  const ObjectTrackerFrame frame = tracker.Process(rgb);
+  BoxTracker tracker(StillImages());
+  const BoxTrackerFrame frame = tracker.Process(rgb);
   ASSERT_FALSE(frame.boxes.empty());
   // The best box is the cup: a person puts it at x 88..210, y 10..160 of the 300x200
   // photo (the cup with its handle, without the saucer).
@@ -69,12 +69,12 @@ TEST(ObjectPhotos, TheEspressoCupIsFoundAndLifted) {
 
 TEST(ObjectPhotos, PhotosWithoutACupGiveNone) {
   HOIKIT_SKIP_WITHOUT_OBJECT_MODELS();
-  ObjectTracker tracker(StillImages());
+  BoxTracker tracker(StillImages());
   for (const auto& path : {testing::TestPhoto("objects", "chelsea_226x150.jpg"),
                            testing::TestPhoto("hands", "no_hand_home.jpg")}) {
     const cv::Mat rgb = ReadRgb(path);
     ASSERT_FALSE(rgb.empty());
-    const ObjectTrackerFrame frame = tracker.Process(rgb);
+    const BoxTrackerFrame frame = tracker.Process(rgb);
     EXPECT_FALSE(frame.object.has_value()) << path;
     for (const ObjectBox& b : frame.boxes) {
       const auto name = OidV4ClassNames()[b.class_id];
@@ -82,7 +82,7 @@ TEST(ObjectPhotos, PhotosWithoutACupGiveNone) {
     }
   }
   // The cat is found as a cat.
-  const ObjectTrackerFrame cat =
+  const BoxTrackerFrame cat =
       tracker.Process(ReadRgb(testing::TestPhoto("objects", "chelsea_226x150.jpg")));
   ASSERT_FALSE(cat.boxes.empty());
   EXPECT_EQ(OidV4ClassNames()[cat.boxes[0].class_id], "Cat");

@@ -1,4 +1,4 @@
-#include "hoikit/detect/object_tracker.h"
+#include "hoikit/detect/box_tracker.h"
 
 #include <algorithm>
 
@@ -7,12 +7,12 @@
 
 namespace hoikit {
 
-void ObjectTrackerOptions::Check() const {
+void BoxTrackerOptions::Check() const {
   detector.Check();
-  HOIKIT_CHECK_OPTION(ObjectTrackerOptions, crop_scale, crop_scale >= 1.0);
-  HOIKIT_CHECK_OPTION(ObjectTrackerOptions, min_presence,
+  HOIKIT_CHECK_OPTION(BoxTrackerOptions, crop_scale, crop_scale >= 1.0);
+  HOIKIT_CHECK_OPTION(BoxTrackerOptions, min_presence,
                       min_presence >= 0.0 && min_presence <= 1.0);
-  HOIKIT_CHECK_OPTION(ObjectTrackerOptions, search_interval, search_interval >= 0);
+  HOIKIT_CHECK_OPTION(BoxTrackerOptions, search_interval, search_interval >= 0);
 }
 
 std::vector<int> DetectorClassesOf(BoxCategory category) {
@@ -40,21 +40,21 @@ CropRegion CropFromKeypoints(const BoxKeypoints& keypoints, double scale) {
 
 namespace {
 
-ObjectModelFiles CheckedFiles(const ObjectTrackerOptions& options) {
+ObjectModelFiles CheckedFiles(const BoxTrackerOptions& options) {
   options.Check();
   return FindObjectModels(options.models_dir, options.category);
 }
 
 }  // namespace
 
-ObjectTracker::ObjectTracker(const ObjectTrackerOptions& options)
+BoxTracker::BoxTracker(const BoxTrackerOptions& options)
     : options_(options),
       detector_(CheckedFiles(options).detector, options.detector),
       keypoints_(FindObjectModels(options.models_dir, options.category).keypoints),
       classes_(DetectorClassesOf(options.category)) {}
 
-ObjectTrackerFrame ObjectTracker::Process(const cv::Mat& rgb) {
-  ObjectTrackerFrame frame;
+BoxTrackerFrame BoxTracker::Process(const cv::Mat& rgb) {
+  BoxTrackerFrame frame;
   const bool search = !tracked_ || !options_.track ||
                       (options_.search_interval > 0 &&
                        ++frames_since_search_ >= options_.search_interval);

@@ -19,7 +19,7 @@
 
 namespace hoikit {
 
-struct ObjectTrackerOptions {
+struct BoxTrackerOptions {
   BoxCategory category = BoxCategory::kCup;
   std::filesystem::path models_dir;  // empty = DefaultModelsDir()
   ObjectDetectorOptions detector;
@@ -38,25 +38,25 @@ struct ObjectTrackerOptions {
 // Camera; chair → Chair; sneakers → Footwear.
 std::vector<int> DetectorClassesOf(BoxCategory category);
 
-struct ObjectTrackerFrame {
+struct BoxTrackerFrame {
   std::vector<ObjectBox> boxes;      // every detector box (empty when it did not run)
   std::optional<BoxKeypoints> object;  // the category's object, when present
   bool ran_detector = false;
   bool tracked = false;  // the crop came from the previous frame's keypoints
 };
 
-class ObjectTracker {
+class BoxTracker {
  public:
   // Loads both models; throws Error(kBadInput) naming a missing one.
-  explicit ObjectTracker(const ObjectTrackerOptions& options);
+  explicit BoxTracker(const BoxTrackerOptions& options);
 
   // The object in `rgb` (8-bit, 3 channels, RGB order).
-  ObjectTrackerFrame Process(const cv::Mat& rgb);
+  BoxTrackerFrame Process(const cv::Mat& rgb);
 
   void Reset() { tracked_.reset(); }
 
  private:
-  ObjectTrackerOptions options_;
+  BoxTrackerOptions options_;
   ObjectDetector detector_;
   BoxKeypointModel keypoints_;
   std::vector<int> classes_;
