@@ -105,6 +105,11 @@ int RunHandover(int argc, char** argv) {
                  "real sensors: see docs/handover.md)")
       ->check(AtLeast(0.0))
       ->capture_default_str();
+  app.add_option("--depth-release", g.depth_release_m,
+                 "Hysteresis: a gated pair stays gated up to this hand-object depth gap, "
+                 "metres (below --depth-proximity: no hysteresis)")
+      ->check(AtLeast(0.0))
+      ->capture_default_str();
   app.add_option("--depth-test", a->depth_test,
                  "interval: gap between the hand's and the object's depth ranges; "
                  "median: difference of their median depths")
@@ -119,8 +124,13 @@ int RunHandover(int argc, char** argv) {
                  "Confident hand keypoints inside the grown object box for the geometric cue")
       ->check(Between(0, 21))
       ->capture_default_str();
+  app.add_option("--reach-score", g.reach_keypoint_score,
+                 "Geometric cue: hand keypoints down to this score count (the object hides "
+                 "the fingers behind it, which then score low)")
+      ->check(Between(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--min-hand-score", g.min_keypoint_score,
-                 "Hand keypoints below this score are not used by the gate")
+                 "Hand keypoints below this score are not used for the gate's depth")
       ->check(Between(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--hand-thickness", g.hand_thickness_m,

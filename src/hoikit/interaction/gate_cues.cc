@@ -13,6 +13,7 @@ void GateOptions::Check() const {
   HOIKIT_CHECK_OPTION(GateOptions, min_overlap, min_overlap >= 0.0 && min_overlap <= 1.0);
   HOIKIT_CHECK_OPTION(GateOptions, overlap_frames, overlap_frames >= 1);
   HOIKIT_CHECK_OPTION(GateOptions, depth_proximity_m, depth_proximity_m >= 0.0);
+  HOIKIT_CHECK_OPTION(GateOptions, depth_release_m, depth_release_m >= 0.0);
   HOIKIT_CHECK_OPTION(GateOptions, hand_thickness_m, hand_thickness_m >= 0.0);
   HOIKIT_CHECK_OPTION(GateOptions, object_near_quantile,
                       object_near_quantile >= 0.0 && object_near_quantile <= 0.5);
@@ -23,6 +24,8 @@ void GateOptions::Check() const {
                       min_keypoints_in_reach >= 0 && min_keypoints_in_reach <= 21);
   HOIKIT_CHECK_OPTION(GateOptions, min_keypoint_score,
                       min_keypoint_score >= 0.0 && min_keypoint_score <= 1.0);
+  HOIKIT_CHECK_OPTION(GateOptions, reach_keypoint_score,
+                      reach_keypoint_score >= 0.0 && reach_keypoint_score <= 1.0);
   HOIKIT_CHECK_OPTION(GateOptions, max_area_ratio, max_area_ratio > 0.0);
   HOIKIT_CHECK_OPTION(GateOptions, on_frames, on_frames >= 1);
   HOIKIT_CHECK_OPTION(GateOptions, off_frames, off_frames >= 1);
@@ -84,8 +87,9 @@ PairCues MeasurePairCues(const HandObservation& hand, const HandCues& hand_cues,
   std::vector<double> reach_depths;
   int reach_holes = 0;
   for (const Keypoint2D& k : hand.keypoints) {
-    if (k.score >= options.min_keypoint_score && reach.Contains(k.pixel)) {
-      ++cues.keypoints_in_reach;
+    if (k.score < options.reach_keypoint_score || !reach.Contains(k.pixel)) continue;
+    ++cues.keypoints_in_reach;
+    if (k.score >= options.min_keypoint_score) {
       if (depth == nullptr || depth->empty()) continue;
       if (const std::optional<double> z = DepthAtPixel(*depth, k.pixel, 1)) {
         reach_depths.push_back(*z);

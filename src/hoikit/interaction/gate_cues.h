@@ -28,8 +28,8 @@
 //             hand hides entirely): the cue is unknown and does not veto (unless
 //             require_depth); in a frame without a depth image the gate keeps the
 //             pair's last known depth verdict;
-//   geometry  the hand reaches the object: at least min_keypoints_in_reach confident
-//             hand keypoints inside the object's box grown by reach_fraction, and an
+//   geometry  the hand reaches the object: at least min_keypoints_in_reach hand
+//             keypoints (of score >= reach_keypoint_score, see there) inside the object's box grown by reach_fraction, and an
 //             object box no larger than max_area_ratio hand boxes (a table or a
 //             person is not handed over).
 #pragma once
@@ -52,6 +52,11 @@ struct GateOptions {
   // Seed 002's depth proximity: "less than 0.5 cm". Metres. Real sensors need more
   // (docs/handover.md "Depth proximity").
   double depth_proximity_m = 0.005;
+  // Hysteresis of the depth cue: a pair that is on stays on up to this gap (metres;
+  // depth_proximity_m when that is larger). A hand in contact measures gaps of a few millimetres on
+  // either side of the proximity from depth noise alone; without this band such a
+  // grasp would flicker off.
+  double depth_release_m = 0.02;
   DepthTest depth_test = DepthTest::kInterval;
   // How far the hand extends behind the surface the depth camera sees of it (a
   // finger's thickness), metres.
@@ -62,7 +67,12 @@ struct GateOptions {
   bool require_depth = false;  // true: a frame without usable depth never gates
   double reach_fraction = 0.15;  // object box grown by this share of its size per side
   int min_keypoints_in_reach = 2;
-  double min_keypoint_score = 0.5;  // hand keypoints below this are not used
+  double min_keypoint_score = 0.5;  // hand keypoints below this are not used for depth
+  // The geometric cue counts hand keypoints down to this score: a keypoint that the
+  // object hides (a finger behind it) gets a low score from the hand detector, and
+  // lying inside the object's box it is itself a sign that the hand reaches the
+  // object. Their pixels are less sure, so the depth cue does not sample them.
+  double reach_keypoint_score = 0.1;
   double max_area_ratio = 4.0;      // object box area / hand box area
   // Hysteresis: this many consecutive frames with every cue met switch the gate on,
   // this many without switch it off.

@@ -39,7 +39,8 @@ GateResult ProximityGate::Update(const InteractionFrame& frame,
       seen.insert(key);
       PairState& state = states_[key];
       state.missing = 0;
-      state.overlap_run = cues.overlap >= options_.min_overlap ? state.overlap_run + 1 : 0;
+      const bool overlapping = cues.overlap >= options_.min_overlap;
+      state.overlap_run = overlapping ? state.overlap_run + 1 : 0;
       cues.overlap_frames = state.overlap_run;
       const bool no_image = frame.depth == nullptr || frame.depth->empty();
       if (no_image && state.depth != DepthCue::kUnknown) {
@@ -53,16 +54,27 @@ GateResult ProximityGate::Update(const InteractionFrame& frame,
       cues.depth_ok = cues.depth == DepthCue::kClose ||
                       (cues.depth == DepthCue::kUnknown && !options_.require_depth);
       cues.overlap_ok = state.overlap_run >= options_.overlap_frames;
-      cues.raw = cues.overlap_ok && cues.depth_ok && cues.geometry_ok;
-      if (cues.raw) {
-        ++state.met_run;
+      // The overlap's persistence and the other cues' run are counted side by side, so
+      // the gate switches on at the overlap's overlap_frames-th frame when the depth
+      // and the geometry have been met for on_frames by then. Once on, it stays on
+      // while the boxes overlap and the depth gap stays within depth_release_m (or
+      // cannot be measured): a holding or releasing hand hides its own keypoints
+      // behind the object, so the geometric cue only switches on, and the depth
+      // threshold has hysteresis like the approach distances.
+      const bool met = overlapping && cues.depth_ok && cues.geometry_ok;
+      const bool depth_keeps =
+          cues.depth_ok || (cues.depth_gap_m && *cues.depth_gap_m <= options_.depth_release_m);
+      // (depth_ok already holds within depth_proximity_m, so a release below it is moot)
+      const bool keep = overlapping && depth_keeps;
+      state.met_run = met ? state.met_run + 1 : 0;
+      cues.raw = state.on ? keep : met && cues.overlap_ok;
+      state.unmet_run = state.on && !keep ? state.unmet_run + 1 : 0;
+      if (!state.on && cues.overlap_ok && state.met_run >= options_.on_frames) {
+        state.on = true;
+      } else if (state.on && state.unmet_run >= options_.off_frames) {
+        state.on = false;
         state.unmet_run = 0;
-      } else {
-        ++state.unmet_run;
-        state.met_run = 0;
       }
-      if (!state.on && state.met_run >= options_.on_frames) state.on = true;
-      if (state.on && state.unmet_run >= options_.off_frames) state.on = false;
       cues.on = state.on;
       if (cues.overlap > 0.0 || cues.on) {
         result.reasons.push_back(

@@ -3,8 +3,11 @@
 // keypoints give the object's pose), with the reasons. Per hand and object track the
 // gate keeps the run of frames with overlapping boxes (the paper's "overlaps persist
 // for a set number of frames") and an on/off state with hysteresis over the cues of
-// gate_cues.h: on after on_frames consecutive frames with every cue met, off after
-// off_frames without; a pair whose hand or object is missing from the detections
+// gate_cues.h: on once the overlap has persisted overlap_frames frames and every cue
+// has been met for the last on_frames of them (counted side by side, not one after
+// the other); off after off_frames consecutive frames in which the boxes no longer
+// overlap or the depth gap exceeds depth_release_m (hysteresis) (the geometric cue only switches on: a hand that
+// holds or lets go of an object hides its keypoints behind it); a pair whose hand or object is missing from the detections
 // keeps its state for hold_frames frames. When several pairs are on, the one seen in
 // this frame with the largest overlap is the decision's.
 #pragma once

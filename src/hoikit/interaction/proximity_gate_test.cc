@@ -80,9 +80,10 @@ TEST(ProximityGate, OnAfterTheOverlapPersistsAndTheCuesHoldForOnFrames) {
   // The hand box x .. x + 50 with x = 40 + 4 f covers 5 % of the object's box
   // (min_overlap) from f = 8, when its rightmost keypoints (x + 46.4) are inside the
   // object's box grown by 15 % (x >= 114) too; the overlap has persisted 3 frames
-  // (overlap_frames) at f = 10, and every cue is met for on_frames = 2 at f = 11.
+  // (overlap_frames) at f = 10, by when every cue has been met for on_frames = 2
+  // (the two are counted side by side).
   const int on = FirstOn(run);
-  EXPECT_EQ(on, 11);
+  EXPECT_EQ(on, 10);
   for (int f = on; f < 30; ++f) {
     EXPECT_EQ(run.results[f].decision, GateDecision::kHandObject) << f;
   }
@@ -164,6 +165,56 @@ TEST(ProximityGate, HysteresisAndMissedDetectionsKeepTheGateOn) {
   EXPECT_EQ(step(away, true), GateDecision::kHandObject);
   EXPECT_EQ(step(away, true), GateDecision::kHandObject);
   EXPECT_EQ(step(away, true), GateDecision::kHandOnly);
+}
+
+// A pair that is on, with the hand at `hand_mm` and the object at `object_mm` from
+// frame 8 on (both at 600 mm before), and the hand's keypoints lost (scores below
+// reach_keypoint_score) from then on when `keypoints_lost`: the decision of frames
+// 8..13.
+std::vector<GateDecision> AfterTheGrasp(int hand_mm, int object_mm, bool keypoints_lost) {
+  ProximityGate gate;
+  const PixelBox object{120, 100, 160, 150}, hand{110, 90, 160, 160};
+  std::vector<GateDecision> decisions;
+  for (int f = 0; f < 14; ++f) {
+    const bool later = f >= 8;
+    const DepthImage depth =
+        later ? Depth(hand, hand_mm, object, object_mm) : Depth(hand, 600, object, 600);
+    HandObservation h = Hand(hand);
+    if (later && keypoints_lost) {
+      for (Keypoint2D& k : h.keypoints) k.score = 0.05;
+    }
+    InteractionFrame frame;
+    frame.hands = {h};
+    frame.objects = {Object(object)};
+    frame.depth = &depth;
+    const GateDecision d = gate.Update(frame, {0}).decision;
+    if (f == 7) {
+      EXPECT_EQ(d, GateDecision::kHandObject);
+    }
+    if (later) decisions.push_back(d);
+  }
+  return decisions;
+}
+
+TEST(ProximityGate, OnceOnTheDepthCueHasHysteresis) {
+  const std::vector<GateDecision> on(6, GateDecision::kHandObject);
+  // The object's face 1 cm beyond the hand's back (600 + 20 mm thickness): a gap of
+  // 10 mm > depth_proximity_m would not switch on, but keeps a grasp on
+  // (depth_release_m = 20 mm) ...
+  EXPECT_EQ(AfterTheGrasp(600, 630, false), on);
+  // ... while 5 cm switches it off after off_frames = 3.
+  const std::vector<GateDecision> off = AfterTheGrasp(600, 670, false);
+  EXPECT_EQ(off[1], GateDecision::kHandObject);
+  EXPECT_EQ(off[2], GateDecision::kHandOnly);
+  GateOptions negative;
+  negative.depth_release_m = -0.001;
+  EXPECT_THROW(negative.Check(), Error);
+}
+
+TEST(ProximityGate, TheGeometricCueOnlySwitchesOn) {
+  // No keypoint in reach any more while the boxes overlap and the depth says contact:
+  // still holding.
+  EXPECT_EQ(AfterTheGrasp(600, 600, true), std::vector<GateDecision>(6, GateDecision::kHandObject));
 }
 
 TEST(ProximityGate, NoHandIsNoHand) {

@@ -78,21 +78,19 @@ SimRun RunOnTheWorld(const HandoverWorldOptions& world, HandoverProcessingOption
 
 // The handover perception on the default world (3 sequences of ~9 s at 30 fps, 3
 // distractors behind the hand's path, detector noise and misses, 1 % dropped depth
-// frames). Measured (docs/handover.md "Measured"): state accuracy 97.0 %, transitions
-// within 8 frames (mean 1.2), gate recall 96.6 %, precision 100 %; the bars below are
-// those figures with a margin, short of the targets the docs name (98 %, 3 frames,
-// 99 %): the gate's hysteresis turns on late and off early where the truth's 2 cm
-// contact margin already or still counts the hand as at the object.
+// frames). Measured (docs/handover.md "Measured"): state accuracy 98.4 %, transitions
+// within 3 frames (mean 0.7), gate recall 99.1 %, precision 99.1 %. The world is
+// seeded, so the figures are exact; the bars are the targets.
 TEST(HandoverAccuracy, StatesGateAndPoseOnTheSimulatedHandover) {
   const SimRun run = RunOnTheWorld(HandoverWorldOptions(), HandoverProcessingOptions());
   const HandoverAccuracy& a = run.accuracy;
   ASSERT_GT(a.frames, 600);
   EXPECT_EQ(a.unmatched_frames, 0);
-  EXPECT_GE(a.state_accuracy, 0.96);
+  EXPECT_GE(a.state_accuracy, 0.98);
   EXPECT_EQ(a.latency.missed, 0);
-  EXPECT_LE(a.latency.max_frames, 10);
-  EXPECT_LE(a.latency.mean_frames, 2.0);
-  EXPECT_GE(a.gate_recall, 0.95);
+  EXPECT_LE(a.latency.max_frames, 3);
+  EXPECT_LE(a.latency.mean_frames, 1.0);
+  EXPECT_GE(a.gate_recall, 0.99);
   EXPECT_GE(a.gate_precision, 0.95);
   // The keypoint model ran only on gated frames, and the gate ruled out many.
   EXPECT_LE(run.keypoint_calls, run.gated_frames);

@@ -1,6 +1,7 @@
 #include "hoikit/pipeline/handover_processor.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -116,10 +117,18 @@ HandoverFrameResult HandoverProcessor::Process(const HandoverInput& input,
         camera_, input.objects[o], size, depth, hand_pixels, options_.positions, &from_depth);
     centre = HoldDepth(centre, from_depth, &object_depths_[tracks[o]]);
     if (static_cast<int>(o) == object) {
+      PoseOffset& offset = pose_offsets_[tracks[o]];
+      const bool pose_ok = r.pose && r.pose->pose.ok();
       if (centre && from_depth) {
+        if (pose_ok) {
+          const Eigen::Vector3d d = *centre - r.pose->pose.cam_from_object.translation;
+          offset.n = std::min(offset.n + 1, kOffsetFrames);
+          offset.depth_minus_pose += (d - offset.depth_minus_pose) / offset.n;
+        }
         r.held_object_in_cam = centre;
-      } else if (r.pose && r.pose->pose.ok()) {
-        r.held_object_in_cam = r.pose->pose.cam_from_object.translation;
+      } else if (pose_ok) {
+        r.held_object_in_cam =
+            r.pose->pose.cam_from_object.translation + offset.depth_minus_pose;
       } else {
         r.held_object_in_cam = centre;
       }
@@ -128,6 +137,9 @@ HandoverFrameResult HandoverProcessor::Process(const HandoverInput& input,
   }
   for (auto it = object_depths_.begin(); it != object_depths_.end();) {
     it = tracks_.tracks().count(it->first) ? std::next(it) : object_depths_.erase(it);
+  }
+  for (auto it = pose_offsets_.begin(); it != pose_offsets_.end();) {
+    it = tracks_.tracks().count(it->first) ? std::next(it) : pose_offsets_.erase(it);
   }
   double nearest = std::numeric_limits<double>::infinity();
   for (auto it = centres_.begin(); it != centres_.end();) {

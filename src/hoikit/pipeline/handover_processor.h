@@ -7,7 +7,11 @@
 // hides, keeps the last depth for a few frames. The held object's position for the
 // offer (zone, stillness) is taken from the depth image when the frame has one (interaction/scene_positions.h: steadier than a
 // keypoint pose's depth), else from the keypoint pose's translation, else from the
-// object's known size. An object whose class is not in the class table is still gated
+// object's known size. The two differ by a bias (the depth image sees the object's
+// front beside the hand; 1-2 cm on the simulator): the pose's translation is shifted
+// by the mean difference of the frames that had both (the last kOffsetFrames), so
+// that a hand hiding the object does not make its position jump between the sources,
+// a false speed that breaks the offer's stillness. An object whose class is not in the class table is still gated
 // (the gate needs only boxes) but gets no pose; the reason says which class and which
 // classes there are.
 #pragma once
@@ -77,6 +81,13 @@ class HandoverProcessor {
     double z = 0.0;
     int age = 1 << 20;
   };
+  // Per track: the mean of (depth centre - pose translation) over the frames with both.
+  static constexpr int kOffsetFrames = 30;
+  struct PoseOffset {
+    Eigen::Vector3d depth_minus_pose = Eigen::Vector3d::Zero();
+    int n = 0;
+  };
+  std::map<int, PoseOffset> pose_offsets_;
   HeldDepth palm_depth_;
   std::map<int, HeldDepth> object_depths_;  // per track
   int keypoint_solves_ = 0;
