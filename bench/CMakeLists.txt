@@ -72,3 +72,9 @@ hoikit_bench(hoikit_registration_bench SOURCES registration_bench.cc
 # Interaction fields (seed 003 §A): KD-tree against brute force, vertices per second.
 hoikit_bench(hoikit_fields_bench SOURCES fields_bench.cc
              LIBS hoikit_metrics benchmark::benchmark)
+
+# Objectron's detector + box keypoints + keypoint pose per frame against the networks'
+# bare inference, and the proximity gate's saving.
+hoikit_bench(hoikit_object_bench SOURCES object_bench.cc
+             LIBS hoikit_detect hoikit_object_pose opencv_imgcodecs)
+target_compile_definitions(hoikit_object_bench PRIVATE HOIKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
