@@ -88,5 +88,31 @@ TEST(ObjectPhotos, PhotosWithoutACupGiveNone) {
   EXPECT_EQ(OidV4ClassNames()[cat.boxes[0].class_id], "Cat");
 }
 
+// Video: the photograph shifted 3 px right per frame. After the first frame the crop
+// follows the keypoints and the detector does not run; the keypoints move with the cup.
+TEST(ObjectPhotos, AMovingCupIsTrackedWithoutTheDetector) {
+  HOIKIT_SKIP_WITHOUT_OBJECT_MODELS();
+  const cv::Mat rgb = ReadRgb(testing::TestPhoto("objects", "coffee_300x200.jpg"));
+  ASSERT_FALSE(rgb.empty());
+  BoxTracker tracker{BoxTrackerOptions{}};
+  Eigen::Vector2d first = Eigen::Vector2d::Zero();
+  constexpr int kFrames = 4;
+  for (int f = 0; f < kFrames; ++f) {
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, 3.0 * f, 0, 1, 0);
+    cv::Mat moved;
+    cv::warpAffine(rgb, moved, shift, rgb.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    const BoxTrackerFrame frame = tracker.Process(moved);
+    ASSERT_TRUE(frame.object.has_value()) << f;
+    EXPECT_EQ(frame.ran_detector, f == 0) << f;
+    EXPECT_EQ(frame.tracked, f > 0) << f;
+    if (f == 0) first = frame.object->image[0];
+    if (f == kFrames - 1) {
+      const Eigen::Vector2d moved_by = frame.object->image[0] - first;
+      EXPECT_NEAR(moved_by.x(), 3.0 * f, 3.0);
+      EXPECT_NEAR(moved_by.y(), 0.0, 3.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hoikit
