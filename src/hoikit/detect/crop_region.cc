@@ -36,23 +36,28 @@ CropRegion LetterboxRegion(cv::Size image_size) {
   return region;
 }
 
-cv::Mat CropToBlob(const cv::Mat& rgb, const CropRegion& region, int size,
-                   int border_mode) {
-  assert(rgb.type() == CV_8UC3 && size > 0);
+cv::Mat CropToImage(const cv::Mat& rgb, const CropRegion& region, cv::Size size,
+                    int border_mode) {
+  assert(rgb.type() == CV_8UC3 && size.width > 0 && size.height > 0);
   // Tensor pixel u has normalised coordinate (u + 0.5) / size, so
   // p = centre + R * (((u + 0.5) / size - 0.5) * extent): affine in u.
   const Eigen::Matrix2d r = RotationMatrix(region.rotation);
-  Eigen::Matrix2d lin =
-      r * Eigen::Vector2d(region.width / size, region.height / size).asDiagonal();
-  const Eigen::Vector2d offset =
-      ImageFromCrop(region, Eigen::Vector2d(0.5 / size, 0.5 / size));  // p at u = v = 0
+  Eigen::Matrix2d lin = r * Eigen::Vector2d(region.width / size.width,
+                                            region.height / size.height).asDiagonal();
+  const Eigen::Vector2d offset = ImageFromCrop(
+      region, Eigen::Vector2d(0.5 / size.width, 0.5 / size.height));  // p at u = v = 0
   cv::Mat image_from_tensor = (cv::Mat_<double>(2, 3) << lin(0, 0), lin(0, 1), offset.x(),
                                lin(1, 0), lin(1, 1), offset.y());
   cv::Mat crop;
-  cv::warpAffine(rgb, crop, image_from_tensor, cv::Size(size, size),
-                 cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, border_mode,
-                 cv::Scalar::all(0));
-  return cv::dnn::blobFromImage(crop, 1.0 / 255.0);
+  cv::warpAffine(rgb, crop, image_from_tensor, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 border_mode, cv::Scalar::all(0));
+  return crop;
+}
+
+cv::Mat CropToBlob(const cv::Mat& rgb, const CropRegion& region, int size,
+                   int border_mode) {
+  return cv::dnn::blobFromImage(CropToImage(rgb, region, cv::Size(size, size), border_mode),
+                                1.0 / 255.0);
 }
 
 double BoxIou(const CropRegion& a, const CropRegion& b) {

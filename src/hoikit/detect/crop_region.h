@@ -40,6 +40,11 @@ CropRegion LetterboxRegion(cv::Size image_size);
 cv::Mat CropToBlob(const cv::Mat& rgb, const CropRegion& region, int size,
                    int border_mode);
 
+// The same sampling into an 8-bit image of `size` (width x height, any aspect), for a
+// network with its own normalisation.
+cv::Mat CropToImage(const cv::Mat& rgb, const CropRegion& region, cv::Size size,
+                    int border_mode);
+
 // Intersection over union of the regions' axis-aligned bounding boxes.
 double BoxIou(const CropRegion& a, const CropRegion& b);
 
