@@ -28,7 +28,9 @@ hoikit_library(io LAYER 6
           handover/json_fields.cc handover/depth_png.cc handover/object_classes_csv.cc
           handover/detections_jsonl.cc handover/robot_jsonl.cc handover/truth_jsonl.cc
           handover/handover_session.cc handover/results_jsonl.cc
+          handover/keypoint_network_spec_json.cc
   DEPS io_base markers hand handfit ranging metrics multiview sync tracking interaction object_pose physics
+       detect
        calib
   EXTERNAL opencv_core nlohmann_json::nlohmann_json OpenSSL::Crypto)
 

@@ -9,6 +9,7 @@
 #include "hoikit/io/handover/depth_png.h"
 #include "hoikit/io/handover/detections_jsonl.h"
 #include "hoikit/io/handover/handover_session.h"
+#include "hoikit/io/handover/keypoint_network_spec_json.h"
 #include "hoikit/io/handover/object_classes_csv.h"
 #include "hoikit/io/handover/robot_jsonl.h"
 #include "hoikit/io/handover/truth_jsonl.h"
@@ -198,6 +199,46 @@ TEST(HandoverSession, RoundTripAndErrors) {
   TempDir empty("handover_session_empty");
   EXPECT_THAT(ErrorMessage([&] { ReadHandoverSession(empty.path()); }, ErrorKind::kBadInput),
               HasSubstr("not a handover session"));
+}
+
+TEST(KeypointNetworkSpec, ReadsTheSpecAndNamesTheBadKey) {
+  testing::TempDir dir;
+  const auto path = dir / "spec.json";
+  testing::WriteText(path, R"({"input": {"width": 256, "height": 192, "channels": "bgr",
+      "mean": [123.7, 116.3, 103.5], "std": [58.4, 57.1, 57.4]},
+    "output": {"name": "kp", "keypoints": 9, "coordinates": "pixels"}})");
+  const KeypointNetworkSpec spec = ReadKeypointNetworkSpec(path);
+  EXPECT_EQ(spec.width, 256);
+  EXPECT_EQ(spec.height, 192);
+  EXPECT_TRUE(spec.bgr);
+  EXPECT_DOUBLE_EQ(spec.mean[2], 103.5);
+  EXPECT_DOUBLE_EQ(spec.std[0], 58.4);
+  EXPECT_EQ(spec.output, "kp");
+  EXPECT_EQ(spec.keypoints, 9);
+  EXPECT_TRUE(spec.confidences);
+  EXPECT_FALSE(spec.normalised);
+  const auto field_of = [&](const std::string& text) {
+    testing::WriteText(path, text);
+    try {
+      ReadKeypointNetworkSpec(path);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+      return e.where().field;
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(field_of(R"({"input": {"width": 8}, "output": {"keypoints": 9}})"), "input.height");
+  EXPECT_EQ(field_of(R"({"input": {"width": 8, "height": 8}, "output": {"keypoints": 0}})"),
+            "output.keypoints");
+  EXPECT_EQ(field_of(R"({"input": {"width": 8, "height": 8, "std": [1, 0, 1]},
+                         "output": {"keypoints": 9}})"),
+            "input.std[1]");
+  EXPECT_EQ(field_of(R"({"input": {"width": 8, "height": 8, "chanels": "rgb"},
+                         "output": {"keypoints": 9}})"),
+            "input.chanels");
+  EXPECT_EQ(field_of(R"({"input": {"width": 8, "height": 8},
+                         "output": {"keypoints": 9, "coordinates": "cm"}})"),
+            "output.coordinates");
 }
 
 }  // namespace
