@@ -78,3 +78,9 @@ hoikit_bench(hoikit_fields_bench SOURCES fields_bench.cc
 hoikit_bench(hoikit_object_bench SOURCES object_bench.cc
              LIBS hoikit_detect hoikit_object_pose opencv_imgcodecs)
 target_compile_definitions(hoikit_object_bench PRIVATE HOIKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# hoikit batch on this machine against plain runs one after another (docs/batch.md).
+hoikit_bench(hoikit_batch_bench SOURCES batch_bench.cc
+             LIBS hoikit_core benchmark::benchmark)
+target_compile_definitions(hoikit_batch_bench PRIVATE HOIKIT_EXECUTABLE="$<TARGET_FILE:hoikit>")
+add_dependencies(hoikit_batch_bench hoikit)

@@ -29,6 +29,7 @@ hoikit_library(io LAYER 6
           handover/detections_jsonl.cc handover/robot_jsonl.cc handover/truth_jsonl.cc
           handover/handover_session.cc handover/results_jsonl.cc
           handover/keypoint_network_spec_json.cc
+          batch/batch_manifest.cc batch/session_files.cc batch/batch_table.cc
   DEPS io_base markers hand handfit ranging metrics multiview sync tracking interaction object_pose physics
        detect
        calib
@@ -47,5 +48,5 @@ hoikit_test(io
           benchmarks/eval_files_test.cc json_types_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
           acquisition/acquisition_files_test.cc
-          handover/handover_io_test.cc
+          handover/handover_io_test.cc batch/batch_files_test.cc
   DEPS io testing)
