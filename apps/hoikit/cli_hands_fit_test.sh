@@ -2,7 +2,10 @@
 # CLI test of `hoikit hands fit` on a short synthetic box session whose hands are the
 # stand-in mesh model: the JSON summary has the keys, the fitted keypoints beat
 # the triangulated ones against the truth, the mesh error is a few millimetres, the
-# file has no NaN; bad options are usage errors, a missing model file is bad input.
+# file has no NaN; `hoikit eval hand --format hand-fit` measures the written file
+# against the session's truth with the fit's own figures, and a value of the wrong type
+# in it is bad input naming the file, line and key; bad options are usage errors, a
+# missing model file is bad input.
 # Usage: cli_hands_fit_test.sh HOIKIT TMPDIR
 set -u
 hoikit=$1
@@ -29,6 +32,24 @@ awk -v f="$fit" -v t="$tri" 'BEGIN { exit !(f > 0 && f < t) }' ||
 awk -v m="$mpvpe" 'BEGIN { exit !(m > 0 && m < 3) }' || fail "MPVPE $mpvpe mm"
 test -s "$tmp/s/hands/hand_fit.jsonl" || fail "no hand_fit.jsonl"
 grep -qi 'nan' "$tmp/s/hands/hand_fit.jsonl" && fail "NaN in hand_fit.jsonl"
+
+# hoikit eval hand on the written file: the same MPJPE and MPVPE as hands fit measured.
+expect 0 "$hoikit" eval hand --format hand-fit --pred "$tmp/s/hands/hand_fit.jsonl" \
+  --gt "$tmp/s" --json
+cp "$tmp/out" "$tmp/eval.json"
+eval_value() { grep -m 1 "\"$1\"" "$tmp/eval.json" | sed 's/.*: *\([0-9.e+-]*\).*/\1/'; }
+eval_mpjpe=$(eval_value mpjpe_mm)
+eval_mpvpe=$(eval_value mpvpe_mm)
+awk -v a="$eval_mpjpe" -v b="$fit" 'BEGIN { d = a - b; exit !(a > 0 && d * d < 1e-12) }' ||
+  fail "eval hand MPJPE $eval_mpjpe mm is not hands fit's $fit mm"
+awk -v a="$eval_mpvpe" -v b="$mpvpe" 'BEGIN { d = a - b; exit !(a > 0 && d * d < 1e-12) }' ||
+  fail "eval hand MPVPE $eval_mpvpe mm is not hands fit's $mpvpe mm"
+expect 2 "$hoikit" eval hand --format hand-fit --pred "$tmp/s/hands/hand_fit.jsonl"
+err_has "--gt"
+sed '2s/"shape":\[/"shape":["x",/' "$tmp/s/hands/hand_fit.jsonl" >"$tmp/bad_fit.jsonl"
+expect 3 "$hoikit" eval hand --format hand-fit --pred "$tmp/bad_fit.jsonl" --gt "$tmp/s"
+err_has "bad_fit.jsonl:2:"
+err_has "].shape[0]"
 
 expect 2 "$hoikit" hands fit "$tmp/s" --no-joint
 grep -q -- '--fixed-shape' "$tmp/err" || fail "--no-joint without --fixed-shape not explained"

@@ -1,20 +1,20 @@
-// hoikit eval hand: hand pose and shape metrics of FreiHAND, HO-3D and DexYCB
-// (pipeline/eval_hand_stage.h).
+// hoikit eval hand: hand pose and shape metrics of FreiHAND, HO-3D and DexYCB, and of
+// `hoikit hands fit`'s output against a simulated session (pipeline/eval_hand_stage.h).
 #include <cstdio>
 #include <memory>
 
 #include "commands.h"
 #include "common.h"
-#include "option_checks.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/eval_hand_stage.h"
 #include "hoikit/report/eval_report.h"
+#include "option_checks.h"
 
 namespace hoikit::cli {
 namespace {
 
 struct HandArgs {
-  std::string pred, gt, gt_xyz, gt_verts;
+  std::string pred, gt, gt_xyz, gt_verts, left_model, right_model;
   std::string format = "freihand";
   bool json = false;
   bool proper_rotation = false;
@@ -24,10 +24,12 @@ struct HandArgs {
 
 int Run(const HandArgs& a) {
   EvalHandOptions options;
-  options.format = a.format == "ho3d"     ? HandBenchmark::kHo3d
-                   : a.format == "dexycb" ? HandBenchmark::kDexYcb
-                   : a.format == "hoikit" ? HandBenchmark::kHoikit
-                                          : HandBenchmark::kFreiHand;
+  options.format = a.format == "ho3d"       ? HandBenchmark::kHo3d
+                   : a.format == "dexycb"   ? HandBenchmark::kDexYcb
+                   : a.format == "hoikit"   ? HandBenchmark::kHoikit
+                   : a.format == "hand-fit" ? HandBenchmark::kHandFit
+                                            : HandBenchmark::kFreiHand;
+  options.hand_models = {a.left_model, a.right_model};
   options.proper_rotation = a.proper_rotation;
   options.allow_other_mesh = a.allow_other_mesh;
   options.fps = a.fps;
@@ -51,14 +53,24 @@ void AddEvalHand(CLI::App& group, SubcommandAction* action) {
       "hand", "Hand keypoint and mesh metrics: MPJPE, PA-MPJPE, PA-MPVPE, AUC, F@5/F@15");
   auto a = std::make_shared<HandArgs>();
   sub->add_option("--pred", a->pred,
-                  "Predictions (pred.json, DexYCB text or hoikit JSON)")
+                  "Predictions (pred.json, DexYCB text, hoikit JSON, or hands fit's "
+                  "hands/hand_fit.jsonl)")
       ->required();
-  sub->add_option("--gt", a->gt, "Ground truth shaped like the predictions");
+  sub->add_option("--gt", a->gt,
+                  "Ground truth shaped like the predictions (hand-fit: the simulated "
+                  "session's folder, with ground_truth/)");
   sub->add_option("--gt-xyz", a->gt_xyz,
                   "FreiHAND/HO-3D evaluation_xyz.json (instead of --gt)");
   sub->add_option("--gt-verts", a->gt_verts, "FreiHAND/HO-3D evaluation_verts.json");
-  sub->add_option("--format", a->format, "freihand | ho3d | dexycb | hoikit")
-      ->check(CLI::IsMember({"freihand", "ho3d", "dexycb", "hoikit"}));
+  sub->add_option("--format", a->format, "freihand | ho3d | dexycb | hoikit | hand-fit")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"freihand", "ho3d", "dexycb", "hoikit", "hand-fit"}));
+  sub->add_option("--left-model", a->left_model,
+                  "hand-fit: the left hand's model the fit used (.hkm; default: hoikit's "
+                  "stand-in), to pose the fitted meshes");
+  sub->add_option("--right-model", a->right_model,
+                  "hand-fit: the right hand's model the fit used (.hkm; default: "
+                  "hoikit's stand-in)");
   sub->add_flag("--json", a->json, "Print a JSON summary on stdout");
   sub->add_flag(
       "--proper-rotation", a->proper_rotation,
@@ -66,7 +78,8 @@ void AddEvalHand(CLI::App& group, SubcommandAction* action) {
   sub->add_flag("--allow-other-mesh", a->allow_other_mesh,
                 "Accept a non-MANO vertex count (F-scores only, as FreiHAND)");
   sub->add_option("--fps", a->fps,
-                  "Frames form one sequence at this rate: acceleration errors")
+                  "Frames form one sequence at this rate, frames/s: acceleration errors "
+                  "(0: none; not with hand-fit)")
       ->check(AtLeast(0));
   sub->callback([action, a] { *action = [a] { return Run(*a); }; });
 }

@@ -19,6 +19,7 @@ hoikit_library(io LAYER 6
           hands/keypoints_jsonl.cc hands/keypoint_import.cc hands/sync_files.cc
           hands/hands3d_jsonl.cc hands/multiview_truth.cc hands/detection_drawing.cc
           hands/hand_mesh_file.cc hands/mesh_truth_jsonl.cc hands/hand_fit_jsonl.cc
+          hands/hand_json.cc
           ranging/ranging_calibration_json.cc ranging/hands_mono_files.cc
           ranging/fit_files.cc
           benchmarks/eval_hand_files.cc benchmarks/bop_files.cc benchmarks/bop_dataset.cc
@@ -42,6 +43,7 @@ hoikit_test(io
           dataset/dataset_files_test.cc
           hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc
           hands/sync_files_test.cc hands/hand_mesh_file_test.cc hands/hand_mesh_numpy_test.cc
+          hands/hand_fit_jsonl_test.cc
           benchmarks/eval_files_test.cc json_types_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
           acquisition/acquisition_files_test.cc

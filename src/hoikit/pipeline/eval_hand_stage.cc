@@ -8,6 +8,9 @@
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/benchmarks/eval_hand_files.h"
+#include "hoikit/io/hands/hand_fit_jsonl.h"
+#include "hoikit/io/hands/multiview_truth.h"
+#include "hoikit/pipeline/hand_fit_truth.h"
 
 namespace hoikit {
 namespace {
@@ -77,6 +80,28 @@ void CheckHo3dFrame(const std::vector<HandFrame>& frames, const std::string& pat
   }
 }
 
+// hand-fit: the fitted hands of hands fit's output against the session's truth.
+void ReadHandFit(const EvalHandPaths& paths, const EvalHandOptions& options,
+                 std::vector<HandFrame>* gt, std::vector<HandFrame>* pred) {
+  if (paths.gt.empty()) {
+    ThrowUsage("--format hand-fit needs --gt SESSION (the simulated session's folder)");
+  }
+  if (!HasMultiviewTruth(paths.gt)) {
+    ThrowBadInput("no ground truth (ground_truth/cameras.csv) in this session",
+                  ErrorLocation(paths.gt.string()),
+                  "--gt names a session written by hoikit simulate hands-multiview");
+  }
+  const std::vector<FittedRow> rows = ReadHandFitJsonl(paths.pred);
+  HandFitTruthPairs pairs = PairHandFitsWithTruth(
+      rows, paths.gt, LoadHandModels(options.hand_models), paths.pred.string());
+  if (pairs.gt.empty()) {
+    ThrowBadInput("no fitted hand falls on a true frame of " + paths.gt.string(),
+                  ErrorLocation(paths.pred.string()));
+  }
+  *gt = std::move(pairs.gt);
+  *pred = std::move(pairs.pred);
+}
+
 }  // namespace
 
 std::string_view HandBenchmarkName(HandBenchmark format) {
@@ -89,12 +114,17 @@ std::string_view HandBenchmarkName(HandBenchmark format) {
       return "dexycb";
     case HandBenchmark::kHoikit:
       return "hoikit";
+    case HandBenchmark::kHandFit:
+      return "hand-fit";
   }
   return "?";
 }
 
 void EvalHandOptions::Check() const {
   HOIKIT_CHECK_OPTION(EvalHandOptions, fps, fps >= 0.0);
+  // A hand fit interleaves the hands of a row: its frames are not one sequence.
+  const bool fps_with_hand_fit = format == HandBenchmark::kHandFit && fps > 0.0;
+  HOIKIT_CHECK_OPTION(EvalHandOptions, fps, !fps_with_hand_fit);
 }
 
 std::string EvalHandSummary::BriefReport() const {
@@ -122,7 +152,9 @@ EvalHandSummary EvaluateHandFiles(const EvalHandPaths& paths,
   eval_options.pa.convention = options.proper_rotation ? PaConvention::kProperRotation
                                                        : PaConvention::kReflectionAllowed;
   eval_options.fps = options.fps;
-  if (options.format == HandBenchmark::kDexYcb) {
+  if (options.format == HandBenchmark::kHandFit) {
+    ReadHandFit(paths, options, &gt, &pred);
+  } else if (options.format == HandBenchmark::kDexYcb) {
     ReadDexYcb(paths, &gt, &pred);
     eval_options.pa.norm_epsilon = 1e-11;  // the reference adds 1e-8 to norms in mm
   } else {

@@ -9,8 +9,13 @@
 //  - DexYCB: result texts; every image id of the ground truth must be predicted, and
 //    nothing else. Norms get DexYCB's epsilon (1e-8 mm).
 //  - hoikit's JSON for both.
+//  - hand-fit: the output of `hoikit hands fit` (hands/hand_fit.jsonl) against the
+//    ground truth of a synthetic session (--gt SESSION: ground_truth/, paired by
+//    pipeline/hand_fit_truth.h); one frame per fitted hand, with vertices when the
+//    session has mesh truth of the fitting model (hand_models).
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -19,7 +24,7 @@
 
 namespace hoikit {
 
-enum class HandBenchmark { kFreiHand, kHo3d, kDexYcb, kHoikit };
+enum class HandBenchmark { kFreiHand, kHo3d, kDexYcb, kHoikit, kHandFit };
 std::string_view HandBenchmarkName(HandBenchmark format);  // "freihand", "ho3d", ...
 
 struct EvalHandOptions {
@@ -31,6 +36,8 @@ struct EvalHandOptions {
   bool allow_other_mesh = false;
   // > 0: the frames are one sequence at this rate (acceleration errors).
   double fps = 0.0;
+  // kHandFit: the models that posed the fitted meshes (.hkm; empty: the stand-in).
+  std::array<std::filesystem::path, 2> hand_models;
 
   // Throws hoikit::Error (kUsage) naming the violated constraint.
   void Check() const;
@@ -38,7 +45,7 @@ struct EvalHandOptions {
 
 struct EvalHandPaths {
   std::filesystem::path pred;
-  std::filesystem::path gt;        // shaped like the predictions
+  std::filesystem::path gt;        // shaped like the predictions (hand-fit: SESSION)
   std::filesystem::path gt_xyz;    // instead of gt: evaluation_xyz.json
   std::filesystem::path gt_verts;  // with gt_xyz: evaluation_verts.json (optional)
 };

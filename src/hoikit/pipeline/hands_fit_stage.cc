@@ -7,13 +7,11 @@
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
-#include "hoikit/hand/standin_hand.h"
 #include "hoikit/io/base/ply_writer.h"
 #include "hoikit/io/hands/hand_fit_jsonl.h"
-#include "hoikit/io/hands/hand_mesh_file.h"
-#include "hoikit/io/hands/mesh_truth_jsonl.h"
 #include "hoikit/io/hands/multiview_truth.h"
 #include "hoikit/metrics/hand_eval.h"
+#include "hoikit/pipeline/hand_fit_truth.h"
 
 namespace hoikit {
 namespace {
@@ -89,10 +87,11 @@ std::string HandsFitSummary::BriefReport() const {
       "{:.1f} frames/s",
       hand_frames, skipped_frames, FramesPerSecond());
   for (const HandsFitSideSummary& s : sides) {
-    out += fmt::format("; {} hand: reprojection {:.2f} px, {:.2f} mm from the "
-                       "triangulated keypoints",
-                       s.side == HandSide::kLeft ? "left" : "right",
-                       s.mean_reprojection_px, s.mean_keypoint3d_mm);
+    out += fmt::format(
+        "; {} hand: reprojection {:.2f} px, {:.2f} mm from the "
+        "triangulated keypoints",
+        s.side == HandSide::kLeft ? "left" : "right", s.mean_reprojection_px,
+        s.mean_keypoint3d_mm);
   }
   if (evaluation) {
     const HandFitEvaluation& e = *evaluation;
@@ -101,8 +100,8 @@ std::string HandsFitSummary::BriefReport() const {
         "per-frame oracle {:.3f} mm)",
         e.mpjpe_mm, e.triangulated_mpjpe_mm, e.oracle_mpjpe_mm);
     if (e.has_mesh) {
-      out += fmt::format(", MPVPE {:.3f} mm, PA-MPVPE {:.3f} mm", e.mpvpe_mm,
-                         e.pa_mpvpe_mm);
+      out +=
+          fmt::format(", MPVPE {:.3f} mm, PA-MPVPE {:.3f} mm", e.mpvpe_mm, e.pa_mpvpe_mm);
     }
   }
   return out + ".";
@@ -111,27 +110,10 @@ std::string HandsFitSummary::BriefReport() const {
 HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& options,
                                const HandsTriangulateCallbacks& callbacks) {
   options.Check();
-  std::array<std::shared_ptr<const HandMeshModel>, 2> models;
-  for (int s = 0; s < 2; ++s) {
-    const HandSide side = s == 0 ? HandSide::kLeft : HandSide::kRight;
-    if (options.models[s].empty()) {
-      models[s] = std::make_shared<const HandMeshModel>(StandInHandArrays(side));
-      continue;
-    }
-    HandMeshArrays arrays = ReadHandMeshFile(options.models[s]);
-    if (arrays.side != side) {
-      ThrowBadInput(std::string("not a ") + (s == 0 ? "left" : "right") + "-hand model",
-                    {options.models[s].string()});
-    }
-    try {
-      models[s] = std::make_shared<const HandMeshModel>(std::move(arrays));
-    } catch (const Error& e) {
-      ThrowBadInput(e.what(), {options.models[s].string()});
-    }
-  }
+  const HandModels models = LoadHandModels(options.models);
 
-  TriangulatedHandSession t = TriangulateHandSessionInMemory(session, options.triangulate,
-                                                            callbacks);
+  TriangulatedHandSession t =
+      TriangulateHandSessionInMemory(session, options.triangulate, callbacks);
   HandsFitSummary summary;
   summary.triangulate = t.summary;
   const std::vector<FitCamera> cameras = FitCameras(t.views);
@@ -174,12 +156,14 @@ HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& o
 
   // Outputs.
   std::vector<FittedRow> rows;
+  std::vector<std::size_t> match_row;  // per written row, its row of the matches
   summary.out = options.out.empty() ? session / "hands" / "hand_fit.jsonl" : options.out;
   const fs::path mesh_dir = summary.out.parent_path() / "meshes";
   if (options.meshes) CreateOutputFolder(mesh_dir);
   for (std::size_t r = 0; r < t.matches.row_time.size(); ++r) {
     FittedRow row;
     row.frame = t.matches.row_frames[r][t.reference];
+    row.camera = t.matches.cameras[t.reference];
     row.t = t.matches.row_time[r];
     for (int s = 0; s < 2; ++s) {
       if (!fits[s] || !fits[s]->frames[r]) continue;
@@ -198,82 +182,46 @@ HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& o
         for (Eigen::Index f = 0; f < faces.cols(); ++f)
           ply.faces.push_back({faces(0, f), faces(1, f), faces(2, f)});
         ply.comment = "hoikit hands fit: " + models[s]->arrays().description;
-        WritePlyAscii(mesh_dir / fmt::format("{}_{:06d}.ply", s == 0 ? "left" : "right",
-                                             row.frame),
-                      ply);
+        WritePlyAscii(
+            mesh_dir / fmt::format("{}_{:06d}.ply", s == 0 ? "left" : "right", row.frame),
+            ply);
         ++summary.meshes_written;
       }
       row.hands.push_back(std::move(record));
     }
-    if (!row.hands.empty()) rows.push_back(std::move(row));
+    if (row.hands.empty()) continue;
+    rows.push_back(std::move(row));
+    match_row.push_back(r);
   }
   WriteHandFitJsonl(summary.out, rows);
 
   // Against the truth.
   if (!HasMultiviewTruth(session)) return summary;
-  const MultiviewTruth truth = ReadMultiviewTruth(session);
-  const bool with_meshes = HasMeshTruth(session);
-  const MeshTruthFrames mesh_truth =
-      with_meshes ? ReadMeshTruthJsonl(session) : MeshTruthFrames{};
-  const CameraTruth& ref = truth.cameras.at(t.matches.cameras[t.reference]);
-  std::vector<HandFrame> gt, pred;
+  const HandFitTruthPairs pairs =
+      PairHandFitsWithTruth(rows, session, models, summary.out.string());
+  if (pairs.gt.empty()) return summary;
   HandFitEvaluation e;
-  e.has_mesh = with_meshes;
   double triangulated = 0.0;
-  for (std::size_t r = 0; r < t.matches.row_time.size(); ++r) {
-    const std::int64_t f_ref = t.matches.row_frames[r][t.reference];
-    const std::int64_t k = f_ref + ref.first_true_frame;
-    if (f_ref == kNoFrame || k < 0 || k >= static_cast<std::int64_t>(truth.points.size())) {
-      continue;
-    }
-    for (int s = 0; s < 2; ++s) {
-      if (!fits[s] || !fits[s]->frames[r]) continue;
-      const FittedHandFrame& fit = *fits[s]->frames[r];
-      HandFrame g, p;
-      g.keypoints.resize(3, kNumHandKeypoints);
-      p.keypoints.resize(3, kNumHandKeypoints);
-      for (int i = 0; i < kNumHandKeypoints; ++i) {
-        g.keypoints.col(i) = truth.points[k][s][i];
-        p.keypoints.col(i) = fit.keypoints[i];
-        if (frames[s][r].keypoints3d[i]) {
-          triangulated += (*frames[s][r].keypoints3d[i] - truth.points[k][s][i]).norm();
-          ++e.triangulated_points;
-        }
-      }
-      if (with_meshes) {
-        const auto& m = k < static_cast<std::int64_t>(mesh_truth.size())
-                            ? mesh_truth[k][s]
-                            : std::optional<MeshHandTruth>();
-        if (m && m->vertices.cols() == models[s]->num_vertices()) {
-          g.vertices = m->vertices;
-          p.vertices =
-              PoseFittedHand(*models[s], options.fit.space, fits[s]->shape, fit).vertices;
-        } else {
-          e.has_mesh = false;
-        }
-      }
-      gt.push_back(std::move(g));
-      pred.push_back(std::move(p));
+  for (std::size_t i = 0; i < pairs.gt.size(); ++i) {
+    const HandFitFrame& frame = frames[pairs.sides[i]][match_row[pairs.rows[i]]];
+    for (int k = 0; k < kNumHandKeypoints; ++k) {
+      if (!frame.keypoints3d[k]) continue;
+      triangulated += (*frame.keypoints3d[k] - pairs.gt[i].keypoints.col(k)).norm();
+      ++e.triangulated_points;
     }
   }
-  if (gt.empty()) return summary;
-  if (!e.has_mesh) {
-    for (HandFrame& f : gt) f.vertices.resize(3, 0);
-    for (HandFrame& f : pred) f.vertices.resize(3, 0);
-  }
-  const HandEvalSummary eval = EvaluateHands(gt, pred);
-  e.frames = static_cast<int>(gt.size());
+  const HandEvalSummary eval = EvaluateHands(pairs.gt, pairs.pred);
+  e.frames = static_cast<int>(pairs.gt.size());
   e.mpjpe_mm = 1000.0 * eval.keypoints.mean;
   e.pa_mpjpe_mm = 1000.0 * eval.keypoints_pa.mean;
   e.triangulated_mpjpe_mm = 1000.0 * Mean(triangulated, e.triangulated_points);
   if (summary.triangulate.evaluation) {
     e.oracle_mpjpe_mm = summary.triangulate.evaluation->oracle_mpjpe_mm;
   }
-  if (e.has_mesh && eval.vertices && eval.vertices_pa) {
+  e.has_mesh = pairs.has_mesh && eval.vertices && eval.vertices_pa;
+  if (e.has_mesh) {
     e.mpvpe_mm = 1000.0 * eval.vertices->mean;
     e.pa_mpvpe_mm = 1000.0 * eval.vertices_pa->mean;
-  } else {
-    e.has_mesh = false;
   }
   summary.evaluation = e;
   return summary;

@@ -8,31 +8,13 @@
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/input_file.h"
+#include "hoikit/io/base/json_value.h"
+#include "hoikit/io/hands/hand_json.h"
 
 namespace hoikit {
-namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-json Values(const Eigen::VectorXd& v) {
-  json out = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
-  return out;
-}
-
-Eigen::VectorXd ReadValues(const json& a) {
-  Eigen::VectorXd v(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) v(i) = a.at(i).get<double>();
-  return v;
-}
-
-Eigen::Vector3d ReadVector3(const json& a) {
-  if (a.size() != 3) throw std::invalid_argument("expected 3 values");
-  return {a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()};
-}
-
-}  // namespace
 
 fs::path MeshTruthPath(const fs::path& session) {
   return session / "ground_truth" / "hand_meshes.jsonl";
@@ -55,10 +37,10 @@ void WriteMeshTruthJsonl(const fs::path& session, const std::vector<double>& tru
       vertices += "]";
       json hand = {{"side", s == 0 ? "left" : "right"},
                    {"model", h.model},
-                   {"shape", Values(h.parameters.shape)},
-                   {"global_rotation", Values(h.parameters.global_rotation)},
-                   {"hand_pose", Values(h.parameters.hand_pose)},
-                   {"translation", Values(h.parameters.translation)},
+                   {"shape", JsonNumbers(h.parameters.shape)},
+                   {"global_rotation", JsonNumbers(h.parameters.global_rotation)},
+                   {"hand_pose", JsonNumbers(h.parameters.hand_pose)},
+                   {"translation", JsonNumbers(h.parameters.translation)},
                    {"vertices", json::parse(vertices)}};
       hands.push_back(std::move(hand));
     }
@@ -83,28 +65,39 @@ MeshTruthFrames ReadMeshTruthJsonl(const fs::path& session) {
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
-    try {
-      const json object = json::parse(line);
-      std::array<std::optional<MeshHandTruth>, 2> hands;
-      for (const json& hand : object.at("hands")) {
-        const int s = hand.at("side") == "left" ? 0 : 1;
-        MeshHandTruth h;
-        h.model = hand.at("model").get<std::string>();
-        h.parameters.shape = ReadValues(hand.at("shape"));
-        h.parameters.global_rotation = ReadVector3(hand.at("global_rotation"));
-        h.parameters.hand_pose = ReadValues(hand.at("hand_pose"));
-        h.parameters.translation = ReadVector3(hand.at("translation"));
-        const json& vertices = hand.at("vertices");
-        h.vertices.resize(3, vertices.size());
-        for (std::size_t v = 0; v < vertices.size(); ++v) {
-          h.vertices.col(v) = ReadVector3(vertices.at(v));
-        }
-        hands[s] = std::move(h);
+    const ErrorLocation at(path.string(), number);
+    const json object = JsonObject(ParseJsonText(line, at), at);
+    std::array<std::optional<MeshHandTruth>, 2> hands;
+    const ErrorLocation hands_at = JsonKey(at, "hands");
+    const json& list = JsonArray(JsonMember(object, "hands", at), hands_at);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const ErrorLocation h_at = JsonIndex(hands_at, i);
+      const json& hand = JsonObject(list[i], h_at);
+      const std::string side =
+          JsonString(JsonMember(hand, "side", h_at), JsonKey(h_at, "side"));
+      if (side != "left" && side != "right") {
+        ThrowBadInput("\"" + side + "\" is not left or right", JsonKey(h_at, "side"));
       }
-      frames.push_back(std::move(hands));
-    } catch (const std::exception& e) {
-      ThrowBadInput(e.what(), {path.string(), number});
+      MeshHandTruth h;
+      h.model = JsonString(JsonMember(hand, "model", h_at), JsonKey(h_at, "model"));
+      HandMeshParameters& p = h.parameters;
+      p.shape = ReadJsonNumbers(JsonMember(hand, "shape", h_at), JsonKey(h_at, "shape"));
+      p.global_rotation = ReadJsonVector3(JsonMember(hand, "global_rotation", h_at),
+                                          JsonKey(h_at, "global_rotation"));
+      p.hand_pose = ReadJsonNumbers(JsonMember(hand, "hand_pose", h_at),
+                                    JsonKey(h_at, "hand_pose"));
+      p.translation = ReadJsonVector3(JsonMember(hand, "translation", h_at),
+                                      JsonKey(h_at, "translation"));
+      const ErrorLocation v_at = JsonKey(h_at, "vertices");
+      const json& vertices = JsonArray(JsonMember(hand, "vertices", h_at), v_at);
+      h.vertices.resize(3, static_cast<Eigen::Index>(vertices.size()));
+      for (std::size_t v = 0; v < vertices.size(); ++v) {
+        h.vertices.col(static_cast<Eigen::Index>(v)) =
+            ReadJsonVector3(vertices[v], JsonIndex(v_at, v));
+      }
+      hands[side == "left" ? 0 : 1] = std::move(h);
     }
+    frames.push_back(std::move(hands));
   }
   return frames;
 }
