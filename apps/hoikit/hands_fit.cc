@@ -92,6 +92,12 @@ void AddHandsFit(CLI::App& group, SubcommandAction* action) {
                   "Cauchy scale of the 2D term, in sigmas (0: squared loss)")
       ->capture_default_str()
       ->check(AtLeast(0));
+  sub->add_option("--remask-sigmas", o.remask_sigmas,
+                  "Validity mask drawn again from the fitted model: observations within "
+                  "this many sigmas (--sigma-px, --sigma-3d) are valid (0: the "
+                  "triangulation's mask, seed 003's Eq. 6)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
   sub->add_option("--step-sigma", o.translation_step_sigma_m,
                   "Wrist translation step between frames (Eq. 9), metres")
       ->capture_default_str()

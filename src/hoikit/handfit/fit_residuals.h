@@ -14,6 +14,7 @@
 
 #include <ceres/rotation.h>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -38,22 +39,25 @@ void CauchyInPlace(double scale, T* r) {
   for (int i = 0; i < N; ++i) r[i] *= factor;
 }
 
-// Eq. 6 and 7 for one frame: every valid 2D keypoint (pixels / sigma_px, weighted by
-// the square root of its score) and every triangulated 3D keypoint (metres /
-// sigma_3d_m).
+// Eq. 6 and 7 for one frame: every 2D keypoint of use_2d (pixels / sigma_px, weighted
+// by the square root of its score) and every triangulated 3D keypoint of use_3d
+// (metres / sigma_3d_m).
 struct KeypointResidual {
   const HandMeshModel* model = nullptr;
   HandPoseSpace space;
   const std::vector<FitCamera>* cameras = nullptr;
   const HandFitFrame* frame = nullptr;
+  const std::vector<char>* use_2d = nullptr;  // per observation of the frame
+  const std::array<char, kNumHandKeypoints>* use_3d = nullptr;
   double sigma_px = 2.0, cauchy_2d = 3.0;  // cauchy_* in sigmas; 0 = squared loss
   double sigma_3d_m = 0.005, cauchy_3d = 3.0;
-  bool use_2d = true, use_3d = true;
 
   int NumResiduals() const {
-    int n = use_2d ? 2 * static_cast<int>(frame->observations.size()) : 0;
+    int n = 0;
+    if (use_2d)
+      for (const char used : *use_2d) n += used ? 2 : 0;
     if (use_3d)
-      for (const auto& p : frame->keypoints3d) n += p ? 3 : 0;
+      for (const char used : *use_3d) n += used ? 3 : 0;
     return n;
   }
 
@@ -66,7 +70,9 @@ struct KeypointResidual {
     const auto keypoints = PosedHandKeypoints(*model, skeleton, shape);
     T* r = residuals;
     if (use_2d) {
-      for (const FitObservation& o : frame->observations) {
+      for (std::size_t j = 0; j < frame->observations.size(); ++j) {
+        if (!(*use_2d)[j]) continue;
+        const FitObservation& o = frame->observations[j];
         const FitCamera& c = (*cameras)[o.camera];
         const Vector3T<T> x =
             c.rotation.cast<T>() * keypoints[o.keypoint] + c.translation.cast<T>();
@@ -81,7 +87,7 @@ struct KeypointResidual {
     }
     if (use_3d) {
       for (int k = 0; k < kNumHandKeypoints; ++k) {
-        if (!frame->keypoints3d[k]) continue;
+        if (!(*use_3d)[k]) continue;
         const Vector3T<T> d = keypoints[k] - frame->keypoints3d[k]->cast<T>();
         for (int i = 0; i < 3; ++i) r[i] = d(i) / sigma_3d_m;
         CauchyInPlace<T, 3>(cauchy_3d, r);

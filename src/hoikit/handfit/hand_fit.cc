@@ -15,10 +15,12 @@ void HandFitOptions::Check() const {
   HOIKIT_CHECK_OPTION(HandFitOptions, cauchy_2d, cauchy_2d >= 0.0);
   HOIKIT_CHECK_OPTION(HandFitOptions, sigma_3d_m, sigma_3d_m > 0.0);
   HOIKIT_CHECK_OPTION(HandFitOptions, cauchy_3d, cauchy_3d >= 0.0);
+  HOIKIT_CHECK_OPTION(HandFitOptions, remask_sigmas, remask_sigmas >= 0.0);
   HOIKIT_CHECK_OPTION(HandFitOptions, angle_sigma_rad, angle_sigma_rad > 0.0);
   HOIKIT_CHECK_OPTION(HandFitOptions, translation_step_sigma_m,
                       translation_step_sigma_m > 0.0);
-  HOIKIT_CHECK_OPTION(HandFitOptions, pose_acceleration_sigma, pose_acceleration_sigma > 0.0);
+  HOIKIT_CHECK_OPTION(HandFitOptions, pose_acceleration_sigma,
+                      pose_acceleration_sigma > 0.0);
   HOIKIT_CHECK_OPTION(HandFitOptions, rotation_acceleration_sigma_rad,
                       rotation_acceleration_sigma_rad > 0.0);
   HOIKIT_CHECK_OPTION(HandFitOptions, shape_sigma, shape_sigma > 0.0);
@@ -59,7 +61,7 @@ bool IsFitted(const FitState& s, int i) {
 }  // namespace
 
 int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_free,
-                int max_iterations) {
+                int max_iterations, const std::vector<FrameBlocks>& starts) {
   const HandFitOptions& o = *s.options;
   ceres::Problem::Options problem_options;
   problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -68,7 +70,8 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
   std::unique_ptr<ceres::SubsetManifold> pca_manifold;
   if (o.space.pca_components > 0 && o.space.pca_components < kMeshHandPoseDims) {
     std::vector<int> constant;
-    for (int i = o.space.pca_components; i < kMeshHandPoseDims; ++i) constant.push_back(i);
+    for (int i = o.space.pca_components; i < kMeshHandPoseDims; ++i)
+      constant.push_back(i);
     pca_manifold = std::make_unique<ceres::SubsetManifold>(kMeshHandPoseDims, constant);
   }
   std::vector<bool> is_free(s.blocks.size(), false);
@@ -98,11 +101,13 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
     keypoints->cameras = s.cameras;
     keypoints->frame = &(*s.frames)[i];
     keypoints->sigma_px = o.sigma_2d_px;
-    keypoints->cauchy_2d = o.cauchy_2d;
+    // Within the model's mask (step 3) the outliers are gone: squared loss, the
+    // efficient one for Gaussian inliers.
+    keypoints->cauchy_2d = s.remasked ? 0.0 : o.cauchy_2d;
     keypoints->sigma_3d_m = o.sigma_3d_m;
-    keypoints->cauchy_3d = o.cauchy_3d;
-    keypoints->use_2d = o.use_2d;
-    keypoints->use_3d = o.use_3d;
+    keypoints->cauchy_3d = s.remasked ? 0.0 : o.cauchy_3d;
+    keypoints->use_2d = o.use_2d ? &s.use_2d[i] : nullptr;
+    keypoints->use_3d = o.use_3d ? &s.use_3d[i] : nullptr;
     const int n = keypoints->NumResiduals();
     if (n > 0) {
       problem.AddResidualBlock(
@@ -179,6 +184,24 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
         nullptr, s.shape.data());
   }
 
+  if (free_frames.size() == 1 && !starts.empty()) {
+    FrameBlocks& b = s.blocks[free_frames[0]];
+    FrameBlocks best = b;
+    double best_cost = 0.0;
+    problem.Evaluate(ceres::Problem::EvaluateOptions(), &best_cost, nullptr, nullptr,
+                     nullptr);
+    for (const FrameBlocks& start : starts) {
+      b = start;
+      double cost = 0.0;
+      problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr,
+                       nullptr);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = start;
+      }
+    }
+    b = best;
+  }
   ceres::Solver::Options solver;
   if (free_frames.size() <= 1) {
     solver.linear_solver_type = ceres::DENSE_QR;

@@ -21,10 +21,26 @@
 // Procedure (hand_fit_sequence.cc): (1) per frame, the global rotation and wrist from
 // a rigid alignment of the model's palm keypoints to the triangulated ones; (2) a
 // sequential pass, each frame warm-started from the previous one with the temporal
-// term against the frames before it, shape fixed; (3) a joint pass over the sequence
-// with the shape free (Eq. 4); (4) with an object, `contact_rounds` rounds of Eq. 5
-// with contact pairs found again each round. Frames with fewer than min_keypoints
+// term against the frames before it, shape fixed: the solve starts from the previous
+// frame's parameters or the alignment, whichever costs less; (3) the validity mask
+// drawn again from the model (remask_sigmas): an observation is valid when the fitted
+// keypoint projects within remask_sigmas * sigma_2d_px of it, a triangulated keypoint
+// when within remask_sigmas * sigma_3d_m; (4) a joint pass over the sequence with the
+// shape free (Eq. 4); (5) with an object, `contact_rounds` rounds of Eq. 5 with
+// contact pairs found again each round. Frames with fewer than min_keypoints
 // triangulated keypoints are skipped and counted.
+//
+// Why step 3: per-point RANSAC sees neither the hand's structure nor time, so with few
+// views its mask fails whole hand views together: on the 4-camera box a hand swap seen
+// by two of the four cameras gives a consensus on the wrong hand, and the frame's
+// "valid" keypoints and its triangulation are the other hand's. With remasking the
+// sequential pass uses every observation (valid or not) under the Cauchy loss from the
+// warm start, where the right views agree and the wrong ones are far; the joint pass
+// uses the model's mask, with the squared loss (its outliers are gone). Measured on the
+// default box session (`hoikit simulate hands-multiview --rig box`, 300 frames, 2 px,
+// 20 % gross): MPJPE 1.26 mm = 1.05x the per-frame oracle with the triangulation's
+// mask (three hand-frames fitted to the wrong hand, 100-150 mm off), 0.63 mm = 0.53x
+// with the warm start's choice and remasking; MPVPE 1.80 -> 1.09 mm.
 //
 // Units: metres, radians, pixels, seconds. Speed (bench/hand_fit_bench.cc, stand-in
 // model, 12 views, 30 frames, one core, CPU time on a shared machine): the sequential
@@ -47,19 +63,23 @@ struct HandFitOptions {
   // Pose parameters: 45 axis-angles (pca_components 0) or PCA coefficients, and
   // flat_hand_mean (mesh_skinning.h).
   HandPoseSpace space;
-  bool use_2d = true;              // Eq. 6
-  double sigma_2d_px = 2.0;        // detector noise per image axis, pixels
-  double cauchy_2d = 3.0;          // Cauchy scale, in sigmas (0: squared loss)
-  bool use_3d = true;              // Eq. 7
-  double sigma_3d_m = 0.005;       // triangulated keypoints' noise, metres
-  double cauchy_3d = 3.0;          // in sigmas (0: squared loss)
-  bool use_angle_limits = true;    // Eq. 8
-  double angle_sigma_rad = 0.02;   // radians of excess per sigma
-  bool use_temporal = true;        // Eq. 9
-  double translation_step_sigma_m = 0.01;      // per frame, metres
-  double pose_acceleration_sigma = 0.05;       // per frame^2, radians (or PCA units)
+  bool use_2d = true;         // Eq. 6
+  double sigma_2d_px = 2.0;   // detector noise per image axis, pixels
+  double cauchy_2d = 3.0;     // Cauchy scale, in sigmas (0: squared loss)
+  bool use_3d = true;         // Eq. 7
+  double sigma_3d_m = 0.005;  // triangulated keypoints' noise, metres
+  double cauchy_3d = 3.0;     // in sigmas (0: squared loss)
+  // Step 3: the validity mask from the fitted model, in sigmas of the 2D and 3D terms
+  // (0: the triangulation's mask throughout, as seed 003's Eq. 6). 4 sigmas keep all
+  // but 3e-4 of Gaussian inliers.
+  double remask_sigmas = 4.0;
+  bool use_angle_limits = true;                   // Eq. 8
+  double angle_sigma_rad = 0.02;                  // radians of excess per sigma
+  bool use_temporal = true;                       // Eq. 9
+  double translation_step_sigma_m = 0.01;         // per frame, metres
+  double pose_acceleration_sigma = 0.05;          // per frame^2, radians (or PCA units)
   double rotation_acceleration_sigma_rad = 0.05;  // per frame^2, radians
-  double shape_sigma = 1.0;        // prior on each beta
+  double shape_sigma = 1.0;                       // prior on each beta
   // Shape: estimated jointly over the sequence (step 3), or held at fixed_shape
   // (kFitShape values; empty = zeros) and step 3 refines poses only.
   bool estimate_shape = true;
@@ -82,10 +102,10 @@ struct HandFitOptions {
 
 struct FittedHandFrame {
   Eigen::Vector3d global_rotation = Eigen::Vector3d::Zero();  // angle-axis, radians
-  Eigen::VectorXd hand_pose;  // space.hand_pose_size() values
+  Eigen::VectorXd hand_pose;                              // space.hand_pose_size() values
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // metres (smplx's transl)
   std::array<Eigen::Vector3d, kNumHandKeypoints> keypoints;  // rig frame, metres
-  int num_observations = 0;      // valid 2D keypoints used
+  int num_observations = 0;                                  // valid 2D keypoints used
   double reprojection_px = 0.0;  // their mean distance to the fitted keypoints' pixels
   int num_keypoints3d = 0;       // triangulated keypoints used
   double keypoint3d_m = 0.0;     // their mean distance to the fitted keypoints
@@ -103,7 +123,7 @@ struct HandFitSummary {
 };
 
 struct HandFit {
-  Eigen::VectorXd shape;  // kFitShape betas
+  Eigen::VectorXd shape;                               // kFitShape betas
   std::vector<std::optional<FittedHandFrame>> frames;  // one per input frame
   HandFitSummary summary;
 };

@@ -1,5 +1,7 @@
 // FitHandSequence: the four steps of hand_fit.h.
 #include <chrono>
+#include <cmath>
+#include <limits>
 
 #include "hoikit/core/error.h"
 #include "hoikit/geometry/procrustes.h"
@@ -42,7 +44,8 @@ Eigen::VectorXd ShapeVector(const FitState& s) {
 bool Initialise(FitState& s, int i, const FrameBlocks* pose_from) {
   FrameBlocks& b = s.blocks[i];
   b.fill(0.0);
-  if (pose_from) std::copy(pose_from->begin() + 3, pose_from->begin() + 48, b.begin() + 3);
+  if (pose_from)
+    std::copy(pose_from->begin() + 3, pose_from->begin() + 48, b.begin() + 3);
   FittedHandFrame zero = Unpack(s, i);
   zero.global_rotation.setZero();
   zero.translation.setZero();
@@ -78,24 +81,78 @@ bool Initialise(FitState& s, int i, const FrameBlocks* pose_from) {
   return false;
 }
 
+// Pixels from observation o to the projection of keypoint x (rig frame); infinite
+// behind the camera.
+double ReprojectionPx(const FitCamera& c, const FitObservation& o,
+                      const Eigen::Vector3d& x) {
+  const Eigen::Vector3d p = c.rotation * x + c.translation;
+  if (p.z() <= 0.0) return std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d d = p.head<2>() / p.z() - o.normalised;
+  return Eigen::Vector2d(c.fx * d.x(), c.fy * d.y()).norm();
+}
+
+// The data terms' masks before step 3: with remasking every observation, else the
+// triangulation's mask; every triangulated keypoint.
+void InitialMasks(FitState& s) {
+  const std::vector<HandFitFrame>& frames = *s.frames;
+  s.use_2d.resize(frames.size());
+  s.use_3d.resize(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    s.use_2d[i].resize(frames[i].observations.size());
+    for (std::size_t j = 0; j < frames[i].observations.size(); ++j) {
+      s.use_2d[i][j] = s.options->remask_sigmas > 0.0 || frames[i].observations[j].valid;
+    }
+    for (int k = 0; k < kNumHandKeypoints; ++k) {
+      s.use_3d[i][k] = frames[i].keypoints3d[k].has_value();
+    }
+  }
+}
+
+// Step 3 for frame i: the masks from its fitted keypoints. Returns how many entries
+// changed.
+int Remask(FitState& s, int i) {
+  const HandFitOptions& o = *s.options;
+  const PosedHandMesh mesh =
+      PoseFittedHand(*s.model, o.space, ShapeVector(s), Unpack(s, i));
+  const HandFitFrame& frame = (*s.frames)[i];
+  int changed = 0;
+  for (std::size_t j = 0; j < frame.observations.size(); ++j) {
+    const FitObservation& ob = frame.observations[j];
+    const char use =
+        ReprojectionPx((*s.cameras)[ob.camera], ob, mesh.keypoints[ob.keypoint]) <
+        o.remask_sigmas * o.sigma_2d_px;
+    changed += use != s.use_2d[i][j];
+    s.use_2d[i][j] = use;
+  }
+  for (int k = 0; k < kNumHandKeypoints; ++k) {
+    const char use =
+        frame.keypoints3d[k] && (mesh.keypoints[k] - *frame.keypoints3d[k]).norm() <
+                                    o.remask_sigmas * o.sigma_3d_m;
+    changed += use != s.use_3d[i][k];
+    s.use_3d[i][k] = use;
+  }
+  return changed;
+}
+
 void Measure(const FitState& s, int i, const std::optional<ObjectSurface>& object,
              FittedHandFrame* f) {
-  const PosedHandMesh mesh = PoseFittedHand(*s.model, s.options->space, ShapeVector(s), *f);
+  const PosedHandMesh mesh =
+      PoseFittedHand(*s.model, s.options->space, ShapeVector(s), *f);
   f->keypoints = mesh.keypoints;
   const HandFitFrame& frame = (*s.frames)[i];
   double sum = 0.0;
-  for (const FitObservation& o : frame.observations) {
-    const FitCamera& c = (*s.cameras)[o.camera];
-    const Eigen::Vector3d x = c.rotation * mesh.keypoints[o.keypoint] + c.translation;
-    if (x.z() <= 0.0) continue;
-    const Eigen::Vector2d d = x.head<2>() / x.z() - o.normalised;
-    sum += Eigen::Vector2d(c.fx * d.x(), c.fy * d.y()).norm();
+  for (std::size_t j = 0; j < frame.observations.size(); ++j) {
+    const FitObservation& o = frame.observations[j];
+    const double px =
+        ReprojectionPx((*s.cameras)[o.camera], o, mesh.keypoints[o.keypoint]);
+    if (!s.use_2d[i][j] || !std::isfinite(px)) continue;
+    sum += px;
     ++f->num_observations;
   }
   f->reprojection_px = f->num_observations > 0 ? sum / f->num_observations : 0.0;
   sum = 0.0;
   for (int k = 0; k < kNumHandKeypoints; ++k) {
-    if (!frame.keypoints3d[k]) continue;
+    if (!s.use_3d[i][k]) continue;
     sum += (mesh.keypoints[k] - *frame.keypoints3d[k]).norm();
     ++f->num_keypoints3d;
   }
@@ -121,7 +178,8 @@ HandFit FitHandSequence(const HandMeshModel& model, const std::vector<FitCamera>
                   " shape directions; the fit needs " + std::to_string(kFitShape));
   }
   if (!objects.empty() && objects.size() != frames.size()) {
-    throw Error(ErrorKind::kInternal, "FitHandSequence: objects must be empty or one per frame");
+    throw Error(ErrorKind::kInternal,
+                "FitHandSequence: objects must be empty or one per frame");
   }
   const Clock::time_point start = Clock::now();
   FitState s;
@@ -135,6 +193,7 @@ HandFit FitHandSequence(const HandMeshModel& model, const std::vector<FitCamera>
   if (options.fixed_shape.size() == kFitShape) {
     for (int i = 0; i < kFitShape; ++i) s.shape[i] = options.fixed_shape(i);
   }
+  InitialMasks(s);
   HandFit fit;
   fit.summary.frames = static_cast<int>(frames.size());
 
@@ -151,17 +210,38 @@ HandFit FitHandSequence(const HandMeshModel& model, const std::vector<FitCamera>
       continue;
     }
     s.fitted[i] = true;
-    fit.summary.iterations += SolveFrames(s, {i}, false, options.max_iterations_frame);
+    // Warm start: the previous frame's parameters compete with the alignment to this
+    // frame's triangulated palm, which a wrong triangulation (a hand swap seen by half
+    // the views) throws far; the start of lower cost (data and temporal terms) wins.
+    std::vector<FrameBlocks> starts;
+    if (warm) starts.push_back(s.blocks[i - 1]);
+    fit.summary.iterations +=
+        SolveFrames(s, {i}, false, options.max_iterations_frame, starts);
     fitted.push_back(i);
   }
   fit.summary.sequential_seconds = SecondsSince(start);
 
-  // Step 3: jointly over the sequence.
-  if (options.joint && !fitted.empty()) {
-    fit.summary.iterations +=
-        SolveFrames(s, fitted, options.estimate_shape, options.max_iterations_joint);
+  // Steps 3 and 4: the validity mask from the model, then jointly over the sequence;
+  // once more when the joint pass (with the shape) moved the mask. Without the joint
+  // pass each frame is solved again with its mask.
+  const int passes = options.remask_sigmas > 0.0 ? 2 : 1;
+  for (int pass = 0; pass < passes && !fitted.empty(); ++pass) {
+    int changed = 0;
+    if (options.remask_sigmas > 0.0) {
+      for (const int i : fitted) changed += Remask(s, i);
+      s.remasked = true;
+    }
+    if (pass > 0 && changed == 0) break;
+    if (options.joint) {
+      fit.summary.iterations +=
+          SolveFrames(s, fitted, options.estimate_shape, options.max_iterations_joint);
+    } else if (options.remask_sigmas > 0.0) {
+      for (const int i : fitted)
+        fit.summary.iterations +=
+            SolveFrames(s, {i}, false, options.max_iterations_frame);
+    }
   }
-  // Step 4: with the object.
+  // Step 5: with the object.
   if (!objects.empty() && !fitted.empty()) {
     s.pairs.resize(frames.size());
     for (int round = 0; round < options.contact_rounds; ++round) {
@@ -170,14 +250,17 @@ HandFit FitHandSequence(const HandMeshModel& model, const std::vector<FitCamera>
         if (!objects[i]) continue;
         const PosedHandMesh mesh =
             PoseFittedHand(model, options.space, ShapeVector(s), Unpack(s, i));
-        s.pairs[i] = FindContactPairs(mesh.vertices, *objects[i], options.contact_search_m,
-                                      options.attraction_radius_m);
+        s.pairs[i] =
+            FindContactPairs(mesh.vertices, *objects[i], options.contact_search_m,
+                             options.attraction_radius_m);
       }
       if (options.joint) {
-        fit.summary.iterations += SolveFrames(s, fitted, false, options.max_iterations_joint);
+        fit.summary.iterations +=
+            SolveFrames(s, fitted, false, options.max_iterations_joint);
       } else {
         for (const int i : fitted)
-          fit.summary.iterations += SolveFrames(s, {i}, false, options.max_iterations_frame);
+          fit.summary.iterations +=
+              SolveFrames(s, {i}, false, options.max_iterations_frame);
       }
     }
   }

@@ -45,12 +45,11 @@ std::array<std::vector<HandFitFrame>, 2> FitFrames(const TriangulatedHandSession
     const PointKey& key = t.batch.keys[p];
     HandFitFrame& frame = frames[SideIndex(key.side)][key.row];
     const RobustPoint& point = result.points[p];
-    if (!point.ok()) continue;
-    frame.keypoints3d[key.keypoint] = point.point_in_rig;
+    if (point.ok()) frame.keypoints3d[key.keypoint] = point.point_in_rig;
     const auto observations = t.batch.batch.Point(p);
     for (std::size_t i = 0; i < observations.size(); ++i) {
-      if (!(point.valid >> i & 1)) continue;
       FitObservation o;
+      o.valid = point.ok() && (point.valid >> i & 1);
       o.camera = observations[i].view;
       o.keypoint = key.keypoint;
       o.normalised = observations[i].normalised;

@@ -30,10 +30,11 @@ TEST(HandsFitStage, BeatsTriangulationOnARing) {
   const HandsFitSummary s = FitHandSession(dir.path(), HandsFitOptions{});
   ASSERT_TRUE(s.evaluation);
   const HandFitEvaluation& e = *s.evaluation;
-  std::printf("ring: MPJPE %.3f mm, triangulated %.3f mm, oracle %.3f mm, MPVPE %.3f mm, "
-              "PA-MPVPE %.3f mm, %d hand-frames, %.1f frames/s\n",
-              e.mpjpe_mm, e.triangulated_mpjpe_mm, e.oracle_mpjpe_mm, e.mpvpe_mm,
-              e.pa_mpvpe_mm, s.hand_frames, s.FramesPerSecond());
+  std::printf(
+      "ring: MPJPE %.3f mm, triangulated %.3f mm, oracle %.3f mm, MPVPE %.3f mm, "
+      "PA-MPVPE %.3f mm, %d hand-frames, %.1f frames/s\n",
+      e.mpjpe_mm, e.triangulated_mpjpe_mm, e.oracle_mpjpe_mm, e.mpvpe_mm, e.pa_mpvpe_mm,
+      s.hand_frames, s.FramesPerSecond());
   EXPECT_GE(s.hand_frames, 20);  // 2 hands x the rows every camera started (late starts)
   EXPECT_LT(e.mpjpe_mm, 0.9 * e.triangulated_mpjpe_mm);
   EXPECT_LT(e.mpjpe_mm, e.oracle_mpjpe_mm);
@@ -54,7 +55,8 @@ TEST(HandsFitStage, BeatsTriangulationOnARing) {
   EXPECT_EQ(hands, s.hand_frames);
 }
 
-// The 4-camera box: fewer views, the fit still beats the triangulation it starts from.
+// The 4-camera box: fewer views, the fit still beats the triangulation it starts from
+// and the per-frame oracle, the mesh within 2 mm.
 TEST(HandsFitStage, BeatsTriangulationInTheBox) {
   testing::TempDir dir;
   Simulate(dir.path(), RigKind::kBox, 4, 16);
@@ -66,7 +68,8 @@ TEST(HandsFitStage, BeatsTriangulationInTheBox) {
   std::printf("box: MPJPE %.3f mm, triangulated %.3f mm, oracle %.3f mm, MPVPE %.3f mm\n",
               e.mpjpe_mm, e.triangulated_mpjpe_mm, e.oracle_mpjpe_mm, e.mpvpe_mm);
   EXPECT_LT(e.mpjpe_mm, 0.9 * e.triangulated_mpjpe_mm);
-  EXPECT_LT(e.mpvpe_mm, 3.0);
+  EXPECT_LT(e.mpjpe_mm, 0.9 * e.oracle_mpjpe_mm);
+  EXPECT_LT(e.mpvpe_mm, 2.0);
   EXPECT_EQ(s.meshes_written, s.hand_frames);
 }
 
@@ -75,10 +78,12 @@ TEST(HandsFitStage, AMissingOrWrongModelIsNamed) {
   Simulate(dir.path(), RigKind::kBox, 4, 4);
   HandsFitOptions options;
   options.models[1] = dir / "nope.hkm";
-  const std::string missing = testing::ErrorMessage([&] { FitHandSession(dir.path(), options); });
+  const std::string missing =
+      testing::ErrorMessage([&] { FitHandSession(dir.path(), options); });
   EXPECT_NE(missing.find("nope.hkm"), std::string::npos) << missing;
   options.models[1] = dir / "ground_truth" / "cameras.csv";  // not a model file
-  const std::string wrong = testing::ErrorMessage([&] { FitHandSession(dir.path(), options); });
+  const std::string wrong =
+      testing::ErrorMessage([&] { FitHandSession(dir.path(), options); });
   EXPECT_NE(wrong.find("cameras.csv"), std::string::npos) << wrong;
 }
 

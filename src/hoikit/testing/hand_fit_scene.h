@@ -21,9 +21,10 @@ struct HandFitScene {
   HandMeshModel model{StandInHandArrays(HandSide::kRight)};
   std::vector<FitCamera> cameras;
   std::vector<HandFitFrame> frames;
-  Eigen::VectorXd shape;                     // true betas
-  std::vector<HandMeshParameters> truth;     // per frame (45 axis-angles)
-  std::vector<PosedHandMesh> true_meshes;    // per frame
+  Eigen::VectorXd shape;                   // true betas
+  std::vector<HandMeshParameters> truth;   // per frame (45 axis-angles)
+  std::vector<PosedHandMesh> true_meshes;  // per frame
+  std::vector<int> num_gross;              // per frame: displaced observations
 };
 
 struct HandFitSceneOptions {
@@ -71,6 +72,7 @@ inline HandFitScene MakeHandFitScene(const HandFitSceneOptions& o) {
     const PosedHandMesh mesh = PoseHandMesh(scene.model, HandPoseSpace{}, p);
     HandFitFrame frame;
     frame.t = t;
+    int gross = 0;
     for (int c = 0; c < o.num_cameras; ++c) {
       const FitCamera& cam = scene.cameras[c];
       for (int i = 0; i < kNumHandKeypoints; ++i) {
@@ -82,7 +84,9 @@ inline HandFitScene MakeHandFitScene(const HandFitSceneOptions& o) {
         pixel += o.noise_px * Eigen::Vector2d(normal(rng), normal(rng));
         if (unit(rng) < o.gross_fraction) {
           const double angle = 2.0 * M_PI * unit(rng);
-          pixel += (40.0 + 80.0 * unit(rng)) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+          pixel += (40.0 + 80.0 * unit(rng)) *
+                   Eigen::Vector2d(std::cos(angle), std::sin(angle));
+          ++gross;
         }
         obs.normalised = Eigen::Vector2d(pixel.x() / cam.fx, pixel.y() / cam.fy);
         obs.score = 0.6 + 0.4 * unit(rng);
@@ -95,6 +99,7 @@ inline HandFitScene MakeHandFitScene(const HandFitSceneOptions& o) {
           o.noise_3d_m * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
     }
     scene.frames.push_back(std::move(frame));
+    scene.num_gross.push_back(gross);
     scene.truth.push_back(p);
     scene.true_meshes.push_back(mesh);
   }
