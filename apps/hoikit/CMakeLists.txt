@@ -121,6 +121,12 @@ add_test(NAME cli.hands_fit
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_fit_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_fit_test)
 set_tests_properties(cli.hands_fit PROPERTIES PASS_REGULAR_EXPRESSION "cli hands fit: ok")
+# hoikit hands fit --object: penetration with Eq. 11 at most 10 % of that without it.
+add_test(NAME cli.hands_fit_object
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_hands_fit_object_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_hands_fit_object_test)
+set_tests_properties(cli.hands_fit_object PROPERTIES
+  PASS_REGULAR_EXPRESSION "cli hands fit object: ok")
 
 # What users hand hoikit: --force of the hands simulators, a 10-frame session, sync's
 # unknown camera, the exit-code rule for missing / unreadable inputs and unwritable

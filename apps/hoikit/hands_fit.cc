@@ -23,6 +23,8 @@ struct FitArgs {
   bool smooth = false, meshes = false, json = false;
   bool no_2d = false, no_3d = false, no_angles = false, no_temporal = false;
   bool fixed_shape = false, no_joint = false;
+  bool no_penetration = false, no_attraction = false;
+  std::string object_mesh, object_poses;
   HandFitOptions fit;
 };
 
@@ -49,6 +51,13 @@ int Fit(const FitArgs& args) {
   options.models = {args.left_model, args.right_model};
   options.out = args.out;
   options.meshes = args.meshes;
+  options.object_mesh = args.object_mesh;
+  options.object_poses = args.object_poses;
+  options.fit.use_penetration = !args.no_penetration;
+  options.fit.use_attraction = !args.no_attraction;
+  if (args.object_mesh.empty() != args.object_poses.empty()) {
+    ThrowUsage("--object and --object-poses go together");
+  }
   const HandsFitSummary summary =
       FitHandSession(args.session, options, {LogSkippedKeypointLine});
   if (args.json) {
@@ -110,6 +119,29 @@ void AddHandsFit(CLI::App& group, SubcommandAction* action) {
                   "Triangulated keypoints a frame needs to be fitted (else skipped)")
       ->capture_default_str()
       ->check(CLI::Range(3, 21));
+  sub->add_option("--object", args->object_mesh,
+                  "A held object's closed mesh (PLY, object frame, metres): fit with "
+                  "penetration (Eq. 11) and attraction (Eq. 10)");
+  sub->add_option("--object-poses", args->object_poses,
+                  "The object's rig_from_object per frame of the sync reference camera "
+                  "(CSV frame,mesh,tx,ty,tz,qw,qx,qy,qz, mesh o; a simulated session's "
+                  "object/poses.csv)");
+  sub->add_option("--penetration-sigma", o.penetration_sigma_m,
+                  "With --object: penetration depth per sigma (Eq. 11), metres")
+      ->capture_default_str()
+      ->check(AtLeast(1e-9));
+  sub->add_option("--attraction-sigma", o.attraction_sigma_m,
+                  "With --object: attraction offset per sigma (Eq. 10), metres")
+      ->capture_default_str()
+      ->check(AtLeast(1e-9));
+  sub->add_option("--contact-rounds", o.contact_rounds,
+                  "With --object: rounds of contact pairs found again and solved")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 20));
+  sub->add_flag("--no-penetration", args->no_penetration,
+                "With --object: without the penetration term (Eq. 11)");
+  sub->add_flag("--no-attraction", args->no_attraction,
+                "With --object: without the attraction term (Eq. 10)");
   sub->add_flag("--no-2d", args->no_2d, "Without the 2D term (Eq. 6)");
   sub->add_flag("--no-3d", args->no_3d, "Without the 3D term (Eq. 7)");
   sub->add_flag("--no-angle-limits", args->no_angles, "Without the angle limits (Eq. 8)");

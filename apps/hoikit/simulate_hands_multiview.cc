@@ -101,6 +101,11 @@ void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action) {
                   "hoikit's stand-in)");
   sub->add_option("--right-model", args->right_model,
                   "Right hand's model file (.hkm; default: hoikit's stand-in)");
+  sub->add_option("--held-object-radius", o.held_object_radius,
+                  "The right hand holds a sphere of this radius, metres (0: none): "
+                  "object/object.ply and object/poses.csv")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.2));
   sub->add_flag("--json", args->json, "Print a JSON summary on stdout");
   sub->callback([action, args] { *action = [args] { return Simulate(*args); }; });
 }

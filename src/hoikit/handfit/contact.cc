@@ -68,4 +68,27 @@ double PenetrationSum(const Eigen::Matrix3Xd& hand_vertices,
   return sum;
 }
 
+double PenetrationVolume(const Eigen::Matrix3Xd& hand_vertices,
+                         const Eigen::Matrix3Xi& hand_faces, const ObjectSurface& object,
+                         double max_distance) {
+  const std::vector<ContactPair> pairs =
+      FindContactPairs(hand_vertices, object, max_distance, 0.0);
+  if (pairs.empty()) return 0.0;
+  Eigen::VectorXd area = Eigen::VectorXd::Zero(hand_vertices.cols());
+  for (Eigen::Index f = 0; f < hand_faces.cols(); ++f) {
+    const Eigen::Vector3d a = hand_vertices.col(hand_faces(0, f));
+    const Eigen::Vector3d b = hand_vertices.col(hand_faces(1, f));
+    const Eigen::Vector3d c = hand_vertices.col(hand_faces(2, f));
+    const double third = (b - a).cross(c - a).norm() / 6.0;
+    for (int k = 0; k < 3; ++k) area(hand_faces(k, f)) += third;
+  }
+  double volume = 0.0;
+  for (const ContactPair& p : pairs) {
+    const double depth =
+        -p.object_normal.dot(hand_vertices.col(p.hand_vertex) - p.object_point);
+    volume += std::max(depth, 0.0) * area(p.hand_vertex);
+  }
+  return volume;
+}
+
 }  // namespace hoikit

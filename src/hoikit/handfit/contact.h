@@ -48,4 +48,12 @@ std::vector<ContactPair> FindContactPairs(const Eigen::Matrix3Xd& hand_vertices,
 double PenetrationSum(const Eigen::Matrix3Xd& hand_vertices,
                       const std::vector<ContactPair>& pairs);
 
+// The hand's volume inside the object, cubic metres: Eq. 11's depth integrated over
+// the hand's surface, sum over hand vertices of depth x a third of the area of the
+// faces around it (`hand_faces`, the hand mesh's). Exact for a shallow penetration of
+// a flat surface; a first-order estimate otherwise (it undercounts deep ones).
+double PenetrationVolume(const Eigen::Matrix3Xd& hand_vertices,
+                         const Eigen::Matrix3Xi& hand_faces, const ObjectSurface& object,
+                         double max_distance);
+
 }  // namespace hoikit

@@ -184,7 +184,8 @@ struct ContactResidual {
   const HandMeshModel* model = nullptr;
   HandPoseSpace space;
   const std::vector<ContactPair>* pairs = nullptr;
-  double penetration_sigma_m = 0.0005, attraction_sigma_m = 0.005;
+  double penetration_sigma_m = 0.0001, attraction_sigma_m = 0.005;
+  bool use_penetration = true, use_attraction = true;
 
   int NumResiduals() const {
     int n = 0;
@@ -203,9 +204,9 @@ struct ContactResidual {
       const Vector3T<T> v = PosedHandVertex(*model, skeleton, shape, p.hand_vertex);
       const Vector3T<T> d = v - p.object_point.cast<T>();
       const T depth = -(p.object_normal.cast<T>().dot(d));
-      *r++ = depth > T(0.0) ? depth / penetration_sigma_m : T(0.0);
+      *r++ = use_penetration && depth > T(0.0) ? depth / penetration_sigma_m : T(0.0);
       if (p.attract) {
-        for (int i = 0; i < 3; ++i) *r++ = d(i) / attraction_sigma_m;
+        for (int i = 0; i < 3; ++i) *r++ = use_attraction ? d(i) / attraction_sigma_m : T(0.0);
       }
     }
     return true;

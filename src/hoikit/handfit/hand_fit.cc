@@ -135,6 +135,8 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
       contact->pairs = &s.pairs[i];
       contact->penetration_sigma_m = o.penetration_sigma_m;
       contact->attraction_sigma_m = o.attraction_sigma_m;
+      contact->use_penetration = o.use_penetration;
+      contact->use_attraction = o.use_attraction;
       problem.AddResidualBlock(
           new ceres::AutoDiffCostFunction<ContactResidual, ceres::DYNAMIC, 3,
                                           kMeshHandPoseDims, kFitShape, 3>(

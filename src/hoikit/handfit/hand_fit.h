@@ -89,7 +89,12 @@ struct HandFitOptions {
   int max_iterations_joint = 30;
   int min_keypoints = 6;  // triangulated keypoints a frame needs to be fitted
   // Eq. 10 and 11 (only with objects).
-  double penetration_sigma_m = 0.0005;
+  bool use_penetration = true;  // Eq. 11
+  bool use_attraction = true;   // Eq. 10
+  // Non-penetration is physical: its sigma is far below the keypoints' noise. Measured
+  // (box, 40 frames, a 3 cm sphere held): 0.5 mm leaves 25 % of the penetration
+  // volume without Eq. 11, 0.1 mm 2.3 % (MPVPE 1.33 -> 1.49 mm).
+  double penetration_sigma_m = 0.0001;
   double attraction_sigma_m = 0.005;
   double attraction_radius_m = 0.01;  // seed 003's around_3D threshold
   double contact_search_m = 0.02;     // pairs farther than this are ignored

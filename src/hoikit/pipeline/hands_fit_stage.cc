@@ -5,12 +5,14 @@
 #include <map>
 
 #include "hoikit/core/atomic_file.h"
+#include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/io/base/ply_writer.h"
 #include "hoikit/io/hands/hand_fit_jsonl.h"
 #include "hoikit/io/hands/multiview_truth.h"
 #include "hoikit/metrics/hand_eval.h"
+#include "hoikit/pipeline/hand_fit_object.h"
 #include "hoikit/pipeline/hand_fit_truth.h"
 
 namespace hoikit {
@@ -69,11 +71,54 @@ bool HasPoints(const std::vector<HandFitFrame>& frames) {
 
 double Mean(double sum, int n) { return n > 0 ? sum / n : 0.0; }
 
+// The penetration volume of every fitted hand-frame with an object.
+HandObjectSummary MeasureObject(
+    const HandModels& models, const HandFitOptions& options,
+    const std::array<std::optional<HandFit>, 2>& fits,
+    const std::vector<std::optional<ObjectSurface>>& objects) {
+  HandObjectSummary out;
+  for (int s = 0; s < 2; ++s) {
+    if (!fits[s]) continue;
+    for (std::size_t r = 0; r < objects.size(); ++r) {
+      if (!objects[r] || !fits[s]->frames[r]) continue;
+      const PosedHandMesh mesh =
+          PoseFittedHand(*models[s], options.space, fits[s]->shape, *fits[s]->frames[r]);
+      // Hand-frames near the object only (a hand far from it is not holding it).
+      if (FindContactPairs(mesh.vertices, *objects[r], options.contact_search_m, 0.0).empty())
+        continue;
+      const double mm3 = 1e9 * PenetrationVolume(mesh.vertices, models[s]->arrays().faces,
+                                                 *objects[r], options.contact_search_m);
+      out.penetration_mm3 += mm3;
+      out.max_penetration_mm3 = std::max(out.max_penetration_mm3, mm3);
+      ++out.hand_frames;
+    }
+  }
+  out.penetration_mm3 = Mean(out.penetration_mm3, out.hand_frames);
+  return out;
+}
+
+// The hand vertices within kContactM of the object's surface in the truth, and (summed
+// into contact_fraction) those of them the fit keeps within kContactM.
+constexpr double kContactM = 0.002;
+void CountContacts(const TriangleMesh& placed, const ObjectSurface& surface,
+                   const Eigen::Matrix3Xd& truth, const Eigen::Matrix3Xd& fitted,
+                   HandFitEvaluation* e) {
+  // Closest object vertices within 1 cm first: the exact distance only for those.
+  for (const ContactPair& p : FindContactPairs(truth, surface, 0.01, 0.0)) {
+    if (DistanceToSurface(placed, truth.col(p.hand_vertex)) > kContactM) continue;
+    ++e->contact_vertices;
+    e->contact_fraction +=
+        DistanceToSurface(placed, fitted.col(p.hand_vertex)) <= kContactM;
+  }
+}
+
 }  // namespace
 
 void HandsFitOptions::Check() const {
   triangulate.Check();
   fit.Check();
+  const bool object_mesh_with_poses = object_mesh.empty() == object_poses.empty();
+  HOIKIT_CHECK_OPTION(HandsFitOptions, object_mesh_with_poses, object_mesh_with_poses);
 }
 
 double HandsFitSummary::FramesPerSecond() const {
@@ -103,6 +148,16 @@ std::string HandsFitSummary::BriefReport() const {
           fmt::format(", MPVPE {:.3f} mm, PA-MPVPE {:.3f} mm", e.mpvpe_mm, e.pa_mpvpe_mm);
     }
   }
+  if (object) {
+    out += fmt::format(
+        ". Object: {} hand-frames, penetration {:.1f} mm^3 a frame (max {:.1f})",
+        object->hand_frames, object->penetration_mm3, object->max_penetration_mm3);
+    if (evaluation && evaluation->contact_vertices > 0) {
+      out +=
+          fmt::format(", {:.0f} % of the {} vertices in contact within 2 mm",
+                      100.0 * evaluation->contact_fraction, evaluation->contact_vertices);
+    }
+  }
   return out + ".";
 }
 
@@ -110,6 +165,10 @@ HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& o
                                const HandsTriangulateCallbacks& callbacks) {
   options.Check();
   const HandModels models = LoadHandModels(options.models);
+  const std::optional<FitObject> object =
+      options.object_mesh.empty()
+          ? std::nullopt
+          : std::optional(ReadFitObject(options.object_mesh, options.object_poses));
 
   TriangulatedHandSession t =
       TriangulateHandSessionInMemory(session, options.triangulate, callbacks);
@@ -119,11 +178,17 @@ HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& o
   const std::array<std::vector<HandFitFrame>, 2> frames = FitFrames(t);
   HandFitOptions fit_options = options.fit;
   fit_options.threads = NumThreads();
+  std::vector<std::int64_t> reference_frames;
+  for (const auto& frames_of_row : t.matches.row_frames)
+    reference_frames.push_back(frames_of_row[t.reference]);
+  const std::vector<std::optional<ObjectSurface>> objects =
+      object ? ObjectSurfaces(*object, reference_frames)
+             : std::vector<std::optional<ObjectSurface>>{};
   std::array<std::optional<HandFit>, 2> fits;
   for (int s = 0; s < 2; ++s) {
     if (!HasPoints(frames[s])) continue;
     try {
-      fits[s] = FitHandSequence(*models[s], cameras, frames[s], fit_options);
+      fits[s] = FitHandSequence(*models[s], cameras, frames[s], fit_options, objects);
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::kBadInput || options.models[s].empty()) throw;
       ThrowBadInput(e.what(), {options.models[s].string()});
@@ -193,6 +258,7 @@ HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& o
     match_row.push_back(r);
   }
   WriteHandFitJsonl(summary.out, rows);
+  if (object) summary.object = MeasureObject(models, options.fit, fits, objects);
 
   // Against the truth.
   if (!HasMultiviewTruth(session)) return summary;
@@ -216,6 +282,17 @@ HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& o
   e.triangulated_mpjpe_mm = 1000.0 * Mean(triangulated, e.triangulated_points);
   if (summary.triangulate.evaluation) {
     e.oracle_mpjpe_mm = summary.triangulate.evaluation->oracle_mpjpe_mm;
+  }
+  if (object && pairs.has_mesh) {
+    for (std::size_t i = 0; i < pairs.gt.size(); ++i) {
+      const std::size_t r = match_row[pairs.rows[i]];
+      const std::optional<TriangleMesh> placed =
+          PlacedObjectMesh(*object, reference_frames[r]);
+      if (!placed) continue;
+      CountContacts(*placed, *objects[r], pairs.gt[i].vertices, pairs.pred[i].vertices,
+                    &e);
+    }
+    if (e.contact_vertices > 0) e.contact_fraction /= e.contact_vertices;
   }
   e.has_mesh = pairs.has_mesh && eval.vertices && eval.vertices_pa;
   if (e.has_mesh) {

@@ -13,6 +13,14 @@
 // the fit is measured against ground_truth/: MPJPE of the fitted keypoints, and with
 // mesh truth (io/hands/mesh_truth_jsonl.h) MPVPE and PA-MPVPE, next to the MPJPE of
 // the triangulated keypoints on the same frames and of the per-frame oracle.
+//
+// With an object (object_mesh, a closed PLY mesh in its own frame, and object_poses,
+// rig_from_object per frame of the sync reference camera, io/benchmarks/mesh_poses_csv.h
+// mesh "o"; a simulated session's object/), every hand is fitted with penetration and
+// attraction (Eq. 10, 11) in the frames that have a pose, and the summary has the
+// penetration volume (handfit/contact.h PenetrationVolume) and, against mesh truth,
+// the fraction of the hand vertices in contact in the truth (within 2 mm of the
+// object's surface) that stay within 2 mm of it.
 #pragma once
 
 #include <array>
@@ -33,6 +41,8 @@ struct HandsFitOptions {
   std::array<std::filesystem::path, 2> models;
   std::filesystem::path out;  // empty: SESSION/hands/hand_fit.jsonl
   bool meshes = false;        // also write hands/meshes/<side>_<frame>.ply
+  std::filesystem::path object_mesh;   // closed PLY mesh (object frame, metres)
+  std::filesystem::path object_poses;  // with object_mesh: mesh poses CSV, mesh "o"
 
   // Throws hoikit::Error (kUsage) naming the violated constraint.
   void Check() const;
@@ -48,6 +58,16 @@ struct HandFitEvaluation {
   bool has_mesh = false;           // mesh truth with the model's vertex count
   double mpvpe_mm = 0.0;
   double pa_mpvpe_mm = 0.0;
+  // With an object and mesh truth: hand vertices within 2 mm of the object's surface
+  // in the truth, and the fraction of them the fit keeps within 2 mm.
+  int contact_vertices = 0;
+  double contact_fraction = 0.0;
+};
+
+struct HandObjectSummary {
+  int hand_frames = 0;           // fitted hand-frames with an object pose
+  double penetration_mm3 = 0.0;  // mean penetration volume over them, mm^3
+  double max_penetration_mm3 = 0.0;
 };
 
 struct HandsFitSideSummary {
@@ -66,6 +86,7 @@ struct HandsFitSummary {
   int skipped_frames = 0;  // too few triangulated keypoints, both hands
   double fit_seconds = 0.0;
   std::optional<HandFitEvaluation> evaluation;
+  std::optional<HandObjectSummary> object;  // with an object
   std::filesystem::path out;
   int meshes_written = 0;
 

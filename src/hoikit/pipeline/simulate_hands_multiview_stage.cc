@@ -4,6 +4,8 @@
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/ply_writer.h"
+#include "hoikit/io/benchmarks/mesh_poses_csv.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/hands/hand_mesh_file.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
@@ -64,6 +66,25 @@ void WriteHandsMultiviewWorld(const fs::path& dir, const HandsMultiviewWorld& wo
       }
     }
     WriteMeshTruthJsonl(dir, world.true_time, frames);
+  }
+  if (world.held_object) {
+    CreateOutputFolder(dir / "object");
+    const HeldObject& object = *world.held_object;
+    PlyMesh ply;
+    for (Eigen::Index v = 0; v < object.mesh.vertices.cols(); ++v)
+      ply.vertices.push_back(object.mesh.vertices.col(v));
+    for (Eigen::Index f = 0; f < object.mesh.faces.cols(); ++f)
+      ply.faces.push_back({object.mesh.faces(0, f), object.mesh.faces(1, f),
+                           object.mesh.faces(2, f)});
+    ply.comment = "hoikit simulate hands-multiview: the held object";
+    WritePlyAscii(dir / "object" / "object.ply", ply);
+    // In the first camera's frame numbers (frame f is true frame f + first_true_frame).
+    const int first = world.cameras.at(0).first_true_frame;
+    MeshPoses poses;
+    for (std::size_t k = first; k < object.rig_from_object.size(); ++k) {
+      poses[static_cast<int>(k) - first]['o'] = object.rig_from_object[k];
+    }
+    WriteMeshPosesCsv(dir / "object" / "poses.csv", poses);
   }
 }
 

@@ -11,6 +11,11 @@
 //                                  and, with mesh hands, hand_meshes.jsonl: each hand's
 //                                  true shape, pose and vertices
 //                                  (io/hands/mesh_truth_jsonl.h)
+//   object/object.ply, poses.csv   with a held object (world.held_object_radius): its
+//                                  closed mesh (object frame, metres) and rig_from_object
+//                                  per frame of the FIRST camera (the sync reference by
+//                                  default), mesh "o" (io/benchmarks/mesh_poses_csv.h):
+//                                  what `hoikit hands fit --object --object-poses` reads
 #pragma once
 
 #include <filesystem>

@@ -26,8 +26,13 @@ json HandsFitJson(const HandsFitSummary& summary) {
               {"fit_seconds", summary.fit_seconds},
               {"frames_per_s", summary.FramesPerSecond()},
               {"sides", sides},
-              {"penetration_mm3", nullptr},
+              {"penetration_mm3", summary.object ? json(summary.object->penetration_mm3)
+                                                 : json()},
+              {"max_penetration_mm3",
+               summary.object ? json(summary.object->max_penetration_mm3) : json()},
+              {"object_hand_frames", summary.object ? summary.object->hand_frames : 0},
               {"contact_fraction", nullptr},
+              {"contact_vertices", 0},
               {"triangulation", HandsTriangulateJson(summary.triangulate)},
               {"out", summary.out.string()},
               {"meshes_written", summary.meshes_written}};
@@ -42,6 +47,8 @@ json HandsFitJson(const HandsFitSummary& summary) {
         e.oracle_mpjpe_mm > 0.0 ? json(e.mpjpe_mm / e.oracle_mpjpe_mm) : json();
     out["mpvpe_mm"] = e.has_mesh ? json(e.mpvpe_mm) : json();
     out["pa_mpvpe_mm"] = e.has_mesh ? json(e.pa_mpvpe_mm) : json();
+    out["contact_vertices"] = e.contact_vertices;
+    if (e.contact_vertices > 0) out["contact_fraction"] = e.contact_fraction;
   }
   return out;
 }

@@ -5,7 +5,7 @@ hoikit_library(sim LAYER 6
           mass_model.cc grasp_forces.cc box_panels.cc gripper.cc box_world.cc
           visible_corners.cc calib_views.cc board_rig_world.cc
           hands_mono.cc hands_mono_detector.cc
-          hand_motion.cc hands_multiview_world.cc
+          hand_motion.cc hands_multiview_world.cc held_object.cc
           handover_scene.cc handover_render.cc handover_detector.cc handover_world.cc
   DEPS io_base markers ranging multiview interaction object_pose physics
   EXTERNAL opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)

@@ -7,6 +7,7 @@
 #include "hoikit/core/random.h"
 #include "hoikit/multiview/view_set.h"
 #include "hoikit/camera/camera_rigs.h"
+#include "hoikit/geometry/rotation.h"
 #include "hoikit/hand/standin_hand.h"
 #include "hoikit/sim/hand_motion.h"
 
@@ -54,6 +55,11 @@ void HandsMultiviewOptions::Check() const {
   HOIKIT_CHECK_OPTION(HandsMultiviewOptions, drop_fraction,
                       drop_fraction >= 0.0 && drop_fraction < 0.5);
   HOIKIT_CHECK_OPTION(HandsMultiviewOptions, max_late_start, max_late_start >= 0);
+  HOIKIT_CHECK_OPTION(HandsMultiviewOptions, held_object_radius,
+                      held_object_radius >= 0.0 && held_object_radius < 0.2);
+  const bool held_object_needs_mesh_hands = held_object_radius == 0.0 || mesh_hands;
+  HOIKIT_CHECK_OPTION(HandsMultiviewOptions, held_object_needs_mesh_hands,
+                      held_object_needs_mesh_hands);
 }
 
 HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options) {
@@ -98,6 +104,17 @@ HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options
   world.truth.resize(options.num_frames);
   for (int k = 0; k < options.num_frames; ++k)
     world.truth[k] = {hands[0][k], hands[1][k]};
+  if (options.held_object_radius > 0.0) {
+    std::vector<Eigen::Matrix3Xd> vertices;
+    std::vector<Eigen::Matrix3d> rotations;
+    for (int k = 0; k < options.num_frames; ++k) {
+      const HandMeshParameters& p = world.mesh_truth[k][1];
+      vertices.push_back(PoseHandMesh(*world.hand_models[1], HandPoseSpace{}, p).vertices);
+      rotations.push_back(RotationFromAngleAxis(p.global_rotation));
+    }
+    world.held_object =
+        PlaceHeldObject(options.held_object_radius, vertices, hands[1], rotations);
+  }
 
   const int event_frame = options.num_frames / 3;
   const int late_start = LateStartLimit(options);

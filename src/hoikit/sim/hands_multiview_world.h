@@ -14,12 +14,14 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hoikit/camera/rig.h"
 #include "hoikit/hand/keypoints.h"
 #include "hoikit/hand/mesh_skinning.h"
+#include "hoikit/sim/held_object.h"
 #include "hoikit/sync/frame_times.h"
 
 namespace hoikit {
@@ -56,6 +58,9 @@ struct HandsMultiviewOptions {
   bool mesh_hands = true;
   // The models of the left and right hands; null: hoikit's stand-in (hand/standin_hand.h).
   std::array<std::shared_ptr<const HandMeshModel>, 2> hand_models;
+  // > 0 (with mesh_hands): the right hand holds a sphere of this radius, metres
+  // (sim/held_object.h).
+  double held_object_radius = 0.0;
 
   // Throws hoikit::Error (kUsage) naming the violated constraint.
   void Check() const;
@@ -89,6 +94,7 @@ struct HandsMultiviewWorld {
   // true parameters (45 axis-angles, HandPoseSpace{}; the keypoints above are theirs).
   std::array<std::shared_ptr<const HandMeshModel>, 2> hand_models;
   std::vector<std::array<HandMeshParameters, 2>> mesh_truth;
+  std::optional<HeldObject> held_object;  // with held_object_radius
   std::vector<CameraCapture> cameras;         // in rig order
   std::map<std::string, double> event_times;  // a flash, in each camera's clock
 };
