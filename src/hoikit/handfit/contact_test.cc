@@ -19,7 +19,8 @@ TriangleMesh Sphere(double r, const Eigen::Vector3d& centre, int levels) {
   for (int level = 0; level < levels; ++level) {
     std::map<std::pair<int, int>, int> middle;
     std::vector<Eigen::Vector3d> vertices;
-    for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v) vertices.push_back(mesh.vertices.col(v));
+    for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)
+      vertices.push_back(mesh.vertices.col(v));
     const auto mid = [&](int a, int b) {
       const auto key = std::minmax(a, b);
       const auto it = middle.find(key);
@@ -54,9 +55,9 @@ TEST(Contact, PenetrationDepthAndAttractionOnASphere) {
   const ObjectSurface object =
       PlaceObjectSurface(sphere, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
   Eigen::Matrix3Xd points(3, 3);
-  points.col(0) = Eigen::Vector3d(0, 0, 0.047);  // inside, below the apex vertex
+  points.col(0) = Eigen::Vector3d(0, 0, 0.047);   // inside, below the apex vertex
   points.col(1) = Eigen::Vector3d(0, 0, -0.055);  // outside, 5 mm
-  points.col(2) = Eigen::Vector3d(0.065, 0, 0);  // outside, 15 mm
+  points.col(2) = Eigen::Vector3d(0.065, 0, 0);   // outside, 15 mm
   const std::vector<ContactPair> pairs = FindContactPairs(points, object, 0.02, 0.01);
   ASSERT_EQ(pairs.size(), 3u);
   EXPECT_NEAR(PenetrationSum(points, pairs), 0.003, 1e-9);
@@ -64,6 +65,38 @@ TEST(Contact, PenetrationDepthAndAttractionOnASphere) {
   EXPECT_TRUE(pairs[1].attract);
   EXPECT_FALSE(pairs[2].attract);
   EXPECT_TRUE(FindContactPairs(points, object, 0.001, 0.001).empty());
+}
+
+// A flat 2 cm x 2 cm patch of hand surface 1 mm behind a flat object surface: the
+// penetration volume is its area x 1 mm, 400 mm^3; in front of it, none.
+TEST(Contact, PenetrationVolumeOfAFlatPatch) {
+  ObjectSurface plane;  // z = 0, normal +z, 1 mm grid over 4 cm x 4 cm
+  const int n = 41;
+  plane.vertices.resize(3, n * n);
+  plane.normals = Eigen::Matrix3Xd::Zero(3, n * n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      plane.vertices.col(i * n + j) =
+          Eigen::Vector3d(-0.02 + 0.001 * i, -0.02 + 0.001 * j, 0.0);
+      plane.normals(2, i * n + j) = 1.0;
+    }
+  }
+  const int m = 11;  // hand patch: 2 mm grid over 2 cm x 2 cm
+  Eigen::Matrix3Xd hand(3, m * m);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
+      hand.col(i * m + j) = Eigen::Vector3d(-0.01 + 0.002 * i, -0.01 + 0.002 * j, -0.001);
+  Eigen::Matrix3Xi faces(3, 2 * (m - 1) * (m - 1));
+  int f = 0;
+  for (int i = 0; i + 1 < m; ++i) {
+    for (int j = 0; j + 1 < m; ++j) {
+      faces.col(f++) = Eigen::Vector3i(i * m + j, (i + 1) * m + j, (i + 1) * m + j + 1);
+      faces.col(f++) = Eigen::Vector3i(i * m + j, (i + 1) * m + j + 1, i * m + j + 1);
+    }
+  }
+  EXPECT_NEAR(PenetrationVolume(hand, faces, plane, 0.01), 4e-7, 1e-12);
+  hand.row(2).setConstant(0.001);
+  EXPECT_EQ(PenetrationVolume(hand, faces, plane, 0.01), 0.0);
 }
 
 TEST(Contact, AnOpenObjectMeshIsRejected) {
@@ -90,15 +123,18 @@ TEST(Contact, PenetrationTermPushesTheHandOut) {
   const Eigen::Vector3d centre = tip + 0.031 * (first.keypoints[0] - tip).normalized();
   const TriangleMesh ball = Sphere(0.035, centre, 4);
   for (std::size_t f = 0; f < scene.frames.size(); ++f) {
-    objects.push_back(PlaceObjectSurface(ball, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()));
+    objects.push_back(
+        PlaceObjectSurface(ball, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()));
   }
   HandFitOptions options;
   options.estimate_shape = false;
   options.fixed_shape = scene.shape;
   options.contact_rounds = 0;  // measured, not enforced
-  const HandFit without = FitHandSequence(scene.model, scene.cameras, scene.frames, options, objects);
+  const HandFit without =
+      FitHandSequence(scene.model, scene.cameras, scene.frames, options, objects);
   options.contact_rounds = 3;
-  const HandFit with = FitHandSequence(scene.model, scene.cameras, scene.frames, options, objects);
+  const HandFit with =
+      FitHandSequence(scene.model, scene.cameras, scene.frames, options, objects);
   double p_without = 0.0, p_with = 0.0;
   for (std::size_t f = 0; f < scene.frames.size(); ++f) {
     p_without += without.frames[f]->penetration_m;
