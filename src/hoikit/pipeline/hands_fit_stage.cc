@@ -5,15 +5,15 @@
 #include <map>
 
 #include "hoikit/core/atomic_file.h"
+#include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
-#include "hoikit/hand/standin_hand.h"
 #include "hoikit/io/base/ply_writer.h"
 #include "hoikit/io/hands/hand_fit_jsonl.h"
-#include "hoikit/io/hands/hand_mesh_file.h"
-#include "hoikit/io/hands/mesh_truth_jsonl.h"
 #include "hoikit/io/hands/multiview_truth.h"
 #include "hoikit/metrics/hand_eval.h"
+#include "hoikit/pipeline/hand_fit_object.h"
+#include "hoikit/pipeline/hand_fit_truth.h"
 
 namespace hoikit {
 namespace {
@@ -47,12 +47,11 @@ std::array<std::vector<HandFitFrame>, 2> FitFrames(const TriangulatedHandSession
     const PointKey& key = t.batch.keys[p];
     HandFitFrame& frame = frames[SideIndex(key.side)][key.row];
     const RobustPoint& point = result.points[p];
-    if (!point.ok()) continue;
-    frame.keypoints3d[key.keypoint] = point.point_in_rig;
+    if (point.ok()) frame.keypoints3d[key.keypoint] = point.point_in_rig;
     const auto observations = t.batch.batch.Point(p);
     for (std::size_t i = 0; i < observations.size(); ++i) {
-      if (!(point.valid >> i & 1)) continue;
       FitObservation o;
+      o.valid = point.ok() && (point.valid >> i & 1);
       o.camera = observations[i].view;
       o.keypoint = key.keypoint;
       o.normalised = observations[i].normalised;
@@ -72,11 +71,54 @@ bool HasPoints(const std::vector<HandFitFrame>& frames) {
 
 double Mean(double sum, int n) { return n > 0 ? sum / n : 0.0; }
 
+// The penetration volume of every fitted hand-frame with an object.
+HandObjectSummary MeasureObject(
+    const HandModels& models, const HandFitOptions& options,
+    const std::array<std::optional<HandFit>, 2>& fits,
+    const std::vector<std::optional<ObjectSurface>>& objects) {
+  HandObjectSummary out;
+  for (int s = 0; s < 2; ++s) {
+    if (!fits[s]) continue;
+    for (std::size_t r = 0; r < objects.size(); ++r) {
+      if (!objects[r] || !fits[s]->frames[r]) continue;
+      const PosedHandMesh mesh =
+          PoseFittedHand(*models[s], options.space, fits[s]->shape, *fits[s]->frames[r]);
+      // Hand-frames near the object only (a hand far from it is not holding it).
+      if (FindContactPairs(mesh.vertices, *objects[r], options.contact_search_m, 0.0).empty())
+        continue;
+      const double mm3 = 1e9 * PenetrationVolume(mesh.vertices, models[s]->arrays().faces,
+                                                 *objects[r], options.contact_search_m);
+      out.penetration_mm3 += mm3;
+      out.max_penetration_mm3 = std::max(out.max_penetration_mm3, mm3);
+      ++out.hand_frames;
+    }
+  }
+  out.penetration_mm3 = Mean(out.penetration_mm3, out.hand_frames);
+  return out;
+}
+
+// The hand vertices within kContactM of the object's surface in the truth, and (summed
+// into contact_fraction) those of them the fit keeps within kContactM.
+constexpr double kContactM = 0.002;
+void CountContacts(const TriangleMesh& placed, const ObjectSurface& surface,
+                   const Eigen::Matrix3Xd& truth, const Eigen::Matrix3Xd& fitted,
+                   HandFitEvaluation* e) {
+  // Closest object vertices within 1 cm first: the exact distance only for those.
+  for (const ContactPair& p : FindContactPairs(truth, surface, 0.01, 0.0)) {
+    if (DistanceToSurface(placed, truth.col(p.hand_vertex)) > kContactM) continue;
+    ++e->contact_vertices;
+    e->contact_fraction +=
+        DistanceToSurface(placed, fitted.col(p.hand_vertex)) <= kContactM;
+  }
+}
+
 }  // namespace
 
 void HandsFitOptions::Check() const {
   triangulate.Check();
   fit.Check();
+  const bool object_mesh_with_poses = object_mesh.empty() == object_poses.empty();
+  HOIKIT_CHECK_OPTION(HandsFitOptions, object_mesh_with_poses, object_mesh_with_poses);
 }
 
 double HandsFitSummary::FramesPerSecond() const {
@@ -89,10 +131,11 @@ std::string HandsFitSummary::BriefReport() const {
       "{:.1f} frames/s",
       hand_frames, skipped_frames, FramesPerSecond());
   for (const HandsFitSideSummary& s : sides) {
-    out += fmt::format("; {} hand: reprojection {:.2f} px, {:.2f} mm from the "
-                       "triangulated keypoints",
-                       s.side == HandSide::kLeft ? "left" : "right",
-                       s.mean_reprojection_px, s.mean_keypoint3d_mm);
+    out += fmt::format(
+        "; {} hand: reprojection {:.2f} px, {:.2f} mm from the "
+        "triangulated keypoints",
+        s.side == HandSide::kLeft ? "left" : "right", s.mean_reprojection_px,
+        s.mean_keypoint3d_mm);
   }
   if (evaluation) {
     const HandFitEvaluation& e = *evaluation;
@@ -101,8 +144,18 @@ std::string HandsFitSummary::BriefReport() const {
         "per-frame oracle {:.3f} mm)",
         e.mpjpe_mm, e.triangulated_mpjpe_mm, e.oracle_mpjpe_mm);
     if (e.has_mesh) {
-      out += fmt::format(", MPVPE {:.3f} mm, PA-MPVPE {:.3f} mm", e.mpvpe_mm,
-                         e.pa_mpvpe_mm);
+      out +=
+          fmt::format(", MPVPE {:.3f} mm, PA-MPVPE {:.3f} mm", e.mpvpe_mm, e.pa_mpvpe_mm);
+    }
+  }
+  if (object) {
+    out += fmt::format(
+        ". Object: {} hand-frames, penetration {:.1f} mm^3 a frame (max {:.1f})",
+        object->hand_frames, object->penetration_mm3, object->max_penetration_mm3);
+    if (evaluation && evaluation->contact_vertices > 0) {
+      out +=
+          fmt::format(", {:.0f} % of the {} vertices in contact within 2 mm",
+                      100.0 * evaluation->contact_fraction, evaluation->contact_vertices);
     }
   }
   return out + ".";
@@ -111,38 +164,31 @@ std::string HandsFitSummary::BriefReport() const {
 HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& options,
                                const HandsTriangulateCallbacks& callbacks) {
   options.Check();
-  std::array<std::shared_ptr<const HandMeshModel>, 2> models;
-  for (int s = 0; s < 2; ++s) {
-    const HandSide side = s == 0 ? HandSide::kLeft : HandSide::kRight;
-    if (options.models[s].empty()) {
-      models[s] = std::make_shared<const HandMeshModel>(StandInHandArrays(side));
-      continue;
-    }
-    HandMeshArrays arrays = ReadHandMeshFile(options.models[s]);
-    if (arrays.side != side) {
-      ThrowBadInput(std::string("not a ") + (s == 0 ? "left" : "right") + "-hand model",
-                    {options.models[s].string()});
-    }
-    try {
-      models[s] = std::make_shared<const HandMeshModel>(std::move(arrays));
-    } catch (const Error& e) {
-      ThrowBadInput(e.what(), {options.models[s].string()});
-    }
-  }
+  const HandModels models = LoadHandModels(options.models);
+  const std::optional<FitObject> object =
+      options.object_mesh.empty()
+          ? std::nullopt
+          : std::optional(ReadFitObject(options.object_mesh, options.object_poses));
 
-  TriangulatedHandSession t = TriangulateHandSessionInMemory(session, options.triangulate,
-                                                            callbacks);
+  TriangulatedHandSession t =
+      TriangulateHandSessionInMemory(session, options.triangulate, callbacks);
   HandsFitSummary summary;
   summary.triangulate = t.summary;
   const std::vector<FitCamera> cameras = FitCameras(t.views);
   const std::array<std::vector<HandFitFrame>, 2> frames = FitFrames(t);
   HandFitOptions fit_options = options.fit;
   fit_options.threads = NumThreads();
+  std::vector<std::int64_t> reference_frames;
+  for (const auto& frames_of_row : t.matches.row_frames)
+    reference_frames.push_back(frames_of_row[t.reference]);
+  const std::vector<std::optional<ObjectSurface>> objects =
+      object ? ObjectSurfaces(*object, reference_frames)
+             : std::vector<std::optional<ObjectSurface>>{};
   std::array<std::optional<HandFit>, 2> fits;
   for (int s = 0; s < 2; ++s) {
     if (!HasPoints(frames[s])) continue;
     try {
-      fits[s] = FitHandSequence(*models[s], cameras, frames[s], fit_options);
+      fits[s] = FitHandSequence(*models[s], cameras, frames[s], fit_options, objects);
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::kBadInput || options.models[s].empty()) throw;
       ThrowBadInput(e.what(), {options.models[s].string()});
@@ -174,12 +220,14 @@ HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& o
 
   // Outputs.
   std::vector<FittedRow> rows;
+  std::vector<std::size_t> match_row;  // per written row, its row of the matches
   summary.out = options.out.empty() ? session / "hands" / "hand_fit.jsonl" : options.out;
   const fs::path mesh_dir = summary.out.parent_path() / "meshes";
   if (options.meshes) CreateOutputFolder(mesh_dir);
   for (std::size_t r = 0; r < t.matches.row_time.size(); ++r) {
     FittedRow row;
     row.frame = t.matches.row_frames[r][t.reference];
+    row.camera = t.matches.cameras[t.reference];
     row.t = t.matches.row_time[r];
     for (int s = 0; s < 2; ++s) {
       if (!fits[s] || !fits[s]->frames[r]) continue;
@@ -198,82 +246,58 @@ HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& o
         for (Eigen::Index f = 0; f < faces.cols(); ++f)
           ply.faces.push_back({faces(0, f), faces(1, f), faces(2, f)});
         ply.comment = "hoikit hands fit: " + models[s]->arrays().description;
-        WritePlyAscii(mesh_dir / fmt::format("{}_{:06d}.ply", s == 0 ? "left" : "right",
-                                             row.frame),
-                      ply);
+        WritePlyAscii(
+            mesh_dir / fmt::format("{}_{:06d}.ply", s == 0 ? "left" : "right", row.frame),
+            ply);
         ++summary.meshes_written;
       }
       row.hands.push_back(std::move(record));
     }
-    if (!row.hands.empty()) rows.push_back(std::move(row));
+    if (row.hands.empty()) continue;
+    rows.push_back(std::move(row));
+    match_row.push_back(r);
   }
   WriteHandFitJsonl(summary.out, rows);
+  if (object) summary.object = MeasureObject(models, options.fit, fits, objects);
 
   // Against the truth.
   if (!HasMultiviewTruth(session)) return summary;
-  const MultiviewTruth truth = ReadMultiviewTruth(session);
-  const bool with_meshes = HasMeshTruth(session);
-  const MeshTruthFrames mesh_truth =
-      with_meshes ? ReadMeshTruthJsonl(session) : MeshTruthFrames{};
-  const CameraTruth& ref = truth.cameras.at(t.matches.cameras[t.reference]);
-  std::vector<HandFrame> gt, pred;
+  const HandFitTruthPairs pairs =
+      PairHandFitsWithTruth(rows, session, models, summary.out.string());
+  if (pairs.gt.empty()) return summary;
   HandFitEvaluation e;
-  e.has_mesh = with_meshes;
   double triangulated = 0.0;
-  for (std::size_t r = 0; r < t.matches.row_time.size(); ++r) {
-    const std::int64_t f_ref = t.matches.row_frames[r][t.reference];
-    const std::int64_t k = f_ref + ref.first_true_frame;
-    if (f_ref == kNoFrame || k < 0 || k >= static_cast<std::int64_t>(truth.points.size())) {
-      continue;
-    }
-    for (int s = 0; s < 2; ++s) {
-      if (!fits[s] || !fits[s]->frames[r]) continue;
-      const FittedHandFrame& fit = *fits[s]->frames[r];
-      HandFrame g, p;
-      g.keypoints.resize(3, kNumHandKeypoints);
-      p.keypoints.resize(3, kNumHandKeypoints);
-      for (int i = 0; i < kNumHandKeypoints; ++i) {
-        g.keypoints.col(i) = truth.points[k][s][i];
-        p.keypoints.col(i) = fit.keypoints[i];
-        if (frames[s][r].keypoints3d[i]) {
-          triangulated += (*frames[s][r].keypoints3d[i] - truth.points[k][s][i]).norm();
-          ++e.triangulated_points;
-        }
-      }
-      if (with_meshes) {
-        const auto& m = k < static_cast<std::int64_t>(mesh_truth.size())
-                            ? mesh_truth[k][s]
-                            : std::optional<MeshHandTruth>();
-        if (m && m->vertices.cols() == models[s]->num_vertices()) {
-          g.vertices = m->vertices;
-          p.vertices =
-              PoseFittedHand(*models[s], options.fit.space, fits[s]->shape, fit).vertices;
-        } else {
-          e.has_mesh = false;
-        }
-      }
-      gt.push_back(std::move(g));
-      pred.push_back(std::move(p));
+  for (std::size_t i = 0; i < pairs.gt.size(); ++i) {
+    const HandFitFrame& frame = frames[pairs.sides[i]][match_row[pairs.rows[i]]];
+    for (int k = 0; k < kNumHandKeypoints; ++k) {
+      if (!frame.keypoints3d[k]) continue;
+      triangulated += (*frame.keypoints3d[k] - pairs.gt[i].keypoints.col(k)).norm();
+      ++e.triangulated_points;
     }
   }
-  if (gt.empty()) return summary;
-  if (!e.has_mesh) {
-    for (HandFrame& f : gt) f.vertices.resize(3, 0);
-    for (HandFrame& f : pred) f.vertices.resize(3, 0);
-  }
-  const HandEvalSummary eval = EvaluateHands(gt, pred);
-  e.frames = static_cast<int>(gt.size());
+  const HandEvalSummary eval = EvaluateHands(pairs.gt, pairs.pred);
+  e.frames = static_cast<int>(pairs.gt.size());
   e.mpjpe_mm = 1000.0 * eval.keypoints.mean;
   e.pa_mpjpe_mm = 1000.0 * eval.keypoints_pa.mean;
   e.triangulated_mpjpe_mm = 1000.0 * Mean(triangulated, e.triangulated_points);
   if (summary.triangulate.evaluation) {
     e.oracle_mpjpe_mm = summary.triangulate.evaluation->oracle_mpjpe_mm;
   }
-  if (e.has_mesh && eval.vertices && eval.vertices_pa) {
+  if (object && pairs.has_mesh) {
+    for (std::size_t i = 0; i < pairs.gt.size(); ++i) {
+      const std::size_t r = match_row[pairs.rows[i]];
+      const std::optional<TriangleMesh> placed =
+          PlacedObjectMesh(*object, reference_frames[r]);
+      if (!placed) continue;
+      CountContacts(*placed, *objects[r], pairs.gt[i].vertices, pairs.pred[i].vertices,
+                    &e);
+    }
+    if (e.contact_vertices > 0) e.contact_fraction /= e.contact_vertices;
+  }
+  e.has_mesh = pairs.has_mesh && eval.vertices && eval.vertices_pa;
+  if (e.has_mesh) {
     e.mpvpe_mm = 1000.0 * eval.vertices->mean;
     e.pa_mpvpe_mm = 1000.0 * eval.vertices_pa->mean;
-  } else {
-    e.has_mesh = false;
   }
   summary.evaluation = e;
   return summary;
