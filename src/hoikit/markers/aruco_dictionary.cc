@@ -27,6 +27,10 @@ const std::map<std::string, int>& Dictionaries() {
       {"DICT_7X7_250", cv::aruco::DICT_7X7_250},
       {"DICT_7X7_1000", cv::aruco::DICT_7X7_1000},
       {"DICT_ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL},
+      {"DICT_APRILTAG_16h5", cv::aruco::DICT_APRILTAG_16h5},
+      {"DICT_APRILTAG_25h9", cv::aruco::DICT_APRILTAG_25h9},
+      {"DICT_APRILTAG_36h10", cv::aruco::DICT_APRILTAG_36h10},
+      {"DICT_APRILTAG_36h11", cv::aruco::DICT_APRILTAG_36h11},
   };
   return kNames;
 }
@@ -40,6 +44,14 @@ int ArucoDictionaryId(const std::string& name) {
                   "use an OpenCV predefined name such as DICT_4X4_250");
   }
   return it->second;
+}
+
+int ArucoDictionarySize(const std::string& name) {
+  return cv::aruco::getPredefinedDictionary(ArucoDictionaryId(name))->bytesList.rows;
+}
+
+int ArucoDictionaryBits(const std::string& name) {
+  return cv::aruco::getPredefinedDictionary(ArucoDictionaryId(name))->markerSize;
 }
 
 }  // namespace hoikit

@@ -10,4 +10,10 @@ namespace hoikit {
 // Throws Error(kBadInput) naming the field aruco_dictionary when unknown.
 int ArucoDictionaryId(const std::string& name);
 
+// The number of markers of the dictionary `name` (DICT_6X6_1000 -> 1000,
+// DICT_APRILTAG_36h11 -> 587) and their data bits per side (6). Throw as
+// ArucoDictionaryId.
+int ArucoDictionarySize(const std::string& name);
+int ArucoDictionaryBits(const std::string& name);
+
 }  // namespace hoikit

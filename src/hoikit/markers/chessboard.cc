@@ -7,25 +7,9 @@
 #include <string>
 
 #include "hoikit/core/error.h"
+#include "hoikit/markers/board_spec_text.h"
 
 namespace hoikit {
-namespace {
-
-bool ParseInt(std::string_view text, int* value) {
-  if (text.empty()) return false;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), *value);
-  return ec == std::errc() && end == text.data() + text.size();
-}
-
-bool ParsePositiveDouble(std::string_view text, double* value) {
-  if (text.empty()) return false;
-  const std::string s(text);
-  char* end = nullptr;
-  *value = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && std::isfinite(*value) && *value > 0;
-}
-
-}  // namespace
 
 Eigen::Vector3d Chessboard::CornerInBoard(int index) const {
   assert(index >= 0 && index < NumCorners());
@@ -33,11 +17,8 @@ Eigen::Vector3d Chessboard::CornerInBoard(int index) const {
 }
 
 std::string Chessboard::ToString() const {
-  char square[32];
-  const auto [end, ec] = std::to_chars(square, square + sizeof(square), square_m);
-  assert(ec == std::errc());
   return "chessboard:" + std::to_string(cols) + "x" + std::to_string(rows) + ":" +
-         std::string(square, end);
+         FormatSpecNumber(square_m);
 }
 
 Chessboard Chessboard::Parse(std::string_view text) {
@@ -55,9 +36,9 @@ Chessboard Chessboard::Parse(std::string_view text) {
   const std::size_t x = size.find('x');
   if (x == std::string_view::npos) return fail();
   Chessboard board;
-  if (!ParseInt(size.substr(0, x), &board.cols) ||
-      !ParseInt(size.substr(x + 1), &board.rows) ||
-      !ParsePositiveDouble(rest.substr(colon + 1), &board.square_m) || board.cols < 2 ||
+  if (!ParseSpecInt(size.substr(0, x), &board.cols) ||
+      !ParseSpecInt(size.substr(x + 1), &board.rows) ||
+      !ParseSpecPositive(rest.substr(colon + 1), &board.square_m) || board.cols < 2 ||
       board.rows < 2) {
     return fail();
   }
