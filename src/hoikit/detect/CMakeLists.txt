@@ -1,7 +1,7 @@
 # Every image detector: ArUco markers with edge-refined corners, chessboards, and the
 # DNN hand detector (palm detector + landmark model on OpenCV DNN).
 hoikit_library(detect LAYER 4
-  SOURCES aruco_detection.cc marker_edge_refinement.cc chessboard_detection.cc
+  SOURCES aruco_detection.cc marker_edge_refinement.cc chessboard_detection.cc board_detection.cc
           crop_region.cc palm_decode.cc hand_region.cc model_files.cc palm_detector.cc
           landmark_model.cc hand_tracker.cc draw_hands.cc
   DEPS markers hand
@@ -17,5 +17,5 @@ target_link_libraries(hoikit_detect_test PRIVATE opencv_imgcodecs)
 
 # The image detectors on rendered images with their true corners.
 hoikit_test(detect_rendered
-  SOURCES chessboard_detection_test.cc marker_edge_refinement_test.cc
+  SOURCES chessboard_detection_test.cc marker_edge_refinement_test.cc board_detection_test.cc
   DEPS detect sim)

@@ -3,7 +3,7 @@
 hoikit_library(sim LAYER 6
   SOURCES scene.cc aruco_pattern.cc wide_camera.cc camera_rays.cc render.cc
           mass_model.cc grasp_forces.cc box_panels.cc gripper.cc box_world.cc
-          visible_corners.cc calib_views.cc board_rig_world.cc
+          visible_corners.cc calib_views.cc board_texture.cc board_rig_world.cc
           hands_mono.cc hands_mono_detector.cc
           hand_motion.cc hands_multiview_world.cc
           handover_scene.cc handover_render.cc handover_detector.cc handover_world.cc

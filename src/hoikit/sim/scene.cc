@@ -33,7 +33,7 @@ float Texture::Sample(double u, double v) const {
     const double du = (u - b.u0) / b.square, dv = (v - b.v0) / b.square;
     if (du >= 0 && dv >= 0 && du < b.cols + 1 && dv < b.rows + 1) {
       const int c = static_cast<int>(du), r = static_cast<int>(dv);
-      return ((r + c) % 2 == 0) ? dark : white;
+      return ((r + c) % 2 == 0) != b.first_white ? dark : white;
     }
   }
   if (grain == 0.0f) return albedo;

@@ -35,6 +35,7 @@ struct BoardPatch {
   int cols = 0, rows = 0;  // inner corners
   double square = 0.0;     // metres
   double u0 = 0.0, v0 = 0.0;
+  bool first_white = false;  // the first square white (a legacy ChArUco board)
 };
 
 // Reflectance of a quad's surface as a function of metric texture coordinates (u to
