@@ -1,7 +1,7 @@
-// hoikit calibrate: camera intrinsics from chessboard views.
+// hoikit calibrate: camera intrinsics (and a rig) from views of a calibration board.
 //   hoikit calibrate SESSION
-//   hoikit calibrate --images NAME=DIR [--images NAME=DIR ...] --board
-//       chessboard:COLSxROWS:SQUARE_M --out FILE.yaml
+//   hoikit calibrate --images NAME=DIR [--images NAME=DIR ...] --board SPEC
+//       --out FILE.yaml   (SPEC: chessboard:..., charuco:... or aprilgrid:...)
 // Several --images folders give a shared-board rig (pipeline/calibrate_images_stage.h),
 // written only when every moment's views agree (calib/board_rig.h).
 #include <cstdio>
@@ -11,7 +11,7 @@
 #include "option_checks.h"
 #include "option_names.h"
 #include "hoikit/core/error.h"
-#include "hoikit/detect/chessboard_detection.h"
+#include "hoikit/detect/board_detection.h"
 #include "hoikit/pipeline/calibrate_images_stage.h"
 #include "hoikit/report/calibrate_report.h"
 
@@ -54,7 +54,8 @@ std::vector<CameraFolder> ParseImageFolders(const std::vector<std::string>& valu
 }  // namespace
 
 int RunCalibrate(int argc, char** argv) {
-  CLI::App app("Calibrate camera intrinsics from chessboard views", "hoikit calibrate");
+  CLI::App app("Calibrate camera intrinsics from views of a chessboard, ChArUco board or AprilGrid",
+               "hoikit calibrate");
   CommonFlags flags;
   AddCommonFlags(app, &flags);
   std::string session;
@@ -62,12 +63,21 @@ int RunCalibrate(int argc, char** argv) {
   std::string board_text, out;
   std::string detector(ToString(ChessboardDetectionOptions().detector));
   BoardRigOptions rig_options;
+  int min_corners = BoardDetectionOptions().min_corners;
   bool json = false;
   app.add_option("session", session, "Session folder (calib/<camera>/ and session.yaml)");
   app.add_option("--images", images, "NAME=DIR: a camera's folder of board images")
       ->take_all();
   app.add_option("--board", board_text,
-                 "chessboard:COLSxROWS:SQUARE_M (inner corners, m)");
+                 "The board (sizes in metres): chessboard:COLSxROWS:SQUARE_M (inner "
+                 "corners), charuco:COLSxROWS:SQUARE_M:MARKER_M:DICT[:legacy] (squares; "
+                 "OpenCV's layout, :legacy for boards printed before OpenCV 4.6 with even "
+                 "rows), aprilgrid:COLSxROWS:TAG_M:SPACING (Kalibr's tag36h11 grid; "
+                 "SPACING = gap / tag side). docs/boards.md");
+  app.add_option("--min-corners", min_corners,
+                 "ChArUco and AprilGrid: a view is used when at least this many corners "
+                 "are found (partial views welcome). Default 8")
+      ->check(CLI::Range(4, 100000));
   app.add_option("--out", out,
                  "Output file (with --images), OpenCV YAML: the name must end in .yaml or "
                  ".yml. Several cameras: the rig; FILE_<camera>.yaml each when no rig");
@@ -98,7 +108,8 @@ int RunCalibrate(int argc, char** argv) {
     CalibrateImagesOptions options;
     options.board_rig = rig_options;
     ParseModelOptions(models, &options.calibrate);
-    ParseChessboardDetector(detector, &options.calibrate.detection.detector);
+    ParseChessboardDetector(detector, &options.calibrate.detection.chessboard.detector);
+    options.calibrate.detection.min_corners = min_corners;
     if (session.empty() == images.empty()) {
       ThrowUsage("give either SESSION or --images NAME=DIR (not both)",
                  "hoikit calibrate --help");
@@ -112,7 +123,7 @@ int RunCalibrate(int argc, char** argv) {
       ThrowUsage("--images needs --board and --out",
                  "e.g. --board chessboard:9x6:0.025 --out left.yaml");
     }
-    const Chessboard board = Chessboard::Parse(board_text);
+    const CalibrationBoard board = CalibrationBoard::Parse(board_text);
     const CalibrateImagesSummary summary =
         CalibrateImageFolders(ParseImageFolders(images), board, out, options);
     PrintCalibrateImagesReport(summary, json, stdout, stderr);

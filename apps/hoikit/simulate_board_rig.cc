@@ -9,6 +9,7 @@
 #include "output_folder.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/progress.h"
+#include "hoikit/markers/calibration_board.h"
 #include "hoikit/report/simulate_report.h"
 
 namespace hoikit::cli {
@@ -24,6 +25,7 @@ struct BoardRigArgs {
   int height = 1080;
   int views = 48;
   double noise = 2.0;
+  std::string board;  // empty: the default chessboard
   bool force = false;
 };
 
@@ -39,10 +41,12 @@ int Run(const BoardRigArgs& args) {
   options.world.lens.width = args.width;
   options.world.lens.height = args.height;
   options.render.noise_sigma = args.noise;
+  if (!args.board.empty()) options.world.target = CalibrationBoard::Parse(args.board);
   options.source = "hoikit simulate board-rig --seed " + std::to_string(args.seed) +
                    " --cameras " + std::to_string(args.cameras) + " --width " +
                    std::to_string(args.width) + " --height " +
-                   std::to_string(args.height) + " --views " + std::to_string(args.views);
+                   std::to_string(args.height) + " --views " + std::to_string(args.views) +
+                   (args.board.empty() ? "" : " --board " + args.board);
   Progress progress("rendering", static_cast<std::size_t>(args.cameras) * args.views);
   options.on_image = [&progress] { progress.Tick(); };
   const BoardRigSessionSummary s = WriteBoardRigSession(out, options);
@@ -56,7 +60,8 @@ int Run(const BoardRigArgs& args) {
 void AddSimulateBoardRig(CLI::App& group, SubcommandAction* action) {
   CLI::App* sub = group.add_subcommand(
       "board-rig",
-      "A multi-camera rig and a chessboard moved through its working volume, every "
+      "A multi-camera rig and a board (chessboard, ChArUco, AprilGrid) moved through its "
+      "working volume, every "
       "camera capturing every moment (images/<camera>/NNN.png), with the true "
       "intrinsics and cam_from_ref");
   auto args = std::make_shared<BoardRigArgs>();
@@ -84,6 +89,11 @@ void AddSimulateBoardRig(CLI::App& group, SubcommandAction* action) {
                   "noise, in 8-bit grey levels (0-255)")
       ->check(Between(0, 50))
       ->capture_default_str();
+  sub->add_option("--board", args->board,
+                  "The board moved: chessboard:COLSxROWS:SQUARE_M (default "
+                  "chessboard:9x6:0.03), charuco:COLSxROWS:SQUARE_M:MARKER_M:DICT[:legacy] "
+                  "or aprilgrid:COLSxROWS:TAG_M:SPACING (metres); the moments are placed "
+                  "for the chessboard covering it, and views that cut it show it in part");
   sub->add_flag("--force", args->force,
                 "Write into a non-empty folder, replacing an earlier sequence there");
   sub->callback([action, args] { *action = [args] { return Run(*args); }; });

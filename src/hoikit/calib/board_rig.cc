@@ -113,7 +113,7 @@ int BoardRigSummary::NumMomentsLeftOut() const {
 }
 
 BoardRigSummary CalibrateBoardRig(const std::vector<BoardRigCamera>& cameras,
-                                  const Chessboard& board,
+                                  const CalibrationBoard& board,
                                   const BoardRigOptions& options) {
   options.Check();
   board.Check();

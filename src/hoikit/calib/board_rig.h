@@ -32,14 +32,14 @@
 
 #include "hoikit/core/error_stats.h"
 #include "hoikit/calib/intrinsics.h"
-#include "hoikit/markers/chessboard.h"
+#include "hoikit/markers/calibration_board.h"
 
 namespace hoikit {
 
 // One camera of the rig: its views (named by moment) and its own calibration.
 struct BoardRigCamera {
   std::string name;
-  std::vector<BoardView> views;  // pixels in Chessboard::CornerInBoard order
+  std::vector<BoardView> views;  // pixels and their board points (any subset of corners)
   IntrinsicsSummary intrinsics;  // from CalibrateIntrinsics on `views`
 };
 
@@ -115,6 +115,6 @@ struct BoardRigSummary {
 // Throws Error(kBadInput) with fewer than two cameras or when the reference shares no
 // moment with any camera. Disagreeing views are a result (`rejection`), not an error.
 BoardRigSummary CalibrateBoardRig(const std::vector<BoardRigCamera>& cameras,
-                                  const Chessboard& board, const BoardRigOptions& options);
+                                  const CalibrationBoard& board, const BoardRigOptions& options);
 
 }  // namespace hoikit

@@ -47,22 +47,28 @@ Rigid3d Medoid(const std::vector<Rigid3d>& candidates) {
 }  // namespace
 
 RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
-                             const Chessboard& board, const BoardRigOptions& options,
+                             const CalibrationBoard& board,
+                             const BoardRigOptions& options,
                              const std::set<std::string>& left_out) {
   if (cameras.size() < 2) ThrowBadInput("a shared-board rig needs at least two cameras");
   const std::size_t n = cameras.size();
-  const int num_corners = board.NumCorners();
-  // board_from_flipped_board: the corner order rotated by 180 degrees maps corner i to
-  // corner N-1-i, i.e. (x, y) -> (W - x, H - y).
-  const Rigid3d flip(Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ())),
-                     Eigen::Vector3d((board.cols - 1) * board.square_m,
-                                     (board.rows - 1) * board.square_m, 0.0));
+  // board_from_flipped_board: a chessboard's corner order rotated by 180 degrees maps
+  // corner i to corner N-1-i, i.e. (x, y) -> (W - x, H - y). Boards whose corners carry
+  // ids are never flipped.
+  const bool ambiguous = board.OrderAmbiguous();
+  Rigid3d flip;
+  if (const Chessboard* chessboard = board.chessboard()) {
+    flip = Rigid3d(Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ())),
+                   Eigen::Vector3d((chessboard->cols - 1) * chessboard->square_m,
+                                   (chessboard->rows - 1) * chessboard->square_m, 0.0));
+  }
   std::vector<ViewIndex> index(n);
   for (std::size_t c = 0; c < n; ++c) {
     const auto& views = cameras[c].intrinsics.views;
     for (std::size_t v = 0; v < views.size() && v < cameras[c].views.size(); ++v) {
-      if (views[v].used &&
-          static_cast<int>(cameras[c].views[v].pixels.size()) == num_corners &&
+      const bool whole = static_cast<int>(cameras[c].views[v].pixels.size()) ==
+                         board.NumCorners();
+      if (views[v].used && (whole || !ambiguous) &&
           !left_out.count(cameras[c].views[v].name)) {
         index[c][cameras[c].views[v].name] = v;
       }
@@ -87,7 +93,8 @@ RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
                                    (flipped[p].at(moment) ? flip : Rigid3d());
         const Rigid3d predicted = *cam_from_ref[b] * board_pose;
         const Rigid3d plain = pose_of(b, v);
-        flip_b = PoseDistance(plain * flip, predicted) < PoseDistance(plain, predicted);
+        flip_b = ambiguous &&
+                 PoseDistance(plain * flip, predicted) < PoseDistance(plain, predicted);
         break;
       }
       flipped[b][moment] = flip_b;
@@ -117,7 +124,7 @@ RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
       const Rigid3d a_from_board =
           pose_of(best_a, it->second) * (flipped[best_a].at(moment) ? flip : Rigid3d());
       candidates.push_back(pose_of(best_b, vb) * a_from_board.Inverse());
-      candidates.push_back(pose_of(best_b, vb) * flip * a_from_board.Inverse());
+      if (ambiguous) candidates.push_back(pose_of(best_b, vb) * flip * a_from_board.Inverse());
     }
     cam_from_ref[best_b] = Medoid(candidates) * *cam_from_ref[best_a];
     assign_flips(best_b);
@@ -149,8 +156,10 @@ RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
   ceres::Problem problem(CallerOwnedProblemOptions());
   ceres::HuberLoss loss(options.huber_px);
   ceres::EigenQuaternionManifold manifold;
-  auto point_of = [&](std::size_t c, const std::string& moment, int i) {
-    return board.CornerInBoard(flipped[c].at(moment) ? num_corners - 1 - i : i);
+  // Corner i of camera c's view of `moment` in the board frame of the moment's pose.
+  auto point_of = [&](std::size_t c, const std::string& moment, std::size_t i) {
+    const Eigen::Vector3d& p = cameras[c].views[index[c].at(moment)].points_in_board[i];
+    return flipped[c].at(moment) ? Eigen::Vector3d(flip * p) : p;
   };
   for (std::size_t c = 0; c < n; ++c) {
     if (!cam_from_ref[c]) continue;
@@ -158,7 +167,7 @@ RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
     for (const auto& [moment, v] : index[c]) {
       PoseBlock& pose = boards.at(moment);
       const BoardView& view = cameras[c].views[v];
-      for (int i = 0; i < num_corners; ++i) {
+      for (std::size_t i = 0; i < view.pixels.size(); ++i) {
         if (c == 0) {
           problem.AddResidualBlock(
               CreateReprojectionCost(model, view.pixels[i], point_of(c, moment, i)),
@@ -201,7 +210,8 @@ RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
     for (const auto& [moment, v] : index[c]) {
       const Rigid3d cam_from_board = result.cam_from_ref * boards.at(moment).ToRigid3d();
       double sum_sq = 0.0;
-      for (int i = 0; i < num_corners; ++i) {
+      const std::size_t num_corners = cameras[c].views[v].pixels.size();
+      for (std::size_t i = 0; i < num_corners; ++i) {
         const Eigen::Vector3d x = cam_from_board * point_of(c, moment, i);
         const double e =
             (result.camera.ImgFromCam(x) - cameras[c].views[v].pixels[i]).norm();

@@ -35,7 +35,7 @@ struct RigAdjustment {
 
 // Throws as CalibrateBoardRig (board_rig.h). Views named in `left_out` are ignored.
 RigAdjustment AdjustBoardRig(const std::vector<BoardRigCamera>& cameras,
-                             const Chessboard& board, const BoardRigOptions& options,
+                             const CalibrationBoard& board, const BoardRigOptions& options,
                              const std::set<std::string>& left_out);
 
 }  // namespace hoikit

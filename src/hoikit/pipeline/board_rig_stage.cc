@@ -24,7 +24,7 @@ std::string BoardRigStageResult::BriefReport() const {
 }
 
 BoardRigStageResult CalibrateRigFromBoard(const CalibrateSummary& calibration,
-                                          const Chessboard& board,
+                                          const CalibrationBoard& board,
                                           const BoardRigOptions& options) {
   BoardRigStageResult result;
   std::vector<const CameraCalibrationResult*> calibrated;
@@ -51,8 +51,8 @@ BoardRigStageResult CalibrateRigFromBoard(const CalibrateSummary& calibration,
       BoardView& view = camera.views.emplace_back();
       view.name = moments.keys[k][i];
       view.pixels = c.corners[i];
-      for (int k = 0; k < board.NumCorners(); ++k) {
-        view.points_in_board.push_back(board.CornerInBoard(k));
+      for (const int id : c.corner_ids[i]) {
+        view.points_in_board.push_back(board.CornerInBoard(id));
       }
     }
   }

@@ -29,7 +29,7 @@ struct BoardRigStageResult {
 
 // Uses the cameras that calibrated; the first of them is the reference.
 BoardRigStageResult CalibrateRigFromBoard(const CalibrateSummary& calibration,
-                                          const Chessboard& board,
+                                          const CalibrationBoard& board,
                                           const BoardRigOptions& options);
 
 // Writes the connected cameras (refined intrinsics, cam_from_ref, their calibration

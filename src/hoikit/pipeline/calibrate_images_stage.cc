@@ -111,7 +111,7 @@ std::string CalibrateImagesSummary::BriefReport() const {
 }
 
 CalibrateImagesSummary CalibrateImageFolders(const std::vector<CameraFolder>& folders,
-                                             const Chessboard& board, const fs::path& out,
+                                             const CalibrationBoard& board, const fs::path& out,
                                              const CalibrateImagesOptions& options) {
   options.Check();
   CheckCalibrationOutPath(out);

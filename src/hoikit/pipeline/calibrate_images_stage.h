@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "hoikit/calib/board_rig.h"
-#include "hoikit/markers/chessboard.h"
+#include "hoikit/markers/calibration_board.h"
 #include "hoikit/pipeline/board_rig_stage.h"
 #include "hoikit/pipeline/calibrate_stage.h"
 
@@ -66,7 +66,7 @@ void CheckCalibrationOutPath(const std::filesystem::path& out);
 // Throws Error(kIo) when a folder does not exist or a file cannot be written; a
 // camera that cannot be calibrated fails alone (see the summary).
 CalibrateImagesSummary CalibrateImageFolders(const std::vector<CameraFolder>& folders,
-                                             const Chessboard& board,
+                                             const CalibrationBoard& board,
                                              const std::filesystem::path& out,
                                              const CalibrateImagesOptions& options);
 

@@ -30,11 +30,11 @@ struct ImageDetection {
   std::string problem;                // why it was not readable
   std::vector<std::string> warnings;  // the decoder's, for a readable image
   cv::Size size;
-  std::optional<std::vector<Eigen::Vector2d>> corners;
+  std::optional<BoardCorners> corners;
 };
 
-ImageDetection DetectInFile(const fs::path& path, const Chessboard& board,
-                            const ChessboardDetectionOptions& options) {
+ImageDetection DetectInFile(const fs::path& path, const CalibrationBoard& board,
+                            const BoardDetectionOptions& options) {
   ImageDetection detection;
   DecodedImage decoded = DecodeImageFile(path, ImageColour::kGray);
   const cv::Mat& gray = decoded.image;
@@ -45,7 +45,7 @@ ImageDetection DetectInFile(const fs::path& path, const Chessboard& board,
   detection.readable = true;
   detection.warnings = std::move(decoded.warnings);
   detection.size = gray.size();
-  detection.corners = DetectChessboard(gray, board, options);
+  detection.corners = DetectBoard(gray, board, options);
   return detection;
 }
 
@@ -76,7 +76,7 @@ std::string GuessBoardSize(const std::vector<fs::path>& images, const Chessboard
   return {};
 }
 
-void Finish(const Chessboard& board, const CalibrateOptions& options,
+void Finish(const CalibrationBoard& board, const CalibrateOptions& options,
             const std::vector<ImageDetection>& detections,
             CameraCalibrationResult* result) {
   const auto start = std::chrono::steady_clock::now();
@@ -86,6 +86,7 @@ void Finish(const Chessboard& board, const CalibrateOptions& options,
     const ImageDetection& d = detections[i];
     const std::string file = result->images[i].filename().string();
     result->corners.emplace_back();
+    result->corner_ids.emplace_back();
     if (!d.readable) {
       result->unreadable.push_back(file + ": " + d.problem);
       continue;
@@ -105,27 +106,36 @@ void Finish(const Chessboard& board, const CalibrateOptions& options,
       result->board_not_found.push_back(file);
       continue;
     }
-    result->corners.back() = *d.corners;
+    result->corners.back() = d.corners->pixels;
+    result->corner_ids.back() = d.corners->ids;
     BoardView& view = views.emplace_back();
     view.name = file;
-    view.pixels = *d.corners;
-    for (int k = 0; k < board.NumCorners(); ++k) {
-      view.points_in_board.push_back(board.CornerInBoard(k));
-    }
+    view.pixels = d.corners->pixels;
+    for (const int id : d.corners->ids) view.points_in_board.push_back(board.CornerInBoard(id));
   }
-  const std::string board_text =
-      std::to_string(board.cols) + "x" + std::to_string(board.rows);
   if (size.area() == 0) {
     result->failure = result->images.empty() ? "no images" : "no readable image";
     return;
   }
+  const Chessboard* chessboard = board.chessboard();
   const std::string size_hint =
-      "wrong COLSxROWS? they count inner corners (squares - 1 per side)";
+      chessboard ? "wrong COLSxROWS? they count inner corners (squares - 1 per side)"
+                 : "wrong board? check --board (its kind, size and dictionary)";
   if (views.empty()) {
-    result->failure = "the " + board_text + " chessboard was not found in any of the " +
-                      std::to_string(result->images.size()) + " images";
-    const std::string guess = GuessBoardSize(result->images, board);
+    if (chessboard) {
+      result->failure = "the " + std::to_string(chessboard->cols) + "x" +
+                        std::to_string(chessboard->rows) +
+                        " chessboard was not found in any of the " +
+                        std::to_string(result->images.size()) + " images";
+    } else {
+      result->failure = "the " + board.Description() + " " + board.ToString() +
+                        " was not found (at least " +
+                        std::to_string(options.detection.min_corners) +
+                        " corners) in any of the " +
+                        std::to_string(result->images.size()) + " images";
+    }
     result->hint = size_hint;
+    const std::string guess = chessboard ? GuessBoardSize(result->images, *chessboard) : "";
     if (!guess.empty())
       result->hint += "; the images show a board with " + guess + " inner corners";
     return;
@@ -185,7 +195,7 @@ std::string CalibrateSummary::BriefReport() const {
 
 CalibrateSummary CalibrateCameras(
     const std::vector<std::pair<std::string, std::vector<fs::path>>>& cameras,
-    const Chessboard& board, const CalibrateOptions& options) {
+    const CalibrationBoard& board, const CalibrateOptions& options) {
   options.Check();
   board.Check();
   std::vector<std::string> names;
@@ -204,7 +214,7 @@ CalibrateSummary CalibrateCameras(
     detections[c].resize(cameras[c].second.size());
   }
   {
-    Progress progress("chessboards", jobs.size());
+    Progress progress("boards", jobs.size());
     ParallelFor(0, jobs.size(), [&](std::size_t j) {
       const auto [c, i] = jobs[j];
       detections[c][i] = DetectInFile(cameras[c].second[i], board, options.detection);
@@ -227,7 +237,7 @@ CalibrateSummary CalibrateCameras(
 
 CameraCalibrationResult CalibrateCameraImages(const std::string& name,
                                               const std::vector<fs::path>& images,
-                                              const Chessboard& board,
+                                              const CalibrationBoard& board,
                                               const CalibrateOptions& options) {
   return CalibrateCameras({{name, images}}, board, options).cameras[0];
 }
@@ -297,7 +307,7 @@ CalibrateSummary CalibrateSession(const fs::path& session,
       if (result.corners[i].empty()) continue;
       std::vector<BoardCornerPx> corners;
       for (std::size_t k = 0; k < result.corners[i].size(); ++k) {
-        corners.push_back({static_cast<int>(k), result.corners[i][k]});
+        corners.push_back({result.corner_ids[i][k], result.corners[i][k]});
       }
       WriteBoardCornersCsv(layout.root / "results" / "calib" / result.name /
                                (result.images[i].stem().string() + ".csv"),

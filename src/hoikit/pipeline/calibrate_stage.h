@@ -1,4 +1,4 @@
-// The calibrate stage: chessboard images on disk -> intrinsics files. Two ways in:
+// The calibrate stage: board images on disk (any CalibrationBoard kind) -> intrinsics files. Two ways in:
 // a session (every camera's calib/<camera>/ images and the board of
 // session.yaml, written to results/intrinsics/<camera>.yaml), or plain image folders
 // (written to one intrinsics YAML, or a rig YAML for several cameras).
@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "hoikit/calib/intrinsics.h"
-#include "hoikit/detect/chessboard_detection.h"
+#include "hoikit/detect/board_detection.h"
 #include "hoikit/io/calibration/reprojection_stats.h"
-#include "hoikit/markers/chessboard.h"
+#include "hoikit/markers/calibration_board.h"
 
 namespace hoikit {
 
@@ -26,7 +26,7 @@ struct CalibrateOptions {
   IntrinsicsOptions intrinsics;  // intrinsics.model is the default model
   // Per-camera override; a camera not calibrated here is Error(kUsage).
   std::map<std::string, CameraModel> model_by_camera;
-  ChessboardDetectionOptions detection;
+  BoardDetectionOptions detection;  // any board kind (detect/board_detection.h)
 
   void Check() const;
 };
@@ -48,8 +48,10 @@ struct CameraCalibrationResult {
   // corrupt JPEG, io/base/image_file.h), used as they came out.
   std::vector<std::string> decode_warnings;
   std::vector<std::string> board_not_found;   // file names without the board
-  // Detected corners per image (empty when not found), CornerInBoard order.
+  // Detected corners per image (empty when not found) and their ids
+  // (CalibrationBoard::CornerInBoard's), parallel to `corners`.
   std::vector<std::vector<Eigen::Vector2d>> corners;
+  std::vector<std::vector<int>> corner_ids;
   std::filesystem::path output;  // the file written, empty when none
   double detect_s = 0.0;         // wall time of corner detection
   double solve_s = 0.0;          // wall time of the calibration
@@ -68,13 +70,13 @@ struct CalibrateSummary {
 // `width`/`height` 0 means "take the size of the first readable image".
 CameraCalibrationResult CalibrateCameraImages(
     const std::string& name, const std::vector<std::filesystem::path>& images,
-    const Chessboard& board, const CalibrateOptions& options);
+    const CalibrationBoard& board, const CalibrateOptions& options);
 
 // Several cameras, detection parallel over all images. Writes nothing.
 CalibrateSummary CalibrateCameras(
     const std::vector<std::pair<std::string, std::vector<std::filesystem::path>>>&
         cameras,
-    const Chessboard& board, const CalibrateOptions& options);
+    const CalibrationBoard& board, const CalibrateOptions& options);
 
 // `hoikit calibrate SESSION`: every camera of session.yaml; writes
 // results/intrinsics/<camera>.yaml and the detected corners as

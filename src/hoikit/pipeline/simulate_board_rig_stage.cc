@@ -33,7 +33,7 @@ BoardRigDescription Describe(const BoardRigWorld& world, const std::string& sour
   BoardRigDescription d;
   d.source = source;
   d.seed = o.seed;
-  d.board = o.board.board;
+  d.board = o.Target();
   d.board_margin_m = o.board.board_margin_m;
   d.cameras = world.rig.Names();
   d.image_width = o.lens.width;
@@ -105,9 +105,10 @@ BoardRigSessionSummary WriteBoardRigSession(const fs::path& root,
   summary.seconds_world = Seconds(start);
 
   const Clock::time_point t = Clock::now();
-  const Chessboard& board = options.world.board.board;
+  const CalibrationBoard board = options.world.Target();
   std::vector<std::vector<int>> visible(moments, std::vector<int>(n, 0));
   std::atomic<std::size_t> bytes{0}, corners_total{0};
+  std::atomic<int> partial_views{0};
   ParallelFor(0, static_cast<std::size_t>(moments) * n, [&](std::size_t task) {
     const int k = static_cast<int>(task) / n, c = static_cast<int>(task) % n;
     const RigCamera& cam = world.rig.cameras[c];
@@ -117,7 +118,8 @@ BoardRigSessionSummary WriteBoardRigSession(const fs::path& root,
     const cv::Mat image =
         RenderImage(scenes[k], rays[c], cam.cam_from_rig, options.render, image_seed);
     const Rigid3d& ref_from_board = world.moments[k].ref_from_board;
-    const Eigen::Vector3d normal = -ref_from_board.RotationMatrix().col(2);
+    const Eigen::Vector3d normal =
+        ref_from_board.RotationMatrix() * board.FrontNormalInBoard();
     std::vector<BoardCornerPx> corners;
     for (int i = 0; i < board.NumCorners(); ++i) {
       Eigen::Vector2d pixel;
@@ -127,6 +129,9 @@ BoardRigSessionSummary WriteBoardRigSession(const fs::path& root,
       }
     }
     visible[k][c] = static_cast<int>(corners.size());
+    if (!corners.empty() && static_cast<int>(corners.size()) < board.NumCorners()) {
+      ++partial_views;
+    }
     corners_total += corners.size();
     if (!corners.empty()) {
       WriteBoardCornersCsv(folder.TrueCorners(cam.name, k), corners);
@@ -148,6 +153,7 @@ BoardRigSessionSummary WriteBoardRigSession(const fs::path& root,
   }
   WriteBoardVisibilityCsv(folder.Visibility(), visibility);
   summary.board_corners = corners_total;
+  summary.partial_views = partial_views;
   summary.bytes_written = bytes;
   summary.seconds_total = Seconds(start);
   return summary;

@@ -37,6 +37,7 @@ struct BoardRigSessionSummary {
   int moments_seen_by_all = 0;    // the board whole in every camera
   std::vector<int> full_views;    // per camera: moments with the whole board in view
   std::size_t board_corners = 0;  // visible corners over all images
+  int partial_views = 0;  // images showing some of the board's corners, not all
   std::size_t bytes_written = 0;
   double seconds_world = 0.0;
   double seconds_render = 0.0;

@@ -40,7 +40,7 @@ void PrintBoardRigSimulation(const std::filesystem::path& out,
                              const BoardRigSessionOptions& options,
                              const BoardRigSessionSummary& s, FILE* file) {
   const std::string root = out.string();
-  const std::string board = options.world.board.board.ToString();
+  const std::string board = options.world.Target().ToString();
   std::fprintf(file, "wrote %s\n", root.c_str());
   std::fprintf(file, "  cameras       %d (cam0 = reference), %dx%d, mixed lenses on an arc\n",
                s.cameras, options.world.lens.width, options.world.lens.height);
@@ -54,8 +54,8 @@ void PrintBoardRigSimulation(const std::filesystem::path& out,
   std::fprintf(file, "\n");
   std::fprintf(file,
                "  images        %d PNG under images/<camera>/, %.1f MB, %zu visible "
-               "corners\n",
-               s.images, s.bytes_written / 1e6, s.board_corners);
+               "corners, %d images with part of the board\n",
+               s.images, s.bytes_written / 1e6, s.board_corners, s.partial_views);
   std::fprintf(file,
                "  ground truth  ground_truth/ (rig.yaml with cam_from_ref, intrinsics, "
                "board poses, corners of every image, visibility.csv)\n");

@@ -7,6 +7,7 @@
 #include "hoikit/core/check.h"
 #include "hoikit/core/random.h"
 #include "hoikit/geometry/look_at.h"
+#include "hoikit/sim/board_texture.h"
 
 namespace hoikit {
 namespace {
@@ -75,6 +76,7 @@ void BoardRigWorldOptions::Check() const {
                       shared_max_tilt_rad >= 0.0 && shared_max_tilt_rad < 1.0);
   lens.Check();
   board.Check();
+  if (target) target->Check();
 }
 
 bool BoardFullyInView(const Camera& camera, double valid_radius, const Chessboard& board,
@@ -102,15 +104,21 @@ bool BoardFullyInView(const Camera& camera, double valid_radius, const Chessboar
 
 Scene BoardRigWorld::SceneAtMoment(int moment) const {
   Scene scene = room;
-  scene.quads.push_back(
-      BoardQuad(options.board).Transformed(moments[moment].ref_from_board));
+  const Quad board = options.target ? PrintedBoardQuad(*options.target,
+                                                       options.board.board_margin_m)
+                                    : BoardQuad(options.board);
+  scene.quads.push_back(board.Transformed(moments[moment].ref_from_board));
   return scene;
 }
 
-BoardRigWorld MakeBoardRigWorld(const BoardRigWorldOptions& options) {
-  options.Check();
+BoardRigWorld MakeBoardRigWorld(const BoardRigWorldOptions& requested) {
+  requested.Check();
+  // The moments are placed for a chessboard: the target's proxy.
+  const BoardProxy proxy = ChessboardProxy(requested.Target());
+  BoardRigWorldOptions options = requested;
+  options.board.board = proxy.chessboard;
   BoardRigWorld world;
-  world.options = options;
+  world.options = requested;
   const int n = options.cameras;
   const Chessboard& board = options.board.board;
 
@@ -226,6 +234,10 @@ BoardRigWorld MakeBoardRigWorld(const BoardRigWorldOptions& options) {
     if (s < shared.size()) world.moments.push_back(shared[s++]);
     for (int i = 0; i < 2 && v < coverage.size(); ++i)
       world.moments.push_back(coverage[v++]);
+  }
+  // From the proxy chessboard's frame to the target's.
+  for (BoardMoment& moment : world.moments) {
+    moment.ref_from_board = moment.ref_from_board * proxy.proxy_from_board;
   }
   return world;
 }

@@ -20,10 +20,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hoikit/camera/rig.h"
+#include "hoikit/markers/calibration_board.h"
 #include "hoikit/sim/calib_views.h"
 #include "hoikit/sim/scene.h"
 #include "hoikit/sim/wide_camera.h"
@@ -48,15 +50,23 @@ struct BoardRigWorldOptions {
   double shared_max_tilt_rad = 0.45;  // about the board's x and y axes
   // The board, its border, and the coverage moments' distances from the camera.
   CalibViewsOptions board{Chessboard{9, 6, 0.03}, 0.02, 24, 0.3, 0.65};
+  // Another board to move instead of board.board (a ChArUco board or an AprilGrid,
+  // markers/calibration_board.h). The moments are placed for the chessboard that
+  // covers its pattern (sim/board_texture.h, ChessboardProxy), which replaces
+  // board.board, so views where that chessboard is cut show the board in part.
+  std::optional<CalibrationBoard> target;
+
+  // The board moved: `target`, or board.board.
+  CalibrationBoard Target() const { return target ? *target : board.board; }
 
   void Check() const;
 };
 
 // One moment: where the board is and which cameras see all of its corners.
 struct BoardMoment {
-  Rigid3d ref_from_board;       // board frame of Chessboard (origin at the first corner)
+  Rigid3d ref_from_board;       // the frame of options.Target() (CornerInBoard's)
   int target_camera = -1;       // the camera a coverage moment was placed for; -1 shared
-  std::vector<bool> full_view;  // per camera: every corner visible
+  std::vector<bool> full_view;  // per camera: every corner visible (of the proxy)
 };
 
 struct BoardRigWorld {

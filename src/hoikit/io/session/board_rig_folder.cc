@@ -64,7 +64,7 @@ void WriteBoardRigDescription(const fs::path& path, const BoardRigDescription& d
       " ground_truth/rig.yaml: intrinsics and cam_from_ref (metres; ref = first "
       "camera).");
   w.String("description",
-           "Cameras on an arc converging on a working volume, a chessboard moved through "
+           "Cameras on an arc converging on a working volume, a board moved through "
            "it; greyscale 8-bit PNG images, docs/sim_board_rig.md");
   w.String("source", d.source);
   // As text: FileStorage integers are 32-bit, seeds are 64-bit.
@@ -100,7 +100,7 @@ BoardRigDescription ReadBoardRigDescription(const fs::path& path) {
     root.Fail("seed", "expected a non-negative integer, found '" + seed + "'");
   }
   try {
-    d.board = Chessboard::Parse(root.String("board"));
+    d.board = CalibrationBoard::Parse(root.String("board"));
   } catch (const Error& e) {
     root.Fail("board", e.message(), "e.g. \"chessboard:9x6:0.03\"");
   }

@@ -38,7 +38,7 @@
 #include <utility>
 #include <vector>
 
-#include "hoikit/markers/chessboard.h"
+#include "hoikit/markers/calibration_board.h"
 
 namespace hoikit {
 
@@ -61,7 +61,7 @@ struct BoardRigFolder {
 struct BoardRigDescription {
   std::string source;  // who made it, e.g. the command line
   std::uint64_t seed = 0;
-  Chessboard board;
+  CalibrationBoard board;  // any kind (markers/calibration_board.h)
   double board_margin_m = 0.0;
   std::vector<std::string> cameras;  // the folders under images/
   int image_width = 0;               // pixels, every camera
