@@ -9,6 +9,9 @@ hoikit_library(io LAYER 6
   SOURCES calibration/camera_yaml.cc calibration/intrinsics_yaml.cc
           calibration/rig_yaml.cc calibration/marker_map_csv.cc calibration/corners_csv.cc
           calibration/board_visibility_csv.cc calibration/surveyed_points_csv.cc
+          calibration/board_print.cc calibration/colmap_rig.cc calibration/kalibr_camchain.cc
+          calibration/mccalib_yaml.cc calibration/opencv_stereo_yaml.cc calibration/anipose_toml.cc
+          calibration/rig_formats.cc
           tracking/pose_check.cc tracking/pose_yaml.cc tracking/contacts_csv.cc
           tracking/meshlab_project.cc tracking/step_finger_key.cc
           tracking/track_summary_json.cc
@@ -30,11 +33,12 @@ hoikit_library(io LAYER 6
           handover/handover_session.cc handover/results_jsonl.cc
   DEPS io_base markers hand handfit ranging metrics multiview sync tracking interaction object_pose physics
        calib
-  EXTERNAL opencv_core nlohmann_json::nlohmann_json OpenSSL::Crypto)
+  EXTERNAL opencv_core nlohmann_json::nlohmann_json OpenSSL::Crypto z opencv_imgcodecs)
 
 hoikit_test(io
   SOURCES calibration/intrinsics_yaml_test.cc calibration/rig_yaml_test.cc
           calibration/marker_map_csv_test.cc calibration/corners_csv_test.cc
+          calibration/rig_formats_test.cc calibration/board_print_test.cc
           tracking/pose_yaml_test.cc tracking/track_files_test.cc
           tracking/track_summary_json_test.cc
           physics/forces_csv_test.cc physics/mass_properties_yaml_test.cc

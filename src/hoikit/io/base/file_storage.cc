@@ -118,6 +118,19 @@ YamlFile::YamlFile(const std::filesystem::path& path) : path_(path.string()) {
   }
 }
 
+YamlFile YamlFile::FromText(const std::filesystem::path& path, const std::string& text) {
+  YamlFile file;
+  file.path_ = path.string();
+  try {
+    file.fs_ = std::make_unique<cv::FileStorage>(
+        text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+  } catch (const cv::Exception& e) {
+    ThrowBadInput("not a valid YAML file: " + e.err, {file.path_});
+  }
+  if (!file.fs_->isOpened()) ThrowBadInput("not a valid YAML file", {file.path_});
+  return file;
+}
+
 YamlNode::YamlNode(cv::FileNode node, std::string file, std::string key_path)
     : node_(std::move(node)), file_(std::move(file)), key_path_(std::move(key_path)) {}
 

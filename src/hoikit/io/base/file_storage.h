@@ -52,10 +52,14 @@ class YamlFile {
   // (core/input_file.h); a file FileStorage cannot parse is Error(kBadInput) naming
   // the file with OpenCV's reason.
   explicit YamlFile(const std::filesystem::path& path);
+  // Parses `text` (a whole YAML document as FileStorage reads it) read from `path`,
+  // which errors name; for other tools' YAML that needs adapting first.
+  static YamlFile FromText(const std::filesystem::path& path, const std::string& text);
   const std::string& path() const { return path_; }
   const cv::FileStorage& fs() const { return *fs_; }
 
  private:
+  YamlFile() = default;
   std::string path_;
   std::unique_ptr<cv::FileStorage> fs_;
 };
