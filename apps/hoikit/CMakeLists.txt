@@ -6,7 +6,7 @@ add_executable(hoikit
   main.cc common.cc option_checks.cc option_names.cc output_folder.cc version.cc
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
-  calibrate.cc locate.cc compare.cc run.cc track.cc locate_points.cc interaction_fields.cc
+  calibrate.cc board.cc rig.cc locate.cc compare.cc run.cc track.cc locate_points.cc interaction_fields.cc
   sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_fit.cc hands_detect.cc hand_model.cc
   range.cc range_stream.cc range_calibrate.cc range_eval.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
@@ -60,6 +60,11 @@ add_test(NAME cli.simulate_box
 add_test(NAME cli.board_rig
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_board_rig_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_board_rig_test)
+
+# hoikit board (SVG, PNG, bad specs) and hoikit rig convert (Kalibr, COLMAP, bad files).
+add_test(NAME cli.boards
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_boards_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_boards_test)
 
 # hoikit range on bad input (line numbers, rejected coordinates, too few palm
 # keypoints) and range calibrate's detector-bias estimate.

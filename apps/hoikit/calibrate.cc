@@ -64,6 +64,7 @@ int RunCalibrate(int argc, char** argv) {
   std::string detector(ToString(ChessboardDetectionOptions().detector));
   BoardRigOptions rig_options;
   int min_corners = BoardDetectionOptions().min_corners;
+  std::string format;
   bool json = false;
   app.add_option("session", session, "Session folder (calib/<camera>/ and session.yaml)");
   app.add_option("--images", images, "NAME=DIR: a camera's folder of board images")
@@ -102,6 +103,12 @@ int RunCalibrate(int argc, char** argv) {
                  "Several cameras: the least RMS, pixels, of a view that disagrees, "
                  "whatever --disagree-factor allows. Default 0.5 px")
       ->check(AtLeast(0));
+  app.add_option("--format", format,
+                 "Several cameras: also write the rig for another tool beside --out: "
+                 "kalibr (FILE_camchain.yaml), anipose (FILE.toml), mccalib "
+                 "(FILE_calibrated_cameras_data.yml), opencv (FILE_stereo.yml, two "
+                 "cameras), colmap (folder FILE_colmap); docs/formats.md")
+      ->check(CLI::IsMember({"hoikit", "kalibr", "anipose", "mccalib", "opencv", "colmap"}));
   app.add_flag("--json", json, "Print a JSON summary on stdout");
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
@@ -110,6 +117,11 @@ int RunCalibrate(int argc, char** argv) {
     ParseModelOptions(models, &options.calibrate);
     ParseChessboardDetector(detector, &options.calibrate.detection.chessboard.detector);
     options.calibrate.detection.min_corners = min_corners;
+    if (!format.empty()) {
+      RigFormat rig_format;
+      ParseRigFormat(format, &rig_format);
+      options.also_as = rig_format;
+    }
     if (session.empty() == images.empty()) {
       ThrowUsage("give either SESSION or --images NAME=DIR (not both)",
                  "hoikit calibrate --help");

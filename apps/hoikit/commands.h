@@ -30,6 +30,8 @@ int RunDemo(int argc, char** argv);
 int RunRange(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
+int RunBoard(int argc, char** argv);
+int RunRig(int argc, char** argv);
 int RunLocate(int argc, char** argv);
 int RunLocatePoints(int argc, char** argv);
 int RunInteractionFields(int argc, char** argv);

@@ -21,6 +21,8 @@ constexpr Command kCommands[] = {
     {"range", RunRange, "Monocular hand distance and floating touch"},
     {"handover", RunHandover, "Handover perception: gate, object pose, state"},
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard views"},
+    {"board", RunBoard, "A printable calibration board (SVG or PNG) at true size"},
+    {"rig", RunRig, "Convert a rig to and from Kalibr, aniposelib, MC-Calib, COLMAP, OpenCV"},
     {"locate", RunLocate, "Camera poses in the box frame from its markers"},
     {"locate-points", RunLocatePoints, "Camera poses from surveyed points and their pixels"},
     {"track", RunTrack, "Object and fingertip poses per step from their markers"},

@@ -4,7 +4,7 @@ hoikit_library(pipeline LAYER 7
   SOURCES calibrate_stage.cc calibrate_images_stage.cc locate_stage.cc compare_stage.cc
           board_rig_stage.cc image_pairing.cc track_stage.cc track_outputs.cc
           track_compare.cc run_stage.cc demo_stage.cc summary_text.cc
-          simulate_box_stage.cc simulate_box_files.cc simulate_board_rig_stage.cc
+          simulate_box_stage.cc simulate_box_files.cc simulate_board_rig_stage.cc board_print_stage.cc rig_convert_stage.cc
           simulate_hands_multiview_stage.cc simulate_hands_mono_stage.cc
           sync_stage.cc hands_import_stage.cc hands_detect_stage.cc drawing_names.cc
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
@@ -30,7 +30,7 @@ hoikit_test(pipeline
 
 # The stages on small rendered sessions: shared-board rig, tracking, multi-view hands.
 hoikit_test(pipeline_sessions
-  SOURCES board_rig_stage_test.cc track_stage_test.cc hands_multiview_end_to_end_test.cc
+  SOURCES board_rig_stage_test.cc board_kinds_rig_test.cc track_stage_test.cc hands_multiview_end_to_end_test.cc
           hands_fit_stage_test.cc
   DEPS pipeline testing)
 

@@ -8,6 +8,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/calibration/intrinsics_yaml.h"
+#include "hoikit/io/calibration/rig_yaml.h"
 
 namespace hoikit {
 namespace fs = std::filesystem;
@@ -77,6 +78,19 @@ void CalibrateImagesOptions::Check() const {
   board_rig.Check();
 }
 
+fs::path FormatSidecar(const fs::path& out, RigFormat format) {
+  const fs::path stem = out.parent_path() / out.stem();
+  switch (format) {
+    case RigFormat::kKalibr: return stem.string() + "_camchain.yaml";
+    case RigFormat::kAnipose: return stem.string() + ".toml";
+    case RigFormat::kMcCalib: return stem.string() + "_calibrated_cameras_data.yml";
+    case RigFormat::kOpenCv: return stem.string() + "_stereo.yml";
+    case RigFormat::kColmap: return stem.string() + "_colmap";
+    case RigFormat::kHoikit: break;
+  }
+  return out;
+}
+
 void CheckCalibrationOutPath(const fs::path& out) {
   std::string ext = out.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -104,6 +118,7 @@ std::string CalibrateImagesSummary::BriefReport() const {
         fmt::format(" {} moments left out of the rig: their views disagree.", left_out);
   }
   if (wrote_out) report += fmt::format(" Wrote {}.", out.string());
+  if (!also_written.empty()) report += fmt::format(" Wrote {}.", also_written.string());
   for (const auto& [camera, path] : intrinsics_written) {
     report += fmt::format(" Wrote the intrinsics of {} to {}.", camera, path.string());
   }
@@ -151,6 +166,10 @@ CalibrateImagesSummary CalibrateImageFolders(const std::vector<CameraFolder>& fo
                      &summary.calibration);
   WriteBoardRigYaml(out, summary.calibration, summary.board_rig);
   summary.wrote_out = true;
+  if (options.also_as && *options.also_as != RigFormat::kHoikit) {
+    summary.also_written = FormatSidecar(out, *options.also_as);
+    WriteRigAs(summary.also_written, ReadRigYaml(out).rig, *options.also_as);
+  }
   return summary;
 }
 

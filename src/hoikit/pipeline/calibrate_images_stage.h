@@ -22,11 +22,13 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "hoikit/calib/board_rig.h"
+#include "hoikit/io/calibration/rig_formats.h"
 #include "hoikit/markers/calibration_board.h"
 #include "hoikit/pipeline/board_rig_stage.h"
 #include "hoikit/pipeline/calibrate_stage.h"
@@ -36,6 +38,9 @@ namespace hoikit {
 struct CalibrateImagesOptions {
   CalibrateOptions calibrate;
   BoardRigOptions board_rig;  // with several cameras
+  // With several cameras: the rig also in another tool's format
+  // (io/calibration/rig_formats.h), beside FILE.yaml as FormatSidecar names it.
+  std::optional<RigFormat> also_as;
 
   void Check() const;
 };
@@ -52,6 +57,7 @@ struct CalibrateImagesSummary {
   // The files written: FILE.yaml, or without a rig FILE_<camera>.yaml per camera.
   std::vector<CameraFolder> intrinsics_written;  // camera -> file, when no rig
   bool wrote_out = false;                        // FILE.yaml was written
+  std::filesystem::path also_written;            // the rig in options.also_as, if any
 
   // Every camera calibrated and, with several, every one is in the rig.
   bool Complete() const;
@@ -59,6 +65,11 @@ struct CalibrateImagesSummary {
   // written, the wall time.
   std::string BriefReport() const;
 };
+
+// Where the rig in `format` goes beside FILE.yaml: FILE_camchain.yaml (kalibr),
+// FILE.toml (anipose), FILE_calibrated_cameras_data.yml (mccalib), FILE_stereo.yml
+// (opencv), the folder FILE_colmap (colmap).
+std::filesystem::path FormatSidecar(const std::filesystem::path& out, RigFormat format);
 
 // Error(kUsage) unless `out` ends in .yaml or .yml (any case).
 void CheckCalibrationOutPath(const std::filesystem::path& out);

@@ -1,7 +1,7 @@
 # What the commands print: the text tables and JSON of every stage's summary, one file
 # per domain. Stages return summaries and never print; the CLI prints through these.
 hoikit_library(report LAYER 8
-  SOURCES report_values.cc calibrate_report.cc locate_report.cc compare_report.cc
+  SOURCES report_values.cc calibrate_report.cc locate_report.cc compare_report.cc board_report.cc rig_report.cc
           track_report.cc run_report.cc demo_report.cc simulate_report.cc
           sync_report.cc hands_report.cc range_report.cc eval_report.cc
           hand_model_report.cc acquire_report.cc device_sim_report.cc handover_report.cc
