@@ -2,8 +2,9 @@
 //   hoikit rig convert IN OUT [--from FORMAT] [--to FORMAT]
 #include <cstdio>
 
-#include "commands.h"
-#include "common.h"
+#include <memory>
+
+#include "command_group.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/rig_convert_stage.h"
 #include "hoikit/report/rig_report.h"
@@ -25,32 +26,40 @@ std::optional<RigFormat> FormatOption(const std::string& text, const std::string
   return format;
 }
 
+void AddRigConvert(CLI::App& group, SubcommandAction* action) {
+  CLI::App* convert = group.add_subcommand(
+      "convert", "Read a rig in one format and write it in another (docs/formats.md)");
+  struct Args {
+    std::string in, out, from, to;
+  };
+  auto args = std::make_shared<Args>();
+  convert->add_option("IN", args->in, "The rig to read (a file; colmap: its folder)")
+      ->required();
+  convert->add_option("OUT", args->out, "The rig to write (colmap: a folder, created)")
+      ->required();
+  convert->add_option("--from", args->from,
+                      std::string("Format of IN when its name does not say: ") + kFormats);
+  convert->add_option("--to", args->to,
+                      std::string("Format of OUT when its name does not say: ") + kFormats);
+  convert->callback([action, args] {
+    *action = [args] {
+      RigConvertOptions options;
+      options.from = FormatOption(args->from, "--from");
+      options.to = FormatOption(args->to, "--to");
+      PrintRigConversion(ConvertRig(args->in, args->out, options), stdout);
+      return 0;
+    };
+  });
+}
+
+constexpr AddSubcommandFn kRigCommands[] = {AddRigConvert};
+
 }  // namespace
 
 int RunRig(int argc, char** argv) {
   CLI::App app("Convert a rig between hoikit's rig YAML and other tools' formats",
                "hoikit rig");
-  app.require_subcommand(1);
-  CommonFlags flags;
-  AddCommonFlags(app, &flags);
-  CLI::App* convert = app.add_subcommand(
-      "convert", "Read a rig in one format and write it in another (docs/formats.md)");
-  std::string in, out, from, to;
-  convert->add_option("IN", in, "The rig to read (a file; colmap: its folder)")->required();
-  convert->add_option("OUT", out, "The rig to write (colmap: a folder, created)")->required();
-  convert->add_option("--from", from,
-                      std::string("Format of IN when its name does not say: ") + kFormats);
-  convert->add_option("--to", to,
-                      std::string("Format of OUT when its name does not say: ") + kFormats);
-  AddCommonFlags(*convert, &flags);
-  return RunGuarded(app, argc, argv, [&] {
-    ApplyCommonFlags(flags);
-    RigConvertOptions options;
-    options.from = FormatOption(from, "--from");
-    options.to = FormatOption(to, "--to");
-    PrintRigConversion(ConvertRig(in, out, options), stdout);
-    return 0;
-  });
+  return RunCommandGroup(app, kRigCommands, argc, argv);
 }
 
 }  // namespace hoikit::cli
