@@ -14,6 +14,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libjpeg-dev libpng-dev  # io/base/image_file decodes JPEG and PNG itself
   libssl-dev  # io/dataset/file_sha256: the dataset manifest's SHA-256 digests
+  zlib1g-dev  # io/calibration/board_print: the CRC of the PNG pHYs chunk
   python3-flatbuffers python3-onnx python3-numpy  # tools/models: TFLite -> ONNX
   opencv-doc  # OpenCV's real stereo chessboard images, for pipeline_real_images_test
   clang-14 libclang-rt-14-dev  # only for `make fuzz` (libFuzzer; docs/fuzzing.md)
