@@ -17,6 +17,7 @@ PACKAGES=(
   python3-flatbuffers python3-onnx python3-numpy  # tools/models: TFLite -> ONNX
   opencv-doc  # OpenCV's real stereo chessboard images, for pipeline_real_images_test
   clang-14 libclang-rt-14-dev  # only for `make fuzz` (libFuzzer; docs/fuzzing.md)
+  chromium  # only for cli.report: the HTML report rendered in a headless browser
 )
 
 missing=()

@@ -12,7 +12,7 @@ add_executable(hoikit
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
   acquire.cc acquire_common.cc acquire_menu.cc
   mass.cc physics.cc device_sim.cc dataset.cc dataset_export.cc dataset_check.cc
-  handover.cc simulate_handover.cc)
+  handover.cc simulate_handover.cc report.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
@@ -219,3 +219,11 @@ add_test(NAME cli.physics
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_physics_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_physics_test)
 set_tests_properties(cli.physics PROPERTIES PASS_REGULAR_EXPRESSION "cli physics: ok")
+
+# hoikit report: a small session's page in headless Chromium (every chart and the 3D
+# view drawn, no script error), absent sections, a corrupt file named (exit 3).
+add_test(NAME cli.report
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_report_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_report_test)
+set_tests_properties(cli.report PROPERTIES PASS_REGULAR_EXPRESSION "cli report: ok"
+                     SKIP_RETURN_CODE 77)

@@ -42,6 +42,7 @@ int RunPhysics(int argc, char** argv);
 int RunDataset(int argc, char** argv);
 int RunDeviceSim(int argc, char** argv);
 int RunHandover(int argc, char** argv);
+int RunReport(int argc, char** argv);
 
 // A group with sub-subcommands (hoikit simulate box, hoikit simulate hands-mono): each
 // lives in its own file and adds itself to the group's CLI::App, setting `action` to

@@ -28,6 +28,7 @@ constexpr Command kCommands[] = {
     {"physics", RunPhysics, "Forces vs poses per step; mass and centre of mass from the forces"},
     {"dataset", RunDataset, "Export sessions as a learning dataset with inertial labels"},
     {"run", RunRun, "Run every stage on a session (calibrate, locate, track)"},
+    {"report", RunReport, "One self-contained HTML page of a session, with a 3D scene"},
     {"compare", RunCompare, "Compare a synthetic session's results with its ground truth"},
     {"interaction-fields", RunInteractionFields, "True interaction fields of meshes per frame"},
     {"eval", RunEval, "Benchmark metrics: FreiHAND/HO-3D/DexYCB hands, BOP/YCB-V objects"},

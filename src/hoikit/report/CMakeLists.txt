@@ -8,8 +8,22 @@ hoikit_library(report LAYER 8
           hand_fit_report.cc
           mass_report.cc physics_report.cc dataset_report.cc
           locate_points_report.cc interaction_report.cc
+          html_text.cc html_svg.cc html_session_data.cc html_corner_errors.cc
+          html_track_summary.cc html_overview.cc html_calibration.cc
+          html_camera_poses.cc html_tracking.cc html_physics.cc html_scene.cc
+          html_report.cc ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cc
   DEPS pipeline device
   EXTERNAL nlohmann_json::nlohmann_json)
+
+# The HTML report's stylesheet and scripts (web/report/), compiled in as strings.
+set(html_assets ${PROJECT_SOURCE_DIR}/web/report/report.css
+    ${PROJECT_SOURCE_DIR}/web/report/report.js ${PROJECT_SOURCE_DIR}/web/report/scene.js)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cc
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/html_assets.cc -DNAMESPACE=hoikit
+          "-DINPUTS=ReportCss=${PROJECT_SOURCE_DIR}/web/report/report.css|ReportJs=${PROJECT_SOURCE_DIR}/web/report/report.js|ReportSceneJs=${PROJECT_SOURCE_DIR}/web/report/scene.js"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${html_assets} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the HTML report's web assets" VERBATIM)
 
 hoikit_test(report
   SOURCES report_test.cc acquire_report_test.cc
@@ -18,4 +32,9 @@ hoikit_test(report
 # A stereo calibration's rig file read back against its table and JSON.
 hoikit_test(report_calibrate
   SOURCES calibrate_report_test.cc
+  DEPS report testing)
+
+# The HTML report: section builders against the summaries, absent and unreadable parts.
+hoikit_test(report_html
+  SOURCES html_report_test.cc
   DEPS report testing)

@@ -1,0 +1,157 @@
+#!/usr/bin/python3
+"""Opens a hoikit report page in headless Chromium and checks what it rendered.
+
+Usage: cli_report_browser.py PAGE.html OUT_DIR [EXPECTED_CAMERAS]
+
+Drives Chromium over --remote-debugging-pipe (the DevTools protocol, no network
+port): loads the page, waits for its self-check (#selfcheck, web/report/report.js),
+fails on any console error or uncaught exception, saves OUT_DIR/report.png (the whole
+page) and OUT_DIR/scene.png (the 3D view), and prints one line
+"report page: ok (...)". Exit 77 when chromium is not installed. The browser gets a
+private profile in OUT_DIR and is killed (its process group) at the end.
+"""
+import base64
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+TIMEOUT_S = 30.0
+
+
+class Browser:
+    def __init__(self, executable, profile):
+        to_browser_r, self.to_browser = os.pipe()
+        self.from_browser, from_browser_w = os.pipe()
+
+        def fds():  # the pipe's ends as the browser expects them: 3 in, 4 out
+            os.dup2(to_browser_r, 3)
+            os.dup2(from_browser_w, 4)
+
+        self.proc = subprocess.Popen(
+            [executable, "--headless=new", "--no-sandbox", "--remote-debugging-pipe",
+             "--user-data-dir=" + profile, "--enable-unsafe-swiftshader",
+             "--no-first-run", "--disable-extensions", "--window-size=1280,900",
+             "about:blank"],
+            pass_fds=(3, 4), preexec_fn=fds, start_new_session=True,
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(to_browser_r)
+        os.close(from_browser_w)
+        self.buffer = b""
+        self.next_id = 0
+        self.events = []
+
+    def _read_message(self):
+        while b"\0" not in self.buffer:
+            chunk = os.read(self.from_browser, 1 << 16)
+            if not chunk:
+                raise RuntimeError("the browser closed its pipe")
+            self.buffer += chunk
+        text, self.buffer = self.buffer.split(b"\0", 1)
+        return json.loads(text)
+
+    def call(self, method, params=None, session=None):
+        self.next_id += 1
+        message = {"id": self.next_id, "method": method, "params": params or {}}
+        if session:
+            message["sessionId"] = session
+        os.write(self.to_browser, json.dumps(message).encode() + b"\0")
+        while True:
+            reply = self._read_message()
+            if reply.get("id") == self.next_id:
+                if "error" in reply:
+                    raise RuntimeError(method + ": " + json.dumps(reply["error"]))
+                return reply.get("result", {})
+            self.events.append(reply)
+
+    def kill(self):
+        try:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        self.proc.wait()
+
+
+def console_errors(events):
+    errors = []
+    for e in events:
+        method, params = e.get("method"), e.get("params", {})
+        if method == "Runtime.exceptionThrown":
+            errors.append("exception: " + json.dumps(params["exceptionDetails"])[:300])
+        elif method == "Runtime.consoleAPICalled" and params.get("type") == "error":
+            errors.append("console.error: " + json.dumps(params.get("args"))[:300])
+        elif method == "Log.entryAdded" and params["entry"].get("level") == "error":
+            errors.append("log: " + params["entry"].get("text", ""))
+    return errors
+
+
+def main():
+    page, out_dir = os.path.abspath(sys.argv[1]), sys.argv[2]
+    cameras = int(sys.argv[3]) if len(sys.argv) > 3 else None
+    executable = shutil.which("chromium") or shutil.which("chromium-browser")
+    if executable is None:
+        print("skipped: chromium not found")
+        return 77
+    os.makedirs(out_dir, exist_ok=True)
+    browser = Browser(executable, os.path.join(out_dir, "chromium-profile"))
+    try:
+        target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
+        session = browser.call("Target.attachToTarget",
+                               {"targetId": target, "flatten": True})["sessionId"]
+        for domain in ("Runtime.enable", "Log.enable", "Page.enable"):
+            browser.call(domain, session=session)
+        start = time.monotonic()
+        browser.call("Page.navigate", {"url": "file://" + page}, session=session)
+        status = "pending"
+        while status == "pending" and time.monotonic() - start < TIMEOUT_S:
+            time.sleep(0.1)
+            status = browser.call("Runtime.evaluate", {
+                "expression": "document.readyState === 'complete' && "
+                              "document.getElementById('selfcheck').dataset.status",
+                "returnByValue": True}, session=session)["result"].get("value") or "pending"
+        opened_s = time.monotonic() - start
+        check = browser.call("Runtime.evaluate", {
+            "expression": "JSON.stringify(Object.assign({text: document.getElementById("
+                          "'selfcheck').textContent}, document.getElementById("
+                          "'selfcheck').dataset))",
+            "returnByValue": True}, session=session)["result"]["value"]
+        check = json.loads(check)
+        shot = browser.call("Page.captureScreenshot",
+                            {"format": "png", "captureBeyondViewport": True}, session=session)
+        with open(os.path.join(out_dir, "report.png"), "wb") as f:
+            f.write(base64.b64decode(shot["data"]))
+        rect = browser.call("Runtime.evaluate", {
+            "expression": "(function(){var c=document.getElementById('scene-canvas');"
+                          "if(!c)return null;c.scrollIntoView();var r=c.getBoundingClientRect();"
+                          "return {x:r.x+scrollX,y:r.y+scrollY,width:r.width,height:r.height};})()",
+            "returnByValue": True}, session=session)["result"].get("value")
+        if rect:
+            shot = browser.call("Page.captureScreenshot", {
+                "format": "png", "captureBeyondViewport": True,
+                "clip": dict(rect, scale=1)}, session=session)
+            with open(os.path.join(out_dir, "scene.png"), "wb") as f:
+                f.write(base64.b64decode(shot["data"]))
+        errors = console_errors(browser.events)
+    finally:
+        browser.kill()
+    failures = list(errors)
+    if check.get("status") != "ok":
+        failures.append("self-check: " + check.get("text", status))
+    if cameras is not None and check.get("cameras") != str(cameras):
+        failures.append("3D view shows %s cameras, expected %d" % (check.get("cameras"), cameras))
+    drawn, total = check.get("charts", "0/0").split("/")
+    if drawn != total or int(total) == 0:
+        failures.append("charts drawn: " + check.get("charts", "none"))
+    if failures:
+        print("FAIL: " + "; ".join(failures))
+        return 1
+    print("report page: ok (%s charts, %s cameras, %s lit pixels, opened in %.1f s)" %
+          (check["charts"], check["cameras"], check["pixels"], opened_s))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

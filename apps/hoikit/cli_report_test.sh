@@ -1,0 +1,53 @@
+#!/bin/sh
+# CLI test of `hoikit report` on a small synthetic session: the page of a tracked
+# session opens in headless Chromium with every chart and the 3D view drawn and no
+# script error (cli_report_browser.py, which also saves screenshots in $tmp/browser);
+# a session where only `simulate` ran gets a page with its sections marked absent;
+# a corrupt result file is named on stderr and in the page (exit 3), the page still
+# written; a folder that does not exist is bad input. Exit 77 (skipped) without
+# chromium. Usage: cli_report_test.sh HOIKIT TMPDIR
+set -u
+hoikit=$1
+tmp=$2
+here=$(dirname "$0")
+rm -rf "$tmp"
+mkdir -p "$tmp"
+. "$here/cli_test_lib.sh"
+
+if ! command -v chromium >/dev/null 2>&1; then
+  echo "skipped: chromium not found"
+  exit 77
+fi
+
+expect 0 "$hoikit" simulate --quiet box --out "$tmp/s" --width 640 --height 360 \
+  --steps 3 --calib-views 8
+expect 0 "$hoikit" report "$tmp/s" --out "$tmp/partial.html"
+grep -q "^report: $tmp/partial.html" "$tmp/out" || fail "report did not print its page"
+grep -q 'id="tracking" class="absent" data-absent="[^"]*track_summary.json not found' \
+  "$tmp/partial.html" || fail "the untracked session's tracking is not marked absent"
+
+expect 0 "$hoikit" run --quiet "$tmp/s"
+expect 0 "$hoikit" report "$tmp/s"
+page="$tmp/s/report.html"
+[ -s "$page" ] || fail "no $page"
+grep -q -E '<script[^>]* src=|<link[^>]*href=|https?://' "$page" &&
+  fail "the page refers to something outside itself"
+grep -q 'id="tracking" class="present"' "$page" || fail "the tracked session lacks tracking"
+/usr/bin/python3 "$here/cli_report_browser.py" "$page" "$tmp/browser" 4 >"$tmp/browser.txt"
+rc=$?
+cat "$tmp/browser.txt"
+[ "$rc" -eq 77 ] && exit 77
+[ "$rc" -eq 0 ] || fail "the page did not render"
+[ -s "$tmp/browser/scene.png" ] || fail "no screenshot of the 3D view"
+
+echo "not json" >"$tmp/s/results/track_summary.json"
+expect 3 "$hoikit" report "$tmp/s" --out "$tmp/corrupt.html"
+err_has "$tmp/s/results/track_summary.json"
+grep -q "Files that could not be read" "$tmp/corrupt.html" || fail "the page does not list it"
+grep -q 'id="calibration" class="present"' "$tmp/corrupt.html" ||
+  fail "the rest of the report is missing"
+
+expect 3 "$hoikit" report "$tmp/none"
+err_has "$tmp/none"
+rm -rf "$tmp"
+echo "cli report: ok"
