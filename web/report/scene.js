@@ -57,9 +57,16 @@
   }
 
   // --- the scene's extent, for the orbit and the frusta's size ---
+  // The cameras sit inside the box, looking at the object: the view frames them (and
+  // the bodies), and the box's panels are drawn faint around them.
   var points = [];
   scene.cameras.forEach(function (c) { points.push(apply(c.box_from_cam, [0, 0, 0])); });
-  scene.box_panels.forEach(function (q) { points.push([q[0], q[1], q[2]]); });
+  scene.bodies.forEach(function (b) {
+    Object.keys(b.poses).forEach(function (k) { points.push(apply(b.poses[k], [0, 0, 0])); });
+  });
+  if (points.length < 2) {
+    scene.box_panels.forEach(function (q) { points.push([q[0], q[1], q[2]]); });
+  }
   if (points.length === 0) points.push([0, 0, 0]);
   var lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
   points.forEach(function (p) {
@@ -67,15 +74,15 @@
   });
   var target = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2];
   var extent = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.1);
-  var view = { yaw: 0.8, pitch: 0.5, distance: 2.2 * extent };
+  var view = { yaw: 0.8, pitch: 0.6, distance: 1.8 * extent };
 
   // --- geometry: lines and triangles with a colour per vertex ---
-  function Geometry() { this.lines = []; this.triangles = []; }
+  function Geometry() { this.lines = []; this.triangles = []; this.faint = []; }
   Geometry.prototype.line = function (a, b, c) {
     this.lines.push(a[0], a[1], a[2], c[0], c[1], c[2], b[0], b[1], b[2], c[0], c[1], c[2]);
   };
-  Geometry.prototype.quad = function (q, colour, outline) {  // 4 corners
-    var t = this.triangles;
+  Geometry.prototype.quad = function (q, colour, outline, faint) {  // 4 corners
+    var t = faint ? this.faint : this.triangles;
     [0, 1, 2, 0, 2, 3].forEach(function (i) {
       t.push(q[i][0], q[i][1], q[i][2], colour[0], colour[1], colour[2]);
     });
@@ -134,7 +141,7 @@
   function build(step) {
     var g = new Geometry();
     scene.box_panels.forEach(function (panel) {
-      g.quad(corners(panel, null), [0.8, 0.8, 0.8], [0.3, 0.3, 0.3]);
+      g.quad(corners(panel, null), [0.55, 0.55, 0.6], [0.75, 0.75, 0.78], true);
     });
     addCameras(g);
     addStep(g, step);
@@ -168,7 +175,8 @@
   var mvpLocation = gl.getUniformLocation(program, "mvp");
   var alphaLocation = gl.getUniformLocation(program, "alpha");
   var lineBuffer = gl.createBuffer(), triangleBuffer = gl.createBuffer();
-  var counts = { lines: 0, triangles: 0 };
+  var faintBuffer = gl.createBuffer();
+  var counts = { lines: 0, triangles: 0, faint: 0 };
 
   function upload(step) {
     var g = build(step);
@@ -176,6 +184,9 @@
     gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(g.lines), gl.STATIC_DRAW);
     gl.bindBuffer(gl.ARRAY_BUFFER, triangleBuffer);
     gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(g.triangles), gl.STATIC_DRAW);
+    gl.bindBuffer(gl.ARRAY_BUFFER, faintBuffer);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(g.faint), gl.STATIC_DRAW);
+    counts.faint = g.faint.length / 6;
     counts.lines = g.lines.length / 6;
     counts.triangles = g.triangles.length / 6;
   }
@@ -233,6 +244,9 @@
     gl.uniformMatrix4fv(mvpLocation, false, new Float32Array(mvp));
     drawBuffer(triangleBuffer, gl.TRIANGLES, counts.triangles, 0.75);
     drawBuffer(lineBuffer, gl.LINES, counts.lines, 1.0);
+    gl.depthMask(false);  // the box's panels: see-through, hiding nothing
+    drawBuffer(faintBuffer, gl.TRIANGLES, counts.faint, 0.12);
+    gl.depthMask(true);
     placeLabels(mvp);
   }
 

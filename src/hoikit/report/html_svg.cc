@@ -56,11 +56,13 @@ std::string Open(const std::string& id, const std::string& title, int marks) {
 std::string Close() { return "</svg></figure>\n"; }
 
 // The frame, ticks and labels of `axes`.
-std::string Frame(const Axes& a, const std::string& x_label, const std::string& y_label) {
+// Without x ticks for a box plot, whose x positions are its groups' names.
+std::string Frame(const Axes& a, const std::string& x_label, const std::string& y_label,
+                  bool x_ticks = true) {
   std::string out = fmt::format(
       "<rect class=\"frame\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\"/>",
       kLeft, kTop, kWidth - kLeft - kRight, kHeight - kTop - kBottom);
-  for (const double t : Ticks(a.x0, a.x1)) {
+  for (const double t : x_ticks ? Ticks(a.x0, a.x1) : std::vector<double>{}) {
     out += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" "
                        "text-anchor=\"middle\">{}</text>",
                        a.X(t), kHeight - kBottom + 14, TickLabel(t));
@@ -134,12 +136,16 @@ std::string SvgHistogram(const std::string& id, const std::string& title,
 
 std::string SvgBoxPlot(const std::string& id, const std::string& title,
                        const std::vector<BoxGroup>& groups, const std::string& y_label) {
-  double hi = 0.0;
+  double hi = 0.0;  // the highest whisker: outliers are not drawn
   for (const BoxGroup& g : groups) {
-    for (const double v : g.values) hi = std::max(hi, v);
+    if (g.values.empty()) continue;
+    const double q1 = Quantile(g.values, 0.25), q3 = Quantile(g.values, 0.75);
+    for (const double v : g.values) {
+      if (v <= q3 + 1.5 * (q3 - q1)) hi = std::max(hi, v);
+    }
   }
   const Axes a(-0.5, static_cast<double>(groups.size()) - 0.5, 0.0, hi * 1.05);
-  std::string out = Open(id, title, static_cast<int>(groups.size())) + Frame(a, "", y_label);
+  std::string out = Open(id, title, static_cast<int>(groups.size())) + Frame(a, "", y_label, false);
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const BoxGroup& g = groups[i];
     const double x = a.X(static_cast<double>(i));
@@ -214,28 +220,43 @@ std::string SvgScatter(const std::string& id, const std::string& title,
                        const std::vector<ScatterSet>& sets,
                        const std::vector<SvgEllipse>& ellipses, const std::string& x_label,
                        const std::string& y_label) {
-  double r = 0.0;  // half-width of the square view, the same on both axes
-  int marks = 0;
-  for (const ScatterSet& s : sets) {
-    for (const Eigen::Vector2d& p : s.points) r = std::max(r, p.cwiseAbs().maxCoeff());
-    marks += static_cast<int>(s.points.size());
+  // Half-height of the view, the same scale on both axes: three times the largest
+  // ellipse (a few far outliers would shrink the ellipses to dots), else the points'.
+  double r = 0.0;
+  for (const SvgEllipse& e : ellipses)
+    r = std::max(r, e.centre.cwiseAbs().maxCoeff() + 3.0 * e.major);
+  if (r == 0.0) {
+    for (const ScatterSet& s : sets) {
+      for (const Eigen::Vector2d& p : s.points) r = std::max(r, p.cwiseAbs().maxCoeff());
+    }
   }
-  for (const SvgEllipse& e : ellipses) r = std::max(r, e.centre.cwiseAbs().maxCoeff() + e.major);
-  marks += static_cast<int>(ellipses.size());
   r = r > 0.0 ? r * 1.05 : 1.0;
   // Equal aspect: the x range is widened to the plot area's shape.
   const double aspect = (kWidth - kLeft - kRight) / (kHeight - kTop - kBottom);
   const Axes a(-r * aspect, r * aspect, -r, r);
-  std::string out = Open(id, title, marks) + Frame(a, x_label, y_label);
-  std::vector<std::pair<std::string, std::string>> legend;
+  int marks = static_cast<int>(ellipses.size());
+  int outside = 0;  // points beyond the view, left out
+  std::string marks_svg;
   for (const ScatterSet& s : sets) {
     for (const Eigen::Vector2d& p : s.points) {
-      out += fmt::format("<circle class=\"mark\" fill=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" "
+      if (std::abs(p.x()) > r * aspect || std::abs(p.y()) > r) {
+        ++outside;
+        continue;
+      }
+      ++marks;
+      marks_svg += fmt::format("<circle class=\"mark\" fill=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" "
                          "r=\"1.6\"/>",
-                         s.colour, a.X(p.x()), a.Y(p.y()));
+                               s.colour, a.X(p.x()), a.Y(p.y()));
     }
-    legend.emplace_back(s.name, s.colour);
   }
+  std::string out = Open(id, title, marks) + Frame(a, x_label, y_label) + marks_svg;
+  if (outside > 0) {
+    out += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\">{} points "
+                       "outside the view</text>",
+                       kLeft + 4, kHeight - kBottom - 4, outside);
+  }
+  std::vector<std::pair<std::string, std::string>> legend;
+  for (const ScatterSet& s : sets) legend.emplace_back(s.name, s.colour);
   const double px_per_unit = a.X(1.0) - a.X(0.0);
   for (const SvgEllipse& e : ellipses) {
     // The plot's y points up and SVG's down: an angle from x towards +y in the data is
