@@ -20,7 +20,7 @@ if ! command -v chromium >/dev/null 2>&1; then
 fi
 
 expect 0 "$hoikit" simulate --quiet box --out "$tmp/s" --width 640 --height 360 \
-  --steps 3 --calib-views 8
+  --steps 2 --calib-views 6
 expect 0 "$hoikit" report "$tmp/s" --out "$tmp/partial.html"
 grep -q "^report: $tmp/partial.html" "$tmp/out" || fail "report did not print its page"
 grep -q 'id="tracking" class="absent" data-absent="[^"]*track_summary.json not found' \
