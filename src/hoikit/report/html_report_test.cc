@@ -142,6 +142,39 @@ TEST_F(HtmlSectionsTest, SceneHasEveryCameraAtItsCentre) {
   EXPECT_EQ(scene["steps"].size(), 2u);
 }
 
+// With a comparison (a synthetic session): the truth's columns and the per-step errors.
+TEST_F(HtmlSectionsTest, GroundTruthColumnsAreTheComparisonsFigures) {
+  CompareSummary compare;
+  CameraComparison& left = compare.cameras.emplace_back();
+  left.name = "left";
+  left.has_intrinsics = left.has_pose = true;
+  left.intrinsics.fx_rel_err = 0.000123;
+  left.intrinsics.cx_err_px = 0.456;
+  left.pose.rot_err_deg = 0.0321;
+  left.pose.trans_err_mm = 0.789;
+  left.calib_detect_rms_px = 0.0654;
+  compare.tracking.has_results = true;
+  compare.tracking.object.steps_tracked = 2;
+  compare.tracking.object.rot_err_deg_max = 0.1234;
+  compare.tracking.object.trans_err_mm_rms = 0.0456;
+  compare.tracking.object.steps = {{0, 3, 0.1, 0.02, 0.05, 0.01}, {1, 3, 0.12, 0.03, 0.05, 0.01}};
+  data_.comparison.value = compare;
+  const std::string calib = Row(CalibrationSection(data_), "table-6-1", "left");
+  EXPECT_TRUE(Has(calib, "<td>0.000123</td><td>0.456</td>")) << calib;
+  EXPECT_TRUE(Has(calib, "<td>0.065</td>")) << calib;
+  const std::string pose = Row(CameraPosesSection(data_), "table-6-2", "left");
+  EXPECT_TRUE(Has(pose, "<td>0.0321</td><td>0.789</td>")) << pose;
+  const std::string tracking = TrackingSection(data_);
+  const std::string object = Row(tracking, "track-truth", "object");
+  EXPECT_TRUE(Has(object, "<td>2</td>")) << object;
+  EXPECT_TRUE(Has(object, "<td>0.1234</td>")) << object;
+  EXPECT_TRUE(Has(object, "<td>0.046</td>")) << object;
+  // Two steps of the object, rotation and translation, with their 1-sigma bands.
+  EXPECT_TRUE(Has(tracking, "data-chart=\"track-rot-error\" data-marks=\"2\""));
+  EXPECT_TRUE(Has(tracking, "data-chart=\"track-trans-error\" data-marks=\"2\""));
+  EXPECT_TRUE(Has(tracking, "class=\"band\""));
+}
+
 TEST(HtmlReport, EmptySessionGivesEverySectionAbsent) {
   SessionReportData data;
   data.root = "nothing";
