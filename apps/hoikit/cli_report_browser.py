@@ -13,6 +13,7 @@ private profile in OUT_DIR and is killed (its process group) at the end.
 import base64
 import json
 import os
+import select
 import shutil
 import signal
 import subprocess
@@ -46,6 +47,9 @@ class Browser:
 
     def _read_message(self):
         while b"\0" not in self.buffer:
+            ready, _, _ = select.select([self.from_browser], [], [], TIMEOUT_S)
+            if not ready:
+                raise RuntimeError("the browser did not answer in %.0f s" % TIMEOUT_S)
             chunk = os.read(self.from_browser, 1 << 16)
             if not chunk:
                 raise RuntimeError("the browser closed its pipe")

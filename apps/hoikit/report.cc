@@ -26,8 +26,10 @@ int RunReport(int argc, char** argv) {
     ApplyCommonFlags(flags);
     const HtmlReportOutcome outcome = WriteSessionReport(session, out);
     PrintHtmlReport(outcome, stdout, stderr);
-    // The page is written either way; an unreadable file is bad input.
-    return outcome.problems.empty() ? 0 : 3;
+    // The page is written either way; an unreadable file is bad input, or an I/O
+    // failure when the system refused it (permission denied).
+    if (outcome.problems.empty()) return 0;
+    return outcome.io_problem ? 4 : 3;
   });
 }
 

@@ -43,6 +43,7 @@ HtmlReportOutcome WriteSessionReport(const std::filesystem::path& session,
   WriteFileAtomic(outcome.out, page);
   outcome.bytes = page.size();
   outcome.problems = data.problems;
+  outcome.io_problem = data.io_problem;
   outcome.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;

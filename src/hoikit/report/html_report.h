@@ -29,6 +29,7 @@ struct HtmlReportOutcome {
   std::size_t bytes = 0;              // its size
   double seconds = 0.0;               // reading the session and writing the page (wall)
   std::vector<std::string> problems;  // files that could not be read (each named)
+  bool io_problem = false;            // one of them for the system's reason
 };
 
 // `hoikit report`: reads `session` (LoadSessionReportData) and writes its page to

@@ -21,15 +21,19 @@ bool IsFile(const fs::path& path) {
 // files that have their own parts too).
 class Problems {
  public:
-  explicit Problems(std::vector<std::string>* list) : list_(list) {}
+  Problems(std::vector<std::string>* list, bool* io) : list_(list), io_(io) {}
   template <class Fn>
   std::string Catch(const fs::path& path, Fn&& fn) {
     try {
       fn();
       return {};
     } catch (const Error& e) {
+      *io_ = *io_ || e.kind() == ErrorKind::kIo;
       return Add(FormatError(e), e.message());
-    } catch (const std::exception& e) {  // a filesystem_error or a library's own
+    } catch (const fs::filesystem_error& e) {
+      *io_ = true;
+      return Add(e.what(), e.what());
+    } catch (const std::exception& e) {  // a library's own (OpenCV's parser)
       return Add(path.string() + ": " + e.what(), e.what());
     }
   }
@@ -43,6 +47,7 @@ class Problems {
     return message;
   }
   std::vector<std::string>* list_;
+  bool* io_;
 };
 
 // The part read from `path` by `read`; absent with `hint` when the file is missing.
@@ -77,7 +82,7 @@ SessionReportData LoadSessionReportData(const fs::path& session) {
   const SessionFiles results = layout.Results(), truth = layout.GroundTruth();
   SessionReportData d;
   d.root = session;
-  Problems problems(&d.problems);
+  Problems problems(&d.problems, &d.io_problem);
   d.spec = Load<SessionSpec>(layout.SessionYaml(), "not a hoikit session", problems,
                              ReadSessionSpec);
   d.rig = Load<RigFile>(results.Rig(), "run `hoikit locate`", problems, ReadRigYaml);

@@ -64,6 +64,9 @@ struct SessionReportData {
   ReportPart<CompareSummary> comparison;           // CompareSession, synthetic only
   std::map<std::string, CameraCorners> corners;    // by camera, session order
   std::vector<std::string> problems;  // unreadable files, each message naming its file
+  // A problem was the system's (permission denied, a read error: Error kIo or a
+  // filesystem_error), not the data's.
+  bool io_problem = false;
 
   // The session's cameras (session.yaml, else the rig's), in order.
   std::vector<std::string> Cameras() const;
