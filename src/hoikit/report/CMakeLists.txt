@@ -7,12 +7,12 @@ hoikit_library(report LAYER 8
           hand_model_report.cc acquire_report.cc device_sim_report.cc handover_report.cc
           hand_fit_report.cc
           mass_report.cc physics_report.cc dataset_report.cc
-          locate_points_report.cc interaction_report.cc
+          locate_points_report.cc interaction_report.cc batch_report.cc
           html_text.cc html_svg.cc html_session_data.cc html_corner_errors.cc
           html_track_summary.cc html_overview.cc html_calibration.cc
           html_camera_poses.cc html_tracking.cc html_physics.cc html_scene.cc
           html_report.cc ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cc
-  DEPS pipeline device
+  DEPS pipeline device batch
   EXTERNAL nlohmann_json::nlohmann_json)
 
 # The HTML report's stylesheet and scripts (web/report/), compiled in as strings.
