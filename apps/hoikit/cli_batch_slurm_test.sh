@@ -3,7 +3,8 @@
 # (munged, slurmctld, slurmd from Debian, configured in $tmp, stopped at the end):
 # 6 sessions through job arrays give results byte-identical to a plain `hoikit run`
 # and a table equal to a local batch's; a broken session is reported with its log and
-# resubmitted alone after the fix. Skips (77) without Slurm or when not root.
+# resubmitted alone after the fix; a refused submission is an error naming why. Skips
+# (77) without Slurm or when not root.
 # Usage: cli_batch_slurm_test.sh HOIKIT TMPDIR
 set -u
 hoikit=$1
@@ -96,6 +97,11 @@ expect 0 "$hoikit" batch calibrate,locate,track $sessions --slurm --work "$tmp/w
 [ "$(cat "$tmp/w/sessions.txt")" = "$tmp/s4" ] || fail "resubmitted: $(cat "$tmp/w/sessions.txt")"
 grep -q "1 ok, 5 skipped (up to date), 0 failed" "$tmp/out" || fail "counts: $(cat "$tmp/out")"
 same_results "$tmp/s4"
+
+# A submission Slurm refuses is an I/O error with sbatch's own words.
+expect 4 "$hoikit" batch run "$tmp/s1" --force --slurm --partition nowhere --work "$tmp/w2"
+err_has "sbatch refused the job array"
+err_has "nowhere"
 
 # The same batch on this machine (fresh copies) gives the same figures.
 for i in 1 2 3 4 5 6; do cp -r "$tmp/base" "$tmp/l$i"; done
