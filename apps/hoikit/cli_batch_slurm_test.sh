@@ -1,7 +1,8 @@
 #!/bin/sh
 # CLI test of `hoikit batch --slurm` on a one-node Slurm cluster this test starts
 # (munged, slurmctld, slurmd from Debian, configured in $tmp, stopped at the end):
-# 6 sessions through job arrays give results byte-identical to a plain `hoikit run`
+# 6 sessions through job arrays give the files a plain `hoikit run` gives (byte for byte
+# but for the session path and timings in the JSON summaries)
 # and a table equal to a local batch's; a broken session is reported with its log and
 # resubmitted alone after the fix; a refused submission is an error naming why. Skips
 # (77) without Slurm or when not root.
