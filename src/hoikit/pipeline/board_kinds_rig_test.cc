@@ -6,9 +6,7 @@
 
 #include <cstdio>
 
-#include "hoikit/pipeline/board_rig_stage.h"
-#include "hoikit/pipeline/compare_stage.h"
-#include "hoikit/pipeline/simulate_board_rig_stage.h"
+#include "hoikit/pipeline/board_rig_test_world.h"
 #include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
@@ -21,24 +19,13 @@ TEST_P(BoardKindsRig, RecoversTheRenderedRig) {
   const testing::TempDir temp;  // HOIKIT_KEEP_TEST_FILES=1 keeps the rendered session
   const fs::path root = temp.path();
   const CalibrationBoard board = CalibrationBoard::Parse(GetParam());
-  BoardRigSessionOptions options;
-  // Small and fast: 800x450 images, 3 cameras, 15 moments.
+  // Small and fast: 800x450 images.
+  BoardRigSessionOptions options = testing::SmallBoardRigOptions(800, 450);
   options.world.target = board;
-  options.world.cameras = 3;
-  options.world.moments = 15;
-  options.world.lens.width = 800;
-  options.world.lens.height = 450;
-  options.world.arc_radius_m = 0.55;
-  options.world.volume_half_z_m = 0.1;
   const BoardRigSessionSummary written = WriteBoardRigSession(root, options);
   ASSERT_EQ(written.images, 45);
   EXPECT_GE(written.partial_views, 5);
-
-  std::vector<std::pair<std::string, std::vector<fs::path>>> cameras;
-  for (int c = 0; c < 3; ++c) {
-    const std::string name = "cam" + std::to_string(c);
-    cameras.emplace_back(name, ListImages(root / "images" / name));
-  }
+  const auto cameras = testing::BoardRigImages(root);
   const CalibrateSummary calibration = CalibrateCameras(cameras, board, {});
   int partial_used = 0;
   for (const CameraCalibrationResult& c : calibration.cameras) {
@@ -49,15 +36,8 @@ TEST_P(BoardKindsRig, RecoversTheRenderedRig) {
     }
   }
   EXPECT_GE(partial_used, 3);
-  const BoardRigStageResult rig = CalibrateRigFromBoard(calibration, board, {});
-  ASSERT_TRUE(rig.ok) << rig.failure;
-  EXPECT_TRUE(rig.rig.unconnected.empty());
-  WriteBoardRigYaml(root / "results" / "rig.yaml", calibration, rig);
-  const CompareSummary compare =
-      CompareRigFiles(root / "results" / "rig.yaml", root / "ground_truth" / "rig.yaml");
-  ASSERT_EQ(compare.cameras.size(), 3u);
+  const CompareSummary compare = testing::CalibrateAndCompareRig(root, calibration, board);
   for (const CameraComparison& c : compare.cameras) {
-    ASSERT_TRUE(c.has_pose) << c.name;
     std::printf("%s %s: %d partial views used; rot %.4f deg, trans %.3f mm, fx %.2e, "
                 "cx %.3f px, cy %.3f px\n",
                 GetParam(), c.name.c_str(), partial_used, c.pose.rot_err_deg,

@@ -11,8 +11,7 @@
 #include <cstdlib>
 
 #include "hoikit/io/calibration/corners_csv.h"
-#include "hoikit/pipeline/compare_stage.h"
-#include "hoikit/pipeline/simulate_board_rig_stage.h"
+#include "hoikit/pipeline/board_rig_test_world.h"
 #include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
@@ -22,24 +21,12 @@ namespace fs = std::filesystem;
 TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
   const testing::TempDir temp;  // HOIKIT_KEEP_TEST_FILES=1 keeps the rendered session
   const fs::path root = temp.path();
-  BoardRigSessionOptions options;
-  // Small and fast: 640x360 images (the board closer, so its squares stay ~15 px
-  // wide), 3 cameras, 15 moments.
-  options.world.cameras = 3;
-  options.world.moments = 15;
-  options.world.lens.width = 640;
-  options.world.lens.height = 360;
-  options.world.arc_radius_m = 0.55;
-  options.world.volume_half_z_m = 0.1;
+  // Small and fast: 640x360 images (the board closer, so its squares stay ~15 px wide).
+  const BoardRigSessionOptions options = testing::SmallBoardRigOptions(640, 360);
   const BoardRigSessionSummary written = WriteBoardRigSession(root, options);
   ASSERT_EQ(written.images, 45);
   ASSERT_GE(written.moments_seen_by_all, 3);
-
-  std::vector<std::pair<std::string, std::vector<fs::path>>> cameras;
-  for (int c = 0; c < 3; ++c) {
-    const std::string name = "cam" + std::to_string(c);
-    cameras.emplace_back(name, ListImages(root / "images" / name));
-  }
+  const auto cameras = testing::BoardRigImages(root);
   const Chessboard& board = options.world.board.board;
   const CalibrateSummary calibration = CalibrateCameras(cameras, board, {});
   std::printf("render %.2f s, calibrate %.2f s (detection %.2f s)\n",
@@ -77,17 +64,10 @@ TEST(BoardRigStage, RecoversTheRenderedRigsRelativePoses) {
     EXPECT_LE(c.intrinsics.stats.rms_px, 1.2 * detect_rms) << c.name;
   }
 
-  const BoardRigStageResult rig = CalibrateRigFromBoard(calibration, board, {});
-  ASSERT_TRUE(rig.ok) << rig.failure;
-  EXPECT_TRUE(rig.rig.unconnected.empty());
-  WriteBoardRigYaml(root / "results" / "rig.yaml", calibration, rig);
-
-  const CompareSummary compare =
-      CompareRigFiles(root / "results" / "rig.yaml", root / "ground_truth" / "rig.yaml");
+  const CompareSummary compare = testing::CalibrateAndCompareRig(root, calibration, board);
   EXPECT_EQ(compare.reference, "cam0");
   ASSERT_EQ(compare.cameras.size(), 3u);
   for (const CameraComparison& c : compare.cameras) {
-    ASSERT_TRUE(c.has_pose) << c.name;
     std::printf("%s: rot %.4f deg, trans %.3f mm, fx %.2e, cx %.3f px, dist %.3f px\n",
                 c.name.c_str(), c.pose.rot_err_deg, c.pose.trans_err_mm,
                 c.intrinsics.fx_rel_err, c.intrinsics.cx_err_px,
