@@ -3,23 +3,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <system_error>
 
 #include "command_group.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/subprocess.h"
 #include "hoikit/pipeline/hand_model_stage.h"
 #include "hoikit/report/hand_model_report.h"
 
 namespace hoikit::cli {
 namespace {
-
-std::filesystem::path ExecutableDir(const char* argv0) {
-  std::error_code error;
-  const std::filesystem::path self =
-      std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) return self.parent_path();
-  return std::filesystem::absolute(argv0, error).parent_path();
-}
 
 HandSide ParseSideOption(const std::string& side) {
   const std::optional<HandSide> parsed = ParseHandSide(side);
@@ -137,7 +129,7 @@ int RunHandModel(int argc, char** argv) {
                "hoikit hand-model");
   app.require_subcommand(1);
   SubcommandAction action;
-  AddImport(app, &action, ExecutableDir(argv[0]).string());
+  AddImport(app, &action, CurrentExecutable(argv[0]).parent_path().string());
   AddMakeStandIn(app, &action);
   AddInfo(app, &action);
   return RunCommandGroup(app, argc, argv, action);
