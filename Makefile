@@ -9,7 +9,9 @@ all: build
 setup build:
 	BUILD_DIR=$(BUILD_DIR) ./scripts/setup.sh
 
-demo: build
+# The demo needs only the program: its packages, its target, no models (SETUP_FOR=demo).
+demo:
+	SETUP_FOR=demo BUILD_DIR=$(BUILD_DIR) ./scripts/setup.sh
 	./$(BUILD_DIR)/apps/hoikit/hoikit demo --out $(BUILD_DIR)/demo_session --force
 
 test: build

@@ -4,6 +4,12 @@
 # nothing and only rebuilds what changed. Nothing is downloaded from outside the
 # distribution's package registry, except the hand models' npm package (pinned and
 # hash-checked by tools/models/fetch_and_convert.sh, which converts them once).
+#
+# SETUP_FOR=demo (what `make demo` uses) installs only what building and running the
+# hoikit program needs, builds only its target, and makes no models (the demo uses
+# none): on a bare machine that is the difference between a few minutes and a quarter
+# of an hour (docs/build.md). The default, SETUP_FOR=all, is what `make test` and CI
+# need: every package, every target, the models.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,14 +20,24 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libjpeg-dev libpng-dev  # io/base/image_file decodes JPEG and PNG itself
   libssl-dev  # io/dataset/file_sha256: the dataset manifest's SHA-256 digests
-  pybind11-dev python3-pybind11 python3-dev  # python/: `import hoikit` (docs/python.md)
   zlib1g-dev  # io/calibration/board_print: the CRC of the PNG pHYs chunk
+)
+# Only for the tests, the Python module, the models and the fuzzers.
+TEST_PACKAGES=(
+  pybind11-dev python3-pybind11 python3-dev  # python/: `import hoikit` (docs/python.md)
   python3-flatbuffers python3-onnx python3-numpy  # tools/models: TFLite -> ONNX
   opencv-doc  # OpenCV's real stereo chessboard images, for pipeline_real_images_test
   clang-14 libclang-rt-14-dev  # only for `make fuzz` (libFuzzer; docs/fuzzing.md)
   chromium  # only for cli.report: the HTML report rendered in a headless browser
   slurm-client slurmctld slurmd munge  # hoikit batch --slurm and its one-node test cluster
 )
+
+SETUP_FOR=${SETUP_FOR:-all}
+case "$SETUP_FOR" in
+  demo) ;;
+  all) PACKAGES+=("${TEST_PACKAGES[@]}") ;;
+  *) echo "setup: SETUP_FOR must be demo or all, not '$SETUP_FOR'" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -39,8 +55,22 @@ BUILD_DIR=${BUILD_DIR:-build}
 BUILD_TYPE=${BUILD_TYPE:-Release}
 WERROR=OFF
 [ -n "${CI:-}" ] && WERROR=ON
+# ccache, when installed, makes a second clone's build nearly free (docs/build.md).
+LAUNCHER=()
+command -v ccache >/dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# The Python module needs pybind11 and python3-dev, which the demo does not install; a
+# build tree configured for the demo is switched back on by the full setup.
+PYTHON=ON
+[ "$SETUP_FOR" = demo ] && PYTHON=OFF
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DHOIKIT_WERROR="$WERROR"
+  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DHOIKIT_WERROR="$WERROR" \
+    -DHOIKIT_PYTHON="$PYTHON" "${LAUNCHER[@]}"
+elif [ "$PYTHON" = ON ] && grep -q '^HOIKIT_PYTHON:BOOL=OFF' "$BUILD_DIR/CMakeCache.txt"; then
+  cmake "$BUILD_DIR" -DHOIKIT_PYTHON=ON
+fi
+if [ "$SETUP_FOR" = demo ]; then
+  cmake --build "$BUILD_DIR" --target hoikit
+  exit 0
 fi
 cmake --build "$BUILD_DIR"
 

@@ -17,6 +17,13 @@ add_executable(hoikit
   object.cc object_register.cc simulate_object_markers.cc eval_actions.cc eval_motion.cc
   report.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+# The program is argument parsing and printing: every computation is in the libraries,
+# which keep the build type's -O3. At -O1 a command file compiles in 11 s of CPU instead
+# of 18 (CLI11's templates dominate; measured on eval_hand.cc), and 80 of them are most
+# of the program's build (docs/build.md).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(hoikit PRIVATE -O1)
+endif()
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
                       opencv_videoio opencv_imgcodecs)
 

@@ -9,7 +9,7 @@
 
 #include "batch_sessions.h"
 #include "common.h"
-#include "commands.h"
+#include "command.h"
 #include "hoikit/batch/local_batch.h"
 #include "hoikit/batch/slurm_batch.h"
 #include "hoikit/core/error.h"

@@ -2,7 +2,7 @@
 //   hoikit board --board SPEC --out board.svg|board.png [--dpi 300] [--margin-m 0.01]
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_checks.h"
 #include "hoikit/pipeline/board_print_stage.h"

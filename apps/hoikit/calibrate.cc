@@ -6,7 +6,7 @@
 // written only when every moment's views agree (calib/board_rig.h).
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_checks.h"
 #include "option_names.h"

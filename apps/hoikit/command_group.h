@@ -1,11 +1,11 @@
 // A command group: `hoikit eval`, `hoikit simulate`, … whose subcommands each live in
-// their own file and add themselves to the group's CLI::App (commands.h).
+// their own file and add themselves to the group's CLI::App (command.h).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <span>
 
-#include "commands.h"
+#include "command.h"
 
 namespace hoikit::cli {
 

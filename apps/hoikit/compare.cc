@@ -3,7 +3,7 @@
 // (hoikit compare DIR does that for a folder of hoikit simulate board-rig).
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/compare_stage.h"
 #include "hoikit/report/compare_report.h"

@@ -4,6 +4,11 @@
 
 namespace hoikit::cli {
 
+// The subcommands, each defined in its own file.
+void AddDatasetExport(CLI::App& group, SubcommandAction* action);
+void AddDatasetCheck(CLI::App& group, SubcommandAction* action);
+constexpr AddSubcommandFn kDatasetCommands[] = {AddDatasetExport, AddDatasetCheck};
+
 int RunDataset(int argc, char** argv) {
   CLI::App app("Learning datasets from capture sessions: export, check (docs/dataset.md)",
                "hoikit dataset");

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/dataset_export_stage.h"
 #include "hoikit/report/dataset_report.h"

@@ -4,7 +4,7 @@
 // (pipeline/demo_stage.h).
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/core/progress.h"
 #include "hoikit/pipeline/demo_stage.h"

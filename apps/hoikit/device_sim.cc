@@ -5,7 +5,7 @@
 #include <csignal>
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_checks.h"
 #include "hoikit/device/device_sim.h"

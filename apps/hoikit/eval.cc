@@ -5,6 +5,15 @@
 
 namespace hoikit::cli {
 
+// The subcommands, each defined in its own file.
+void AddEvalHand(CLI::App& group, SubcommandAction* action);
+void AddEvalObject(CLI::App& group, SubcommandAction* action);
+void AddEvalFields(CLI::App& group, SubcommandAction* action);
+void AddEvalActions(CLI::App& group, SubcommandAction* action);
+void AddEvalMotion(CLI::App& group, SubcommandAction* action);
+constexpr AddSubcommandFn kEvalTargets[] = {AddEvalHand, AddEvalObject, AddEvalFields,
+                                            AddEvalActions, AddEvalMotion};
+
 int RunEval(int argc, char** argv) {
   CLI::App app(
       "Benchmark metrics of predictions against ground truth (FreiHAND, HO-3D, "

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_checks.h"
 #include "hoikit/pipeline/eval_fields_stage.h"

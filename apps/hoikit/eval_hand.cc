@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/eval_hand_stage.h"

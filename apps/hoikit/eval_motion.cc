@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/eval_motion_stage.h"
 #include "hoikit/report/eval_motion_report.h"

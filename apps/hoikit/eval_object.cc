@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/eval_object_stage.h"

@@ -6,7 +6,7 @@
 #include <memory>
 #include <sstream>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_checks.h"
 #include "hoikit/core/error.h"

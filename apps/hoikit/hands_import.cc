@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_names.h"
 #include "hoikit/core/error.h"

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_checks.h"
 #include "hoikit/pipeline/interaction_fields_stage.h"

@@ -2,7 +2,7 @@
 // (seed 004 §5.2.1); writes results/rig.yaml.
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/locate_stage.h"
 #include "hoikit/report/locate_report.h"

@@ -3,7 +3,7 @@
 // frame.
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_checks.h"
 #include "hoikit/pipeline/locate_points_stage.h"

@@ -3,7 +3,7 @@
 // (seed 004 §2.1, §4.2; pipeline/mass_stage.h, docs/physics.md).
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/mass_stage.h"
 #include "hoikit/report/mass_report.h"

@@ -4,6 +4,10 @@
 
 namespace hoikit::cli {
 
+// The subcommands, each defined in its own file.
+void AddObjectRegister(CLI::App& group, SubcommandAction* action);
+constexpr AddSubcommandFn kObjectCommands[] = {AddObjectRegister};
+
 int RunObject(int argc, char** argv) {
   CLI::App app("Object meshes and their poses: register a mesh to its surface markers",
                "hoikit object");

@@ -5,7 +5,7 @@
 #include <memory>
 #include <numbers>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_checks.h"
 #include "hoikit/pipeline/object_register_stage.h"

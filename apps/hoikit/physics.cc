@@ -3,7 +3,7 @@
 // (seed 004 §2.1, §4.3; pipeline/physics_stage.h, docs/physics.md).
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/physics_stage.h"
 #include "hoikit/report/physics_report.h"

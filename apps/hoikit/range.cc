@@ -6,6 +6,12 @@
 
 namespace hoikit::cli {
 
+// The streaming options and the subcommands, each defined in its own file.
+void AddRangeStream(CLI::App& group, SubcommandAction* action);
+void AddRangeCalibrate(CLI::App& group, SubcommandAction* action);
+void AddRangeEval(CLI::App& group, SubcommandAction* action);
+constexpr AddSubcommandFn kRangeCommands[] = {AddRangeCalibrate, AddRangeEval};
+
 int RunRange(int argc, char** argv) {
   CLI::App app(
       "Monocular hand ranging and floating touch (the models of \"A Monocular "

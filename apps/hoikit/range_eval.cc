@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/range_eval_stage.h"
 #include "hoikit/report/range_report.h"

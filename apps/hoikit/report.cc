@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/report/html_report.h"
 

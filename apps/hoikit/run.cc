@@ -4,7 +4,7 @@
 // then 3.
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/run_stage.h"
 #include "hoikit/report/run_report.h"

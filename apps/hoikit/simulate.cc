@@ -4,6 +4,17 @@
 
 namespace hoikit::cli {
 
+// The subcommands, each defined in its own file.
+void AddSimulateBox(CLI::App& group, SubcommandAction* action);
+void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action);
+void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action);
+void AddSimulateBoardRig(CLI::App& group, SubcommandAction* action);
+void AddSimulateHandover(CLI::App& group, SubcommandAction* action);
+void AddSimulateObjectMarkers(CLI::App& group, SubcommandAction* action);
+constexpr AddSubcommandFn kSimulateWorlds[] = {
+    AddSimulateBox,      AddSimulateHandsMono, AddSimulateHandsMultiview,
+    AddSimulateBoardRig, AddSimulateHandover,  AddSimulateObjectMarkers};
+
 int RunSimulate(int argc, char** argv) {
   CLI::App app("Write a synthetic capture session with exact ground truth",
                "hoikit simulate");

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_checks.h"
 #include "output_folder.h"

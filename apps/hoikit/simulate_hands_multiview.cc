@@ -5,7 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/simulate_hands_multiview_stage.h"

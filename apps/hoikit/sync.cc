@@ -3,7 +3,7 @@
 // sync/offsets.csv (pipeline/sync_stage.h).
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/sync_stage.h"
 #include "hoikit/report/sync_report.h"

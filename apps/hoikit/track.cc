@@ -3,7 +3,7 @@
 // fingertip_poses.yaml, contacts.csv, meshes/, scene.mlp and track_summary.json.
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/track_stage.h"
 #include "hoikit/report/track_report.h"

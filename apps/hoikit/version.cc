@@ -1,6 +1,6 @@
 #include <cstdio>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "version.h"
 
