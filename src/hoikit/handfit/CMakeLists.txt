@@ -3,7 +3,7 @@
 # triangulated 3D keypoints, with angle limits, temporal smoothness, a shape prior and,
 # with an object mesh, penetration and attraction.
 hoikit_library(handfit LAYER 5
-  SOURCES angle_limits.cc contact.cc hand_fit.cc hand_fit_sequence.cc
+  SOURCES angle_limits.cc contact.cc hand_fit.cc hand_fit_sequence.cc keypoint_cost.cc
   DEPS hand geometry core
   EXTERNAL Eigen3::Eigen Ceres::ceres)
 

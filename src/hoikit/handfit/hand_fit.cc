@@ -95,27 +95,22 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
   for (const int i : free_frames) {
     FrameBlocks& b = s.blocks[i];
     add_blocks(i);
-    auto* keypoints = new KeypointResidual;
-    keypoints->model = s.model;
-    keypoints->space = o.space;
-    keypoints->cameras = s.cameras;
-    keypoints->frame = &(*s.frames)[i];
-    keypoints->sigma_px = o.sigma_2d_px;
+    HandKeypointTerms keypoints;
+    keypoints.model = s.model;
+    keypoints.space = o.space;
+    keypoints.cameras = s.cameras;
+    keypoints.frame = &(*s.frames)[i];
+    keypoints.sigma_px = o.sigma_2d_px;
     // Within the model's mask (step 3) the outliers are gone: squared loss, the
     // efficient one for Gaussian inliers.
-    keypoints->cauchy_2d = s.remasked ? 0.0 : o.cauchy_2d;
-    keypoints->sigma_3d_m = o.sigma_3d_m;
-    keypoints->cauchy_3d = s.remasked ? 0.0 : o.cauchy_3d;
-    keypoints->use_2d = o.use_2d ? &s.use_2d[i] : nullptr;
-    keypoints->use_3d = o.use_3d ? &s.use_3d[i] : nullptr;
-    const int n = keypoints->NumResiduals();
-    if (n > 0) {
-      problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<KeypointResidual, ceres::DYNAMIC, 3,
-                                          kMeshHandPoseDims, kFitShape, 3>(keypoints, n),
-          nullptr, RotationBlock(b), PoseBlock(b), s.shape.data(), TranslationBlock(b));
-    } else {
-      delete keypoints;
+    keypoints.cauchy_2d = s.remasked ? 0.0 : o.cauchy_2d;
+    keypoints.sigma_3d_m = o.sigma_3d_m;
+    keypoints.cauchy_3d = s.remasked ? 0.0 : o.cauchy_3d;
+    keypoints.use_2d = o.use_2d ? &s.use_2d[i] : nullptr;
+    keypoints.use_3d = o.use_3d ? &s.use_3d[i] : nullptr;
+    if (keypoints.NumResiduals() > 0) {
+      problem.AddResidualBlock(new HandKeypointCost(keypoints), nullptr, RotationBlock(b),
+                               PoseBlock(b), s.shape.data(), TranslationBlock(b));
     }
     if (o.use_angle_limits) {
       auto* angle = new AngleLimitResidual;
@@ -206,7 +201,7 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
   }
   ceres::Solver::Options solver;
   if (free_frames.size() <= 1) {
-    solver.linear_solver_type = ceres::DENSE_QR;
+    solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   } else {
     solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
