@@ -108,8 +108,9 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
     keypoints.cauchy_3d = s.remasked ? 0.0 : o.cauchy_3d;
     keypoints.use_2d = o.use_2d ? &s.use_2d[i] : nullptr;
     keypoints.use_3d = o.use_3d ? &s.use_3d[i] : nullptr;
-    if (keypoints.NumResiduals() > 0) {
-      problem.AddResidualBlock(new HandKeypointCost(keypoints), nullptr, RotationBlock(b),
+    auto keypoint_cost = std::make_unique<HandKeypointCost>(keypoints);
+    if (keypoint_cost->num_residuals() > 0) {
+      problem.AddResidualBlock(keypoint_cost.release(), nullptr, RotationBlock(b),
                                PoseBlock(b), s.shape.data(), TranslationBlock(b));
     }
     if (o.use_angle_limits) {
@@ -214,6 +215,7 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
   solver.minimizer_progress_to_stdout = false;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
+  if (free_frames.size() > 1) fprintf(stderr, "DEBUG joint %d it %s cost %g -> %g\n", (int)free_frames.size(), ceres::TerminationTypeToString(summary.termination_type), summary.initial_cost, summary.final_cost);
   return static_cast<int>(summary.iterations.size());
 }
 

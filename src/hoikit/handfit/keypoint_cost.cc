@@ -1,5 +1,8 @@
 #include "hoikit/handfit/keypoint_cost.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "hoikit/hand/keypoint_jacobian.h"
@@ -36,34 +39,64 @@ Eigen::Matrix<double, N, N> CauchyInPlace(double scale, Eigen::Matrix<double, N,
   return jacobian;
 }
 
-// Residual rows `rows` (N x 3 by the keypoint) through the keypoint's Jacobian into
-// Ceres' row-major blocks, starting at residual `first`.
-template <int N>
-void WriteJacobian(const Eigen::Matrix<double, N, 3>& rows, const KeypointJacobian& g,
-                   int keypoint, int first, int num_residuals, double** jacobians) {
-  const Eigen::Matrix<double, N, kFrameParameters> full =
-      rows * g.middleRows<3>(3 * keypoint);
-  for (int b = 0; b < 4; ++b) {
-    if (jacobians[b] == nullptr) continue;
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
-        block(jacobians[b], num_residuals, kBlockSizes[b]);
-    block.middleRows<N>(first) = full.middleCols(kBlockStarts[b], kBlockSizes[b]);
+// The Gauss-Newton pieces of one keypoint's residuals r (after the loss), with J_r their
+// derivative by the keypoint: sum |r|^2, sum J_r^T r, sum J_r^T J_r.
+struct KeypointSums {
+  double cost = 0.0;
+  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+
+  template <int N>
+  void Add(const Eigen::Matrix<double, N, 1>& r, const Eigen::Matrix<double, N, 3>* d) {
+    cost += r.squaredNorm();
+    if (d == nullptr) return;
+    gradient += d->transpose() * r;
+    information += d->transpose() * *d;
   }
+};
+
+// The compressed residuals of one keypoint (see keypoint_cost.h): four values r~ and the
+// 3 x 3 derivative D (the fourth row is zero) with D^T D = information, D^T r~ =
+// gradient, |r~|^2 = cost.
+void Compress(const KeypointSums& sums, double* r, Eigen::Matrix3d* d) {
+  Eigen::Vector3d reduced = Eigen::Vector3d::Zero();
+  const Eigen::LLT<Eigen::Matrix3d> llt(sums.information);
+  const Eigen::Matrix3d lower = llt.matrixL();
+  const double floor = 1e-12 * sums.information.trace();
+  if (llt.info() == Eigen::Success && lower.diagonal().minCoeff() > 0.0 &&
+      lower.diagonal().cwiseAbs2().minCoeff() > floor) {
+    *d = lower.transpose();
+    reduced = lower.triangularView<Eigen::Lower>().solve(sums.gradient);
+  } else {
+    // Rank-deficient (a keypoint seen by one camera only): D = Lambda^1/2 V^T over the
+    // positive eigenvalues; the gradient lies in their span.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(sums.information);
+    d->setZero();
+    for (int i = 0; i < 3; ++i) {
+      const double lambda = eigen.eigenvalues()(i);
+      if (!(lambda > floor)) continue;
+      const Eigen::Vector3d v = eigen.eigenvectors().col(i);
+      d->row(i) = std::sqrt(lambda) * v.transpose();
+      reduced(i) = v.dot(sums.gradient) / std::sqrt(lambda);
+    }
+  }
+  for (int i = 0; i < 3; ++i) r[i] = reduced(i);
+  r[3] = std::sqrt(std::max(0.0, sums.cost - reduced.squaredNorm()));
 }
 
 }  // namespace
 
-int HandKeypointTerms::NumResiduals() const {
-  int n = 0;
-  if (use_2d)
-    for (const char used : *use_2d) n += used ? 2 : 0;
-  if (use_3d)
-    for (const char used : *use_3d) n += used ? 3 : 0;
-  return n;
-}
-
 HandKeypointCost::HandKeypointCost(const HandKeypointTerms& terms) : terms_(terms) {
-  set_num_residuals(terms_.NumResiduals());
+  std::array<bool, kNumHandKeypoints> used{};
+  if (terms_.use_2d) {
+    for (std::size_t j = 0; j < terms_.frame->observations.size(); ++j) {
+      if ((*terms_.use_2d)[j]) used[terms_.frame->observations[j].keypoint] = true;
+    }
+  }
+  for (int k = 0; terms_.use_3d && k < kNumHandKeypoints; ++k) used[k] |= (*terms_.use_3d)[k] != 0;
+  for (int k = 0; k < kNumHandKeypoints; ++k)
+    if (used[k]) keypoints_.push_back(k);
+  set_num_residuals(4 * static_cast<int>(keypoints_.size()));
   for (const int size : kBlockSizes) mutable_parameter_block_sizes()->push_back(size);
 }
 
@@ -106,8 +139,7 @@ bool HandKeypointCost::Evaluate(double const* const* parameters, double* residua
     }
   }
 
-  const int n = num_residuals();
-  int row = 0;
+  std::array<KeypointSums, kNumHandKeypoints> sums;
   if (t.use_2d) {
     for (std::size_t j = 0; j < t.frame->observations.size(); ++j) {
       if (!(*t.use_2d)[j]) continue;
@@ -120,29 +152,42 @@ bool HandKeypointCost::Evaluate(double const* const* parameters, double* residua
       Eigen::Vector2d r(w * c.fx * (x.x() / z - o.normalised.x()),
                         w * c.fy * (x.y() / z - o.normalised.y()));
       const Eigen::Matrix2d loss = CauchyInPlace<2>(t.cauchy_2d, r);
-      residuals[row] = r.x();
-      residuals[row + 1] = r.y();
+      Eigen::Matrix<double, 2, 3> d;
       if (derivatives) {
         Eigen::Matrix<double, 2, 3> projection;
         projection << w * c.fx / z, 0.0, clamped ? 0.0 : -w * c.fx * x.x() / (z * z),  //
             0.0, w * c.fy / z, clamped ? 0.0 : -w * c.fy * x.y() / (z * z);
-        const Eigen::Matrix<double, 2, 3> rows = loss * projection * c.rotation;
-        WriteJacobian<2>(rows, g, o.keypoint, row, n, jacobians);
+        d = loss * projection * c.rotation;
       }
-      row += 2;
+      sums[o.keypoint].Add<2>(r, derivatives ? &d : nullptr);
     }
   }
   if (t.use_3d) {
     for (int k = 0; k < kNumHandKeypoints; ++k) {
       if (!(*t.use_3d)[k]) continue;
       Eigen::Vector3d r = (keypoints[k] - *t.frame->keypoints3d[k]) / t.sigma_3d_m;
-      const Eigen::Matrix3d loss = CauchyInPlace<3>(t.cauchy_3d, r);
-      for (int i = 0; i < 3; ++i) residuals[row + i] = r(i);
-      if (derivatives) {
-        const Eigen::Matrix3d rows = loss / t.sigma_3d_m;
-        WriteJacobian<3>(rows, g, k, row, n, jacobians);
-      }
-      row += 3;
+      const Eigen::Matrix3d d = CauchyInPlace<3>(t.cauchy_3d, r) / t.sigma_3d_m;
+      sums[k].Add<3>(r, derivatives ? &d : nullptr);
+    }
+  }
+  const int n = num_residuals();
+  for (std::size_t i = 0; i < keypoints_.size(); ++i) {
+    const int k = keypoints_[i];
+    double* r = residuals + 4 * i;
+    if (!derivatives) {
+      r[0] = r[1] = r[2] = 0.0;
+      r[3] = std::sqrt(sums[k].cost);
+      continue;
+    }
+    Eigen::Matrix3d d;
+    Compress(sums[k], r, &d);
+    const Eigen::Matrix<double, 3, kFrameParameters> rows = d * g.middleRows<3>(3 * k);
+    for (int b = 0; b < 4; ++b) {
+      if (jacobians[b] == nullptr) continue;
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
+          block(jacobians[b], n, kBlockSizes[b]);
+      block.middleRows<3>(4 * i) = rows.middleCols(kBlockStarts[b], kBlockSizes[b]);
+      block.row(4 * i + 3).setZero();
     }
   }
   return true;

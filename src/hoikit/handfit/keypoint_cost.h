@@ -5,7 +5,7 @@
 // angle-axis, radians), hand pose (45: axis-angles, or PCA coefficients in the first
 // entries), shape (kFitShape betas), translation (3, metres).
 //
-// Residuals, in units of their noise: per used 2D keypoint (pixels / sigma_px, weighted
+// The residuals, in units of their noise: per used 2D keypoint (pixels / sigma_px, weighted
 // by the square root of its score) and per used triangulated keypoint (metres /
 // sigma_3d_m). Robust loss: Ceres applies a loss to a whole residual block, and the
 // terms of a frame are one block (the model is evaluated once per frame), so the Cauchy
@@ -15,10 +15,22 @@
 // differs from Ceres' corrected one). A point behind a camera gets the residual of a
 // point at 1 mm depth.
 //
+// Compressed residuals: a frame has up to 12 x 21 x 2 + 63 of them, but they depend on
+// the parameters only through the 21 keypoints. Per keypoint k with the cost c_k =
+// sum |r|^2 of its residuals, their gradient g_k = sum J_r^T r and Gauss-Newton matrix
+// H_k = sum J_r^T J_r (J_r: by the keypoint, 3 columns), the cost returns four
+// residuals r~ = (L^-1 g_k, sqrt(c_k - |L^-1 g_k|^2)) with the Jacobian rows (L^T G_k;
+// 0), L L^T = H_k (G_k: the keypoint's Jacobian by the parameters). Their cost, gradient
+// and Gauss-Newton matrix are exactly those of the full residuals, so every Levenberg-
+// Marquardt step is the same, while the solver's normal equations have at most 84 rows
+// instead of 567 (the dense Cholesky's J^T J was most of a frame's time). Without
+// Jacobians the cost returns (0, 0, 0, sqrt(c_k)), the same cost.
+//
 // Why not autodiff: with ceres::Jet<double, 61> a frame's evaluation with Jacobians took
 // about 1 ms (12 views), the keypoints alone 460 us; in closed form about 30 us
 // (bench/hand_fit_bench.cc, BM_KeypointCost). A test checks the Jacobians against
-// central differences.
+// central differences and the compressed cost, gradient and Gauss-Newton matrix
+// against the full residuals.
 #pragma once
 
 #include <ceres/cost_function.h>
@@ -42,8 +54,6 @@ struct HandKeypointTerms {
   const std::array<char, kNumHandKeypoints>* use_3d = nullptr;  // null: none
   double sigma_px = 2.0, cauchy_2d = 3.0;  // cauchy_* in sigmas; 0 = squared loss
   double sigma_3d_m = 0.005, cauchy_3d = 3.0;
-
-  int NumResiduals() const;
 };
 
 class HandKeypointCost final : public ceres::CostFunction {
@@ -56,6 +66,7 @@ class HandKeypointCost final : public ceres::CostFunction {
 
  private:
   HandKeypointTerms terms_;
+  std::vector<int> keypoints_;  // the keypoints with residuals, ascending
 };
 
 }  // namespace hoikit
