@@ -215,7 +215,6 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
   solver.minimizer_progress_to_stdout = false;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
-  if (free_frames.size() > 1) fprintf(stderr, "DEBUG joint %d it %s cost %g -> %g\n", (int)free_frames.size(), ceres::TerminationTypeToString(summary.termination_type), summary.initial_cost, summary.final_cost);
   return static_cast<int>(summary.iterations.size());
 }
 
