@@ -210,6 +210,10 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
     }
   }
   solver.max_num_iterations = max_iterations;
+  // The joint pass's shape is weakly seen by keypoints (a flat valley): Ceres' default
+  // 1e-6 stops early there. Measured on the default ring session (300 frames): MPVPE
+  // 1.065 mm at 1e-6, 1.027 mm at 1e-7, 1.019 mm at 1e-8 (for 1.6x more time).
+  if (free_frames.size() > 1) solver.function_tolerance = 1e-7;
   solver.num_threads = o.threads;
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
