@@ -8,5 +8,5 @@ hoikit_library(handfit LAYER 5
   EXTERNAL Eigen3::Eigen Ceres::ceres)
 
 hoikit_test(handfit
-  SOURCES hand_fit_test.cc contact_test.cc
+  SOURCES hand_fit_test.cc contact_test.cc keypoint_cost_test.cc
   DEPS handfit testing)
