@@ -7,6 +7,9 @@
 //                     (/0 dense weights, /2 four weights per vertex, /1 the stand-in)
 //   BM_PoseBlendOnly  the pose blend product alone (3V x 135 times 135), for scale
 //   BM_KeypointsJet   BM_Keypoints with ceres::Jet<double, 61> (every parameter)
+//   BM_KeypointDerivatives  the 21 keypoints with their closed-form derivatives by all
+//                     61 parameters (hand/keypoint_jacobian.h): what BM_KeypointsJet
+//                     computes, without Jets
 // Run: build/bench/hoikit_hand_mesh_bench --benchmark_repetitions=9
 //      --benchmark_report_aggregates_only=true  (the medians are what docs cite)
 #include <benchmark/benchmark.h>
@@ -15,6 +18,7 @@
 #include <array>
 #include <fmt/format.h>
 
+#include "hoikit/hand/keypoint_jacobian.h"
 #include "hoikit/hand/mesh_skinning.h"
 #include "hoikit/hand/standin_hand.h"
 #include "hoikit/testing/hand_mesh_models.h"
@@ -120,6 +124,19 @@ void BM_KeypointsJet(benchmark::State& state) {
   Label(state, model);
 }
 BENCHMARK(BM_KeypointsJet)->Unit(benchmark::kMicrosecond);
+
+void BM_KeypointDerivatives(benchmark::State& state) {
+  const HandMeshModel model = Model(static_cast<int>(state.range(0)));
+  const auto x = Parameters();
+  for (auto _ : state) {
+    const auto full = FullHandPose(model, HandPoseSpace{}, x.data(), x.data() + 3);
+    const HandKeypointDerivatives d =
+        PosedHandKeypointDerivatives(model, full.data(), x.data() + 48, x.data() + 58);
+    benchmark::DoNotOptimize(d.d_full_pose.data());
+  }
+  Label(state, model);
+}
+BENCHMARK(BM_KeypointDerivatives)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace hoikit

@@ -13,9 +13,10 @@
 // of v's posed rest position) and B = sum_j w_vj A_j; the shape moves the rest joints
 // (joint_shape_dirs) and the vertex (shapedirs); the translation adds the identity.
 //
-// Cost (bench/hand_mesh_bench.cc, BM_KeypointDerivatives, MANO's sizes, dense
-// weights): about 4 us with the derivatives of all 61 parameters, against 460 us for
-// the same keypoints with ceres::Jet<double, 61>. A test checks the values against
+// Cost (bench/hand_mesh_bench.cc, BM_KeypointDerivatives, MANO's sizes, median CPU time
+// on a shared machine): 17.5 us with dense weights, 11.3 us with four per vertex, for
+// the derivatives by all 61 parameters, against 420 us for the same keypoints with
+// ceres::Jet<double, 61> (BM_KeypointsJet). A test checks the values against
 // PosedHandKeypoints and the derivatives against Jets (1e-12).
 #pragma once
 

@@ -23,7 +23,8 @@
 // machine; docs/hand_model.md): skeleton 1.1 us, the 21 keypoints 2.4 us (464 us with
 // Jets of all 61 parameters), the full 778-vertex mesh 94-118 us, of which the pose
 // blend product is 53-67 us: posedirs is 2.5 MB of doubles, read once per pass, so a
-// fit should evaluate only the vertices it needs (PosedHandVertex).
+// fit should evaluate only the vertices it needs (PosedHandVertex). The keypoints with
+// their derivatives in closed form: keypoint_jacobian.h (11-18 us).
 #pragma once
 
 #include <Eigen/Core>

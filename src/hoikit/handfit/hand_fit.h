@@ -43,9 +43,15 @@
 // with the warm start's choice and remasking; MPVPE 1.80 -> 1.09 mm.
 //
 // Units: metres, radians, pixels, seconds. Speed (bench/hand_fit_bench.cc, stand-in
-// model, 12 views, 30 frames, one core, CPU time on a shared machine): the sequential
-// warm-started pass 86 hand-frames/s (12 ms a frame), the whole fit with the joint pass
-// and the shape 23 hand-frames/s.
+// model, 12 views, 30 frames, one core, median CPU time on a machine with a load of 20
+// on 2 cores): the sequential warm-started pass (with its second solve per frame after
+// remasking) 104 hand-frames/s, the whole fit with the joint pass and the shape 45
+// hand-frames/s. What made it fast (the same run before: 14 hand-frames/s): the
+// keypoint terms with closed-form Jacobians and compressed to four residuals per
+// keypoint (keypoint_cost.h), and the normal equations' Cholesky instead of a QR for a
+// single frame. `hoikit hands fit` on the default 300-frame sessions (user CPU time of
+// the whole command, --threads 1): ring 584 hand-frames in 15 s (was 28 s), box 578 in
+// 23 s (was 26 s; its joint pass dominates).
 #pragma once
 
 #include <Eigen/Core>

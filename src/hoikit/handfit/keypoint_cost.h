@@ -26,9 +26,11 @@
 // instead of 567 (the dense Cholesky's J^T J was most of a frame's time). Without
 // Jacobians the cost returns (0, 0, 0, sqrt(c_k)), the same cost.
 //
-// Why not autodiff: with ceres::Jet<double, 61> a frame's evaluation with Jacobians took
-// about 1 ms (12 views), the keypoints alone 460 us; in closed form about 30 us
-// (bench/hand_fit_bench.cc, BM_KeypointCost). A test checks the Jacobians against
+// Why not autodiff: with ceres::Jet<double, 61> the keypoints alone take 420 us
+// (bench/hand_mesh_bench.cc, BM_KeypointsJet), and every projection and loss ran on
+// Jets too; in closed form a frame of 12 views (252 observations) costs 36.5 us with
+// Jacobians, 11.7 us without (bench/hand_fit_bench.cc, BM_KeypointCost; median CPU time
+// on a shared machine). A test checks the Jacobians against
 // central differences and the compressed cost, gradient and Gauss-Newton matrix
 // against the full residuals.
 #pragma once
