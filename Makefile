@@ -49,11 +49,21 @@ fuzz:
 	./scripts/run_fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer (GCC, -O1
-# -g1) in $(ASAN_DIR). Slow: the libraries alone took ~6 min to build and ~10 to test
-# at -O0 on 2 idle cores (issue measurement); not in .ci/run.
+# -g1) in $(ASAN_DIR). Slow (docs/fuzzing.md has the measured figures); CI runs the
+# subset below instead.
 ASAN_DIR ?= build-asan
+ASAN_ENV = ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+.PHONY: test-asan-ci
 test-asan:
 	cmake -S . -B $(ASAN_DIR) -G Ninja $(DEBUG_FLAGS) -DHOIKIT_SANITIZE=address,undefined
 	ninja -C $(ASAN_DIR) -j $(JOBS)
-	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	cd $(ASAN_DIR) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS)
+
+# CI's sanitizer subset (.ci/run, after `make test`): the same build folder, but only the
+# target hoikit_sanitizer_ci (the libraries, their unit tests listed in cmake/hoikit.cmake,
+# the fuzz regression replay and the hoikit program) and the tests labelled
+# sanitizer_ci (those unit tests, the replay, the CLI's bad-input tests).
+test-asan-ci:
+	cmake -S . -B $(ASAN_DIR) -G Ninja $(DEBUG_FLAGS) -DHOIKIT_SANITIZE=address,undefined
+	ninja -C $(ASAN_DIR) -j $(JOBS) hoikit_sanitizer_ci
+	cd $(ASAN_DIR) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -L sanitizer_ci

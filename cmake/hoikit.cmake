@@ -65,6 +65,15 @@ function(hoikit_test_library name)
   target_link_libraries(${target} PUBLIC GTest::gtest GTest::gmock)
 endfunction()
 
+# The sanitizer subset of CI (`make test-asan-ci`, .ci/run; docs/fuzzing.md): the unit
+# tests of these libraries, the CLI's bad-input tests (apps/hoikit) and the fuzz
+# regression replay carry the ctest label `sanitizer_ci`; the target
+# hoikit_sanitizer_ci builds exactly their executables (the libraries, their tests and
+# the hoikit program), not the other tests, benchmarks or the Python module.
+set(HOIKIT_SANITIZER_CI_TESTS core geometry camera markers hand sync multiview metrics
+    physics ranging io_base io)
+add_custom_target(hoikit_sanitizer_ci)
+
 function(hoikit_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   set(target hoikit_${name}_test)
@@ -74,7 +83,11 @@ function(hoikit_test name)
   endforeach()
   target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  set(properties ENVIRONMENT "HOIKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(name IN_LIST HOIKIT_SANITIZER_CI_TESTS)
+    list(APPEND properties LABELS sanitizer_ci)
+    add_dependencies(hoikit_sanitizer_ci ${target})
+  endif()
   include(GoogleTest)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "HOIKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()

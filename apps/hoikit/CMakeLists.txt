@@ -275,3 +275,10 @@ add_test(NAME cli.batch_slurm
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_batch_slurm_test)
 set_tests_properties(cli.batch_slurm PROPERTIES PASS_REGULAR_EXPRESSION "cli batch slurm: ok"
                      SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The CLI's bad-input tests also run under the sanitizers in CI (`make test-asan-ci`,
+# label sanitizer_ci: cmake/hoikit.cmake).
+set_tests_properties(cli.json_inputs cli.inputs cli.range_bad_input cli.nothing cli.messages
+                     cli.unknown_command cli.hands_detect.bad_video
+                     PROPERTIES LABELS sanitizer_ci)
+add_dependencies(hoikit_sanitizer_ci hoikit)

@@ -14,7 +14,9 @@ target_link_libraries(hoikit_fuzz_replay_test PRIVATE hoikit_fuzz_harness GTest:
                       GTest::gtest_main)
 target_compile_definitions(hoikit_fuzz_replay_test PRIVATE
   HOIKIT_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/fuzz")
-gtest_discover_tests(hoikit_fuzz_replay_test DISCOVERY_TIMEOUT 60)
+# Replayed in the sanitizer subset of CI too (cmake/hoikit.cmake, `make test-asan-ci`).
+gtest_discover_tests(hoikit_fuzz_replay_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sanitizer_ci)
+add_dependencies(hoikit_sanitizer_ci hoikit_fuzz_replay_test)
 
 if(HOIKIT_FUZZ)
   # Coverage and sanitizers on the readers only (the readers' io sources, the
@@ -26,12 +28,26 @@ if(HOIKIT_FUZZ)
     target_compile_options(${lib} PRIVATE ${instrument})
   endforeach()
   set(io ${PROJECT_SOURCE_DIR}/src/hoikit/io)
-  # Each target links what its readers need; ply and ranging compile their reader's
-  # source themselves instead of the whole io library.
-  set(fuzz_csv_links hoikit_io)
-  set(fuzz_yaml_links hoikit_io)
-  set(fuzz_keypoints_links hoikit_io)
-  set(fuzz_eval_links hoikit_io)
+  # Each target compiles its readers' sources itself and links only the libraries
+  # those need, not the whole io library (whose dependencies, calib, detect,
+  # pipeline's neighbours, would make the fuzz folder's build far longer).
+  set(fuzz_csv_sources ${io}/calibration/marker_map_csv.cc ${io}/calibration/corners_csv.cc
+      ${io}/calibration/board_visibility_csv.cc ${io}/session/session.cc
+      ${io}/hands/sync_files.cc ${io}/physics/forces_csv.cc ${io}/physics/contact_forces_csv.cc
+      ${io}/tracking/step_finger_key.cc ${io}/tracking/contacts_csv.cc
+      ${io}/benchmarks/bop_files.cc ${io}/benchmarks/eval_hand_files.cc)
+  set(fuzz_csv_links hoikit_io_base hoikit_markers hoikit_sync hoikit_metrics)
+  set(fuzz_yaml_sources ${io}/calibration/intrinsics_yaml.cc ${io}/calibration/camera_yaml.cc
+      ${io}/calibration/rig_yaml.cc ${io}/tracking/pose_check.cc ${io}/tracking/pose_yaml.cc
+      ${io}/physics/mass_properties_yaml.cc ${io}/physics/mass_properties_truth_yaml.cc
+      ${io}/session/session.cc ${io}/session/board_rig_folder.cc)
+  set(fuzz_yaml_links hoikit_io_base hoikit_markers hoikit_physics)
+  set(fuzz_keypoints_sources ${io}/hands/keypoints_jsonl.cc ${io}/hands/keypoint_import.cc
+      ${io}/ranging/fit_files.cc)
+  set(fuzz_keypoints_links hoikit_io_base hoikit_hand)
+  set(fuzz_eval_sources ${io}/benchmarks/eval_hand_files.cc ${io}/benchmarks/bop_files.cc
+      ${io}/benchmarks/fields_file.cc ${io}/tracking/track_summary_json.cc)
+  set(fuzz_eval_links hoikit_io_base hoikit_metrics hoikit_tracking)
   set(fuzz_ply_sources ${io}/benchmarks/ply_reader.cc ${io}/benchmarks/eval_hand_files.cc)
   set(fuzz_ply_links hoikit_io_base hoikit_geometry hoikit_hand)
   set(fuzz_ranging_sources ${io}/ranging/ranging_calibration_json.cc)
