@@ -38,8 +38,10 @@ clean:
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS ?= csv yaml keypoints eval ply ranging device_line
-DEBUG_FLAGS = -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+# ccache when installed (a CI machine may have none).
+CCACHE := $(shell command -v ccache 2>/dev/null)
+DEBUG_FLAGS = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+	$(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
 .PHONY: fuzz test-asan
 fuzz:
