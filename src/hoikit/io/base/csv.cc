@@ -213,7 +213,11 @@ void CsvWriter::AddRow(const std::vector<std::string>& fields) {
 }
 
 std::string FormatDouble(double value) {
-  assert(std::isfinite(value));
+  // Writers check their values first and name the row; this is the last line of
+  // defence, in every build type, so that no "nan" or "inf" ever reaches a file.
+  if (!std::isfinite(value)) {
+    throw Error(ErrorKind::kInternal, "refusing to write a non-finite value");
+  }
   char buffer[64];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
   assert(ec == std::errc());

@@ -87,7 +87,8 @@ class CsvWriter {
 };
 
 // The shortest decimal text that reads back to exactly `value` (std::to_chars); e.g.
-// 0.1 -> "0.1", 1e-20 -> "1e-20". Asserts the value is finite.
+// 0.1 -> "0.1", 1e-20 -> "1e-20". Throws an internal Error on NaN or infinity (a
+// writer's bug: writers refuse non-finite values first, naming the row).
 std::string FormatDouble(double value);
 
 }  // namespace hoikit

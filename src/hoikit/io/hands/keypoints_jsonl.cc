@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
@@ -28,27 +29,42 @@ double Number(const json& v, const std::string& source, int line,
   return x;
 }
 
+// `x` when finite; otherwise the writer's bug, refused (JSON has no NaN: nlohmann
+// would write null).
+double Finite(double x, const KeypointFrame& frame, const char* field) {
+  if (!std::isfinite(x)) {
+    throw Error(ErrorKind::kInternal, "refusing to write a non-finite " +
+                                          std::string(field) + " (frame " +
+                                          std::to_string(frame.frame) + ")");
+  }
+  return x;
+}
+
 }  // namespace
 
 std::string KeypointFrameToJson(const KeypointFrame& frame, bool write_time) {
   json j;
   j["frame"] = frame.frame;
   if (!frame.camera.empty()) j["camera"] = frame.camera;
-  if (write_time) j["t"] = frame.t;
+  if (write_time) j["t"] = Finite(frame.t, frame, "time");
   if (!frame.image.empty()) j["image"] = frame.image;
   j["hands"] = json::array();
   for (const HandDetection& h : frame.hands) {
     json hj;
     hj["side"] = std::string(HandSideName(h.side));
-    hj["score"] = h.score;
+    hj["score"] = Finite(h.score, frame, "hand score");
     hj["keypoints"] = json::array();
     for (const Keypoint2D& k : h.keypoints) {
-      hj["keypoints"].push_back({k.pixel.x(), k.pixel.y(), k.score});
+      hj["keypoints"].push_back({Finite(k.pixel.x(), frame, "keypoint pixel"),
+                                 Finite(k.pixel.y(), frame, "keypoint pixel"),
+                                 Finite(k.score, frame, "keypoint score")});
     }
     if (h.world) {
       hj["world"] = json::array();
       for (const Eigen::Vector3d& w : *h.world)
-        hj["world"].push_back({w.x(), w.y(), w.z()});
+        hj["world"].push_back({Finite(w.x(), frame, "world landmark"),
+                               Finite(w.y(), frame, "world landmark"),
+                               Finite(w.z(), frame, "world landmark")});
     }
     j["hands"].push_back(std::move(hj));
   }

@@ -29,7 +29,8 @@
 namespace hoikit {
 
 // One line, without the trailing newline. Doubles keep 17 significant digits only
-// where needed (shortest round-trip form). "t" is written only when `write_time`.
+// where needed (shortest round-trip form). "t" is written only when `write_time`. A
+// non-finite number is Error(kInternal) naming the frame (JSON has no NaN).
 std::string KeypointFrameToJson(const KeypointFrame& frame, bool write_time = true);
 
 // Parses one line. Throws Error(kBadInput) with {source, line_number, field}.
