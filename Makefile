@@ -61,11 +61,17 @@ test-asan:
 	ninja -C $(ASAN_DIR) -j $(JOBS)
 	cd $(ASAN_DIR) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS)
 
-# CI's sanitizer subset (.ci/run, after `make test`): the same build folder, but only the
-# target hoikit_sanitizer_ci (the libraries, their unit tests listed in cmake/hoikit.cmake,
-# the fuzz regression replay and the hoikit program) and the tests labelled
-# sanitizer_ci (those unit tests, the replay, the CLI's bad-input tests).
+# CI's sanitizer subset (.ci/run, after `make test`), in its own folder $(ASAN_CI_DIR): only
+# the target hoikit_sanitizer_ci (the libraries, their unit tests listed in
+# cmake/hoikit.cmake, the fuzz regression replay and the hoikit program) and the tests
+# labelled sanitizer_ci (those unit tests, the replay, the CLI's bad-input tests). At -O0:
+# the subset still compiles 542 of the build's 673 sources, and at -O1 a cold build of
+# them was estimated at ~70 min on 2 idle cores (sampled compile CPU times,
+# docs/fuzzing.md), against ~6 min for the libraries at -O0 (issue measurement).
+ASAN_CI_DIR ?= build-asan-ci
 test-asan-ci:
-	cmake -S . -B $(ASAN_DIR) -G Ninja $(DEBUG_FLAGS) -DHOIKIT_SANITIZE=address,undefined
-	ninja -C $(ASAN_DIR) -j $(JOBS) hoikit_sanitizer_ci
-	cd $(ASAN_DIR) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -L sanitizer_ci
+	cmake -S . -B $(ASAN_CI_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g1 -DNDEBUG" \
+	  $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache) -DHOIKIT_SANITIZE=address,undefined
+	ninja -C $(ASAN_CI_DIR) -j $(JOBS) hoikit_sanitizer_ci
+	cd $(ASAN_CI_DIR) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -L sanitizer_ci

@@ -40,7 +40,7 @@ if(HOIKIT_FUZZ)
   set(fuzz_yaml_sources ${io}/calibration/intrinsics_yaml.cc ${io}/calibration/camera_yaml.cc
       ${io}/calibration/rig_yaml.cc ${io}/tracking/pose_check.cc ${io}/tracking/pose_yaml.cc
       ${io}/physics/mass_properties_yaml.cc ${io}/physics/mass_properties_truth_yaml.cc
-      ${io}/session/session.cc ${io}/session/board_rig_folder.cc)
+      ${io}/session/session.cc ${io}/session/session_yaml.cc ${io}/session/board_rig_folder.cc)
   set(fuzz_yaml_links hoikit_io_base hoikit_markers hoikit_physics)
   set(fuzz_keypoints_sources ${io}/hands/keypoints_jsonl.cc ${io}/hands/keypoint_import.cc
       ${io}/ranging/fit_files.cc)
