@@ -40,8 +40,10 @@ clean:
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS ?= csv yaml keypoints eval ply ranging device_line
-DEBUG_FLAGS = -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+# ccache when installed (a CI machine may have none).
+CCACHE := $(shell command -v ccache 2>/dev/null)
+DEBUG_FLAGS = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+	$(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
 .PHONY: fuzz test-asan
 fuzz:
@@ -51,11 +53,27 @@ fuzz:
 	./scripts/run_fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer (GCC, -O1
-# -g1) in $(ASAN_DIR). Slow: the libraries alone took ~6 min to build and ~10 to test
-# at -O0 on 2 idle cores (issue measurement); not in .ci/run.
+# -g1) in $(ASAN_DIR). Slow (docs/fuzzing.md has the measured figures); CI runs the
+# subset below instead.
 ASAN_DIR ?= build-asan
+ASAN_ENV = ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+.PHONY: test-asan-ci
 test-asan:
 	cmake -S . -B $(ASAN_DIR) -G Ninja $(DEBUG_FLAGS) -DHOIKIT_SANITIZE=address,undefined
 	ninja -C $(ASAN_DIR) -j $(JOBS)
-	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	cd $(ASAN_DIR) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS)
+
+# CI's sanitizer subset (.ci/run, after `make test`), in its own folder $(ASAN_CI_DIR): only
+# the target hoikit_sanitizer_ci (the libraries, their unit tests listed in
+# cmake/hoikit.cmake, the fuzz regression replay and the hoikit program) and the tests
+# labelled sanitizer_ci (those unit tests, the replay, the CLI's bad-input tests). At -O0:
+# the subset still compiles 542 of the build's 673 sources, and at -O1 a cold build of
+# them was estimated at ~48 min on 2 idle cores (13 sampled compile CPU times, mean
+# 10.7 s; docs/fuzzing.md), against ~6 min for the libraries at -O0 (issue measurement).
+ASAN_CI_DIR ?= build-asan-ci
+test-asan-ci:
+	cmake -S . -B $(ASAN_CI_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g1 -DNDEBUG" \
+	  $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache) -DHOIKIT_SANITIZE=address,undefined
+	ninja -C $(ASAN_CI_DIR) -j $(JOBS) hoikit_sanitizer_ci
+	cd $(ASAN_CI_DIR) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -L sanitizer_ci
