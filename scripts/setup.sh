@@ -14,6 +14,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libjpeg-dev libpng-dev  # io/base/image_file decodes JPEG and PNG itself
   libssl-dev  # io/dataset/file_sha256: the dataset manifest's SHA-256 digests
+  libsimdjson-dev  # io/base/json_stream: FreiHAND-sized evaluation files at memory speed
   pybind11-dev python3-pybind11 python3-dev  # python/: `import hoikit` (docs/python.md)
   zlib1g-dev  # io/calibration/board_print: the CRC of the PNG pHYs chunk
   python3-flatbuffers python3-onnx python3-numpy  # tools/models: TFLite -> ONNX

@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <exception>
 #include <map>
 #include <vector>
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/parallel.h"
 #include "hoikit/io/benchmarks/eval_hand_files.h"
 #include "hoikit/io/hands/hand_fit_jsonl.h"
 #include "hoikit/io/hands/multiview_truth.h"
@@ -21,12 +23,36 @@ std::vector<HandFrame> ReadGroundTruth(const EvalHandPaths& paths, HandBenchmark
                                             : ReadPredJson(paths.gt.string());
   }
   if (paths.gt_xyz.empty()) ThrowUsage("give --gt, or --gt-xyz (and --gt-verts)");
-  const std::vector<Eigen::Matrix3Xd> xyz = ReadPointListsJson(paths.gt_xyz.string());
-  const std::vector<Eigen::Matrix3Xd> verts =
+  std::vector<Eigen::Matrix3Xd> xyz = ReadPointListsJson(paths.gt_xyz.string());
+  std::vector<Eigen::Matrix3Xd> verts =
       paths.gt_verts.empty() ? std::vector<Eigen::Matrix3Xd>{}
                              : ReadPointListsJson(paths.gt_verts.string());
-  return JoinFrames(xyz, verts,
+  return JoinFrames(std::move(xyz), std::move(verts),
                     paths.gt_xyz.string() + " and " + paths.gt_verts.string());
+}
+
+// The ground truth and the predictions of a JSON benchmark, read on two threads when
+// --threads allows (each file is parsed on one; FreiHAND's 1.8 GB in about half the
+// time). When both fail, the ground truth's error is the one reported, as when they
+// are read one after the other.
+void ReadJsonBenchmark(const EvalHandPaths& paths, HandBenchmark format,
+                       std::vector<HandFrame>* gt, std::vector<HandFrame>* pred) {
+  std::exception_ptr failed[2];
+  ParallelFor(0, 2, [&](std::size_t k) {
+    try {
+      if (k == 0) {
+        *gt = ReadGroundTruth(paths, format);
+      } else {
+        *pred = format == HandBenchmark::kHoikit ? ReadHoikitHandJson(paths.pred.string())
+                                                 : ReadPredJson(paths.pred.string());
+      }
+    } catch (...) {
+      failed[k] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& e : failed) {
+    if (e) std::rethrow_exception(e);
+  }
 }
 
 // DexYCB: the ground truth's image ids must all be predicted, and nothing else.
@@ -158,9 +184,7 @@ EvalHandSummary EvaluateHandFiles(const EvalHandPaths& paths,
     ReadDexYcb(paths, &gt, &pred);
     eval_options.pa.norm_epsilon = 1e-11;  // the reference adds 1e-8 to norms in mm
   } else {
-    gt = ReadGroundTruth(paths, options.format);
-    pred = options.format == HandBenchmark::kHoikit ? ReadHoikitHandJson(pred_path)
-                                                    : ReadPredJson(pred_path);
+    ReadJsonBenchmark(paths, options.format, &gt, &pred);
     if (options.format == HandBenchmark::kHo3d) {
       CheckHo3dFrame(pred, pred_path);
       Ho3dToHoikit(&gt);

@@ -42,6 +42,52 @@ TEST(PredJson, ReadsFramesAndPythonNaN) {
   EXPECT_THROW(ReadPredJson("/nonexistent/pred.json"), Error);
 }
 
+// "field|message" of the error ReadPredJson throws on `text`.
+std::string PredError(const std::string& text) {
+  try {
+    ReadPredJson(Write("pred_bad.json", text));
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+    return e.where().field + "|" + e.message();
+  }
+  ADD_FAILURE() << "no error for " << text;
+  return {};
+}
+
+TEST(PredJson, ErrorsNameTheListTheFrameAndThePoint) {
+  const std::string kp = Kp(0.1);
+  EXPECT_EQ(PredError("[[" + kp + "], [[[1, 2, 3], [1, 1e999, 0]]]]"),
+            "[1][0][1]|not valid JSON: a malformed number, or one beyond a double's range");
+  EXPECT_EQ(PredError("[[" + kp + ", [[1, \"a\", 0]]], []]"), "[0][1][0]|expected a number");
+  EXPECT_EQ(PredError("[[" + kp + "], [], []]"),
+            "|expected [keypoint lists, vertex lists] (pred.json)");
+  EXPECT_EQ(PredError("[[" + kp + "]]"),
+            "|expected [keypoint lists, vertex lists] (pred.json)");
+  EXPECT_EQ(PredError("{\"xyz\": []}"),
+            "|expected [keypoint lists, vertex lists] (pred.json)");
+  EXPECT_EQ(PredError("[[" + kp + "], 3]"), "[1]|expected a list of frames");
+  EXPECT_EQ(PredError("[[], []]"), "|no frames");
+  EXPECT_EQ(PredError("[[" + kp + "], []] [1]"),
+            "|not valid JSON: text after the JSON value");
+  EXPECT_EQ(PredError("[[" + kp + ", " + kp), "[0]|not valid JSON: the file ends inside a list");
+}
+
+TEST(PointListsJson, ReadsFramesAndNamesTheFrameInErrors) {
+  const std::vector<Eigen::Matrix3Xd> f =
+      ReadPointListsJson(Write("xyz.json", "[" + Kp(0.1) + ", " + Kp(0.25) + "]\n"));
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[1].cols(), 21);
+  EXPECT_DOUBLE_EQ(f[1](0, 3), 0.25);
+  try {
+    ReadPointListsJson(Write("xyz_bad.json", "[" + Kp(0.1) + ", [[0, 0, []]]]"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().field, "[1][0]");
+    EXPECT_EQ(e.message(), "expected a number");
+  }
+  EXPECT_THROW(ReadPointListsJson(Write("xyz_empty.json", "[]")), Error);
+}
+
 TEST(DexYcbText, RefusesAnImageIdThatIsNoIntOrNotFinite) {
   for (const std::string id : {"1e300", "-1", "nan", "inf", "2.5"}) {
     std::string line = id;

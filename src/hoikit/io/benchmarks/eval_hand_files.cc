@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "hoikit/core/error.h"
+#include "hoikit/io/base/json_stream.h"
 #include "hoikit/io/base/json_value.h"
 #include "hoikit/io/base/whole_file.h"
 
@@ -16,21 +17,9 @@ using nlohmann::json;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Python's json module writes NaN, Infinity and -Infinity, which JSON does not allow;
-// these files hold no strings with those letters, so the tokens are turned into null.
-void ReplaceNonFiniteTokens(std::string* text) {
-  for (const char* token : {"-Infinity", "Infinity", "NaN"}) {
-    const std::string t = token;
-    for (std::size_t at = text->find(t); at != std::string::npos;
-         at = text->find(t, at)) {
-      text->replace(at, t.size(), "null");
-    }
-  }
-}
-
 json ParseJson(const std::string& path) {
   std::string text = ReadNonEmptyFile(path);
-  ReplaceNonFiniteTokens(&text);
+  ReplacePythonNonFiniteTokens(&text);
   return ParseJsonText(text, ErrorLocation(path));
 }
 
@@ -57,15 +46,13 @@ Eigen::Matrix3Xd Points(const json& list, const std::string& path,
   return p;
 }
 
-std::vector<Eigen::Matrix3Xd> FrameList(const json& frames, const std::string& path,
-                                        const std::string& field) {
-  if (!frames.is_array())
-    ThrowBadInput("expected a list of frames", ErrorLocation(path, 0, field));
-  std::vector<Eigen::Matrix3Xd> out(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    out[i] = Points(frames[i], path, field + "[" + std::to_string(i) + "]");
-  }
-  return out;
+// The list of frames of points at the stream's current value; `field` is its key path.
+std::vector<Eigen::Matrix3Xd> FrameList(JsonListStream& in, const std::string& field) {
+  const ErrorLocation where(in.path(), 0, field);
+  if (!in.EnterList()) ThrowBadInput("expected a list of frames", where);
+  std::vector<Eigen::Matrix3Xd> frames;
+  while (in.NextElement(where)) frames.push_back(in.Points(JsonIndex(where, frames.size())));
+  return frames;
 }
 
 }  // namespace
@@ -78,9 +65,9 @@ std::string ReadNonEmptyFile(const std::string& path) {
   return text;
 }
 
-std::vector<HandFrame> JoinFrames(const std::vector<Eigen::Matrix3Xd>& keypoints,
-                                           const std::vector<Eigen::Matrix3Xd>& vertices,
-                                           const std::string& what) {
+std::vector<HandFrame> JoinFrames(std::vector<Eigen::Matrix3Xd>&& keypoints,
+                                  std::vector<Eigen::Matrix3Xd>&& vertices,
+                                  const std::string& what) {
   if (!vertices.empty() && keypoints.size() != vertices.size()) {
     ThrowBadInput(what + ": " + std::to_string(keypoints.size()) +
                   " keypoint frames but " + std::to_string(vertices.size()) +
@@ -88,26 +75,40 @@ std::vector<HandFrame> JoinFrames(const std::vector<Eigen::Matrix3Xd>& keypoints
   }
   std::vector<HandFrame> frames(keypoints.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    frames[i].keypoints = keypoints[i];
-    frames[i].vertices = vertices.empty() ? Eigen::Matrix3Xd(3, 0) : vertices[i];
+    frames[i].keypoints = std::move(keypoints[i]);
+    frames[i].vertices =
+        vertices.empty() ? Eigen::Matrix3Xd(3, 0) : std::move(vertices[i]);
   }
+  keypoints.clear();
+  vertices.clear();
   return frames;
 }
 
+std::vector<HandFrame> JoinFrames(const std::vector<Eigen::Matrix3Xd>& keypoints,
+                                  const std::vector<Eigen::Matrix3Xd>& vertices,
+                                  const std::string& what) {
+  return JoinFrames(std::vector<Eigen::Matrix3Xd>(keypoints),
+                    std::vector<Eigen::Matrix3Xd>(vertices), what);
+}
+
 std::vector<HandFrame> ReadPredJson(const std::string& path) {
-  const json j = ParseJson(path);
-  if (!j.is_array() || j.size() != 2) {
-    ThrowBadInput("expected [keypoint lists, vertex lists] (pred.json)",
-                  ErrorLocation(path));
-  }
-  const std::vector<Eigen::Matrix3Xd> xyz = FrameList(j[0], path, "[0]");
-  const std::vector<Eigen::Matrix3Xd> verts = FrameList(j[1], path, "[1]");
-  if (xyz.empty()) ThrowBadInput("no frames", ErrorLocation(path));
-  return JoinFrames(xyz, verts, path);
+  JsonListStream in(path);
+  const ErrorLocation file(path);
+  const std::string shape = "expected [keypoint lists, vertex lists] (pred.json)";
+  if (!in.EnterList() || !in.NextElement(file)) ThrowBadInput(shape, file);
+  std::vector<Eigen::Matrix3Xd> xyz = FrameList(in, "[0]");
+  if (!in.NextElement(file)) ThrowBadInput(shape, file);
+  std::vector<Eigen::Matrix3Xd> verts = FrameList(in, "[1]");
+  if (in.NextElement(file)) ThrowBadInput(shape, file);
+  in.ExpectEnd();
+  if (xyz.empty()) ThrowBadInput("no frames", file);
+  return JoinFrames(std::move(xyz), std::move(verts), path);
 }
 
 std::vector<Eigen::Matrix3Xd> ReadPointListsJson(const std::string& path) {
-  const std::vector<Eigen::Matrix3Xd> frames = FrameList(ParseJson(path), path, "");
+  JsonListStream in(path);
+  std::vector<Eigen::Matrix3Xd> frames = FrameList(in, "");
+  in.ExpectEnd();
   if (frames.empty()) ThrowBadInput("no frames", ErrorLocation(path));
   return frames;
 }

@@ -9,6 +9,8 @@
 // - hoikit's JSON: {"frames": [{"frame": 0, "keypoints": [[x, y, z] x 21],
 //   "vertices": [[x, y, z], ...]}, ...]}, metres, hoikit keypoint order.
 // Python writes NaN / Infinity into JSON; they are read as NaN (a failed frame).
+// pred.json and the point lists are streamed (io/base/json_stream.h: the file's text is
+// never held whole); hoikit's JSON is parsed whole.
 #pragma once
 
 #include <string>
@@ -24,10 +26,15 @@ std::vector<HandFrame> ReadPredJson(const std::string& path);
 // A plain list of frames of points (evaluation_xyz.json or evaluation_verts.json).
 std::vector<Eigen::Matrix3Xd> ReadPointListsJson(const std::string& path);
 
-// Joins separate keypoint and vertex lists; throws when the frame counts differ.
+// Joins separate keypoint and vertex lists; throws when the frame counts differ. The
+// overload taking rvalues moves the points instead of copying them (1.0 GB of
+// FreiHAND frames are not held twice).
 std::vector<HandFrame> JoinFrames(const std::vector<Eigen::Matrix3Xd>& keypoints,
-                                           const std::vector<Eigen::Matrix3Xd>& vertices,
-                                           const std::string& what);
+                                  const std::vector<Eigen::Matrix3Xd>& vertices,
+                                  const std::string& what);
+std::vector<HandFrame> JoinFrames(std::vector<Eigen::Matrix3Xd>&& keypoints,
+                                  std::vector<Eigen::Matrix3Xd>&& vertices,
+                                  const std::string& what);
 
 // HO-3D -> hoikit: x_cv = diag(1, -1, -1) x_gl for keypoints and vertices, and joint
 // j of hoikit's order = HO-3D joint kHo3dJointForHoikit[j] (HO-3D's
