@@ -84,3 +84,7 @@ hoikit_bench(hoikit_batch_bench SOURCES batch_bench.cc
              LIBS hoikit_core benchmark::benchmark)
 target_compile_definitions(hoikit_batch_bench PRIVATE HOIKIT_EXECUTABLE="$<TARGET_FILE:hoikit>")
 add_dependencies(hoikit_batch_bench hoikit)
+
+# Keypoint JSON lines: a 20,000-line file read whole, and one line parsed.
+hoikit_bench(hoikit_keypoints_jsonl_bench SOURCES keypoints_jsonl_bench.cc
+             LIBS hoikit_io benchmark::benchmark)

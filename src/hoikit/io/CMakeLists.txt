@@ -39,6 +39,9 @@ hoikit_library(io LAYER 6
        detect
        calib
   EXTERNAL opencv_core nlohmann_json::nlohmann_json OpenSSL::Crypto z opencv_imgcodecs)
+# hands/keypoints_jsonl parses with simdjson; private, as in io/base/CMakeLists.txt.
+find_package(simdjson REQUIRED)
+target_link_libraries(hoikit_io PRIVATE simdjson::simdjson)
 
 hoikit_test(io
   SOURCES calibration/intrinsics_yaml_test.cc calibration/rig_yaml_test.cc

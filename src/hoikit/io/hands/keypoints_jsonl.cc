@@ -1,5 +1,8 @@
 #include "hoikit/io/hands/keypoints_jsonl.h"
 
+#include <simdjson.h>
+
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -20,12 +23,31 @@ using nlohmann::json;
                 "see docs/formats.md \"Keypoint JSON lines\"");
 }
 
-double Number(const json& v, const std::string& source, int line,
+using simdjson::dom::element;
+
+// The member `key` of `object`, if it has one.
+std::optional<element> Member(const simdjson::dom::object& object, std::string_view key) {
+  element value;
+  if (object.at_key(key).get(value)) return std::nullopt;
+  return value;
+}
+
+double Number(const element& v, const std::string& source, int line,
               const std::string& field) {
-  if (!v.is_number()) Bad("not a number", source, line, field);
-  const double x = v.get<double>();
+  double x = 0.0;
+  if (!v.is_number() || v.get_double().get(x)) Bad("not a number", source, line, field);
   if (!std::isfinite(x)) Bad("not a finite number", source, line, field);
   return x;
+}
+
+// The optional string member `key` ("" when absent).
+std::string String(const simdjson::dom::object& object, const std::string& key,
+                   const std::string& source, int line) {
+  const std::optional<element> value = Member(object, key);
+  if (!value) return {};
+  std::string_view text;
+  if (value->get(text)) Bad("not a string", source, line, key);
+  return std::string(text);
 }
 
 }  // namespace
@@ -55,84 +77,104 @@ std::string KeypointFrameToJson(const KeypointFrame& frame, bool write_time) {
   return j.dump();
 }
 
+// Parsed with simdjson's DOM API (libsimdjson-dev): the whole line is validated, as
+// with any JSON parser, at ~8x nlohmann's speed (bench/keypoints_jsonl_bench.cc).
 KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source,
                                 int line_number, bool* has_time) {
-  const json j = json::parse(line, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.is_object()) {
+  thread_local simdjson::dom::parser parser;
+  thread_local std::vector<char> padded;
+  padded.resize(line.size() + simdjson::SIMDJSON_PADDING);
+  std::copy(line.begin(), line.end(), padded.begin());
+  element root;
+  simdjson::dom::object j;
+  if (parser.parse(padded.data(), line.size(), false).get(root) || root.get(j)) {
     Bad("not a JSON object", source, line_number, "");
   }
   KeypointFrame frame;
-  if (!j.contains("frame") || !j["frame"].is_number_integer()) {
+  const std::optional<element> frame_number = Member(j, "frame");
+  if (!frame_number || frame_number->get_int64().get(frame.frame)) {
     Bad("missing or non-integer", source, line_number, "frame");
   }
-  frame.frame = j["frame"].get<std::int64_t>();
-  if (j.contains("camera")) {
-    if (!j["camera"].is_string()) Bad("not a string", source, line_number, "camera");
-    frame.camera = j["camera"].get<std::string>();
-  }
-  if (j.contains("image")) {
-    if (!j["image"].is_string()) Bad("not a string", source, line_number, "image");
-    frame.image = j["image"].get<std::string>();
-  }
-  const bool timed = j.contains("t") && !j["t"].is_null();
-  if (timed) frame.t = Number(j["t"], source, line_number, "t");
+  frame.camera = String(j, "camera", source, line_number);
+  frame.image = String(j, "image", source, line_number);
+  const std::optional<element> t = Member(j, "t");
+  const bool timed = t && !t->is_null();
+  if (timed) frame.t = Number(*t, source, line_number, "t");
   if (has_time) *has_time = timed;
-  if (!j.contains("hands") || !j["hands"].is_array()) {
+  simdjson::dom::array hands;
+  const std::optional<element> hands_value = Member(j, "hands");
+  if (!hands_value || hands_value->get(hands)) {
     Bad("missing or not an array", source, line_number, "hands");
   }
-  for (std::size_t h = 0; h < j["hands"].size(); ++h) {
-    const json& hj = j["hands"][h];
-    const std::string at = "hands[" + std::to_string(h) + "]";
-    if (!hj.is_object()) Bad("not an object", source, line_number, at);
+  std::size_t h = 0;
+  for (const element hand : hands) {
+    const std::string at = "hands[" + std::to_string(h++) + "]";
+    simdjson::dom::object hj;
+    if (hand.get(hj)) Bad("not an object", source, line_number, at);
     HandDetection det;
-    if (hj.contains("side")) {
-      const auto side = hj["side"].is_string()
-                            ? ParseHandSide(hj["side"].get<std::string>())
-                            : std::nullopt;
+    if (const std::optional<element> side_value = Member(hj, "side")) {
+      std::string_view name;
+      const auto side = side_value->get(name) ? std::nullopt
+                                               : ParseHandSide(std::string(name));
       if (!side) Bad("must be \"left\" or \"right\"", source, line_number, at + ".side");
       det.side = *side;
     }
-    det.score = hj.contains("score")
-                    ? Number(hj["score"], source, line_number, at + ".score")
-                    : 1.0;
+    const std::optional<element> score = Member(hj, "score");
+    det.score = score ? Number(*score, source, line_number, at + ".score") : 1.0;
     if (det.score < 0 || det.score > 1)
       Bad("outside [0, 1]", source, line_number, at + ".score");
-    if (!hj.contains("keypoints") || !hj["keypoints"].is_array() ||
-        hj["keypoints"].size() != kNumHandKeypoints) {
+    simdjson::dom::array keypoints;
+    const std::optional<element> keypoints_value = Member(hj, "keypoints");
+    if (!keypoints_value || keypoints_value->get(keypoints) ||
+        keypoints.size() != kNumHandKeypoints) {
       Bad("must be an array of 21 [x, y, score]", source, line_number, at + ".keypoints");
     }
-    for (int i = 0; i < kNumHandKeypoints; ++i) {
-      const json& k = hj["keypoints"][i];
+    int i = 0;
+    for (const element k : keypoints) {
       const std::string field = at + ".keypoints[" + std::to_string(i) + "]";
-      if (k.is_null()) continue;  // not detected: score 0
-      if (!k.is_array() || k.size() < 2 || k.size() > 3) {
+      if (k.is_null()) {  // not detected: score 0
+        ++i;
+        continue;
+      }
+      simdjson::dom::array xys;
+      if (k.get(xys) || xys.size() < 2 || xys.size() > 3) {
         Bad("must be [x, y] or [x, y, score]", source, line_number, field);
       }
-      const double x = Number(k[0], source, line_number, field + ".x");
-      const double y = Number(k[1], source, line_number, field + ".y");
+      double v[3];
+      int n = 0;
+      for (const element c : xys) {
+        v[n] = Number(c, source, line_number, field + (n == 0 ? ".x" : n == 1 ? ".y" : ".score"));
+        ++n;
+      }
+      const double x = v[0], y = v[1];
       // The image's top-left edge is at (-0.5, -0.5) in OpenCV's pixel-centre convention.
       if (x < -0.5 || y < -0.5) {
         Bad("negative pixel coordinate (left of or above the image)", source, line_number,
             field);
       }
       det.keypoints[i].pixel = {x, y};
-      det.keypoints[i].score =
-          k.size() == 3 ? Number(k[2], source, line_number, field + ".score") : det.score;
+      det.keypoints[i].score = n == 3 ? v[2] : det.score;
       if (det.keypoints[i].score < 0 || det.keypoints[i].score > 1) {
         Bad("score outside [0, 1]", source, line_number, field);
       }
+      ++i;
     }
-    if (hj.contains("world") && !hj["world"].is_null()) {
-      if (!hj["world"].is_array() || hj["world"].size() != kNumHandKeypoints) {
+    const std::optional<element> world_value = Member(hj, "world");
+    if (world_value && !world_value->is_null()) {
+      simdjson::dom::array world_list;
+      if (world_value->get(world_list) || world_list.size() != kNumHandKeypoints) {
         Bad("must be an array of 21 [x, y, z]", source, line_number, at + ".world");
       }
       std::array<Eigen::Vector3d, kNumHandKeypoints> w;
-      for (int i = 0; i < kNumHandKeypoints; ++i) {
-        const json& p = hj["world"][i];
-        const std::string field = at + ".world[" + std::to_string(i) + "]";
-        if (!p.is_array() || p.size() != 3)
+      int p = 0;
+      for (const element point : world_list) {
+        const std::string field = at + ".world[" + std::to_string(p) + "]";
+        simdjson::dom::array xyz;
+        if (point.get(xyz) || xyz.size() != 3)
           Bad("must be [x, y, z]", source, line_number, field);
-        for (int c = 0; c < 3; ++c) w[i][c] = Number(p[c], source, line_number, field);
+        int c = 0;
+        for (const element value : xyz) w[p][c++] = Number(value, source, line_number, field);
+        ++p;
       }
       det.world = w;
     }

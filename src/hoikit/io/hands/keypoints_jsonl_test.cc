@@ -59,6 +59,11 @@ TEST(KeypointsJsonl, RejectsBadLinesWithTheirLineNumber) {
       Replace(good, "[100.25,200.5,0.9],", ""),  // 20 keypoints
       Replace(good, "\"side\":\"left\"", "\"side\":\"middle\""),
       Replace(good, "\"frame\":12", "\"frame\":\"12\""),
+      Replace(good, "\"frame\":12", "\"frame\":12.5"),
+      Replace(good, "\"frame\":12", "\"frame\":18446744073709551615"),  // > int64
+      Replace(good, "{", "{\"extra\":[1,,2],"),  // malformed where nothing is read
+      good + " {}",                              // text after the object
+      Replace(good, "\"score\":", "\"score\":\"high\",\"was\":"),
   };
   for (const std::string& line : bad) {
     std::istringstream in(good + "\n\n" + line + "\n" + good + "\n");
