@@ -2,6 +2,7 @@
 
 #include <simdjson.h>
 
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,17 @@ struct ByteClasses {
   }
 };
 constexpr ByteClasses kClasses;
+
+// Whether any of the eight bytes at `p` is >= 0x40 or a '"' (SWAR: a byte of
+// x = word ^ "\"\"..." is zero where the word holds '"').
+bool MayMatter(const char* p) {
+  std::uint64_t word;
+  std::memcpy(&word, p, sizeof(word));
+  constexpr std::uint64_t kOnes = 0x0101010101010101ULL, kHigh = 0x8080808080808080ULL;
+  const std::uint64_t x = word ^ (kOnes * '"');
+  const bool has_quote = ((x - kOnes) & ~x & kHigh) != 0;
+  return has_quote || (word & 0xC0C0C0C0C0C0C0C0ULL) != 0;
+}
 
 bool IsSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
 
@@ -127,6 +139,11 @@ struct JsonListStream::Impl {
       const char* p = buffer.get() + begin + length;
       const char* const stop = buffer.get() + end;
       for (; p < stop; ++p) {
+        // Inside a list or object, outside strings, only bytes >= 0x40 (brackets,
+        // braces, N, I, and also e/E) and '"' matter: eight bytes of digits, signs,
+        // dots, commas and white space are passed over at once.
+        while (depth > 0 && !in_string && stop - p >= 8 && !MayMatter(p)) p += 8;
+        if (p == stop) break;
         const unsigned char c = static_cast<unsigned char>(*p);
         if (in_string) {
           if (escaped) {
