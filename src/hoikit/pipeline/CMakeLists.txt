@@ -28,6 +28,7 @@ set_source_files_properties(hand_model_python.cc PROPERTIES
 hoikit_test(pipeline
   SOURCES calibrate_stage_test.cc locate_stage_test.cc image_pairing_test.cc
           stage_brief_report_test.cc hand_model_stage_test.cc drawing_names_test.cc
+          eval_hand_stage_test.cc
   DEPS pipeline testing)
 
 # The stages on small rendered sessions: shared-board rig, tracking, multi-view hands.
