@@ -24,9 +24,9 @@ std::vector<HandFrame> ReadGroundTruth(const EvalHandPaths& paths, HandBenchmark
   }
   if (paths.gt_xyz.empty()) ThrowUsage("give --gt, or --gt-xyz (and --gt-verts)");
   std::vector<Eigen::Matrix3Xd> xyz = ReadPointListsJson(paths.gt_xyz.string());
-  std::vector<Eigen::Matrix3Xd> verts =
-      paths.gt_verts.empty() ? std::vector<Eigen::Matrix3Xd>{}
-                             : ReadPointListsJson(paths.gt_verts.string());
+  std::vector<Eigen::Matrix3Xd> verts = paths.gt_verts.empty()
+                                            ? std::vector<Eigen::Matrix3Xd>{}
+                                            : ReadPointListsJson(paths.gt_verts.string());
   return JoinFrames(std::move(xyz), std::move(verts),
                     paths.gt_xyz.string() + " and " + paths.gt_verts.string());
 }

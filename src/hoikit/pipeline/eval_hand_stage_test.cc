@@ -16,7 +16,7 @@ namespace hoikit {
 namespace {
 
 constexpr int kFrames = 4;
-constexpr int kFailedFrame = 2;  // written as Python writes NaN
+constexpr int kFailedFrame = 2;                // written as Python writes NaN
 const Eigen::Vector3d kShift(0.01, 0.0, 0.0);  // metres
 
 // Frame f's points as JSON, Python's shortest round-trip form, shifted by `shift`.

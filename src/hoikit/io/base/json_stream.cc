@@ -34,7 +34,8 @@ struct ByteClasses {
     of[static_cast<unsigned char>('"')] = kQuote;
     // The first letters of Python's NaN and Infinity (JSON's own literals are lower
     // case: true, false, null).
-    of[static_cast<unsigned char>('N')] = of[static_cast<unsigned char>('I')] = kNonFinite;
+    of[static_cast<unsigned char>('N')] = of[static_cast<unsigned char>('I')] =
+        kNonFinite;
   }
 };
 constexpr ByteClasses kClasses;

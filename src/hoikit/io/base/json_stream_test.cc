@@ -89,8 +89,8 @@ TEST(JsonListStream, ReadsFramesAcrossBlocksAndAFrameLargerThanABlock) {
 }
 
 TEST(JsonListStream, NullNaNAndInfinityAreNaNAndStringsAreSkipped) {
-  const std::vector<Eigen::Matrix3Xd> f = ReadFrames(
-      Write("nan.json", "[[[null, NaN, -Infinity]], [], [[1e-3, 2, -0.5]]]"));
+  const std::vector<Eigen::Matrix3Xd> f =
+      ReadFrames(Write("nan.json", "[[[null, NaN, -Infinity]], [], [[1e-3, 2, -0.5]]]"));
   ASSERT_EQ(f.size(), 3u);
   EXPECT_TRUE(f[0].array().isNaN().all());
   EXPECT_EQ(f[1].cols(), 0);
@@ -115,7 +115,8 @@ TEST(JsonListStream, ErrorsNameTheFrameAndThePoint) {
   EXPECT_EQ(ErrorOf("[[[1, 2, 3]] [[1, 2, 3]]]").substr(0, 16), "|not valid JSON:");
   EXPECT_EQ(ErrorOf("[[[1, 2 3]]]").substr(0, 22), "[0][0]|not valid JSON:");
   EXPECT_EQ(ErrorOf("[[[1, 2, 3]]] x"), "|not valid JSON: text after the JSON value");
-  EXPECT_EQ(ErrorOf("[[[1, 2, 3]], [[1, 2"), "[1]|not valid JSON: the file ends inside a value");
+  EXPECT_EQ(ErrorOf("[[[1, 2, 3]], [[1, 2"),
+            "[1]|not valid JSON: the file ends inside a value");
   EXPECT_EQ(ErrorOf("[[[1, 2, 3]]"), "|not valid JSON: the file ends inside a list");
   EXPECT_EQ(ErrorOf(" \n\t"), "|the file is empty");
 }

@@ -56,9 +56,11 @@ std::string PredError(const std::string& text) {
 
 TEST(PredJson, ErrorsNameTheListTheFrameAndThePoint) {
   const std::string kp = Kp(0.1);
-  EXPECT_EQ(PredError("[[" + kp + "], [[[1, 2, 3], [1, 1e999, 0]]]]"),
-            "[1][0][1]|not valid JSON: a malformed number, or one beyond a double's range");
-  EXPECT_EQ(PredError("[[" + kp + ", [[1, \"a\", 0]]], []]"), "[0][1][0]|expected a number");
+  EXPECT_EQ(
+      PredError("[[" + kp + "], [[[1, 2, 3], [1, 1e999, 0]]]]"),
+      "[1][0][1]|not valid JSON: a malformed number, or one beyond a double's range");
+  EXPECT_EQ(PredError("[[" + kp + ", [[1, \"a\", 0]]], []]"),
+            "[0][1][0]|expected a number");
   EXPECT_EQ(PredError("[[" + kp + "], [], []]"),
             "|expected [keypoint lists, vertex lists] (pred.json)");
   EXPECT_EQ(PredError("[[" + kp + "]]"),
@@ -69,7 +71,8 @@ TEST(PredJson, ErrorsNameTheListTheFrameAndThePoint) {
   EXPECT_EQ(PredError("[[], []]"), "|no frames");
   EXPECT_EQ(PredError("[[" + kp + "], []] [1]"),
             "|not valid JSON: text after the JSON value");
-  EXPECT_EQ(PredError("[[" + kp + ", " + kp), "[0]|not valid JSON: the file ends inside a list");
+  EXPECT_EQ(PredError("[[" + kp + ", " + kp),
+            "[0]|not valid JSON: the file ends inside a list");
 }
 
 TEST(PointListsJson, ReadsFramesAndNamesTheFrameInErrors) {

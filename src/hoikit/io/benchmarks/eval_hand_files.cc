@@ -51,7 +51,8 @@ std::vector<Eigen::Matrix3Xd> FrameList(JsonListStream& in, const std::string& f
   const ErrorLocation where(in.path(), 0, field);
   if (!in.EnterList()) ThrowBadInput("expected a list of frames", where);
   std::vector<Eigen::Matrix3Xd> frames;
-  while (in.NextElement(where)) frames.push_back(in.Points(JsonIndex(where, frames.size())));
+  while (in.NextElement(where))
+    frames.push_back(in.Points(JsonIndex(where, frames.size())));
   return frames;
 }
 

@@ -114,8 +114,8 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
     HandDetection det;
     if (const std::optional<element> side_value = Member(hj, "side")) {
       std::string_view name;
-      const auto side = side_value->get(name) ? std::nullopt
-                                               : ParseHandSide(std::string(name));
+      const auto side =
+          side_value->get(name) ? std::nullopt : ParseHandSide(std::string(name));
       if (!side) Bad("must be \"left\" or \"right\"", source, line_number, at + ".side");
       det.side = *side;
     }
@@ -143,7 +143,10 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
       double v[3];
       int n = 0;
       for (const element c : xys) {
-        v[n] = Number(c, source, line_number, field + (n == 0 ? ".x" : n == 1 ? ".y" : ".score"));
+        v[n] = Number(c, source, line_number,
+                      field + (n == 0   ? ".x"
+                               : n == 1 ? ".y"
+                                        : ".score"));
         ++n;
       }
       const double x = v[0], y = v[1];
@@ -173,7 +176,8 @@ KeypointFrame ParseKeypointLine(std::string_view line, const std::string& source
         if (point.get(xyz) || xyz.size() != 3)
           Bad("must be [x, y, z]", source, line_number, field);
         int c = 0;
-        for (const element value : xyz) w[p][c++] = Number(value, source, line_number, field);
+        for (const element value : xyz)
+          w[p][c++] = Number(value, source, line_number, field);
         ++p;
       }
       det.world = w;
