@@ -18,8 +18,9 @@ are several times an idle machine's; the CPU times are steadier), 20,137 frames,
 pred.json 1.05 GB, training_xyz.json 0.03 GB, training_verts.json 1.02 GB:
   nlohmann (before)   46:49 wall, 283 s user + 26 s sys, peak RSS 3.57 GB
   simdjson stream     5:34 wall, 27 s user + 2.3 s sys, peak RSS 0.85 GB
-  one run of this script: hoikit 94.4 s, peak RSS 0.87 GB; json.load 349.4 s,
-  peak RSS 7.53 GB; ratio 0.270 (before the scanner's eight-byte skip)
+  one run of this script: hoikit 356.9 s, peak RSS 0.87 GB; json.load 1961.9 s,
+  peak RSS 7.53 GB; ratio 0.182 (an earlier run, before the scanner's eight-byte
+  skip and at a lower load: 94.4 s against 349.4 s, 0.270)
 The metrics (nanoflann's F-score trees) are now about 2/3 of hoikit's CPU time.
 The printed figures of both binaries are identical to the last digit (--json).
 
