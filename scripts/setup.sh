@@ -20,6 +20,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libjpeg-dev libpng-dev  # io/base/image_file decodes JPEG and PNG itself
   libssl-dev  # io/dataset/file_sha256: the dataset manifest's SHA-256 digests
+  libsimdjson-dev  # io/base/json_stream: FreiHAND-sized evaluation files at memory speed
   zlib1g-dev  # io/calibration/board_print: the CRC of the PNG pHYs chunk
 )
 # Only for the tests, the Python module, the models and the fuzzers.
