@@ -84,3 +84,10 @@ hoikit_bench(hoikit_batch_bench SOURCES batch_bench.cc
              LIBS hoikit_core benchmark::benchmark)
 target_compile_definitions(hoikit_batch_bench PRIVATE HOIKIT_EXECUTABLE="$<TARGET_FILE:hoikit>")
 add_dependencies(hoikit_batch_bench hoikit)
+
+# The live touch benchmark: bare landmark inference vs the whole `hoikit touch` loop
+# on a 640x480 video, full and lite, with the ratio and the latency percentiles.
+hoikit_bench(hoikit_touch_bench SOURCES touch_bench.cc
+             LIBS hoikit_report hoikit_acquire_testing opencv_imgcodecs opencv_videoio
+                  benchmark::benchmark)
+target_compile_definitions(hoikit_touch_bench PRIVATE HOIKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

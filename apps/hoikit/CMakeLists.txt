@@ -9,7 +9,7 @@ add_executable(hoikit
   batch.cc batch_sessions.cc
   calibrate.cc board.cc rig.cc locate.cc compare.cc run.cc track.cc locate_points.cc interaction_fields.cc
   sync.cc hands.cc hands_import.cc hands_triangulate.cc hands_fit.cc hands_detect.cc hand_model.cc
-  range.cc range_stream.cc range_calibrate.cc range_eval.cc
+  range.cc range_stream.cc range_calibrate.cc range_eval.cc touch.cc
   eval.cc eval_hand.cc eval_object.cc eval_fields.cc
   acquire.cc acquire_common.cc acquire_menu.cc
   mass.cc physics.cc device_sim.cc dataset.cc dataset_export.cc dataset_check.cc
@@ -275,3 +275,22 @@ add_test(NAME cli.batch_slurm
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_batch_slurm_test)
 set_tests_properties(cli.batch_slurm PROPERTIES PASS_REGULAR_EXPRESSION "cli batch slurm: ok"
                      SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# hoikit touch: bad input, and with the hand models a video made from a test photo
+# (hoikit_test_video writes it), an image folder and the hands detect | range pipe.
+add_executable(hoikit_test_video cli_test_video.cc)
+target_link_libraries(hoikit_test_video PRIVATE hoikit_acquire_testing opencv_imgcodecs)
+target_include_directories(hoikit_test_video PRIVATE ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME cli.touch
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_touch_test.sh $<TARGET_FILE:hoikit>
+                 $<TARGET_FILE:hoikit_test_video> ${CMAKE_CURRENT_BINARY_DIR}/cli_touch_test
+                 ${PROJECT_SOURCE_DIR}/tests/data/hands/left_palm_a.jpg)
+set_tests_properties(cli.touch PROPERTIES PASS_REGULAR_EXPRESSION "cli touch: ok"
+                     SKIP_RETURN_CODE 77)
+# hoikit handover --video / --images on a video made from the coffee cup photo.
+add_test(NAME cli.handover_live
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_handover_live_test.sh $<TARGET_FILE:hoikit>
+                 $<TARGET_FILE:hoikit_test_video> ${CMAKE_CURRENT_BINARY_DIR}/cli_handover_live_test
+                 ${PROJECT_SOURCE_DIR}/tests/data/objects/coffee_300x200.jpg)
+set_tests_properties(cli.handover_live PROPERTIES PASS_REGULAR_EXPRESSION "cli handover live: ok"
+                     SKIP_RETURN_CODE 77)

@@ -1,7 +1,11 @@
-// hoikit handover SESSION: seed 002's handover perception on a handover session — the
+// hoikit handover SESSION | --video F | --images DIR | --camera N: seed 002's handover
+// perception on a handover session, or live on the networks' detections of each frame
+// (pipeline/handover_live_stage.h) — the
 // proximity gate with its reasons, the gated object's pose from its 9 keypoints with
 // 1 sigma, the handover state and events, as JSON lines per frame; with ground truth,
 // the accuracy (pipeline/handover_stage.h; docs/handover.md).
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -10,7 +14,9 @@
 #include "common.h"
 #include "option_checks.h"
 #include "hoikit/core/error.h"
+#include "hoikit/pipeline/handover_live_stage.h"
 #include "hoikit/pipeline/handover_stage.h"
+#include "hoikit/report/handover_live_report.h"
 #include "hoikit/report/handover_report.h"
 
 namespace hoikit::cli {
@@ -21,7 +27,56 @@ struct HandoverArgs {
   bool no_depth = false, json = false;
   HandoverStageOptions options;
   CommonFlags common;
+  // Live input (handover_live_stage.h).
+  std::string video, images, camera_model, models, hand_model = "full";
+  int camera = -1;
+  HandoverLiveOptions live;
 };
+
+std::atomic<bool> g_stop{false};
+extern "C" void OnHandoverSignal(int) { g_stop = true; }
+
+// hoikit handover --video | --images | --camera: JSON lines on stdout, the summary on
+// stderr.
+int RunLive(HandoverArgs& a) {
+  if (!a.depth.empty() || !a.out.empty() || a.no_depth) {
+    ThrowUsage("--depth, --no-depth and --out are for a SESSION; live input has no depth "
+               "and writes its lines to stdout");
+  }
+  FrameStreamInput input;
+  if (!a.video.empty()) {
+    input = {FrameStreamInput::Kind::kVideo, a.video};
+  } else if (!a.images.empty()) {
+    input = {FrameStreamInput::Kind::kImages, a.images};
+  } else {
+    input = {FrameStreamInput::Kind::kCamera, {}, a.camera};
+  }
+  HandoverLiveOptions& o = a.live;
+  o.processing = a.options.processing;
+  o.camera_yaml = a.camera_model;
+  o.objects_csv = a.objects;
+  o.networks.hands.models_dir = a.models;
+  o.networks.hands.complexity =
+      a.hand_model == "lite" ? ModelComplexity::kLite : ModelComplexity::kFull;
+  HandoverLiveCallbacks callbacks;
+  callbacks.on_frame = [](const HandoverLiveFrame& frame) {
+    std::fputs((HandoverLiveFrameJson(frame) + "\n").c_str(), stdout);
+    std::fflush(stdout);
+  };
+  callbacks.on_warning = [&](const std::string& w) {
+    if (!a.common.quiet) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  };
+  callbacks.stop = &g_stop;
+  std::signal(SIGINT, OnHandoverSignal);
+  std::signal(SIGTERM, OnHandoverSignal);
+  const HandoverLiveSummary summary = RunHandoverLive(input, o, callbacks);
+  if (a.json) {
+    std::fprintf(stderr, "%s\n", HandoverLiveJson(summary).dump().c_str());
+  } else if (!a.common.quiet) {
+    PrintHandoverLive(summary, stderr);
+  }
+  return 0;
+}
 
 HandoverZone ParseZone(const std::string& text) {
   std::istringstream in(text);
@@ -43,6 +98,11 @@ HandoverZone ParseZone(const std::string& text) {
 
 int Run(HandoverArgs& a) {
   ApplyCommonFlags(a.common);
+  const int sources = !a.session.empty() + !a.video.empty() + !a.images.empty() +
+                      (a.camera >= 0);
+  if (sources != 1) {
+    ThrowUsage("give exactly one of SESSION, --video F, --images DIR, --camera N");
+  }
   HandoverStageOptions& o = a.options;
   o.depth_dir = a.depth;
   o.use_depth = !a.no_depth;
@@ -56,6 +116,10 @@ int Run(HandoverArgs& a) {
   if (!a.zone.empty()) {
     o.processing.states.zone = ParseZone(a.zone);
     o.zone_from_session = false;
+  }
+  if (a.session.empty()) return RunLive(a);
+  if (!a.camera_model.empty()) {
+    ThrowUsage("--camera-model is for live input; a SESSION has its camera.yaml");
   }
   HandoverStageCallbacks callbacks;
   callbacks.on_warning = [&](const std::string& w) {
@@ -82,15 +146,44 @@ int RunHandover(int argc, char** argv) {
   HandoverOptions& s = a->options.processing.states;
   KeypointPoseOptions& p = a->options.processing.pose;
   app.add_option("SESSION", a->session,
-                 "Handover session folder (handover.json; hoikit simulate handover)")
-      ->required();
+                 "Handover session folder (handover.json; hoikit simulate handover); or "
+                 "one of --video, --images, --camera");
+  app.add_option("--video", a->video,
+                 "Live input: a video file (MJPG .avi always works); JSON lines per frame "
+                 "on stdout, the summary on stderr");
+  app.add_option("--images", a->images, "Live input: a folder of images, frames in name order");
+  app.add_option("--camera", a->camera, "Live input: a camera by index (/dev/videoN; Ctrl-C stops)")
+      ->check(AtLeast(0));
+  app.add_option("--camera-model", a->camera_model,
+                 "Live input: intrinsics YAML of the camera, its image size the frames' "
+                 "(default: a pinhole guess, focal length = image width in pixels, so "
+                 "positions are rough)");
+  app.add_option("--models", a->models,
+                 "Live input: folder of the converted models (default: the build tree's "
+                 "models/)");
+  app.add_option("--hand-model", a->hand_model,
+                 "Live input: hand landmark model, full or lite")
+      ->check(CLI::IsMember({"full", "lite"}))
+      ->capture_default_str();
+  app.add_option("--min-object-score", a->live.networks.objects.min_score,
+                 "Live input: object detector probability for a box, 0-1")
+      ->check(Between(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--max-frames", a->live.frames.max_frames,
+                 "Live input: stop after N frames (0: no limit)")
+      ->check(AtLeast(0))
+      ->capture_default_str();
+  app.add_option("--images-fps", a->live.frames.images_fps,
+                 "Live input: the frame rate an image folder stands for, frames/s")
+      ->check(Above(0.0))
+      ->capture_default_str();
   app.add_option("--depth", a->depth,
                  "Aligned 16-bit depth PNGs in mm replacing the session's: "
                  "DIR/<sequence>/NNNNNN.png, or DIR/NNNNNN.png");
   app.add_flag("--no-depth", a->no_depth, "Ignore depth: gate and positions without it");
   app.add_option("--objects", a->objects,
                  "Object class table (CSV class,size_x_m,size_y_m,size_z_m; default: the "
-                 "session's objects.csv)");
+                 "session's objects.csv; live input: hoikit's table, docs/handover.md)");
   app.add_option("--out", a->out, "Output folder for <sequence>.jsonl (default SESSION/handover)");
   app.add_option("--overlap-frames", g.overlap_frames,
                  "Frames the hand and object boxes must overlap before gating")

@@ -19,6 +19,7 @@ constexpr Command kCommands[] = {
     {"hands", RunHands, "Hand keypoints: import from other tools, triangulate in 3D"},
     {"hand-model", RunHandModel, "Hand mesh models: import MANO, make the stand-in"},
     {"range", RunRange, "Monocular hand distance and floating touch"},
+    {"touch", RunTouch, "Floating touch live: detector, distance, events, latency"},
     {"handover", RunHandover, "Handover perception: gate, object pose, state"},
     {"calibrate", RunCalibrate, "Camera intrinsics from chessboard, ChArUco or AprilGrid views"},
     {"board", RunBoard, "A printable calibration board (SVG or PNG) at true size"},

@@ -55,14 +55,19 @@ std::unique_ptr<CameraSource> MakeFolderCamera(std::string name, std::string des
                                         std::move(path_of));
 }
 
-std::unique_ptr<CameraSource> MakeImageListCamera(std::string name,
-                                                  const std::filesystem::path& dir) {
+std::vector<std::filesystem::path> ListImageFiles(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> images;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     if (entry.is_regular_file() && IsImageFile(entry.path())) images.push_back(entry.path());
   }
   std::sort(images.begin(), images.end());
+  return images;
+}
+
+std::unique_ptr<CameraSource> MakeImageListCamera(std::string name,
+                                                  const std::filesystem::path& dir) {
+  const std::vector<std::filesystem::path> images = ListImageFiles(dir);
   if (images.empty()) {
     ThrowBadInput("no image files (png, jpg, tif, bmp) to replay", {dir.string(), 0, name},
                   "give a folder of images, one sub-folder per camera");

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "hoikit/acquire/camera_source.h"
 
@@ -25,5 +26,9 @@ std::unique_ptr<CameraSource> MakeFolderCamera(std::string name, std::string des
 // holds no image.
 std::unique_ptr<CameraSource> MakeImageListCamera(std::string name,
                                                   const std::filesystem::path& dir);
+
+// The image files of `dir` (the extensions above, any case) in name order; empty when
+// there are none or `dir` cannot be listed.
+std::vector<std::filesystem::path> ListImageFiles(const std::filesystem::path& dir);
 
 }  // namespace hoikit

@@ -7,7 +7,8 @@ hoikit_library(pipeline LAYER 7
           simulate_box_stage.cc simulate_box_files.cc simulate_board_rig_stage.cc board_print_stage.cc rig_convert_stage.cc
           simulate_hands_multiview_stage.cc simulate_hands_mono_stage.cc
           sync_stage.cc hands_import_stage.cc hands_detect_stage.cc drawing_names.cc
-          hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
+          hands_triangulate_stage.cc range_stream_stage.cc frame_ranger.cc touch_stage.cc
+          range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
           capture_images.cc camera_choice.cc
           hand_model_stage.cc hand_model_python.cc hands_fit_stage.cc hand_fit_truth.cc hand_fit_object.cc
@@ -15,7 +16,8 @@ hoikit_library(pipeline LAYER 7
           acquire_capture_stage.cc acquire_video.cc acquire_setup.cc acquire_device_actions.cc
           mass_stage.cc physics_stage.cc dataset_samples.cc dataset_export_stage.cc
           simulate_handover_stage.cc handover_inputs.cc handover_processor.cc
-          handover_evaluation.cc handover_stage.cc
+          handover_evaluation.cc handover_stage.cc handover_network_source.cc
+          handover_live_stage.cc live_camera.cc
           locate_points_stage.cc interaction_fields_stage.cc
           object_register_stage.cc simulate_object_markers_stage.cc eval_actions_stage.cc
           eval_motion_stage.cc

@@ -56,6 +56,8 @@ struct RangedFrame {
   double distance_raw = 0.0;
   Eigen::Vector3d palm_in_cam = Eigen::Vector3d::Zero();
   double filter_lag_s = 0.0;
+  // hoikit's model: the raw distance's 1σ, metres (frame_ranger.h says how).
+  std::optional<double> distance_sigma;
   // hoikit's model with a distance: palm keypoints used, and whose palm layout.
   std::optional<int> used_keypoints;
   LayoutSource layout = LayoutSource::kAverageHand;

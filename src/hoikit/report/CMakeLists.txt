@@ -3,7 +3,7 @@
 hoikit_library(report LAYER 8
   SOURCES report_values.cc calibrate_report.cc locate_report.cc compare_report.cc board_report.cc rig_report.cc
           track_report.cc run_report.cc demo_report.cc simulate_report.cc
-          sync_report.cc hands_report.cc range_report.cc eval_report.cc
+          sync_report.cc hands_report.cc range_report.cc touch_report.cc handover_live_report.cc eval_report.cc
           hand_model_report.cc acquire_report.cc device_sim_report.cc handover_report.cc
           hand_fit_report.cc
           mass_report.cc physics_report.cc dataset_report.cc

@@ -20,6 +20,7 @@ json RangedFrameJson(const RangedFrame& frame, const std::string& model) {
     if (frame.distance) {
       out["distance"] = *frame.distance;
       out["distance_raw"] = frame.distance_raw;
+      if (frame.distance_sigma) out["distance_sigma"] = *frame.distance_sigma;
       out["palm_in_cam"] = {frame.palm_in_cam.x(), frame.palm_in_cam.y(),
                             frame.palm_in_cam.z()};
       out["filter_lag_s"] = frame.filter_lag_s;

@@ -1,7 +1,8 @@
 // What `hoikit range`, `range calibrate` and `range eval` print.
 //
 // The stream's output, one JSON line per input frame (docs/ranging.md "Files"):
-//   {"frame", "t", "model", "distance", "distance_raw", "palm_in_cam", "filter_lag_s",
+//   {"frame", "t", "model", "distance", "distance_raw", "distance_sigma" (hoikit, 1σ),
+//    "palm_in_cam", "filter_lag_s",
 //    "used_keypoints", "layout", "cursor", "state": "away|hover|pressed",
 //    "events": ["hover_start", "press", "release", "hover_end"]}
 // a frame without a distance has "distance": null, "reason" and "message" (e.g.
