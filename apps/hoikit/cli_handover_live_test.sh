@@ -3,7 +3,8 @@
 # does not exist, a camera model for another image size, --depth with live input) and,
 # with the object and hand models (make models; exit 77 = skipped without them), a
 # short video made from tests/data/objects/coffee_300x200.jpg: one well-formed JSON line
-# per frame with the state, the coffee cup detected as "cup" on most frames; an image
+# per frame with the state, the coffee cup detected as "cup" on every frame (at
+# MediaPipe's filter threshold 0.4: the moved photo scores 0.48-0.54); an image
 # folder whose undecodable image is reported and skipped.
 # Usage: cli_handover_live_test.sh HOIKIT TEST_VIDEO TMPDIR PHOTO
 set -u
@@ -44,7 +45,7 @@ expect 3 "$hoikit" handover --video "$tmp/cup.avi" --camera-model "$tmp/cam720.y
 err_has "camera model is for 1280x720 images but the frames"
 err_has "are 300x200"
 
-"$hoikit" handover --video "$tmp/cup.avi" --json >"$tmp/live.jsonl" 2>"$tmp/live.err"
+"$hoikit" handover --video "$tmp/cup.avi" --min-object-score 0.4 --json >"$tmp/live.jsonl" 2>"$tmp/live.err"
 rc=$?
 if grep -q "model not found" "$tmp/live.err"; then
   echo "skipped: models not found"
@@ -57,7 +58,7 @@ lines = [json.loads(l) for l in open(sys.argv[1])]
 summary = json.loads(open(sys.argv[2]).read().strip().splitlines()[-1])
 assert [l["frame"] for l in lines] == list(range(8)), "frame numbers"
 cups = [l for l in lines if any(o["class"] in ("cup", "mug") for o in l["objects"])]
-assert len(cups) >= 6, f"the cup found on {len(cups)} of 8 frames"
+assert len(cups) == 8, f"the cup found on {len(cups)} of 8 frames"
 for l in lines:
     assert l["sequence"] == "live" and "state" in l and "gate" in l, l
     assert l["latency_ms"] > 0, l
@@ -65,7 +66,7 @@ for l in lines:
         x0, y0, x1, y1 = o["box"]
         assert 0 < o["score"] <= 1 and x1 > x0 and y1 > y0, o
 assert summary["frames"] == 8 and summary["camera_guessed"], summary
-assert summary["objects"].get("cup", 0) + summary["objects"].get("mug", 0) >= 6, summary
+assert summary["objects"].get("cup", 0) + summary["objects"].get("mug", 0) == 8, summary
 PY
 
 # An image folder with an undecodable image: reported, skipped, the rest processed.

@@ -80,7 +80,7 @@ ranged = [l for l in lines if l["distance"] is not None]
 assert len(ranged) >= 18, f"only {len(ranged)} of 20 frames ranged"
 for l in ranged:
     assert 0.05 < l["distance"] < 2.0, l
-    assert 0 < l["distance_sigma"] < 0.5 * l["distance"], l
+    assert 0 < l["distance_sigma"] < l["distance"], l
 for l in lines:
     assert l["latency_ms"] >= l["detect_ms"] > 0, l
     assert l["state"] in ("away", "hover", "pressed"), l

@@ -44,7 +44,6 @@ int RunPhysics(int argc, char** argv);
 int RunDataset(int argc, char** argv);
 int RunDeviceSim(int argc, char** argv);
 int RunHandover(int argc, char** argv);
-int RunTouch(int argc, char** argv);
 int RunObject(int argc, char** argv);
 int RunBatch(int argc, char** argv);
 int RunReport(int argc, char** argv);

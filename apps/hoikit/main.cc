@@ -9,6 +9,9 @@
 #include "hoikit/geometry/ceres_logging.h"
 
 namespace hoikit::cli {
+
+int RunTouch(int argc, char** argv);  // touch.cc
+
 namespace {
 
 // One row per subcommand group, in pipeline order (DESIGN.md).

@@ -40,7 +40,7 @@ struct FrameStreamOptions {
   long max_frames = 0;      // stop after this many frames; 0: no limit
   double images_fps = 30;   // the frame rate an image folder stands for, frames/s
   bool prefetch = true;     // decode ahead on a second thread
-  int prefetch_frames = 2;  // at most this many decoded frames wait (>= 1)
+  int prefetch_frames = 1;  // at most this many decoded frames wait (>= 1)
 
   // Throws hoikit::Error (kUsage) naming the violated constraint.
   void Check() const;

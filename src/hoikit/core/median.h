@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cmath>
-#include <cstddef>
 #include <vector>
 
 namespace hoikit {
@@ -29,19 +27,6 @@ inline double Median(std::vector<double> values) {
   const double upper = values[mid];
   if (values.size() % 2 != 0) return upper;
   return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + mid));
-}
-
-// The p-th percentile of `values` (p in [0, 100]) by the nearest-rank rule: the
-// element of rank ceil(p / 100 · n), counted from 1, so always one of the values; 0
-// when `values` is empty. Latency summaries use it (median = Percentile(v, 50) for an
-// odd count).
-inline double Percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  const double n = static_cast<double>(values.size());
-  const double rank = std::clamp(std::ceil(p / 100.0 * n), 1.0, n);
-  const auto at = values.begin() + static_cast<std::ptrdiff_t>(rank) - 1;
-  std::nth_element(values.begin(), at, values.end());
-  return *at;
 }
 
 }  // namespace hoikit

@@ -1,4 +1,5 @@
 #include "hoikit/core/median.h"
+#include "hoikit/core/percentile.h"
 
 #include <gtest/gtest.h>
 

@@ -6,6 +6,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/core/median.h"
+#include "hoikit/core/percentile.h"
 #include "hoikit/io/handover/object_classes_csv.h"
 #include "hoikit/pipeline/live_camera.h"
 

@@ -7,6 +7,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/core/median.h"
+#include "hoikit/core/percentile.h"
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/io/ranging/ranging_calibration_json.h"
 #include "hoikit/pipeline/frame_ranger.h"

@@ -1,5 +1,6 @@
 #include "hoikit/report/handover_live_report.h"
 
+#include "hoikit/hand/skeleton.h"
 #include "hoikit/io/handover/results_jsonl.h"
 
 namespace hoikit {
