@@ -1,13 +1,14 @@
-// The live touch benchmark (`hoikit touch`, seed 000 end to end): on a 640x480 MJPG
-// video made from a real photograph of a hand (tests/data/hands) moving 2 px per frame,
-//   BM_Landmark: the landmark model's bare OpenCV DNN inference (net.forward on the
-//     blob of each frame's hand crop, prepared before timing), per frame;
-//   BM_Touch: the whole touch loop of `hoikit touch --video` (decode on the prefetch
-//     thread, tracker with the palm detector when the hand is lost, ranging, touch
-//     events, one JSON line per frame formatted), per frame, with the latency's median
-//     and 95th percentile, the palm detector's runs and `ratio` = its per-frame time
-//     over BM_Landmark's of the same model in the same run (the target: <= 1.1).
-// Both for the full and the lite model. OpenCV DNN on 2 threads, or
+// The live touch benchmark (`hoikit touch`, seed 000 end to end) on a 640x480 MJPG
+// video made from a real photograph of a hand (tests/data/hands) moving 2 px per frame.
+// Each iteration times, on the same frames,
+//   bare_ms: the landmark model's bare OpenCV DNN inference (net.forward on the blob of
+//     each frame's hand crop, prepared before timing), per frame;
+//   touch_ms: the whole loop of `hoikit touch --video` (decode on the prefetch thread,
+//     tracker with the palm detector when the hand is lost, ranging, touch events, one
+//     JSON line per frame formatted), per frame;
+// and reports their medians over the iterations, `ratio` = touch / bare (the target:
+// <= 1.1), the latency's median and 95th percentile (grab to events), the palm
+// detector's runs per frame. For the full and the lite model. OpenCV DNN on 2 threads, or
 // $HOIKIT_BENCH_THREADS.
 //
 //   build/bench/hoikit_touch_bench [--benchmark_filter=lite]
@@ -18,7 +19,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -98,57 +98,67 @@ bool Ready(benchmark::State& state) {
   return true;
 }
 
-// BM_Landmark's per-frame seconds by model, for BM_Touch's ratio.
-std::map<ModelComplexity, double>& BareSeconds() {
-  static std::map<ModelComplexity, double> seconds;
-  return seconds;
-}
-
-void BM_Landmark(benchmark::State& state) {
-  if (!Ready(state)) return;
-  // The crops the tracker uses on the decoded frames (what BM_Touch's model sees).
-  HandTrackerOptions options;
-  options.complexity = Complexity(state);
-  options.max_hands = 1;
-  HandTracker tracker(options);
-  cv::VideoCapture capture(Video().video.string());
-  std::vector<cv::Mat> blobs;
-  cv::Mat bgr, rgb;
-  while (capture.read(bgr)) {
-    tracker.Process(bgr);
-    if (tracker.last_landmarks().empty()) continue;
-    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-    blobs.push_back(CropToBlob(rgb, tracker.last_landmarks()[0].region, 224,
-                               cv::BORDER_REPLICATE));
+// The landmark model alone, as the touch loop runs it: net.forward on the blob of each
+// frame's hand crop (the crops the tracker chose on the decoded frames).
+class BareLandmarks {
+ public:
+  explicit BareLandmarks(ModelComplexity complexity) {
+    HandTrackerOptions options;
+    options.complexity = complexity;
+    options.max_hands = 1;
+    HandTracker tracker(options);
+    cv::VideoCapture capture(Video().video.string());
+    cv::Mat bgr, rgb;
+    while (capture.read(bgr)) {
+      tracker.Process(bgr);
+      if (tracker.last_landmarks().empty()) continue;
+      cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+      blobs_.push_back(CropToBlob(rgb, tracker.last_landmarks()[0].region, 224,
+                                  cv::BORDER_REPLICATE));
+    }
+    net_ = cv::dnn::readNet(FindHandModels({}, complexity).landmarks.string());
+    names_ = net_.getUnconnectedOutLayersNames();
+    if (!blobs_.empty()) {  // OpenCV DNN sets its layers up on the first forward
+      net_.setInput(blobs_.front());
+      net_.forward(outs_, names_);
+    }
   }
-  if (blobs.empty()) {
+  bool empty() const { return blobs_.empty(); }
+  // One pass over every frame's crop; seconds per frame.
+  double Pass() {
+    const auto start = std::chrono::steady_clock::now();
+    for (const cv::Mat& blob : blobs_) {
+      net_.setInput(blob);
+      net_.forward(outs_, names_);
+      benchmark::DoNotOptimize(outs_.data());
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+           static_cast<double>(blobs_.size());
+  }
+
+ private:
+  std::vector<cv::Mat> blobs_;
+  cv::dnn::Net net_;
+  std::vector<cv::String> names_;
+  std::vector<cv::Mat> outs_;
+};
+
+// One iteration: a bare landmark pass over the frames, then the touch loop over the
+// same video; alternating them keeps the load of a shared machine the same for both.
+// The ratio is the median of the iterations' ratios.
+void BM_Touch(benchmark::State& state) {
+  if (!Ready(state)) return;
+  BareLandmarks bare(Complexity(state));
+  if (bare.empty()) {
     state.SkipWithError("no hand found in the video");
     return;
   }
-  cv::dnn::Net net = cv::dnn::readNet(FindHandModels({}, Complexity(state)).landmarks.string());
-  const std::vector<cv::String> names = net.getUnconnectedOutLayersNames();
-  std::vector<cv::Mat> outs;
-  std::size_t i = 0;
-  const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) {
-    net.setInput(blobs[i++ % blobs.size()]);
-    net.forward(outs, names);
-    benchmark::DoNotOptimize(outs.data());
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  BareSeconds()[Complexity(state)] = seconds / static_cast<double>(state.iterations());
-  state.counters["frame_ms"] = 1e3 * seconds / static_cast<double>(state.iterations());
-  state.SetLabel(std::string(ModelComplexityName(Complexity(state))));
-}
-
-void BM_Touch(benchmark::State& state) {
-  if (!Ready(state)) return;
   TouchStageOptions options;
   options.tracker.complexity = Complexity(state);
-  double frames = 0, palm_runs = 0, ranged = 0, seconds = 0;
-  std::vector<double> medians, p95s;
+  double frames = 0, palm_runs = 0, ranged = 0;
+  std::vector<double> bare_ms, touch_ms, ratios, medians, p95s;
   for (auto _ : state) {
+    const double bare_s = bare.Pass();
     TouchStageCallbacks callbacks;
     std::size_t bytes = 0;
     callbacks.on_frame = [&](const TouchFrame& f) {
@@ -157,19 +167,21 @@ void BM_Touch(benchmark::State& state) {
     const TouchStageSummary s = RunTouch({FrameStreamInput::Kind::kVideo, Video().video},
                                          Video().camera, {}, options, callbacks);
     benchmark::DoNotOptimize(bytes);
+    // The stage's own wall time of its frame loop (opening the video and loading the
+    // models are not counted).
+    const double frame_s = s.seconds / static_cast<double>(s.frames);
+    bare_ms.push_back(1e3 * bare_s);
+    touch_ms.push_back(1e3 * frame_s);
+    ratios.push_back(frame_s / bare_s);
     frames += static_cast<double>(s.frames);
-    seconds += s.seconds;
     palm_runs += static_cast<double>(s.palm_detector_runs);
     ranged += static_cast<double>(s.ranged);
     medians.push_back(s.latency_median_ms);
     p95s.push_back(s.latency_p95_ms);
   }
-  // The stage's own wall time of its frame loop (from the first frame to the end of
-  // the stream; opening the video and loading the models are not counted).
-  const double frame_s = seconds / frames;
-  state.counters["frame_ms"] = 1e3 * frame_s;
-  const auto bare = BareSeconds().find(Complexity(state));
-  if (bare != BareSeconds().end()) state.counters["ratio"] = frame_s / bare->second;
+  state.counters["bare_ms"] = Median(bare_ms);
+  state.counters["touch_ms"] = Median(touch_ms);
+  state.counters["ratio"] = Median(ratios);
   state.counters["latency_median_ms"] = Median(medians);
   state.counters["latency_p95_ms"] = Median(p95s);
   state.counters["palm_runs_per_frame"] = palm_runs / frames;
@@ -177,8 +189,6 @@ void BM_Touch(benchmark::State& state) {
   state.SetLabel(std::string(ModelComplexityName(Complexity(state))));
 }
 
-BENCHMARK(BM_Landmark)->ArgName("full")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0)->UseRealTime();
 BENCHMARK(BM_Touch)->ArgName("full")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)
     ->Iterations(3)->UseRealTime();
 

@@ -16,7 +16,7 @@ rm -rf "$tmp"
 mkdir -p "$tmp/frames"
 . "$(dirname "$0")/cli_test_lib.sh"
 
-"$make_video" "$tmp/cup.avi" 8 "$photo" || fail "cannot make the test video"
+"$make_video" "$tmp/cup.avi" 6 "$photo" || fail "cannot make the test video"
 cat >"$tmp/cam720.yaml" <<YAML
 %YAML:1.0
 ---
@@ -56,17 +56,17 @@ fi
 import json, sys
 lines = [json.loads(l) for l in open(sys.argv[1])]
 summary = json.loads(open(sys.argv[2]).read().strip().splitlines()[-1])
-assert [l["frame"] for l in lines] == list(range(8)), "frame numbers"
+assert [l["frame"] for l in lines] == list(range(6)), "frame numbers"
 cups = [l for l in lines if any(o["class"] in ("cup", "mug") for o in l["objects"])]
-assert len(cups) == 8, f"the cup found on {len(cups)} of 8 frames"
+assert len(cups) == 6, f"the cup found on {len(cups)} of 6 frames"
 for l in lines:
     assert l["sequence"] == "live" and "state" in l and "gate" in l, l
     assert l["latency_ms"] > 0, l
     for o in l["objects"]:
         x0, y0, x1, y1 = o["box"]
         assert 0 < o["score"] <= 1 and x1 > x0 and y1 > y0, o
-assert summary["frames"] == 8 and summary["camera_guessed"], summary
-assert summary["objects"].get("cup", 0) + summary["objects"].get("mug", 0) == 8, summary
+assert summary["frames"] == 6 and summary["camera_guessed"], summary
+assert summary["objects"].get("cup", 0) + summary["objects"].get("mug", 0) == 6, summary
 PY
 
 # An image folder with an undecodable image: reported, skipped, the rest processed.

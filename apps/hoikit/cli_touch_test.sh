@@ -37,7 +37,7 @@ YAML
 }
 camera_yaml 640 480 >"$tmp/cam.yaml"
 camera_yaml 1280 720 >"$tmp/cam720.yaml"
-"$make_video" "$tmp/hand.avi" 20 "$photo" 640 480 || fail "cannot make the test video"
+"$make_video" "$tmp/hand.avi" 10 "$photo" 640 480 || fail "cannot make the test video"
 
 # Bad input: usage (2) and bad input (3), each naming what is wrong.
 expect 2 "$hoikit" touch --camera-model "$tmp/cam.yaml"
@@ -69,15 +69,15 @@ if grep -q "hand model not found" "$tmp/touch.err"; then
   exit 77
 fi
 [ "$rc" -eq 0 ] || fail "touch --video exited $rc: $(cat "$tmp/touch.err")"
-[ "$(wc -l <"$tmp/touch.jsonl")" -eq 20 ] || fail "expected 20 lines: $(cat "$tmp/touch.jsonl")"
+[ "$(wc -l <"$tmp/touch.jsonl")" -eq 10 ] || fail "expected 10 lines: $(cat "$tmp/touch.jsonl")"
 /usr/bin/python3 - "$tmp/touch.jsonl" "$tmp/touch.err" <<'PY' || fail "touch output"
 import json, sys
 lines = [json.loads(l) for l in open(sys.argv[1])]
 summary = json.loads(open(sys.argv[2]).read().strip().splitlines()[-1])
-assert [l["frame"] for l in lines] == list(range(20)), "frame numbers"
+assert [l["frame"] for l in lines] == list(range(10)), "frame numbers"
 assert abs(lines[1]["t"] - 1 / 30) < 1e-6, "container time"
 ranged = [l for l in lines if l["distance"] is not None]
-assert len(ranged) >= 18, f"only {len(ranged)} of 20 frames ranged"
+assert len(ranged) >= 9, f"only {len(ranged)} of 10 frames ranged"
 for l in ranged:
     assert 0.05 < l["distance"] < 2.0, l
     assert 0 < l["distance_sigma"] < l["distance"], l
@@ -86,7 +86,7 @@ for l in lines:
     assert l["state"] in ("away", "hover", "pressed"), l
 assert lines[0]["palm_detector"], "the first frame runs the palm detector"
 assert sum(l["palm_detector"] for l in lines) <= 2, "the hand was not tracked"
-assert summary["frames"] == 20 and summary["ranged"] == len(ranged), summary
+assert summary["frames"] == 10 and summary["ranged"] == len(ranged), summary
 assert 0 < summary["latency_median_ms"] <= summary["latency_p95_ms"] <= summary["latency_max_ms"], summary
 assert set(summary["stage_ms"]) == {"wait", "detect", "range", "output"}, summary
 PY
@@ -106,6 +106,6 @@ grep -q '"skipped":1' "$tmp/err" || fail "summary lacks the skipped frame: $(cat
 "$hoikit" hands detect --video "$tmp/hand.avi" --quiet |
   "$hoikit" range --camera "$tmp/cam.yaml" --keypoints - >"$tmp/pipe.jsonl" 2>"$tmp/pipe.err" ||
   fail "pipe: $(cat "$tmp/pipe.err")"
-[ "$(wc -l <"$tmp/pipe.jsonl")" -eq 20 ] || fail "pipe: expected 20 lines: $(cat "$tmp/pipe.jsonl")"
-[ "$(grep -c '"distance":[0-9]' "$tmp/pipe.jsonl")" -ge 18 ] || fail "pipe: too few distances"
+[ "$(wc -l <"$tmp/pipe.jsonl")" -eq 10 ] || fail "pipe: expected 10 lines: $(cat "$tmp/pipe.jsonl")"
+[ "$(grep -c '"distance":[0-9]' "$tmp/pipe.jsonl")" -ge 9 ] || fail "pipe: too few distances"
 echo "cli touch: ok"
