@@ -88,3 +88,9 @@ add_dependencies(hoikit_batch_bench hoikit)
 # Keypoint JSON lines: a 20,000-line file read whole, and one line parsed.
 hoikit_bench(hoikit_keypoints_jsonl_bench SOURCES keypoints_jsonl_bench.cc
              LIBS hoikit_io benchmark::benchmark)
+# The live touch benchmark: bare landmark inference vs the whole `hoikit touch` loop
+# on a 640x480 video, full and lite, with the ratio and the latency percentiles.
+hoikit_bench(hoikit_touch_bench SOURCES touch_bench.cc
+             LIBS hoikit_report hoikit_acquire_testing opencv_imgcodecs opencv_videoio
+                  benchmark::benchmark)
+target_compile_definitions(hoikit_touch_bench PRIVATE HOIKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

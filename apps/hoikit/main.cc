@@ -39,6 +39,7 @@ int RunHandover(int argc, char** argv);
 int RunObject(int argc, char** argv);
 int RunBatch(int argc, char** argv);
 int RunReport(int argc, char** argv);
+int RunTouch(int argc, char** argv);
 
 namespace {
 
@@ -51,6 +52,7 @@ constexpr Command kCommands[] = {
     {"hands", RunHands, "Hand keypoints: import from other tools, triangulate in 3D"},
     {"hand-model", RunHandModel, "Hand mesh models: import MANO, make the stand-in"},
     {"range", RunRange, "Monocular hand distance and floating touch"},
+    {"touch", RunTouch, "Floating touch live: detector, distance, events, latency"},
     {"handover", RunHandover, "Handover perception: gate, object pose, state"},
     {"calibrate", RunCalibrate,
      "Camera intrinsics from chessboard, ChArUco or AprilGrid views"},
