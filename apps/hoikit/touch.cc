@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "option_checks.h"
 #include "hoikit/core/error.h"
