@@ -295,11 +295,15 @@ add_executable(hoikit_test_video cli_test_video.cc)
 target_link_libraries(hoikit_test_video PRIVATE hoikit_acquire_testing opencv_imgcodecs)
 target_include_directories(hoikit_test_video PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_test(NAME cli.touch
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_handover_live_test.sh $<TARGET_FILE:hoikit>
-                 $<TARGET_FILE:hoikit_test_video> ${CMAKE_CURRENT_BINARY_DIR}/cli_handover_live_test
-                 ${PROJECT_SOURCE_DIR}/tests/data/objects/coffee_300x200.jpg)
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_touch_test.sh $<TARGET_FILE:hoikit>
+                 $<TARGET_FILE:hoikit_test_video> ${CMAKE_CURRENT_BINARY_DIR}/cli_touch_test
+                 ${PROJECT_SOURCE_DIR}/tests/data/hands/left_palm_a.jpg)
 set_tests_properties(cli.touch PROPERTIES PASS_REGULAR_EXPRESSION "cli touch: ok"
                      SKIP_RETURN_CODE 77)
 # hoikit handover --video / --images on a video made from the coffee cup photo.
 add_test(NAME cli.handover_live
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_handover_live_test.sh $<TARGET_FILE:hoikit>
+                 $<TARGET_FILE:hoikit_test_video> ${CMAKE_CURRENT_BINARY_DIR}/cli_handover_live_test
+                 ${PROJECT_SOURCE_DIR}/tests/data/objects/coffee_300x200.jpg)
 set_tests_properties(cli.handover_live PROPERTIES PASS_REGULAR_EXPRESSION "cli handover live: ok"
+                     SKIP_RETURN_CODE 77)
