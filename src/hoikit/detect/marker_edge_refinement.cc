@@ -9,40 +9,12 @@
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/median.h"
+#include "hoikit/detect/marker_fit_space.h"
 
 namespace hoikit {
 namespace {
 
 constexpr double kProfileStepPx = 0.25;  // spacing of the samples across an edge
-
-// The space the lines are fitted in: undistorted normalised coordinates when the
-// camera is known, pixels otherwise.
-class FitSpace {
- public:
-  explicit FitSpace(const Camera* camera) : camera_(camera) {}
-
-  std::optional<Eigen::Vector2d> FromPixel(const Eigen::Vector2d& px) const {
-    if (camera_ == nullptr) return px;
-    return camera_->CamFromImg(px);
-  }
-  Eigen::Vector2d ToPixel(const Eigen::Vector2d& x) const {
-    if (camera_ == nullptr) return x;
-    return camera_->ImgFromCam(Eigen::Vector3d(x.x(), x.y(), 1.0));
-  }
-  // Pixels per fit-space unit near `x` (the mean of the two axes' magnification).
-  double PixelsPerUnit(const Eigen::Vector2d& x) const {
-    if (camera_ == nullptr) return 1.0;
-    const double e = 1e-4;
-    const Eigen::Vector2d p = ToPixel(x);
-    return 0.5 *
-           ((ToPixel(x + Eigen::Vector2d(e, 0)) - p).norm() +
-            (ToPixel(x + Eigen::Vector2d(0, e)) - p).norm()) /
-           e;
-  }
-
- private:
-  const Camera* camera_;
-};
 
 // Bilinear grey level at a subpixel position (OpenCV pixel centres); nullopt outside.
 std::optional<double> Sample(const cv::Mat& gray, double x, double y) {
@@ -68,12 +40,17 @@ std::optional<double> EdgeOffset(const cv::Mat& gray, const Eigen::Vector2d& p,
   const int per_px = static_cast<int>(std::lround(1.0 / kProfileStepPx));
   const int half =
       static_cast<int>(std::ceil((range + kWindowPx + 1.0) / kProfileStepPx));
-  std::vector<double> intensity(2 * half + 1);
+  // The profile is a segment: inside the image when both its ends are.
+  const Eigen::Vector2d first = p - (half * kProfileStepPx) * normal;
+  const Eigen::Vector2d last = p + (half * kProfileStepPx) * normal;
+  if (!Sample(gray, first.x(), first.y()) || !Sample(gray, last.x(), last.y())) {
+    return std::nullopt;
+  }
+  thread_local std::vector<double> intensity;  // reused: one call per edge sample
+  intensity.resize(2 * half + 1);
   for (int j = -half; j <= half; ++j) {
     const Eigen::Vector2d q = p + (j * kProfileStepPx) * normal;
-    const std::optional<double> v = Sample(gray, q.x(), q.y());
-    if (!v) return std::nullopt;
-    intensity[j + half] = *v;
+    intensity[j + half] = *Sample(gray, q.x(), q.y());
   }
   const auto at = [&](double s) {  // linear in the samples, s in pixels
     const double u = std::clamp(s / kProfileStepPx + half, 0.0, 2.0 * half);
@@ -248,7 +225,7 @@ std::optional<Eigen::Vector2d> Intersect(const SideCurve& a, const SideCurve& b)
 // Edge points of side k (corners k -> k+1), in fit space. `side_px(t)` gives the
 // side's pixel position at t in [0, 1]; `inward_px` a point inside the marker.
 template <typename SideFn>
-std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& gray, const FitSpace& space,
+std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& gray, const MarkerFitSpace& space,
                                         const SideFn& side_px, double length_px,
                                         const Eigen::Vector2d& inward_px, double range,
                                         const MarkerEdgeRefinementOptions& options) {
@@ -260,6 +237,9 @@ std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& gray, const FitSpace& spa
   if (t1 <= t0) return points;
   const int count = std::max(2, static_cast<int>((t1 - t0) * length_px));  // ~1 per px
   const double dt = 0.5 / length_px;
+  // The last edge point in fit space, once there is one.
+  bool has_previous = false;
+  Eigen::Vector2d previous = Eigen::Vector2d::Zero();
   for (int i = 0; i <= count; ++i) {
     const double t = t0 + (t1 - t0) * i / count;
     const Eigen::Vector2d p = side_px(t);
@@ -271,8 +251,15 @@ std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& gray, const FitSpace& spa
     const std::optional<double> s =
         EdgeOffset(gray, p, normal, range, options.min_gradient);
     if (!s) continue;
-    const std::optional<Eigen::Vector2d> x = space.FromPixel(p + *s * normal);
-    if (x) points.push_back(*x);
+    const Eigen::Vector2d edge_px = p + *s * normal;
+    const std::optional<Eigen::Vector2d> x = has_previous
+                                                 ? space.FromPixelNear(edge_px, previous)
+                                                 : space.FromPixel(edge_px);
+    if (x) {
+      points.push_back(*x);
+      previous = *x;
+      has_previous = true;
+    }
   }
   return points;
 }
@@ -301,7 +288,7 @@ MarkerEdgeRefinement RefineMarkerCornersFromEdges(
   if (gray.type() != CV_8UC1) {
     ThrowUsage("RefineMarkerCornersFromEdges: the image must be 8-bit, one channel");
   }
-  const FitSpace space(camera);
+  const MarkerFitSpace space(camera);
   MarkerEdgeRefinement result;
   const Eigen::Vector2d centre_px =
       0.25 * (initial_px[0] + initial_px[1] + initial_px[2] + initial_px[3]);

@@ -9,7 +9,7 @@ hoikit_library(pipeline LAYER 7
           sync_stage.cc hands_import_stage.cc hands_detect_stage.cc drawing_names.cc
           hands_triangulate_stage.cc range_stream_stage.cc range_calibrate_stage.cc
           range_eval_stage.cc eval_hand_stage.cc eval_object_stage.cc eval_fields_stage.cc
-          capture_images.cc camera_choice.cc
+          capture_images.cc camera_choice.cc image_heap.cc
           hand_model_stage.cc hand_model_python.cc hands_fit_stage.cc hand_fit_truth.cc hand_fit_object.cc
           acquire_sim_cameras.cc acquire_session.cc acquire_motion.cc acquire_auto_stage.cc
           acquire_capture_stage.cc acquire_video.cc acquire_setup.cc acquire_device_actions.cc

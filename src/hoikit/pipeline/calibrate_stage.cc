@@ -18,6 +18,7 @@
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/camera_choice.h"
+#include "hoikit/pipeline/image_heap.h"
 #include "hoikit/pipeline/stage_clock.h"
 #include "hoikit/pipeline/summary_text.h"
 
@@ -198,6 +199,7 @@ CalibrateSummary CalibrateCameras(
     const CalibrationBoard& board, const CalibrateOptions& options) {
   options.Check();
   board.Check();
+  RetainFreedImageMemory();  // a board detection per image (image_heap.h)
   std::vector<std::string> names;
   for (const auto& camera : cameras) names.push_back(camera.first);
   for (const auto& [camera, model] : options.model_by_camera) {

@@ -14,6 +14,7 @@
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/capture_images.h"
+#include "hoikit/pipeline/image_heap.h"
 #include "hoikit/pipeline/stage_clock.h"
 #include "hoikit/pipeline/track_outputs.h"
 
@@ -108,6 +109,7 @@ std::string TrackStageSummary::BriefReport() const {
 TrackStageSummary TrackSession(const fs::path& session,
                                const TrackStageOptions& options_in) {
   const auto start = std::chrono::steady_clock::now();
+  RetainFreedImageMemory();  // 80 detectMarkers calls (image_heap.h)
   const SessionLayout layout(session);
   const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
   TrackStageOptions options = options_in;
