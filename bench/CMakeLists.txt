@@ -42,6 +42,12 @@ hoikit_bench(hoikit_track_bench SOURCES track_bench.cc
 # The track stage on a session on disk: timing and ground-truth comparison.
 hoikit_bench(hoikit_track_session_bench SOURCES track_session_bench.cc
              LIBS hoikit_report)
+# The track stage against the single-threaded decoding of its images, in one run.
+hoikit_bench(hoikit_track_decode_ratio_bench SOURCES track_decode_ratio_bench.cc
+             LIBS hoikit_pipeline)
+# hoikit calibrate against OpenCV's stereo_calib recipe on OpenCV's stereo sample.
+hoikit_bench(hoikit_calibrate_stereo_ratio_bench SOURCES calibrate_stereo_ratio_bench.cc
+             LIBS hoikit_pipeline ${OpenCV_LIBS})
 
 # Acquisition overhead per step (trigger, capture, forces, write) against the motion
 # time, with the fake box on a pseudo-terminal.

@@ -30,6 +30,19 @@ struct ArucoDetectionOptions {
   int refine_half_window = 5;
   int refine_max_iterations = 50;
   double refine_min_accuracy_px = 0.01;
+  // kEdges and kSubpix on images wider than this (pixels; 0, the default: never): the
+  // markers are searched for on a copy halved (cv::pyrDown) until it is no wider,
+  // their corners refined on the full image from the coarse ones, and each marker's
+  // id read again there; where that reading disagrees, and around every square the
+  // coarse search found but could not read (a marker whose border touches a dark
+  // neighbour merges with it at half size), the full image is searched, in a window
+  // coarse_recheck_window times the square's size on each side. Measured on the
+  // default box session (80 images of 1920x1080, hoikit's calibration): 1000 px cut
+  // the CPU time of `hoikit track` by ~1 s (of ~6 s) but the object's largest error
+  // rose from 0.035 to 0.054 deg and 0.024 to 0.032 mm (the refinement started from
+  // half-size corners lands a little differently), so it is off by default.
+  int max_search_width = 0;
+  double coarse_recheck_window = 1.0;
 
   void Check() const;
 };

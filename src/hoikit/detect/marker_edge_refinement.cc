@@ -16,15 +16,21 @@ namespace {
 
 constexpr double kProfileStepPx = 0.25;  // spacing of the samples across an edge
 
-// Bilinear grey level at a subpixel position (OpenCV pixel centres); nullopt outside.
-std::optional<double> Sample(const cv::Mat& gray, double x, double y) {
+// Bilinear grey level at a subpixel position (OpenCV pixel centres) whose four
+// neighbours are in the image.
+inline double SampleInside(const cv::Mat& gray, double x, double y) {
   const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-  if (x0 < 0 || y0 < 0 || x0 + 1 >= gray.cols || y0 + 1 >= gray.rows) return std::nullopt;
   const double ax = x - x0, ay = y - y0;
   const uchar* r0 = gray.ptr<uchar>(y0) + x0;
   const uchar* r1 = gray.ptr<uchar>(y0 + 1) + x0;
   return (1 - ay) * ((1 - ax) * r0[0] + ax * r0[1]) +
          ay * ((1 - ax) * r1[0] + ax * r1[1]);
+}
+
+// Whether SampleInside may sample at (x, y).
+bool Inside(const cv::Mat& gray, double x, double y) {
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  return x0 >= 0 && y0 >= 0 && x0 + 1 < gray.cols && y0 + 1 < gray.rows;
 }
 
 // Offset along `normal` (pixels, outward) of the strongest dark-to-light step within
@@ -43,14 +49,14 @@ std::optional<double> EdgeOffset(const cv::Mat& gray, const Eigen::Vector2d& p,
   // The profile is a segment: inside the image when both its ends are.
   const Eigen::Vector2d first = p - (half * kProfileStepPx) * normal;
   const Eigen::Vector2d last = p + (half * kProfileStepPx) * normal;
-  if (!Sample(gray, first.x(), first.y()) || !Sample(gray, last.x(), last.y())) {
+  if (!Inside(gray, first.x(), first.y()) || !Inside(gray, last.x(), last.y())) {
     return std::nullopt;
   }
   thread_local std::vector<double> intensity;  // reused: one call per edge sample
   intensity.resize(2 * half + 1);
   for (int j = -half; j <= half; ++j) {
     const Eigen::Vector2d q = p + (j * kProfileStepPx) * normal;
-    intensity[j + half] = *Sample(gray, q.x(), q.y());
+    intensity[j + half] = SampleInside(gray, q.x(), q.y());
   }
   const auto at = [&](double s) {  // linear in the samples, s in pixels
     const double u = std::clamp(s / kProfileStepPx + half, 0.0, 2.0 * half);
