@@ -176,6 +176,31 @@ TEST(MarkerEdgeRefinement, DistortedSidesAreFittedInUndistortedCoordinates) {
   EXPECT_LT(MaxError(without[0].corners_px, truth), 0.3);
 }
 
+// The coarse search (ArucoDetectionOptions::max_search_width): found on a half-size
+// copy, refined on the full image to the same accuracy; the marker whose corner
+// nearly touches a dark surface too (re-searched at full size if the half-size copy
+// merges them).
+TEST(MarkerEdgeRefinement, CoarseSearchKeepsFullResolutionCorners) {
+  Camera camera = Camera::Pinhole(CameraModel::kOpenCV, 400, 300, 190, 190, 199.5, 149.5);
+  camera.SetDistortion({-0.25, 0.065, 0.0, 0.0, -0.005});
+  Scene scene = TiltedMarker(camera, Eigen::Vector3d(0.085, 0.05, 0.11));
+  scene.clutter = true;  // beyond the bottom-right corner, ~1 mm away
+  scene.clutter_min = Eigen::Vector2d(kSide / 2 + 0.001, kSide / 2 + 0.001);
+  scene.clutter_max = Eigen::Vector2d(kSide, kSide);
+  const cv::Mat gray = Render(scene, 1.0, 4);
+  const auto truth = TrueCorners(scene);
+  ArucoDetectionOptions options;
+  options.max_search_width = 200;  // searched at 200x150
+  const std::vector<MarkerDetection> coarse = DetectArucoMarkers(gray, options, &camera);
+  options.max_search_width = 0;
+  const std::vector<MarkerDetection> full = DetectArucoMarkers(gray, options, &camera);
+  ASSERT_EQ(coarse.size(), 1u);
+  ASSERT_EQ(full.size(), 1u);
+  EXPECT_EQ(coarse[0].id, 7);
+  EXPECT_LT(MaxError(coarse[0].corners_px, truth), 0.12);
+  EXPECT_LT(MaxError(full[0].corners_px, truth), 0.12);
+}
+
 TEST(MarkerEdgeRefinement, RefusesWhatItCannotMeasure) {
   const cv::Mat flat(100, 100, CV_8U, cv::Scalar(128));
   const std::array<Eigen::Vector2d, 4> square = {
