@@ -91,6 +91,7 @@ RangeStreamSummary RangeKeypointStream(const std::filesystem::path& camera_yaml,
         if (r.status == RangeStatus::kOk) {
           prior_normal = r.palm_normal;
           out.used_keypoints = r.used;
+          out.keypoint_weights = r.weight;
           out.layout = r.layout;
         }
       } else {

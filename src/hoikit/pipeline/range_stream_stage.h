@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,8 @@ struct RangedFrame {
   double filter_lag_s = 0.0;
   // hoikit's model with a distance: palm keypoints used, and whose palm layout.
   std::optional<int> used_keypoints;
+  // Their weights in the fit, palm keypoints 0, 5, 9, 13, 17 (PalmPose::weight).
+  std::array<double, 5> keypoint_weights{};
   LayoutSource layout = LayoutSource::kAverageHand;
   bool snn_refused = false;  // paper models: the SNN would have extrapolated
   // The index tip (or middle MCP) in normalised screen coordinates, when usable.

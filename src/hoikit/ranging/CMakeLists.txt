@@ -1,7 +1,8 @@
 hoikit_library(ranging LAYER 5
   SOURCES observation.cc polynomial_fit.cc triangle_geometry.cc virtual_hand.cc
           triangle_ranging.cc palm_pose.cc palm_pnp_ranging.cc ranging_bound.cc one_euro.cc
-          touch.cc evaluation.cc session_evaluation.cc detector_bias.cc
+          touch.cc evaluation.cc session_evaluation.cc detector_bias.cc online_bias.cc
+          bound_comparison.cc
   DEPS hand
   EXTERNAL Eigen3::Eigen)
 

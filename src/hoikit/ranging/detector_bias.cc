@@ -36,8 +36,11 @@ bool PalmCentroid(const PalmObservation& obs, Eigen::Vector2d* centre, double* r
   return true;
 }
 
+// Step (pixels) of the numerical derivative of ln D_est by the contraction.
+constexpr double kStepPx = 0.5;
+
 struct Sample {
-  double x = 0.0;  // 1 / mean palm radius, 1/pixels
+  double x = 0.0;  // -d ln D_est / d contraction, 1/pixels (≈ 1 / palm radius)
   double y = 0.0;  // ln(estimated / true distance)
   int group = 0;
 };
@@ -200,23 +203,26 @@ DetectorBias EstimateDetectorBias(const std::vector<PalmObservation>& frames,
     for (std::size_t k = 0; k < used.size(); ++k) {
       if (!keep[k]) continue;
       PalmObservation obs = frames[used[k]];
+      PalmObservation wider = obs;
       RemoveDetectorBias(b, &obs);
-      Eigen::Vector2d c;
-      double radius;
+      RemoveDetectorBias(b + kStepPx, &wider);
       const auto& own = layouts[group_of[k]];
-      const PalmPose pose =
-          SolvePalmPose(obs, own ? *own : AveragePalmLayout(obs.side), options.pose);
-      if (pose.status != RangeStatus::kOk || !PalmCentroid(obs, &c, &radius) ||
-          !(radius > 0)) {
+      const auto& layout = own ? *own : AveragePalmLayout(obs.side);
+      const PalmPose pose = SolvePalmPose(obs, layout, options.pose);
+      const PalmPose pose_wider = SolvePalmPose(wider, layout, options.pose);
+      if (pose.status != RangeStatus::kOk || pose_wider.status != RangeStatus::kOk) {
         keep[k] = false;
         continue;
       }
       const double y = std::log(pose.distance / distances[used[k]]);
-      // One hand per label: its observed radius. All frames pooled: the radius a hand
-      // of the layout's size would show at the true distance (r · D_est / D), since
-      // the observed radius of a larger hand is smaller at the same distance, which
-      // would correlate size with 1/r across hands.
-      samples[k] = {pooled ? std::exp(-y) / radius : 1.0 / radius, y, group_of[k]};
+      // How much this frame's distance responds to the contraction: ≈ 1 / r for a
+      // palm facing the camera, less when it is tilted (the solver explains the
+      // foreshortened axis by the tilt and takes the scale from the other one).
+      const double x = std::log(pose.distance / pose_wider.distance) / kStepPx;
+      // All frames pooled: the response of a hand of the layout's size at the true
+      // distance (x · D / D_est), since a larger hand responds less at the same
+      // distance, which would correlate size with x across hands.
+      samples[k] = {pooled ? x * std::exp(-y) : x, y, group_of[k]};
     }
     slope = FixedEffectsSlope(samples, keep, bias.hands, &residuals);
     if (!slope.ok) {

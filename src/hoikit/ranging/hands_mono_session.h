@@ -32,6 +32,11 @@ struct HandsMonoTruth {
   std::array<Eigen::Vector3d, kNumHandKeypoints> keypoints_in_cam;
   double noise_px = 0.0;      // σ of the palm keypoints' detector noise (per coordinate)
   std::vector<int> occluded;  // keypoint indices the occluder hides
+  // The noise every keypoint really got (sim/hands_mono_detector.h DetectedHand):
+  // image pixels per coordinate, 0 for a position without information; world
+  // landmarks' σ in the true hand's metres.
+  std::array<double, kNumHandKeypoints> keypoint_noise_px{};
+  std::array<double, kNumHandKeypoints> world_noise_m{};
   double palm_tilt = 0.0;     // radians between palm normal and the line of sight
 };
 

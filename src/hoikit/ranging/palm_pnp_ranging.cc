@@ -56,6 +56,7 @@ HoikitRange RangeHoikit(const PalmObservation& obs, const PalmCalibration* subje
   }
   r.status = pose.status;
   r.used = pose.used;
+  r.weight = pose.weight;
   if (pose.status != RangeStatus::kOk) return r;
   r.distance = pose.distance;
   r.palm_in_cam = pose.PalmCentre();

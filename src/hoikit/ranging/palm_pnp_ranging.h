@@ -22,6 +22,7 @@ struct HoikitRange {
   Eigen::Vector3d palm_in_cam = Eigen::Vector3d::Zero();  // metres
   Eigen::Vector3d palm_normal = Eigen::Vector3d::Zero();  // palmar, camera frame
   int used = 0;
+  std::array<double, 5> weight{};  // per palm keypoint (PalmPose::weight)
   double rms_px = 0.0;
   LayoutSource layout = LayoutSource::kAverageHand;
 };

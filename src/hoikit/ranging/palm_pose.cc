@@ -329,6 +329,7 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
     if (WeakPerspectiveStarts(p, &starts, &det_a) == 0) starts = {best, best};
   }
   result.used = p.n;
+  for (int i = 0; i < p.n; ++i) result.weight[p.index[i]] = p.weight[i];
   result.cam_from_palm = Rigid3d(best.r, best.t);
   result.distance = best.t.norm();
   double sse = 0.0;

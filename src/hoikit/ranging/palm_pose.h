@@ -65,6 +65,10 @@ struct PalmPose {
   Rigid3d cam_from_palm;   // palm frame of the layout (origin = palm centre)
   double distance = 0.0;   // |palm centre in camera|, metres
   int used = 0;            // palm keypoints used after outlier rejection
+  // Which palm keypoints carried the estimate (kPalmKeypoints order) and with what
+  // weight (the score weight, 0..1): 0 for one not usable, muted by its score or
+  // rejected as an outlier.
+  std::array<double, 5> weight{};
   double rms_px = 0.0;     // RMS reprojection residual of the used keypoints
   bool ambiguous = false;  // the two planar solutions fitted equally well
   Eigen::Vector3d PalmNormal() const { return cam_from_palm.RotationMatrix().col(2); }

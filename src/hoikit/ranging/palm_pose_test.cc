@@ -138,6 +138,17 @@ TEST(PalmPose, SameOptimumAsCeres) {
   }
 }
 
+// The truth and the applied noise of a scene, for the bound: the palm centre is the
+// layout's origin.
+PalmBoundFrame BoundFrame(const Scene& s, double sigma) {
+  PalmBoundFrame f;
+  for (int j = 0; j < 5; ++j) {
+    f.palm_in_cam[j] = s.cam_from_palm * s.layout[j];
+    f.noise_px[j] = sigma;
+  }
+  return f;
+}
+
 TEST(PalmPose, NearTheCramerRaoBound) {
   std::mt19937 rng(6);
   const double sigma = 1.0;
@@ -148,23 +159,27 @@ TEST(PalmPose, NearTheCramerRaoBound) {
     const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
     const double d = s.cam_from_palm.translation.norm();
     sum2 += std::pow(p.distance - d, 2);
-    std::vector<Eigen::Vector3d> pts;
-    for (const auto& x : s.layout) pts.push_back(s.cam_from_palm * x);
-    crb2 +=
-        std::pow(*DistanceCrbStd(pts, s.cam_from_palm.translation, sigma, {800, 800}), 2);
+    crb2 += std::pow(*DistanceCrbStd(BoundFrame(s, sigma), kCamera), 2);
   }
   const double ratio = std::sqrt(sum2 / crb2);
   EXPECT_GT(ratio, 0.9);  // nobody beats the bound (up to Monte Carlo noise)
   EXPECT_LT(ratio, 1.15);
-  // The bound scales with the noise.
+  // The bound scales with the noise; a world-landmark orientation only lowers it.
   const Scene s = MakeScene(rng, 0.6, 0.3, HandSide::kRight);
-  std::vector<Eigen::Vector3d> pts;
-  for (const auto& x : s.layout) pts.push_back(s.cam_from_palm * x);
-  const Eigen::Vector3d c = s.cam_from_palm.translation;
-  EXPECT_NEAR(*DistanceCrbStd(pts, c, 2.0, {800, 800}),
-              2.0 * *DistanceCrbStd(pts, c, 1.0, {800, 800}), 1e-12);
-  pts.resize(2);
-  EXPECT_FALSE(DistanceCrbStd(pts, c, 1.0, {800, 800}).has_value());
+  PalmBoundFrame f1 = BoundFrame(s, 1.0);
+  EXPECT_NEAR(s.cam_from_palm.translation.norm(), f1.Centre().norm(), 1e-12);
+  EXPECT_NEAR(*DistanceCrbStd(BoundFrame(s, 2.0), kCamera),
+              2.0 * *DistanceCrbStd(f1, kCamera), 1e-9);
+  PalmBoundFrame with_world = f1;
+  with_world.world_noise_m.fill(0.004);
+  EXPECT_LT(*DistanceCrbStd(with_world, kCamera), *DistanceCrbStd(f1, kCamera));
+  // Two informative keypoints: no bound from the image alone, one with the world
+  // landmarks' orientation (4 image coordinates for the 3 translation parameters).
+  f1.noise_px = {1.0, 1.0, 0.0, 0.0, 0.0};
+  EXPECT_FALSE(DistanceCrbStd(f1, kCamera).has_value());
+  with_world.noise_px = f1.noise_px;
+  EXPECT_TRUE(DistanceCrbStd(with_world, kCamera).has_value());
+  EXPECT_FALSE(DistanceCrbStd(with_world, kCamera, {.with_world_landmarks = false}));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "hoikit/ranging/session_evaluation.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
@@ -8,12 +9,116 @@
 #include "hoikit/ranging/ranging_bound.h"
 
 namespace hoikit {
+namespace {
+
+constexpr Environment kEnvironments[2] = {Environment::kIndoor, Environment::kOutdoor};
+
+std::string EnvironmentKey(Environment e) {
+  return e == Environment::kIndoor ? "indoor" : "outdoor";
+}
+
+// The fit frames' estimate (hands told apart when every frame is labelled); throws
+// as EstimateDetectorBias does.
+DetectorBias FitBias(const std::vector<PalmObservation>& obs,
+                     const std::vector<const LabelledFrame*>& frames,
+                     const DetectorBiasOptions& options) {
+  std::vector<double> d;
+  std::vector<int> hand;
+  for (const LabelledFrame* f : frames) {
+    d.push_back(f->distance);
+    hand.push_back(f->subject);
+  }
+  const bool labelled = std::all_of(hand.begin(), hand.end(), [](int h) { return h >= 0; });
+  return EstimateDetectorBias(obs, d, labelled ? hand : std::vector<int>{}, options);
+}
+
+// hoikit's correction per environment (see the header).
+std::map<std::string, ConditionBias> LearnBiases(const RangingDataset& data,
+                                                 const RangingEvaluationOptions& options) {
+  std::map<std::string, ConditionBias> out;
+  const auto observe = [&](const LabelledFrame& f) {
+    return ObservePalm(f.detection, data.camera, options.observation);
+  };
+  if (options.detector_bias_source == DetectorBiasSource::kNone) {
+    for (Environment e : kEnvironments) out[EnvironmentKey(e)] = {{}, "none", "not asked"};
+    return out;
+  }
+  if (options.detector_bias_source == DetectorBiasSource::kFitFrames) {
+    std::vector<PalmObservation> obs;
+    std::vector<const LabelledFrame*> frames;
+    for (const LabelledFrame& f : data.fit) {
+      obs.push_back(observe(f));
+      frames.push_back(&f);
+    }
+    const DetectorBias b = FitBias(obs, frames, options.detector_bias);
+    for (Environment e : kEnvironments) out[EnvironmentKey(e)] = {b, "fit", ""};
+    return out;
+  }
+  for (Environment e : kEnvironments) {
+    ConditionBias& c = out[EnvironmentKey(e)];
+    c.source = "none";
+    if (options.detector_bias_source == DetectorBiasSource::kPerCondition) {
+      std::vector<PalmObservation> obs;
+      std::vector<const LabelledFrame*> frames;
+      for (const LabelledFrame& f : data.fit) {
+        if (f.condition.environment != e) continue;
+        obs.push_back(observe(f));
+        frames.push_back(&f);
+      }
+      if (static_cast<int>(frames.size()) >= options.detector_bias.min_frames) {
+        try {
+          c.bias = FitBias(obs, frames, options.detector_bias);
+          c.source = "fit";
+          continue;
+        } catch (const Error& err) {
+          c.note = err.what();
+        }
+      }
+    }
+    std::vector<PalmObservation> obs;
+    std::vector<double> t;
+    for (const LabelledFrame& f : data.test) {
+      if (f.condition.environment != e) continue;
+      obs.push_back(observe(f));
+      t.push_back(f.t);
+    }
+    if (obs.empty()) {
+      c.note = "no frames";
+      continue;
+    }
+    try {
+      c.bias = EstimateDetectorBiasOnline(obs, t, options.online_bias);
+      c.source = "online";
+      c.note.clear();
+    } catch (const Error& err) {
+      c.note = err.what();
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string_view DetectorBiasSourceName(DetectorBiasSource source) {
+  switch (source) {
+    case DetectorBiasSource::kNone:
+      return "none";
+    case DetectorBiasSource::kFitFrames:
+      return "fit_frames";
+    case DetectorBiasSource::kPerCondition:
+      return "per_condition";
+    case DetectorBiasSource::kOnline:
+      return "online";
+  }
+  return "none";
+}
 
 void RangingEvaluationOptions::Check() const {
   observation.Check();
   pose.Check();
   snn.Check();
   detector_bias.Check();
+  online_bias.Check();
 }
 
 RangingEvaluation EvaluateRanging(const RangingDataset& data,
@@ -23,21 +128,14 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
   const CameraAngles angles = CameraAnglesFromDevice(data.device);
   std::vector<PalmObservation> fit_obs;
   std::vector<double> fit_d;
-  std::vector<int> fit_hand;
   for (const LabelledFrame& f : data.fit) {
     fit_obs.push_back(ObservePalm(f.detection, data.camera, options.observation));
     fit_d.push_back(f.distance);
-    fit_hand.push_back(f.subject);
   }
   out.paper = FitPaperRanging(fit_obs, fit_d, angles, AveragePalmTriangle(), options.snn);
-  if (options.learn_detector_bias) {
-    // Unlabelled hands (subject -1, e.g. sessions written before the fit hands had
-    // ids): one population.
-    const bool labelled =
-        std::all_of(fit_hand.begin(), fit_hand.end(), [](int h) { return h >= 0; });
-    out.detector_bias = EstimateDetectorBias(
-        fit_obs, fit_d, labelled ? fit_hand : std::vector<int>{}, options.detector_bias);
-  }
+  out.bias_by_environment = LearnBiases(data, options);
+  out.detector_bias =
+      out.bias_by_environment.at(EnvironmentKey(data.calibration_environment)).bias;
   for (const auto& sequence : data.calibration) {
     out.subjects.push_back(CalibratePalm(sequence, data.camera, data.calibration_distance,
                                          {}, out.detector_bias.contraction_px));
@@ -47,44 +145,58 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
     std::array<std::optional<double>, 5> d;
     std::array<RangeStatus, 5> status;
     std::optional<double> limit;
+    int palm_keypoints = 0;
   };
   std::vector<Row> rows(data.test.size());
   ParallelFor(0, data.test.size(), [&](std::size_t i) {
     const LabelledFrame& f = data.test[i];
     const PalmObservation obs =
         ObservePalm(f.detection, data.camera, options.observation);
-    const PalmCalibration* subject =
-        f.subject >= 0 && f.subject < static_cast<int>(out.subjects.size())
-            ? &out.subjects[f.subject]
-            : nullptr;
+    std::optional<PalmCalibration> subject;
+    if (f.subject >= 0 && f.subject < static_cast<int>(out.subjects.size())) {
+      subject = out.subjects[f.subject];
+    }
     PaperRangingParams params = out.paper;
-    if (subject != nullptr) params.subject = *subject;
+    if (subject) params.subject = *subject;
     Row& row = rows[i];
+    row.palm_keypoints = obs.NumUsablePalmKeypoints();
     for (int m = 0; m < 4; ++m) {
       const PaperRange r = RangePaperModel(static_cast<PaperModel>(m + 1), obs, params);
       row.status[m] = r.status;
       if (r.status == RangeStatus::kOk) row.d[m] = r.distance;
     }
-    const HoikitRange h = RangeHoikit(obs, subject, options.pose);
+    // The layout was calibrated with the calibration environment's contraction
+    // removed; the frame gets its own environment's.
+    if (subject) {
+      subject->detector_contraction_px =
+          out.bias_by_environment.at(EnvironmentKey(f.condition.environment))
+              .bias.contraction_px;
+    }
+    const HoikitRange h = RangeHoikit(obs, subject ? &*subject : nullptr, options.pose);
     row.status[4] = h.status;
     if (h.status == RangeStatus::kOk) row.d[4] = h.distance;
-    const auto sd = DistanceCrbStd(f.visible_palm_in_cam, f.palm_in_cam, f.noise_px,
-                                   Eigen::Vector2d(data.camera.fx(), data.camera.fy()));
-    if (sd) row.limit = ExpectedRelativeError(*sd, f.palm_in_cam.norm());
+    if (const auto sd = DistanceCrbStd(f.bound, data.camera)) {
+      row.limit = ExpectedRelativeError(*sd, f.bound.Centre().norm());
+    }
   });
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const LabelledFrame& f = data.test[i];
+    const bool four = rows[i].palm_keypoints >= 4;
+    out.frames_with_4_palm += four ? 1 : 0;
     for (int m = 0; m < 5; ++m) {
+      const std::string name = kRangingModelNames[m];
       if (rows[i].d[m]) {
-        out.table.AddEstimate(kRangingModelNames[m], f.condition, *rows[i].d[m],
-                              f.distance);
+        out.table.AddEstimate(name, f.condition, *rows[i].d[m], f.distance);
+        out.bounds.Add(name, f.condition, std::abs(*rows[i].d[m] - f.distance) / f.distance,
+                       rows[i].limit);
+        if (four) ++out.ranged_with_4_palm[name];
       } else {
-        out.table.AddMissing(kRangingModelNames[m], f.condition);
-        ++out.missing[kRangingModelNames[m]]
-                     [std::string(RangeStatusName(rows[i].status[m]))];
+        out.table.AddMissing(name, f.condition);
+        ++out.missing[name][std::string(RangeStatusName(rows[i].status[m]))];
       }
     }
-    if (rows[i].limit) {
+    // The MRE table's limit row: on hoikit's frames.
+    if (rows[i].limit && rows[i].d[4]) {
       out.table.AddExpected("limit", f.condition, *rows[i].limit);
     } else {
       out.table.AddMissing("limit", f.condition);

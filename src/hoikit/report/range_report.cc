@@ -1,5 +1,6 @@
 #include "hoikit/report/range_report.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hoikit {
@@ -14,6 +15,15 @@ json RangedFrameJson(const RangedFrame& frame, const std::string& model) {
   } else {
     if (frame.used_keypoints) {
       out["used_keypoints"] = *frame.used_keypoints;
+      // Which palm keypoints carried the estimate, and their weights.
+      json carried = json::array(), weights = json::object();
+      for (int j = 0; j < 5; ++j) {
+        const double w = frame.keypoint_weights[j];
+        if (w > 0) carried.push_back(kPalmKeypoints[j]);
+        weights[std::to_string(kPalmKeypoints[j])] = w;
+      }
+      out["carried_by"] = carried;
+      out["keypoint_weights"] = weights;
       out["layout"] = std::string(LayoutSourceName(frame.layout));
     }
     if (frame.snn_refused) out["snn"] = "refused: outside its calibrated range";
@@ -96,7 +106,8 @@ constexpr const char* kModelTitles[6] = {
     "model4: model3 + hand pose calibration + virtual-hand compensation (Eq. 15-24)",
     "hoikit: robust PnP of the subject's calibrated palm (0, 5, 9, 13, 17), detector "
     "bias removed",
-    "limit: efficient unbiased estimator (Cramér-Rao bound of the palm pose)"};
+    "limit: efficient unbiased estimator (Cramér-Rao bound of the palm pose, world "
+    "landmarks included) on hoikit's frames"};
 constexpr const char* kRows[6] = {"model1", "model2", "model3",
                                   "model4", "hoikit", "limit"};
 
@@ -154,6 +165,61 @@ void PrintTable(const char* title, const ModelErrors& e, bool measured, FILE* ou
                100.0 * e.all.Mre(), e.all.frames, e.all.missing);
 }
 
+constexpr const char* kBoundCells[5] = {"all", "indoor", "outdoor", "no_occlusion",
+                                       "occlusion"};
+
+json BiasJson(const DetectorBias& b) {
+  return {{"contraction_px", b.contraction_px}, {"std_error_px", b.std_error_px},
+          {"frames", b.frames},                 {"hands", b.hands},
+          {"rejected", b.rejected}};
+}
+
+json BoundCellJson(const BoundCell& c) {
+  return {{"frames", c.frames},
+          {"without_limit", c.without_limit},
+          {"mre", c.Mre()},
+          {"mre_std_error", c.MreStdError()},
+          {"limit_mean", c.LimitMean()},
+          {"limit_median", c.LimitMedian()},
+          {"ratio", c.Ratio()}};
+}
+
+void PrintBounds(const RangingEvaluation& eval, FILE* out) {
+  std::fprintf(out,
+               "\nAgainst the limit on each model's own frames (MRE ± standard error; "
+               "limit mean, median; MRE / limit mean):\n");
+  std::fprintf(out, "  %-7s %-13s %6s %16s %9s %9s %7s\n", "model", "condition",
+               "frames", "MRE", "limit", "median", "ratio");
+  for (int m = 0; m < 5; ++m) {
+    for (const char* c : kBoundCells) {
+      const BoundCell* cell = eval.bounds.Find(kRows[m], c);
+      if (cell == nullptr || cell->frames == 0) continue;
+      std::fprintf(out, "  %-7s %-13s %6d %7.2f ± %4.2f %% %8.2f%% %8.2f%% %6.2fx\n",
+                   kRows[m], c, cell->frames, 100.0 * cell->Mre(),
+                   100.0 * cell->MreStdError(), 100.0 * cell->LimitMean(),
+                   100.0 * cell->LimitMedian(), cell->Ratio());
+    }
+  }
+}
+
+void PrintCoverage(const RangingEvaluation& eval, FILE* out) {
+  const auto it = eval.ranged_with_4_palm.find("hoikit");
+  const int ranged = it == eval.ranged_with_4_palm.end() ? 0 : it->second;
+  std::fprintf(out,
+               "\nCoverage: hoikit ranged %d of the %d frames with at least 4 usable palm "
+               "keypoints (%.1f %%)\n",
+               ranged, eval.frames_with_4_palm,
+               eval.frames_with_4_palm > 0 ? 100.0 * ranged / eval.frames_with_4_palm
+                                           : 0.0);
+  for (const auto& [model, reasons] : eval.missing) {
+    for (const auto& [reason, n] : reasons) {
+      std::fprintf(out, "%s: %d frames without a distance (%.1f %% of %d): %s\n",
+                   model.c_str(), n, 100.0 * n / std::max(1, eval.test_frames),
+                   eval.test_frames, reason.c_str());
+    }
+  }
+}
+
 }  // namespace
 
 json RangeEvalJson(const RangeEvalSummary& summary) {
@@ -178,11 +244,17 @@ json RangeEvalJson(const RangeEvalSummary& summary) {
                 {"x_min_px", eval.paper.snn->x_min},
                 {"x_max_px", eval.paper.snn->x_max}};
   }
-  j["detector_bias"] = {{"contraction_px", eval.detector_bias.contraction_px},
-                        {"std_error_px", eval.detector_bias.std_error_px},
-                        {"frames", eval.detector_bias.frames},
-                        {"hands", eval.detector_bias.hands},
-                        {"rejected", eval.detector_bias.rejected}};
+  j["detector_bias"] = BiasJson(eval.detector_bias);
+  for (const auto& [env, c] : eval.bias_by_environment) {
+    j["detector_bias_by_environment"][env] = BiasJson(c.bias);
+    j["detector_bias_by_environment"][env]["source"] = c.source;
+    if (!c.note.empty()) j["detector_bias_by_environment"][env]["note"] = c.note;
+  }
+  for (const auto& [model, cells] : eval.bounds.models()) {
+    for (const auto& [key, cell] : cells) j["bounds"][model][key] = BoundCellJson(cell);
+  }
+  j["coverage_4_palm_keypoints"] = {{"frames", eval.frames_with_4_palm},
+                                    {"ranged", eval.ranged_with_4_palm}};
   j["fusion_rel_sigma"] = {{"snn", eval.paper.snn_rel_sigma},
                            {"triangle", eval.paper.triangle_rel_sigma},
                            {"camera_pose", eval.paper.camera_pose_rel_sigma}};
@@ -197,11 +269,17 @@ void PrintRangeEval(const RangeEvalSummary& summary, FILE* out) {
     std::fprintf(out, ", SNN degree %d (cross-validated, palm size %.0f-%.0f px)",
                  eval.paper.snn->degree, eval.paper.snn->x_min, eval.paper.snn->x_max);
   }
-  std::fprintf(out,
-               "\nhoikit's detector-bias correction (learned on the fit frames): "
-               "contraction %.2f ± %.2f px (%d frames, %d hands)",
-               eval.detector_bias.contraction_px, eval.detector_bias.std_error_px,
-               eval.detector_bias.frames, eval.detector_bias.hands);
+  for (const auto& [env, c] : eval.bias_by_environment) {
+    std::fprintf(out, "\nhoikit's detector-bias correction %s (%s): ", env.c_str(),
+                 c.source.c_str());
+    if (c.source == "none") {
+      std::fprintf(out, "none%s%s", c.note.empty() ? "" : ": ", c.note.c_str());
+    } else {
+      std::fprintf(out, "contraction %.2f ± %.2f px (%d frames, %d %s)",
+                   c.bias.contraction_px, c.bias.std_error_px, c.bias.frames,
+                   c.bias.hands, c.source == "fit" ? "hands" : "windows");
+    }
+  }
   std::fprintf(out,
                "\nMeasured distance (mean, cm) per true distance and condition; MRE = "
                "the floating-touch paper's Eq. 25\n");
@@ -209,12 +287,8 @@ void PrintRangeEval(const RangeEvalSummary& summary, FILE* out) {
     if (const ModelErrors* e = eval.table.Find(kRows[m]))
       PrintTable(kModelTitles[m], *e, m < 5, out);
   }
-  for (const auto& [model, reasons] : eval.missing) {
-    for (const auto& [reason, n] : reasons) {
-      std::fprintf(out, "%s: %d frames without a distance: %s\n", model.c_str(), n,
-                   reason.c_str());
-    }
-  }
+  PrintBounds(eval, out);
+  PrintCoverage(eval, out);
 }
 
 }  // namespace hoikit

@@ -97,6 +97,8 @@ HandsMonoFrame MakeFrame(const Camera& camera,
   f.truth.distance = f.truth.palm_in_cam.norm();
   f.truth.noise_px = d.noise_px;
   f.truth.occluded = d.occluded;
+  f.truth.keypoint_noise_px = d.keypoint_noise_px;
+  f.truth.world_noise_m = d.world_noise_m;
   const Eigen::Vector3d normal =
       ((pts[kIndexMcp] - pts[kWrist]).cross(pts[kPinkyMcp] - pts[kWrist]));
   f.truth.palm_tilt = std::acos(
@@ -324,13 +326,13 @@ LabelledFrame ToLabelledFrame(const HandsMonoFrame& frame) {
   l.distance = frame.truth.distance;
   l.subject = frame.truth.subject;
   l.condition = frame.truth.condition;
+  l.t = frame.keypoints.t;
   l.palm_in_cam = frame.truth.palm_in_cam;
-  l.noise_px = frame.truth.noise_px;
-  for (int i : kPalmKeypoints) {
-    if (std::find(frame.truth.occluded.begin(), frame.truth.occluded.end(), i) ==
-        frame.truth.occluded.end()) {
-      l.visible_palm_in_cam.push_back(frame.truth.keypoints_in_cam[i]);
-    }
+  for (int j = 0; j < 5; ++j) {
+    const int i = kPalmKeypoints[j];
+    l.bound.palm_in_cam[j] = frame.truth.keypoints_in_cam[i];
+    l.bound.noise_px[j] = frame.truth.keypoint_noise_px[i];
+    l.bound.world_noise_m[j] = frame.truth.world_noise_m[i];
   }
   return l;
 }

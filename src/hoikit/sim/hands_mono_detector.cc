@@ -86,6 +86,7 @@ DetectedHand DetectHand(
     const double nx = rng.Normal(), ny = rng.Normal();
     p += si * Eigen::Vector2d(nx, ny);
     kp.score = rng.Uniform(model.min_score, model.max_score);
+    out.keypoint_noise_px[i] = si;
     if (hidden[i]) {
       out.occluded.push_back(i);
       kp.score = rng.Uniform(0.05, 0.45);
@@ -93,14 +94,19 @@ DetectedHand DetectHand(
         const double angle = rng.Uniform(0.0, 2.0 * M_PI);
         const double e = rng.Uniform(occlusion.gross_min, occlusion.gross_max) * s;
         p += e * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        out.keypoint_noise_px[i] = 0.0;
       } else {
         const double gx = rng.Normal(), gy = rng.Normal();
         p += 2.0 * si * Eigen::Vector2d(gx, gy);
+        out.keypoint_noise_px[i] = std::sqrt(5.0) * si;  // hypot(si, 2 si)
       }
     }
     const Eigen::Vector2d lo(0.0, 0.0), hi(camera.width - 1.0, camera.height - 1.0);
     const Eigen::Vector2d clamped = p.cwiseMax(lo).cwiseMin(hi);
-    if (clamped != p) kp.score = std::min(kp.score, 0.1);
+    if (clamped != p) {
+      kp.score = std::min(kp.score, 0.1);
+      out.keypoint_noise_px[i] = 0.0;
+    }
     kp.pixel = clamped;
   }
   det.score = occluded ? rng.Uniform(0.6, 0.85) : rng.Uniform(0.9, 0.99);
@@ -110,6 +116,7 @@ DetectedHand DetectHand(
   std::array<Eigen::Vector3d, kNumHandKeypoints> world;
   for (int i = 0; i < kNumHandKeypoints; ++i) {
     const double ws = hidden[i] ? 3.0 * model.world_sigma : model.world_sigma;
+    out.world_noise_m[i] = ws * size;
     const double wx = rng.Normal(), wy = rng.Normal(), wz = rng.Normal();
     world[i] = (points_in_cam[i] - c) / size + ws * Eigen::Vector3d(wx, wy, wz);
   }

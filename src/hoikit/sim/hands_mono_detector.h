@@ -71,6 +71,13 @@ struct DetectedHand {
   HandDetection detection;
   double noise_px = 0.0;      // σ of the palm keypoints
   std::vector<int> occluded;  // hidden keypoint indices
+  // The noise each keypoint really got, for the physical limit (ranging_bound.h):
+  // σ per coordinate in image pixels (a hidden keypoint guessed nearby: its extra
+  // noise included), 0 when its position carries no information (a gross guess, or
+  // clamped to the image border); and the σ of its world landmark in the true hand's
+  // metres (the detector's σ times the hand's size, since it reports an average hand).
+  std::array<double, kNumHandKeypoints> keypoint_noise_px{};
+  std::array<double, kNumHandKeypoints> world_noise_m{};
 };
 
 // Detects a hand whose keypoints are `points_in_cam` (metres); `size` is the subject's

@@ -98,7 +98,7 @@ TEST_F(HandsMonoBenchmark, LearnsTheDetectorContraction) {
   EXPECT_EQ(b.hands, HandsMonoOptions{}.fit_subjects);
   // Without it hoikit drifts with distance like model1, only less.
   RangingEvaluationOptions raw;
-  raw.learn_detector_bias = false;
+  raw.detector_bias_source = DetectorBiasSource::kNone;
   const RangingEvaluation e = EvaluateRanging(ToRangingDataset(*session_), raw);
   const ModelErrors& with = *eval_->table.Find("hoikit");
   const ModelErrors& without = *e.table.Find("hoikit");
@@ -118,5 +118,60 @@ TEST_F(HandsMonoBenchmark, HoikitNearTheLimitAndBelowModel4) {
             2.0 * Mre(*eval_, "hoikit", "no_occlusion"));
 }
 
+// A lower bound cannot be beaten: in no cell (condition, distance, distance ×
+// condition) may any model's MRE fall below the limit of the same frames by more than
+// three standard errors of that MRE.
+TEST_F(HandsMonoBenchmark, NoModelBeatsTheLimitInAnyCell) {
+  for (const char* m : kRangingModelNames) {
+    const std::vector<std::string> beaten = eval_->bounds.BeatenCells(m, 3.0);
+    std::string cells;
+    for (const std::string& c : beaten) {
+      const BoundCell& cell = *eval_->bounds.Find(m, c);
+      cells += " " + c + " (" + std::to_string(100 * cell.Mre()) + " % < " +
+               std::to_string(100 * cell.LimitMean()) + " %)";
+    }
+    EXPECT_TRUE(beaten.empty()) << m << " beats the limit in" << cells;
+    // Every frame a model ranged has a defined limit.
+    EXPECT_EQ(eval_->bounds.Find(m, "all")->without_limit, 0) << m;
+  }
+}
+
+// hoikit's coverage: a distance for (nearly) every frame with 4 usable palm keypoints.
+TEST_F(HandsMonoBenchmark, HoikitRangesEveryFrameWithFourPalmKeypoints) {
+  ASSERT_GT(eval_->frames_with_4_palm, 0);
+  EXPECT_GE(eval_->ranged_with_4_palm.at("hoikit"), 0.99 * eval_->frames_with_4_palm);
+}
+
 }  // namespace
+}  // namespace hoikit
+namespace hoikit {
+TEST(HandsMonoDebug, Online) {
+  HandsMonoOptions options;
+  const RangingDataset data = ToRangingDataset(SimulateHandsMono(options));
+  for (Environment e : {Environment::kIndoor, Environment::kOutdoor}) {
+    for (int occ = 0; occ < 2; ++occ) {
+    std::vector<PalmObservation> obs;
+    std::vector<double> t, d;
+    std::vector<int> g;
+    std::vector<int> gc;
+    for (const auto& f : data.test) {
+      if (f.condition.environment != e || f.condition.occluded != (occ == 1)) continue;
+      obs.push_back(ObservePalm(f.detection, data.camera));
+      t.push_back(f.t);
+      d.push_back(f.distance);
+      g.push_back(static_cast<int>(f.t * 30 / 20));  // the sequence
+    }
+    for (double w : {0.2, 0.5, 1.0}) {
+      OnlineBiasOptions o;
+      o.window_s = w;
+      try {
+        const DetectorBias b = EstimateDetectorBiasOnline(obs, t, o);
+        std::printf("env %d occ %d window %.1f: %.2f +- %.2f (%d frames, %d groups)\n", int(e), occ, w, b.contraction_px, b.std_error_px, b.frames, b.hands);
+      } catch (const std::exception& ex) { std::printf("env %d window %.1f: %s\n", int(e), w, ex.what()); }
+    }
+    const DetectorBias b = EstimateDetectorBias(obs, d, g);
+    std::printf("env %d occ %d truth per sequence: %.2f +- %.2f (%d frames, %d groups)\n", int(e), occ, b.contraction_px, b.std_error_px, b.frames, b.hands);
+    }
+  }
+}
 }  // namespace hoikit

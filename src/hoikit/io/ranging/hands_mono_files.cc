@@ -35,6 +35,8 @@ json TruthToJson(const HandsMonoFrame& f) {
   for (const auto& p : t.keypoints_in_cam) j["keypoints_in_cam_m"].push_back(Vec(p));
   j["noise_px"] = t.noise_px;
   j["occluded_keypoints"] = t.occluded;
+  j["keypoint_noise_px"] = t.keypoint_noise_px;
+  j["world_noise_m"] = t.world_noise_m;
   j["palm_tilt_rad"] = t.palm_tilt;
   return j;
 }
@@ -90,6 +92,7 @@ std::vector<LabelledFrame> ReadLabelled(const std::filesystem::path& dir,
       LabelledFrame l;
       l.detection = frame.hands[0];
       l.distance = t.at("distance_m").get<double>();
+      l.t = frame.t;
       l.subject = t.at("subject").get<int>();
       l.condition.distance_cm = t.at("distance_cm").get<int>();
       l.condition.environment = t.at("environment").get<std::string>() == "outdoor"
@@ -101,16 +104,34 @@ std::vector<LabelledFrame> ReadLabelled(const std::filesystem::path& dir,
         ThrowBadInput("must be [x, y, z]", {gt.string(), line, "palm_in_cam_m"});
       }
       l.palm_in_cam = {c[0], c[1], c[2]};
-      l.noise_px = t.at("noise_px").get<double>();
+      const double noise_px = t.at("noise_px").get<double>();
       const auto occluded = t.at("occluded_keypoints").get<std::vector<int>>();
+      // Sessions written before the per-keypoint noise was recorded: the visible palm
+      // keypoints at noise_px, the hidden ones without information, no world prior.
+      std::vector<double> kp_noise(kNumHandKeypoints, 0.0), world_noise;
+      if (t.contains("keypoint_noise_px")) {
+        kp_noise = t.at("keypoint_noise_px").get<std::vector<double>>();
+        world_noise = t.at("world_noise_m").get<std::vector<double>>();
+      } else {
+        for (int idx : kPalmKeypoints) {
+          if (std::find(occluded.begin(), occluded.end(), idx) == occluded.end())
+            kp_noise[idx] = noise_px;
+        }
+      }
+      world_noise.resize(kNumHandKeypoints, 0.0);
+      if (kp_noise.size() != kNumHandKeypoints) {
+        ThrowBadInput("must have 21 values", {gt.string(), line, "keypoint_noise_px"});
+      }
       const auto& pts = t.at("keypoints_in_cam_m");
-      for (int idx : kPalmKeypoints) {
-        if (std::find(occluded.begin(), occluded.end(), idx) != occluded.end()) continue;
+      for (int j = 0; j < 5; ++j) {
+        const int idx = kPalmKeypoints[j];
         const auto p = pts.at(idx).get<std::vector<double>>();
         if (p.size() != 3) {
           ThrowBadInput("must be [x, y, z]", {gt.string(), line, "keypoints_in_cam_m"});
         }
-        l.visible_palm_in_cam.emplace_back(p[0], p[1], p[2]);
+        l.bound.palm_in_cam[j] = {p[0], p[1], p[2]};
+        l.bound.noise_px[j] = kp_noise[idx];
+        l.bound.world_noise_m[j] = world_noise[idx];
       }
       out.push_back(std::move(l));
     } catch (const json::exception& e) {
@@ -176,6 +197,7 @@ RangingDataset ReadHandsMonoDataset(const std::filesystem::path& dir) {
       std::vector<HandDetection> seq;
       for (const LabelledFrame& f : ReadLabelled(dir, s.at("calibration"))) {
         seq.push_back(f.detection);
+        data.calibration_environment = f.condition.environment;
       }
       data.calibration.push_back(std::move(seq));
     }

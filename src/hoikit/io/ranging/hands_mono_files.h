@@ -20,7 +20,11 @@
 //                                    "occluded", "pose", "complex", "distance_m",
 //                                    "palm_in_cam_m": [x, y, z], "keypoints_in_cam_m":
 //                                    [[x, y, z] x 21], "noise_px",
-//                                    "occluded_keypoints": [i, ...], "palm_tilt_rad"}
+//                                    "occluded_keypoints": [i, ...],
+//                                    "keypoint_noise_px": [σ x 21] (the noise each
+//                                    keypoint got, image pixels, 0: a gross guess),
+//                                    "world_noise_m": [σ x 21] (world landmarks, the
+//                                    true hand's metres), "palm_tilt_rad"}
 //                                    camera frame, metres, radians
 #pragma once
 
