@@ -18,14 +18,31 @@ void AddRangeEval(CLI::App& group, SubcommandAction* action) {
   struct Flags {
     std::string dir;
     bool json = false;
+    std::string bias = "per_condition";
   };
   auto f = std::make_shared<Flags>();
   sub->add_option("DIR", f->dir, "Session folder (hoikit simulate hands-mono --out DIR)")
       ->required();
   sub->add_flag("--json", f->json, "Print the summary as JSON");
+  sub->add_option("--detector-bias", f->bias,
+                  "Where hoikit's detector-bias correction comes from: per_condition "
+                  "(each environment's labelled fit frames, else estimated online from "
+                  "its own test stream without the truth), online (online only, fit "
+                  "frames ignored), fit_frames (one estimate from all fit frames for "
+                  "every environment), none")
+      ->check(CLI::IsMember({"per_condition", "online", "fit_frames", "none"}))
+      ->capture_default_str();
   sub->callback([action, f] {
     *action = [f] {
-      const RangeEvalSummary summary = EvaluateRangingSession(f->dir);
+      RangeEvalOptions options;
+      for (DetectorBiasSource s :
+           {DetectorBiasSource::kNone, DetectorBiasSource::kFitFrames,
+            DetectorBiasSource::kPerCondition, DetectorBiasSource::kOnline}) {
+        if (DetectorBiasSourceName(s) == f->bias) {
+          options.evaluation.detector_bias_source = s;
+        }
+      }
+      const RangeEvalSummary summary = EvaluateRangingSession(f->dir, options);
       if (f->json) {
         std::printf("%s\n", RangeEvalJson(summary).dump(2).c_str());
       } else {

@@ -205,20 +205,30 @@ DetectorBias EstimateDetectorBias(const std::vector<PalmObservation>& frames,
       PalmObservation obs = frames[used[k]];
       PalmObservation wider = obs;
       RemoveDetectorBias(b, &obs);
-      RemoveDetectorBias(b + kStepPx, &wider);
       const auto& own = layouts[group_of[k]];
       const auto& layout = own ? *own : AveragePalmLayout(obs.side);
       const PalmPose pose = SolvePalmPose(obs, layout, options.pose);
-      const PalmPose pose_wider = SolvePalmPose(wider, layout, options.pose);
-      if (pose.status != RangeStatus::kOk || pose_wider.status != RangeStatus::kOk) {
+      Eigen::Vector2d c;
+      double radius = 0.0;
+      if (pose.status != RangeStatus::kOk || !PalmCentroid(obs, &c, &radius) ||
+          !(radius > 0)) {
         keep[k] = false;
         continue;
       }
       const double y = std::log(pose.distance / distances[used[k]]);
-      // How much this frame's distance responds to the contraction: ≈ 1 / r for a
-      // palm facing the camera, less when it is tilted (the solver explains the
-      // foreshortened axis by the tilt and takes the scale from the other one).
-      const double x = std::log(pose.distance / pose_wider.distance) / kStepPx;
+      double x = 1.0 / radius;
+      if (options.measured_response) {
+        // How much this frame's distance responds to the contraction: ≈ 1 / r for a
+        // palm facing the camera, less when it is tilted (the solver explains the
+        // foreshortened axis by the tilt and takes the scale from the other one).
+        RemoveDetectorBias(b + kStepPx, &wider);
+        const PalmPose pose_wider = SolvePalmPose(wider, layout, options.pose);
+        if (pose_wider.status != RangeStatus::kOk) {
+          keep[k] = false;
+          continue;
+        }
+        x = std::log(pose.distance / pose_wider.distance) / kStepPx;
+      }
       // All frames pooled: the response of a hand of the layout's size at the true
       // distance (x · D / D_est), since a larger hand responds less at the same
       // distance, which would correlate size with x across hands.

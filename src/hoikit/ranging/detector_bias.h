@@ -59,6 +59,13 @@ struct DetectorBiasOptions {
   // A contraction beyond this (pixels) means the data contradict the model (e.g. the
   // distances do not belong to the frames): an error, not a correction.
   double max_contraction_px = 20.0;
+  // The regressor: false, 1 / r (the palm's mean image radius, pixels), right for
+  // palms facing the device (the fit frames of seed 000 §3.1); true, the measured
+  // response -d ln D_est / d contraction of each frame (a numerical derivative through
+  // the pose solver, twice the cost), which stays right when the palm turns: the
+  // solver explains a foreshortened axis by the tilt and takes the scale from the
+  // other, so 1 / r overstates a tilted frame's response (online_bias.h uses it).
+  bool measured_response = false;
   PalmPoseOptions pose;  // the pose solver for the fit frames
   void Check() const;
 };

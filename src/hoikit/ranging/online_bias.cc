@@ -20,6 +20,8 @@ DetectorBias EstimateDetectorBiasOnline(const std::vector<PalmObservation>& fram
                                         const std::vector<double>& t,
                                         const OnlineBiasOptions& options) {
   options.Check();
+  DetectorBiasOptions fit = options.fit;
+  fit.measured_response = true;
   if (frames.size() != t.size()) {
     ThrowBadInput("online detector bias: " + std::to_string(frames.size()) +
                   " frames but " + std::to_string(t.size()) + " timestamps");
@@ -29,7 +31,10 @@ DetectorBias EstimateDetectorBiasOnline(const std::vector<PalmObservation>& fram
   double start = 0.0, last_t = 0.0, last_d = 0.0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     if (frames[i].NumUsablePalmKeypoints() < 5) continue;
-    const HoikitRange raw = RangeHoikit(frames[i], nullptr, options.fit.pose);
+    // The average hand's palm: a fixed scale, so the raw distance moves only with the
+    // hand (a world-landmark layout rescales it in every frame).
+    const PalmPose raw =
+        SolvePalmPose(frames[i], AveragePalmLayout(frames[i].side), options.fit.pose);
     if (raw.status != RangeStatus::kOk) continue;
     const bool cut = windows.empty() || !(t[i] - last_t <= options.max_gap_s) ||
                      t[i] < last_t || t[i] - start > options.window_s ||
@@ -55,7 +60,7 @@ DetectorBias EstimateDetectorBiasOnline(const std::vector<PalmObservation>& fram
   }
   // The window's true distance is its fixed effect: any positive constant stands in.
   const std::vector<double> unit(used.size(), 1.0);
-  return EstimateDetectorBias(used, unit, groups, options.fit);
+  return EstimateDetectorBias(used, unit, groups, fit);
 }
 
 }  // namespace hoikit

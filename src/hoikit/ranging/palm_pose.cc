@@ -19,12 +19,11 @@ struct Problem {
   std::array<int, 5> index{};        // 0..4 into the layout
   Eigen::Vector2d f;                 // fx, fy
   double scale = 3.0;                // Cauchy scale, px
-  // Rotation prior from the world landmarks, used only when a palm keypoint is missing
-  // (4 or 3 nearly collinear MCPs leave the tilt about their line undetermined).
+  // Rotation measured by the world landmarks (RotationFromWorld), with its information
+  // in the cost's units (px² per rad², anisotropic: the palm's spread about each axis).
   bool has_prior = false;
   Eigen::Matrix3d r_prior = Eigen::Matrix3d::Identity();
-  double prior_weight = 0.0;  // px² per rad²
-  double PriorWeight() const { return has_prior && n < 5 ? prior_weight : 0.0; }
+  Eigen::Matrix3d prior_info = Eigen::Matrix3d::Zero();
 };
 
 Eigen::Vector3d RotationError(const Eigen::Matrix3d& r, const Eigen::Matrix3d& prior) {
@@ -49,8 +48,9 @@ double Cost(const Problem& p, const Eigen::Matrix3d& r, const Eigen::Vector3d& t
     const Eigen::Vector2d e = (y.head<2>() / y.z() - p.m[i]).cwiseProduct(p.f);
     cost += p.weight[i] * c2 * std::log1p(e.squaredNorm() / c2);
   }
-  if (const double wp = p.PriorWeight(); wp > 0) {
-    cost += wp * RotationError(r, p.r_prior).squaredNorm();
+  if (p.has_prior) {
+    const Eigen::Vector3d e = RotationError(r, p.r_prior);
+    cost += e.dot(p.prior_info * e);
   }
   return cost;
 }
@@ -82,10 +82,10 @@ Estimate Refine(const Problem& p, Estimate e, int max_iterations) {
       h.noalias() += w * j.transpose() * j;
       g.noalias() += w * j.transpose() * res;
     }
-    if (const double wp = p.PriorWeight(); wp > 0) {
+    if (p.has_prior) {
       // d log(exp(w) R Rp^T) / d w ≈ I near the prior.
-      h.topLeftCorner<3, 3>().diagonal().array() += wp;
-      g.head<3>() += wp * RotationError(e.r, p.r_prior);
+      h.topLeftCorner<3, 3>() += p.prior_info;
+      g.head<3>() += p.prior_info * RotationError(e.r, p.r_prior);
     }
     h.diagonal().array() += 1e-9 * h.diagonal().maxCoeff() + 1e-12;
     const Eigen::Matrix<double, 6, 1> step = -h.ldlt().solve(g);
@@ -166,19 +166,62 @@ int WeakPerspectiveStarts(const Problem& p, std::array<Estimate, 2>* out, double
   return 2;
 }
 
-std::optional<Eigen::Matrix3d> RotationFromWorld(
-    const PalmObservation& obs, const std::array<Eigen::Vector3d, 5>& layout) {
+// The palm's rotation measured by the world landmarks: the Kabsch alignment (with
+// scale, since the detector reports an average hand) of their palm onto the layout,
+// weighted by the keypoints' score weights, and the information it carries about the
+// rotation (1/rad²) from the alignment's own residuals: σ per axis of a landmark =
+// the weighted residual RMS over the 8 degrees of freedom left (15 coordinates -
+// rotation, translation, scale), at least `floor_m`.
+struct WorldRotation {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
+};
+
+std::optional<WorldRotation> RotationFromWorld(
+    const PalmObservation& obs, const std::array<Eigen::Vector3d, 5>& layout,
+    const std::array<double, 5>& weight, double floor_m) {
   if (!obs.world) return std::nullopt;
-  Eigen::Vector3d wc = Eigen::Vector3d::Zero();
-  for (int i : kPalmKeypoints) wc += (*obs.world)[i] / 5.0;
+  double wsum = 0.0;
+  Eigen::Vector3d wc = Eigen::Vector3d::Zero(), lc = Eigen::Vector3d::Zero();
+  for (int j = 0; j < 5; ++j) {
+    wsum += weight[j];
+    wc += weight[j] * (*obs.world)[kPalmKeypoints[j]];
+    lc += weight[j] * layout[j];
+  }
+  if (!(wsum > 0)) return std::nullopt;
+  wc /= wsum;
+  lc /= wsum;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (int j = 0; j < 5; ++j)
-    cov += ((*obs.world)[kPalmKeypoints[j]] - wc) * layout[j].transpose();
+    cov += weight[j] * ((*obs.world)[kPalmKeypoints[j]] - wc) * (layout[j] - lc).transpose();
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov,
                                               Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
   if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) d(2, 2) = -1;
-  return svd.matrixU() * d * svd.matrixV().transpose();
+  WorldRotation out;
+  out.r = svd.matrixU() * d * svd.matrixV().transpose();
+  double num = 0.0, den = 0.0;
+  for (int j = 0; j < 5; ++j) {
+    num += weight[j] * ((*obs.world)[kPalmKeypoints[j]] - wc).dot(out.r * (layout[j] - lc));
+    den += weight[j] * (layout[j] - lc).squaredNorm();
+  }
+  const double scale = den > 0 ? num / den : 0.0;
+  if (!(scale > 0)) return std::nullopt;
+  double sse = 0.0;
+  for (int j = 0; j < 5; ++j) {
+    const Eigen::Vector3d res =
+        (*obs.world)[kPalmKeypoints[j]] - wc - scale * out.r * (layout[j] - lc);
+    sse += weight[j] * res.squaredNorm();
+  }
+  // In the layout's metres.
+  const double sigma = std::max(floor_m, std::sqrt(sse / wsum * 5.0 / 8.0) / scale);
+  for (int j = 0; j < 5; ++j) {
+    Eigen::Matrix3d skew;
+    const Eigen::Vector3d x = out.r * (layout[j] - lc);
+    skew << 0, -x.z(), x.y(), x.z(), 0, -x.x(), -x.y(), x.x(), 0;
+    out.info += weight[j] * skew.transpose() * skew / (sigma * sigma);
+  }
+  return out;
 }
 
 }  // namespace
@@ -189,7 +232,7 @@ void PalmPoseOptions::Check() const {
   HOIKIT_CHECK_OPTION(PalmPoseOptions, outlier_factor, outlier_factor > 1);
   HOIKIT_CHECK_OPTION(PalmPoseOptions, max_iterations, max_iterations >= 1);
   HOIKIT_CHECK_OPTION(PalmPoseOptions, ambiguity_ratio, ambiguity_ratio >= 1);
-  HOIKIT_CHECK_OPTION(PalmPoseOptions, world_prior_sigma, world_prior_sigma > 0);
+  HOIKIT_CHECK_OPTION(PalmPoseOptions, world_sigma_floor_m, world_sigma_floor_m > 0);
   HOIKIT_CHECK_OPTION(PalmPoseOptions, zero_weight_score,
                       zero_weight_score >= 0 && zero_weight_score < full_weight_score);
 }
@@ -207,8 +250,8 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
     p.x[p.n] = layout[j];
     p.m[p.n] = obs.normalised[k];
     // Confident keypoints (score >= full_weight_score) count fully; below it the
-    // weight falls quadratically to zero at the observation's min_keypoint_score, so
-    // guessed (occluded) keypoints barely pull on the pose.
+    // weight falls quadratically to zero at zero_weight_score, so guessed (occluded)
+    // keypoints barely pull on the pose.
     const double u =
         std::clamp((obs.score[k] - options.zero_weight_score) /
                        (options.full_weight_score - options.zero_weight_score),
@@ -232,21 +275,17 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
                      options.robust_scale_rel * radius * obs.focal / starts[0].t.z());
 
   std::optional<Eigen::Vector3d> prior;
-  if (obs.world && p.n == 5) {
-    // Only the palm normal is needed: the palmar normal of the world landmarks' triangle
-    // 0-5-17 (the layout's convention, hand_model.h), without a full alignment.
-    const auto& w = *obs.world;
-    Eigen::Vector3d n = (w[kIndexMcp] - w[kWrist]).cross(w[kPinkyMcp] - w[kWrist]);
-    const Eigen::Vector3d nl = (layout[1] - layout[0]).cross(layout[4] - layout[0]);
-    if (nl.z() < 0) n = -n;  // orient as the layout's own normal maps to +z
-    if (n.norm() > 0) prior = n.normalized();
-  } else if (const auto rw = p.n < 5 ? RotationFromWorld(obs, layout) : std::nullopt) {
-    prior = rw->col(2);
+  std::array<double, 5> score_weight{};
+  for (int i = 0; i < p.n; ++i) score_weight[p.index[i]] = p.weight[i];
+  if (const auto rw = options.world_prior
+                          ? RotationFromWorld(obs, layout, score_weight,
+                                              options.world_sigma_floor_m)
+                          : std::nullopt) {
+    prior = rw->r.col(2);
     p.has_prior = true;
-    p.r_prior = *rw;
-    // World landmarks turn the palm to about world_prior_sigma; in the cost's pixel
-    // units that is (keypoint σ ≈ scale / 3) / world_prior_sigma per radian.
-    p.prior_weight = std::pow(p.scale / 3.0 / options.world_prior_sigma, 2);
+    p.r_prior = rw->r;
+    // In the cost's pixel units: times the keypoints' σ (≈ scale / 3) squared.
+    p.prior_info = std::pow(p.scale / 3.0, 2) * rw->info;
   } else if (prior_normal != nullptr) {
     prior = *prior_normal;
   }
@@ -332,6 +371,10 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
   for (int i = 0; i < p.n; ++i) result.weight[p.index[i]] = p.weight[i];
   result.cam_from_palm = Rigid3d(best.r, best.t);
   result.distance = best.t.norm();
+  // Unweighted: a frame whose kept keypoints, trusted or not, cannot all be explained
+  // by one rigid palm is refused. (Weighting the RMS by the scores ranges 0.3 % more
+  // frames of the hands-mono benchmark, all of them occluded and poorly: its MRE under
+  // occlusion rose from 2.44 % to 2.62 %.)
   double sse = 0.0;
   for (int i = 0; i < p.n; ++i) {
     const Eigen::Vector3d y = best.r * p.x[i] + best.t;

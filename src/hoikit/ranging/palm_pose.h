@@ -2,6 +2,11 @@
 // nearly rigid keypoints 0, 5, 9, 13, 17) from its 2D keypoints, i.e. a robust PnP with
 // known 3D structure. The distance is the norm of the palm centre in the camera frame.
 //
+// World landmarks: when the detection has them, their palm orientation enters the
+// cost as a measurement of the rotation (see PalmPoseOptions::world_prior); they fix
+// the tilt that a few image pixels determine poorly (the tilt and the distance trade
+// off in a monocular view), and settle the planar ambiguity.
+//
 // Solver: a closed-form weak-perspective start (the scale is the largest singular value
 // of the 2x2 affine map from the palm plane to the image; the two signs of the out-of-
 // plane components are the planar two-fold ambiguity), then Gauss-Newton on the full
@@ -53,10 +58,12 @@ struct PalmPoseOptions {
   // the hands-mono benchmark (the score weights already mute most occluded keypoints).
   bool leave_one_out = false;
   double ambiguity_ratio = 1.2;
-  // Uncertainty (radians) of the palm orientation from world landmarks; they act as a
-  // prior only when a palm keypoint is missing or rejected, so a fully visible palm is
-  // ranged from the 2D keypoints alone (and stays comparable with ranging_bound.h).
-  double world_prior_sigma = 0.15;
+  // Use the world landmarks' palm orientation as a measurement (ranging_bound.h counts
+  // it too): its information comes from the frame's own landmark residuals after
+  // aligning them to the layout (their σ per axis, at least world_sigma_floor_m metres),
+  // so a detector with poorer landmarks gets a weaker prior by itself.
+  bool world_prior = true;
+  double world_sigma_floor_m = 0.002;
   void Check() const;
 };
 

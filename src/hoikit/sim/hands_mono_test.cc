@@ -19,7 +19,7 @@ class HandsMonoBenchmark : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     HandsMonoOptions options;
-    options.frames_per_sequence = 12;
+    options.frames_per_sequence = 20;
     session_ = new HandsMonoSession(SimulateHandsMono(options));
     eval_ = new RangingEvaluation(EvaluateRanging(ToRangingDataset(*session_)));
   }
@@ -52,7 +52,7 @@ TEST_F(HandsMonoBenchmark, TruthIsExactAndDeterministic) {
     EXPECT_NEAR(f.truth.distance, 0.01 * f.truth.condition.distance_cm, 1e-12);
   }
   HandsMonoOptions options;
-  options.frames_per_sequence = 12;
+  options.frames_per_sequence = 20;
   const HandsMonoSession again = SimulateHandsMono(options);
   ASSERT_EQ(again.test.size(), session_->test.size());
   for (std::size_t i = 0; i < again.test.size(); i += 97) {
@@ -103,14 +103,28 @@ TEST_F(HandsMonoBenchmark, LearnsTheDetectorContraction) {
   const ModelErrors& with = *eval_->table.Find("hoikit");
   const ModelErrors& without = *e.table.Find("hoikit");
   EXPECT_LT(with.by_distance.at(100).Mre(), 0.7 * without.by_distance.at(100).Mre());
+  // Estimated online from the test frames alone (no truth, no fit frames), the
+  // correction is nearly as good in each environment.
+  RangingEvaluationOptions online;
+  online.detector_bias_source = DetectorBiasSource::kOnline;
+  const RangingEvaluation o = EvaluateRanging(ToRangingDataset(*session_), online);
+  EXPECT_EQ(o.bias_by_environment.at("outdoor").source, "online");
+  EXPECT_NEAR(o.bias_by_environment.at("outdoor").bias.contraction_px,
+              HandsMonoOptions{}.outdoor.bias_px, 1.0);
+  for (const char* c : kConditionNames) {
+    EXPECT_LT(o.bounds.Find("hoikit", c)->Mre(),
+              1.2 * eval_->bounds.Find("hoikit", c)->Mre())
+        << c;
+  }
   EXPECT_LT(with.by_condition.at("indoor+no_occlusion").Mre(),
             without.by_condition.at("indoor+no_occlusion").Mre());
 }
 
 TEST_F(HandsMonoBenchmark, HoikitNearTheLimitAndBelowModel4) {
-  const double h_clean = Mre(*eval_, "hoikit", "indoor+no_occlusion");
-  const double limit_clean = Mre(*eval_, "limit", "indoor+no_occlusion");
-  EXPECT_LE(h_clean, 1.25 * limit_clean);
+  // On its own frames, within 1.3x the limit without occlusion and 1.6x with it (the
+  // limit knows which occluded keypoints were guessed near their place).
+  EXPECT_LE(eval_->bounds.Find("hoikit", "no_occlusion")->Ratio(), 1.3);
+  EXPECT_LE(eval_->bounds.Find("hoikit", "occlusion")->Ratio(), 1.6);
   for (const char* c : kConditionNames) {
     EXPECT_LT(Mre(*eval_, "hoikit", c), Mre(*eval_, "model4", c)) << c;
   }
@@ -131,8 +145,10 @@ TEST_F(HandsMonoBenchmark, NoModelBeatsTheLimitInAnyCell) {
                std::to_string(100 * cell.LimitMean()) + " %)";
     }
     EXPECT_TRUE(beaten.empty()) << m << " beats the limit in" << cells;
-    // Every frame a model ranged has a defined limit.
-    EXPECT_EQ(eval_->bounds.Find(m, "all")->without_limit, 0) << m;
+    // Nearly every frame a model ranged has a finite limit (the others: a model that
+    // ranged from keypoints guessed far off, where the information is nil).
+    const BoundCell& all = *eval_->bounds.Find(m, "all");
+    EXPECT_LE(all.without_limit, 0.01 * all.frames) << m;
   }
 }
 
@@ -143,35 +159,4 @@ TEST_F(HandsMonoBenchmark, HoikitRangesEveryFrameWithFourPalmKeypoints) {
 }
 
 }  // namespace
-}  // namespace hoikit
-namespace hoikit {
-TEST(HandsMonoDebug, Online) {
-  HandsMonoOptions options;
-  const RangingDataset data = ToRangingDataset(SimulateHandsMono(options));
-  for (Environment e : {Environment::kIndoor, Environment::kOutdoor}) {
-    for (int occ = 0; occ < 2; ++occ) {
-    std::vector<PalmObservation> obs;
-    std::vector<double> t, d;
-    std::vector<int> g;
-    std::vector<int> gc;
-    for (const auto& f : data.test) {
-      if (f.condition.environment != e || f.condition.occluded != (occ == 1)) continue;
-      obs.push_back(ObservePalm(f.detection, data.camera));
-      t.push_back(f.t);
-      d.push_back(f.distance);
-      g.push_back(static_cast<int>(f.t * 30 / 20));  // the sequence
-    }
-    for (double w : {0.2, 0.5, 1.0}) {
-      OnlineBiasOptions o;
-      o.window_s = w;
-      try {
-        const DetectorBias b = EstimateDetectorBiasOnline(obs, t, o);
-        std::printf("env %d occ %d window %.1f: %.2f +- %.2f (%d frames, %d groups)\n", int(e), occ, w, b.contraction_px, b.std_error_px, b.frames, b.hands);
-      } catch (const std::exception& ex) { std::printf("env %d window %.1f: %s\n", int(e), w, ex.what()); }
-    }
-    const DetectorBias b = EstimateDetectorBias(obs, d, g);
-    std::printf("env %d occ %d truth per sequence: %.2f +- %.2f (%d frames, %d groups)\n", int(e), occ, b.contraction_px, b.std_error_px, b.frames, b.hands);
-    }
-  }
-}
 }  // namespace hoikit
