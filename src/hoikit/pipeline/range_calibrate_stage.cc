@@ -65,6 +65,7 @@ RangeCalibrateSummary CalibrateRanging(const RangeCalibratePaths& paths,
   file.subject =
       CalibratePalm(ReadFirstHandPerLine(paths.keypoints), camera, options.distance_m, {},
                     summary.detector_bias.contraction_px);
+  file.subject->detector_bias_source = file.paper ? "fit" : "none";
   WriteRangingCalibration(paths.out, file);
   summary.out = paths.out;
   return summary;

@@ -136,9 +136,12 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
   out.bias_by_environment = LearnBiases(data, options);
   out.detector_bias =
       out.bias_by_environment.at(EnvironmentKey(data.calibration_environment)).bias;
+  const std::string& calibration_source =
+      out.bias_by_environment.at(EnvironmentKey(data.calibration_environment)).source;
   for (const auto& sequence : data.calibration) {
     out.subjects.push_back(CalibratePalm(sequence, data.camera, data.calibration_distance,
                                          {}, out.detector_bias.contraction_px));
+    out.subjects.back().detector_bias_source = calibration_source;
   }
 
   struct Row {

@@ -28,6 +28,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "hoikit/ranging/observation.h"
@@ -67,6 +68,9 @@ struct PalmCalibration {
   // The contraction (pixels) removed from the calibration frames; hoikit removes the
   // same from every frame it ranges with this layout. 0: none known.
   double detector_contraction_px = 0.0;
+  // Where it came from: "fit" (labelled known-distance frames, detector_bias.h),
+  // "online" (the stream itself, online_bias.h) or "none".
+  std::string detector_bias_source = "none";
   HandSide side = HandSide::kRight;
   double distance = 0.0;  // calibration distance used, metres
   int frames = 0;         // frames recorded by Algorithm 1

@@ -61,6 +61,7 @@ std::string RangingCalibrationToJson(const RangingCalibrationFile& file) {
     sj["palm_layout_m"] = json::array();
     for (const auto& p : s.layout) sj["palm_layout_m"].push_back({p.x(), p.y(), p.z()});
     sj["detector_contraction_px"] = s.detector_contraction_px;
+    sj["detector_bias_source"] = s.detector_bias_source;
     j["subject"] = sj;
   }
   if (file.paper) {
@@ -138,6 +139,14 @@ RangingCalibrationFile ParseRangingCalibration(const std::string& text,
     // Optional (files written before the detector-bias correction lack it).
     if (sj.contains("detector_contraction_px")) {
       s.detector_contraction_px = Get(sj, "detector_contraction_px", source, "subject.");
+    }
+    if (sj.contains("detector_bias_source")) {
+      const json& v = sj.at("detector_bias_source");
+      if (!v.is_string() || (v != "fit" && v != "online" && v != "none")) {
+        ThrowBadInput("must be \"fit\", \"online\" or \"none\"",
+                      {source, 0, "subject.detector_bias_source"});
+      }
+      s.detector_bias_source = v.get<std::string>();
     }
     if (!(s.triangle.sigma > 0 && s.triangle.mu > 0 && s.triangle.eta > 0)) {
       ThrowBadInput("palm lengths must be positive", {source, 0, "subject"});

@@ -7,7 +7,8 @@
 //    "subject": {"side": "right", "distance_m": 0.4, "frames": 61,
 //                "sigma_m": 0.057, "mu_m": 0.076, "eta_m": 0.088,
 //                "palm_layout_m": [[x, y, z], … 5],          (keypoints 0,5,9,13,17)
-//                "detector_contraction_px": 3.5},   (optional, ranging/detector_bias.h)
+//                "detector_contraction_px": 3.5,   (optional, ranging/detector_bias.h)
+//                "detector_bias_source": "fit"},   (optional: fit | online | none)
 //    "paper": {"population_m": [σ, μ, η], "alpha_rad": 0.21, "beta_rad": 0.07,
 //              "snn": {"degree": 3, "coefficients": [...], "centre": …,
 //                      "half_range": …, "x_min": …, "x_max": …, "domain_margin": …,
