@@ -21,6 +21,8 @@ mkdir -p "$tmp"
   fail "range calibrate"
 grep -q '"contraction_px"' "$tmp/cal_out" || fail "calibrate reports no detector bias"
 grep -q '"detector_contraction_px"' "$tmp/cal.json" || fail "calibration lacks the bias"
+grep -q '"detector_bias_source": *"fit"' "$tmp/cal.json" ||
+  fail "calibration does not say where the bias came from"
 
 # A stream: a good frame (line 1), not JSON (2), a negative coordinate (3), NaN (4),
 # an infinite coordinate (5), a frame with only the wrist and the index MCP (6), and
@@ -49,6 +51,8 @@ done
 grep -q "negative" "$tmp/err" || fail "negative coordinate not named: $(cat "$tmp/err")"
 [ "$(wc -l <"$tmp/out")" -eq 3 ] || fail "expected 3 output lines: $(cat "$tmp/out")"
 sed -n 1p "$tmp/out" | grep -q '"distance":0\.[0-9]' || fail "no distance: $(sed -n 1p "$tmp/out")"
+sed -n 1p "$tmp/out" | grep -q '"carried_by":\[0,5,9,13,17\]' ||
+  fail "no keypoints carrying the estimate: $(sed -n 1p "$tmp/out")"
 sed -n 2p "$tmp/out" | grep -q '"distance":null' || fail "frame 99 has a distance"
 sed -n 2p "$tmp/out" | grep -q '"reason":"too_few_keypoints"' ||
   fail "frame 99 does not say why: $(sed -n 2p "$tmp/out")"
@@ -56,4 +60,13 @@ sed -n 2p "$tmp/out" | grep -q 'fewer than 3 usable palm keypoints' ||
   fail "frame 99 has no message"
 grep -q "3 frames, 2 with a distance, 4 lines skipped" "$tmp/err" ||
   fail "summary: $(cat "$tmp/err")"
+
+# range eval: the bias per environment and its source, the limit on each model's frames.
+"$hoikit" range eval "$tmp/s" --detector-bias online >"$tmp/eval" ||
+  fail "range eval --detector-bias online"
+grep -Eq "correction outdoor \((online|none)\)" "$tmp/eval" || fail "no online bias: $(head -4 "$tmp/eval")"
+grep -q "Against the limit on each model's own frames" "$tmp/eval" || fail "no limit table"
+grep -q "Coverage: hoikit ranged" "$tmp/eval" || fail "no coverage line"
+"$hoikit" range eval "$tmp/s" --detector-bias sometimes >/dev/null 2>&1
+[ $? -eq 2 ] || fail "a bad --detector-bias is not a usage error"
 echo "ok"

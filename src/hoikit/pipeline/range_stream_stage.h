@@ -13,10 +13,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <array>
 #include <optional>
 #include <string>
 #include <vector>

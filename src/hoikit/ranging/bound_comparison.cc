@@ -35,8 +35,8 @@ std::vector<std::string> CellKeys(const FrameCondition& c) {
   return {"all", env, occ, env + "+" + occ, cm, cm + "/" + env, cm + "/" + occ};
 }
 
-void BoundTable::Add(const std::string& model, const FrameCondition& c,
-                     double rel_error, std::optional<double> limit) {
+void BoundTable::Add(const std::string& model, const FrameCondition& c, double rel_error,
+                     std::optional<double> limit) {
   auto& cells = models_[model];
   for (const std::string& key : CellKeys(c)) {
     BoundCell& cell = cells[key];

@@ -17,10 +17,10 @@
 namespace hoikit {
 
 struct BoundCell {
-  int frames = 0;         // frames the model ranged that have a limit
-  int without_limit = 0;  // frames the model ranged whose Fisher matrix is singular
-  double sum_rel = 0.0;   // Σ |d̂ - d| / d over `frames`
-  double sum_rel2 = 0.0;  // Σ (|d̂ - d| / d)²
+  int frames = 0;             // frames the model ranged that have a limit
+  int without_limit = 0;      // frames the model ranged whose Fisher matrix is singular
+  double sum_rel = 0.0;       // Σ |d̂ - d| / d over `frames`
+  double sum_rel2 = 0.0;      // Σ (|d̂ - d| / d)²
   std::vector<double> limit;  // per-frame expected relative error of the limit
   double Mre() const;
   // Standard error of Mre() (sample standard deviation / sqrt(frames)); 0 below 2.

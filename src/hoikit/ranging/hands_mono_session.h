@@ -37,7 +37,7 @@ struct HandsMonoTruth {
   // landmarks' σ in the true hand's metres.
   std::array<double, kNumHandKeypoints> keypoint_noise_px{};
   std::array<double, kNumHandKeypoints> world_noise_m{};
-  double palm_tilt = 0.0;     // radians between palm normal and the line of sight
+  double palm_tilt = 0.0;  // radians between palm normal and the line of sight
 };
 
 struct HandsMonoFrame {

@@ -193,7 +193,8 @@ std::optional<WorldRotation> RotationFromWorld(
   lc /= wsum;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (int j = 0; j < 5; ++j)
-    cov += weight[j] * ((*obs.world)[kPalmKeypoints[j]] - wc) * (layout[j] - lc).transpose();
+    cov +=
+        weight[j] * ((*obs.world)[kPalmKeypoints[j]] - wc) * (layout[j] - lc).transpose();
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov,
                                               Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
@@ -202,7 +203,8 @@ std::optional<WorldRotation> RotationFromWorld(
   out.r = svd.matrixU() * d * svd.matrixV().transpose();
   double num = 0.0, den = 0.0;
   for (int j = 0; j < 5; ++j) {
-    num += weight[j] * ((*obs.world)[kPalmKeypoints[j]] - wc).dot(out.r * (layout[j] - lc));
+    num +=
+        weight[j] * ((*obs.world)[kPalmKeypoints[j]] - wc).dot(out.r * (layout[j] - lc));
     den += weight[j] * (layout[j] - lc).squaredNorm();
   }
   const double scale = den > 0 ? num / den : 0.0;
@@ -277,10 +279,9 @@ PalmPose SolvePalmPose(const PalmObservation& obs,
   std::optional<Eigen::Vector3d> prior;
   std::array<double, 5> score_weight{};
   for (int i = 0; i < p.n; ++i) score_weight[p.index[i]] = p.weight[i];
-  if (const auto rw = options.world_prior
-                          ? RotationFromWorld(obs, layout, score_weight,
-                                              options.world_sigma_floor_m)
-                          : std::nullopt) {
+  if (const auto rw = options.world_prior ? RotationFromWorld(obs, layout, score_weight,
+                                                              options.world_sigma_floor_m)
+                                          : std::nullopt) {
     prior = rw->r.col(2);
     p.has_prior = true;
     p.r_prior = rw->r;

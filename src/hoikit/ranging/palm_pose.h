@@ -69,9 +69,9 @@ struct PalmPoseOptions {
 
 struct PalmPose {
   RangeStatus status = RangeStatus::kNoSolution;
-  Rigid3d cam_from_palm;   // palm frame of the layout (origin = palm centre)
-  double distance = 0.0;   // |palm centre in camera|, metres
-  int used = 0;            // palm keypoints used after outlier rejection
+  Rigid3d cam_from_palm;  // palm frame of the layout (origin = palm centre)
+  double distance = 0.0;  // |palm centre in camera|, metres
+  int used = 0;           // palm keypoints used after outlier rejection
   // Which palm keypoints carried the estimate (kPalmKeypoints order) and with what
   // weight (the score weight, 0..1): 0 for one not usable, muted by its score or
   // rejected as an outlier.

@@ -28,19 +28,21 @@ DetectorBias FitBias(const std::vector<PalmObservation>& obs,
     d.push_back(f->distance);
     hand.push_back(f->subject);
   }
-  const bool labelled = std::all_of(hand.begin(), hand.end(), [](int h) { return h >= 0; });
+  const bool labelled =
+      std::all_of(hand.begin(), hand.end(), [](int h) { return h >= 0; });
   return EstimateDetectorBias(obs, d, labelled ? hand : std::vector<int>{}, options);
 }
 
 // hoikit's correction per environment (see the header).
-std::map<std::string, ConditionBias> LearnBiases(const RangingDataset& data,
-                                                 const RangingEvaluationOptions& options) {
+std::map<std::string, ConditionBias> LearnBiases(
+    const RangingDataset& data, const RangingEvaluationOptions& options) {
   std::map<std::string, ConditionBias> out;
   const auto observe = [&](const LabelledFrame& f) {
     return ObservePalm(f.detection, data.camera, options.observation);
   };
   if (options.detector_bias_source == DetectorBiasSource::kNone) {
-    for (Environment e : kEnvironments) out[EnvironmentKey(e)] = {{}, "none", "not asked"};
+    for (Environment e : kEnvironments)
+      out[EnvironmentKey(e)] = {{}, "none", "not asked"};
     return out;
   }
   if (options.detector_bias_source == DetectorBiasSource::kFitFrames) {
@@ -190,8 +192,8 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
       const std::string name = kRangingModelNames[m];
       if (rows[i].d[m]) {
         out.table.AddEstimate(name, f.condition, *rows[i].d[m], f.distance);
-        out.bounds.Add(name, f.condition, std::abs(*rows[i].d[m] - f.distance) / f.distance,
-                       rows[i].limit);
+        out.bounds.Add(name, f.condition,
+                       std::abs(*rows[i].d[m] - f.distance) / f.distance, rows[i].limit);
         if (four) ++out.ranged_with_4_palm[name];
       } else {
         out.table.AddMissing(name, f.condition);

@@ -24,8 +24,8 @@
 #include "hoikit/hand/keypoints.h"
 #include "hoikit/ranging/bound_comparison.h"
 #include "hoikit/ranging/detector_bias.h"
-#include "hoikit/ranging/online_bias.h"
 #include "hoikit/ranging/evaluation.h"
+#include "hoikit/ranging/online_bias.h"
 #include "hoikit/ranging/palm_pose.h"
 #include "hoikit/ranging/ranging_bound.h"
 #include "hoikit/ranging/triangle_ranging.h"
@@ -82,8 +82,8 @@ struct RangingEvaluationOptions {
 };
 
 struct RangingEvaluation {
-  MreTable table;              // models "model1".."model4", "hoikit", and "limit"
-  PaperRangingParams paper;    // fitted SNN and fusion weights (no subject)
+  MreTable table;            // models "model1".."model4", "hoikit", and "limit"
+  PaperRangingParams paper;  // fitted SNN and fusion weights (no subject)
   // The calibration environment's correction (zero when none).
   DetectorBias detector_bias;
   std::map<std::string, ConditionBias> bias_by_environment;  // "indoor", "outdoor"

@@ -166,11 +166,13 @@ void PrintTable(const char* title, const ModelErrors& e, bool measured, FILE* ou
 }
 
 constexpr const char* kBoundCells[5] = {"all", "indoor", "outdoor", "no_occlusion",
-                                       "occlusion"};
+                                        "occlusion"};
 
 json BiasJson(const DetectorBias& b) {
-  return {{"contraction_px", b.contraction_px}, {"std_error_px", b.std_error_px},
-          {"frames", b.frames},                 {"hands", b.hands},
+  return {{"contraction_px", b.contraction_px},
+          {"std_error_px", b.std_error_px},
+          {"frames", b.frames},
+          {"hands", b.hands},
           {"rejected", b.rejected}};
 }
 
@@ -188,8 +190,8 @@ void PrintBounds(const RangingEvaluation& eval, FILE* out) {
   std::fprintf(out,
                "\nAgainst the limit on each model's own frames (MRE ± standard error; "
                "limit mean, median; MRE / limit mean):\n");
-  std::fprintf(out, "  %-7s %-13s %6s %16s %9s %9s %7s\n", "model", "condition",
-               "frames", "MRE", "limit", "median", "ratio");
+  std::fprintf(out, "  %-7s %-13s %6s %16s %9s %9s %7s\n", "model", "condition", "frames",
+               "MRE", "limit", "median", "ratio");
   for (int m = 0; m < 5; ++m) {
     for (const char* c : kBoundCells) {
       const BoundCell* cell = eval.bounds.Find(kRows[m], c);
@@ -205,12 +207,12 @@ void PrintBounds(const RangingEvaluation& eval, FILE* out) {
 void PrintCoverage(const RangingEvaluation& eval, FILE* out) {
   const auto it = eval.ranged_with_4_palm.find("hoikit");
   const int ranged = it == eval.ranged_with_4_palm.end() ? 0 : it->second;
-  std::fprintf(out,
-               "\nCoverage: hoikit ranged %d of the %d frames with at least 4 usable palm "
-               "keypoints (%.1f %%)\n",
-               ranged, eval.frames_with_4_palm,
-               eval.frames_with_4_palm > 0 ? 100.0 * ranged / eval.frames_with_4_palm
-                                           : 0.0);
+  std::fprintf(
+      out,
+      "\nCoverage: hoikit ranged %d of the %d frames with at least 4 usable palm "
+      "keypoints (%.1f %%)\n",
+      ranged, eval.frames_with_4_palm,
+      eval.frames_with_4_palm > 0 ? 100.0 * ranged / eval.frames_with_4_palm : 0.0);
   for (const auto& [model, reasons] : eval.missing) {
     for (const auto& [reason, n] : reasons) {
       std::fprintf(out, "%s: %d frames without a distance (%.1f %% of %d): %s\n",
