@@ -36,7 +36,8 @@ void BindRanging(py::module_& m) {
       .def_readwrite("max_iterations", &PalmPoseOptions::max_iterations)
       .def_readwrite("leave_one_out", &PalmPoseOptions::leave_one_out)
       .def_readwrite("ambiguity_ratio", &PalmPoseOptions::ambiguity_ratio)
-      .def_readwrite("world_prior_sigma", &PalmPoseOptions::world_prior_sigma);
+      .def_readwrite("world_prior", &PalmPoseOptions::world_prior)
+      .def_readwrite("world_sigma_floor_m", &PalmPoseOptions::world_sigma_floor_m);
   py::class_<ObservationOptions>(m, "ObservationOptions")
       .def(py::init<>())
       .def_readwrite("min_keypoint_score", &ObservationOptions::min_keypoint_score)

@@ -411,7 +411,8 @@ class PalmPoseOptions:
     max_iterations: int  # 6
     leave_one_out: bool  # False
     ambiguity_ratio: float  # 1.2
-    world_prior_sigma: float  # 0.15 rad
+    world_prior: bool  # True
+    world_sigma_floor_m: float  # 0.002 m
 
 class ObservationOptions:
     min_keypoint_score: float  # 0.3
