@@ -81,6 +81,7 @@ RangedFrame FrameRanger::Range(const KeypointFrame& frame) {
       if (r.status == RangeStatus::kOk) {
         prior_normal_ = r.palm_normal;
         out.used_keypoints = r.used;
+        out.keypoint_weights = r.weight;
         out.layout = r.layout;
         sigma = DistanceSigma(obs, r);
       }

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -60,6 +61,8 @@ struct RangedFrame {
   std::optional<double> distance_sigma;
   // hoikit's model with a distance: palm keypoints used, and whose palm layout.
   std::optional<int> used_keypoints;
+  // Their weights in the fit, palm keypoints 0, 5, 9, 13, 17 (PalmPose::weight).
+  std::array<double, 5> keypoint_weights{};
   LayoutSource layout = LayoutSource::kAverageHand;
   bool snn_refused = false;  // paper models: the SNN would have extrapolated
   // The index tip (or middle MCP) in normalised screen coordinates, when usable.

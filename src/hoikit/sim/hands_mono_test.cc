@@ -19,7 +19,7 @@ class HandsMonoBenchmark : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     HandsMonoOptions options;
-    options.frames_per_sequence = 12;
+    options.frames_per_sequence = 20;
     session_ = new HandsMonoSession(SimulateHandsMono(options));
     eval_ = new RangingEvaluation(EvaluateRanging(ToRangingDataset(*session_)));
   }
@@ -52,7 +52,7 @@ TEST_F(HandsMonoBenchmark, TruthIsExactAndDeterministic) {
     EXPECT_NEAR(f.truth.distance, 0.01 * f.truth.condition.distance_cm, 1e-12);
   }
   HandsMonoOptions options;
-  options.frames_per_sequence = 12;
+  options.frames_per_sequence = 20;
   const HandsMonoSession again = SimulateHandsMono(options);
   ASSERT_EQ(again.test.size(), session_->test.size());
   for (std::size_t i = 0; i < again.test.size(); i += 97) {
@@ -98,24 +98,64 @@ TEST_F(HandsMonoBenchmark, LearnsTheDetectorContraction) {
   EXPECT_EQ(b.hands, HandsMonoOptions{}.fit_subjects);
   // Without it hoikit drifts with distance like model1, only less.
   RangingEvaluationOptions raw;
-  raw.learn_detector_bias = false;
+  raw.detector_bias_source = DetectorBiasSource::kNone;
   const RangingEvaluation e = EvaluateRanging(ToRangingDataset(*session_), raw);
   const ModelErrors& with = *eval_->table.Find("hoikit");
   const ModelErrors& without = *e.table.Find("hoikit");
   EXPECT_LT(with.by_distance.at(100).Mre(), 0.7 * without.by_distance.at(100).Mre());
+  // Estimated online from the test frames alone (no truth, no fit frames), the
+  // correction is nearly as good in each environment.
+  RangingEvaluationOptions online;
+  online.detector_bias_source = DetectorBiasSource::kOnline;
+  const RangingEvaluation o = EvaluateRanging(ToRangingDataset(*session_), online);
+  EXPECT_EQ(o.bias_by_environment.at("outdoor").source, "online");
+  EXPECT_NEAR(o.bias_by_environment.at("outdoor").bias.contraction_px,
+              HandsMonoOptions{}.outdoor.bias_px, 1.0);
+  for (const char* c : kConditionNames) {
+    EXPECT_LT(o.bounds.Find("hoikit", c)->Mre(),
+              1.2 * eval_->bounds.Find("hoikit", c)->Mre())
+        << c;
+  }
   EXPECT_LT(with.by_condition.at("indoor+no_occlusion").Mre(),
             without.by_condition.at("indoor+no_occlusion").Mre());
 }
 
 TEST_F(HandsMonoBenchmark, HoikitNearTheLimitAndBelowModel4) {
-  const double h_clean = Mre(*eval_, "hoikit", "indoor+no_occlusion");
-  const double limit_clean = Mre(*eval_, "limit", "indoor+no_occlusion");
-  EXPECT_LE(h_clean, 1.25 * limit_clean);
+  // On its own frames, within 1.3x the limit without occlusion and 1.6x with it (the
+  // limit knows which occluded keypoints were guessed near their place).
+  EXPECT_LE(eval_->bounds.Find("hoikit", "no_occlusion")->Ratio(), 1.3);
+  EXPECT_LE(eval_->bounds.Find("hoikit", "occlusion")->Ratio(), 1.6);
   for (const char* c : kConditionNames) {
     EXPECT_LT(Mre(*eval_, "hoikit", c), Mre(*eval_, "model4", c)) << c;
   }
   EXPECT_LE(Mre(*eval_, "hoikit", "occlusion"),
             2.0 * Mre(*eval_, "hoikit", "no_occlusion"));
+}
+
+// A lower bound cannot be beaten: in no cell (condition, distance, distance ×
+// condition) may any model's MRE fall below the limit of the same frames by more than
+// three standard errors of that MRE.
+TEST_F(HandsMonoBenchmark, NoModelBeatsTheLimitInAnyCell) {
+  for (const char* m : kRangingModelNames) {
+    const std::vector<std::string> beaten = eval_->bounds.BeatenCells(m, 3.0);
+    std::string cells;
+    for (const std::string& c : beaten) {
+      const BoundCell& cell = *eval_->bounds.Find(m, c);
+      cells += " " + c + " (" + std::to_string(100 * cell.Mre()) + " % < " +
+               std::to_string(100 * cell.LimitMean()) + " %)";
+    }
+    EXPECT_TRUE(beaten.empty()) << m << " beats the limit in" << cells;
+    // Nearly every frame a model ranged has a finite limit (the others: a model that
+    // ranged from keypoints guessed far off, where the information is nil).
+    const BoundCell& all = *eval_->bounds.Find(m, "all");
+    EXPECT_LE(all.without_limit, 0.01 * all.frames) << m;
+  }
+}
+
+// hoikit's coverage: a distance for (nearly) every frame with 4 usable palm keypoints.
+TEST_F(HandsMonoBenchmark, HoikitRangesEveryFrameWithFourPalmKeypoints) {
+  ASSERT_GT(eval_->frames_with_4_palm, 0);
+  EXPECT_GE(eval_->ranged_with_4_palm.at("hoikit"), 0.99 * eval_->frames_with_4_palm);
 }
 
 }  // namespace
