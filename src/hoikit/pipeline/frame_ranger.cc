@@ -13,19 +13,26 @@
 namespace hoikit {
 namespace {
 
-// See the header: the Cramér–Rao 1σ at the fitted distance.
-std::optional<double> DistanceSigma(const PalmObservation& obs, const HoikitRange& r) {
-  std::vector<Eigen::Vector3d> points;
+// See the header: the Cramér–Rao 1σ at the fitted distance, from the 2D keypoints alone
+// (the stream has no truth of the world landmarks' noise).
+std::optional<double> DistanceSigma(const PalmObservation& obs, const HoikitRange& r,
+                                    const Camera& camera) {
+  PalmBoundFrame frame;
   const double z = r.palm_in_cam.z();
-  for (const int k : kPalmKeypoints) {
-    if (!obs.usable[k]) continue;
-    points.push_back(z * Eigen::Vector3d(obs.normalised[k].x(), obs.normalised[k].y(), 1.0));
+  int n = 0;
+  for (int i = 0; i < static_cast<int>(kPalmKeypoints.size()); ++i) {
+    const int k = kPalmKeypoints[i];
+    frame.palm_in_cam[i] =
+        z * Eigen::Vector3d(obs.normalised[k].x(), obs.normalised[k].y(), 1.0);
+    n += obs.usable[k];
   }
-  const int n = static_cast<int>(points.size());
   if (n < 3 || !(z > 0)) return std::nullopt;
   const double dof_scale = std::sqrt(2.0 * n / std::max(2.0 * n - 6.0, 1.0));
   const double sigma_px = std::max(kMinKeypointSigmaPx, r.rms_px * dof_scale);
-  return DistanceCrbStd(points, r.palm_in_cam, sigma_px, obs.focal_xy);
+  for (int i = 0; i < static_cast<int>(kPalmKeypoints.size()); ++i) {
+    frame.noise_px[i] = obs.usable[kPalmKeypoints[i]] ? sigma_px : 0.0;
+  }
+  return DistanceCrbStd(frame, camera, {.with_world_landmarks = false});
 }
 
 }  // namespace
@@ -83,7 +90,7 @@ RangedFrame FrameRanger::Range(const KeypointFrame& frame) {
         out.used_keypoints = r.used;
         out.keypoint_weights = r.weight;
         out.layout = r.layout;
-        sigma = DistanceSigma(obs, r);
+        sigma = DistanceSigma(obs, r, camera_);
       }
     } else {
       const PaperRange r = RangePaperModel(static_cast<PaperModel>(paper), obs, params_);
