@@ -10,11 +10,13 @@
 //   hoikit_registration_bench [--benchmark_filter=Ceres]
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <numbers>
 #include <random>
 
 #include "hoikit/registration/global_registration.h"
 #include "hoikit/registration/object_registration.h"
+#include "hoikit/registration/registration_bound.h"
 #include "hoikit/sim/surface_markers_world.h"
 #include "hoikit/testing/meshes.h"
 #include "hoikit/testing/surface_markers.h"
@@ -72,22 +74,30 @@ BENCHMARK_TEMPLATE(BM_Register, true)
 // error of the best pose or, for the symmetric box, of the alternative nearest the
 // truth. Arguments: shape (0 blob, 1 tool, 2 box), inside_weight (1 or 2). Counters:
 // mean errors, `ok03` the fraction within 0.3 deg and 0.5 mm, `sigma_deg` the mean
-// reported 1 sigma, `alternatives` the mean count of alternatives reported.
+// reported 1 sigma, `alternatives` the mean count of alternatives reported, `wrong`
+// the fraction where neither the best nor an alternative is within 10 degrees of the
+// truth, `bound_deg` / `bound_mm` the RMS Cramer-Rao bound (registration_bound.h) and
+// `rms_deg` / `rms_mm` the RMS errors to compare with it.
 void BM_Global(benchmark::State& state) {
   const std::string shape = ObjectShapeNames()[state.range(0)];
   GlobalRegistrationOptions options;
   options.local.marker_radius = 0.004;
   options.local.inside_weight = static_cast<double>(state.range(1));
   double rotation = 0.0, position = 0.0, ok = 0.0, sigma = 0.0, alternatives = 0.0,
-         trials = 0.0;
+         trials = 0.0, wrong = 0.0, bound_rotation = 0.0, bound_position = 0.0,
+         rotation2 = 0.0, position2 = 0.0;
   for (auto _ : state) {
     for (int t = 0; t < kTrials; ++t) {
       SurfaceMarkersWorldOptions world_options;
       world_options.shape = shape;
       world_options.seed = 100 + t;
       const SurfaceMarkersWorld world = MakeSurfaceMarkersWorld(world_options);
-      const GlobalRegistration g =
-          RegisterObjectGlobally(MeshSurface(world.mesh), world.in_body, options);
+      const MeshSurface surface(world.mesh);
+      const GlobalRegistration g = RegisterObjectGlobally(surface, world.in_body, options);
+      const RegistrationBound bound =
+          ComputeRegistrationBound(surface, world.in_object, world_options.noise);
+      bound_rotation += std::pow(bound.rotation_rms / kDeg, 2);
+      bound_position += std::pow(bound.translation_rms * 1e3, 2);
       double r = RotationDistance(g.best.object_from_body, world.object_from_body);
       Rigid3d nearest = g.best.object_from_body;
       for (const ObjectRegistration& a : g.alternatives) {
@@ -99,6 +109,9 @@ void BM_Global(benchmark::State& state) {
       rotation += r / kDeg;
       position += p * 1e3;
       ok += (r < 0.3 * kDeg && p < 0.0005) ? 1.0 : 0.0;
+      wrong += r > 10 * kDeg ? 1.0 : 0.0;
+      rotation2 += std::pow(r / kDeg, 2);
+      position2 += std::pow(p * 1e3, 2);
       sigma += g.best.rotation_sigma / kDeg;
       alternatives += static_cast<double>(g.alternatives.size());
       trials += 1.0;
@@ -109,6 +122,11 @@ void BM_Global(benchmark::State& state) {
   state.counters["ok03"] = ok / trials;
   state.counters["sigma_deg"] = sigma / trials;
   state.counters["alternatives"] = alternatives / trials;
+  state.counters["wrong"] = wrong / trials;
+  state.counters["rms_deg"] = std::sqrt(rotation2 / trials);
+  state.counters["rms_mm"] = std::sqrt(position2 / trials);
+  state.counters["bound_deg"] = std::sqrt(bound_rotation / trials);
+  state.counters["bound_mm"] = std::sqrt(bound_position / trials);
   state.SetItemsProcessed(static_cast<int64_t>(trials));
 }
 BENCHMARK(BM_Global)

@@ -114,6 +114,23 @@ Rigid3d SurfaceIcp(const MeshSurface& surface, const Eigen::Matrix3Xd& markers_i
   return pose;
 }
 
+// Adds `fit` to the distinct minima, or replaces the same minimum when it scores better.
+void AddMinimum(ObjectRegistration fit, const ObjectRegistrationOptions& local,
+                const GlobalRegistrationOptions& options,
+                std::vector<ObjectRegistration>* minima, std::vector<double>* scores) {
+  const double score = GatedScore(fit, local);
+  const auto same = std::find_if(minima->begin(), minima->end(), [&](const auto& m) {
+    return SameMinimum(m.object_from_body, fit.object_from_body, options);
+  });
+  if (same == minima->end()) {
+    minima->push_back(std::move(fit));
+    scores->push_back(score);
+  } else if (score < (*scores)[same - minima->begin()]) {
+    *same = std::move(fit);
+    (*scores)[same - minima->begin()] = score;
+  }
+}
+
 }  // namespace
 
 void GlobalRegistrationOptions::Check() const {
@@ -124,6 +141,10 @@ void GlobalRegistrationOptions::Check() const {
   if (turns_per_axis < 0) ThrowUsage("turns_per_axis must be >= 0");
   if (icp_iterations < 1) ThrowUsage("icp_iterations must be >= 1");
   if (refined_minima < 1) ThrowUsage("refined_minima must be >= 1");
+  if (max_refinements < refined_minima) {
+    ThrowUsage("max_refinements must be >= refined_minima");
+  }
+  if (polished_minima < 1) ThrowUsage("polished_minima must be >= 1");
 }
 
 std::vector<Rigid3d> PrincipalAxisStarts(const TriangleMesh& mesh,
@@ -197,29 +218,42 @@ GlobalRegistration RegisterObjectGlobally(const MeshSurface& surface,
       coarse_scores[same - coarse.begin()] = score;
     }
   }
-  // Fine: RegisterObject (the alpha gate) from the refined_minima best coarse poses.
+  // Screen: a short gated solve from the coarse poses, best first. Vertex-ICP ends of
+  // one basin scatter by more than distinct_rotation (the vertex spacing), so the best
+  // coarse poses can all be copies of a few basins: count the distinct screened minima,
+  // not the coarse poses screened.
   std::vector<std::size_t> coarse_order(coarse.size());
   std::iota(coarse_order.begin(), coarse_order.end(), 0);
   std::sort(coarse_order.begin(), coarse_order.end(),
             [&](auto a, auto b) { return coarse_scores[a] < coarse_scores[b]; });
-  if (coarse_order.size() > static_cast<std::size_t>(options.refined_minima)) {
-    coarse_order.resize(options.refined_minima);
+  ObjectRegistrationOptions screen = local;
+  screen.max_rounds = std::min(local.max_rounds, 3);
+  screen.max_iterations = std::min(local.max_iterations, 10);
+  std::vector<ObjectRegistration> screened;
+  std::vector<double> screened_scores;
+  int refined = 0;
+  for (const std::size_t c : coarse_order) {
+    if (static_cast<int>(screened.size()) >= options.refined_minima ||
+        refined >= options.max_refinements) {
+      break;
+    }
+    ++refined;
+    AddMinimum(RegisterObject(surface, markers_in_body, coarse[c], screen), local, options,
+               &screened, &screened_scores);
+  }
+  // Polish: the polished_minima best screened minima solved to convergence.
+  std::vector<std::size_t> screened_order(screened.size());
+  std::iota(screened_order.begin(), screened_order.end(), 0);
+  std::sort(screened_order.begin(), screened_order.end(),
+            [&](auto a, auto b) { return screened_scores[a] < screened_scores[b]; });
+  if (screened_order.size() > static_cast<std::size_t>(options.polished_minima)) {
+    screened_order.resize(options.polished_minima);
   }
   std::vector<ObjectRegistration> minima;
   std::vector<double> scores;
-  for (const std::size_t c : coarse_order) {
-    ObjectRegistration fit = RegisterObject(surface, markers_in_body, coarse[c], local);
-    const double score = GatedScore(fit, local);
-    const auto same = std::find_if(minima.begin(), minima.end(), [&](const auto& m) {
-      return SameMinimum(m.object_from_body, fit.object_from_body, options);
-    });
-    if (same == minima.end()) {
-      minima.push_back(std::move(fit));
-      scores.push_back(score);
-    } else if (score < scores[same - minima.begin()]) {
-      *same = std::move(fit);
-      scores[same - minima.begin()] = score;
-    }
+  for (const std::size_t c : screened_order) {
+    AddMinimum(RegisterObject(surface, markers_in_body, screened[c].object_from_body, local),
+               local, options, &minima, &scores);
   }
   if (minima.empty()) {
     std::ostringstream what;
