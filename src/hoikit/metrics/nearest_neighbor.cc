@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <nanoflann.hpp>
 
@@ -75,6 +76,39 @@ class AnyBelow {
   bool found_ = false;
 };
 
+// Spreads the low 4 bits of v to every third bit.
+std::uint32_t SpreadBits(std::uint32_t v) {
+  std::uint32_t out = 0;
+  for (int b = 0; b < 4; ++b) out |= ((v >> b) & 1u) << (3 * b);
+  return out;
+}
+
+// The columns of `points` in Morton (z-curve) order of the cells of a 16^3 grid over
+// their bounding box (a counting sort: linear time): consecutive points are close, so
+// each query's nearest point is a tight bound for the next one's search.
+std::vector<int> MortonOrder(const Eigen::Matrix3Xd& points) {
+  constexpr int kCells = 16 * 16 * 16;
+  if (points.cols() == 0) return {};
+  const Eigen::Vector3d lo = points.rowwise().minCoeff();
+  const double extent = (points.rowwise().maxCoeff() - lo).maxCoeff();
+  const double scale = extent > 0.0 ? 15.999 / extent : 0.0;
+  std::vector<std::uint16_t> keys(points.cols());
+  std::vector<int> start(kCells + 1, 0);
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    std::uint32_t key = 0;
+    for (int d = 0; d < 3; ++d) {
+      const double cell = (points(d, i) - lo[d]) * scale;
+      if (cell >= 0.0 && cell < 16.0) key |= SpreadBits(static_cast<std::uint32_t>(cell)) << d;
+    }
+    keys[i] = static_cast<std::uint16_t>(key);
+    ++start[key + 1];
+  }
+  for (int c = 0; c < kCells; ++c) start[c + 1] += start[c];
+  std::vector<int> order(points.cols());
+  for (Eigen::Index i = 0; i < points.cols(); ++i) order[start[keys[i]]++] = static_cast<int>(i);
+  return order;
+}
+
 }  // namespace
 
 struct PointIndex::Impl {
@@ -146,8 +180,20 @@ std::vector<int> PointIndex::NeighborsOf(int i, int k) const {
 
 Eigen::VectorXd PointIndex::NearestDistances(const Eigen::Matrix3Xd& queries) const {
   Eigen::VectorXd out(queries.cols());
-  for (Eigen::Index i = 0; i < queries.cols(); ++i) {
-    out[i] = NearestDistance(queries.col(i));
+  if (!impl_->tree) return out.setConstant(kInf);
+  const Eigen::Matrix3Xd& points = impl_->cloud.points;
+  int previous = -1;
+  for (const int i : MortonOrder(queries)) {
+    const Eigen::Vector3d q = queries.col(i);
+    // The previous query's nearest point bounds this one's nearest distance; widened by
+    // a few ulps so that the point itself is found when it is the nearest.
+    const double bound = previous < 0 ? std::numeric_limits<double>::max()
+                                      : (q - points.col(previous)).squaredNorm() *
+                                            (1.0 + 1e-12);
+    BoundedNearest result(bound);
+    impl_->tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
+    if (result.found()) previous = static_cast<int>(result.index());
+    out[i] = result.found() ? std::sqrt(result.best()) : std::sqrt(bound);
   }
   return out;
 }
