@@ -2,7 +2,7 @@ hoikit_library(metrics LAYER 5
   SOURCES nearest_neighbor.cc hand_alignment.cc point_errors.cc fscore.cc
           accel_error.cc hand_eval.cc pose_error.cc ycb_auc.cc object_eval.cc
           mesh_inside.cc interaction.cc interaction_fields.cc motion_error.cc
-          action_accuracy.cc grasp_synthesis.cc
+          action_accuracy.cc grasp_synthesis.cc contact_area.cc
   DEPS geometry
   EXTERNAL Eigen3::Eigen nanoflann::nanoflann)
 

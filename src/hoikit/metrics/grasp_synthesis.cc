@@ -3,6 +3,7 @@
 #include <string>
 
 #include "hoikit/core/error.h"
+#include "hoikit/metrics/contact_area.h"
 #include "hoikit/metrics/interaction.h"
 
 namespace hoikit {
@@ -37,6 +38,8 @@ GraspSample EvaluateGraspSample(const TriangleMesh& hand, const TriangleMesh& to
   GraspSample sample;
   sample.contact = with_tool.contact;
   sample.penetration_volume = with_tool.penetration_volume;
+  sample.penetration_depth = with_tool.penetration_depth;
+  sample.contact_area = ContactArea(hand, tool, options.contact_distance);
   for (const TriangleMesh& other : environment) {
     if (EvaluateInteraction(hand, other, interaction).collision) {
       sample.collision = true;
@@ -54,10 +57,14 @@ GraspSynthesisSummary SummariseGrasps(const std::vector<GraspSample>& samples) {
     s.contact_ratio += g.contact ? 1.0 : 0.0;
     s.mean_penetration_volume += g.penetration_volume;
     s.collision_ratio += g.collision ? 1.0 : 0.0;
+    s.mean_penetration_depth += g.penetration_depth;
+    s.mean_contact_area += g.contact_area;
   }
   s.contact_ratio /= s.samples;
   s.mean_penetration_volume /= s.samples;
   s.collision_ratio /= s.samples;
+  s.mean_penetration_depth /= s.samples;
+  s.mean_contact_area /= s.samples;
   return s;
 }
 

@@ -8,7 +8,9 @@
 //   by voxelising at 1 mm (the seed's pitch) and counting the voxels whose centres are
 //   inside both;
 // - collision ratio (Col.R): the fraction of samples whose hand penetrates any
-//   environment mesh (a hand vertex inside it or a shared voxel).
+//   environment mesh (a hand vertex inside it or a shared voxel);
+// - and, as the issue of the grasp metrics asks, the penetration depth into the tool
+//   (metrics/interaction.h) and the hand's contact area with it (contact_area.h).
 // Every mesh must be closed (the inside tests need an inside).
 #pragma once
 
@@ -27,6 +29,8 @@ struct GraspSynthesisOptions {
 struct GraspSample {
   bool contact = false;             // with the tool
   double penetration_volume = 0.0;  // with the tool, m^3
+  double penetration_depth = 0.0;   // into the tool, metres
+  double contact_area = 0.0;        // with the tool, m^2
   bool collision = false;           // with the environment
 };
 
@@ -35,6 +39,8 @@ struct GraspSynthesisSummary {
   double contact_ratio = 0.0;            // Con.R
   double mean_penetration_volume = 0.0;  // Pen.V, m^3
   double collision_ratio = 0.0;          // Col.R
+  double mean_penetration_depth = 0.0;   // metres
+  double mean_contact_area = 0.0;        // m^2
 };
 
 // Throws hoikit::Error (bad input) naming the mesh ("hand", "tool", "environment 1")

@@ -73,6 +73,24 @@ TEST(GraspSynthesisTest, RatiosOnConstructedScenes) {
   EXPECT_NEAR(s.mean_penetration_volume, 125e-9, 1e-18);
 }
 
+TEST(GraspSynthesisTest, ContactAreaAndDepthOfCubes) {
+  // A 1 cm cube hand (600 mm^2): inside a 3 cm tool cube all of it is in contact and
+  // its deepest vertex is 10 mm from the tool's surface; beside a tool whose corners
+  // are 2 mm from the hand's x = 10 mm face (contact is to the tool's vertices), the
+  // vertices of that face carry half the area (the face's two triangles whole, one and
+  // two thirds of the two triangles of each side face).
+  const TriangleMesh hand = Box({0, 0, 0}, {0.01, 0.01, 0.01});
+  const TriangleMesh big = Box(Eigen::Vector3d::Constant(-0.01), Eigen::Vector3d::Constant(0.02));
+  const GraspSample inside = EvaluateGraspSample(hand, big, {});
+  EXPECT_NEAR(inside.contact_area, 600e-6, 1e-15);
+  EXPECT_NEAR(inside.penetration_depth, 0.01, 1e-12);
+  const TriangleMesh beside = Box({0.012, 0, 0}, {0.03, 0.01, 0.01});
+  const GraspSample touching = EvaluateGraspSample(hand, beside, {});
+  EXPECT_NEAR(touching.contact_area, 300e-6, 1e-15);
+  EXPECT_EQ(touching.penetration_depth, 0.0);
+  EXPECT_EQ(EvaluateGraspSample(Shifted(hand, {0.1, 0, 0}), big, {}).contact_area, 0.0);
+}
+
 TEST(GraspSynthesisTest, AnOpenMeshIsAnError) {
   TriangleMesh open = Box({0, 0, 0}, {0.01, 0.01, 0.01});
   open.faces.conservativeResize(3, 11);
