@@ -15,6 +15,7 @@ add_executable(hoikit
   mass.cc physics.cc device_sim.cc dataset.cc dataset_export.cc dataset_check.cc
   handover.cc simulate_handover.cc
   object.cc object_register.cc simulate_object_markers.cc eval_actions.cc eval_motion.cc
+  eval_grasp.cc
   report.cc)
 target_include_directories(hoikit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hoikit PRIVATE hoikit_report CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -196,6 +197,10 @@ add_test(NAME cli.eval_motion
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_eval_motion_test.sh $<TARGET_FILE:hoikit>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_motion_test)
 set_tests_properties(cli.eval_motion PROPERTIES PASS_REGULAR_EXPRESSION "cli eval motion: ok")
+add_test(NAME cli.eval_grasp
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_eval_grasp_test.sh $<TARGET_FILE:hoikit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_grasp_test)
+set_tests_properties(cli.eval_grasp PROPERTIES PASS_REGULAR_EXPRESSION "cli eval grasp: ok")
 
 # Names users give: per-camera options naming a camera that does not exist, fingertip
 # names that are not plain names or that session.yaml and the map disagree on.

@@ -18,7 +18,7 @@ hoikit_library(pipeline LAYER 7
           handover_evaluation.cc handover_stage.cc
           locate_points_stage.cc interaction_fields_stage.cc
           object_register_stage.cc simulate_object_markers_stage.cc eval_actions_stage.cc
-          eval_motion_stage.cc
+          eval_motion_stage.cc eval_grasp_stage.cc
   DEPS calib tracking detect io sim acquire registration
   EXTERNAL ${OpenCV_LIBS})
 # Where hand_model_python.cc finds tools/mano/ in a build that is not installed.
