@@ -78,10 +78,9 @@ void AddEvalObject(CLI::App& group, SubcommandAction* action);
 void AddEvalFields(CLI::App& group, SubcommandAction* action);
 void AddEvalActions(CLI::App& group, SubcommandAction* action);
 void AddEvalMotion(CLI::App& group, SubcommandAction* action);
-void AddEvalGrasp(CLI::App& group, SubcommandAction* action);
 inline constexpr AddSubcommandFn kEvalTargets[] = {AddEvalHand, AddEvalObject,
                                                    AddEvalFields, AddEvalActions,
-                                                   AddEvalMotion, AddEvalGrasp};
+                                                   AddEvalMotion};
 
 // hoikit range: streaming options on the group itself (range_stream.cc) and one file
 // per subcommand (range_<step>.cc).
