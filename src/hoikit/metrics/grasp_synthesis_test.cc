@@ -33,8 +33,8 @@ TEST(GraspSynthesisTest, PenetrationVolumeOfTwoCubesIsExact) {
 
 TEST(GraspSynthesisTest, PenetrationVolumeOfTwoSpheresMatchesTheLens) {
   // Two spheres of radius R = 10 mm with centres d = 10 mm apart overlap in a lens of
-  // volume pi (4R + d)(2R - d)^2 / 12 = 418.9 mm^3. The meshes are fine UV spheres
-  // (their volume is within 0.5 % of the sphere's) and the 1 mm voxels count ~420
+  // volume pi (4R + d)(2R - d)^2 / 12 = 1309 mm^3. The meshes are fine UV spheres
+  // (their volume is within 0.5 % of the sphere's) and the 1 mm voxels count ~1,290
   // centres, so agreement within 3 % covers both discretisations.
   const double r = 0.01, d = 0.01;
   const TriangleMesh hand = Blob(Eigen::Vector3d::Constant(r), 48, 72);
