@@ -11,13 +11,14 @@ void AddEvalObject(CLI::App& group, SubcommandAction* action);
 void AddEvalFields(CLI::App& group, SubcommandAction* action);
 void AddEvalActions(CLI::App& group, SubcommandAction* action);
 void AddEvalMotion(CLI::App& group, SubcommandAction* action);
-constexpr AddSubcommandFn kEvalTargets[] = {AddEvalHand, AddEvalObject, AddEvalFields,
-                                            AddEvalActions, AddEvalMotion};
+void AddEvalGrasp(CLI::App& group, SubcommandAction* action);
+constexpr AddSubcommandFn kEvalTargets[] = {AddEvalHand,    AddEvalObject, AddEvalFields,
+                                            AddEvalActions, AddEvalMotion, AddEvalGrasp};
 
 int RunEval(int argc, char** argv) {
   CLI::App app(
       "Benchmark metrics of predictions against ground truth (FreiHAND, HO-3D, "
-      "DexYCB, BOP / YCB-Video, interaction fields)",
+      "DexYCB, BOP / YCB-Video, interaction fields, seed 003's grasp and motion metrics)",
       "hoikit eval");
   return RunCommandGroup(app, kEvalTargets, argc, argv);
 }

@@ -33,8 +33,8 @@ TEST(GraspSynthesisTest, PenetrationVolumeOfTwoCubesIsExact) {
 
 TEST(GraspSynthesisTest, PenetrationVolumeOfTwoSpheresMatchesTheLens) {
   // Two spheres of radius R = 10 mm with centres d = 10 mm apart overlap in a lens of
-  // volume pi (4R + d)(2R - d)^2 / 12 = 418.9 mm^3. The meshes are fine UV spheres
-  // (their volume is within 0.5 % of the sphere's) and the 1 mm voxels count ~420
+  // volume pi (4R + d)(2R - d)^2 / 12 = 1309 mm^3. The meshes are fine UV spheres
+  // (their volume is within 0.5 % of the sphere's) and the 1 mm voxels count ~1,290
   // centres, so agreement within 3 % covers both discretisations.
   const double r = 0.01, d = 0.01;
   const TriangleMesh hand = Blob(Eigen::Vector3d::Constant(r), 48, 72);
@@ -71,6 +71,24 @@ TEST(GraspSynthesisTest, RatiosOnConstructedScenes) {
   // y and z in 6..15 (10 each) = 500 mm^3; the mean over 4 samples is 125 mm^3.
   EXPECT_NEAR(samples[2].penetration_volume, 500e-9, 1e-18);
   EXPECT_NEAR(s.mean_penetration_volume, 125e-9, 1e-18);
+}
+
+TEST(GraspSynthesisTest, ContactAreaAndDepthOfCubes) {
+  // A 1 cm cube hand (600 mm^2): inside a 3 cm tool cube all of it is in contact and
+  // its deepest vertex is 10 mm from the tool's surface; beside a tool whose corners
+  // are 2 mm from the hand's x = 10 mm face (contact is to the tool's vertices), the
+  // vertices of that face carry half the area (the face's two triangles whole, one and
+  // two thirds of the two triangles of each side face).
+  const TriangleMesh hand = Box({0, 0, 0}, {0.01, 0.01, 0.01});
+  const TriangleMesh big = Box(Eigen::Vector3d::Constant(-0.01), Eigen::Vector3d::Constant(0.02));
+  const GraspSample inside = EvaluateGraspSample(hand, big, {});
+  EXPECT_NEAR(inside.contact_area, 600e-6, 1e-15);
+  EXPECT_NEAR(inside.penetration_depth, 0.01, 1e-12);
+  const TriangleMesh beside = Box({0.012, 0, 0}, {0.03, 0.01, 0.01});
+  const GraspSample touching = EvaluateGraspSample(hand, beside, {});
+  EXPECT_NEAR(touching.contact_area, 300e-6, 1e-15);
+  EXPECT_EQ(touching.penetration_depth, 0.0);
+  EXPECT_EQ(EvaluateGraspSample(Shifted(hand, {0.1, 0, 0}), big, {}).contact_area, 0.0);
 }
 
 TEST(GraspSynthesisTest, AnOpenMeshIsAnError) {
