@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.h"
+#include "command.h"
 #include "common.h"
 #include "hoikit/pipeline/eval_grasp_stage.h"
 #include "hoikit/report/eval_grasp_report.h"
