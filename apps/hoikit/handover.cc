@@ -12,6 +12,7 @@
 
 #include "command.h"
 #include "common.h"
+#include "frame_source_options.h"
 #include "option_checks.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/handover_live_stage.h"
@@ -43,14 +44,7 @@ int RunLive(HandoverArgs& a) {
     ThrowUsage("--depth, --no-depth and --out are for a SESSION; live input has no depth "
                "and writes its lines to stdout");
   }
-  FrameStreamInput input;
-  if (!a.video.empty()) {
-    input = {FrameStreamInput::Kind::kVideo, a.video};
-  } else if (!a.images.empty()) {
-    input = {FrameStreamInput::Kind::kImages, a.images};
-  } else {
-    input = {FrameStreamInput::Kind::kCamera, {}, a.camera};
-  }
+  const FrameStreamInput input = ChooseFrameSource(a.video, a.images, a.camera);
   HandoverLiveOptions& o = a.live;
   o.processing = a.options.processing;
   o.camera_yaml = a.camera_model;

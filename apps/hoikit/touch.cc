@@ -11,6 +11,7 @@
 
 #include "command.h"
 #include "common.h"
+#include "frame_source_options.h"
 #include "option_checks.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/touch_stage.h"
@@ -35,14 +36,7 @@ int Run(TouchArgs& a) {
   ApplyCommonFlags(a.common);
   const int sources = !a.video.empty() + !a.images.empty() + (a.camera >= 0);
   if (sources != 1) ThrowUsage("give exactly one of --camera N, --video F, --images DIR");
-  FrameStreamInput input;
-  if (!a.video.empty()) {
-    input = {FrameStreamInput::Kind::kVideo, a.video};
-  } else if (!a.images.empty()) {
-    input = {FrameStreamInput::Kind::kImages, a.images};
-  } else {
-    input = {FrameStreamInput::Kind::kCamera, {}, a.camera};
-  }
+  const FrameStreamInput input = ChooseFrameSource(a.video, a.images, a.camera);
   TouchStageOptions& o = a.options;
   o.tracker.complexity = a.model == "lite" ? ModelComplexity::kLite : ModelComplexity::kFull;
   o.tracker.models_dir = a.models;
