@@ -17,23 +17,7 @@ mkdir -p "$tmp/frames"
 . "$(dirname "$0")/cli_test_lib.sh"
 
 "$make_video" "$tmp/cup.avi" 6 "$photo" || fail "cannot make the test video"
-cat >"$tmp/cam720.yaml" <<YAML
-%YAML:1.0
----
-image_width: 1280
-image_height: 720
-camera_model: opencv
-camera_matrix: !!opencv-matrix
-   rows: 3
-   cols: 3
-   dt: d
-   data: [ 900., 0., 639.5, 0., 900., 359.5, 0., 0., 1. ]
-distortion_coefficients: !!opencv-matrix
-   rows: 5
-   cols: 1
-   dt: d
-   data: [ 0., 0., 0., 0., 0. ]
-YAML
+camera_yaml 1280 720 >"$tmp/cam720.yaml"
 
 expect 2 "$hoikit" handover --video "$tmp/cup.avi" --images "$tmp/frames"
 err_has "exactly one of SESSION, --video F, --images DIR, --camera N"

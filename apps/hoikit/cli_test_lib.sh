@@ -23,3 +23,23 @@ expect() {  # expect CODE command...
 err_has() {  # err_has TEXT: the last expect's stderr contains TEXT
   grep -q -F -- "$1" "$tmp/err" || fail "stderr lacks '$1': $(cat "$tmp/err")"
 }
+
+camera_yaml() {  # camera_yaml WIDTH HEIGHT > FILE: a pinhole camera, f = 600 px, no distortion
+  cat <<YAML
+%YAML:1.0
+---
+image_width: $1
+image_height: $2
+camera_model: opencv
+camera_matrix: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 600., 0., $(($1 / 2)).5, 0., 600., $(($2 / 2)).5, 0., 0., 1. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 5
+   cols: 1
+   dt: d
+   data: [ 0., 0., 0., 0., 0. ]
+YAML
+}

@@ -16,25 +16,6 @@ rm -rf "$tmp"
 mkdir -p "$tmp/frames"
 . "$(dirname "$0")/cli_test_lib.sh"
 
-camera_yaml() {  # camera_yaml WIDTH HEIGHT > FILE: a pinhole camera, f = 600 px
-  cat <<YAML
-%YAML:1.0
----
-image_width: $1
-image_height: $2
-camera_model: opencv
-camera_matrix: !!opencv-matrix
-   rows: 3
-   cols: 3
-   dt: d
-   data: [ 600., 0., $(($1 / 2)).5, 0., 600., $(($2 / 2)).5, 0., 0., 1. ]
-distortion_coefficients: !!opencv-matrix
-   rows: 5
-   cols: 1
-   dt: d
-   data: [ 0., 0., 0., 0., 0. ]
-YAML
-}
 camera_yaml 640 480 >"$tmp/cam.yaml"
 camera_yaml 1280 720 >"$tmp/cam720.yaml"
 "$make_video" "$tmp/hand.avi" 10 "$photo" 640 480 || fail "cannot make the test video"
