@@ -6,7 +6,7 @@ hoikit_library(detect LAYER 4
           crop_region.cc palm_decode.cc hand_region.cc model_files.cc palm_detector.cc
           landmark_model.cc hand_tracker.cc draw_hands.cc
           object_decode.cc object_detector.cc box_keypoint_model.cc object_model_files.cc
-          box_tracker.cc keypoint_network.cc
+          box_tracker.cc keypoint_network.cc hand_network.cc
   DEPS markers hand
   EXTERNAL Eigen3::Eigen ${OpenCV_LIBS})
 # Where scripts/setup.sh and `make models` put the converted models of this build tree.
@@ -15,7 +15,7 @@ target_compile_definitions(hoikit_detect PRIVATE HOIKIT_MODELS_DIR="${PROJECT_BI
 hoikit_test(detect
   SOURCES crop_region_test.cc palm_decode_test.cc hand_region_test.cc
           model_conversion_test.cc hand_tracker_test.cc object_decode_test.cc
-          keypoint_network_test.cc
+          keypoint_network_test.cc hand_network_test.cc
   DEPS detect testing)
 target_link_libraries(hoikit_detect_test PRIVATE opencv_imgcodecs)
 

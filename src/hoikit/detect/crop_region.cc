@@ -60,6 +60,19 @@ cv::Mat CropToBlob(const cv::Mat& rgb, const CropRegion& region, int size,
                                 1.0 / 255.0);
 }
 
+cv::Mat NormalisedCropBlob(const cv::Mat& rgb, const CropRegion& region, cv::Size size,
+                           bool bgr, const std::array<double, 3>& mean,
+                           const std::array<double, 3>& std, bool mirror) {
+  cv::Mat crop = CropToImage(rgb, region, size, cv::BORDER_REPLICATE);
+  if (mirror) cv::flip(crop, crop, 1);
+  if (bgr) cv::cvtColor(crop, crop, cv::COLOR_RGB2BGR);
+  cv::Mat values;
+  crop.convertTo(values, CV_32FC3);
+  values -= cv::Scalar(mean[0], mean[1], mean[2]);
+  values /= cv::Scalar(std[0], std[1], std[2]);
+  return cv::dnn::blobFromImage(values);
+}
+
 double BoxIou(const CropRegion& a, const CropRegion& b) {
   auto bounds = [](const CropRegion& r) {
     const Eigen::Matrix2d rot = RotationMatrix(r.rotation).cwiseAbs();

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <opencv2/core.hpp>
 
 namespace hoikit {
@@ -44,6 +45,14 @@ cv::Mat CropToBlob(const cv::Mat& rgb, const CropRegion& region, int size,
 // network with its own normalisation.
 cv::Mat CropToImage(const cv::Mat& rgb, const CropRegion& region, cv::Size size,
                     int border_mode);
+
+// The crop as a user network's input (detect/keypoint_network.h, hand_network.h):
+// CropToImage with the edges replicated, mirrored left-right when `mirror`, channels in
+// RGB or (`bgr`) BGR order, each value (v - mean[c]) / std[c] of the 8-bit value v,
+// NCHW float32 [1, 3, height, width].
+cv::Mat NormalisedCropBlob(const cv::Mat& rgb, const CropRegion& region, cv::Size size,
+                           bool bgr, const std::array<double, 3>& mean,
+                           const std::array<double, 3>& std, bool mirror = false);
 
 // Intersection over union of the regions' axis-aligned bounding boxes.
 double BoxIou(const CropRegion& a, const CropRegion& b);

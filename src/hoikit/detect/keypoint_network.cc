@@ -64,14 +64,8 @@ cv::Mat KeypointNetwork::Forward(const cv::Mat& blob) {
 }
 
 std::vector<NetworkKeypoint> KeypointNetwork::Run(const cv::Mat& rgb, const CropRegion& region) {
-  cv::Mat crop = CropToImage(rgb, region, cv::Size(spec_.width, spec_.height),
-                             cv::BORDER_REPLICATE);
-  if (spec_.bgr) cv::cvtColor(crop, crop, cv::COLOR_RGB2BGR);
-  cv::Mat values;
-  crop.convertTo(values, CV_32FC3);
-  values -= cv::Scalar(spec_.mean[0], spec_.mean[1], spec_.mean[2]);
-  values /= cv::Scalar(spec_.std[0], spec_.std[1], spec_.std[2]);
-  const cv::Mat out = Forward(cv::dnn::blobFromImage(values));
+  const cv::Mat out = Forward(NormalisedCropBlob(rgb, region, cv::Size(spec_.width, spec_.height),
+                                                 spec_.bgr, spec_.mean, spec_.std));
   return KeypointsFromOutput(out.ptr<float>(), spec_, region);
 }
 

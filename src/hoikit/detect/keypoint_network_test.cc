@@ -1,68 +1,19 @@
 // The runner for a user's keypoint network on a tiny ONNX graph this test writes itself
-// (protobuf wire format by hand): Flatten then Gemm, 27 outputs = 9 x (x, y,
+// (testing/tiny_onnx.h): Flatten then Gemm, 27 outputs = 9 x (x, y,
 // confidence) whose values are known, one of them depending on the normalised input.
 #include "hoikit/detect/keypoint_network.h"
 
 #include <gtest/gtest.h>
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "hoikit/core/error.h"
 #include "hoikit/testing/temp_dir.h"
+#include "hoikit/testing/tiny_onnx.h"
 
 namespace hoikit {
 namespace {
-
-// Protobuf wire format: a field key, varints, length-delimited fields.
-class Proto {
- public:
-  Proto& Varint(int field, std::uint64_t v) {
-    Key(field, 0);
-    Raw(v);
-    return *this;
-  }
-  Proto& Bytes(int field, const std::string& bytes) {
-    Key(field, 2);
-    Raw(bytes.size());
-    data_ += bytes;
-    return *this;
-  }
-  Proto& Message(int field, const Proto& m) { return Bytes(field, m.data_); }
-  const std::string& data() const { return data_; }
-
- private:
-  void Key(int field, int wire) { Raw(static_cast<std::uint64_t>(field) << 3 | wire); }
-  void Raw(std::uint64_t v) {
-    do {
-      data_ += static_cast<char>((v & 0x7f) | (v >= 0x80 ? 0x80 : 0));
-      v >>= 7;
-    } while (v != 0);
-  }
-  std::string data_;
-};
-
-Proto FloatTensor(const std::string& name, const std::vector<std::int64_t>& dims,
-                  const std::vector<float>& values) {
-  Proto t;
-  for (std::int64_t d : dims) t.Varint(1, d);
-  t.Varint(2, 1);  // FLOAT
-  t.Bytes(8, name);
-  t.Bytes(9, std::string(reinterpret_cast<const char*>(values.data()), 4 * values.size()));
-  return t;
-}
-
-Proto ValueInfo(const std::string& name, const std::vector<std::int64_t>& dims) {
-  Proto shape;
-  for (std::int64_t d : dims) shape.Message(1, Proto().Varint(1, d));
-  return Proto().Bytes(1, name).Message(
-      2, Proto().Message(1, Proto().Varint(1, 1).Message(2, shape)));
-}
-
-Proto IntAttribute(const std::string& name, std::int64_t value) {
-  return Proto().Bytes(1, name).Varint(3, value).Varint(20, 2);  // type INT
-}
 
 constexpr int kSide = 8;
 constexpr int kOut = 27;
@@ -79,22 +30,7 @@ std::filesystem::path WriteTinyModel(const std::filesystem::path& dir) {
   std::vector<float> w(kOut * in, 0.0f), b(kOut);
   for (int j = 0; j < kSide * kSide; ++j) w[2 * in + j] = 1.0f / (kSide * kSide);
   for (int i = 0; i < kOut; ++i) b[i] = Bias(i);
-  Proto graph;
-  graph.Message(1, Proto().Bytes(1, "input").Bytes(2, "flat").Bytes(3, "flatten")
-                       .Bytes(4, "Flatten").Message(5, IntAttribute("axis", 1)));
-  graph.Message(1, Proto().Bytes(1, "flat").Bytes(1, "w").Bytes(1, "b").Bytes(2, "keypoints")
-                       .Bytes(3, "gemm").Bytes(4, "Gemm").Message(5, IntAttribute("transB", 1)));
-  graph.Bytes(2, "tiny");
-  graph.Message(5, FloatTensor("w", {kOut, in}, w));
-  graph.Message(5, FloatTensor("b", {kOut}, b));
-  graph.Message(11, ValueInfo("input", {1, 3, kSide, kSide}));
-  graph.Message(12, ValueInfo("keypoints", {1, kOut}));
-  Proto model;
-  model.Varint(1, 7).Bytes(2, "hoikit test").Message(7, graph)
-      .Message(8, Proto().Bytes(1, "").Varint(2, 11));
-  const auto path = dir / "tiny.onnx";
-  testing::WriteText(path, model.data());
-  return path;
+  return testing::WriteAffineOnnx(dir / "tiny.onnx", 3, kSide, kSide, {{"keypoints", b, w}});
 }
 
 class KeypointNetworkTest : public ::testing::Test {
