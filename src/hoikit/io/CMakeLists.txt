@@ -33,7 +33,8 @@ hoikit_library(io LAYER 6
           handover/json_fields.cc handover/depth_png.cc handover/object_classes_csv.cc
           handover/detections_jsonl.cc handover/robot_jsonl.cc handover/truth_jsonl.cc
           handover/handover_session.cc handover/results_jsonl.cc
-          handover/keypoint_network_spec_json.cc
+          handover/keypoint_network_spec_json.cc handover/network_spec_fields.cc
+          handover/hand_network_spec_json.cc
           batch/batch_manifest.cc batch/session_files.cc batch/batch_table.cc
   DEPS io_base markers hand handfit ranging metrics multiview sync tracking interaction object_pose physics
        detect
@@ -58,5 +59,6 @@ hoikit_test(io
           benchmarks/eval_files_test.cc json_types_test.cc non_finite_writers_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
           acquisition/acquisition_files_test.cc
-          handover/handover_io_test.cc batch/batch_files_test.cc
+          handover/handover_io_test.cc handover/hand_network_spec_json_test.cc
+          batch/batch_files_test.cc
   DEPS io testing)
