@@ -312,3 +312,15 @@ add_test(NAME cli.handover_live
                  ${PROJECT_SOURCE_DIR}/tests/data/objects/coffee_300x200.jpg)
 set_tests_properties(cli.handover_live PROPERTIES PASS_REGULAR_EXPRESSION "cli handover live: ok"
                      SKIP_RETURN_CODE 77)
+# hoikit handover --images --depth --hand-network: a hand photo holding the cup photo,
+# aligned depth PNGs (one bad, one missing) and a constant hand network (python3-onnx).
+add_executable(hoikit_test_handover_frames cli_test_handover_frames.cc)
+target_link_libraries(hoikit_test_handover_frames PRIVATE opencv_imgcodecs opencv_imgproc)
+add_test(NAME cli.handover_live_depth
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_handover_live_depth_test.sh
+                 $<TARGET_FILE:hoikit> $<TARGET_FILE:hoikit_test_handover_frames>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_handover_live_depth_test
+                 ${PROJECT_SOURCE_DIR}/tests/data/hands/left_palm_a.jpg
+                 ${PROJECT_SOURCE_DIR}/tests/data/objects/coffee_300x200.jpg)
+set_tests_properties(cli.handover_live_depth PROPERTIES
+                     PASS_REGULAR_EXPRESSION "cli handover live depth: ok" SKIP_RETURN_CODE 77)

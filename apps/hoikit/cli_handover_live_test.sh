@@ -1,6 +1,6 @@
 #!/bin/sh
 # CLI test of `hoikit handover --video / --images`: bad input (two inputs, a video that
-# does not exist, a camera model for another image size, --depth with live input) and,
+# does not exist, a camera model for another image size, --out with live input) and,
 # with the object and hand models (make models; exit 77 = skipped without them), a
 # short video made from tests/data/objects/coffee_300x200.jpg: one well-formed JSON line
 # per frame with the state, the coffee cup detected as "cup" on every frame (at
@@ -21,8 +21,8 @@ camera_yaml 1280 720 >"$tmp/cam720.yaml"
 
 expect 2 "$hoikit" handover --video "$tmp/cup.avi" --images "$tmp/frames"
 err_has "exactly one of SESSION, --video F, --images DIR, --camera N"
-expect 2 "$hoikit" handover --video "$tmp/cup.avi" --depth "$tmp/frames"
-err_has "--depth"
+expect 2 "$hoikit" handover --video "$tmp/cup.avi" --out "$tmp/o"
+err_has "--out"
 expect 3 "$hoikit" handover --video "$tmp/missing.avi"
 err_has "$tmp/missing.avi"
 expect 3 "$hoikit" handover --video "$tmp/cup.avi" --camera-model "$tmp/cam720.yaml"
@@ -46,9 +46,10 @@ assert len(cups) == 6, f"the cup found on {len(cups)} of 6 frames"
 for l in lines:
     assert l["sequence"] == "live" and "state" in l and "gate" in l, l
     assert l["latency_ms"] > 0, l
+    assert "hand_network" not in l and l["depth"]["status"] == "none", l  # the default path
     for o in l["objects"]:
         x0, y0, x1, y1 = o["box"]
-        assert 0 < o["score"] <= 1 and x1 > x0 and y1 > y0, o
+        assert 0 < o["score"] <= 1 and x1 > x0 and y1 > y0 and "depth_m" not in o, o
 assert summary["frames"] == 6 and summary["camera_guessed"], summary
 assert summary["objects"].get("cup", 0) + summary["objects"].get("mug", 0) == 6, summary
 PY

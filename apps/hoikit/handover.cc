@@ -30,6 +30,7 @@ struct HandoverArgs {
   CommonFlags common;
   // Live input (handover_live_stage.h).
   std::string video, images, camera_model, models, hand_model = "full";
+  std::string hand_network, left_model, right_model;
   int camera = -1;
   HandoverLiveOptions live;
 };
@@ -40,15 +41,18 @@ extern "C" void OnHandoverSignal(int) { g_stop = true; }
 // hoikit handover --video | --images | --camera: JSON lines on stdout, the summary on
 // stderr.
 int RunLive(HandoverArgs& a) {
-  if (!a.depth.empty() || !a.out.empty() || a.no_depth) {
-    ThrowUsage("--depth, --no-depth and --out are for a SESSION; live input has no depth "
-               "and writes its lines to stdout");
+  if (!a.out.empty() || a.no_depth) {
+    ThrowUsage("--no-depth and --out are for a SESSION; live input has depth only with "
+               "--depth DIR and writes its lines to stdout");
   }
   const FrameStreamInput input = ChooseFrameSource(a.video, a.images, a.camera);
   HandoverLiveOptions& o = a.live;
   o.processing = a.options.processing;
   o.camera_yaml = a.camera_model;
   o.objects_csv = a.objects;
+  o.depth_dir = a.depth;
+  o.hand_network_spec = a.hand_network;
+  o.hand_models = {a.left_model, a.right_model};
   o.networks.hands.models_dir = a.models;
   o.networks.hands.complexity =
       a.hand_model == "lite" ? ModelComplexity::kLite : ModelComplexity::kFull;
@@ -112,8 +116,9 @@ int Run(HandoverArgs& a) {
     o.zone_from_session = false;
   }
   if (a.session.empty()) return RunLive(a);
-  if (!a.camera_model.empty()) {
-    ThrowUsage("--camera-model is for live input; a SESSION has its camera.yaml");
+  if (!a.camera_model.empty() || !a.hand_network.empty()) {
+    ThrowUsage("--camera-model and --hand-network are for live input; a SESSION has its "
+               "camera.yaml and its detections");
   }
   HandoverStageCallbacks callbacks;
   callbacks.on_warning = [&](const std::string& w) {
@@ -172,8 +177,20 @@ int RunHandover(int argc, char** argv) {
       ->check(Above(0.0))
       ->capture_default_str();
   app.add_option("--depth", a->depth,
-                 "Aligned 16-bit depth PNGs in mm replacing the session's: "
-                 "DIR/<sequence>/NNNNNN.png, or DIR/NNNNNN.png");
+                 "Aligned 16-bit depth PNGs in mm (0 = no depth). A SESSION: replacing its "
+                 "own, DIR/<sequence>/NNNNNN.png or DIR/NNNNNN.png; live input: frame i of "
+                 "a video or camera -> DIR/NNNNNN.png (i from 0), an image folder's "
+                 "frames/NAME.jpg -> DIR/NAME.png (default: no depth)");
+  app.add_option("--hand-network", a->hand_network,
+                 "Live input: a hand network's model-spec JSON (docs/handover.md): its MANO "
+                 "parameters and keypoints for the gated hand of each gated frame "
+                 "(default: none)");
+  app.add_option("--left-model", a->left_model,
+                 "Live input, --hand-network: the left hand's model (.hkm; default: hoikit's "
+                 "stand-in, not MANO)");
+  app.add_option("--right-model", a->right_model,
+                 "Live input, --hand-network: the right hand's model (.hkm; default: "
+                 "hoikit's stand-in, not MANO)");
   app.add_flag("--no-depth", a->no_depth, "Ignore depth: gate and positions without it");
   app.add_option("--objects", a->objects,
                  "Object class table (CSV class,size_x_m,size_y_m,size_z_m; default: the "

@@ -17,7 +17,7 @@ hoikit_library(pipeline LAYER 7
           mass_stage.cc physics_stage.cc dataset_samples.cc dataset_export_stage.cc
           simulate_handover_stage.cc handover_inputs.cc handover_processor.cc
           handover_evaluation.cc handover_stage.cc handover_network_source.cc
-          handover_live_stage.cc live_camera.cc
+          handover_live_stage.cc live_camera.cc handover_live_depth.cc handover_hand_network.cc
           locate_points_stage.cc interaction_fields_stage.cc
           object_register_stage.cc simulate_object_markers_stage.cc eval_actions_stage.cc
           eval_motion_stage.cc eval_grasp_stage.cc

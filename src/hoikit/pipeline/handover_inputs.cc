@@ -5,6 +5,24 @@
 
 namespace hoikit {
 
+void AttachDepthFrame(const std::filesystem::path& path, int width, int height,
+                      HandoverInput* input) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    input->depth_status = "missing";
+    input->depth_message = path.string() + ": no depth frame";
+    return;
+  }
+  try {
+    input->depth = ReadDepthPng(path, width, height);
+    input->depth_status = "ok";
+  } catch (const Error& e) {
+    input->depth.reset();
+    input->depth_status = "bad";
+    input->depth_message = FormatError(e);
+  }
+}
+
 SessionFrameSource::SessionFrameSource(const std::filesystem::path& detections,
                                        const std::filesystem::path& depth_dir,
                                        const std::filesystem::path& robot, int width,
@@ -27,20 +45,7 @@ std::optional<HandoverInput> SessionFrameSource::Next() {
     keypoints_.push_back(std::move(o.keypoints));
   }
   if (!depth_dir_.empty()) {
-    const std::filesystem::path path = DepthFramePath(depth_dir_, d->frame);
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) {
-      input.depth_status = "missing";
-      input.depth_message = path.string() + ": no depth frame";
-    } else {
-      try {
-        input.depth = ReadDepthPng(path, width_, height_);
-        input.depth_status = "ok";
-      } catch (const Error& e) {
-        input.depth_status = "bad";
-        input.depth_message = FormatError(e);
-      }
-    }
+    AttachDepthFrame(DepthFramePath(depth_dir_, d->frame), width_, height_, &input);
   }
   const auto robot = robot_.by_frame.find(d->frame);
   if (robot != robot_.by_frame.end()) input.robot = robot->second;

@@ -53,6 +53,13 @@ class ObjectKeypointSource {
                                                                int object) = 0;
 };
 
+// The depth frame `path` (io/handover/depth_png.h) for the colour frame `input`, checked
+// against the colour image's width x height: depth_status "ok" with the depth, or
+// "missing" (no such file) or "bad" (wrong size or type, unreadable) with the message
+// naming the file; the frame goes on without depth either way.
+void AttachDepthFrame(const std::filesystem::path& path, int width, int height,
+                      HandoverInput* input);
+
 // One sequence of a handover session on disk: its detections file line by line, the
 // depth PNG of each frame from `depth_dir` (empty: no depth), the robot stream (empty
 // path: none). The object keypoints are those the detections file carries.

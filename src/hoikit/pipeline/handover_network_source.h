@@ -53,6 +53,7 @@ class NetworkFrameSource : public HandoverFrameSource, public ObjectKeypointSour
 
   // The last frame's: its grab time, file (an image folder), detector box count.
   const StreamFrame& last_frame() const { return frame_; }
+  const cv::Mat& last_rgb() const { return rgb_; }  // the last frame in RGB order
   int keypoint_runs() const { return keypoint_runs_; }
 
  private:
