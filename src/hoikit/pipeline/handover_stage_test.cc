@@ -11,6 +11,7 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/io/handover/depth_png.h"
+#include "hoikit/pipeline/handover_live_depth.h"
 #include "hoikit/pipeline/handover_stage.h"
 #include "hoikit/pipeline/simulate_handover_stage.h"
 #include "hoikit/testing/temp_dir.h"
@@ -144,6 +145,16 @@ TEST(HandoverStageOptions, CheckNamesTheField) {
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("overlap_frames"));
   }
+}
+
+// Live input: an image folder's frame pairs with the depth PNG of its stem, a video's or
+// camera's frame with its number.
+TEST(HandoverLiveDepth, PairsByStemOrFrameNumber) {
+  StreamFrame frame;
+  frame.index = 7;
+  EXPECT_EQ(LiveDepthPath("/d", frame), std::filesystem::path("/d/000007.png"));
+  frame.name = "/frames/cup_a.jpg";
+  EXPECT_EQ(LiveDepthPath("/d", frame), std::filesystem::path("/d/cup_a.png"));
 }
 
 }  // namespace
