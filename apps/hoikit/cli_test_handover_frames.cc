@@ -2,9 +2,9 @@
 // photo with an object photo pasted where the hand holds it (resized to WIDTH pixels
 // wide, its top-left corner at X, Y), FRAMES times as DIR/NNNNNN.jpg (JPEG quality 95),
 // and beside each an aligned depth image DEPTH/NNNNNN.png of the photo's size, 16-bit
-// millimetres (the RealSense convention, io/handover/depth_png.h): OBJECT_MM on the pasted
-// object, DEPTH_MM everywhere else.
-// Usage: hoikit_test_handover_frames HAND OBJECT X Y WIDTH FRAMES DEPTH_MM OBJECT_MM OUT DEPTH
+// millimetres (the RealSense convention, io/handover/depth_png.h): OBJECT_MM on the
+// pasted object, DEPTH_MM everywhere else. Usage: hoikit_test_handover_frames HAND OBJECT
+// X Y WIDTH FRAMES DEPTH_MM OBJECT_MM OUT DEPTH
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -14,7 +14,9 @@
 
 int main(int argc, char** argv) {
   if (argc != 11) {
-    std::fprintf(stderr, "usage: %s HAND OBJECT X Y WIDTH FRAMES DEPTH_MM OBJECT_MM OUT DEPTH\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s HAND OBJECT X Y WIDTH FRAMES DEPTH_MM OBJECT_MM OUT DEPTH\n",
+                 argv[0]);
     return 2;
   }
   cv::Mat hand = cv::imread(argv[1]);

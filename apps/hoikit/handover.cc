@@ -177,17 +177,18 @@ int RunHandover(int argc, char** argv) {
       ->check(Above(0.0))
       ->capture_default_str();
   app.add_option("--depth", a->depth,
-                 "Aligned 16-bit depth PNGs in mm (0 = no depth). A SESSION: replacing its "
-                 "own, DIR/<sequence>/NNNNNN.png or DIR/NNNNNN.png; live input: frame i of "
-                 "a video or camera -> DIR/NNNNNN.png (i from 0), an image folder's "
-                 "frames/NAME.jpg -> DIR/NAME.png (default: no depth)");
+                 "Aligned 16-bit depth PNGs in mm (0 = no depth). A SESSION: replacing "
+                 "its own, DIR/<sequence>/NNNNNN.png or DIR/NNNNNN.png; live input: "
+                 "frame i of a video or camera -> DIR/NNNNNN.png (i from 0), an image "
+                 "folder's frames/NAME.jpg -> DIR/NAME.png (default: the session's own "
+                 "depth; live input: none)");
   app.add_option("--hand-network", a->hand_network,
-                 "Live input: a hand network's model-spec JSON (docs/handover.md): its MANO "
-                 "parameters and keypoints for the gated hand of each gated frame "
+                 "Live input: a hand network's model-spec JSON (docs/handover.md): its "
+                 "MANO parameters and keypoints for the gated hand of each gated frame "
                  "(default: none)");
   app.add_option("--left-model", a->left_model,
-                 "Live input, --hand-network: the left hand's model (.hkm; default: hoikit's "
-                 "stand-in, not MANO)");
+                 "Live input, --hand-network: the left hand's model (.hkm; default: "
+                 "hoikit's stand-in, not MANO)");
   app.add_option("--right-model", a->right_model,
                  "Live input, --hand-network: the right hand's model (.hkm; default: "
                  "hoikit's stand-in, not MANO)");

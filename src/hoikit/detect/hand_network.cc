@@ -44,7 +44,8 @@ void HandNetworkSpec::Check() const {
     CheckBlock(*this, shape_offset, shape_size, "output.shape_offset");
     if (camera_offset != -1) CheckBlock(*this, camera_offset, 3, "output.camera_offset");
   } else {
-    if (keypoint_dims != 2 && keypoint_dims != 3) bad("output.keypoint_dims", "must be 2 or 3");
+    if (keypoint_dims != 2 && keypoint_dims != 3)
+      bad("output.keypoint_dims", "must be 2 or 3");
     CheckBlock(*this, keypoint_offset, kNumHandKeypoints * keypoint_dims,
                "output.keypoint_offset");
   }
@@ -73,14 +74,18 @@ HandNetworkResult HandFromNetworkOutput(const std::vector<float>& values,
                                         const HandMeshModelPair& models, HandSide side,
                                         const CropRegion& region, const Camera* camera) {
   if (static_cast<int>(values.size()) != spec.size) {
-    ThrowBadInput("the network gave " + std::to_string(values.size()) + " values, the spec " +
-                      std::to_string(spec.size),
+    ThrowBadInput("the network gave " + std::to_string(values.size()) +
+                      " values, the spec " + std::to_string(spec.size),
                   SpecField(spec, "output.size"));
   }
   for (float v : values) {
-    if (!std::isfinite(v)) ThrowBadInput("the network gave a value that is not finite", SpecField(spec, "output"));
+    if (!std::isfinite(v))
+      ThrowBadInput("the network gave a value that is not finite",
+                    SpecField(spec, "output"));
   }
-  const auto value = [&](int i) { return static_cast<double>(values[static_cast<std::size_t>(i)]); };
+  const auto value = [&](int i) {
+    return static_cast<double>(values[static_cast<std::size_t>(i)]);
+  };
   const bool left = side == HandSide::kLeft;
   const bool mirrored = left && spec.mirror_left;
   HandNetworkResult r;
@@ -94,14 +99,16 @@ HandNetworkResult HandFromNetworkOutput(const std::vector<float>& values,
                           : Eigen::Vector2d(1.0 / spec.width, 1.0 / spec.height);
       for (int k = 0; k < kNumHandKeypoints; ++k) {
         const int i = spec.keypoint_offset + 2 * k;
-        pixels[k] = ImageFromCrop(region, Eigen::Vector2d(value(i), value(i + 1)).cwiseProduct(to_normalised));
+        pixels[k] = ImageFromCrop(
+            region, Eigen::Vector2d(value(i), value(i + 1)).cwiseProduct(to_normalised));
       }
       r.pixels = pixels;
       return r;
     }
     std::array<Eigen::Vector3d, kNumHandKeypoints> keypoints;
     for (int k = 0; k < kNumHandKeypoints; ++k) {
-      const int i = spec.keypoint_offset + 3 * (spec.mano_order ? kMano21OfKeypoint[k] : k);
+      const int i =
+          spec.keypoint_offset + 3 * (spec.mano_order ? kMano21OfKeypoint[k] : k);
       keypoints[k] = Eigen::Vector3d(value(i), value(i + 1), value(i + 2));
     }
     const Eigen::Vector3d wrist = keypoints[kWrist];
@@ -124,13 +131,15 @@ HandNetworkResult HandFromNetworkOutput(const std::vector<float>& values,
     const double tx = (mirrored ? -1.0 : 1.0) * value(spec.camera_offset + 1);
     const double ty = value(spec.camera_offset + 2);
     if (!(s > 0.0)) {
-      ThrowBadInput("the weak-perspective scale is " + std::to_string(s) + ", not positive",
-                    SpecField(spec, "output.camera_offset"));
+      ThrowBadInput(
+          "the weak-perspective scale is " + std::to_string(s) + ", not positive",
+          SpecField(spec, "output.camera_offset"));
     }
     const double b = region.width;  // square crop, pixels
     const double f = 0.5 * (camera->fx() + camera->fy());
     r.translation = {tx + 2.0 * (region.center.x() - camera->cx()) / (s * b),
-                     ty + 2.0 * (region.center.y() - camera->cy()) / (s * b), 2.0 * f / (s * b)};
+                     ty + 2.0 * (region.center.y() - camera->cy()) / (s * b),
+                     2.0 * f / (s * b)};
     r.in_camera = true;
   }
   PosedHandMesh mesh = PoseHandMesh(model, r.space, r.Parameters());
@@ -162,18 +171,19 @@ HandNetwork::HandNetwork(const HandNetworkSpec& spec, HandMeshModelPair models)
   for (const std::string& n : net_.getUnconnectedOutLayersNames()) names.push_back(n);
   for (const std::string& output : spec_.outputs) {
     if (std::find(names.begin(), names.end(), output) == names.end()) {
-      ThrowBadInput("the ONNX model " + spec_.model.string() + " has no output '" + output + "'",
-                    SpecField(spec_, "output.names"));
+      ThrowBadInput(
+          "the ONNX model " + spec_.model.string() + " has no output '" + output + "'",
+          SpecField(spec_, "output.names"));
     }
   }
   const int sizes[4] = {1, 3, spec_.height, spec_.width};
   const std::vector<float> out = Forward(cv::Mat(4, sizes, CV_32F, cv::Scalar(0.0f)));
   if (static_cast<int>(out.size()) != spec_.size) {
-    ThrowBadInput("the model-spec does not match the ONNX outputs: " + spec_.model.string() +
-                      " gives " + std::to_string(out.size()) + " values, the spec's " +
-                      "output.size is " + std::to_string(spec_.size),
-                  SpecField(spec_, "output.size"),
-                  "fix the spec's output.size / output.names");
+    ThrowBadInput(
+        "the model-spec does not match the ONNX outputs: " + spec_.model.string() +
+            " gives " + std::to_string(out.size()) + " values, the spec's " +
+            "output.size is " + std::to_string(spec_.size),
+        SpecField(spec_, "output.size"), "fix the spec's output.size / output.names");
   }
 }
 
@@ -202,17 +212,17 @@ std::vector<float> HandNetwork::Forward(const cv::Mat& blob) {
   return values;
 }
 
-HandNetworkResult HandNetwork::Run(const cv::Mat& rgb, const CropRegion& region, HandSide side,
-                                   const Camera* camera) {
+HandNetworkResult HandNetwork::Run(const cv::Mat& rgb, const CropRegion& region,
+                                   HandSide side, const Camera* camera) {
   if (region.rotation != 0.0 || region.width != region.height) {
     ThrowUsage("HandNetwork::Run takes a square unrotated crop (HandCropOfBox)");
   }
   const bool mirrored = side == HandSide::kLeft && spec_.mirror_left &&
                         spec_.type == HandNetworkOutput::kMano;
-  const cv::Mat blob = NormalisedCropBlob(rgb, region, cv::Size(spec_.width, spec_.height),
-                                          spec_.bgr, spec_.mean, spec_.std, mirrored);
-  return HandFromNetworkOutput(Forward(blob), spec_, models_, side,
-                               region, camera);
+  const cv::Mat blob =
+      NormalisedCropBlob(rgb, region, cv::Size(spec_.width, spec_.height), spec_.bgr,
+                         spec_.mean, spec_.std, mirrored);
+  return HandFromNetworkOutput(Forward(blob), spec_, models_, side, region, camera);
 }
 
 }  // namespace hoikit

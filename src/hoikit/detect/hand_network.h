@@ -18,19 +18,19 @@
 //  - With camera_offset (3 values s, tx, ty: the weak-perspective camera of HMR, a model
 //    point X seen at s (X_xy + (tx, ty)) in crop coordinates in [-1, 1] over the crop's
 //    side b pixels) and a camera model, the hand is placed in the camera frame: the
-//    translation T = (tx + 2 (c_x - ppx) / (s b), ty + 2 (c_y - ppy) / (s b), 2 f / (s b))
-//    for the crop's centre c and the camera's focal length f (the mean of fx, fy) and
+//    translation T = (tx + 2 (c_x - ppx) / (s b), ty + 2 (c_y - ppy) / (s b), 2 f / (s
+//    b)) for the crop's centre c and the camera's focal length f (the mean of fx, fy) and
 //    principal point; the model's origin then projects where the weak-perspective camera
-//    puts it, exactly (the model's z = 0 plane, up to perspective elsewhere). Distortion is
-//    ignored (the crop's centre should not be far off the principal point of a strongly
-//    distorted lens). in_camera = true.
+//    puts it, exactly (the model's z = 0 plane, up to perspective elsewhere). Distortion
+//    is ignored (the crop's centre should not be far off the principal point of a
+//    strongly distorted lens). in_camera = true.
 //  - Without either, the hand is root-relative: translated so that its wrist keypoint is
 //    at the origin (axes still the camera's). in_camera = false.
-// Left hands with MANO outputs (`mirror_left`, HMR's and HaMeR's convention: the network is trained on
-// right hands): the crop is flipped horizontally, the network's right hand is mirrored
-// to the left model (every axis-angle (x, -y, -z), tx -> -tx), which for a left model
-// that mirrors the right one (hoikit's stand-in; MANO's approximately) is the mirror image
-// of the right hand in the camera's x.
+// Left hands with MANO outputs (`mirror_left`, HMR's and HaMeR's convention: the network
+// is trained on right hands): the crop is flipped horizontally, the network's right hand
+// is mirrored to the left model (every axis-angle (x, -y, -z), tx -> -tx), which for a
+// left model that mirrors the right one (hoikit's stand-in; MANO's approximately) is the
+// mirror image of the right hand in the camera's x.
 //
 // Keypoint outputs: keypoint_dims 3: 21 x 3 metres (offset .. +63) in `mano_order`
 // (MANO's 16 joints then the tips thumb .. pinky, mano_layout.h) or hoikit's
@@ -57,9 +57,9 @@ namespace hoikit {
 enum class HandNetworkOutput { kMano, kKeypoints };
 
 struct HandNetworkSpec {
-  std::string source;  // the spec's file, named in errors ("" = not from a file)
+  std::string source;           // the spec's file, named in errors ("" = not from a file)
   std::filesystem::path model;  // the ONNX file (the spec file's "model")
-  int width = 224;  // input tensor, pixels
+  int width = 224;              // input tensor, pixels
   int height = 224;
   bool bgr = false;
   std::array<double, 3> mean = {0.0, 0.0, 0.0};       // per channel, 0..255 units
@@ -78,9 +78,9 @@ struct HandNetworkSpec {
   bool mirror_left = true;
   // kKeypoints
   int keypoint_offset = 0;
-  int keypoint_dims = 3;      // 3: metres; 2: crop coordinates
-  bool mano_order = false;    // 3D: MANO-21 order instead of hoikit's
-  bool normalised = true;     // 2D: [0, 1] of the crop, or input pixels
+  int keypoint_dims = 3;    // 3: metres; 2: crop coordinates
+  bool mano_order = false;  // 3D: MANO-21 order instead of hoikit's
+  bool normalised = true;   // 2D: [0, 1] of the crop, or input pixels
 
   // Throws hoikit::Error (kBadInput, file = source, field = the spec's key, e.g.
   // "output.shape_offset") for a value out of range or a block that does not fit in
@@ -98,7 +98,7 @@ struct HandNetworkResult {
   // the pose space they are in, and the translation (metres).
   Eigen::Matrix<double, kMeshFullPoseDims, 1> full_pose =
       Eigen::Matrix<double, kMeshFullPoseDims, 1>::Zero();  // as given, radians
-  Eigen::VectorXd shape;                                   // the model's num_shape()
+  Eigen::VectorXd shape;                                    // the model's num_shape()
   HandPoseSpace space;
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
   bool in_camera = false;  // keypoints in the camera frame, else wrist at the origin

@@ -56,14 +56,16 @@ class HandNetworkTest : public ::testing::Test {
   }
 
   testing::TempDir dir_;
-  std::filesystem::path model_ = testing::WriteAffineOnnx(
-      dir_.path() / "hand.onnx", 3, kSide, kSide, {{"mano", ManoValues(), {}}, {"cam", kCamera, {}}});
+  std::filesystem::path model_ =
+      testing::WriteAffineOnnx(dir_.path() / "hand.onnx", 3, kSide, kSide,
+                               {{"mano", ManoValues(), {}}, {"cam", kCamera, {}}});
   HandMeshModelPair models_ = {
       std::make_shared<const HandMeshModel>(StandInHandArrays(HandSide::kLeft)),
       std::make_shared<const HandMeshModel>(StandInHandArrays(HandSide::kRight))};
   cv::Mat image_ = cv::Mat(480, 640, CV_8UC3, cv::Scalar(180, 120, 90));
   CropRegion crop_ = HandCropOfBox({260.0, 170.0}, {340.0, 230.0}, 1.5);  // 120 px side
-  Camera camera_ = Camera::Pinhole(CameraModel::kOpenCV, 640, 480, 500.0, 520.0, 320.0, 240.0);
+  Camera camera_ =
+      Camera::Pinhole(CameraModel::kOpenCV, 640, 480, 500.0, 520.0, 320.0, 240.0);
 };
 
 TEST_F(HandNetworkTest, HandCropOfBoxIsSquareAboutTheBox) {
@@ -106,7 +108,8 @@ TEST_F(HandNetworkTest, AWeakPerspectiveCameraPlacesTheHandInTheCameraFrame) {
   EXPECT_NEAR(r.translation.z(), 2.0 * f / (s * b), 1e-6);
   // The model's origin projects where the weak-perspective camera puts it (focal lengths
   // equal: the camera's mean focal length is what the scale says).
-  const Camera square = Camera::Pinhole(CameraModel::kOpenCV, 640, 480, 510.0, 510.0, 320.0, 240.0);
+  const Camera square =
+      Camera::Pinhole(CameraModel::kOpenCV, 640, 480, 510.0, 510.0, 320.0, 240.0);
   const HandNetworkResult q = network.Run(image_, crop_, HandSide::kRight, &square);
   const Eigen::Vector2d expected_px =
       crop_.center + 0.5 * b * s * Eigen::Vector2d(tx, ty);
@@ -124,7 +127,8 @@ TEST_F(HandNetworkTest, ALeftHandIsTheMirroredRightHand) {
   EXPECT_EQ(left.side, HandSide::kLeft);
   const Eigen::Vector3d mirror(-1.0, 1.0, 1.0);
   for (int k = 0; k < kNumHandKeypoints; ++k) {
-    EXPECT_LT(((*left.keypoints)[k] - (*right.keypoints)[k].cwiseProduct(mirror)).norm(), 1e-9)
+    EXPECT_LT(((*left.keypoints)[k] - (*right.keypoints)[k].cwiseProduct(mirror)).norm(),
+              1e-9)
         << k;
   }
 }
@@ -172,7 +176,8 @@ TEST_F(HandNetworkTest, ASpecThatDoesNotMatchTheNetworkIsBadInputNamingItsKey) {
   spec.width = spec.height = 16;
   ExpectBadInput(spec, models_, "input.width", "hand.onnx");
   // An output the graph does not have.
-  ExpectBadInput(Spec({"mano", "betas"}, 68), models_, "output.names", "no output 'betas'");
+  ExpectBadInput(Spec({"mano", "betas"}, 68), models_, "output.names",
+                 "no output 'betas'");
   // Blocks outside the outputs.
   spec = Spec();
   spec.shape_offset = 50;

@@ -64,8 +64,8 @@ cv::Mat KeypointNetwork::Forward(const cv::Mat& blob) {
 }
 
 std::vector<NetworkKeypoint> KeypointNetwork::Run(const cv::Mat& rgb, const CropRegion& region) {
-  const cv::Mat out = Forward(NormalisedCropBlob(rgb, region, cv::Size(spec_.width, spec_.height),
-                                                 spec_.bgr, spec_.mean, spec_.std));
+  const cv::Mat out = Forward(NormalisedCropBlob(
+      rgb, region, cv::Size(spec_.width, spec_.height), spec_.bgr, spec_.mean, spec_.std));
   return KeypointsFromOutput(out.ptr<float>(), spec_, region);
 }
 

@@ -30,7 +30,8 @@ std::filesystem::path WriteTinyModel(const std::filesystem::path& dir) {
   std::vector<float> w(kOut * in, 0.0f), b(kOut);
   for (int j = 0; j < kSide * kSide; ++j) w[2 * in + j] = 1.0f / (kSide * kSide);
   for (int i = 0; i < kOut; ++i) b[i] = Bias(i);
-  return testing::WriteAffineOnnx(dir / "tiny.onnx", 3, kSide, kSide, {{"keypoints", b, w}});
+  return testing::WriteAffineOnnx(dir / "tiny.onnx", 3, kSide, kSide,
+                                  {{"keypoints", b, w}});
 }
 
 class KeypointNetworkTest : public ::testing::Test {

@@ -5,14 +5,13 @@
 
 namespace hoikit {
 
-HandoverHandNetwork::HandoverHandNetwork(const std::filesystem::path& spec,
-                                         const std::array<std::filesystem::path, 2>& models)
+HandoverHandNetwork::HandoverHandNetwork(
+    const std::filesystem::path& spec, const std::array<std::filesystem::path, 2>& models)
     : network_(ReadHandNetworkSpec(spec), LoadHandModels(models)) {}
 
-std::optional<GatedHandNetworkResult> HandoverHandNetwork::Run(const cv::Mat& rgb,
-                                                               const HandoverInput& input,
-                                                               const HandoverFrameResult& result,
-                                                               const Camera& camera) {
+std::optional<GatedHandNetworkResult> HandoverHandNetwork::Run(
+    const cv::Mat& rgb, const HandoverInput& input, const HandoverFrameResult& result,
+    const Camera& camera) {
   const int hand = result.gate.hand;
   if (result.gate.decision != GateDecision::kHandObject || hand < 0 ||
       hand >= static_cast<int>(input.hands.size())) {

@@ -9,13 +9,13 @@
 
 #include <array>
 #include <filesystem>
-#include <optional>
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "hoikit/camera/camera.h"
 #include "hoikit/detect/hand_network.h"
-#include "hoikit/pipeline/handover_inputs.h"
 #include "hoikit/io/handover/results_jsonl.h"
+#include "hoikit/pipeline/handover_inputs.h"
 
 namespace hoikit {
 
@@ -34,7 +34,8 @@ class HandoverHandNetwork {
 
   // The network on the gated hand of `result`; nullopt when the frame is not gated on a
   // hand. Throws Error(kBadInput) (spec file, key) for outputs it cannot map.
-  std::optional<GatedHandNetworkResult> Run(const cv::Mat& rgb, const HandoverInput& input,
+  std::optional<GatedHandNetworkResult> Run(const cv::Mat& rgb,
+                                            const HandoverInput& input,
                                             const HandoverFrameResult& result,
                                             const Camera& camera);
 

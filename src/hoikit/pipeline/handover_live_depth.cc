@@ -4,7 +4,8 @@
 
 namespace hoikit {
 
-std::filesystem::path LiveDepthPath(const std::filesystem::path& dir, const StreamFrame& frame) {
+std::filesystem::path LiveDepthPath(const std::filesystem::path& dir,
+                                    const StreamFrame& frame) {
   if (!frame.name.empty()) {
     return dir / (std::filesystem::path(frame.name).stem().string() + ".png");
   }

@@ -13,6 +13,7 @@
 
 namespace hoikit {
 
-std::filesystem::path LiveDepthPath(const std::filesystem::path& dir, const StreamFrame& frame);
+std::filesystem::path LiveDepthPath(const std::filesystem::path& dir,
+                                    const StreamFrame& frame);
 
 }  // namespace hoikit

@@ -5,15 +5,15 @@
 // and its events, handed to a callback as soon as the frame is done, with its latency
 // from the grab.
 //
-// With `depth_dir` each frame is paired with its aligned depth PNG (handover_live_depth.h:
-// by file stem for an image folder, by frame number for a video or camera): the gate's
-// depth cue and the positions use it as on a session. A depth image of the wrong size
-// or type is reported (naming the file) and the frame is processed without depth; a
-// missing one is counted; neither stops the stream. Without depth the gate's depth cue
-// is unknown (the overlap and geometric cues decide) and positions come from the
-// objects' known sizes and the camera model: give the camera's intrinsics for metric
-// positions; without them a pinhole guess (live_camera.h) is used and said so in the
-// summary.
+// With `depth_dir` each frame is paired with its aligned depth PNG
+// (handover_live_depth.h: by file stem for an image folder, by frame number for a video
+// or camera): the gate's depth cue and the positions use it as on a session. A depth
+// image of the wrong size or type is reported (naming the file) and the frame is
+// processed without depth; a missing one is counted; neither stops the stream. Without
+// depth the gate's depth cue is unknown (the overlap and geometric cues decide) and
+// positions come from the objects' known sizes and the camera model: give the camera's
+// intrinsics for metric positions; without them a pinhole guess (live_camera.h) is used
+// and said so in the summary.
 //
 // With `hand_network_spec` the user's hand network (handover_hand_network.h) runs on the
 // gated hand of every gated frame; its MANO parameters and keypoints go with the frame.

@@ -11,7 +11,9 @@ namespace {
 
 json BoxJson(const PixelBox& b) { return {b.x0, b.y0, b.x1, b.y1}; }
 
-json Values(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+json Values(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 json HandNetworkJson(const GatedHandNetworkResult& gated) {
   const HandNetworkResult& r = gated.result;

@@ -11,7 +11,8 @@
 //     "type": "mano" | "keypoints"; MANO: "global_rotation" [3], "hand_pose" [45]
 //     (axis-angles, radians, MANO's joint order), "shape" [S], "hand_mean": "flat" |
 //     "added", "translation_m" [3]; "frame": "camera" | "wrist" and "keypoints_m"
-//     [21 x [x, y, z]] (hoikit's order, metres); 2D keypoints: "keypoints_px" [21 x [x, y]]}.
+//     [21 x [x, y, z]] (hoikit's order, metres); 2D keypoints: "keypoints_px"
+//     [21 x [x, y]]}.
 // The summary (HandoverLiveJson, or a paragraph on stderr): frames, detections per
 // class, gated frames, box model runs, poses, depth frames ok / missing / bad, hand
 // network runs and failures, latency median and 95th percentile.

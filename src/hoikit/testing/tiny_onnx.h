@@ -50,7 +50,8 @@ inline Proto FloatTensor(const std::string& name, const std::vector<std::int64_t
   for (std::int64_t d : dims) t.Varint(1, d);
   t.Varint(2, 1);  // FLOAT
   t.Bytes(8, name);
-  t.Bytes(9, std::string(reinterpret_cast<const char*>(values.data()), 4 * values.size()));
+  t.Bytes(9,
+          std::string(reinterpret_cast<const char*>(values.data()), 4 * values.size()));
   return t;
 }
 
@@ -73,19 +74,28 @@ struct AffineOutput {
 };
 
 // Writes the model to `path` (opset 11) and returns the path.
-inline std::filesystem::path WriteAffineOnnx(const std::filesystem::path& path, int channels,
-                                             int height, int width,
+inline std::filesystem::path WriteAffineOnnx(const std::filesystem::path& path,
+                                             int channels, int height, int width,
                                              const std::vector<AffineOutput>& outputs) {
   const std::int64_t in = static_cast<std::int64_t>(channels) * height * width;
   Proto graph;
-  graph.Message(1, Proto().Bytes(1, "input").Bytes(2, "flat").Bytes(3, "flatten")
-                       .Bytes(4, "Flatten").Message(5, IntAttribute("axis", 1)));
+  graph.Message(1, Proto()
+                       .Bytes(1, "input")
+                       .Bytes(2, "flat")
+                       .Bytes(3, "flatten")
+                       .Bytes(4, "Flatten")
+                       .Message(5, IntAttribute("axis", 1)));
   for (const AffineOutput& o : outputs) {
     const auto n = static_cast<std::int64_t>(o.bias.size());
     std::vector<float> w = o.weights;
     if (w.empty()) w.assign(static_cast<std::size_t>(n * in), 0.0f);
-    graph.Message(1, Proto().Bytes(1, "flat").Bytes(1, o.name + "_w").Bytes(1, o.name + "_b")
-                         .Bytes(2, o.name).Bytes(3, o.name + "_gemm").Bytes(4, "Gemm")
+    graph.Message(1, Proto()
+                         .Bytes(1, "flat")
+                         .Bytes(1, o.name + "_w")
+                         .Bytes(1, o.name + "_b")
+                         .Bytes(2, o.name)
+                         .Bytes(3, o.name + "_gemm")
+                         .Bytes(4, "Gemm")
                          .Message(5, IntAttribute("transB", 1)));
     graph.Message(5, FloatTensor(o.name + "_w", {n, in}, w));
     graph.Message(5, FloatTensor(o.name + "_b", {n}, o.bias));
@@ -96,7 +106,9 @@ inline std::filesystem::path WriteAffineOnnx(const std::filesystem::path& path, 
     graph.Message(12, ValueInfo(o.name, {1, static_cast<std::int64_t>(o.bias.size())}));
   }
   Proto model;
-  model.Varint(1, 7).Bytes(2, "hoikit test").Message(7, graph)
+  model.Varint(1, 7)
+      .Bytes(2, "hoikit test")
+      .Message(7, graph)
       .Message(8, Proto().Bytes(1, "").Varint(2, 11));
   WriteText(path, model.data());
   return path;

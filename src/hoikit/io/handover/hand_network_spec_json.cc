@@ -33,7 +33,8 @@ std::vector<std::string> OutputNames(const json& value, const ErrorLocation& whe
 
 HandNetworkSpec ReadHandNetworkSpec(const std::filesystem::path& path) {
   const ErrorLocation file(path.string());
-  const json root = ParseJsonText(ReadWholeFile(path, "cannot read the model-spec"), file);
+  const json root =
+      ParseJsonText(ReadWholeFile(path, "cannot read the model-spec"), file);
   OnlyKnownKeys(root, {"model", "input", "output"}, file);
   HandNetworkSpec spec;
   spec.source = path.string();
@@ -61,39 +62,43 @@ HandNetworkSpec ReadHandNetworkSpec(const std::filesystem::path& path) {
                  "camera_offset", "hand_mean", "mirror_left", "keypoint_offset",
                  "keypoint_dims", "order", "coordinates"},
                 out_at);
-  if (out.contains("names")) spec.outputs = OutputNames(out["names"], JsonKey(out_at, "names"));
+  if (out.contains("names"))
+    spec.outputs = OutputNames(out["names"], JsonKey(out_at, "names"));
   spec.size = static_cast<int>(
       JsonInteger(JsonMember(out, "size", out_at), JsonKey(out_at, "size"), 1, 1 << 20));
-  const bool mano =
-      JsonOneOf(JsonMember(out, "type", out_at), JsonKey(out_at, "type"), "mano", "keypoints") ==
-      "mano";
+  const bool mano = JsonOneOf(JsonMember(out, "type", out_at), JsonKey(out_at, "type"),
+                              "mano", "keypoints") == "mano";
   spec.type = mano ? HandNetworkOutput::kMano : HandNetworkOutput::kKeypoints;
   const std::set<std::string> other =
-      mano ? std::set<std::string>{"keypoint_offset", "keypoint_dims", "order", "coordinates"}
-           : std::set<std::string>{"pose_offset", "shape_offset", "shape_size",
-                                   "camera_offset", "hand_mean", "mirror_left"};
+      mano ? std::set<std::string>{"keypoint_offset", "keypoint_dims", "order",
+                                   "coordinates"}
+           : std::set<std::string>{"pose_offset",   "shape_offset", "shape_size",
+                                   "camera_offset", "hand_mean",    "mirror_left"};
   for (const std::string& key : other) {
     if (out.contains(key)) {
-      ThrowBadInput(std::string("not a key of a \"") + (mano ? "mano" : "keypoints") +
-                        "\" output",
-                    JsonKey(out_at, key));
+      ThrowBadInput(
+          std::string("not a key of a \"") + (mano ? "mano" : "keypoints") + "\" output",
+          JsonKey(out_at, key));
     }
   }
   constexpr int kMax = 1 << 20;
-  spec.pose_offset = OptionalInteger(out, "pose_offset", out_at, spec.pose_offset, 0, kMax);
-  spec.shape_offset = OptionalInteger(out, "shape_offset", out_at, spec.shape_offset, 0, kMax);
+  spec.pose_offset =
+      OptionalInteger(out, "pose_offset", out_at, spec.pose_offset, 0, kMax);
+  spec.shape_offset =
+      OptionalInteger(out, "shape_offset", out_at, spec.shape_offset, 0, kMax);
   spec.shape_size = OptionalInteger(out, "shape_size", out_at, spec.shape_size, 0, 300);
   spec.camera_offset = OptionalInteger(out, "camera_offset", out_at, -1, 0, kMax);
   if (out.contains("hand_mean")) {
-    spec.flat_hand_mean =
-        JsonOneOf(out["hand_mean"], JsonKey(out_at, "hand_mean"), "flat", "added") == "flat";
+    spec.flat_hand_mean = JsonOneOf(out["hand_mean"], JsonKey(out_at, "hand_mean"),
+                                    "flat", "added") == "flat";
   }
   if (out.contains("mirror_left")) {
     spec.mirror_left = JsonBool(out["mirror_left"], JsonKey(out_at, "mirror_left"));
   }
   spec.keypoint_offset =
       OptionalInteger(out, "keypoint_offset", out_at, spec.keypoint_offset, 0, kMax);
-  spec.keypoint_dims = OptionalInteger(out, "keypoint_dims", out_at, spec.keypoint_dims, 2, 3);
+  spec.keypoint_dims =
+      OptionalInteger(out, "keypoint_dims", out_at, spec.keypoint_dims, 2, 3);
   if (out.contains("order")) {
     spec.mano_order =
         JsonOneOf(out["order"], JsonKey(out_at, "order"), "mediapipe", "mano") == "mano";

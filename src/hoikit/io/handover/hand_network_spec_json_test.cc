@@ -83,14 +83,18 @@ TEST_F(HandNetworkSpecJson, NamesTheBadKey) {
   EXPECT_EQ(FieldOf("{" + in + R"(, "output": {"size": 42, "type": "keypoints",
                                                "keypoint_dims": 3}})"),
             "output.keypoint_offset");
-  EXPECT_EQ(FieldOf("{" + in + R"(, "output": {"size": 58, "type": "mano", "names": []}})"),
-            "output.names");
-  EXPECT_EQ(FieldOf(R"({"model": "m.onnx", "input": {"width": 8, "height": 8, "box_scale": 0.5},
+  EXPECT_EQ(
+      FieldOf("{" + in + R"(, "output": {"size": 58, "type": "mano", "names": []}})"),
+      "output.names");
+  EXPECT_EQ(
+      FieldOf(R"({"model": "m.onnx", "input": {"width": 8, "height": 8, "box_scale": 0.5},
                         "output": {"size": 58, "type": "mano"}})"),
-            "input.box_scale");
-  EXPECT_EQ(FieldOf("{" + in + R"(, "output": {"size": 58, "type": "mano"}, "extra": 1})"),
-            "extra");
-  EXPECT_EQ(FieldOf("{" + in + R"(, "output": {"size": 58, "type": "mano"}})"), "no error");
+      "input.box_scale");
+  EXPECT_EQ(
+      FieldOf("{" + in + R"(, "output": {"size": 58, "type": "mano"}, "extra": 1})"),
+      "extra");
+  EXPECT_EQ(FieldOf("{" + in + R"(, "output": {"size": 58, "type": "mano"}})"),
+            "no error");
 }
 
 }  // namespace

@@ -39,7 +39,8 @@ NetworkInputFields ReadNetworkInputFields(const json& in, const ErrorLocation& w
   if (in.contains("std")) {
     f.std = JsonTriple(in["std"], JsonKey(where, "std"));
     for (int c = 0; c < 3; ++c) {
-      if (!(f.std[c] > 0.0)) ThrowBadInput("must be positive", JsonIndex(JsonKey(where, "std"), c));
+      if (!(f.std[c] > 0.0))
+        ThrowBadInput("must be positive", JsonIndex(JsonKey(where, "std"), c));
     }
   }
   return f;

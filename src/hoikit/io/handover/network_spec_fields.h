@@ -32,6 +32,7 @@ struct NetworkInputFields {
 };
 
 // The common keys of the "input" object `in` at `where` (the caller checks the keys).
-NetworkInputFields ReadNetworkInputFields(const nlohmann::json& in, const ErrorLocation& where);
+NetworkInputFields ReadNetworkInputFields(const nlohmann::json& in,
+                                          const ErrorLocation& where);
 
 }  // namespace hoikit
