@@ -1,8 +1,10 @@
 // The hoikit report page's self-check (src/hoikit/report/html_report.h). Loaded
 // first, so that it records every later script error; when the page has loaded it
 // checks that every chart drew its marks and that the 3D view shows one frustum per
-// camera and drew pixels, and writes the outcome into #selfcheck:
+// camera and drew pixels (and, when the data has hands at the first step, their bones
+// and meshes), and writes the outcome into #selfcheck:
 //   data-status="ok" | "fail", data-charts="drawn/total", data-cameras, data-errors,
+//   data-hand-bones, data-hand-triangles,
 //   and a line of text with the failures.
 (function () {
   "use strict";
@@ -47,7 +49,12 @@
     if (scene.frusta !== want) failures.push("3D view: " + scene.frusta + "/" + want + " frusta");
     if (scene.labels !== want) failures.push("3D view: " + scene.labels + "/" + want + " labels");
     if (!(pixels > 0)) failures.push("3D view drew nothing");
-    return { cameras: scene.frusta, pixels: pixels };
+    if (scene.expectedHandBones && !(scene.handBones > 0))
+      failures.push("3D view: no hand bones at the first step");
+    if (scene.expectedHandMeshes && !(scene.handTriangles > 0))
+      failures.push("3D view: no hand mesh at the first step");
+    return { cameras: scene.frusta, pixels: pixels, handBones: scene.handBones,
+             handTriangles: scene.handTriangles };
   }
 
   window.addEventListener("load", function () {
@@ -66,6 +73,8 @@
     out.setAttribute("data-cameras", String(scene.cameras));
     out.setAttribute("data-pixels", String(scene.pixels));
     out.setAttribute("data-errors", String(errors.length));
+    out.setAttribute("data-hand-bones", String(scene.handBones || 0));
+    out.setAttribute("data-hand-triangles", String(scene.handTriangles || 0));
     out.textContent = (failures.length === 0 ? "self-check ok" : "self-check failed: " +
                        failures.join("; ")) + " (" + charts.drawn + "/" + charts.total +
                       " charts, " + scene.cameras + " cameras, " + errors.length +

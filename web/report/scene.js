@@ -1,7 +1,8 @@
 // The hoikit report's 3D view: a small WebGL viewer of the scene JSON that
 // src/hoikit/report/html_scene.cc writes (box-frame metres, z up). Camera frusta
 // with their names, the box's marker panels, the object and fingertips at the chosen
-// step (results solid, ground truth grey), contact forces as arrows. Drag orbits,
+// step (results solid, ground truth grey), contact forces as arrows, the hands'
+// triangulated keypoints (bones) and fitted meshes per frame. Drag orbits,
 // the wheel zooms, the slider and play/pause choose the step. It sets
 // window.hoikitScene = {frusta, labels, litPixels()} for the page's self-check.
 (function () {
@@ -63,6 +64,13 @@
   scene.cameras.forEach(function (c) { points.push(apply(c.box_from_cam, [0, 0, 0])); });
   scene.bodies.forEach(function (b) {
     Object.keys(b.poses).forEach(function (k) { points.push(apply(b.poses[k], [0, 0, 0])); });
+  });
+  var hands = scene.hands || { bones: [], frames: {}, true_frames: {}, meshes: {},
+                                mesh_faces: {} };
+  Object.keys(hands.frames).forEach(function (k) {
+    hands.frames[k].forEach(function (hand) {
+      hand.points.forEach(function (p) { if (p) points.push(p); });
+    });
   });
   if (points.length < 2) {
     scene.box_panels.forEach(function (q) { points.push([q[0], q[1], q[2]]); });
@@ -138,6 +146,40 @@
     });
   }
 
+  // Hands: bones as lines (left green, right blue, the truth grey), fitted meshes as
+  // triangles.
+  var SIDE_COLOURS = { left: [0.1, 0.6, 0.25], right: [0.15, 0.35, 0.85] };
+  var MESH_COLOURS = { left: [0.55, 0.8, 0.6], right: [0.6, 0.7, 0.95] };
+  var handBones = 0, handTriangles = 0;
+  function addBones(g, list, truth) {
+    (list || []).forEach(function (hand) {
+      var colour = truth ? [0.6, 0.6, 0.6] : SIDE_COLOURS[hand.side];
+      hands.bones.forEach(function (b) {
+        var a = hand.points[b[0]], c = hand.points[b[1]];
+        if (!a || !c) return;
+        g.line(a, c, colour);
+        if (!truth) handBones += 1;
+      });
+    });
+  }
+  function addHands(g, step) {
+    handBones = 0;
+    handTriangles = 0;
+    addBones(g, hands.frames[String(step)], false);
+    addBones(g, hands.true_frames[String(step)], true);
+    (hands.meshes[String(step)] || []).forEach(function (mesh) {
+      var v = mesh.vertices, f = hands.mesh_faces[mesh.side] || [];
+      var colour = MESH_COLOURS[mesh.side];
+      for (var i = 0; i + 2 < f.length; i += 3) {
+        for (var k = 0; k < 3; k++) {
+          var j = 3 * f[i + k];
+          g.triangles.push(v[j], v[j + 1], v[j + 2], colour[0], colour[1], colour[2]);
+        }
+        handTriangles += 1;
+      }
+    });
+  }
+
   function build(step) {
     var g = new Geometry();
     scene.box_panels.forEach(function (panel) {
@@ -145,6 +187,7 @@
     });
     addCameras(g);
     addStep(g, step);
+    addHands(g, step);
     var axis = 0.25 * extent;  // box frame axes: x red, y green, z blue
     g.line([0, 0, 0], [axis, 0, 0], [0.9, 0, 0]);
     g.line([0, 0, 0], [0, axis, 0], [0, 0.7, 0]);
@@ -296,6 +339,14 @@
   window.hoikitScene = {
     frusta: frusta,
     labels: labelSpans.length,
+    // The hands drawn at the first step: bones of triangulated keypoints, mesh
+    // triangles; and how many the data holds there.
+    handBones: handBones,
+    handTriangles: handTriangles,
+    expectedHandBones: (hands.frames[String(scene.steps.length ? scene.steps[0] : 0)] ||
+                        []).length > 0,
+    expectedHandMeshes: (hands.meshes[String(scene.steps.length ? scene.steps[0] : 0)] ||
+                         []).length > 0,
     // Pixels of the canvas that are not the background: the view drew something.
     litPixels: function () {
       var w = canvas.width, h = canvas.height, pixels = new Uint8Array(w * h * 4), n = 0;

@@ -13,7 +13,8 @@ hoikit_library(report LAYER 8
           html_text.cc html_svg.cc html_session_data.cc html_corner_errors.cc
           html_track_summary.cc html_overview.cc html_calibration.cc
           html_camera_poses.cc html_tracking.cc html_physics.cc html_scene.cc
-          html_report.cc ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cc
+          html_report.cc html_hands_data.cc html_hands.cc html_ranging.cc
+          html_scene_hands.cc ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cc
   DEPS pipeline device batch
   EXTERNAL nlohmann_json::nlohmann_json)
 

@@ -1,4 +1,4 @@
-// The overview, hands and ranging sections (html_sections.h).
+// The overview section (html_sections.h).
 #include "hoikit/report/html_sections.h"
 #include "hoikit/report/html_text.h"
 
@@ -28,19 +28,6 @@ std::string OverviewSection(const SessionReportData& d) {
     body += "</ul></div>\n";
   }
   return HtmlSection("overview", "Session", body);
-}
-
-std::string HandsSection(const SessionReportData&) {
-  return HtmlAbsentSection("hands", "Multi-view hands",
-                           "an acquisition-box session has no hand keypoints (the "
-                           "folders of `hoikit simulate hands-multiview` and "
-                           "`hoikit hands triangulate` are not read by this page)");
-}
-
-std::string RangingSection(const SessionReportData&) {
-  return HtmlAbsentSection("ranging", "Ranging",
-                           "an acquisition-box session has no ranging results (those of "
-                           "`hoikit range` are not read by this page)");
 }
 
 }  // namespace hoikit

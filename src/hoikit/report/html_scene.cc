@@ -62,9 +62,14 @@ json SceneJson(const SessionReportData& d) {
                 {"contacts", json::object()}};
   if (d.rig) scene["cameras"] = Cameras(*d.rig, false);
   else if (d.true_rig) scene["cameras"] = Cameras(*d.true_rig, true);
+  else if (d.hands.rig) scene["cameras"] = Cameras(*d.hands.rig, false);
+  scene["hands"] = HandsSceneJson(d.hands);
   if (d.box_markers) scene["box_panels"] = Panels(*d.box_markers, "");
   const int steps = d.spec ? d.spec->num_steps : 0;
   for (int s = 0; s < steps; ++s) scene["steps"].push_back(s);
+  if (steps == 0) {
+    for (const std::int64_t frame : HandsSceneFrames(d.hands)) scene["steps"].push_back(frame);
+  }
   const PoseSequence* object = d.object_poses ? &*d.object_poses.value : nullptr;
   const PoseSequence* true_object =
       d.true_object_poses ? &*d.true_object_poses.value : nullptr;
@@ -111,7 +116,8 @@ json SceneJson(const SessionReportData& d) {
 
 std::string SceneSection(const SessionReportData& d) {
   const json scene = SceneJson(d);
-  if (scene["cameras"].empty() && scene["bodies"].empty()) {
+  if (scene["cameras"].empty() && scene["bodies"].empty() &&
+      scene["hands"]["frames"].empty()) {
     return HtmlAbsentSection("scene", "3D scene",
                              "no camera poses and no tracked bodies: " + d.rig.absent);
   }
@@ -122,7 +128,9 @@ std::string SceneSection(const SessionReportData& d) {
   return HtmlSection(
       "scene", "3D scene",
       "<p>Drag to orbit, wheel to zoom. Solid: the session's results; thin grey: ground "
-      "truth. Orange arrows: contact forces (1 cm per N).</p>"
+      "truth. Orange arrows: contact forces (1 cm per N). Hands: the triangulated "
+      "keypoints' bones (left green, right blue; the truth grey) and the fitted meshes."
+      "</p>"
       "<div class=\"scene-controls\"><button id=\"scene-play\">play</button>"
       "<input id=\"scene-step\" type=\"range\" min=\"0\" max=\"" +
           std::to_string(std::max<std::size_t>(scene["steps"].size(), 1) - 1) +

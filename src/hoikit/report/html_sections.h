@@ -5,7 +5,9 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "hoikit/report/html_session_data.h"
 
@@ -26,9 +28,11 @@ std::string CameraPosesSection(const SessionReportData& data);
 std::string TrackingSection(const SessionReportData& data);
 // Force readings per step (beside the true normal forces) and the mass properties.
 std::string PhysicsSection(const SessionReportData& data);
-// Multi-view hands and monocular ranging: sessions of the acquisition box hold
-// neither, so these say which files they would show.
+// Multi-view hands (html_hands_data.h): MPJPE per keypoint against the truth, each
+// camera's detections kept by RANSAC, the hand fit's MPJPE / MPVPE.
 std::string HandsSection(const SessionReportData& data);
+// A hands-mono session's `hoikit range eval`: seed 000 Tables 2-4 per model, the MRE
+// per model and condition with the limit, and MRE against the true distance.
 std::string RangingSection(const SessionReportData& data);
 
 // The 3D scene's data (web/report/scene.js reads it): box-frame metres.
@@ -37,8 +41,18 @@ std::string RangingSection(const SessionReportData& data);
 //    "box_panels": [[12 numbers: 4 corners]], "steps": [0, 1, ...],
 //    "bodies": [{"name", "panels": [[12]] (body frame),
 //                "poses": {"STEP": 16 row-major box_from_body}, "true_poses": {...}}],
-//    "contacts": {"STEP": [{"finger", "point": [3], "force": [3] N}]}}
+//    "contacts": {"STEP": [{"finger", "point": [3], "force": [3] N}]},
+//    "hands": HandsSceneJson}
+// A multi-view hands session has its rig's cameras (frame "table" for "box") and its
+// hand frames as the steps.
 nlohmann::json SceneJson(const SessionReportData& data);
+// The hands' part of the scene, rig frame, metres (0.1 mm):
+//   {"bones": [[parent, child] x 20], "frames": {"FRAME": [{"side", "points": [[3] or
+//    null x 21]}]}, "true_frames": {same, the truth}, "mesh_faces": {"left": [3F ids]},
+//    "meshes": {"FRAME": [{"side", "vertices": [3V]}]}}
+nlohmann::json HandsSceneJson(const HandsReportData& hands);
+// The frames the hands have keypoints or meshes in, ascending.
+std::vector<std::int64_t> HandsSceneFrames(const HandsReportData& hands);
 // The 3D view's canvas, its controls, and SceneJson inlined.
 std::string SceneSection(const SessionReportData& data);
 

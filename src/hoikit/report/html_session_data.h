@@ -24,19 +24,12 @@
 #include "hoikit/markers/marker_map.h"
 #include "hoikit/pipeline/compare_stage.h"
 #include "hoikit/pipeline/mass_stage.h"
+#include "hoikit/pipeline/range_eval_stage.h"
+#include "hoikit/report/html_hands_data.h"
+#include "hoikit/report/html_report_part.h"
 #include "hoikit/report/html_track_summary.h"
 
 namespace hoikit {
-
-template <class T>
-struct ReportPart {
-  std::optional<T> value;
-  std::string absent;  // why `value` is empty (missing file or its reader's error)
-
-  explicit operator bool() const { return value.has_value(); }
-  const T& operator*() const { return *value; }
-  const T* operator->() const { return &*value; }
-};
 
 // Image positions of one camera's corners (pixels) and their errors against the
 // truth, when the session has both (html_corner_errors.h).
@@ -63,6 +56,9 @@ struct SessionReportData {
   ReportPart<ObjectMassProperties> true_mass;      // ground_truth/mass_properties.yaml
   ReportPart<CompareSummary> comparison;           // CompareSession, synthetic only
   std::map<std::string, CameraCorners> corners;    // by camera, session order
+  HandsReportData hands;  // a multi-view hands session's parts (html_hands_data.h)
+  // A hands-mono session (session.json): `hoikit range eval`'s evaluation of it.
+  ReportPart<RangeEvalSummary> ranging;
   std::vector<std::string> problems;  // unreadable files, each message naming its file
   // A problem was the system's (permission denied, a read error: Error kIo or a
   // filesystem_error), not the data's.

@@ -172,6 +172,26 @@ std::string SvgBoxPlot(const std::string& id, const std::string& title,
   return out + Close();
 }
 
+std::string SvgBarChart(const std::string& id, const std::string& title,
+                        const std::vector<BarItem>& bars, const std::string& y_label) {
+  double hi = 0.0;
+  for (const BarItem& b : bars) hi = std::max(hi, b.value);
+  const Axes a(-0.5, static_cast<double>(bars.size()) - 0.5, 0.0, hi * 1.05);
+  std::string out = Open(id, title, static_cast<int>(bars.size())) + Frame(a, "", y_label, false);
+  const double width = std::max(1.0, a.X(1.0) - a.X(0.0) - 2.0);
+  for (std::size_t i = 0; i < bars.size(); ++i) {
+    const double x = a.X(static_cast<double>(i)), v = std::max(0.0, bars[i].value);
+    out += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">"
+                       "{}</text>",
+                       x, kHeight - kBottom + 14, HtmlEscape(bars[i].name));
+    out += fmt::format("<rect class=\"mark bar\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
+                       "height=\"{:.1f}\"><title>{}: {:.3f}</title></rect>",
+                       x - width / 2, a.Y(v), width, std::max(0.5, a.Y(0) - a.Y(v)),
+                       HtmlEscape(bars[i].name), bars[i].value);
+  }
+  return out + Close();
+}
+
 std::string SvgLineChart(const std::string& id, const std::string& title,
                          const std::vector<LineSeries>& series, const std::string& x_label,
                          const std::string& y_label) {

@@ -26,6 +26,14 @@ struct BoxGroup {
 std::string SvgBoxPlot(const std::string& id, const std::string& title,
                        const std::vector<BoxGroup>& groups, const std::string& y_label);
 
+// One bar per named value, e.g. an error per keypoint or a fraction per camera.
+struct BarItem {
+  std::string name;
+  double value = 0.0;
+};
+std::string SvgBarChart(const std::string& id, const std::string& title,
+                        const std::vector<BarItem>& bars, const std::string& y_label);
+
 // Lines over x; `band` (when not empty, one per point) draws y +- band shaded, e.g.
 // a pose's 1-sigma around its error.
 struct LineSeries {

@@ -1,8 +1,11 @@
 #include "hoikit/io/hands/hands3d_jsonl.h"
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "hoikit/core/atomic_file.h"
+#include "hoikit/core/input_file.h"
+#include "hoikit/io/base/json_value.h"
 
 namespace hoikit {
 
@@ -68,6 +71,69 @@ void WriteHands3dJsonl(const std::filesystem::path& path,
     text += '\n';
   }
   WriteFileAtomic(path, text);
+}
+
+namespace {
+
+Hand3dRecord ReadHand(const json& hand, const ErrorLocation& at) {
+  JsonObject(hand, at);
+  Hand3dRecord out;
+  const ErrorLocation side_at = JsonKey(at, "side");
+  const std::string side = JsonString(JsonMember(hand, "side", at), side_at);
+  const std::optional<HandSide> parsed = ParseHandSide(side);
+  if (!parsed) ThrowBadInput("\"" + side + "\" is not left or right", side_at);
+  out.side = *parsed;
+  const ErrorLocation points_at = JsonKey(at, "keypoints");
+  const json& points = JsonArray(JsonMember(hand, "keypoints", at), points_at,
+                                 kNumHandKeypoints);
+  for (int k = 0; k < kNumHandKeypoints; ++k) {
+    if (points[k].is_null()) continue;
+    const ErrorLocation p_at = JsonIndex(points_at, k);
+    const json& p = JsonArray(points[k], p_at, 5);
+    out.points[k] = Eigen::Vector3d(JsonDouble(p[0], JsonIndex(p_at, 0)),
+                                    JsonDouble(p[1], JsonIndex(p_at, 1)),
+                                    JsonDouble(p[2], JsonIndex(p_at, 2)));
+    out.reprojection_error_px[k] = JsonDouble(p[3], JsonIndex(p_at, 3));
+    out.valid_views[k] = static_cast<int>(JsonInteger(p[4], JsonIndex(p_at, 4), 0));
+  }
+  const ErrorLocation valid_at = JsonKey(at, "valid");
+  for (const auto& [camera, flags] :
+       JsonObject(JsonMember(hand, "valid", at), valid_at).items()) {
+    const ErrorLocation c_at = JsonKey(valid_at, camera);
+    JsonArray(flags, c_at, kNumHandKeypoints);
+    std::array<bool, kNumHandKeypoints>& v = out.valid[camera];
+    for (int k = 0; k < kNumHandKeypoints; ++k)
+      v[k] = JsonInteger(flags[k], JsonIndex(c_at, k), 0, 1) == 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Hands3dRow> ReadHands3dJsonl(const std::filesystem::path& path) {
+  RequireInputFile(path, "run hoikit hands triangulate first");
+  std::ifstream in(path);
+  if (!in) ThrowCannotRead(path);
+  std::vector<Hands3dRow> rows;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const ErrorLocation at(path.string(), number);
+    const json object = JsonObject(ParseJsonText(line, at), at);
+    Hands3dRow row;
+    row.frame = JsonInteger(JsonMember(object, "frame", at), JsonKey(at, "frame"),
+                            INT64_MIN, INT64_MAX);
+    row.t = JsonDouble(JsonMember(object, "t", at), JsonKey(at, "t"));
+    const ErrorLocation hands_at = JsonKey(at, "hands");
+    const json& hands = JsonArray(JsonMember(object, "hands", at), hands_at);
+    for (std::size_t i = 0; i < hands.size(); ++i)
+      row.hands.push_back(ReadHand(hands[i], JsonIndex(hands_at, i)));
+    rows.push_back(std::move(row));
+  }
+  if (in.bad()) ThrowCannotRead(path);
+  return rows;
 }
 
 }  // namespace hoikit
