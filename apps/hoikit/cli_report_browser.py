@@ -1,7 +1,12 @@
 #!/usr/bin/python3
 """Opens a hoikit report page in headless Chromium and checks what it rendered.
 
-Usage: cli_report_browser.py PAGE.html OUT_DIR [EXPECTED_CAMERAS]
+Usage: cli_report_browser.py PAGE.html OUT_DIR [EXPECTED_CAMERAS] [--charts ID,...]
+                             [--hands] [--meshes]
+
+--charts: these charts (data-chart ids) must be on the page (and, with the self-check
+ok, drawn); --hands / --meshes: the 3D view must draw hand bones / mesh triangles at
+its first step.
 
 Drives Chromium over --remote-debugging-pipe (the DevTools protocol, no network
 port): loads the page, waits for its self-check (#selfcheck, web/report/report.js),
@@ -93,8 +98,14 @@ def console_errors(events):
 
 
 def main():
-    page, out_dir = os.path.abspath(sys.argv[1]), sys.argv[2]
-    cameras = int(sys.argv[3]) if len(sys.argv) > 3 else None
+    args = sys.argv[1:]
+    wanted_charts, want_hands, want_meshes = [], "--hands" in args, "--meshes" in args
+    if "--charts" in args:
+        wanted_charts = args[args.index("--charts") + 1].split(",")
+        del args[args.index("--charts"):args.index("--charts") + 2]
+    args = [a for a in args if a not in ("--hands", "--meshes")]
+    page, out_dir = os.path.abspath(args[0]), args[1]
+    cameras = int(args[2]) if len(args) > 2 else None
     executable = shutil.which("chromium") or shutil.which("chromium-browser")
     if executable is None:
         print("skipped: chromium not found")
@@ -123,6 +134,10 @@ def main():
                           "'selfcheck').dataset))",
             "returnByValue": True}, session=session)["result"]["value"]
         check = json.loads(check)
+        charts_on_page = browser.call("Runtime.evaluate", {
+            "expression": "Array.from(document.querySelectorAll('svg.chart'))"
+                          ".map(function(s){return s.dataset.chart;})",
+            "returnByValue": True}, session=session)["result"]["value"]
         shot = browser.call("Page.captureScreenshot",
                             {"format": "png", "captureBeyondViewport": True}, session=session)
         with open(os.path.join(out_dir, "report.png"), "wb") as f:
@@ -146,14 +161,23 @@ def main():
         failures.append("self-check: " + check.get("text", status))
     if cameras is not None and check.get("cameras") != str(cameras):
         failures.append("3D view shows %s cameras, expected %d" % (check.get("cameras"), cameras))
+    for chart in wanted_charts:
+        if chart not in charts_on_page:
+            failures.append("chart %s is not on the page" % chart)
+    if want_hands and int(check.get("handBones", "0")) == 0:
+        failures.append("the 3D view drew no hand bones")
+    if want_meshes and int(check.get("handTriangles", "0")) == 0:
+        failures.append("the 3D view drew no hand mesh")
     drawn, total = check.get("charts", "0/0").split("/")
     if drawn != total or int(total) == 0:
         failures.append("charts drawn: " + check.get("charts", "none"))
     if failures:
         print("FAIL: " + "; ".join(failures))
         return 1
-    print("report page: ok (%s charts, %s cameras, %s lit pixels, opened in %.1f s)" %
-          (check["charts"], check["cameras"], check["pixels"], opened_s))
+    print("report page: ok (%s charts, %s cameras, %s lit pixels, %s hand bones, "
+          "%s hand triangles, opened in %.1f s)" %
+          (check["charts"], check["cameras"], check["pixels"], check.get("handBones", "0"),
+           check.get("handTriangles", "0"), opened_s))
     return 0
 
 

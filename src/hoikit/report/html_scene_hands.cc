@@ -1,6 +1,7 @@
 // The hands of the 3D scene's data (html_sections.h HandsSceneJson): triangulated
 // keypoints per frame with the bones of hand/skeleton.h, the true keypoints, and the
 // fitted meshes (faces once per side, vertices per frame, 0.1 mm).
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -11,6 +12,14 @@ namespace hoikit {
 namespace {
 
 using nlohmann::json;
+
+// A hand with a bone to draw: both ends of some bone triangulated.
+bool HasBone(const Hand3dRecord& hand) {
+  for (int k = 0; k < kNumHandKeypoints; ++k) {
+    if (kHandParent[k] >= 0 && hand.points[k] && hand.points[kHandParent[k]]) return true;
+  }
+  return false;
+}
 
 double Round(double metres) { return std::round(metres * 1e4) / 1e4; }
 
@@ -29,6 +38,7 @@ json HandsSceneJson(const HandsReportData& h) {
     for (const Hands3dRow& row : *h.keypoints3d) {
       const std::string key = std::to_string(row.frame);
       for (const Hand3dRecord& hand : row.hands) {
+        if (!HasBone(hand)) continue;
         json points = json::array();
         for (const auto& p : hand.points) points.push_back(p ? Point(*p) : json());
         out["frames"][key].push_back(
@@ -68,7 +78,9 @@ json HandsSceneJson(const HandsReportData& h) {
 std::vector<std::int64_t> HandsSceneFrames(const HandsReportData& h) {
   std::set<std::int64_t> frames;
   if (h.keypoints3d) {
-    for (const Hands3dRow& row : *h.keypoints3d) frames.insert(row.frame);
+    for (const Hands3dRow& row : *h.keypoints3d) {
+      if (std::any_of(row.hands.begin(), row.hands.end(), HasBone)) frames.insert(row.frame);
+    }
   }
   for (const auto& [frame, meshes] : h.meshes) frames.insert(frame);
   return {frames.begin(), frames.end()};
