@@ -1,7 +1,8 @@
 // hoikit demo: the main job on the embedded default. It simulates the default
 // acquisition-box session (as `hoikit simulate box` does), then runs calibrate,
 // locate and track on it and compares the results with its ground truth
-// (pipeline/demo_stage.h).
+// (pipeline/demo_stage.h), and writes the session's HTML report, SESSION/report.html
+// (report/html_report.h), printing its path.
 #include <cstdio>
 
 #include "command.h"
@@ -9,6 +10,7 @@
 #include "hoikit/core/progress.h"
 #include "hoikit/pipeline/demo_stage.h"
 #include "hoikit/report/demo_report.h"
+#include "hoikit/report/html_report.h"
 #include "hoikit/report/simulate_report.h"
 #include "simulate_box.h"
 
@@ -41,7 +43,10 @@ int RunDemo(int argc, char** argv) {
     // With --json, stdout holds only the JSON.
     PrintBoxSimulation(args.out, simulation, summary.simulation, json ? stderr : stdout);
     PrintDemoReport(summary, json, stdout);
-    return summary.NumFailed() > 0 ? 3 : 0;
+    // The session's HTML page (docs/report.md); its path on stdout (stderr with --json).
+    const HtmlReportOutcome report = WriteSessionReport(args.out, {});
+    PrintHtmlReport(report, json ? stderr : stdout, stderr);
+    return summary.NumFailed() > 0 || !report.problems.empty() ? 3 : 0;
   });
 }
 

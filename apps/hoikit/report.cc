@@ -1,5 +1,5 @@
 // hoikit report SESSION [--out FILE.html]: one self-contained HTML page of a session's
-// calibration, camera poses, tracking, forces and 3D scene, with the ground truth
+// calibration, camera poses, tracking, forces, multi-view hands, ranging and 3D scene, with the ground truth
 // where the session has it (report/html_report.h, docs/report.md).
 #include <cstdio>
 #include <string>
@@ -18,7 +18,8 @@ int RunReport(int argc, char** argv) {
   CommonFlags flags;
   AddCommonFlags(app, &flags);
   std::string session, out;
-  app.add_option("session", session, "The session folder (hoikit simulate box, acquire)")
+  app.add_option("session", session, "The session folder (hoikit simulate box, acquire, simulate hands-multiview, "
+                 "simulate hands-mono)")
       ->required();
   app.add_option("--out", out,
                  "The HTML file to write (default: SESSION/report.html)");

@@ -41,3 +41,8 @@ hoikit_test(report_calibrate
 hoikit_test(report_html
   SOURCES html_report_test.cc
   DEPS report testing)
+
+# The multi-view hands and ranging sections against independently computed summaries.
+hoikit_test(report_html_hands
+  SOURCES html_hands_test.cc
+  DEPS report testing)

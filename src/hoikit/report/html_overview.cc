@@ -19,6 +19,23 @@ std::string OverviewSection(const SessionReportData& d) {
               {"calibration views per camera", std::to_string(s.calib_views)},
               {"steps", std::to_string(s.num_steps)}};
     body += t.Render();
+  } else if (d.hands.rig || d.ranging) {
+    // Not an acquisition-box session: a multi-view hands or a hands-mono folder.
+    HtmlTable t{"session", "", {"", ""}, {}};
+    t.rows.push_back({"folder", HtmlEscape(d.root.string())});
+    if (d.hands.rig) {
+      std::string names;
+      for (const std::string& name : d.hands.rig->rig.Names())
+        names += (names.empty() ? "" : ", ") + name;
+      t.rows.push_back({"kind", "multi-view hands (rig.yaml, keypoints/)"});
+      t.rows.push_back({"cameras", std::to_string(d.hands.rig->rig.cameras.size()) + ": " +
+                                       HtmlEscape(names)});
+      t.rows.push_back({"ground truth", d.hands.truth ? "yes" : "no"});
+    } else {
+      t.rows.push_back({"kind", "hands-mono (session.json), `hoikit range eval`"});
+      t.rows.push_back({"test frames", std::to_string(d.ranging->evaluation.test_frames)});
+    }
+    body += t.Render();
   } else {
     body += HtmlAbsentNote(d.spec.absent);
   }
