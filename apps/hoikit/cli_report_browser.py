@@ -2,8 +2,10 @@
 """Opens a hoikit report page in headless Chromium and checks what it rendered.
 
 Usage: cli_report_browser.py PAGE.html OUT_DIR [EXPECTED_CAMERAS] [--charts ID,...]
-                             [--hands] [--meshes]
+                             [--hands] [--meshes] [--and PAGE.html OUT_DIR ...]
 
+--and: more pages, each with its own options, opened one after the other in the same
+browser (its start is most of the run time on a loaded machine).
 --charts: these charts (data-chart ids) must be on the page (and, with the self-check
 ok, drawn); --hands / --meshes: the 3D view must draw hand bones / mesh triangles at
 its first step.
@@ -11,8 +13,8 @@ its first step.
 Drives Chromium over --remote-debugging-pipe (the DevTools protocol, no network
 port): loads the page, waits for its self-check (#selfcheck, web/report/report.js),
 fails on any console error or uncaught exception, saves OUT_DIR/report.png (the whole
-page) and OUT_DIR/scene.png (the 3D view), and prints one line
-"report page: ok (...)". Exit 77 when chromium is not installed. The browser gets a
+page) and OUT_DIR/scene.png (the 3D view), and prints one line per page
+"report page NAME: ok (...)". Exit 77 when chromium is not installed. The browser gets a
 private profile in OUT_DIR and is killed (its process group) at the end.
 """
 import base64
@@ -97,88 +99,112 @@ def console_errors(events):
     return errors
 
 
-def main():
-    args = sys.argv[1:]
+def parse_job(args):
+    """PAGE OUT_DIR [CAMERAS] [--charts ID,...] [--hands] [--meshes]"""
     wanted_charts, want_hands, want_meshes = [], "--hands" in args, "--meshes" in args
     if "--charts" in args:
-        wanted_charts = args[args.index("--charts") + 1].split(",")
-        del args[args.index("--charts"):args.index("--charts") + 2]
+        at = args.index("--charts")
+        wanted_charts = args[at + 1].split(",")
+        args = args[:at] + args[at + 2:]
     args = [a for a in args if a not in ("--hands", "--meshes")]
-    page, out_dir = os.path.abspath(args[0]), args[1]
-    cameras = int(args[2]) if len(args) > 2 else None
-    executable = shutil.which("chromium") or shutil.which("chromium-browser")
-    if executable is None:
-        print("skipped: chromium not found")
-        return 77
-    os.makedirs(out_dir, exist_ok=True)
-    browser = Browser(executable, os.path.join(out_dir, "chromium-profile"))
-    try:
-        target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
-        session = browser.call("Target.attachToTarget",
-                               {"targetId": target, "flatten": True})["sessionId"]
-        for domain in ("Runtime.enable", "Log.enable", "Page.enable"):
-            browser.call(domain, session=session)
-        start = time.monotonic()
-        browser.call("Page.navigate", {"url": "file://" + page}, session=session)
-        status = "pending"
-        while status == "pending" and time.monotonic() - start < TIMEOUT_S:
-            time.sleep(0.1)
-            status = browser.call("Runtime.evaluate", {
-                "expression": "document.readyState === 'complete' && "
-                              "document.getElementById('selfcheck').dataset.status",
-                "returnByValue": True}, session=session)["result"].get("value") or "pending"
-        opened_s = time.monotonic() - start
-        check = browser.call("Runtime.evaluate", {
-            "expression": "JSON.stringify(Object.assign({text: document.getElementById("
-                          "'selfcheck').textContent}, document.getElementById("
-                          "'selfcheck').dataset))",
-            "returnByValue": True}, session=session)["result"]["value"]
-        check = json.loads(check)
-        charts_on_page = browser.call("Runtime.evaluate", {
-            "expression": "Array.from(document.querySelectorAll('svg.chart'))"
-                          ".map(function(s){return s.dataset.chart;})",
-            "returnByValue": True}, session=session)["result"]["value"]
-        shot = browser.call("Page.captureScreenshot",
-                            {"format": "png", "captureBeyondViewport": True}, session=session)
-        with open(os.path.join(out_dir, "report.png"), "wb") as f:
+    return {"page": os.path.abspath(args[0]), "out_dir": args[1],
+            "cameras": int(args[2]) if len(args) > 2 else None,
+            "charts": wanted_charts, "hands": want_hands, "meshes": want_meshes}
+
+
+def evaluate(browser, session, expression):
+    return browser.call("Runtime.evaluate", {"expression": expression, "returnByValue": True},
+                        session=session)["result"].get("value")
+
+
+def open_page(browser, job):
+    """Opens one page in a new tab; returns (failures, summary line)."""
+    os.makedirs(job["out_dir"], exist_ok=True)
+    browser.events = []
+    target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
+    session = browser.call("Target.attachToTarget",
+                           {"targetId": target, "flatten": True})["sessionId"]
+    for domain in ("Runtime.enable", "Log.enable", "Page.enable"):
+        browser.call(domain, session=session)
+    start = time.monotonic()
+    browser.call("Page.navigate", {"url": "file://" + job["page"]}, session=session)
+    status = "pending"
+    while status == "pending" and time.monotonic() - start < TIMEOUT_S:
+        time.sleep(0.1)
+        status = evaluate(browser, session,
+                          "document.readyState === 'complete' && "
+                          "document.getElementById('selfcheck').dataset.status") or "pending"
+    opened_s = time.monotonic() - start
+    check = json.loads(evaluate(browser, session,
+                                "JSON.stringify(Object.assign({text: document.getElementById("
+                                "'selfcheck').textContent}, document.getElementById("
+                                "'selfcheck').dataset))"))
+    charts_on_page = evaluate(browser, session,
+                              "Array.from(document.querySelectorAll('svg.chart'))"
+                              ".map(function(s){return s.dataset.chart;})")
+    shot = browser.call("Page.captureScreenshot",
+                        {"format": "png", "captureBeyondViewport": True}, session=session)
+    with open(os.path.join(job["out_dir"], "report.png"), "wb") as f:
+        f.write(base64.b64decode(shot["data"]))
+    rect = evaluate(browser, session,
+                    "(function(){var c=document.getElementById('scene-canvas');"
+                    "if(!c)return null;c.scrollIntoView();var r=c.getBoundingClientRect();"
+                    "return {x:r.x+scrollX,y:r.y+scrollY,width:r.width,height:r.height};})()")
+    if rect:
+        shot = browser.call("Page.captureScreenshot", {
+            "format": "png", "captureBeyondViewport": True,
+            "clip": dict(rect, scale=1)}, session=session)
+        with open(os.path.join(job["out_dir"], "scene.png"), "wb") as f:
             f.write(base64.b64decode(shot["data"]))
-        rect = browser.call("Runtime.evaluate", {
-            "expression": "(function(){var c=document.getElementById('scene-canvas');"
-                          "if(!c)return null;c.scrollIntoView();var r=c.getBoundingClientRect();"
-                          "return {x:r.x+scrollX,y:r.y+scrollY,width:r.width,height:r.height};})()",
-            "returnByValue": True}, session=session)["result"].get("value")
-        if rect:
-            shot = browser.call("Page.captureScreenshot", {
-                "format": "png", "captureBeyondViewport": True,
-                "clip": dict(rect, scale=1)}, session=session)
-            with open(os.path.join(out_dir, "scene.png"), "wb") as f:
-                f.write(base64.b64decode(shot["data"]))
-        errors = console_errors(browser.events)
-    finally:
-        browser.kill()
-    failures = list(errors)
+    failures = console_errors(browser.events)
+    browser.call("Target.closeTarget", {"targetId": target})
     if check.get("status") != "ok":
         failures.append("self-check: " + check.get("text", status))
+    cameras = job["cameras"]
     if cameras is not None and check.get("cameras") != str(cameras):
         failures.append("3D view shows %s cameras, expected %d" % (check.get("cameras"), cameras))
-    for chart in wanted_charts:
+    for chart in job["charts"]:
         if chart not in charts_on_page:
             failures.append("chart %s is not on the page" % chart)
-    if want_hands and int(check.get("handBones", "0")) == 0:
+    if job["hands"] and int(check.get("handBones", "0")) == 0:
         failures.append("the 3D view drew no hand bones")
-    if want_meshes and int(check.get("handTriangles", "0")) == 0:
+    if job["meshes"] and int(check.get("handTriangles", "0")) == 0:
         failures.append("the 3D view drew no hand mesh")
     drawn, total = check.get("charts", "0/0").split("/")
     if drawn != total or int(total) == 0:
         failures.append("charts drawn: " + check.get("charts", "none"))
-    if failures:
-        print("FAIL: " + "; ".join(failures))
-        return 1
-    print("report page: ok (%s charts, %s cameras, %s lit pixels, %s hand bones, "
-          "%s hand triangles, opened in %.1f s)" %
-          (check["charts"], check["cameras"], check["pixels"], check.get("handBones", "0"),
-           check.get("handTriangles", "0"), opened_s))
-    return 0
+    line = ("report page %s: ok (%s charts, %s cameras, %s lit pixels, %s hand bones, "
+            "%s hand triangles, opened in %.1f s)" %
+            (os.path.basename(job["page"]), check.get("charts"), check.get("cameras"),
+             check.get("pixels"), check.get("handBones", "0"),
+             check.get("handTriangles", "0"), opened_s))
+    return failures, line
+
+
+def main():
+    args, jobs = sys.argv[1:], []
+    while "--and" in args:
+        jobs.append(parse_job(args[:args.index("--and")]))
+        args = args[args.index("--and") + 1:]
+    jobs.append(parse_job(args))
+    executable = shutil.which("chromium") or shutil.which("chromium-browser")
+    if executable is None:
+        print("skipped: chromium not found")
+        return 77
+    os.makedirs(jobs[0]["out_dir"], exist_ok=True)
+    browser = Browser(executable, os.path.join(jobs[0]["out_dir"], "chromium-profile"))
+    failed = False
+    try:
+        for job in jobs:
+            failures, line = open_page(browser, job)
+            if failures:
+                print("FAIL %s: %s" % (job["page"], "; ".join(failures)))
+                failed = True
+            else:
+                print(line)
+    finally:
+        browser.kill()
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

@@ -4,7 +4,9 @@
 # script error (cli_report_browser.py, which also saves screenshots in $tmp/browser);
 # a session where only `simulate` ran gets a page with its sections marked absent;
 # a corrupt result file is named on stderr and in the page (exit 3), the page still
-# written; a folder that does not exist is bad input. Exit 77 (skipped) without
+# written; a folder that does not exist is bad input. A small multi-view hands session
+# (triangulated, fitted with meshes) and a hands-mono session render their sections'
+# charts and the hands in the 3D view; a broken hands file is named, the rest written. Exit 77 (skipped) without
 # chromium. Usage: cli_report_test.sh HOIKIT TMPDIR
 set -u
 hoikit=$1
@@ -33,12 +35,33 @@ page="$tmp/s/report.html"
 grep -q -E '<script[^>]* src=|<link[^>]*href=|https?://' "$page" &&
   fail "the page refers to something outside itself"
 grep -q 'id="tracking" class="present"' "$page" || fail "the tracked session lacks tracking"
-/usr/bin/python3 "$here/cli_report_browser.py" "$page" "$tmp/browser" 4 >"$tmp/browser.txt"
+
+# A multi-view hands session, triangulated and fitted with meshes, and a hands-mono
+# session (range eval's tables and the MRE chart).
+expect 0 "$hoikit" simulate --quiet hands-multiview --out "$tmp/h" --rig box --frames 10 \
+  --threads 2
+expect 0 "$hoikit" hands triangulate --quiet "$tmp/h" --threads 2
+expect 0 "$hoikit" hands fit --quiet "$tmp/h" --meshes --threads 2
+expect 0 "$hoikit" report "$tmp/h"
+grep -q 'data-table="hands-fit"' "$tmp/h/report.html" || fail "no hand fit figures"
+expect 0 "$hoikit" simulate --quiet hands-mono --out "$tmp/m" --subjects 2 \
+  --frames-per-distance 2 --distances-cm 30,60,90
+expect 0 "$hoikit" report "$tmp/m"
+grep -q 'data-table="ranging-mre"' "$tmp/m/report.html" || fail "no ranging table"
+
+# The three pages in one browser: every chart drawn, the sections' own charts present,
+# the hands' bones and meshes in the 3D view.
+/usr/bin/python3 "$here/cli_report_browser.py" "$page" "$tmp/browser" 4 \
+  --and "$tmp/h/report.html" "$tmp/browser-hands" 4 --charts hands-mpjpe,hands-validity \
+  --hands --meshes \
+  --and "$tmp/m/report.html" "$tmp/browser-mono" --charts ranging-mre-distance \
+  >"$tmp/browser.txt"
 rc=$?
 cat "$tmp/browser.txt"
 [ "$rc" -eq 77 ] && exit 77
-[ "$rc" -eq 0 ] || fail "the page did not render"
+[ "$rc" -eq 0 ] || fail "a page did not render"
 [ -s "$tmp/browser/scene.png" ] || fail "no screenshot of the 3D view"
+[ -s "$tmp/browser-hands/scene.png" ] || fail "no screenshot of the hands' 3D view"
 
 echo "not json" >"$tmp/s/results/track_summary.json"
 expect 3 "$hoikit" report "$tmp/s" --out "$tmp/corrupt.html"
@@ -46,6 +69,12 @@ err_has "$tmp/s/results/track_summary.json"
 grep -q "Files that could not be read" "$tmp/corrupt.html" || fail "the page does not list it"
 grep -q 'id="calibration" class="present"' "$tmp/corrupt.html" ||
   fail "the rest of the report is missing"
+
+echo '{"frame": 1, "hands": [' >"$tmp/h/hands/keypoints3d.jsonl"
+expect 3 "$hoikit" report "$tmp/h" --out "$tmp/hands-corrupt.html"
+err_has "$tmp/h/hands/keypoints3d.jsonl"
+grep -q 'data-table="hands-fit"' "$tmp/hands-corrupt.html" ||
+  fail "the rest of the hands report is missing"
 
 expect 3 "$hoikit" report "$tmp/none"
 err_has "$tmp/none"
