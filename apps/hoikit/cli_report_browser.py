@@ -175,7 +175,7 @@ def open_page(browser, job):
         failures.append("charts drawn: " + check.get("charts", "none"))
     line = ("report page %s: ok (%s charts, %s cameras, %s lit pixels, %s hand bones, "
             "%s hand triangles, opened in %.1f s)" %
-            (os.path.basename(job["page"]), check.get("charts"), check.get("cameras"),
+            (os.path.join(*job["page"].split(os.sep)[-2:]), check.get("charts"), check.get("cameras"),
              check.get("pixels"), check.get("handBones", "0"),
              check.get("handTriangles", "0"), opened_s))
     return failures, line

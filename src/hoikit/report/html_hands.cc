@@ -29,7 +29,10 @@ std::string KeypointErrors(const HandsReportData& h) {
   return "<div class=\"charts\">" +
          SvgBarChart("hands-mpjpe", "MPJPE per keypoint (0 wrist; 4, 8, 12, 16, 20 tips)",
                      bars, "mm") +
-         "</div>\n" + t.Render();
+         "</div>\n" + t.Render() +
+         "<p class=\"note\">Every triangulated point of a row in the truth's frames; "
+         "`hoikit hands triangulate` prints its MPJPE over the points its per-frame "
+         "oracle (at least two good views) triangulated too, so it can be lower.</p>\n";
 }
 
 std::string CameraValidity(const HandsReportData& h) {

@@ -61,7 +61,7 @@ std::string RangingSection(const SessionReportData& d) {
   const std::string title = "Ranging";
   if (!d.ranging) return HtmlAbsentSection("ranging", title, d.ranging.absent);
   const RangingEvaluation& eval = d.ranging->evaluation;
-  std::string body = "<p>`hoikit range eval` of this session: " +
+  std::string body = "<p><code>hoikit range eval</code> of this session: " +
                      std::to_string(eval.test_frames) + " test frames.</p>\n";
   std::vector<LineSeries> series;
   std::string tables;
