@@ -54,7 +54,7 @@ hoikit_test(io
           dataset/dataset_files_test.cc
           hands/keypoints_jsonl_test.cc hands/keypoint_import_test.cc
           hands/sync_files_test.cc hands/hand_mesh_file_test.cc hands/hand_mesh_numpy_test.cc
-          hands/hand_fit_jsonl_test.cc
+          hands/hand_fit_jsonl_test.cc hands/hands3d_jsonl_test.cc
           benchmarks/eval_files_test.cc json_types_test.cc non_finite_writers_test.cc
           session/session_test.cc session/board_rig_folder_test.cc
           acquisition/acquisition_files_test.cc
