@@ -67,11 +67,13 @@
   });
   var hands = scene.hands || { bones: [], frames: {}, true_frames: {}, meshes: {},
                                 mesh_faces: {} };
+  var handPoints = [];
   Object.keys(hands.frames).forEach(function (k) {
     hands.frames[k].forEach(function (hand) {
-      hand.points.forEach(function (p) { if (p) points.push(p); });
+      hand.points.forEach(function (p) { if (p) handPoints.push(p); });
     });
   });
+  points = points.concat(handPoints);
   if (points.length < 2) {
     scene.box_panels.forEach(function (q) { points.push([q[0], q[1], q[2]]); });
   }
@@ -83,6 +85,19 @@
   var target = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2];
   var extent = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.1);
   var view = { yaw: 0.8, pitch: 0.6, distance: 1.8 * extent };
+  // With hands, the view looks at them (a rig is metres, a hand 0.2 m): centred on
+  // their points, closer in, with smaller frusta and axes.
+  var detail = 1;
+  if (handPoints.length > 0) {
+    var hlo = [Infinity, Infinity, Infinity], hhi = [-Infinity, -Infinity, -Infinity];
+    handPoints.forEach(function (p) {
+      for (var k = 0; k < 3; k++) { hlo[k] = Math.min(hlo[k], p[k]); hhi[k] = Math.max(hhi[k], p[k]); }
+    });
+    var handExtent = Math.max(hhi[0] - hlo[0], hhi[1] - hlo[1], hhi[2] - hlo[2], 0.05);
+    target = [(hlo[0] + hhi[0]) / 2, (hlo[1] + hhi[1]) / 2, (hlo[2] + hhi[2]) / 2];
+    view.distance = Math.min(1.8 * extent, Math.max(0.3 * extent, 2.5 * handExtent));
+    detail = 0.45;
+  }
 
   // --- geometry: lines and triangles with a colour per vertex ---
   function Geometry() { this.lines = []; this.triangles = []; this.faint = []; }
@@ -108,7 +123,7 @@
   var frusta = 0;
   function addCameras(g) {
     frusta = 0;
-    var depth = 0.18 * extent;
+    var depth = 0.18 * detail * extent;
     scene.cameras.forEach(function (c) {
       var colour = c.truth ? [0.5, 0.5, 0.5] : [0.15, 0.15, 0.45];
       var centre = apply(c.box_from_cam, [0, 0, 0]);
@@ -149,7 +164,7 @@
   // Hands: bones as lines (left green, right blue, the truth grey), fitted meshes as
   // triangles.
   var SIDE_COLOURS = { left: [0.1, 0.6, 0.25], right: [0.15, 0.35, 0.85] };
-  var MESH_COLOURS = { left: [0.55, 0.8, 0.6], right: [0.6, 0.7, 0.95] };
+  var MESH_COLOURS = { left: [0.35, 0.75, 0.45], right: [0.4, 0.55, 0.95] };
   var handBones = 0, handTriangles = 0;
   function addBones(g, list, truth) {
     (list || []).forEach(function (hand) {
@@ -169,11 +184,18 @@
     addBones(g, hands.true_frames[String(step)], true);
     (hands.meshes[String(step)] || []).forEach(function (mesh) {
       var v = mesh.vertices, f = hands.mesh_faces[mesh.side] || [];
-      var colour = MESH_COLOURS[mesh.side];
+      var base = MESH_COLOURS[mesh.side];
       for (var i = 0; i + 2 < f.length; i += 3) {
-        for (var k = 0; k < 3; k++) {
+        var c = [0, 1, 2].map(function (k) {
           var j = 3 * f[i + k];
-          g.triangles.push(v[j], v[j + 1], v[j + 2], colour[0], colour[1], colour[2]);
+          return [v[j], v[j + 1], v[j + 2]];
+        });
+        // Flat shading: brighter where the face looks along the light (from above).
+        var n = normalise(cross(sub(c[1], c[0]), sub(c[2], c[0])));
+        var lit = 0.45 + 0.55 * Math.abs(0.3 * n[0] + 0.4 * n[1] + 0.87 * n[2]);
+        for (var k = 0; k < 3; k++) {
+          g.triangles.push(c[k][0], c[k][1], c[k][2], base[0] * lit, base[1] * lit,
+                           base[2] * lit);
         }
         handTriangles += 1;
       }
@@ -188,7 +210,7 @@
     addCameras(g);
     addStep(g, step);
     addHands(g, step);
-    var axis = 0.25 * extent;  // box frame axes: x red, y green, z blue
+    var axis = 0.25 * detail * extent;  // box frame axes: x red, y green, z blue
     g.line([0, 0, 0], [axis, 0, 0], [0.9, 0, 0]);
     g.line([0, 0, 0], [0, axis, 0], [0, 0.7, 0]);
     g.line([0, 0, 0], [0, 0, axis], [0, 0, 0.9]);
