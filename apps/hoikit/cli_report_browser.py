@@ -135,6 +135,10 @@ def open_page(browser, job):
                           "document.readyState === 'complete' && "
                           "document.getElementById('selfcheck').dataset.status") or "pending"
     opened_s = time.monotonic() - start
+    # The page's own share: navigation start to the end of its load event (the
+    # self-check runs in it), without the tab's and the protocol's overhead.
+    load_ms = evaluate(browser, session,
+                       "performance.getEntriesByType('navigation')[0].loadEventEnd") or 0
     check = json.loads(evaluate(browser, session,
                                 "JSON.stringify(Object.assign({text: document.getElementById("
                                 "'selfcheck').textContent}, document.getElementById("
@@ -174,10 +178,10 @@ def open_page(browser, job):
     if drawn != total or int(total) == 0:
         failures.append("charts drawn: " + check.get("charts", "none"))
     line = ("report page %s: ok (%s charts, %s cameras, %s lit pixels, %s hand bones, "
-            "%s hand triangles, opened in %.1f s)" %
+            "%s hand triangles, opened in %.1f s, load event at %.2f s)" %
             (os.path.join(*job["page"].split(os.sep)[-2:]), check.get("charts"), check.get("cameras"),
              check.get("pixels"), check.get("handBones", "0"),
-             check.get("handTriangles", "0"), opened_s))
+             check.get("handTriangles", "0"), opened_s, load_ms / 1000.0))
     return failures, line
 
 
