@@ -10,22 +10,23 @@
 namespace hoikit {
 namespace {
 
-std::string Percent(double fraction) { return HtmlNumber(100.0 * fraction, 1); }
-
 std::string KeypointErrors(const HandsReportData& h) {
   const HandKeypointErrors e = ComputeHandKeypointErrors(*h.keypoints3d, *h.truth);
   if (e.total_points == 0) {
     return HtmlAbsentNote("no triangulated keypoint lies in the truth's frames");
   }
-  HtmlTable t{"hands-mpjpe", "MPJPE per keypoint against the truth (mm)",
-              {"keypoint", "name", "points", "MPJPE (mm)"}, {}};
+  HtmlTable t{"hands-mpjpe",
+              "MPJPE per keypoint against the truth (mm)",
+              {"keypoint", "name", "points", "MPJPE (mm)"},
+              {}};
   std::vector<BarItem> bars;
   for (int k = 0; k < kNumHandKeypoints; ++k) {
     t.rows.push_back({std::to_string(k), HtmlEscape(HandKeypointName(k)),
                       std::to_string(e.points[k]), HtmlNumber(e.mpjpe_mm[k])});
     bars.push_back({std::to_string(k), e.mpjpe_mm[k]});
   }
-  t.rows.push_back({"all", "", std::to_string(e.total_points), HtmlNumber(e.mpjpe_mm_all)});
+  t.rows.push_back(
+      {"all", "", std::to_string(e.total_points), HtmlNumber(e.mpjpe_mm_all)});
   return "<div class=\"charts\">" +
          SvgBarChart("hands-mpjpe", "MPJPE per keypoint (0 wrist; 4, 8, 12, 16, 20 tips)",
                      bars, "mm") +
@@ -39,19 +40,21 @@ std::string CameraValidity(const HandsReportData& h) {
   const std::vector<std::string> cameras =
       h.rig ? h.rig->rig.Names() : std::vector<std::string>{};
   const MultiviewTruth* truth = h.truth ? &*h.truth.value : nullptr;
-  HtmlTable t{"hands-validity",
-              "Per camera: hand views kept by RANSAC (at least one keypoint valid) and "
-              "keypoints kept"
-              + std::string(truth ? "; the truth's gross-error rate of its detections" : ""),
-              {"camera", "hand views", "views kept (%)", "keypoints kept (%)"}, {}};
+  HtmlTable t{
+      "hands-validity",
+      "Per camera: hand views kept by RANSAC (at least one keypoint valid) and "
+      "keypoints kept" +
+          std::string(truth ? "; the truth's gross-error rate of its detections" : ""),
+      {"camera", "hand views", "views kept (%)", "keypoints kept (%)"},
+      {}};
   if (truth) t.header.push_back("gross errors, truth (%)");
   std::vector<BarItem> bars;
   for (const HandCameraValidity& v :
        ComputeHandCameraValidity(*h.keypoints3d, cameras, truth)) {
     std::vector<std::string> row = {HtmlEscape(v.camera), std::to_string(v.hand_views),
-                                    Percent(v.KeptViewFraction()),
-                                    Percent(v.KeptKeypointFraction())};
-    if (truth) row.push_back(Percent(v.GrossFraction()));
+                                    HtmlPercent(v.KeptViewFraction(), 1),
+                                    HtmlPercent(v.KeptKeypointFraction(), 1)};
+    if (truth) row.push_back(HtmlPercent(v.GrossFraction(), 1));
     t.rows.push_back(std::move(row));
     bars.push_back({v.camera, 100.0 * v.KeptKeypointFraction()});
   }
@@ -68,16 +71,20 @@ std::string FitFigures(const HandsReportData& h) {
                      " rows, " + std::to_string(hands) + " fitted hands.</p>\n";
   if (!h.fit_evaluation) return body + HtmlAbsentNote(h.fit_evaluation.absent);
   const HandEvalSummary& e = *h.fit_evaluation;
-  HtmlTable t{"hands-fit", "The hand fit against the truth (mm; PA: after Procrustes "
+  HtmlTable t{"hands-fit",
+              "The hand fit against the truth (mm; PA: after Procrustes "
               "alignment with scale)",
-              {"hand-frames", "MPJPE", "PA-MPJPE", "MPVPE", "PA-MPVPE"}, {}};
+              {"hand-frames", "MPJPE", "PA-MPJPE", "MPVPE", "PA-MPVPE"},
+              {}};
   const bool vertices = e.vertices.has_value();
-  t.rows.push_back({std::to_string(e.num_evaluated), HtmlNumber(1000.0 * e.keypoints.mean),
+  t.rows.push_back({std::to_string(e.num_evaluated),
+                    HtmlNumber(1000.0 * e.keypoints.mean),
                     HtmlNumber(1000.0 * e.keypoints_pa.mean),
                     vertices ? HtmlNumber(1000.0 * e.vertices->mean) : "\u2013",
                     e.vertices_pa ? HtmlNumber(1000.0 * e.vertices_pa->mean) : "\u2013"});
   body += t.Render();
-  if (!vertices) body += HtmlAbsentNote("MPVPE: the truth has no meshes of the model's size");
+  if (!vertices)
+    body += HtmlAbsentNote("MPVPE: the truth has no meshes of the model's size");
   return body;
 }
 

@@ -27,7 +27,8 @@ void LoadMeshes(const fs::path& dir, ReportProblems& problems, HandsReportData& 
     const std::optional<HandSide> side = ParseHandSide(name.substr(0, bar));
     std::int64_t frame = 0;
     const std::string digits = e.path().stem().string().substr(bar + 1);
-    const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), frame);
+    const auto [end, err] =
+        std::from_chars(digits.data(), digits.data() + digits.size(), frame);
     if (!side || err != std::errc() || end != digits.data() + digits.size()) continue;
     files[frame].emplace_back(*side, e.path());
   }
@@ -36,7 +37,8 @@ void LoadMeshes(const fs::path& dir, ReportProblems& problems, HandsReportData& 
     for (const auto& [side, path] : sides) {
       problems.Catch(path, [&] {
         TriangleMesh mesh = ReadPly(path.string());
-        d.meshes[frame].push_back({side, std::move(mesh.vertices), std::move(mesh.faces)});
+        d.meshes[frame].push_back(
+            {side, std::move(mesh.vertices), std::move(mesh.faces)});
       });
     }
   }
@@ -162,8 +164,10 @@ HandsReportData LoadHandsReportData(const fs::path& session, ReportProblems& pro
     });
     d.fit_evaluation.absent = failure.empty() ? why : failure;
   }
-  if (d.fit) LoadMeshes(session / "hands" / "meshes", problems, d);
-  else d.meshes_absent = d.fit.absent;
+  if (d.fit)
+    LoadMeshes(session / "hands" / "meshes", problems, d);
+  else
+    d.meshes_absent = d.fit.absent;
   return d;
 }
 

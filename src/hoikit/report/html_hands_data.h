@@ -49,13 +49,13 @@ struct HandMeshFrame {
 };
 
 struct HandsReportData {
-  ReportPart<RigFile> rig;                          // SESSION/rig.yaml
-  ReportPart<std::vector<Hands3dRow>> keypoints3d;  // hands/keypoints3d.jsonl
-  ReportPart<MultiviewTruth> truth;                 // ground_truth/
-  ReportPart<std::vector<FittedRow>> fit;           // hands/hand_fit.jsonl
-  ReportPart<HandEvalSummary> fit_evaluation;       // fit against truth
+  ReportPart<RigFile> rig;                                    // SESSION/rig.yaml
+  ReportPart<std::vector<Hands3dRow>> keypoints3d;            // hands/keypoints3d.jsonl
+  ReportPart<MultiviewTruth> truth;                           // ground_truth/
+  ReportPart<std::vector<FittedRow>> fit;                     // hands/hand_fit.jsonl
+  ReportPart<HandEvalSummary> fit_evaluation;                 // fit against truth
   std::map<std::int64_t, std::vector<HandMeshFrame>> meshes;  // by frame
-  std::string meshes_absent;  // why there are none
+  std::string meshes_absent;                                  // why there are none
 };
 
 // Reads the parts above (every failure an absent part, a malformed file a problem).
@@ -69,7 +69,7 @@ std::optional<std::array<std::array<Eigen::Vector3d, kNumHandKeypoints>, 2>> Tru
 // MPJPE per keypoint of the triangulated points against the truth: every non-null
 // point of a row inside the truth's frames. Means from metrics/point_errors.h.
 struct HandKeypointErrors {
-  std::array<int, kNumHandKeypoints> points{};     // points with truth
+  std::array<int, kNumHandKeypoints> points{};       // points with truth
   std::array<double, kNumHandKeypoints> mpjpe_mm{};  // 0 where points is 0
   int total_points = 0;
   double mpjpe_mm_all = 0.0;  // mean over every point with truth
@@ -80,9 +80,9 @@ HandKeypointErrors ComputeHandKeypointErrors(const std::vector<Hands3dRow>& rows
 // Per camera: how often RANSAC kept its detections (keypoints3d.jsonl's "valid").
 struct HandCameraValidity {
   std::string camera;
-  long hand_views = 0;       // (row, hand) pairs the camera saw
-  long kept_views = 0;       // of which at least one keypoint was kept
-  long kept_keypoints = 0;   // keypoints kept, of 21 per hand view
+  long hand_views = 0;      // (row, hand) pairs the camera saw
+  long kept_views = 0;      // of which at least one keypoint was kept
+  long kept_keypoints = 0;  // keypoints kept, of 21 per hand view
   // From the truth's labels, over every captured frame: keypoints seen, gross errors.
   long true_seen = 0, true_gross = 0;
 

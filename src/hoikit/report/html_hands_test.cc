@@ -16,6 +16,7 @@
 #include "hoikit/pipeline/simulate_hands_multiview_stage.h"
 #include "hoikit/report/html_report.h"
 #include "hoikit/report/html_sections.h"
+#include "hoikit/report/html_test_rows.h"
 #include "hoikit/report/html_text.h"
 #include "hoikit/testing/temp_dir.h"
 
@@ -24,13 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// The cells of the table row that starts with `first` in the table `id`.
-std::string Row(const std::string& html, const std::string& id, const std::string& first) {
-  const std::size_t table = html.find("data-table=\"" + id + "\"");
-  if (table == std::string::npos) return {};
-  const std::size_t row = html.find("<tr><td>" + first + "</td>", table);
-  if (row == std::string::npos) return {};
-  return html.substr(row, html.find("</tr>", row) - row);
+std::string Row(const std::string& html, const std::string& id,
+                const std::string& first) {
+  return testing::HtmlTableRow(html, id, first);
 }
 
 std::vector<json> JsonLines(const fs::path& path) {
@@ -81,7 +78,8 @@ TEST_F(HtmlReportHandsTest, MpjpePerKeypointIsTheRawFilesAgainstTheTruth) {
       for (int i = 0; i < kNumHandKeypoints; ++i) {
         const json& p = hand["keypoints"][i];
         if (p.is_null()) continue;
-        const Eigen::Vector3d x(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+        const Eigen::Vector3d x(p[0].get<double>(), p[1].get<double>(),
+                                p[2].get<double>());
         sum_mm[i] += 1000.0 * (x - truth.points[k][side][i]).norm();
         ++count[i];
       }
@@ -89,8 +87,8 @@ TEST_F(HtmlReportHandsTest, MpjpePerKeypointIsTheRawFilesAgainstTheTruth) {
   }
   const SessionReportData data = LoadSessionReportData(Session());
   ASSERT_TRUE(data.hands.keypoints3d) << data.hands.keypoints3d.absent;
-  const HandKeypointErrors errors = ComputeHandKeypointErrors(*data.hands.keypoints3d,
-                                                              *data.hands.truth);
+  const HandKeypointErrors errors =
+      ComputeHandKeypointErrors(*data.hands.keypoints3d, *data.hands.truth);
   const std::string html = HandsSection(data);
   int total = 0;
   for (int i = 0; i < kNumHandKeypoints; ++i) {
@@ -123,11 +121,13 @@ TEST_F(HtmlReportHandsTest, CameraValidityIsTheRawFlags) {
   ASSERT_EQ(views_and_kept.size(), 4u);
   for (const auto& [camera, counts] : views_and_kept) {
     const double kept = 100.0 * counts.second / (21.0 * counts.first);
-    EXPECT_NE(Row(html, "hands-validity", camera).find("<td>" + HtmlNumber(kept, 1) + "</td>"),
-              std::string::npos)
+    EXPECT_NE(
+        Row(html, "hands-validity", camera).find("<td>" + HtmlNumber(kept, 1) + "</td>"),
+        std::string::npos)
         << camera << ": " << Row(html, "hands-validity", camera);
   }
-  EXPECT_NE(html.find("data-chart=\"hands-validity\" data-marks=\"4\""), std::string::npos);
+  EXPECT_NE(html.find("data-chart=\"hands-validity\" data-marks=\"4\""),
+            std::string::npos);
   EXPECT_NE(html.find("data-chart=\"hands-mpjpe\" data-marks=\"21\""), std::string::npos);
 }
 
@@ -139,7 +139,8 @@ TEST_F(HtmlReportHandsTest, FitFiguresAreTheFitStagesEvaluation) {
   const HandFitEvaluation& e = *fit_->evaluation;
   const std::string row = Row(HandsSection(data), "hands-fit", std::to_string(e.frames));
   for (const double mm : {e.mpjpe_mm, e.pa_mpjpe_mm, e.mpvpe_mm, e.pa_mpvpe_mm})
-    EXPECT_NE(row.find("<td>" + HtmlNumber(mm) + "</td>"), std::string::npos) << mm << row;
+    EXPECT_NE(row.find("<td>" + HtmlNumber(mm) + "</td>"), std::string::npos)
+        << mm << row;
 }
 
 TEST_F(HtmlReportHandsTest, SceneHasTheRigsCamerasTheBonesAndTheMeshes) {
@@ -171,7 +172,8 @@ TEST_F(HtmlReportHandsTest, CorruptHandsFileIsNamedAndTheRestIsWritten) {
   std::ofstream(broken) << "{\"frame\": 1, \"t\": 0.1, \"hands\": [{\"side\": \"middle\"";
   const SessionReportData data = LoadSessionReportData(copy.path());
   ASSERT_EQ(data.problems.size(), 1u);
-  EXPECT_NE(data.problems[0].find(broken.string()), std::string::npos) << data.problems[0];
+  EXPECT_NE(data.problems[0].find(broken.string()), std::string::npos)
+      << data.problems[0];
   EXPECT_FALSE(data.hands.keypoints3d);
   ASSERT_TRUE(data.hands.fit_evaluation);  // the fit is still measured
   const std::string page = SessionReportHtml(data);
@@ -199,9 +201,10 @@ TEST(HtmlReportRanging, TablesAreRangeEvalsEvaluation) {
               std::string::npos)
         << model << row;
     // Its Table 2-4 equivalent: the row of 60 cm holds that distance's MRE.
-    EXPECT_NE(Row(html, std::string("ranging-") + model, "60")
-                  .find("<td>" + HtmlNumber(100.0 * e->by_distance.at(60).Mre(), 2) + "</td>"),
-              std::string::npos)
+    EXPECT_NE(
+        Row(html, std::string("ranging-") + model, "60")
+            .find("<td>" + HtmlNumber(100.0 * e->by_distance.at(60).Mre(), 2) + "</td>"),
+        std::string::npos)
         << model;
   }
   // One line per model over the three distances.

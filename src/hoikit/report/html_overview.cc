@@ -28,12 +28,13 @@ std::string OverviewSection(const SessionReportData& d) {
       for (const std::string& name : d.hands.rig->rig.Names())
         names += (names.empty() ? "" : ", ") + name;
       t.rows.push_back({"kind", "multi-view hands (rig.yaml, keypoints/)"});
-      t.rows.push_back({"cameras", std::to_string(d.hands.rig->rig.cameras.size()) + ": " +
-                                       HtmlEscape(names)});
+      t.rows.push_back({"cameras", std::to_string(d.hands.rig->rig.cameras.size()) +
+                                       ": " + HtmlEscape(names)});
       t.rows.push_back({"ground truth", d.hands.truth ? "yes" : "no"});
     } else {
       t.rows.push_back({"kind", "hands-mono (session.json), `hoikit range eval`"});
-      t.rows.push_back({"test frames", std::to_string(d.ranging->evaluation.test_frames)});
+      t.rows.push_back(
+          {"test frames", std::to_string(d.ranging->evaluation.test_frames)});
     }
     body += t.Render();
   } else {

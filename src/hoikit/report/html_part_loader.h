@@ -45,9 +45,9 @@ class ReportProblems {
 
  private:
   std::string Add(const std::string& message, const std::string& what) {
-    const bool seen = std::any_of(list_->begin(), list_->end(), [&](const std::string& m) {
-      return m.find(what) != std::string::npos;
-    });
+    const bool seen = std::any_of(
+        list_->begin(), list_->end(),
+        [&](const std::string& m) { return m.find(what) != std::string::npos; });
     if (!seen) list_->push_back(message);
     return message;
   }

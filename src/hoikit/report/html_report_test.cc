@@ -9,6 +9,7 @@
 #include "hoikit/report/html_report.h"
 #include "hoikit/report/html_sections.h"
 #include "hoikit/report/html_svg.h"
+#include "hoikit/report/html_test_rows.h"
 #include "hoikit/report/html_text.h"
 #include "hoikit/testing/temp_dir.h"
 
@@ -20,13 +21,8 @@ bool Has(const std::string& html, const std::string& text) {
   return html.find(text) != std::string::npos;
 }
 
-// The cells of the table row that starts with `first` in the table `id`.
 std::string Row(const std::string& html, const std::string& id, const std::string& first) {
-  const std::size_t table = html.find("data-table=\"" + id + "\"");
-  if (table == std::string::npos) return {};
-  const std::size_t row = html.find("<tr><td>" + first + "</td>", table);
-  if (row == std::string::npos) return {};
-  return html.substr(row, html.find("</tr>", row) - row);
+  return testing::HtmlTableRow(html, id, first);
 }
 
 SessionSpec TwoCameraSpec() {

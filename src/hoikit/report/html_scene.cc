@@ -46,9 +46,12 @@ json Cameras(const RigFile& rig, bool truth) {
   for (const RigCamera& c : rig.rig.cameras) {
     out.push_back({{"name", c.name},
                    {"box_from_cam", RowMajorJson(c.cam_from_rig.Inverse().ToMatrix4())},
-                   {"fx", c.camera.fx()}, {"fy", c.camera.fy()},
-                   {"cx", c.camera.cx()}, {"cy", c.camera.cy()},
-                   {"width", c.camera.width}, {"height", c.camera.height},
+                   {"fx", c.camera.fx()},
+                   {"fy", c.camera.fy()},
+                   {"cx", c.camera.cx()},
+                   {"cy", c.camera.cy()},
+                   {"width", c.camera.width},
+                   {"height", c.camera.height},
                    {"truth", truth}});
   }
   return out;
@@ -57,18 +60,24 @@ json Cameras(const RigFile& rig, bool truth) {
 }  // namespace
 
 json SceneJson(const SessionReportData& d) {
-  json scene = {{"cameras", json::array()}, {"box_panels", json::array()},
-                {"steps", json::array()}, {"bodies", json::array()},
+  json scene = {{"cameras", json::array()},
+                {"box_panels", json::array()},
+                {"steps", json::array()},
+                {"bodies", json::array()},
                 {"contacts", json::object()}};
-  if (d.rig) scene["cameras"] = Cameras(*d.rig, false);
-  else if (d.true_rig) scene["cameras"] = Cameras(*d.true_rig, true);
-  else if (d.hands.rig) scene["cameras"] = Cameras(*d.hands.rig, false);
+  if (d.rig)
+    scene["cameras"] = Cameras(*d.rig, false);
+  else if (d.true_rig)
+    scene["cameras"] = Cameras(*d.true_rig, true);
+  else if (d.hands.rig)
+    scene["cameras"] = Cameras(*d.hands.rig, false);
   scene["hands"] = HandsSceneJson(d.hands);
   if (d.box_markers) scene["box_panels"] = Panels(*d.box_markers, "");
   const int steps = d.spec ? d.spec->num_steps : 0;
   for (int s = 0; s < steps; ++s) scene["steps"].push_back(s);
   if (steps == 0) {
-    for (const std::int64_t frame : HandsSceneFrames(d.hands)) scene["steps"].push_back(frame);
+    for (const std::int64_t frame : HandsSceneFrames(d.hands))
+      scene["steps"].push_back(frame);
   }
   const PoseSequence* object = d.object_poses ? &*d.object_poses.value : nullptr;
   const PoseSequence* true_object =
@@ -83,7 +92,8 @@ json SceneJson(const SessionReportData& d) {
     for (const std::string& finger : d.spec->fingertips) {
       json body = {{"name", finger}, {"panels", Panels(*d.fingertip_markers, finger)}};
       body["poses"] = object && d.fingertip_poses
-                          ? Poses(*d.fingertip_poses, finger, object) : json::object();
+                          ? Poses(*d.fingertip_poses, finger, object)
+                          : json::object();
       body["true_poses"] = true_object && d.true_fingertip_poses
                                ? Poses(*d.true_fingertip_poses, finger, true_object)
                                : json::object();
@@ -105,9 +115,11 @@ json SceneJson(const SessionReportData& d) {
         }
       }
       const Eigen::Vector3d p = *box_from_object * c.point_in_object;
-      const Eigen::Vector3d f = box_from_object->rotation * (c.normal_in_object * force_n);
+      const Eigen::Vector3d f =
+          box_from_object->rotation * (c.normal_in_object * force_n);
       scene["contacts"][std::to_string(c.step)].push_back(
-          {{"finger", c.finger}, {"point", {p.x(), p.y(), p.z()}},
+          {{"finger", c.finger},
+           {"point", {p.x(), p.y(), p.z()}},
            {"force", {f.x(), f.y(), f.z()}}});
     }
   }
@@ -123,7 +135,8 @@ std::string SceneSection(const SessionReportData& d) {
   }
   std::string text = scene.dump();
   // The JSON sits in a <script> element: "</" must not end it early.
-  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at))
+  for (std::size_t at = text.find("</"); at != std::string::npos;
+       at = text.find("</", at))
     text.replace(at, 2, "<\\/");
   return HtmlSection(
       "scene", "3D scene",

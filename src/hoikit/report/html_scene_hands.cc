@@ -23,7 +23,9 @@ bool HasBone(const Hand3dRecord& hand) {
 
 double Round(double metres) { return std::round(metres * 1e4) / 1e4; }
 
-json Point(const Eigen::Vector3d& p) { return {Round(p.x()), Round(p.y()), Round(p.z())}; }
+json Point(const Eigen::Vector3d& p) {
+  return {Round(p.x()), Round(p.y()), Round(p.z())};
+}
 
 }  // namespace
 
@@ -32,8 +34,11 @@ json HandsSceneJson(const HandsReportData& h) {
   for (int k = 0; k < kNumHandKeypoints; ++k) {
     if (kHandParent[k] >= 0) bones.push_back({kHandParent[k], k});
   }
-  json out = {{"bones", bones}, {"frames", json::object()}, {"true_frames", json::object()},
-              {"meshes", json::object()}, {"mesh_faces", json::object()}};
+  json out = {{"bones", bones},
+              {"frames", json::object()},
+              {"true_frames", json::object()},
+              {"meshes", json::object()},
+              {"mesh_faces", json::object()}};
   if (h.keypoints3d) {
     for (const Hands3dRow& row : *h.keypoints3d) {
       const std::string key = std::to_string(row.frame);
@@ -49,7 +54,8 @@ json HandsSceneJson(const HandsReportData& h) {
       if (!true_hands) continue;
       for (const Hand3dRecord& hand : row.hands) {
         json points = json::array();
-        for (const Eigen::Vector3d& p : (*true_hands)[hand.side == HandSide::kLeft ? 0 : 1])
+        for (const Eigen::Vector3d& p :
+             (*true_hands)[hand.side == HandSide::kLeft ? 0 : 1])
           points.push_back(Point(p));
         out["true_frames"][key].push_back(
             {{"side", std::string(HandSideName(hand.side))}, {"points", points}});
@@ -79,7 +85,8 @@ std::vector<std::int64_t> HandsSceneFrames(const HandsReportData& h) {
   std::set<std::int64_t> frames;
   if (h.keypoints3d) {
     for (const Hands3dRow& row : *h.keypoints3d) {
-      if (std::any_of(row.hands.begin(), row.hands.end(), HasBone)) frames.insert(row.frame);
+      if (std::any_of(row.hands.begin(), row.hands.end(), HasBone))
+        frames.insert(row.frame);
     }
   }
   for (const auto& [frame, meshes] : h.meshes) frames.insert(frame);

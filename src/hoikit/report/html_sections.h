@@ -48,7 +48,8 @@ std::string RangingSection(const SessionReportData& data);
 nlohmann::json SceneJson(const SessionReportData& data);
 // The hands' part of the scene, rig frame, metres (0.1 mm):
 //   {"bones": [[parent, child] x 20], "frames": {"FRAME": [{"side", "points": [[3] or
-//    null x 21]}]} (hands with at least one bone's two ends), "true_frames": {same, the truth}, "mesh_faces": {"left": [3F ids]},
+//    null x 21]}]} (hands with at least one bone's two ends), "true_frames": {same,
+//    the truth}, "mesh_faces": {"left": [3F ids]},
 //    "meshes": {"FRAME": [{"side", "vertices": [3V]}]}}
 nlohmann::json HandsSceneJson(const HandsReportData& hands);
 // The frames the hands have a bone or a mesh in, ascending.

@@ -26,44 +26,51 @@ SessionReportData LoadSessionReportData(const fs::path& session) {
   SessionReportData d;
   d.root = session;
   ReportProblems problems(&d.problems, &d.io_problem);
-  d.spec = LoadReportPart<SessionSpec>(layout.SessionYaml(), "not a hoikit session", problems,
-                             ReadSessionSpec);
-  d.rig = LoadReportPart<RigFile>(results.Rig(), "run `hoikit locate`", problems, ReadRigYaml);
-  d.true_rig = LoadReportPart<RigFile>(truth.Rig(), "synthetic sessions only", problems, ReadRigYaml);
+  d.spec = LoadReportPart<SessionSpec>(layout.SessionYaml(), "not a hoikit session",
+                                       problems, ReadSessionSpec);
+  d.rig = LoadReportPart<RigFile>(results.Rig(), "run `hoikit locate`", problems,
+                                  ReadRigYaml);
+  d.true_rig = LoadReportPart<RigFile>(truth.Rig(), "synthetic sessions only", problems,
+                                       ReadRigYaml);
   for (const std::string& camera : d.Cameras()) {
-    d.intrinsics[camera] = LoadReportPart<Intrinsics>(results.Intrinsics(camera),
-                                            "run `hoikit calibrate`", problems,
-                                            ReadIntrinsicsYaml);
-    problems.Catch(session, [&] { d.corners[camera] = ReadCameraCorners(layout, camera); });
+    d.intrinsics[camera] =
+        LoadReportPart<Intrinsics>(results.Intrinsics(camera), "run `hoikit calibrate`",
+                                   problems, ReadIntrinsicsYaml);
+    problems.Catch(session,
+                   [&] { d.corners[camera] = ReadCameraCorners(layout, camera); });
   }
-  d.box_markers = LoadReportPart<MarkerMap>(layout.BoxMarkers(), "", problems, ReadMarkerMapCsv);
-  d.object_markers = LoadReportPart<MarkerMap>(layout.ObjectMarkers(), "", problems, ReadMarkerMapCsv);
-  d.fingertip_markers =
-      LoadReportPart<MarkerMap>(layout.FingertipMarkers(), "", problems, ReadMarkerMapCsv);
+  d.box_markers =
+      LoadReportPart<MarkerMap>(layout.BoxMarkers(), "", problems, ReadMarkerMapCsv);
+  d.object_markers =
+      LoadReportPart<MarkerMap>(layout.ObjectMarkers(), "", problems, ReadMarkerMapCsv);
+  d.fingertip_markers = LoadReportPart<MarkerMap>(layout.FingertipMarkers(), "", problems,
+                                                  ReadMarkerMapCsv);
   const std::string track_hint = "run `hoikit track`";
-  d.object_poses = LoadReportPart<PoseSequence>(results.ObjectPoses(), track_hint, problems,
-                                      ReadPosesYaml);
-  d.true_object_poses = LoadReportPart<PoseSequence>(truth.ObjectPoses(), "synthetic sessions only",
-                                           problems, ReadPosesYaml);
-  d.fingertip_poses = LoadReportPart<PoseSequence>(results.FingertipPoses(), track_hint, problems,
-                                         ReadPosesYaml);
+  d.object_poses = LoadReportPart<PoseSequence>(results.ObjectPoses(), track_hint,
+                                                problems, ReadPosesYaml);
+  d.true_object_poses = LoadReportPart<PoseSequence>(
+      truth.ObjectPoses(), "synthetic sessions only", problems, ReadPosesYaml);
+  d.fingertip_poses = LoadReportPart<PoseSequence>(results.FingertipPoses(), track_hint,
+                                                   problems, ReadPosesYaml);
   d.true_fingertip_poses = LoadReportPart<PoseSequence>(
       truth.FingertipPoses(), "synthetic sessions only", problems, ReadPosesYaml);
   d.track_summary = LoadReportPart<TrackSummaryFigures>(
       results.dir / "track_summary.json", track_hint, problems, ReadTrackSummaryFigures);
-  d.contacts = LoadReportPart<std::vector<ContactRow>>(results.Contacts(), track_hint, problems,
-                                             ReadContactsCsv);
+  d.contacts = LoadReportPart<std::vector<ContactRow>>(results.Contacts(), track_hint,
+                                                       problems, ReadContactsCsv);
   d.true_contact_forces = LoadReportPart<std::vector<ContactForceRow>>(
       layout.TrueContactForces(), "synthetic sessions only", problems,
       ReadContactForcesCsv);
-  d.forces = LoadReportPart<ForceReadings>(layout.Forces(), "the session has no force readings",
-                                 problems, ReadForcesCsv);
-  d.mass = LoadReportPart<MassStageSummary>(layout.ObjectConfig(), "the session has no object "
-                                  "configuration", problems, [&](const fs::path&) {
-                                    return ComputeObjectMass(session);
-                                  });
-  d.true_mass = LoadReportPart<ObjectMassProperties>(truth.MassProperties(), "synthetic sessions only",
-                                           problems, ReadMassPropertiesYaml);
+  d.forces = LoadReportPart<ForceReadings>(
+      layout.Forces(), "the session has no force readings", problems, ReadForcesCsv);
+  d.mass = LoadReportPart<MassStageSummary>(
+      layout.ObjectConfig(),
+      "the session has no object "
+      "configuration",
+      problems, [&](const fs::path&) { return ComputeObjectMass(session); });
+  d.true_mass = LoadReportPart<ObjectMassProperties>(truth.MassProperties(),
+                                                     "synthetic sessions only", problems,
+                                                     ReadMassPropertiesYaml);
   d.hands = LoadHandsReportData(session, problems);
   d.ranging = LoadReportPart<RangeEvalSummary>(
       session / "session.json", "written by `hoikit simulate hands-mono`", problems,

@@ -29,6 +29,10 @@ std::string HtmlNumber(double value, int decimals) {
   return text;
 }
 
+std::string HtmlPercent(double fraction, int decimals) {
+  return HtmlNumber(100.0 * fraction, decimals);
+}
+
 std::string HtmlTable::Render() const {
   std::string out = "<table data-table=\"" + HtmlEscape(id) + "\">";
   if (!caption.empty()) out += "<caption>" + HtmlEscape(caption) + "</caption>";

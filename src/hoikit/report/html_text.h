@@ -14,6 +14,8 @@ std::string HtmlEscape(std::string_view text);
 
 // `value` with `decimals` digits after the point ("0.123"); "–" when not finite.
 std::string HtmlNumber(double value, int decimals = 3);
+// `fraction` as a percentage, HtmlNumber(100 fraction, decimals).
+std::string HtmlPercent(double fraction, int decimals);
 
 // A table: a header row and body rows of cells that are already HTML (escape text
 // with HtmlEscape). `id` becomes the table's data-table attribute.

@@ -18,13 +18,15 @@ std::string Line() {
   std::string points, cam00, cam01;
   for (int k = 0; k < kNumHandKeypoints; ++k) {
     const std::string sep = k == 0 ? "" : ", ";
-    points += sep + (k == 3 ? "null" : "[" + std::to_string(0.001 * k) + ", 0, 0.5, 1.5, 2]");
+    points +=
+        sep + (k == 3 ? "null" : "[" + std::to_string(0.001 * k) + ", 0, 0.5, 1.5, 2]");
     cam00 += sep + (k == 3 ? "0" : "1");
     cam01 += sep + (k == 0 ? "1" : "0");
   }
   return "{\"frame\": 12, \"row\": 3, \"t\": 0.4, \"hands\": [{\"side\": \"right\", "
-         "\"keypoints\": [" + points + "], \"valid\": {\"cam00\": [" + cam00 +
-         "], \"cam01\": [" + cam01 + "]}}]}";
+         "\"keypoints\": [" +
+         points + "], \"valid\": {\"cam00\": [" + cam00 + "], \"cam01\": [" + cam01 +
+         "]}}]}";
 }
 
 TEST(Hands3dJsonl, ReadsPointsMissingPointsAndValidity) {
@@ -45,8 +47,8 @@ TEST(Hands3dJsonl, ReadsPointsMissingPointsAndValidity) {
   EXPECT_DOUBLE_EQ(hand.reprojection_error_px[7], 1.5);
   EXPECT_EQ(hand.valid_views[7], 2);
   ASSERT_EQ(hand.valid.size(), 2u);
-  EXPECT_EQ(std::count(hand.valid.at("cam00").begin(), hand.valid.at("cam00").end(), true),
-            20);
+  EXPECT_EQ(
+      std::count(hand.valid.at("cam00").begin(), hand.valid.at("cam00").end(), true), 20);
   EXPECT_TRUE(hand.valid.at("cam01")[0]);
   EXPECT_FALSE(hand.valid.at("cam01")[1]);
 }
@@ -65,8 +67,9 @@ TEST(Hands3dJsonl, MalformedLineNamesFileLineAndKey) {
   std::ofstream(path) << "{\"frame\": 1, \"hands\": [";
   EXPECT_NE(testing::ErrorMessage([&] { ReadHands3dJsonl(path); }).find(path.string()),
             std::string::npos);
-  EXPECT_NE(testing::ErrorMessage([&] { ReadHands3dJsonl(dir.path() / "none.jsonl"); })
-                .find("none.jsonl"),
+  EXPECT_NE(testing::ErrorMessage([&] {
+              ReadHands3dJsonl(dir.path() / "none.jsonl");
+            }).find("none.jsonl"),
             std::string::npos);
 }
 
