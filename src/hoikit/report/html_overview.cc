@@ -1,4 +1,4 @@
-// The overview, hands and ranging sections (html_sections.h).
+// The overview section (html_sections.h).
 #include "hoikit/report/html_sections.h"
 #include "hoikit/report/html_text.h"
 
@@ -19,6 +19,24 @@ std::string OverviewSection(const SessionReportData& d) {
               {"calibration views per camera", std::to_string(s.calib_views)},
               {"steps", std::to_string(s.num_steps)}};
     body += t.Render();
+  } else if (d.hands.rig || d.ranging) {
+    // Not an acquisition-box session: a multi-view hands or a hands-mono folder.
+    HtmlTable t{"session", "", {"", ""}, {}};
+    t.rows.push_back({"folder", HtmlEscape(d.root.string())});
+    if (d.hands.rig) {
+      std::string names;
+      for (const std::string& name : d.hands.rig->rig.Names())
+        names += (names.empty() ? "" : ", ") + name;
+      t.rows.push_back({"kind", "multi-view hands (rig.yaml, keypoints/)"});
+      t.rows.push_back({"cameras", std::to_string(d.hands.rig->rig.cameras.size()) +
+                                       ": " + HtmlEscape(names)});
+      t.rows.push_back({"ground truth", d.hands.truth ? "yes" : "no"});
+    } else {
+      t.rows.push_back({"kind", "hands-mono (session.json), `hoikit range eval`"});
+      t.rows.push_back(
+          {"test frames", std::to_string(d.ranging->evaluation.test_frames)});
+    }
+    body += t.Render();
   } else {
     body += HtmlAbsentNote(d.spec.absent);
   }
@@ -28,19 +46,6 @@ std::string OverviewSection(const SessionReportData& d) {
     body += "</ul></div>\n";
   }
   return HtmlSection("overview", "Session", body);
-}
-
-std::string HandsSection(const SessionReportData&) {
-  return HtmlAbsentSection("hands", "Multi-view hands",
-                           "an acquisition-box session has no hand keypoints (the "
-                           "folders of `hoikit simulate hands-multiview` and "
-                           "`hoikit hands triangulate` are not read by this page)");
-}
-
-std::string RangingSection(const SessionReportData&) {
-  return HtmlAbsentSection("ranging", "Ranging",
-                           "an acquisition-box session has no ranging results (those of "
-                           "`hoikit range` are not read by this page)");
 }
 
 }  // namespace hoikit
