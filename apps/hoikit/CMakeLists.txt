@@ -312,3 +312,11 @@ add_test(NAME cli.handover_live
                  ${PROJECT_SOURCE_DIR}/tests/data/objects/coffee_300x200.jpg)
 set_tests_properties(cli.handover_live PROPERTIES PASS_REGULAR_EXPRESSION "cli handover live: ok"
                      SKIP_RETURN_CODE 77)
+
+# No NaN ever written: the main stages on small sessions, every file they wrote scanned
+# for NaN / infinity (cli_scan_non_finite.py), and the scan checked on planted values.
+add_test(NAME cli.no_non_finite
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_no_non_finite_test.sh
+                 $<TARGET_FILE:hoikit> ${CMAKE_CURRENT_BINARY_DIR}/cli_no_non_finite_test)
+set_tests_properties(cli.no_non_finite PROPERTIES PASS_REGULAR_EXPRESSION
+                     "cli no non-finite: ok")
