@@ -1,7 +1,9 @@
 #include "hoikit/io/base/file_storage.h"
 
 #include <cmath>
+#include <exception>
 #include <fstream>
+#include <string>
 #include <opencv2/core.hpp>
 #include <utility>
 
@@ -110,6 +112,12 @@ YamlFile::YamlFile(const std::filesystem::path& path) : path_(path.string()) {
     ThrowBadInput(
         "not a valid OpenCV YAML file: " + e.err, {path_},
         "the file must start with '%YAML:1.0' and follow cv::FileStorage's YAML");
+  } catch (const std::exception& e) {
+    // OpenCV's parser lets the standard library's exceptions through: a matrix `dt`
+    // of many thousand type letters ends in std::length_error (fuzzing found it).
+    ThrowBadInput(
+        std::string("not a valid OpenCV YAML file (its parser failed: ") + e.what() + ")",
+        {path_}, "the file must start with '%YAML:1.0' and follow cv::FileStorage's YAML");
   }
   if (!fs_->isOpened()) {
     ThrowBadInput(
@@ -126,6 +134,9 @@ YamlFile YamlFile::FromText(const std::filesystem::path& path, const std::string
         text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
   } catch (const cv::Exception& e) {
     ThrowBadInput("not a valid YAML file: " + e.err, {file.path_});
+  } catch (const std::exception& e) {  // as in the constructor
+    ThrowBadInput(std::string("not a valid YAML file (its parser failed: ") + e.what() + ")",
+                  {file.path_});
   }
   if (!file.fs_->isOpened()) ThrowBadInput("not a valid YAML file", {file.path_});
   return file;
