@@ -71,12 +71,16 @@ endforeach()
 # ground truth or an independent numpy computation; docs/python.md's example runs too.
 # No bytecode is written into the source tree (tests/helpers.py is imported).
 set(HOIKIT_PYTHON_TEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
-foreach(name camera calibration_io triangulation smoothing markers sync ranging metrics hand
-        errors)
+foreach(name camera cv2 calibration_io triangulation smoothing markers sync ranging metrics
+        hand errors)
   add_test(NAME python.${name}
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV}")
 endforeach()
+# The bindings against the CLI's own output, on files the test writes.
+add_test(NAME python.cli COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli.py -v)
+set_tests_properties(python.cli PROPERTIES
+                     ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV};HOIKIT_CLI=$<TARGET_FILE:hoikit>")
 add_test(NAME python.docs_example
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_doc_example.py
                  ${PROJECT_SOURCE_DIR}/docs/python.md)

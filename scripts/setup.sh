@@ -26,6 +26,7 @@ PACKAGES=(
 # Only for the tests, the Python module, the models and the fuzzers.
 TEST_PACKAGES=(
   pybind11-dev python3-pybind11 python3-dev  # python/: `import hoikit` (docs/python.md)
+  python3-opencv  # python/tests: projection against cv2.projectPoints (skipped without it)
   python3-flatbuffers python3-onnx python3-numpy  # tools/models: TFLite -> ONNX
   opencv-doc  # OpenCV's real stereo chessboard images, for pipeline_real_images_test
   clang-14 libclang-rt-14-dev  # only for `make fuzz` (libFuzzer; docs/fuzzing.md)
