@@ -16,6 +16,10 @@ hoikit_bench(hoikit_metrics_bench SOURCES metrics_bench.cc
 hoikit_bench(hoikit_triangulate_bench SOURCES triangulate_bench.cc
              LIBS hoikit_multiview hoikit_testing benchmark::benchmark)
 
+# The C++ side of python/bench/parity_bench.py: the Python calls' work on their data.
+hoikit_bench(hoikit_python_parity_bench SOURCES python_parity_bench.cc
+             LIBS hoikit_io hoikit_multiview hoikit_metrics)
+
 # The monocular ranging benchmark: per-frame cost of model1-4 and hoikit.
 hoikit_bench(hoikit_ranging_bench SOURCES ranging_bench.cc
              LIBS hoikit_sim benchmark::benchmark)
