@@ -11,7 +11,9 @@
 //     keypoints (F, 21, 3) and vertices (F, V, 3), metres -> EvaluateHands with the
 //     default options (frames built before the timer, as a C++ caller holds them).
 //
-// One line per timed quantity: "name cpu_median_s wall_s..." (each repetition's wall). THREADS is given
+// Two lines per timed quantity: "name_wall s..." and "name_cpu s...", each repetition's
+// wall-clock and process CPU seconds (the CPU time is what a shared machine perturbs
+// least). THREADS is given
 // to SetNumThreads (the script calls hoikit.set_num_threads with the same number).
 #include <Eigen/Core>
 #include <chrono>
@@ -22,7 +24,6 @@
 #include <string>
 #include <vector>
 
-#include "hoikit/core/median.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/metrics/hand_eval.h"
@@ -53,8 +54,10 @@ void Time(const char* name, int repetitions, F&& f) {
     cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  std::printf("%s %.6f", name, hoikit::UpperMedian(cpu));
+  std::printf("%s_wall", name);
   for (const double w : wall) std::printf(" %.6f", w);
+  std::printf("\n%s_cpu", name);
+  for (const double c : cpu) std::printf(" %.6f", c);
   std::printf("\n");
 }
 

@@ -19,7 +19,8 @@ set(HOIKIT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/hoikit)
 pybind11_add_module(hoikit_python NO_EXTRAS
   module.cc arrays.cc options.cc errors.cc core.cc geometry.cc camera.cc calibration_io.cc
   triangulation.cc robust_triangulation.cc smoothing.cc markers.cc body_pose.cc
-  sync.cc ranging.cc metrics.cc hand.cc)
+  sync.cc ranging.cc metrics.cc hand.cc object_metrics.cc fields.cc sim_box.cc sim_hands.cc
+  calibration.cc)
 # The rig and intrinsics files are compiled into the module from io/calibration/ rather
 # than linked from hoikit_io: that library links every algorithm library (its formats
 # store their types), which would all have to be compiled -fPIC (below) for four files.
@@ -29,7 +30,8 @@ target_sources(hoikit_python PRIVATE
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/calibration/rig_yaml.cc
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/tracking/pose_check.cc)
 target_link_libraries(hoikit_python PRIVATE hoikit_io_base hoikit_multiview hoikit_tracking
-                      hoikit_sync hoikit_hand hoikit_ranging hoikit_metrics)
+                      hoikit_sync hoikit_hand hoikit_ranging hoikit_metrics hoikit_sim
+                      hoikit_calib hoikit_detect hoikit_handfit)
 # The symbols of hoikit's static libraries stay inside the module, which exports only
 # its init function.
 target_link_options(hoikit_python PRIVATE -Wl,--exclude-libs,ALL)

@@ -17,6 +17,11 @@ void BindHand(py::module_& m);
 void BindBodyPose(py::module_& m);
 void BindRanging(py::module_& m);
 void BindMetrics(py::module_& m);
+void BindObjectMetrics(py::module_& m);
+void BindFields(py::module_& m);
+void BindSimBox(py::module_& m);
+void BindSimHands(py::module_& m);
+void BindCalibration(py::module_& m);
 }  // namespace hoikit::python
 
 PYBIND11_MODULE(_hoikit, m) {
@@ -35,4 +40,9 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindBodyPose(m);
   hp::BindRanging(m);
   hp::BindMetrics(m);
+  hp::BindObjectMetrics(m);
+  hp::BindFields(m);
+  hp::BindSimBox(m);
+  hp::BindSimHands(m);
+  hp::BindCalibration(m);
 }

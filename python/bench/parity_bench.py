@@ -27,19 +27,30 @@ import numpy as np
 import hoikit
 
 
+class Times:
+    """Wall-clock and process CPU seconds of each run."""
+
+    def __init__(self):
+        self.wall, self.cpu = [], []
+
+    def add(self, wall, cpu):
+        self.wall += wall
+        self.cpu += cpu
+
+
 def run_cpp(program, threads, *args):
     out = subprocess.run([program, str(threads), *map(str, args)], check=True,
                          capture_output=True, text=True).stdout
     return {line.split()[0]: [float(x) for x in line.split()[1:]] for line in out.splitlines()}
 
 
-def time_python(reps, call):
-    wall, result = [], None
+def time_python(reps, call, times):
+    result = None
     for _ in range(reps):
-        start = time.perf_counter()
+        wall, cpu = time.perf_counter(), time.process_time()
         result = call()
-        wall.append(time.perf_counter() - start)
-    return wall, result
+        times.add([time.perf_counter() - wall], [time.process_time() - cpu])
+    return result
 
 
 def triangulation_data(points_count):
@@ -84,10 +95,13 @@ def hand_data(frames):
     return gt_k, perturb(gt_k), gt_v, perturb(gt_v)
 
 
-def report(name, python_wall, cpp_wall, extra=""):
-    p, c = statistics.median(python_wall), statistics.median(cpp_wall)
-    print(f"{name}: Python median {p:.3f} s ({len(python_wall)} runs), C++ median {c:.3f} s "
-          f"({len(cpp_wall)} runs): ratio {p / c:.3f} ({100 * (p / c - 1):+.1f} %){extra}")
+def report(name, python, cpp, extra=""):
+    print(f"{name} ({len(python.wall)} runs each):{extra}")
+    for kind in ("wall", "cpu"):
+        p = statistics.median(getattr(python, kind))
+        c = statistics.median(getattr(cpp, kind))
+        print(f"  {kind:4s}: Python median {p:.3f} s, C++ median {c:.3f} s: ratio {p / c:.3f} "
+              f"({100 * (p / c - 1):+.1f} %)")
 
 
 def main():
@@ -110,35 +124,35 @@ def main():
             hoikit.write_rig_yaml(path("rig.yaml"), rig)
             pixels.tofile(path("pixels.f64"))
             scores.tofile(path("scores.f64"))
-            py_wall, cpp_wall, cpp_only, inside = [], [], [], []
+            python, cpp, batch_only = Times(), Times(), Times()
             for _ in range(a.blocks):
                 out = run_cpp(a.program, a.threads, "triangulate", path("rig.yaml"),
                               path("pixels.f64"), path("scores.f64"), a.points, 12, a.reps)
-                cpp_wall += out["triangulate_from_pixels"][1:]
-                cpp_only += out["triangulate_batch_only"][1:]
-                wall, result = time_python(
-                    a.reps, lambda: hoikit.triangulate_robust(rig, pixels, scores))
-                py_wall += wall
-                inside.append(result.summary.seconds)
+                cpp.add(out["triangulate_from_pixels_wall"], out["triangulate_from_pixels_cpu"])
+                batch_only.add(out["triangulate_batch_only_wall"],
+                               out["triangulate_batch_only_cpu"])
+                result = time_python(
+                    a.reps, lambda: hoikit.triangulate_robust(rig, pixels, scores), python)
                 assert result.summary.num_ok == int(out["points_ok"][0]), "different results"
-            report(f"triangulate_robust, {a.points} points x 12 views", py_wall, cpp_wall,
-                   f"; C++ TriangulateBatch alone {statistics.median(cpp_only):.3f} s, "
-                   f"{a.points / statistics.median(py_wall):.0f} keypoints/s from Python")
+            report(f"triangulate_robust, {a.points} points x 12 views", python, cpp,
+                   f" C++ TriangulateBatch alone (no undistortion) median "
+                   f"{statistics.median(batch_only.wall):.3f} s wall, "
+                   f"{statistics.median(batch_only.cpu):.3f} s CPU; "
+                   f"{a.points / statistics.median(python.wall):.0f} keypoints/s from Python")
         if a.only in (None, "hands"):
             arrays = hand_data(a.frames)
             for name, array in zip(["gt_k", "pred_k", "gt_v", "pred_v"], arrays):
                 array.tofile(path(name + ".f64"))
-            py_wall, cpp_wall = [], []
+            python, cpp = Times(), Times()
             for _ in range(a.blocks):
                 out = run_cpp(a.program, a.threads, "hands", *[path(n + ".f64") for n in
                                                                ["gt_k", "pred_k", "gt_v", "pred_v"]],
                               a.frames, 778, a.reps)
-                cpp_wall += out["evaluate_hands"][1:]
-                wall, summary = time_python(a.reps, lambda: hoikit.evaluate_hands(*arrays))
-                py_wall += wall
+                cpp.add(out["evaluate_hands_wall"], out["evaluate_hands_cpu"])
+                summary = time_python(a.reps, lambda: hoikit.evaluate_hands(*arrays), python)
                 same = abs(summary.vertices_pa.mean * 1e3 - out["pa_mpvpe_mm"][0]) < 1e-6
                 assert same, "different results"
-            report(f"evaluate_hands, {a.frames} frames", py_wall, cpp_wall)
+            report(f"evaluate_hands, {a.frames} frames", python, cpp)
 
 
 if __name__ == "__main__":
