@@ -19,19 +19,19 @@ set(HOIKIT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/hoikit)
 pybind11_add_module(hoikit_python NO_EXTRAS
   module.cc arrays.cc options.cc errors.cc core.cc geometry.cc camera.cc calibration_io.cc
   triangulation.cc robust_triangulation.cc smoothing.cc markers.cc body_pose.cc
-  sync.cc ranging.cc metrics.cc hand.cc object_metrics.cc fields.cc sim_box.cc sim_hands.cc
-  calibration.cc)
-# The rig and intrinsics files are compiled into the module from io/calibration/ rather
+  sync.cc ranging.cc metrics.cc hand.cc object_metrics.cc fields.cc ranging_paper.cc
+  hand_detections.cc)
+# The rig, intrinsics and hand model files are compiled into the module from io/calibration/ rather
 # than linked from hoikit_io: that library links every algorithm library (its formats
 # store their types), which would all have to be compiled -fPIC (below) for four files.
 target_sources(hoikit_python PRIVATE
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/calibration/camera_yaml.cc
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/calibration/intrinsics_yaml.cc
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/calibration/rig_yaml.cc
-  ${PROJECT_SOURCE_DIR}/src/hoikit/io/tracking/pose_check.cc)
+  ${PROJECT_SOURCE_DIR}/src/hoikit/io/tracking/pose_check.cc
+  ${PROJECT_SOURCE_DIR}/src/hoikit/io/hands/hand_mesh_file.cc)
 target_link_libraries(hoikit_python PRIVATE hoikit_io_base hoikit_multiview hoikit_tracking
-                      hoikit_sync hoikit_hand hoikit_ranging hoikit_metrics hoikit_sim
-                      hoikit_calib hoikit_detect hoikit_handfit)
+                      hoikit_sync hoikit_hand hoikit_ranging hoikit_metrics)
 # The symbols of hoikit's static libraries stay inside the module, which exports only
 # its init function.
 target_link_options(hoikit_python PRIVATE -Wl,--exclude-libs,ALL)
@@ -57,7 +57,8 @@ hoikit_python_position_independent(hoikit_python)
 set_target_properties(hoikit_python PROPERTIES OUTPUT_NAME _hoikit
                       LIBRARY_OUTPUT_DIRECTORY ${HOIKIT_PYTHON_DIR})
 
-set(HOIKIT_PYTHON_FILES __init__.py errors.py __init__.pyi _hoikit.pyi py.typed)
+set(HOIKIT_PYTHON_FILES __init__.py errors.py __init__.pyi _hoikit.pyi _hoikit_measures.pyi
+    py.typed)
 foreach(file ${HOIKIT_PYTHON_FILES})
   configure_file(hoikit/${file} ${HOIKIT_PYTHON_DIR}/${file} COPYONLY)
 endforeach()
@@ -73,8 +74,8 @@ endforeach()
 # ground truth or an independent numpy computation; docs/python.md's example runs too.
 # No bytecode is written into the source tree (tests/helpers.py is imported).
 set(HOIKIT_PYTHON_TEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
-foreach(name camera cv2 calibration_io triangulation smoothing markers sync ranging metrics
-        hand errors)
+foreach(name camera cv2 calibration_io triangulation smoothing markers sync ranging
+        ranging_paper metrics objects_fields hand hand_files errors)
   add_test(NAME python.${name}
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV}")

@@ -16,12 +16,10 @@ void BindSync(py::module_& m);
 void BindHand(py::module_& m);
 void BindBodyPose(py::module_& m);
 void BindRanging(py::module_& m);
+void BindRangingPaper(py::module_& m);
 void BindMetrics(py::module_& m);
 void BindObjectMetrics(py::module_& m);
 void BindFields(py::module_& m);
-void BindSimBox(py::module_& m);
-void BindSimHands(py::module_& m);
-void BindCalibration(py::module_& m);
 }  // namespace hoikit::python
 
 PYBIND11_MODULE(_hoikit, m) {
@@ -39,10 +37,8 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindHand(m);
   hp::BindBodyPose(m);
   hp::BindRanging(m);
+  hp::BindRangingPaper(m);
   hp::BindMetrics(m);
   hp::BindObjectMetrics(m);
   hp::BindFields(m);
-  hp::BindSimBox(m);
-  hp::BindSimHands(m);
-  hp::BindCalibration(m);
 }

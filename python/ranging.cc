@@ -8,6 +8,7 @@
 #include <string>
 
 #include "arrays.h"
+#include "hand_detections.h"
 #include "hoikit/ranging/observation.h"
 #include "hoikit/ranging/palm_pnp_ranging.h"
 #include "hoikit/ranging/triangle_geometry.h"
@@ -15,15 +16,6 @@
 #include "options.h"
 
 namespace hoikit::python {
-namespace {
-
-HandSide SideByName(const std::string& side) {
-  if (side == "right") return HandSide::kRight;
-  if (side == "left") return HandSide::kLeft;
-  throw py::value_error("side: expected 'right' or 'left', got '" + side + "'");
-}
-
-}  // namespace
 
 void BindRanging(py::module_& m) {
   py::class_<PalmPoseOptions>(m, "PalmPoseOptions")
@@ -53,30 +45,18 @@ void BindRanging(py::module_& m) {
           if (model != "hoikit" && model != "model1") {
             throw py::value_error("model: expected 'hoikit' or 'model1', got '" + model + "'");
           }
-          Array px = AsArray(keypoints_px, "keypoints_px", {-1, kNumHandKeypoints, 2}, "(F, 21, 2)");
-          const py::ssize_t frames = px.shape(0);
-          const bool has_scores = !scores.is_none();
-          Array sc;
-          if (has_scores) sc = AsArray(scores, "scores", {frames, kNumHandKeypoints}, "(F, 21)");
+          const std::vector<HandDetection> detections = HandDetections(keypoints_px, scores, side);
+          const py::ssize_t frames = static_cast<py::ssize_t>(detections.size());
           PaperRangingParams paper;
           paper.population = AveragePalmTriangle();
           paper.angles = CameraAngles{alpha, beta};
-          const HandSide hand_side = SideByName(side);
           Array distance = NewArray({frames});
           Array palm = NewArray({frames, 3});
           py::array_t<std::int8_t> status(frames);
           {
             py::gil_scoped_release release;
             for (py::ssize_t f = 0; f < frames; ++f) {
-              HandDetection detection;
-              detection.side = hand_side;
-              detection.score = 1.0;
-              for (int k = 0; k < kNumHandKeypoints; ++k) {
-                const double* u = px.data() + (f * kNumHandKeypoints + k) * 2;
-                detection.keypoints[k].pixel = Eigen::Vector2d(u[0], u[1]);
-                detection.keypoints[k].score = has_scores ? sc.data()[f * kNumHandKeypoints + k] : 1.0;
-              }
-              const PalmObservation obs = ObservePalm(detection, camera, observation_options);
+              const PalmObservation obs = ObservePalm(detections[f], camera, observation_options);
               if (model == "hoikit") {
                 const HoikitRange r = RangeHoikit(obs, nullptr, pose_options);
                 distance.mutable_data()[f] = r.distance;

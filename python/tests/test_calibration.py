@@ -8,7 +8,6 @@ import numpy as np
 
 import hoikit
 from helpers import opencv_project
-from test_metrics import random_rotation
 
 try:
     import cv2

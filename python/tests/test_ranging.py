@@ -16,14 +16,14 @@ class RangingTest(unittest.TestCase):
         cls.camera = hoikit.Camera.pinhole(1280, 720, 900.0, 900.0, 640.0, 360.0)
         cls.keypoints = hoikit.HandModel.stand_in("right", flat_hand_mean=True).forward().keypoints
 
-    def frames(self, distances):
+    def frames(self, distances, offset=(0.03, -0.02)):
         """Keypoints of a palm facing the camera (hand +z towards it, fingers up), its
-        palm centroid at (0.03, -0.02, d); pixels (F, 21, 2) and the centroids."""
+        palm centroid at (offset, d); pixels (F, 21, 2) and the centroids."""
         turn = np.diag([1.0, -1.0, -1.0])
         centroid = self.keypoints[PALM].mean(0)
         pixels, centres = [], []
         for d in distances:
-            centre = np.array([0.03, -0.02, d])
+            centre = np.array([*offset, d])
             in_cam = (self.keypoints - centroid) @ turn.T + centre
             pixels.append(self.camera.project(in_cam))
             centres.append(centre)
