@@ -65,7 +65,10 @@ IntArray Ints(const py::dict& a, const char* name, std::initializer_list<py::ssi
   IntArray x = IntArray::ensure(a[name]);
   bool ok = x && x.ndim() == static_cast<py::ssize_t>(dims.size());
   py::ssize_t i = 0;
-  for (py::ssize_t d : dims) ok = ok && (d < 0 || x.shape(i++) == d);
+  for (py::ssize_t d : dims) {
+    ok = ok && (d < 0 || x.shape(i) == d);
+    ++i;
+  }
   if (!ok) {
     PyErr_Clear();
     throw py::value_error(std::string(name) + ": expected integers of MANO's shape");
