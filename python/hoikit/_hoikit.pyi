@@ -383,5 +383,7 @@ def estimate_body_pose(views: Sequence[BodyView], guesses: Sequence[Rigid3] = ..
     every camera's inliers (whitened, Huber), with its covariance. Keywords:
     BodyPoseOptions' fields ('pnp_' + MarkerPnpOptions')."""
 
-# The hand model, ranging, metrics, fields: in _hoikit_measures.pyi (a stub-only module).
+# The hand model, ranging, metrics and fields; boards, calibration, the hand fit and the
+# simulators: in stub-only modules.
 from ._hoikit_measures import *  # noqa: F401,F403
+from ._hoikit_worlds import *  # noqa: F401,F403
