@@ -91,7 +91,7 @@ endforeach()
 # No bytecode is written into the source tree (tests/helpers.py is imported).
 set(HOIKIT_PYTHON_TEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 foreach(name camera cv2 calibration_io calibration triangulation smoothing markers sync
-        ranging ranging_paper metrics objects_fields hand hand_files hand_fit sim errors)
+        ranging ranging_paper metrics objects_fields hand hand_files hand_fit sim stubs errors)
   add_test(NAME python.${name}
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV}")
