@@ -20,10 +20,8 @@ void BindRangingPaper(py::module_& m);
 void BindMetrics(py::module_& m);
 void BindObjectMetrics(py::module_& m);
 void BindFields(py::module_& m);
-void BindSimBox(py::module_& m);
 void BindSimHands(py::module_& m);
-void BindCalibration(py::module_& m);
-void BindHandFit(py::module_& m);
+void BindBoards(py::module_& m);
 }  // namespace hoikit::python
 
 PYBIND11_MODULE(_hoikit, m) {
@@ -45,8 +43,6 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindMetrics(m);
   hp::BindObjectMetrics(m);
   hp::BindFields(m);
-  hp::BindSimBox(m);
   hp::BindSimHands(m);
-  hp::BindCalibration(m);
-  hp::BindHandFit(m);
+  hp::BindBoards(m);
 }

@@ -1,6 +1,6 @@
-"""Type stubs of hoikit._hoikit, continued (_hoikit.pyi has the conventions): boards
-and intrinsic calibration, the hand fit, and the simulators' worlds as arrays. A
-stub-only module: the names are _hoikit's."""
+"""Type stubs of hoikit._hoikit, continued (_hoikit.pyi has the conventions):
+calibration boards and the hands-multiview simulator's world as arrays. A stub-only
+module: the names are _hoikit's."""
 from enum import Enum
 from types import SimpleNamespace
 from typing import Any, Optional, Sequence, Tuple
@@ -9,7 +9,6 @@ import numpy as np
 import numpy.typing as npt
 
 from ._hoikit import Array, ArrayLike, Rig
-from ._hoikit_measures import HandModel
 
 # markers/calibration_board.h, detect/board_detection.h
 class CalibrationBoard:
@@ -33,86 +32,6 @@ def detect_board(image: npt.ArrayLike, board: CalibrationBoard,
                  **options: Any) -> Optional[Tuple[npt.NDArray[np.int32], Array]]:
     """(ids (N,), pixels (N, 2)) of the board's corners in a uint8 (H, W) or (H, W, 3)
     BGR image, subpixel, or None. Keywords: BoardDetectionOptions."""
-
-# calib/intrinsics.h
-class IntrinsicsOptions:
-    min_views: int  # 5
-    huber_px: float  # 1
-    outlier_view_factor: float  # 3
-    outlier_view_min_rms_px: float  # 0.5
-    max_rejection_rounds: int  # 3
-    max_iterations: int  # 200
-    num_threads: int  # 1
-
-def calibrate_intrinsics(points_in_board: Sequence[ArrayLike], pixels: Sequence[ArrayLike],
-                         width: int, height: int, model: str = "opencv",
-                         names: Optional[Sequence[str]] = None,
-                         **options: Any) -> SimpleNamespace:
-    """A camera from views of a planar target: per view (N, 3) board points (metres) and
-    (N, 2) pixels. Returns camera, rms_px, mean_px, max_px, init_rms_px, views (name,
-    used, reject_reason, rms_px, cam_from_board), views_used, views_rejected, coverage
-    fractions, corner_sigma_px, warnings, converged, report."""
-
-# handfit/hand_fit.h
-class HandFitOptions:
-    use_2d: bool
-    sigma_2d_px: float  # 2
-    cauchy_2d: float  # 3 sigmas
-    use_3d: bool
-    sigma_3d_m: float  # 0.005
-    cauchy_3d: float
-    remask_sigmas: float  # 4
-    use_angle_limits: bool
-    angle_sigma_rad: float  # 0.02
-    use_temporal: bool
-    translation_step_sigma_m: float  # 0.01
-    pose_acceleration_sigma: float  # 0.05
-    rotation_acceleration_sigma_rad: float  # 0.05
-    shape_sigma: float  # 1
-    estimate_shape: bool  # True
-    fixed_shape: Array
-    joint: bool  # True
-    max_iterations_frame: int  # 20
-    max_iterations_joint: int  # 30
-    min_keypoints: int  # 6
-    threads: int  # 1
-
-def fit_hand(model: HandModel, rig: Rig, pixels: ArrayLike, keypoints3d: ArrayLike,
-             scores: Optional[ArrayLike] = None, valid: Optional[ArrayLike] = None,
-             **options: Any) -> SimpleNamespace:
-    """Seed 003 C.3's fit of one hand over consecutive frames: pixels (F, V, 21, 2) (NaN:
-    not seen), keypoints3d (F, 21, 3) rig frame metres (NaN: none), scores (F, V, 21),
-    valid (F, V, 21). Returns shape (10,), fitted (F,), global_rotation (F, 3),
-    hand_pose (F, P), translation (F, 3), keypoints (F, 21, 3), reprojection_px,
-    keypoint3d_m, frames, skipped, iterations, seconds."""
-
-# sim/box_world.h, visible_corners.h
-class BoxWorldOptions:
-    seed: int  # 1
-    steps: int  # 20
-    dictionary: str  # DICT_4X4_250
-    box_size_m: float  # 0.5
-    panel_marker_side_m: float  # 0.09
-    object_marker_side_m: float  # 0.035
-    fingertip_side_m: float  # 0.02
-    fingertip_marker_side_m: float  # 0.014
-    pad_m: float  # 0.002
-    thumb_shift_m: float  # 0.0005
-    thumb_twist_rad: float  # 0.015
-
-class BoxWorld:
-    """Seed 004's acquisition box with exact truth (box frame, metres)."""
-    rig: Rig
-    box_markers: SimpleNamespace  # ids (M,), corners (M, 4, 3), parts
-    object_markers: SimpleNamespace
-    fingertip_markers: SimpleNamespace
-    rotation_rad: list[float]
-    box_from_object: Array  # (S, 4, 4)
-    object_from_finger: Array  # (S, 4, 4, 4)
-    def visible_corners(self, step: int, camera: int) -> SimpleNamespace:
-        """ids (K,), corner (K,), pixels (K, 2), body (K,) 0 box, 1 object, 2-5 fingers."""
-
-def box_world(**options: Any) -> BoxWorld: """Keywords: BoxWorldOptions."""
 
 # sim/hands_multiview_world.h
 class RigKind(Enum):
