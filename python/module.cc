@@ -22,6 +22,7 @@ void BindObjectMetrics(py::module_& m);
 void BindFields(py::module_& m);
 void BindSimHands(py::module_& m);
 void BindBoards(py::module_& m);
+void BindIntrinsics(py::module_& m);
 }  // namespace hoikit::python
 
 PYBIND11_MODULE(_hoikit, m) {
@@ -45,4 +46,5 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindFields(m);
   hp::BindSimHands(m);
   hp::BindBoards(m);
+  hp::BindIntrinsics(m);
 }

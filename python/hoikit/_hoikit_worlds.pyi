@@ -1,5 +1,6 @@
 """Type stubs of hoikit._hoikit, continued (_hoikit.pyi has the conventions):
-calibration boards and the hands-multiview simulator's world as arrays. A stub-only
+calibration boards, intrinsic calibration and the hands-multiview simulator's world
+as arrays. A stub-only
 module: the names are _hoikit's."""
 from enum import Enum
 from types import SimpleNamespace
@@ -32,6 +33,25 @@ def detect_board(image: npt.ArrayLike, board: CalibrationBoard,
                  **options: Any) -> Optional[Tuple[npt.NDArray[np.int32], Array]]:
     """(ids (N,), pixels (N, 2)) of the board's corners in a uint8 (H, W) or (H, W, 3)
     BGR image, subpixel, or None. Keywords: BoardDetectionOptions."""
+
+# calib/intrinsics.h
+class IntrinsicsOptions:
+    min_views: int  # 5
+    huber_px: float  # 1
+    outlier_view_factor: float  # 3
+    outlier_view_min_rms_px: float  # 0.5
+    max_rejection_rounds: int  # 3
+    max_iterations: int  # 200
+    num_threads: int  # 1
+
+def calibrate_intrinsics(points_in_board: Sequence[ArrayLike], pixels: Sequence[ArrayLike],
+                         width: int, height: int, model: str = "opencv",
+                         names: Optional[Sequence[str]] = None,
+                         **options: Any) -> SimpleNamespace:
+    """A camera from views of a planar target: per view (N, 3) board points (metres) and
+    (N, 2) pixels. Returns camera, rms_px, mean_px, max_px, init_rms_px, views (name,
+    used, reject_reason, rms_px, cam_from_board), views_used, views_rejected, coverage
+    fractions, corner_sigma_px, warnings, converged, report."""
 
 # sim/hands_multiview_world.h
 class RigKind(Enum):
