@@ -20,7 +20,7 @@ pybind11_add_module(hoikit_python NO_EXTRAS
   module.cc arrays.cc options.cc errors.cc core.cc geometry.cc camera.cc calibration_io.cc
   triangulation.cc robust_triangulation.cc smoothing.cc markers.cc body_pose.cc
   sync.cc ranging.cc metrics.cc hand.cc object_metrics.cc fields.cc ranging_paper.cc
-  hand_detections.cc sim_hands.cc boards.cc intrinsics.cc)
+  hand_detections.cc sim_hands.cc boards.cc intrinsics.cc hand_fit.cc)
 # The rig, intrinsics and hand model files are compiled into the module from io/calibration/ rather
 # than linked from hoikit_io: that library links every algorithm library (its formats
 # store their types), which would all have to be compiled -fPIC (below) for four files.
@@ -42,8 +42,8 @@ target_sources(hoikit_python PRIVATE
   ${HOIKIT_SRC}/calib/intrinsics.cc ${HOIKIT_SRC}/calib/intrinsics_init.cc
   ${HOIKIT_SRC}/calib/coverage.cc ${HOIKIT_SRC}/calib/projection_uncertainty.cc)
 target_link_libraries(hoikit_python PRIVATE hoikit_io_base hoikit_multiview hoikit_tracking
-                      hoikit_sync hoikit_hand hoikit_ranging hoikit_metrics Ceres::ceres
-                      ${OpenCV_LIBS})
+                      hoikit_sync hoikit_hand hoikit_ranging hoikit_metrics hoikit_handfit
+                      Ceres::ceres ${OpenCV_LIBS})
 # The symbols of hoikit's static libraries stay inside the module, which exports only
 # its init function.
 target_link_options(hoikit_python PRIVATE -Wl,--exclude-libs,ALL)
@@ -87,7 +87,7 @@ endforeach()
 # No bytecode is written into the source tree (tests/helpers.py is imported).
 set(HOIKIT_PYTHON_TEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 foreach(name camera cv2 calibration_io boards intrinsics triangulation smoothing markers sync
-        ranging ranging_paper metrics objects_fields hand hand_files sim stubs errors)
+        ranging ranging_paper metrics objects_fields hand hand_files hand_fit sim stubs errors)
   add_test(NAME python.${name}
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV}")

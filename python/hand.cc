@@ -9,6 +9,7 @@
 #include <string>
 
 #include "arrays.h"
+#include "hand_model.h"
 #include "hoikit/hand/mesh_model.h"
 #include "hoikit/hand/mesh_skinning.h"
 #include "hoikit/hand/standin_hand.h"
@@ -36,11 +37,6 @@ Eigen::Vector3d Vector3(py::handle obj, const char* name) {
   RequireFinite(a, name);
   return Eigen::Map<const Eigen::Vector3d>(a.data());
 }
-
-struct PyHandModel {
-  std::shared_ptr<const HandMeshModel> model;
-  HandPoseSpace space;
-};
 
 PyHandModel Checked(HandMeshArrays arrays, int pca_components, bool flat_hand_mean) {
   PyHandModel h{std::make_shared<const HandMeshModel>(std::move(arrays)),

@@ -23,6 +23,7 @@ void BindFields(py::module_& m);
 void BindSimHands(py::module_& m);
 void BindBoards(py::module_& m);
 void BindIntrinsics(py::module_& m);
+void BindHandFit(py::module_& m);
 }  // namespace hoikit::python
 
 PYBIND11_MODULE(_hoikit, m) {
@@ -47,4 +48,5 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindSimHands(m);
   hp::BindBoards(m);
   hp::BindIntrinsics(m);
+  hp::BindHandFit(m);
 }

@@ -1,6 +1,6 @@
 """Type stubs of hoikit._hoikit, continued (_hoikit.pyi has the conventions):
-calibration boards, intrinsic calibration and the hands-multiview simulator's world
-as arrays. A stub-only
+calibration boards, intrinsic calibration, the hand fit and the hands-multiview
+simulator's world as arrays. A stub-only
 module: the names are _hoikit's."""
 from enum import Enum
 from types import SimpleNamespace
@@ -10,6 +10,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ._hoikit import Array, ArrayLike, Rig
+from ._hoikit_measures import HandModel
 
 # markers/calibration_board.h, detect/board_detection.h
 class CalibrationBoard:
@@ -52,6 +53,39 @@ def calibrate_intrinsics(points_in_board: Sequence[ArrayLike], pixels: Sequence[
     (N, 2) pixels. Returns camera, rms_px, mean_px, max_px, init_rms_px, views (name,
     used, reject_reason, rms_px, cam_from_board), views_used, views_rejected, coverage
     fractions, corner_sigma_px, warnings, converged, report."""
+
+# handfit/hand_fit.h
+class HandFitOptions:
+    use_2d: bool
+    sigma_2d_px: float  # 2
+    cauchy_2d: float  # 3 sigmas
+    use_3d: bool
+    sigma_3d_m: float  # 0.005
+    cauchy_3d: float
+    remask_sigmas: float  # 4
+    use_angle_limits: bool
+    angle_sigma_rad: float  # 0.02
+    use_temporal: bool
+    translation_step_sigma_m: float  # 0.01
+    pose_acceleration_sigma: float  # 0.05
+    rotation_acceleration_sigma_rad: float  # 0.05
+    shape_sigma: float  # 1
+    estimate_shape: bool  # True
+    fixed_shape: Array
+    joint: bool  # True
+    max_iterations_frame: int  # 20
+    max_iterations_joint: int  # 30
+    min_keypoints: int  # 6
+    threads: int  # 1
+
+def fit_hand(model: HandModel, rig: Rig, pixels: ArrayLike, keypoints3d: ArrayLike,
+             scores: Optional[ArrayLike] = None, valid: Optional[ArrayLike] = None,
+             **options: Any) -> SimpleNamespace:
+    """Seed 003 C.3's fit of one hand over consecutive frames: pixels (F, V, 21, 2) (NaN:
+    not seen), keypoints3d (F, 21, 3) rig frame metres (NaN: none), scores (F, V, 21),
+    valid (F, V, 21). Returns shape (10,), fitted (F,), global_rotation (F, 3),
+    hand_pose (F, P), translation (F, 3), keypoints (F, 21, 3), reprojection_px,
+    keypoint3d_m, frames, skipped, iterations, seconds."""
 
 # sim/hands_multiview_world.h
 class RigKind(Enum):
