@@ -20,7 +20,7 @@ pybind11_add_module(hoikit_python NO_EXTRAS
   module.cc arrays.cc options.cc errors.cc core.cc geometry.cc camera.cc calibration_io.cc
   triangulation.cc robust_triangulation.cc smoothing.cc markers.cc body_pose.cc
   sync.cc ranging.cc metrics.cc hand.cc object_metrics.cc fields.cc ranging_paper.cc
-  hand_detections.cc sim_hands.cc boards.cc intrinsics.cc hand_fit.cc)
+  hand_detections.cc sim_hands.cc sim_box.cc boards.cc intrinsics.cc hand_fit.cc)
 # The rig, intrinsics and hand model files are compiled into the module from io/calibration/ rather
 # than linked from hoikit_io: that library links every algorithm library (its formats
 # store their types), which would all have to be compiled -fPIC (below) for four files.
@@ -30,20 +30,23 @@ target_sources(hoikit_python PRIVATE
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/calibration/rig_yaml.cc
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/tracking/pose_check.cc
   ${PROJECT_SOURCE_DIR}/src/hoikit/io/hands/hand_mesh_file.cc)
-# Likewise the pieces of sim/ (the hands-multiview world), detect/ (boards) and calib/
-# (intrinsics) that the bindings use: those libraries link many others (sim links
-# physics, object_pose, interaction, multiview), about 90 files that would all have to
-# be compiled -fPIC again, against 9 compiled here.
+# Likewise the pieces of sim/ (the hands-multiview and box worlds), detect/ (boards) and
+# calib/ (intrinsics) that the bindings use: those libraries link many others (sim
+# links object_pose, interaction, multiview, ...), about 90 files that would all have to
+# be compiled -fPIC again, against 18 compiled here.
 set(HOIKIT_SRC ${PROJECT_SOURCE_DIR}/src/hoikit)
 target_sources(hoikit_python PRIVATE
   ${HOIKIT_SRC}/sim/hands_multiview_world.cc ${HOIKIT_SRC}/sim/hand_motion.cc
-  ${HOIKIT_SRC}/sim/held_object.cc
+  ${HOIKIT_SRC}/sim/held_object.cc ${HOIKIT_SRC}/sim/box_world.cc
+  ${HOIKIT_SRC}/sim/box_panels.cc ${HOIKIT_SRC}/sim/gripper.cc ${HOIKIT_SRC}/sim/aruco_pattern.cc
+  ${HOIKIT_SRC}/sim/grasp_forces.cc ${HOIKIT_SRC}/sim/mass_model.cc ${HOIKIT_SRC}/sim/scene.cc
+  ${HOIKIT_SRC}/sim/wide_camera.cc ${HOIKIT_SRC}/sim/visible_corners.cc
   ${HOIKIT_SRC}/detect/board_detection.cc ${HOIKIT_SRC}/detect/chessboard_detection.cc
   ${HOIKIT_SRC}/calib/intrinsics.cc ${HOIKIT_SRC}/calib/intrinsics_init.cc
   ${HOIKIT_SRC}/calib/coverage.cc ${HOIKIT_SRC}/calib/projection_uncertainty.cc)
 target_link_libraries(hoikit_python PRIVATE hoikit_io_base hoikit_multiview hoikit_tracking
                       hoikit_sync hoikit_hand hoikit_ranging hoikit_metrics hoikit_handfit
-                      Ceres::ceres ${OpenCV_LIBS})
+                      hoikit_physics Ceres::ceres ${OpenCV_LIBS})
 # The symbols of hoikit's static libraries stay inside the module, which exports only
 # its init function.
 target_link_options(hoikit_python PRIVATE -Wl,--exclude-libs,ALL)

@@ -21,6 +21,7 @@ void BindMetrics(py::module_& m);
 void BindObjectMetrics(py::module_& m);
 void BindFields(py::module_& m);
 void BindSimHands(py::module_& m);
+void BindSimBox(py::module_& m);
 void BindBoards(py::module_& m);
 void BindIntrinsics(py::module_& m);
 void BindHandFit(py::module_& m);
@@ -46,6 +47,7 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindObjectMetrics(m);
   hp::BindFields(m);
   hp::BindSimHands(m);
+  hp::BindSimBox(m);
   hp::BindBoards(m);
   hp::BindIntrinsics(m);
   hp::BindHandFit(m);

@@ -1,6 +1,6 @@
 """Type stubs of hoikit._hoikit, continued (_hoikit.pyi has the conventions):
-calibration boards, intrinsic calibration, the hand fit and the hands-multiview
-simulator's world as arrays. A stub-only
+calibration boards, intrinsic calibration, the hand fit and the simulators' worlds
+(the box, hands-multiview) as arrays. A stub-only
 module: the names are _hoikit's."""
 from enum import Enum
 from types import SimpleNamespace
@@ -86,6 +86,34 @@ def fit_hand(model: HandModel, rig: Rig, pixels: ArrayLike, keypoints3d: ArrayLi
     valid (F, V, 21). Returns shape (10,), fitted (F,), global_rotation (F, 3),
     hand_pose (F, P), translation (F, 3), keypoints (F, 21, 3), reprojection_px,
     keypoint3d_m, frames, skipped, iterations, seconds."""
+
+# sim/box_world.h, visible_corners.h
+class BoxWorldOptions:
+    seed: int  # 1
+    steps: int  # 20
+    dictionary: str  # DICT_4X4_250
+    box_size_m: float  # 0.5
+    panel_marker_side_m: float  # 0.09
+    object_marker_side_m: float  # 0.035
+    fingertip_side_m: float  # 0.02
+    fingertip_marker_side_m: float  # 0.014
+    pad_m: float  # 0.002
+    thumb_shift_m: float  # 0.0005
+    thumb_twist_rad: float  # 0.015
+
+class BoxWorld:
+    """Seed 004's acquisition box with exact truth (box frame, metres)."""
+    rig: Rig
+    box_markers: SimpleNamespace  # ids (M,), corners (M, 4, 3), parts
+    object_markers: SimpleNamespace
+    fingertip_markers: SimpleNamespace
+    rotation_rad: list[float]
+    box_from_object: Array  # (S, 4, 4)
+    object_from_finger: Array  # (S, 4, 4, 4)
+    def visible_corners(self, step: int, camera: int) -> SimpleNamespace:
+        """ids (K,), corner (K,), pixels (K, 2), body (K,) 0 box, 1 object, 2-5 fingers."""
+
+def box_world(**options: Any) -> BoxWorld: """Keywords: BoxWorldOptions."""
 
 # sim/hands_multiview_world.h
 class RigKind(Enum):
