@@ -44,8 +44,11 @@ std::vector<double> ReadDoubles(const std::string& path, std::size_t count) {
   return values;
 }
 
+// One untimed run first: each block is a new process, whose first run would also pay
+// for first-touch page faults and TBB's start (the Python side's process is warm).
 template <class F>
 void Time(const char* name, int repetitions, F&& f) {
+  f();
   std::vector<double> wall, cpu;
   for (int r = 0; r < repetitions; ++r) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -1,7 +1,8 @@
 """The Python module's overhead, like for like: each Python call against a C++ program
 (bench/python_parity_bench.cc) doing the same work on the same data, which this script
 writes as raw float64 files. The two sides alternate in blocks, on the same number of
-threads, and each reports the median wall time of its repetitions.
+threads, each block starting with an untimed run; the medians of the runs' wall and
+process CPU times are reported.
 
 - triangulate: hoikit.triangulate_robust on P points x 12 views (testing::RingRig's
   ring, 2 px noise, 20 % gross errors of 12-150 px, scores 0.5-1) against the C++ work
@@ -45,7 +46,7 @@ def run_cpp(program, threads, *args):
 
 
 def time_python(reps, call, times):
-    result = None
+    result = call()  # untimed, as the C++ side's first run
     for _ in range(reps):
         wall, cpu = time.perf_counter(), time.process_time()
         result = call()
