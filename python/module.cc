@@ -16,7 +16,15 @@ void BindSync(py::module_& m);
 void BindHand(py::module_& m);
 void BindBodyPose(py::module_& m);
 void BindRanging(py::module_& m);
+void BindRangingPaper(py::module_& m);
 void BindMetrics(py::module_& m);
+void BindObjectMetrics(py::module_& m);
+void BindFields(py::module_& m);
+void BindSimHands(py::module_& m);
+void BindSimBox(py::module_& m);
+void BindBoards(py::module_& m);
+void BindIntrinsics(py::module_& m);
+void BindHandFit(py::module_& m);
 }  // namespace hoikit::python
 
 PYBIND11_MODULE(_hoikit, m) {
@@ -34,5 +42,13 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindHand(m);
   hp::BindBodyPose(m);
   hp::BindRanging(m);
+  hp::BindRangingPaper(m);
   hp::BindMetrics(m);
+  hp::BindObjectMetrics(m);
+  hp::BindFields(m);
+  hp::BindSimHands(m);
+  hp::BindSimBox(m);
+  hp::BindBoards(m);
+  hp::BindIntrinsics(m);
+  hp::BindHandFit(m);
 }
