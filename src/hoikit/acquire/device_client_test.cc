@@ -149,12 +149,14 @@ TEST_F(ConnectedClient, ASilentDeviceIsReportedAsStoppedAnswering) {
     EXPECT_THAT(e.message(), HasSubstr("stopped answering"));
     EXPECT_THAT(e.message(), HasSubstr("STATUS"));
   }
-  // 4 attempts of 50 ms, then reopening for 1 s: each reopening says HELLO 4 times and
-  // takes at least 0.22 s, so 1 to 5 reopenings start before the deadline (no clock
-  // in the test: a loaded machine only makes fewer).
-  EXPECT_EQ(client.counters().timeouts % 4, 0);
-  EXPECT_GE(client.counters().timeouts, 4 + 4);
-  EXPECT_LE(client.counters().timeouts, 4 + 4 * 5);
+  // 4 attempts of 50 ms, then reopening the port for 1 s, each reopening saying HELLO
+  // until the deadline. How many reopenings fit in that second depends on the machine
+  // (at load 10 a pseudo-terminal read can return early, and 100 runs gave up to 6
+  // reopenings and a partial last one), so only what holds on any machine is checked:
+  // the request's own 4 timeouts, at least one reopening that was not answered, and
+  // no reconnection.
+  EXPECT_GE(client.counters().timeouts, 4 + 1);
+  EXPECT_EQ(client.counters().reconnects, 0);
 }
 
 TEST(DeviceClient, ReconnectsThroughARecreatedLinkAndResendsAQuery) {
