@@ -99,6 +99,40 @@ std::map<std::string, ConditionBias> LearnBiases(
   return out;
 }
 
+// The oracle's relative distance deviation of a frame, 0 when singular.
+double OracleRelStd(const LabelledFrame& f, const Camera& camera) {
+  const auto sd = DistanceCrbStd(f.bound, camera);
+  return sd ? *sd / f.bound.Centre().norm() : 0.0;
+}
+
+// The CRB (pixels) of the contraction estimate `c` of environment `e` from the frames it
+// was estimated from (information_bound.h item 2); 0 without an estimate.
+double ContractionStd(const RangingDataset& data, Environment e, const ConditionBias& c,
+                      DetectorBiasSource mode) {
+  std::vector<ContractionSample> samples;
+  if (c.source == "fit") {
+    bool labelled = true;
+    for (const LabelledFrame& f : data.fit) labelled = labelled && f.subject >= 0;
+    for (const LabelledFrame& f : data.fit) {
+      if (mode != DetectorBiasSource::kFitFrames && f.condition.environment != e) continue;
+      samples.push_back({ContractionResponse(f.bound, data.camera),
+                         OracleRelStd(f, data.camera), labelled ? f.subject : 0});
+    }
+  } else if (c.source == "online") {
+    // Groups: the true constant-distance runs (subject × distance × occlusion).
+    for (const LabelledFrame& f : data.test) {
+      if (f.condition.environment != e) continue;
+      const int group = (f.subject * 1000 + f.condition.distance_cm) * 2 +
+                        (f.condition.occluded ? 1 : 0);
+      samples.push_back(
+          {ContractionResponse(f.bound, data.camera), OracleRelStd(f, data.camera), group});
+    }
+  } else {
+    return 0.0;
+  }
+  return ContractionCrb(samples).value_or(0.0);
+}
+
 }  // namespace
 
 std::string_view DetectorBiasSourceName(DetectorBiasSource source) {
@@ -146,10 +180,28 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
     out.subjects.back().detector_bias_source = calibration_source;
   }
 
+  // The information-matched limit's terms (information_bound.h).
+  for (Environment e : kEnvironments) {
+    const std::string key = EnvironmentKey(e);
+    out.contraction_std_px[key] = ContractionStd(data, e, out.bias_by_environment.at(key),
+                                                 options.detector_bias_source);
+  }
+  std::vector<double> calibration_response;
+  for (const auto& frames : data.calibration_bound) {
+    out.scale_rel_std.push_back(CalibrationScaleCrb(frames, data.camera).value_or(0.0));
+    double sum = 0.0;
+    for (const PalmBoundFrame& f : frames) sum += ContractionResponse(f, data.camera);
+    calibration_response.push_back(frames.empty() ? 0.0 : sum / frames.size());
+  }
+  const std::string calibration_key = EnvironmentKey(data.calibration_environment);
+  const bool one_estimate =
+      options.detector_bias_source == DetectorBiasSource::kFitFrames;
+
   struct Row {
     std::array<std::optional<double>, 5> d;
     std::array<RangeStatus, 5> status;
     std::optional<double> limit;
+    std::optional<double> info_limit;
     int palm_keypoints = 0;
   };
   std::vector<Row> rows(data.test.size());
@@ -181,7 +233,20 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
     row.status[4] = h.status;
     if (h.status == RangeStatus::kOk) row.d[4] = h.distance;
     if (const auto sd = DistanceCrbStd(f.bound, data.camera)) {
-      row.limit = ExpectedRelativeError(*sd, f.bound.Centre().norm());
+      const double d = f.bound.Centre().norm();
+      row.limit = ExpectedRelativeError(*sd, d);
+      FrameInformation info;
+      const std::string key = EnvironmentKey(f.condition.environment);
+      if (f.subject >= 0 && f.subject < static_cast<int>(out.scale_rel_std.size())) {
+        info.scale_rel_std = out.scale_rel_std[f.subject];
+        info.calibration_response = calibration_response[f.subject];
+      }
+      info.calibration_contraction_std = out.contraction_std_px.at(calibration_key);
+      info.frame_contraction_std = out.contraction_std_px.at(key);
+      info.shared_contraction = one_estimate || key == calibration_key;
+      row.info_limit = ExpectedRelativeError(
+          InformationMatchedStd(*sd, d, ContractionResponse(f.bound, data.camera), info),
+          d);
     }
   });
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -192,8 +257,9 @@ RangingEvaluation EvaluateRanging(const RangingDataset& data,
       const std::string name = kRangingModelNames[m];
       if (rows[i].d[m]) {
         out.table.AddEstimate(name, f.condition, *rows[i].d[m], f.distance);
-        out.bounds.Add(name, f.condition,
-                       std::abs(*rows[i].d[m] - f.distance) / f.distance, rows[i].limit);
+        const double rel = std::abs(*rows[i].d[m] - f.distance) / f.distance;
+        out.bounds.Add(name, f.condition, rel, rows[i].limit);
+        out.info_bounds.Add(name, f.condition, rel, rows[i].info_limit);
         if (four) ++out.ranged_with_4_palm[name];
       } else {
         out.table.AddMissing(name, f.condition);

@@ -25,6 +25,7 @@
 #include "hoikit/ranging/bound_comparison.h"
 #include "hoikit/ranging/detector_bias.h"
 #include "hoikit/ranging/evaluation.h"
+#include "hoikit/ranging/information_bound.h"
 #include "hoikit/ranging/online_bias.h"
 #include "hoikit/ranging/palm_pose.h"
 #include "hoikit/ranging/ranging_bound.h"
@@ -52,6 +53,9 @@ struct RangingDataset {
   Environment calibration_environment = Environment::kIndoor;  // of the sequences below
   std::vector<LabelledFrame> fit;
   std::vector<std::vector<HandDetection>> calibration;  // per subject
+  // Per subject, the calibration frames' truth and noise (information_bound.h); may be
+  // empty (then the information-matched limit has no palm-scale term).
+  std::vector<std::vector<PalmBoundFrame>> calibration_bound;
   std::vector<LabelledFrame> test;
 };
 
@@ -87,8 +91,15 @@ struct RangingEvaluation {
   // The calibration environment's correction (zero when none).
   DetectorBias detector_bias;
   std::map<std::string, ConditionBias> bias_by_environment;  // "indoor", "outdoor"
-  // Every model against the limit on its own frames; BoundTable keys.
+  // Every model against the limit on its own frames; BoundTable keys. `bounds`: the
+  // oracle limit (ranging_bound.h); `info_bounds`: the information-matched limit
+  // (information_bound.h) on the same frames, the one the targets are read against.
   BoundTable bounds;
+  BoundTable info_bounds;
+  // Its terms: per subject the calibrated palm scale's relative σ, per environment
+  // the contraction estimate's σ (pixels; 0 without an estimate).
+  std::vector<double> scale_rel_std;
+  std::map<std::string, double> contraction_std_px;
   std::vector<PalmCalibration> subjects;
   int test_frames = 0;
   // Frames without a distance per model and reason (RangeStatusName).

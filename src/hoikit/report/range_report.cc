@@ -189,20 +189,32 @@ json BoundCellJson(const BoundCell& c) {
 
 void PrintBounds(const RangingEvaluation& eval, FILE* out) {
   std::fprintf(out,
-               "\nAgainst the limit on each model's own frames (MRE ± standard error; "
-               "limit mean, median; MRE / limit mean):\n");
-  std::fprintf(out, "  %-7s %-13s %6s %16s %9s %9s %7s\n", "model", "condition", "frames",
-               "MRE", "limit", "median", "ratio");
+               "\nAgainst the limits on each model's own frames (MRE ± standard error; "
+               "oracle limit mean, median, MRE / mean; information-matched limit mean, "
+               "median, MRE / mean — ranging/information_bound.h):\n");
+  std::fprintf(out, "  %-7s %-13s %6s %16s %9s %9s %7s %9s %9s %7s\n", "model",
+               "condition", "frames", "MRE", "oracle", "median", "ratio", "info", "median",
+               "ratio");
   for (int m = 0; m < 5; ++m) {
     for (const char* c : kBoundCells) {
       const BoundCell* cell = eval.bounds.Find(kRows[m], c);
-      if (cell == nullptr || cell->frames == 0) continue;
-      std::fprintf(out, "  %-7s %-13s %6d %7.2f ± %4.2f %% %8.2f%% %8.2f%% %6.2fx\n",
+      const BoundCell* info = eval.info_bounds.Find(kRows[m], c);
+      if (cell == nullptr || cell->frames == 0 || info == nullptr) continue;
+      std::fprintf(out,
+                   "  %-7s %-13s %6d %7.2f ± %4.2f %% %8.2f%% %8.2f%% %6.2fx %8.2f%% "
+                   "%8.2f%% %6.2fx\n",
                    kRows[m], c, cell->frames, 100.0 * cell->Mre(),
                    100.0 * cell->MreStdError(), 100.0 * cell->LimitMean(),
-                   100.0 * cell->LimitMedian(), cell->Ratio());
+                   100.0 * cell->LimitMedian(), cell->Ratio(), 100.0 * info->LimitMean(),
+                   100.0 * info->LimitMedian(), info->Ratio());
     }
   }
+  std::fprintf(out, "Information-matched limit's terms: calibrated palm scale σ");
+  for (double s : eval.scale_rel_std) std::fprintf(out, " %.3f%%", 100.0 * s);
+  std::fprintf(out, "; contraction σ");
+  for (const auto& [env, s] : eval.contraction_std_px)
+    std::fprintf(out, " %s %.3f px", env.c_str(), s);
+  std::fprintf(out, "\n");
 }
 
 void PrintCoverage(const RangingEvaluation& eval, FILE* out) {
@@ -256,6 +268,12 @@ json RangeEvalJson(const RangeEvalSummary& summary) {
   for (const auto& [model, cells] : eval.bounds.models()) {
     for (const auto& [key, cell] : cells) j["bounds"][model][key] = BoundCellJson(cell);
   }
+  for (const auto& [model, cells] : eval.info_bounds.models()) {
+    for (const auto& [key, cell] : cells)
+      j["info_bounds"][model][key] = BoundCellJson(cell);
+  }
+  j["info_bound_terms"] = {{"scale_rel_std", eval.scale_rel_std},
+                           {"contraction_std_px", eval.contraction_std_px}};
   j["coverage_4_palm_keypoints"] = {{"frames", eval.frames_with_4_palm},
                                     {"ranged", eval.ranged_with_4_palm}};
   j["fusion_rel_sigma"] = {{"snn", eval.paper.snn_rel_sigma},

@@ -346,8 +346,13 @@ RangingDataset ToRangingDataset(const HandsMonoSession& session) {
   for (const auto& f : session.test) d.test.push_back(ToLabelledFrame(f));
   for (const auto& s : session.subjects) {
     std::vector<HandDetection> seq;
-    for (const auto& f : s.calibration) seq.push_back(f.keypoints.hands.at(0));
+    std::vector<PalmBoundFrame> bound;
+    for (const auto& f : s.calibration) {
+      seq.push_back(f.keypoints.hands.at(0));
+      bound.push_back(ToLabelledFrame(f).bound);
+    }
     d.calibration.push_back(std::move(seq));
+    d.calibration_bound.push_back(std::move(bound));
   }
   return d;
 }

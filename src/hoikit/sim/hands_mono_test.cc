@@ -152,6 +152,28 @@ TEST_F(HandsMonoBenchmark, NoModelBeatsTheLimitInAnyCell) {
   }
 }
 
+// The information-matched limit (ranging/information_bound.h) adds what the estimator
+// does not know to the oracle's: frame by frame it is at least the oracle limit, and
+// the calibration and contraction terms are there (positive) but small.
+TEST_F(HandsMonoBenchmark, InformationMatchedLimitIsAtLeastTheOracle) {
+  for (const char* m : kRangingModelNames) {
+    const BoundCell& oracle = *eval_->bounds.Find(m, "all");
+    const BoundCell& info = *eval_->info_bounds.Find(m, "all");
+    ASSERT_EQ(info.limit.size(), oracle.limit.size()) << m;
+    for (std::size_t i = 0; i < info.limit.size(); ++i)
+      ASSERT_GE(info.limit[i], oracle.limit[i]) << m << " frame " << i;
+    EXPECT_LE(info.LimitMean(), 1.5 * oracle.LimitMean()) << m;
+  }
+  for (double s : eval_->scale_rel_std) {
+    EXPECT_GT(s, 0.0);
+    EXPECT_LT(s, 0.01);
+  }
+  for (const auto& [env, s] : eval_->contraction_std_px) {
+    EXPECT_GT(s, 0.0) << env;
+    EXPECT_LT(s, 0.5) << env;
+  }
+}
+
 // hoikit's coverage: a distance for (nearly) every frame with 4 usable palm keypoints.
 TEST_F(HandsMonoBenchmark, HoikitRangesEveryFrameWithFourPalmKeypoints) {
   ASSERT_GT(eval_->frames_with_4_palm, 0);

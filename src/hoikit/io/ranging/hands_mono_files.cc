@@ -195,11 +195,14 @@ RangingDataset ReadHandsMonoDataset(const std::filesystem::path& dir) {
     data.test = ReadLabelled(dir, meta.at("test"));
     for (const json& s : meta.at("subjects")) {
       std::vector<HandDetection> seq;
+      std::vector<PalmBoundFrame> bound;
       for (const LabelledFrame& f : ReadLabelled(dir, s.at("calibration"))) {
         seq.push_back(f.detection);
+        bound.push_back(f.bound);
         data.calibration_environment = f.condition.environment;
       }
       data.calibration.push_back(std::move(seq));
+      data.calibration_bound.push_back(std::move(bound));
     }
   } catch (const json::exception& e) {
     ThrowBadInput(std::string("malformed: ") + e.what(), {meta_path.string()});
