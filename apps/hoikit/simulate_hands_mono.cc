@@ -48,6 +48,9 @@ void AddSimulateHandsMono(CLI::App& group, SubcommandAction* action) {
   sub->add_option("--calibration-frames", f->options.calibration_frames,
                   "Frames of each subject's Algorithm 1 sequence");
   sub->add_option("--fit-frames", f->options.fit_frames, "Frames for the SNN fit");
+  sub->add_option("--fit-outdoor-fraction", f->options.fit_outdoor_fraction,
+                  "Share of the fit frames taken outdoors, each fit hand in both "
+                  "environments (0-1, default 0.5; 0: indoor fit frames only)");
   sub->add_flag("--force", f->force,
                 "Write into a non-empty folder, replacing an earlier session there");
   sub->add_flag("--json", f->json, "Print a JSON summary");

@@ -135,11 +135,13 @@ void DetectorBiasOptions::Check() const {
   pose.Check();
 }
 
-void RemoveDetectorBias(double contraction_px, PalmObservation* obs) {
+void RemoveDetectorBias(double contraction_px, PalmObservation* obs,
+                        const Eigen::Vector2d* centre_px) {
   if (contraction_px == 0.0) return;
   Eigen::Vector2d c;
   double radius;
   if (!PalmCentroid(*obs, &c, &radius)) return;
+  if (centre_px != nullptr) c = *centre_px;
   for (int i = 0; i < kNumHandKeypoints; ++i) {
     if (!obs->usable[i]) continue;
     const Eigen::Vector2d offset = obs->pixel[i] - c;

@@ -72,8 +72,12 @@ struct DetectorBiasOptions {
 
 // Moves every usable keypoint of `obs` `contraction_px` away from the centroid of its
 // usable palm keypoints (pixels and normalised coordinates together); a negative value
-// moves them towards it, never past it.
-void RemoveDetectorBias(double contraction_px, PalmObservation* obs);
+// moves them towards it, never past it. `centre_px` (undistorted pixels), when given,
+// replaces that centroid: the detector contracts towards the centroid of all five palm
+// keypoints, which an occluded frame's usable ones (some missing, some guessed far
+// off) misplace by up to a tenth of the palm; a pose solved once predicts it.
+void RemoveDetectorBias(double contraction_px, PalmObservation* obs,
+                        const Eigen::Vector2d* centre_px = nullptr);
 
 // `groups[i]` says which hand frame i shows (any integers; empty: all one hand).
 // Frames without all five palm keypoints (the radius must mean the same in every frame)

@@ -1,5 +1,7 @@
 #include "hoikit/ranging/palm_pnp_ranging.h"
 
+#include <algorithm>
+
 #include "hoikit/hand/hand_model.h"
 #include "hoikit/ranging/detector_bias.h"
 
@@ -51,6 +53,23 @@ HoikitRange RangeHoikit(const PalmObservation& obs, const PalmCalibration* subje
     PalmObservation debiased = obs;
     RemoveDetectorBias(subject->detector_contraction_px, &debiased);
     pose = SolvePalmPose(debiased, layout, options, prior_normal);
+    // A palm keypoint missing, muted or rejected: the usable ones' centroid is not the
+    // one the detector contracted towards. Once more about the centroid the pose
+    // predicts for all five (detector_bias.h).
+    const bool partial = std::any_of(pose.weight.begin(), pose.weight.end(),
+                                     [](double w) { return w < 1.0; });
+    if (pose.status == RangeStatus::kOk && partial) {
+      Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+      for (const Eigen::Vector3d& x : layout) {
+        const Eigen::Vector3d y = pose.cam_from_palm * x;
+        centre += (obs.principal_point + obs.focal_xy.cwiseProduct(y.head<2>() / y.z())) / 5.0;
+      }
+      const Eigen::Vector3d normal = pose.PalmNormal();
+      debiased = obs;
+      RemoveDetectorBias(subject->detector_contraction_px, &debiased, &centre);
+      const PalmPose again = SolvePalmPose(debiased, layout, options, &normal);
+      if (again.status == RangeStatus::kOk) pose = again;
+    }
   } else {
     pose = SolvePalmPose(obs, layout, options, prior_normal);
   }

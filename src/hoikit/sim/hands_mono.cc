@@ -117,6 +117,8 @@ void HandsMonoOptions::Check() const {
                       complex_fraction >= 0 && complex_fraction <= 1);
   HOIKIT_CHECK_OPTION(HandsMonoOptions, fit_subjects, fit_subjects >= 1);
   HOIKIT_CHECK_OPTION(HandsMonoOptions, fit_frames, fit_frames >= 20);
+  HOIKIT_CHECK_OPTION(HandsMonoOptions, fit_outdoor_fraction,
+                      fit_outdoor_fraction >= 0 && fit_outdoor_fraction <= 1);
   HOIKIT_CHECK_OPTION(HandsMonoOptions, fit_min_distance, fit_min_distance > 0.05);
   HOIKIT_CHECK_OPTION(HandsMonoOptions, fit_max_distance,
                       fit_max_distance > fit_min_distance);
@@ -306,14 +308,21 @@ HandsMonoSession SimulateHandsMono(const HandsMonoOptions& options) {
     Placement p{Eigen::Matrix3d(cam_from_world * kWorldFromHandFacing *
                                 Rot({1, 0, 0}, 0.08 * wx) * Rot({0, 1, 0}, 0.08 * wy)),
                 distance * (cam_from_world * dir_world)};
-    HandsMonoFrame frame = MakeFrame(camera, Place(in_hand, p), fit_sides[s],
-                                     fit_sizes[s], options.indoor, false, rng);
+    // The hand's k-th frame is outdoors when k · fraction crosses an integer: each hand
+    // gets its share, evenly spread over its frames.
+    const int k = f / options.fit_subjects;
+    const bool outdoor = std::floor((k + 1) * options.fit_outdoor_fraction) >
+                         std::floor(k * options.fit_outdoor_fraction);
+    HandsMonoFrame frame =
+        MakeFrame(camera, Place(in_hand, p), fit_sides[s], fit_sizes[s],
+                  outdoor ? options.outdoor : options.indoor, false, rng);
     frame.keypoints.frame = f;
     frame.keypoints.t = f / options.fps;
     frame.truth.sequence = "fit";
     frame.truth.subject = options.subjects + s;  // whose hand, not a test subject
     frame.truth.condition = {static_cast<int>(std::lround(distance * 100)),
-                             Environment::kIndoor, false};
+                             outdoor ? Environment::kOutdoor : Environment::kIndoor,
+                             false};
     frame.truth.pose = PoseName(preset);
     session.fit.push_back(std::move(frame));
   }

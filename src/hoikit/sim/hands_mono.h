@@ -14,7 +14,8 @@
 //                distance, drifting into the centre of the image (frames before it is
 //                centred, and a few low-confidence ones, must be rejected);
 //   fit:         other subjects at known distances 15-110 cm, palm towards the device,
-//                for the SNN of §3.1 and hoikit's detector-bias estimate.
+//                for the SNN of §3.1 and hoikit's detector-bias estimate; a share
+//                (fit_outdoor_fraction) of each fit hand's frames outdoors.
 // World frame: x right, y down, z forward from the device towards the user (see
 // ranging/paper_geometry.h). The user's palm faces the device: palm normal along -z.
 #pragma once
@@ -44,6 +45,11 @@ struct HandsMonoOptions {
   double complex_fraction = 0.3;  // share of each test sequence in a complex pose
   int fit_subjects = 6;
   int fit_frames = 600;
+  // Share of the fit frames taken outdoors (the outdoor detector), spread evenly over
+  // every fit hand so each hand is seen in both environments: the per-condition
+  // detector-bias fit (ranging/session_evaluation.h) then has labelled frames of each
+  // condition. 0 gives the indoor-only fit of earlier releases.
+  double fit_outdoor_fraction = 0.5;
   double fit_min_distance = 0.15;  // metres
   double fit_max_distance = 1.10;
   int calibration_frames = 90;
