@@ -94,8 +94,14 @@ TEST_F(HandsMonoBenchmark, Model1GrowsWithDistanceAndModel4BeatsItEverywhere) {
 TEST_F(HandsMonoBenchmark, LearnsTheDetectorContraction) {
   const DetectorBias& b = eval_->detector_bias;
   EXPECT_NEAR(b.contraction_px, HandsMonoOptions{}.indoor.bias_px, 0.5);
-  EXPECT_GT(b.frames, 400);
-  EXPECT_EQ(b.hands, HandsMonoOptions{}.fit_subjects);
+  const HandsMonoOptions defaults;
+  EXPECT_GT(b.frames, 0.9 * (1.0 - defaults.fit_outdoor_fraction) * defaults.fit_frames);
+  EXPECT_EQ(b.hands, defaults.fit_subjects);
+  // The outdoor fit frames give the outdoor contraction its own fit (it reads high by
+  // ~0.2-0.6 px on seeds 0-2: docs/ranging.md).
+  const ConditionBias& outdoor = eval_->bias_by_environment.at("outdoor");
+  EXPECT_EQ(outdoor.source, "fit");
+  EXPECT_NEAR(outdoor.bias.contraction_px, defaults.outdoor.bias_px, 0.8);
   // Without it hoikit drifts with distance like model1, only less.
   RangingEvaluationOptions raw;
   raw.detector_bias_source = DetectorBiasSource::kNone;
