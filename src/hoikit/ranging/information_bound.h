@@ -54,8 +54,11 @@
 // Excluded on purpose: the part of the contraction proportional to the hand's size in
 // an environment without labelled frames (a pure scale no unlabelled stream reveals:
 // an error hoikit makes, counted against it, not a limit); the palm's shape errors.
-// Measured (default session, seed 0): the calibrated scale's σ is ~0.1 %, the
-// contraction's ~0.05 px (fit) to ~0.1 px (online); see docs/ranging.md for the tables.
+// Measured (default session, seeds 0-2): the calibrated scale's σ is 0.10 % per
+// subject (90 frames at 40 cm), the contraction's ~0.06 px (indoor fit frames) to
+// ~0.2 px (online, outdoors); the limit rises 1-2 % over the oracle's (e.g. seed 0
+// outdoor 1.98 → 2.00 %). A Monte-Carlo of CalibratePalm matches the scale bound to
+// 0.98× (information_bound_test.cc). Tables: docs/ranging.md.
 #pragma once
 
 #include <optional>

@@ -30,7 +30,12 @@ struct HoikitRange {
 // The average hand's palm layout in the PalmCalibration::layout convention.
 std::array<Eigen::Vector3d, 5> AveragePalmLayout(HandSide side);
 
-// `subject` may be null. A subject calibrated on the other hand is mirrored.
+// `subject` may be null. A subject calibrated on the other hand is mirrored. With the
+// subject's detector contraction: removed about the usable palm keypoints' centroid,
+// and, when a palm keypoint was missing, muted by its score or rejected, removed again
+// about the centroid of all five as the first pose projects them (the detector
+// contracts towards the full palm's centroid) and solved once more: occluded frames
+// cost two solves. Seed 0, occlusion: 2.43 → 2.30 % MRE (docs/ranging.md).
 HoikitRange RangeHoikit(const PalmObservation& obs, const PalmCalibration* subject,
                         const PalmPoseOptions& options = {},
                         const Eigen::Vector3d* prior_normal = nullptr);

@@ -189,7 +189,7 @@ json BoundCellJson(const BoundCell& c) {
 
 void PrintBounds(const RangingEvaluation& eval, FILE* out) {
   std::fprintf(out,
-               "\nAgainst the limits on each model's own frames (MRE ± standard error; "
+               "\nAgainst the limit on each model's own frames (MRE ± standard error; "
                "oracle limit mean, median, MRE / mean; information-matched limit mean, "
                "median, MRE / mean — ranging/information_bound.h):\n");
   std::fprintf(out, "  %-7s %-13s %6s %16s %9s %9s %7s %9s %9s %7s\n", "model",
