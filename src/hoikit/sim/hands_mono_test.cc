@@ -94,8 +94,14 @@ TEST_F(HandsMonoBenchmark, Model1GrowsWithDistanceAndModel4BeatsItEverywhere) {
 TEST_F(HandsMonoBenchmark, LearnsTheDetectorContraction) {
   const DetectorBias& b = eval_->detector_bias;
   EXPECT_NEAR(b.contraction_px, HandsMonoOptions{}.indoor.bias_px, 0.5);
-  EXPECT_GT(b.frames, 400);
-  EXPECT_EQ(b.hands, HandsMonoOptions{}.fit_subjects);
+  const HandsMonoOptions defaults;
+  EXPECT_GT(b.frames, 0.9 * (1.0 - defaults.fit_outdoor_fraction) * defaults.fit_frames);
+  EXPECT_EQ(b.hands, defaults.fit_subjects);
+  // The outdoor fit frames give the outdoor contraction its own fit (it reads high by
+  // ~0.2-0.6 px on seeds 0-2: docs/ranging.md).
+  const ConditionBias& outdoor = eval_->bias_by_environment.at("outdoor");
+  EXPECT_EQ(outdoor.source, "fit");
+  EXPECT_NEAR(outdoor.bias.contraction_px, defaults.outdoor.bias_px, 0.8);
   // Without it hoikit drifts with distance like model1, only less.
   RangingEvaluationOptions raw;
   raw.detector_bias_source = DetectorBiasSource::kNone;
@@ -149,6 +155,28 @@ TEST_F(HandsMonoBenchmark, NoModelBeatsTheLimitInAnyCell) {
     // ranged from keypoints guessed far off, where the information is nil).
     const BoundCell& all = *eval_->bounds.Find(m, "all");
     EXPECT_LE(all.without_limit, 0.01 * all.frames) << m;
+  }
+}
+
+// The information-matched limit (ranging/information_bound.h) adds what the estimator
+// does not know to the oracle's: frame by frame it is at least the oracle limit, and
+// the calibration and contraction terms are there (positive) but small.
+TEST_F(HandsMonoBenchmark, InformationMatchedLimitIsAtLeastTheOracle) {
+  for (const char* m : kRangingModelNames) {
+    const BoundCell& oracle = *eval_->bounds.Find(m, "all");
+    const BoundCell& info = *eval_->info_bounds.Find(m, "all");
+    ASSERT_EQ(info.limit.size(), oracle.limit.size()) << m;
+    for (std::size_t i = 0; i < info.limit.size(); ++i)
+      ASSERT_GE(info.limit[i], oracle.limit[i]) << m << " frame " << i;
+    EXPECT_LE(info.LimitMean(), 1.5 * oracle.LimitMean()) << m;
+  }
+  for (double s : eval_->scale_rel_std) {
+    EXPECT_GT(s, 0.0);
+    EXPECT_LT(s, 0.01);
+  }
+  for (const auto& [env, s] : eval_->contraction_std_px) {
+    EXPECT_GT(s, 0.0) << env;
+    EXPECT_LT(s, 0.5) << env;
   }
 }
 
