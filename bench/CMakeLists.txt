@@ -100,3 +100,7 @@ hoikit_bench(hoikit_touch_bench SOURCES touch_bench.cc
              LIBS hoikit_report hoikit_acquire_testing opencv_imgcodecs opencv_videoio
                   benchmark::benchmark)
 target_compile_definitions(hoikit_touch_bench PRIVATE HOIKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# hoikit calibrate on the synthetic 4-camera ChArUco and AprilGrid sets against
+# MC-Calib's time on this machine: detection and optimisation apart, wall and CPU.
+hoikit_bench(hoikit_board_calibrate_ratio_bench SOURCES board_calibrate_ratio_bench.cc
+             LIBS hoikit_pipeline)

@@ -207,6 +207,7 @@ CalibrateSummary CalibrateCameras(
                        "CalibrateOptions::model_by_camera");
   }
   const auto start = std::chrono::steady_clock::now();
+  const double start_cpu = ProcessCpuSeconds();
   std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (camera, image)
   for (std::size_t c = 0; c < cameras.size(); ++c) {
     for (std::size_t i = 0; i < cameras[c].second.size(); ++i) jobs.emplace_back(c, i);
@@ -225,6 +226,7 @@ CalibrateSummary CalibrateCameras(
   }
   const double detect_s = SecondsSince(start);
   CalibrateSummary summary;
+  summary.detect_cpu_s = ProcessCpuSeconds() - start_cpu;
   summary.cameras.resize(cameras.size());
   ParallelFor(0, cameras.size(), [&](std::size_t c) {
     CameraCalibrationResult& result = summary.cameras[c];
@@ -234,6 +236,7 @@ CalibrateSummary CalibrateCameras(
     Finish(board, options, detections[c], &result);
   });
   summary.seconds = SecondsSince(start);
+  summary.cpu_s = ProcessCpuSeconds() - start_cpu;
   return summary;
 }
 

@@ -60,6 +60,10 @@ struct CameraCalibrationResult {
 struct CalibrateSummary {
   std::vector<CameraCalibrationResult> cameras;  // in the order given
   double seconds = 0.0;                          // wall time of the whole stage
+  // Process CPU time (all threads) of the board detection (decoding included) and of
+  // the whole stage, seconds.
+  double detect_cpu_s = 0.0;
+  double cpu_s = 0.0;
   int NumFailed() const;
   // One paragraph: cameras calibrated, views used and rejected, the range of the
   // reprojection RMS, the cameras that failed and why, the wall time.
