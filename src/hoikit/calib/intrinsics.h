@@ -56,7 +56,7 @@ struct ViewResult {
 
 struct IntrinsicsSummary {
   Camera camera;                  // the calibrated camera
-  double init_rms_px = 0.0;       // RMS of OpenCV's initial calibration, all views
+  double init_rms_px = 0.0;       // RMS of OpenCV's initial calibration (its views)
   std::string init_method;        // which OpenCV routine initialised
   ErrorStats stats;               // per-corner errors over the used views (Table 6.1)
   std::vector<ViewResult> views;  // in input order

@@ -1,5 +1,6 @@
 // Initial intrinsics from OpenCV (internal to calib/): calibrateCamera for the
-// radial-tangential models, cv::fisheye::calibrate for the fisheye model (falling back
+// radial-tangential models (on at most 12 views spread over the sequence, the other
+// views' poses by solvePnP with that camera; intrinsics_init.cc says why), cv::fisheye::calibrate for the fisheye model (falling back
 // to a pinhole initialisation when it fails, as it does on some view sets).
 #pragma once
 
@@ -13,7 +14,7 @@ namespace hoikit {
 struct IntrinsicsInit {
   Camera camera;
   std::vector<Rigid3d> cam_from_board;  // per view, in input order
-  double rms_px = 0.0;                  // OpenCV's RMS
+  double rms_px = 0.0;                  // OpenCV's RMS (of the views it calibrated on)
   std::string method;                   // "cv::calibrateCamera", ...
 };
 
