@@ -1,5 +1,6 @@
 // hoikit board: a printable calibration board at true size.
-//   hoikit board --board SPEC --out board.svg|board.png [--dpi 300] [--margin-m 0.01]
+//   hoikit board --board SPEC --out board.pdf|board.svg|board.png [--dpi 300]
+//                [--margin-m 0.01]
 #include <cstdio>
 
 #include "command.h"
@@ -11,7 +12,7 @@
 namespace hoikit::cli {
 
 int RunBoard(int argc, char** argv) {
-  CLI::App app("Write a printable calibration board (SVG or PNG) at true size",
+  CLI::App app("Write a printable calibration board (PDF, SVG or PNG) at true size",
                "hoikit board");
   CommonFlags flags;
   AddCommonFlags(app, &flags);
@@ -23,9 +24,10 @@ int RunBoard(int argc, char** argv) {
                  "aprilgrid:COLSxROWS:TAG_M:SPACING (metres; docs/boards.md)")
       ->required();
   app.add_option("--out", out,
-                 "Output file: .svg (vector, width and height in mm: print it, or print "
-                 "it to PDF from a browser, at 100 % scale) or .png (raster at --dpi, the "
-                 "resolution stored in the file)")
+                 "Output file: .pdf (vector, one page of the board's true size in points: "
+                 "print at actual size, not fit to page), .svg (vector, width and height "
+                 "in mm: print at 100 % scale) or .png (raster at --dpi, the resolution "
+                 "stored in the file)")
       ->required();
   app.add_option("--dpi", options.dpi, "PNG resolution, dots per inch (30-2400)")
       ->check(Between(30, 2400))

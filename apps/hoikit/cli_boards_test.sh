@@ -1,5 +1,5 @@
 #!/bin/sh
-# CLI test of the board kinds and the rig formats: `hoikit board` writes SVG and PNG
+# CLI test of the board kinds and the rig formats: `hoikit board` writes PDF, SVG and PNG
 # at true size and refuses other names; bad board specs (a dictionary too small, a
 # marker not smaller than its square) are usage errors naming what is wrong;
 # `hoikit rig convert` round-trips a rig through Kalibr's camchain and back, refuses a
@@ -17,8 +17,11 @@ expect 0 "$hoikit" board --board charuco:9x7:0.06:0.045:DICT_6X6_1000 --out "$tm
 grep -q 'width="560.0000mm"' "$tmp/b.svg" || fail "SVG not at true size"
 expect 0 "$hoikit" board --board aprilgrid:6x6:0.088:0.3 --out "$tmp/g.png" --dpi 50
 grep -q "at 50 dpi" "$tmp/out" || fail "PNG report lacks its dpi: $(cat "$tmp/out")"
-expect 2 "$hoikit" board --board aprilgrid:6x6:0.088:0.3 --out "$tmp/g.pdf"
-err_has ".svg"
+expect 0 "$hoikit" board --board charuco:9x7:0.06:0.045:DICT_6X6_1000 --out "$tmp/b.pdf"
+# 560 x 440 mm + 6 mm of caption, in points.
+grep -q '/MediaBox \[0 0 1587.4016 1264.2520\]' "$tmp/b.pdf" || fail "PDF not at true size"
+expect 2 "$hoikit" board --board aprilgrid:6x6:0.088:0.3 --out "$tmp/g.eps"
+err_has ".pdf, .svg or .png"
 expect 2 "$hoikit" board --board charuco:12x12:0.05:0.04:DICT_4X4_50 --out "$tmp/x.svg"
 err_has "has 50 markers"
 expect 2 "$hoikit" board --board charuco:9x7:0.06:0.06:DICT_6X6_1000 --out "$tmp/x.svg"

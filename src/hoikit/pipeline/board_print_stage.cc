@@ -16,10 +16,10 @@ BoardPrintSummary WriteBoardPrint(const CalibrationBoard& board,
   std::string ext = out.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  if (ext != ".png" && ext != ".svg") {
-    ThrowUsage("--out " + out.string() + ": a board is written as .png or .svg",
-               "name the file .svg (vector, true size in mm; print it to PDF from any "
-               "browser at 100 %) or .png (raster at --dpi)");
+  if (ext != ".png" && ext != ".svg" && ext != ".pdf") {
+    ThrowUsage("--out " + out.string() + ": a board is written as .pdf, .svg or .png",
+               "name the file .pdf (vector, true size in points; print at actual size), "
+               ".svg (vector, true size in mm) or .png (raster at --dpi)");
   }
   BoardPrintOptions print = options;
   if (print.caption.empty()) print.caption = board.ToString();
@@ -33,6 +33,8 @@ BoardPrintSummary WriteBoardPrint(const CalibrationBoard& board,
   summary.black_rects = static_cast<int>(drawing.black.size());
   if (ext == ".svg") {
     WriteBoardSvg(out, drawing, print);
+  } else if (ext == ".pdf") {
+    WriteBoardPdf(out, drawing, print);
   } else {
     const cv::Size size = WriteBoardPng(out, drawing, print);
     summary.width_px = size.width;

@@ -4,6 +4,8 @@
 #include <zlib.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -33,6 +35,16 @@ std::string PhysChunk(std::uint32_t pixels_per_metre) {
                           static_cast<uInt>(body.size()));
   AppendBigEndian(static_cast<std::uint32_t>(crc), &chunk);
   return chunk;
+}
+
+// A PDF literal string: ( ) and \ escaped, non-ASCII bytes as '?'.
+std::string PdfString(const std::string& text) {
+  std::string out = "(";
+  for (const char c : text) {
+    if (c == '(' || c == ')' || c == '\\') out.push_back('\\');
+    out.push_back(static_cast<unsigned char>(c) < 0x80 ? c : '?');
+  }
+  return out + ")";
 }
 
 }  // namespace
@@ -71,6 +83,48 @@ void WriteBoardSvg(const std::filesystem::path& path, const BoardDrawing& drawin
   }
   svg += "</svg>\n";
   WriteFileAtomic(path, svg);
+}
+
+void WriteBoardPdf(const std::filesystem::path& path, const BoardDrawing& drawing,
+                   const BoardPrintOptions& options) {
+  options.Check();
+  const double pt = 72.0 / kMetresPerInch;  // points per metre
+  const double m = options.margin_m;
+  const double caption_m = options.caption.empty() ? 0.0 : 0.006;
+  const double width = (drawing.width_m + 2 * m) * pt;
+  const double height = (drawing.height_m + 2 * m + caption_m) * pt;
+  // The page's top is the pattern's top margin; PDF's y grows upwards.
+  std::string content = "0 g\n";
+  for (const PrintedRect& r : drawing.black) {
+    content += fmt::format("{:.4f} {:.4f} {:.4f} {:.4f} re\n", (r.x + m) * pt,
+                           height - (r.y + m + r.height) * pt, r.width * pt, r.height * pt);
+  }
+  content += "f\n";
+  if (!options.caption.empty()) {
+    content += fmt::format("BT /F1 8.5 Tf {:.4f} {:.4f} Td {} Tj ET\n", m * pt, 0.002 * pt,
+                           PdfString(options.caption + " (print at actual size, 100 %)"));
+  }
+  const std::vector<std::string> objects = {
+      "<< /Type /Catalog /Pages 2 0 R >>",
+      "<< /Type /Pages /Kids [3 0 R] /Count 1 >>",
+      fmt::format("<< /Type /Page /Parent 2 0 R /MediaBox [0 0 {:.4f} {:.4f}] "
+                  "/Contents 4 0 R /Resources << /Font << /F1 5 0 R >> >> >>",
+                  width, height),
+      fmt::format("<< /Length {} >>\nstream\n{}endstream", content.size(), content),
+      "<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica >>",
+      fmt::format("<< /Title {} /Producer (hoikit board) >>", PdfString(options.caption))};
+  std::string pdf = "%PDF-1.4\n%\xE2\xE3\xCF\xD3\n";  // binary marker (PDF 1.4 §3.4.1)
+  std::vector<std::size_t> offsets;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    offsets.push_back(pdf.size());
+    pdf += fmt::format("{} 0 obj\n{}\nendobj\n", i + 1, objects[i]);
+  }
+  const std::size_t xref = pdf.size();
+  pdf += fmt::format("xref\n0 {}\n0000000000 65535 f \n", objects.size() + 1);
+  for (const std::size_t offset : offsets) pdf += fmt::format("{:010d} 00000 n \n", offset);
+  pdf += fmt::format("trailer\n<< /Size {} /Root 1 0 R /Info {} 0 R >>\nstartxref\n{}\n%%EOF\n",
+                     objects.size() + 1, objects.size(), xref);
+  WriteFileAtomic(path, pdf);
 }
 
 cv::Mat RasteriseBoard(const BoardDrawing& drawing, const BoardPrintOptions& options) {

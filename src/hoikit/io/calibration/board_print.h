@@ -7,7 +7,12 @@
 //   (dots per metre), so a viewer or printer that honours it prints at true size;
 //   each pixel is black when its centre falls in a black rectangle, so edges are off by
 //   at most half a dot (0.04 mm at 300 dpi).
-// Both written atomically (core/atomic_file.h).
+// - PDF (1.4, written directly): one page whose MediaBox is the pattern plus its
+//   margins in points (1 pt = 1/72 in; 0.56 m = 1587.4016 pt), every black cell a
+//   filled rectangle (`x y w h re f`, PDF's y up from the bottom-left), coordinates to
+//   1e-4 pt (35 nm); the caption below the pattern in Helvetica, the spec in /Title.
+//   Print at "actual size" (not "fit to page").
+// All written atomically (core/atomic_file.h).
 #pragma once
 
 #include <cstdint>
@@ -22,12 +27,15 @@ namespace hoikit {
 struct BoardPrintOptions {
   double margin_m = 0.01;  // white border around the pattern, metres
   double dpi = 300.0;      // PNG only, dots per inch
-  std::string caption;     // printed below the pattern (SVG), e.g. the spec
+  std::string caption;     // printed below the pattern (SVG, PDF), e.g. the spec
 
   void Check() const;
 };
 
 void WriteBoardSvg(const std::filesystem::path& path, const BoardDrawing& drawing,
+                   const BoardPrintOptions& options);
+
+void WriteBoardPdf(const std::filesystem::path& path, const BoardDrawing& drawing,
                    const BoardPrintOptions& options);
 
 // The board as a grey image (255 paper, 0 ink) at options.dpi, with the margin.

@@ -1,11 +1,13 @@
 // Printable boards at true size: the SVG's page is the pattern plus its margins in
-// millimetres, the PNG has the pixels and the pHYs resolution --dpi asks for, and
-// the ink falls where the board's layout puts it.
+// millimetres, the PDF's in points, the PNG has the pixels and the pHYs resolution
+// --dpi asks for, and the ink falls where the board's layout puts it.
 #include "hoikit/io/calibration/board_print.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "hoikit/io/base/whole_file.h"
 #include "hoikit/testing/temp_dir.h"
@@ -57,6 +59,78 @@ TEST(BoardPrint, PngHasItsResolutionAndInk) {
   EXPECT_EQ(image.at<std::uint8_t>(px(s / 2), px(s / 2)), 0);
   EXPECT_EQ(image.at<std::uint8_t>(px(s + 0.01), px(s + 0.01)), 0);
 }
+
+// The PDF's page and rectangles read back from its text (no PDF library here): the
+// cross-reference table points at every object, the MediaBox is the page in points,
+// and the filled rectangles, turned back into metres, rasterise to the very pixels of
+// the PNG of the same board.
+class BoardPdf : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BoardPdf, IsTrueSizeAndHasThePngsCells) {
+  const testing::TempDir temp;
+  const BoardDrawing drawing = DrawBoard(CalibrationBoard::Parse(GetParam()));
+  BoardPrintOptions options;
+  options.margin_m = 0.01;
+  options.dpi = 150;
+  options.caption = std::string(GetParam()) + " (a \\ b)";
+  WriteBoardPdf(temp.path() / "b.pdf", drawing, options);
+  const std::string pdf = ReadWholeFile(temp.path() / "b.pdf");
+  ASSERT_EQ(pdf.rfind("%PDF-1.4\n", 0), 0u);
+  // startxref -> the xref table -> each "N 0 obj".
+  const std::size_t startxref = pdf.rfind("startxref\n");
+  ASSERT_NE(startxref, std::string::npos);
+  const std::size_t xref = std::stoul(pdf.substr(startxref + 10));
+  ASSERT_EQ(pdf.compare(xref, 5, "xref\n"), 0);
+  for (int object = 1; object <= 6; ++object) {
+    const std::size_t entry = xref + 9 + 20 * object;  // "xref\n0 7\n" + 20-byte entries
+    const std::size_t offset = std::stoul(pdf.substr(entry, 10));
+    EXPECT_EQ(pdf.compare(offset, 8, std::to_string(object) + " 0 obj"), 0) << object;
+  }
+  // The page: pattern + margins (+ 6 mm of caption) in points.
+  constexpr double kPt = 72.0 / 0.0254;
+  double page_w = 0, page_h = 0;
+  ASSERT_EQ(std::sscanf(pdf.c_str() + pdf.find("/MediaBox [0 0 "), "/MediaBox [0 0 %lf %lf",
+                        &page_w, &page_h),
+            2);
+  EXPECT_NEAR(page_w, (drawing.width_m + 0.02) * kPt, 1e-4);
+  EXPECT_NEAR(page_h, (drawing.height_m + 0.026) * kPt, 1e-4);
+  EXPECT_NE(pdf.find("/Title (" + std::string(GetParam()) + " \\(a \\\\ b\\))"),
+            std::string::npos);
+  // The content stream: its /Length, then one "x y w h re" per black rectangle.
+  const std::size_t length_at = pdf.find("/Length ");
+  const std::size_t begin = pdf.find("stream\n", length_at) + 7;
+  const std::size_t end = pdf.find("endstream", begin);
+  EXPECT_EQ(std::stoul(pdf.substr(length_at + 8)), end - begin);
+  BoardDrawing read;
+  read.width_m = drawing.width_m;
+  read.height_m = drawing.height_m;
+  std::istringstream lines(pdf.substr(begin, end - begin));
+  for (std::string line; std::getline(lines, line);) {
+    PrintedRect r;
+    char op[3] = {};
+    if (std::sscanf(line.c_str(), "%lf %lf %lf %lf %2s", &r.x, &r.y, &r.width, &r.height,
+                    op) != 5 ||
+        std::string(op) != "re") {
+      continue;
+    }
+    r.y = (page_h - r.y - r.height) / kPt - options.margin_m;  // top-left, y down
+    r.x = r.x / kPt - options.margin_m;
+    r.width /= kPt;
+    r.height /= kPt;
+    read.black.push_back(r);
+  }
+  ASSERT_EQ(read.black.size(), drawing.black.size());
+  options.caption.clear();
+  const cv::Mat png = RasteriseBoard(drawing, options);
+  const cv::Mat from_pdf = RasteriseBoard(read, options);
+  ASSERT_EQ(png.size(), from_pdf.size());
+  EXPECT_EQ(cv::countNonZero(png != from_pdf), 0);
+  EXPECT_GT(cv::countNonZero(png == 0), png.total() / 4);  // there is ink
+}
+
+INSTANTIATE_TEST_SUITE_P(Boards, BoardPdf,
+                         ::testing::Values("charuco:9x7:0.06:0.045:DICT_6X6_1000",
+                                           "aprilgrid:6x5:0.07:0.3", "chessboard:9x6:0.03"));
 
 }  // namespace
 }  // namespace hoikit

@@ -317,6 +317,50 @@ T: !!opencv-matrix
   EXPECT_DOUBLE_EQ(rig.cameras[1].cam_from_rig.translation.x(), -0.0333);
 }
 
+// Every format's foreign file with a camera missing and with a distortion (or camera)
+// model hoikit does not know: Error(kBadInput) naming the file and the field, for
+// the cases the documented-layout tests above do not already cover.
+TEST_F(RigFormatFiles, MissingCamerasAndUnknownModelsNameFileAndField) {
+  const auto edit = [](std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  // Kalibr: cam1 without its T_cn_cnm1 (the chain to cam0 missing); an omni camera.
+  const std::string chain = kKalibrChain;
+  const std::size_t t_begin = chain.find("  T_cn_cnm1:"), t_end = chain.find("  cam_overlaps");
+  fs::path bad = Write("k1/camchain.yaml", std::string(chain).erase(t_begin, t_end - t_begin));
+  ExpectBadInput([&] { ReadRigAs(bad, RigFormat::kKalibr); }, bad, "cam1.T_cn_cnm1");
+  bad = Write("k2/camchain.yaml", edit(chain, "camera_model: pinhole", "camera_model: omni"));
+  ExpectBadInput([&] { ReadRigAs(bad, RigFormat::kKalibr); }, bad, "cam0.camera_model");
+  // aniposelib: a camera table without its matrix.
+  bad = Write("a/calibration.toml",
+              "[cam_0]\nname = \"A\"\nsize = [ 10, 10,]\n"
+              "distortions = [ 0.1, 0.2, 0.0, 0.0, 0.0,]\nrotation = [ 0.0, 0.0, 0.0,]\n"
+              "translation = [ 0.0, 0.0, 0.0,]\n");
+  ExpectBadInput([&] { ReadRigAs(bad, RigFormat::kAnipose); }, bad, "cam_0.matrix");
+  // MC-Calib: a distortion_type it does not define.
+  bad = Write("m/calibrated_cameras_data.yml",
+              "%YAML:1.0\n---\nnb_camera: 1\ncamera_0:\n   distortion_type: 4\n");
+  ExpectBadInput([&] { ReadRigAs(bad, RigFormat::kMcCalib); }, bad, "camera_0.distortion_type");
+  // OpenCV stereo: the second camera's matrix missing; an unknown distortion_model.
+  const std::string stereo =
+      "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+      "M1: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+      "   data: [ 530., 0., 320., 0., 531., 240., 0., 0., 1. ]\n"
+      "D1: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n"
+      "   data: [ -0.26, 0.1, 0., 0., 0. ]\n";
+  bad = Write("o1/stereo.yml", stereo);
+  ExpectBadInput([&] { ReadRigAs(bad, RigFormat::kOpenCv); }, bad, "M2");
+  bad = Write("o2/stereo.yml", stereo + "distortion_model: rational_polynomial\n");
+  ExpectBadInput([&] { ReadRigAs(bad, RigFormat::kOpenCv); }, bad, "distortion_model");
+  // COLMAP: an image of a camera cameras.txt does not list.
+  Write("c/cameras.txt", "1 PINHOLE 100 100 90 90 50 50\n");
+  Write("c/images.txt", "1 1 0 0 0 0 0 0 2 a.png\n\n");
+  ExpectBadInput([&] { ReadRigAs(temp.path() / "c", RigFormat::kColmap); },
+                 temp.path() / "c" / "images.txt", "CAMERA_ID");
+}
+
 TEST(RigFormats, ModelsAFormatCannotHoldAreRefused) {
   const testing::TempDir temp;
   const Rig rational = MakeRig(CameraModel::kOpenCVRational);

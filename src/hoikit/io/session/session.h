@@ -6,7 +6,7 @@
 //   SESSION/
 //     session.yaml                         SessionSpec
 //     markers/box.csv  object.csv  fingertips.csv        marker maps
-//     calib/<camera>/NNN.png                chessboard views
+//     calib/<camera>/NNN.png                board views (any CalibrationBoard)
 //     capture/step_NNN/<camera>.png         one image per step and camera
 //     capture/forces.csv                    fingertip forces per step
 //     object.yaml                           the modular object's configuration
@@ -27,7 +27,7 @@
 #include <utility>
 #include <vector>
 
-#include "hoikit/markers/chessboard.h"
+#include "hoikit/markers/calibration_board.h"
 
 namespace hoikit {
 
@@ -111,8 +111,12 @@ struct SessionSpec {
   std::string aruco_dictionary = "DICT_4X4_250";  // an OpenCV predefined dictionary name
   double marker_side_m = 0.0;  // box marker side, metres (the maps hold every corner)
 
-  Chessboard board;     // the calibration board
-  int calib_views = 0;  // chessboard views per camera under calib/<camera>/
+  // The calibration board, any kind. session.yaml's `board` map: `spec` as --board
+  // takes it (chessboard:..., charuco:..., aprilgrid:...; docs/boards.md), or for a
+  // chessboard `cols`, `rows`, `square_m` (inner corners, metres) without a spec;
+  // `type` (chessboard | charuco | aprilgrid) is optional and must match the spec.
+  CalibrationBoard board;
+  int calib_views = 0;  // board views per camera under calib/<camera>/
 
   int num_steps = 0;  // rotation steps captured, 0 .. num_steps-1
   double step_rotation_rad =

@@ -28,7 +28,7 @@ SessionSpec BoxSpec() {
   spec.image_height = 1080;
   spec.aruco_dictionary = "DICT_4X4_250";
   spec.marker_side_m = 0.07 / 3.0;
-  spec.board = {9, 6, 0.03};
+  spec.board = Chessboard{9, 6, 0.03};
   spec.calib_views = 24;
   spec.num_steps = 20;
   spec.step_rotation_rad = 2.0 * std::numbers::pi / 20.0;
@@ -101,9 +101,10 @@ TEST(SessionSpec, RoundTripAndSelfDocumentation) {
   EXPECT_EQ(read.image_height, 1080);
   EXPECT_EQ(read.aruco_dictionary, "DICT_4X4_250");
   EXPECT_EQ(read.marker_side_m, spec.marker_side_m);
-  EXPECT_EQ(read.board.cols, 9);
-  EXPECT_EQ(read.board.rows, 6);
-  EXPECT_EQ(read.board.square_m, 0.03);
+  ASSERT_NE(read.board.chessboard(), nullptr);
+  EXPECT_EQ(read.board.chessboard()->cols, 9);
+  EXPECT_EQ(read.board.chessboard()->rows, 6);
+  EXPECT_EQ(read.board.chessboard()->square_m, 0.03);
   EXPECT_EQ(read.calib_views, 24);
   EXPECT_EQ(read.num_steps, 20);
   EXPECT_EQ(read.step_rotation_rad, spec.step_rotation_rad);
@@ -200,6 +201,77 @@ TEST(SessionSpec, BadFilesNameFileAndKey) {
       ErrorMessage([&] { WriteSessionSpec(path, bad); }, ErrorKind::kInternal)
           .find("cameras: refusing to write an invalid session: camera name 'cam 5'"),
       std::string::npos);
+}
+
+TEST(SessionSpec, BoardsOfEveryKindByTheirSpec) {
+  TempDir dir;
+  for (const char* board : {"charuco:9x7:0.06:0.045:DICT_6X6_1000",
+                            "charuco:6x4:0.04:0.03:DICT_4X4_50:legacy",
+                            "aprilgrid:6x5:0.07:0.3"}) {
+    SCOPED_TRACE(board);
+    SessionSpec spec = BoxSpec();
+    spec.board = CalibrationBoard::Parse(board);
+    WriteSessionSpec(dir / "s.yaml", spec);
+    const std::string text = ReadText(dir / "s.yaml");
+    EXPECT_NE(text.find("spec: \"" + std::string(board) + "\""), std::string::npos) << text;
+    EXPECT_EQ(text.find("cols:"), std::string::npos) << text;  // the spec alone
+    EXPECT_EQ(ReadSessionSpec(dir / "s.yaml").board.ToString(), board);
+  }
+  // A hand-written board map with the spec alone, no type.
+  std::string text = ReadText(dir / "s.yaml");
+  const std::size_t at = text.find("   type: aprilgrid\n");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.erase(at, std::string("   type: aprilgrid\n").size());
+  WriteText(dir / "s.yaml", text);
+  EXPECT_EQ(ReadSessionSpec(dir / "s.yaml").board.ToString(), "aprilgrid:6x5:0.07:0.3");
+}
+
+TEST(SessionSpec, BadBoardSpecsNameFileLineAndField) {
+  TempDir dir;
+  const auto path = dir / "session.yaml";
+  SessionSpec spec = BoxSpec();
+  spec.board = CalibrationBoard::Parse("charuco:9x7:0.06:0.045:DICT_6X6_1000");
+  WriteSessionSpec(path, spec);
+  const std::string good = ReadText(path);
+  const std::string p = path.string();
+  const std::string line = std::to_string(
+      1 + std::count(good.begin(), good.begin() + good.find("   spec:"), '\n'));
+  const auto with_spec = [&](const std::string& board) {
+    std::string text = good;
+    const std::string old = "\"charuco:9x7:0.06:0.045:DICT_6X6_1000\"";
+    text.replace(text.find(old), old.size(), "\"" + board + "\"");
+    WriteText(path, text);
+    return ErrorMessage([&] { ReadSessionSpec(path); });
+  };
+  // A marker not smaller than its square; a dictionary too small for the board.
+  EXPECT_NE(with_spec("charuco:9x7:0.06:0.06:DICT_6X6_1000")
+                .find(p + ":" + line + ": board.spec: board 'charuco:9x7:0.06:0.06:"
+                               "DICT_6X6_1000': "),
+            std::string::npos);
+  EXPECT_NE(with_spec("charuco:12x12:0.05:0.04:DICT_4X4_50").find("board.spec: "),
+            std::string::npos);
+  EXPECT_NE(with_spec("charuco:12x12:0.05:0.04:DICT_4X4_50").find("72"), std::string::npos);
+  EXPECT_NE(with_spec("charuco:9x7:0.06").find(p + ":" + line + ": board.spec: invalid board"),
+            std::string::npos);
+  EXPECT_NE(with_spec("hexgrid:9x7:0.06").find("board.spec: invalid board 'hexgrid:9x7:0.06'"),
+            std::string::npos);
+  // The type must be the spec's kind.
+  std::string text = good;
+  text.replace(text.find("type: charuco"), 13, "type: aprilgrid");
+  WriteText(path, text);
+  EXPECT_NE(ErrorMessage([&] { ReadSessionSpec(path); })
+                .find(": board.type: 'aprilgrid' but the spec is a ChArUco board"),
+            std::string::npos);
+  // A chessboard's spec beside its sizes must be the same board.
+  WriteSessionSpec(path, BoxSpec());
+  text = ReadText(path);
+  const std::string spec_text = "\"chessboard:9x6:0.03\"";
+  text.replace(text.find(spec_text), spec_text.size(), "\"chessboard:8x6:0.03\"");
+  WriteText(path, text);
+  EXPECT_NE(ErrorMessage([&] { ReadSessionSpec(path); })
+                .find(": board.spec: 'chessboard:8x6:0.03' is not the board of cols, rows "
+                      "and square_m (chessboard:9x6:0.03)"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -47,8 +47,9 @@ void WriteDocumentation(YamlWriter& w) {
   fs << "camera"
      << "OpenCV: x right, y down, z forward (optical axis)";
   fs << "board"
-     << "chessboard: origin at the first inner corner, x along a row, y along a "
-        "column, z = x cross y";
+     << "docs/boards.md: chessboard origin at the first inner corner, x along a row, "
+        "y along a column, z = x cross y; ChArUco at the top-left outer corner; "
+        "AprilGrid at tag 0's bottom-left corner, y up";
   fs << "transforms"
      << "A_from_B maps points in B to A: x_in_A = R x_in_B + t, 4x4 "
         "[R t; 0 0 0 1] row-major";
@@ -56,7 +57,7 @@ void WriteDocumentation(YamlWriter& w) {
   fs << "files"
      << "{";
   fs << "calib"
-     << "calib/<camera>/NNN.png: chessboard views per camera";
+     << "calib/<camera>/NNN.png: board views per camera";
   fs << "capture"
      << "capture/step_NNN/<camera>.png: one image per rotation step and camera";
   fs << "forces"
@@ -71,6 +72,65 @@ void WriteDocumentation(YamlWriter& w) {
   fs << "formats"
      << "docs/formats.md of hoikit";
   fs << "}";
+}
+
+// "chessboard", "charuco", "aprilgrid": the kind as the spec text starts.
+std::string BoardTypeName(const CalibrationBoard& board) {
+  const std::string text = board.ToString();
+  return text.substr(0, text.find(':'));
+}
+
+// The board map: a chessboard from `cols`, `rows`, `square_m` when `cols` is there
+// (a `spec` beside them must be the same board), else any kind from `spec`, the
+// --board text. Errors name the file, the key and its line.
+[[noreturn]] void FailAt(const YamlNode& node, const std::string& key,
+                         const std::string& what, const std::string& hint = {}) {
+  const std::string path = node.PathOf(key);
+  ThrowBadInput(what, {node.file(), YamlKeyLineInFile(node.file(), path), path}, hint);
+}
+
+CalibrationBoard ReadBoard(const YamlNode& node) {
+  const auto fail = [&node](const std::string& key, const std::string& what,
+                            const std::string& hint = {}) { FailAt(node, key, what, hint); };
+  const std::string type = node.Has("type") ? node.String("type") : "";
+  const auto parse_spec = [&node]() -> CalibrationBoard {
+    const std::string text = node.String("spec");
+    try {
+      CalibrationBoard board = CalibrationBoard::Parse(text);
+      board.Check();
+      return board;
+    } catch (const Error& e) {
+      FailAt(node, "spec", e.message(), e.hint());
+    }
+  };
+  if (node.Has("cols")) {
+    const Chessboard chessboard{node.Int("cols"), node.Int("rows"), node.Double("square_m")};
+    if (!type.empty() && type != "chessboard") {
+      fail("type", "'" + type + "' with the chessboard keys cols, rows, square_m",
+           "give a " + type + " board by its spec alone");
+    }
+    try {
+      chessboard.Check();  // an invalid one is reported by SessionSpec::Check
+    } catch (const Error&) {
+      return chessboard;
+    }
+    if (node.Has("spec") && parse_spec().ToString() != chessboard.ToString()) {
+      fail("spec", "'" + node.String("spec") + "' is not the board of cols, rows and "
+                   "square_m (" + chessboard.ToString() + ")");
+    }
+    return chessboard;
+  }
+  if (!node.Has("spec")) {
+    fail("spec", "missing: the board needs its spec (or cols, rows, square_m for a "
+                 "chessboard)",
+         "write it as --board takes it, e.g. spec: \"charuco:9x7:0.06:0.045:DICT_6X6_1000\"");
+  }
+  const CalibrationBoard board = parse_spec();
+  if (!type.empty() && type != BoardTypeName(board)) {
+    fail("type", "'" + type + "' but the spec is a " + board.Description() + " (" +
+                     board.ToString() + ")");
+  }
+  return board;
 }
 
 }  // namespace
@@ -109,11 +169,15 @@ void WriteSessionSpec(const std::filesystem::path& path, const SessionSpec& spec
   fs << "}";
   fs << "board"
      << "{";
-  fs << "type"
-     << "chessboard";
-  fs << "cols" << spec.board.cols;
-  fs << "rows" << spec.board.rows;
-  w.Double("square_m", spec.board.square_m);
+  if (const Chessboard* chessboard = spec.board.chessboard()) {
+    fs << "type"
+       << "chessboard";
+    fs << "cols" << chessboard->cols;
+    fs << "rows" << chessboard->rows;
+    w.Double("square_m", chessboard->square_m);
+  } else {
+    fs << "type" << BoardTypeName(spec.board);
+  }
   fs << "spec" << spec.board.ToString();
   fs << "}";
   fs << "calib_views" << spec.calib_views;
@@ -149,13 +213,7 @@ SessionSpec ReadSessionSpec(const std::filesystem::path& path) {
   const YamlNode markers = root.Child("markers");
   spec.aruco_dictionary = markers.String("aruco_dictionary");
   spec.marker_side_m = markers.Double("marker_side_m");
-  const YamlNode board = root.Child("board");
-  if (board.Has("type") && board.String("type") != "chessboard") {
-    board.Fail("type", "only chessboard boards are supported");
-  }
-  spec.board.cols = board.Int("cols");
-  spec.board.rows = board.Int("rows");
-  spec.board.square_m = board.Double("square_m");
+  spec.board = ReadBoard(root.Child("board"));
   if (root.Has("calib_views")) spec.calib_views = root.Int("calib_views");
   const YamlNode capture = root.Child("capture");
   spec.num_steps = capture.Int("num_steps");
