@@ -1,7 +1,8 @@
 #!/bin/sh
 # CLI test of the board kinds and the rig formats: `hoikit board` writes PDF, SVG and PNG
 # at true size and refuses other names; bad board specs (a dictionary too small, a
-# marker not smaller than its square) are usage errors naming what is wrong;
+# marker not smaller than its square) are usage errors naming what is wrong, and in a
+# session.yaml bad input naming the file, line and field;
 # `hoikit rig convert` round-trips a rig through Kalibr's camchain and back, refuses a
 # model the target cannot hold, and names the file and field of a foreign file with an
 # unknown distortion model or a missing camera.
@@ -26,6 +27,29 @@ expect 2 "$hoikit" board --board charuco:12x12:0.05:0.04:DICT_4X4_50 --out "$tmp
 err_has "has 50 markers"
 expect 2 "$hoikit" board --board charuco:9x7:0.06:0.06:DICT_6X6_1000 --out "$tmp/x.svg"
 err_has "smaller than the square"
+
+# A session.yaml naming a ChArUco board whose dictionary is too small: file, line, field.
+mkdir -p "$tmp/session"
+cat >"$tmp/session/session.yaml" <<'YAML'
+%YAML:1.0
+---
+format: hoikit-session
+format_version: 1
+cameras: [ cam0 ]
+image_width: 1280
+image_height: 720
+markers:
+   aruco_dictionary: DICT_4X4_250
+   marker_side_m: 0.04
+board:
+   spec: "charuco:12x12:0.05:0.04:DICT_4X4_50"
+capture:
+   num_steps: 0
+   step_rotation_rad: 0.
+YAML
+expect 3 "$hoikit" calibrate "$tmp/session"
+err_has "session.yaml:12: board.spec:"
+err_has "has 50 markers"
 
 # A Kalibr chain in its documented layout, converted to hoikit and back.
 cat >"$tmp/camchain.yaml" <<'YAML'
