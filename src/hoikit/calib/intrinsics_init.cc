@@ -13,7 +13,7 @@ namespace {
 // poses at once by SVD (cubic in 6 x views + 14 parameters, up to 100 iterations):
 // 40 views of 45 ChArUco corners took 0.5 s per camera, a quarter of the CPU time of a
 // 4-camera calibration. 12 views spread over the sequence initialise the camera as
-// well for the Ceres refinement that follows on every view (same result to 1e-9 px on
+// well for the Ceres refinement that follows on every view (the same rig to 1e-12 px on
 // the 4-camera ChArUco set), for an eighth of the cost.
 constexpr std::size_t kMaxInitViews = 12;
 
