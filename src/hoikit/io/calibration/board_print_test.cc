@@ -84,7 +84,8 @@ TEST_P(BoardPdf, IsTrueSizeAndHasThePngsCells) {
   for (int object = 1; object <= 6; ++object) {
     const std::size_t entry = xref + 9 + 20 * object;  // "xref\n0 7\n" + 20-byte entries
     const std::size_t offset = std::stoul(pdf.substr(entry, 10));
-    EXPECT_EQ(pdf.compare(offset, 8, std::to_string(object) + " 0 obj"), 0) << object;
+    const std::string header = std::to_string(object) + " 0 obj\n";
+    EXPECT_EQ(pdf.compare(offset, header.size(), header), 0) << object;
   }
   // The page: pattern + margins (+ 6 mm of caption) in points.
   constexpr double kPt = 72.0 / 0.0254;
