@@ -5,7 +5,10 @@
 //   BM_Keypoints      the skeleton and the 21 keypoints (5 tip vertices skinned)
 //   BM_Mesh           the skeleton and every vertex: what "the forward pass" means
 //                     (/0 dense weights, /2 four weights per vertex, /1 the stand-in)
-//   BM_PoseBlendOnly  the pose blend product alone (3V x 135 times 135), for scale
+//   BM_MeshBatch      BM_Mesh's vertices for 4 or 16 hands per call (per_hand_us)
+//   BM_PoseBlendOnly  the pose blend product alone as it was before mesh_blocks.h
+//                     (double 3V x 135 row-major times 135), for scale
+//   BM_StreamSum      summing 3V x 135 doubles or floats: the memory-bandwidth reference
 //   BM_KeypointsJet   BM_Keypoints with ceres::Jet<double, 61> (every parameter)
 //   BM_KeypointDerivatives  the 21 keypoints with their closed-form derivatives by all
 //                     61 parameters (hand/keypoint_jacobian.h): what BM_KeypointsJet
@@ -17,6 +20,7 @@
 
 #include <array>
 #include <fmt/format.h>
+#include <vector>
 
 #include "hoikit/hand/keypoint_jacobian.h"
 #include "hoikit/hand/mesh_skinning.h"
@@ -95,18 +99,69 @@ void BM_Mesh(benchmark::State& state) {
 }
 BENCHMARK(BM_Mesh)->Arg(0)->Arg(2)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// Several hands per call (PosedHandVerticesBatch): the time per hand is the CPU time
+// divided by the argument (the counter per_hand_us).
+void BM_MeshBatch(benchmark::State& state) {
+  const HandMeshModel model = Model(0);
+  const int hands = static_cast<int>(state.range(0));
+  std::vector<PosedHandSkeleton<double>> skeletons;
+  Eigen::MatrixXd betas(model.num_shape(), hands);
+  for (int h = 0; h < hands; ++h) {
+    auto x = Parameters();
+    x.head<48>() *= 1.0 + 0.1 * h;  // different poses
+    betas.col(h) = x.segment(48, model.num_shape());
+    const auto full = FullHandPose(model, HandPoseSpace{}, x.data(), x.data() + 3);
+    skeletons.push_back(
+        PoseHandSkeleton(model, full.data(), betas.col(h).data(), x.data() + 58));
+  }
+  for (auto _ : state) {
+    const auto vertices = PosedHandVerticesBatch(model, skeletons, betas);
+    benchmark::DoNotOptimize(vertices.back().data());
+  }
+  state.counters["per_hand_us"] = benchmark::Counter(
+      1e6 * hands, benchmark::Counter::kIsIterationInvariantRate |
+                       benchmark::Counter::kInvert);
+  Label(state, model);
+}
+BENCHMARK(BM_MeshBatch)->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
+
+// The pose blend product as it was before the blocks (mesh_blocks.h): MANO's
+// row-major 3V x 135 layout in double precision, by Eigen's matrix-vector product.
 void BM_PoseBlendOnly(benchmark::State& state) {
   const HandMeshModel model = Model(0);
+  const RowMatrixXd pose_dirs = model.arrays().pose_dirs.cast<double>();
   const Eigen::Matrix<double, kMeshPoseFeatures, 1> feature =
       Eigen::Matrix<double, kMeshPoseFeatures, 1>::Random();
   Eigen::VectorXd offsets(3 * model.num_vertices());
   for (auto _ : state) {
-    offsets.noalias() = model.arrays().pose_dirs * feature;
+    offsets.noalias() = pose_dirs * feature;
     benchmark::DoNotOptimize(offsets.data());
   }
   Label(state, model);
 }
 BENCHMARK(BM_PoseBlendOnly)->Unit(benchmark::kMicrosecond);
+
+// The memory-bandwidth reference: summing an array of 3V x 135 values (MANO's
+// posedirs' size) as doubles (/64, 2.5 MB) or floats (/32, 1.26 MB), nothing else.
+// On a loaded machine the ratio BM_Mesh / BM_StreamSum is what carries over.
+template <typename Scalar>
+void StreamSum(benchmark::State& state) {
+  const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> values =
+      Eigen::Matrix<Scalar, Eigen::Dynamic, 1>::Random(3 * 778 * kMeshPoseFeatures);
+  for (auto _ : state) {
+    Scalar sum = values.sum();
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetBytesProcessed(state.iterations() * values.size() * sizeof(Scalar));
+}
+void BM_StreamSum(benchmark::State& state) {
+  if (state.range(0) == 64) {
+    StreamSum<double>(state);
+  } else {
+    StreamSum<float>(state);
+  }
+}
+BENCHMARK(BM_StreamSum)->Arg(64)->Arg(32)->Unit(benchmark::kMicrosecond);
 
 void BM_KeypointsJet(benchmark::State& state) {
   using Jet = ceres::Jet<double, kParameters>;

@@ -3,8 +3,10 @@
 The format is described in src/hoikit/io/hands/hand_mesh_file.h and docs/formats.md
 ("Hand mesh models"): little-endian, b"HOIKITHM", uint32 version (1), uint32 flags,
 uint32 number of arrays, uint32 description length, the description (UTF-8), then per
-array: uint8 name length, the name, uint8 type (1 float64, 2 int32), uint8 number of
-dimensions, uint32 dimensions, the values in C order.
+array: uint8 name length, the name, uint8 type (1 float64, 2 int32, 3 float32), uint8
+number of dimensions, uint32 dimensions, the values in C order. posedirs are float32
+(as smplx and manotorch hold them); a float64 posedirs (files written before) is read
+rounded to float32, as hoikit's reader does, so both readers see the same model.
 """
 
 import struct
@@ -23,12 +25,13 @@ ARRAYS = {
     "weights": "<f8",
     "parents": "<i4",
     "shapedirs": "<f8",
-    "posedirs": "<f8",
+    "posedirs": "<f4",
     "hands_components": "<f8",
     "hands_mean": "<f8",
     "tip_vertices": "<i4",
 }
-_TYPE_CODE = {"<f8": 1, "<i4": 2}
+_TYPE_CODE = {"<f8": 1, "<i4": 2, "<f4": 3}
+_DTYPE = {code: dtype for dtype, code in _TYPE_CODE.items()}
 
 
 class HkmError(Exception):
@@ -61,11 +64,15 @@ def read_hkm(path):
         name = take(name_size, "a name").decode("ascii")
         type_code, ndim = struct.unpack("<BB", take(2, name))
         dims = struct.unpack(f"<{ndim}I", take(4 * ndim, name))
-        dtype = "<f8" if type_code == 1 else "<i4"
+        if type_code not in _DTYPE:
+            raise HkmError(f"{path}: {name} has unknown type {type_code}")
+        dtype = _DTYPE[type_code]
         size = int(np.prod(dims, dtype=np.int64)) * np.dtype(dtype).itemsize
         model[name] = np.frombuffer(take(size, name), dtype=dtype).reshape(dims).copy()
     if pos != len(data):
         raise HkmError(f"{path}: trailing bytes")
+    if "posedirs" in model:
+        model["posedirs"] = model["posedirs"].astype("<f4")
     missing = [n for n in ARRAYS if n not in model]
     if missing:
         raise HkmError(f"{path}: missing {', '.join(missing)}")

@@ -7,7 +7,10 @@ mano.is.tue.mpg.de) into hoikit's hand mesh model file (.hkm), with numpy only.
 `hoikit hand-model import` runs this with Debian's /usr/bin/python3, then reads OUT.hkm
 back with hoikit's own reader (which checks everything again) and writes the final
 file. What is converted (MANO's key -> .hkm array):
-  v_template, weights, shapedirs, posedirs, hands_components, hands_mean: as they are;
+  v_template, weights, shapedirs, hands_components, hands_mean: as they are; posedirs
+  rounded to float32 (as smplx and manotorch hold them; each value within a relative
+  2^-24; the summary's posedirs_rounding_bound_m, from 2^-23 sum_p |posedirs_vkp| per
+  coordinate, bounds how far that moves any vertex for any pose, since |R - I| <= 2);
   f -> faces; J_regressor (scipy sparse) -> dense; kintree_table[0] -> parents (the
   root's 2^32 - 1 becomes -1); --tips -> tip_vertices.
   J, bs_style ("lbs"), bs_type ("lrotmin"), hands_coeffs are not needed and are left out.
@@ -163,7 +166,13 @@ def main():
     except OSError as e:
         sys.stderr.write(f"{args.out}: cannot write the file: {e.strerror}\n")
         return 4
+    # Each coordinate's pose offset changes by at most 2^-24 sum_p |posedirs_vkp| |f_p|
+    # <= 2^-23 sum_p |posedirs_vkp|; the vertex by the norm over its 3 coordinates, and
+    # skinning (a blend of rotations, norm <= 1) does not enlarge it.
+    per_coordinate = 2.0**-23 * np.abs(arrays["posedirs"]).sum(axis=2)
+    bound = float(np.sqrt((per_coordinate**2).sum(axis=1)).max())
     print(json.dumps({"vertices": int(arrays["v_template"].shape[0]),
+                      "posedirs_rounding_bound_m": bound,
                       "faces": int(arrays["faces"].shape[0]),
                       "shape": int(arrays["shapedirs"].shape[2]),
                       "pca_components": int(arrays["hands_components"].shape[0]),

@@ -8,6 +8,7 @@ written against the arrays exactly, the left-hand shapedirs fix, and the errors.
 """
 
 import io
+import json
 import os
 import pickle
 import struct
@@ -171,9 +172,23 @@ def main():
         model = hkm.read_hkm(out)
         for name, source in (("v_template", "v_template"), ("J_regressor", "J_regressor"),
                              ("weights", "weights"), ("shapedirs", "shapedirs"),
-                             ("posedirs", "posedirs"), ("hands_components", "hands_components"),
+                             ("hands_components", "hands_components"),
                              ("hands_mean", "hands_mean")):
             check(np.array_equal(model[name], arrays[source]), f"{name} converted exactly")
+        # posedirs are float32 in a .hkm (hand/mesh_model.h): rounded once, to nearest.
+        check(model["posedirs"].dtype == np.float32 and
+              np.array_equal(model["posedirs"], arrays["posedirs"].astype(np.float32)),
+              "posedirs converted exactly to float32")
+        relative = np.abs(model["posedirs"] - arrays["posedirs"]) / np.abs(arrays["posedirs"])
+        check(relative.max() <= 2.0**-24, f"posedirs within 2^-24 ({relative.max():.3g})")
+        # The summary's bound holds for a pose with every feature at its extreme, +-2.
+        summary = json.loads(result.stdout)
+        bound = summary.get("posedirs_rounding_bound_m", 0.0)
+        feature = 2.0 * np.sign(model["posedirs"] - arrays["posedirs"])  # worst signs
+        moved = np.einsum("vkp,vkp->vk", model["posedirs"] - arrays["posedirs"], feature)
+        worst = np.linalg.norm(moved, axis=1).max()
+        check(0.0 < worst <= bound < 1e-6,
+              f"posedirs rounding bound {bound:.3g} m >= {worst:.3g} m for the worst pose")
         check(np.array_equal(model["faces"], arrays["f"].astype(np.int32)), "faces exactly")
         check(model["parents"].tolist() == [-1, 0, 1, 2, 0, 4, 5, 0, 7, 8, 0, 10, 11, 0, 13, 14],
               "parents from kintree_table, root -1")

@@ -98,7 +98,7 @@ HandKeypointDerivatives PosedHandKeypointDerivatives(const HandMeshModel& model,
     d.keypoints[k] = PosedHandVertex(model, s, betas, v);
     const Eigen::Vector3d posed_rest =
         a.template_vertices.col(v) + a.shape_dirs.middleRows<3>(3 * v) * beta +
-        a.pose_dirs.middleRows<3>(3 * v) * s.pose_feature;
+        a.pose_dirs.middleRows<3>(3 * v).cast<double>() * s.pose_feature;
     // Subtree sums of the weights (W) and the weighted transformed points (M).
     std::array<double, kMeshJoints> weight{};
     std::array<Eigen::Vector3d, kMeshJoints> moment;
@@ -122,7 +122,8 @@ HandKeypointDerivatives PosedHandKeypointDerivatives(const HandMeshModel& model,
     for (int j = 0; j < kMeshJoints; ++j) {
       const Eigen::Vector3d lever = moment[j] - weight[j] * s.joints[j];
       // The pose blend shapes of joint j (no feature for the global rotation).
-      const auto dirs = a.pose_dirs.block<3, 9>(3 * v, 9 * (j - 1 < 0 ? 0 : j - 1));
+      const Eigen::Matrix<double, 3, 9> dirs =
+          a.pose_dirs.block<3, 9>(3 * v, 9 * (j - 1 < 0 ? 0 : j - 1)).cast<double>();
       for (int c = 0; c < 3; ++c) {
         Eigen::Vector3d column = u[j].col(c).cross(lever);
         if (j > 0) {

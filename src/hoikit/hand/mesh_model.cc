@@ -143,6 +143,7 @@ HandMeshModel::HandMeshModel(HandMeshArrays arrays) : arrays_(std::move(arrays))
     }
   }
   weight_begin_.push_back(static_cast<int>(weight_values_.size()));
+  blocks_ = BlockHandMeshArrays(arrays_);
 }
 
 }  // namespace hoikit

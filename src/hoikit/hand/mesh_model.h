@@ -14,6 +14,18 @@
 // The arrays are kept in the memory order of MANO's numpy arrays (C order), so a file
 // reads straight into them: shapedirs (V, 3, S) is the row-major 3V x S matrix
 // shape_dirs with row 3v + k for coordinate k (x, y, z) of vertex v.
+//
+// posedirs are float32, as smplx and manotorch hold them (float32 tensors): MANO's
+// pickle has float64, rounded once on import (hoikit hand-model import), a relative
+// change of at most 2^-24 = 6e-8 per value. A vertex's pose offset sum_p posedirs_vp f_p
+// then moves by at most 2^-24 sum_p |posedirs_vp| |f_p| <= 2^-23 sum_p |posedirs_vp|
+// (|f_p| <= 2: entries of R - I); the importer prints that bound for the file (a random
+// model with MANO's sizes and 2 mm blend shapes: 26 nm in the worst case, rounding
+// errors of random sign give ~1 nm). The forward pass multiplies them in double
+// precision (each float converts to a double exactly), so it agrees with MANO's
+// formulas on the model's arrays to ~1e-16 m (tools/mano/lbs_reference.py reads the
+// same float32 values). Half the bytes is what makes the 778-vertex forward pass fast:
+// 1.26 MB instead of 2.5 MB streamed per pass (mesh_blocks.h).
 #pragma once
 
 #include <Eigen/Core>
@@ -23,12 +35,15 @@
 #include <vector>
 
 #include "hoikit/hand/mano_layout.h"
+#include "hoikit/hand/mesh_blocks.h"
 #include "hoikit/hand/skeleton.h"
 
 namespace hoikit {
 
 using RowMatrixXd =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMatrixXf =
+    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Where a model's arrays come from. MANO-derived arrays stay under MANO's licence
 // (mano.is.tue.mpg.de): hoikit never ships them, and says so when it prints a model.
@@ -50,9 +65,9 @@ struct HandMeshArrays {
   Eigen::Matrix<double, kMeshJoints, Eigen::Dynamic> skinning_weights;
   std::array<int, kMeshJoints> parents = kManoParents;  // kintree_table[0]
   RowMatrixXd shape_dirs;      // shapedirs (V, 3, S): 3V x S, metres per unit beta
-  RowMatrixXd pose_dirs;       // posedirs (V, 3, 135): 3V x 135, metres per unit
-                               // of the pose feature (R_j - I)[a][b] at column
-                               // 9 (j - 1) + 3 a + b
+  RowMatrixXf pose_dirs;       // posedirs (V, 3, 135): 3V x 135, float32 (above),
+                               // metres per unit of the pose feature (R_j - I)[a][b]
+                               // at column 9 (j - 1) + 3 a + b
   RowMatrixXd pca_components;  // hands_components (C, 45): row c is component c
   Eigen::VectorXd pca_mean;    // hands_mean (45), radians (15 axis-angles)
   std::array<int, kMeshTips> tip_vertices{};  // thumb, index, middle, ring, pinky
@@ -101,12 +116,15 @@ class HandMeshModel {
   // weight_begin(v + 1) - 1 of weight_joints() / weight_values(). Skipping zero weights
   // changes no result (a zero weight adds exactly zero).
   int weight_begin(int vertex) const { return weight_begin_[vertex]; }
+  const std::vector<int>& weight_begins() const { return weight_begin_; }  // V + 1
   const std::vector<int>& weight_joints() const { return weight_joints_; }
   const std::vector<double>& weight_values() const { return weight_values_; }
   // Nonzero weights per vertex, on average (16 = dense).
   double mean_weights_per_vertex() const {
     return static_cast<double>(weight_values_.size()) / num_vertices();
   }
+  // The blend shapes regrouped for the whole-mesh pass (mesh_blocks.h).
+  const HandMeshBlocks& blocks() const { return blocks_; }
 
  private:
   HandMeshArrays arrays_;
@@ -115,6 +133,7 @@ class HandMeshModel {
   std::vector<int> weight_begin_;
   std::vector<int> weight_joints_;
   std::vector<double> weight_values_;
+  HandMeshBlocks blocks_;
 };
 
 }  // namespace hoikit

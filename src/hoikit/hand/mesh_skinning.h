@@ -29,7 +29,9 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <span>
 #include <type_traits>
+#include <vector>
 
 #include "hoikit/geometry/rotation_autodiff.h"
 #include "hoikit/hand/mesh_model.h"
@@ -73,16 +75,20 @@ struct PosedHandSkeleton {
   Eigen::Matrix<T, kMeshPoseFeatures, 1> pose_feature;  // step 3
 };
 
-// Rows first_row .. first_row + R - 1 of a double matrix times the vector x (as many
-// values as the matrix has columns), for any T: Eigen's large product kernels need
-// one scalar type, and copying the blend shapes into Jets would cost megabytes.
-template <int R, typename T>
-Eigen::Matrix<T, R, 1> RowsTimesVector(const RowMatrixXd& m, Eigen::Index first_row,
+// Rows first_row .. first_row + R - 1 of a row-major double or float matrix times the
+// vector x (as many values as the matrix has columns), for any T, in double precision
+// (a float converts to a double exactly): Eigen's large product kernels need one
+// scalar type, and copying the blend shapes into Jets would cost megabytes.
+template <int R, typename T, typename Matrix>
+Eigen::Matrix<T, R, 1> RowsTimesVector(const Matrix& m, Eigen::Index first_row,
                                        const T* x) {
+  static_assert(Matrix::IsRowMajor);
   Eigen::Matrix<T, R, 1> result = Eigen::Matrix<T, R, 1>::Zero();
   for (int r = 0; r < R; ++r) {
-    const double* row = m.data() + (first_row + r) * m.cols();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) result(r) += row[c] * x[c];
+    const auto* row = m.data() + (first_row + r) * m.cols();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      result(r) += static_cast<double>(row[c]) * x[c];
+    }
   }
   return result;
 }
@@ -170,53 +176,40 @@ Vector3T<T> PosedHandVertex(const HandMeshModel& model,
   return rotation * rest + offset;
 }
 
-// Steps 1, 4 and 6 for every vertex (3 x V, model frame, metres). With doubles: two
-// matrix-vector products for the blend shapes, and the blended transforms as one
-// 12 x 16 by 16 x V product (dense weights, more than 8 per vertex) or from the nonzero
-// weights only; with Jets: PosedHandVertex for each vertex.
+// Steps 1, 4 and 6 for every vertex with doubles (mesh_vertices.cc): one sweep over
+// the model's blocks (mesh_blocks.h), skipping pose features that are exactly zero,
+// skinning from the nonzero weights (or, dense weights, from one 12 x 16 by 16 x V
+// product).
+Eigen::Matrix3Xd PosedHandVerticesOfDoubles(const HandMeshModel& model,
+                                            const PosedHandSkeleton<double>& skeleton,
+                                            const double* betas);
+
+// Steps 1, 4 and 6 for every vertex (3 x V, model frame, metres). With Jets:
+// PosedHandVertex for each vertex.
 template <typename T>
 Eigen::Matrix<T, 3, Eigen::Dynamic> PosedHandVertices(
     const HandMeshModel& model, const PosedHandSkeleton<T>& skeleton, const T* betas) {
-  const HandMeshArrays& a = model.arrays();
-  const int num_vertices = a.num_vertices();
-  Eigen::Matrix<T, 3, Eigen::Dynamic> vertices(3, num_vertices);
-  if constexpr (!std::is_same_v<T, double>) {
+  if constexpr (std::is_same_v<T, double>) {
+    return PosedHandVerticesOfDoubles(model, skeleton, betas);
+  } else {
+    const int num_vertices = model.num_vertices();
+    Eigen::Matrix<T, 3, Eigen::Dynamic> vertices(3, num_vertices);
     for (int v = 0; v < num_vertices; ++v) {
       vertices.col(v) = PosedHandVertex(model, skeleton, betas, v);
     }
-  } else {
-    Eigen::VectorXd rest =
-        a.shape_dirs * Eigen::Map<const Eigen::VectorXd>(betas, a.num_shape());
-    rest.noalias() += a.pose_dirs * skeleton.pose_feature;
-    rest +=
-        Eigen::Map<const Eigen::VectorXd>(a.template_vertices.data(), 3 * num_vertices);
-    Eigen::Matrix<double, 12, kMeshJoints> transforms;  // column j: rotation, offset
-    for (int j = 0; j < kMeshJoints; ++j) {
-      transforms.col(j).head<9>() =
-          Eigen::Map<const Eigen::Matrix<double, 9, 1>>(skeleton.rotations[j].data());
-      transforms.col(j).tail<3>() = skeleton.offsets[j];
-    }
-    // Dense weights: one 12 x 16 by 16 x V product; sparse ones (a skinned mesh has a
-    // few per vertex): only the nonzero terms.
-    const bool dense = model.mean_weights_per_vertex() > 8.0;
-    Eigen::Matrix<double, 12, Eigen::Dynamic> product;
-    if (dense) product.noalias() = transforms * a.skinning_weights;
-    for (int v = 0; v < num_vertices; ++v) {
-      Eigen::Matrix<double, 12, 1> blended;
-      if (dense) {
-        blended = product.col(v);
-      } else {
-        blended.setZero();
-        for (int i = model.weight_begin(v); i < model.weight_begin(v + 1); ++i) {
-          blended += model.weight_values()[i] * transforms.col(model.weight_joints()[i]);
-        }
-      }
-      const Eigen::Map<const Eigen::Matrix3d> rotation(blended.data());
-      vertices.col(v) = rotation * rest.segment<3>(3 * v) + blended.tail<3>();
-    }
+    return vertices;
   }
-  return vertices;
 }
+
+// Several hands (or frames) of one model at once: the vertices of hand h from
+// skeletons[h] and column h of betas (num_shape x hands). Groups of four hands share
+// one sweep over the blend shapes, so the arithmetic per byte read is four times that
+// of PosedHandVertices (a matrix-matrix instead of a matrix-vector product); the
+// results equal PosedHandVertices' to rounding (~1e-16 m). Throws hoikit::Error
+// (kUsage) when betas' size does not match.
+std::vector<Eigen::Matrix3Xd> PosedHandVerticesBatch(
+    const HandMeshModel& model, std::span<const PosedHandSkeleton<double>> skeletons,
+    const Eigen::MatrixXd& betas);
 
 // The 21 keypoints in hoikit's order (skeleton.h): the 16 posed joints and the 5
 // tip_vertices, through kMano21OfKeypoint.

@@ -221,7 +221,7 @@ HandMeshArrays StandInHandArrays(HandSide side) {
     for (const auto& [v, w] : mesh.regressor[j]) a.joint_regressor(j, v) += w;
   }
   a.skinning_weights.setZero(kMeshJoints, num_vertices);
-  a.pose_dirs = RowMatrixXd::Zero(3 * num_vertices, kMeshPoseFeatures);
+  a.pose_dirs = RowMatrixXf::Zero(3 * num_vertices, kMeshPoseFeatures);
   for (int v = 0; v < num_vertices; ++v) {
     const StandInVertexRole& role = mesh.roles[v];
     for (int i = 0; i < 3; ++i) {

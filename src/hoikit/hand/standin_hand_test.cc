@@ -163,10 +163,13 @@ TEST(StandInHand, JointRingsBulgeAsTheJointBends) {
   }
   int bulging = 0;
   for (int v = 0; v < a.num_vertices(); ++v) {
-    const Eigen::Vector3d offset = a.pose_dirs.middleRows<3>(3 * v) * feature;
+    const Eigen::Vector3d offset =
+        a.pose_dirs.middleRows<3>(3 * v).cast<double>() * feature;
     if (offset.norm() == 0.0) continue;
     ++bulging;
-    EXPECT_NEAR(offset.norm(), 2.0 * kStandInBulge * (1.0 - std::cos(theta)), 1e-15);
+    // posedirs are float32 (mesh_model.h): each value within a relative 2^-24.
+    const double bulge = 2.0 * kStandInBulge * (1.0 - std::cos(theta));
+    EXPECT_NEAR(offset.norm(), bulge, 4.0 * 0x1p-24 * bulge + 1e-18);
     const Eigen::Vector3d centre = model.joint_template().col(pip);
     EXPECT_GT(offset.dot(a.template_vertices.col(v) - centre), 0.0);  // outwards
   }

@@ -129,7 +129,8 @@ void HandModelImportOptions::Check() const {
 std::string HandModelImportSummary::BriefReport() const {
   return fmt::format(
       "{} -> {}: {} hand, {} vertices, {} faces ({}), {} shape directions, {} PCA "
-      "components, fingertip vertices {}{}. MANO's licence applies to the file.",
+      "components, fingertip vertices {}{}; posedirs rounded to float32 (a vertex moves "
+      "by at most {:.2g} nm). MANO's licence applies to the file.",
       input.filename().string(), model.path.string(), HandSideName(model.side),
       model.vertices, model.faces, model.closed ? "closed" : "open", model.shape,
       model.pca_components, fmt::join(model.tip_vertices, " "),
@@ -138,7 +139,8 @@ std::string HandModelImportSummary::BriefReport() const {
                 std::string(model.left_shapedirs_fixed ? "x negated (vchoutas/smplx#48), "
                                                        : "kept, ") +
                 left_shapedirs_reason
-          : std::string());
+          : std::string(),
+      1e9 * posedirs_rounding_bound_m);
 }
 
 std::optional<HandSide> HandSideFromFileName(const std::filesystem::path& path) {
@@ -223,8 +225,9 @@ HandModelImportSummary ImportManoModel(const std::filesystem::path& pickle,
   std::filesystem::remove(converted, ignored);
   WriteHandMeshFile(out, arrays);
   try {
-    summary.left_shapedirs_reason = nlohmann::json::parse(LastLine(run.standard_output))
-                                        .value("left_shapedirs_reason", "");
+    const auto converter = nlohmann::json::parse(LastLine(run.standard_output));
+    summary.left_shapedirs_reason = converter.value("left_shapedirs_reason", "");
+    summary.posedirs_rounding_bound_m = converter.value("posedirs_rounding_bound_m", 0.0);
   } catch (const nlohmann::json::exception&) {
     // the reason is informative only; the file itself carries the flag
   }

@@ -71,6 +71,10 @@ struct HandModelImportSummary {
   std::filesystem::path script;
   std::filesystem::path right_model;  // compared with for a left import, if any
   std::string left_shapedirs_reason;  // why they were negated or not (the converter's)
+  // posedirs are rounded to float32 on import (hand/mesh_model.h): the largest change
+  // of any vertex this can make for any pose, metres (the converter's bound from
+  // 2^-23 sum_p |posedirs_vkp| per coordinate).
+  double posedirs_rounding_bound_m = 0.0;
   double seconds = 0.0;
 
   // "MANO_RIGHT.pkl -> right.hkm: right hand, 778 vertices, ...".

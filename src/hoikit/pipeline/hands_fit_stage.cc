@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/median.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/io/base/ply_writer.h"
 #include "hoikit/io/hands/hand_fit_jsonl.h"
@@ -98,18 +100,35 @@ HandObjectSummary MeasureObject(
 }
 
 // The hand vertices within kContactM of the object's surface in the truth, and (summed
-// into contact_fraction) those of them the fit keeps within kContactM.
+// into contact_fraction) those of them the fit keeps within kContactM; for the
+// fingertips (`tips`) among them, the fitted tip's distance to the surface, metres.
 constexpr double kContactM = 0.002;
 void CountContacts(const TriangleMesh& placed, const ObjectSurface& surface,
                    const Eigen::Matrix3Xd& truth, const Eigen::Matrix3Xd& fitted,
-                   HandFitEvaluation* e) {
+                   const std::array<int, kMeshTips>& tips, HandFitEvaluation* e,
+                   std::vector<double>* tip_distances_m) {
   // Closest object vertices within 1 cm first: the exact distance only for those.
   for (const ContactPair& p : FindContactPairs(truth, surface, 0.01, 0.0)) {
     if (DistanceToSurface(placed, truth.col(p.hand_vertex)) > kContactM) continue;
     ++e->contact_vertices;
-    e->contact_fraction +=
-        DistanceToSurface(placed, fitted.col(p.hand_vertex)) <= kContactM;
+    const double distance = DistanceToSurface(placed, fitted.col(p.hand_vertex));
+    e->contact_fraction += distance <= kContactM;
+    if (std::find(tips.begin(), tips.end(), p.hand_vertex) != tips.end()) {
+      tip_distances_m->push_back(distance);
+    }
   }
+}
+
+void SummariseTipContacts(const std::vector<double>& distances_m, HandFitEvaluation* e) {
+  e->contact_fingertips = static_cast<int>(distances_m.size());
+  if (distances_m.empty()) return;
+  e->contact_fingertip_max_mm =
+      1000.0 * *std::max_element(distances_m.begin(), distances_m.end());
+  e->contact_fingertip_median_mm = 1000.0 * Median(distances_m);
+  e->contact_fingertip_fraction =
+      static_cast<double>(std::count_if(distances_m.begin(), distances_m.end(),
+                                        [](double d) { return d <= kContactM; })) /
+      distances_m.size();
 }
 
 }  // namespace
@@ -156,6 +175,13 @@ std::string HandsFitSummary::BriefReport() const {
       out +=
           fmt::format(", {:.0f} % of the {} vertices in contact within 2 mm",
                       100.0 * evaluation->contact_fraction, evaluation->contact_vertices);
+      if (evaluation->contact_fingertips > 0) {
+        out += fmt::format(
+            "; the {} fingertips in contact {:.2f} mm from the surface (median; max "
+            "{:.2f} mm)",
+            evaluation->contact_fingertips, evaluation->contact_fingertip_median_mm,
+            evaluation->contact_fingertip_max_mm);
+      }
     }
   }
   return out + ".";
@@ -284,15 +310,17 @@ HandsFitSummary FitHandSession(const fs::path& session, const HandsFitOptions& o
     e.oracle_mpjpe_mm = summary.triangulate.evaluation->oracle_mpjpe_mm;
   }
   if (object && pairs.has_mesh) {
+    std::vector<double> tip_distances_m;
     for (std::size_t i = 0; i < pairs.gt.size(); ++i) {
       const std::size_t r = match_row[pairs.rows[i]];
       const std::optional<TriangleMesh> placed =
           PlacedObjectMesh(*object, reference_frames[r]);
       if (!placed) continue;
       CountContacts(*placed, *objects[r], pairs.gt[i].vertices, pairs.pred[i].vertices,
-                    &e);
+                    models[pairs.sides[i]]->arrays().tip_vertices, &e, &tip_distances_m);
     }
     if (e.contact_vertices > 0) e.contact_fraction /= e.contact_vertices;
+    SummariseTipContacts(tip_distances_m, &e);
   }
   e.has_mesh = pairs.has_mesh && eval.vertices && eval.vertices_pa;
   if (e.has_mesh) {

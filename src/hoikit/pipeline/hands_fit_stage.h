@@ -62,6 +62,13 @@ struct HandFitEvaluation {
   // in the truth, and the fraction of them the fit keeps within 2 mm.
   int contact_vertices = 0;
   double contact_fraction = 0.0;
+  // The fingertips among them (the model's 5 tip_vertices within 2 mm of the surface in
+  // the truth): how many (over all hand-frames), the fitted tips' distances to the
+  // surface (max and median, mm) and the fraction within 2 mm.
+  int contact_fingertips = 0;
+  double contact_fingertip_max_mm = 0.0;
+  double contact_fingertip_median_mm = 0.0;
+  double contact_fingertip_fraction = 0.0;
 };
 
 struct HandObjectSummary {

@@ -33,6 +33,10 @@ json HandsFitJson(const HandsFitSummary& summary) {
               {"object_hand_frames", summary.object ? summary.object->hand_frames : 0},
               {"contact_fraction", nullptr},
               {"contact_vertices", 0},
+              {"contact_fingertips", 0},
+              {"contact_fingertip_max_mm", nullptr},
+              {"contact_fingertip_median_mm", nullptr},
+              {"contact_fingertip_fraction", nullptr},
               {"triangulation", HandsTriangulateJson(summary.triangulate)},
               {"out", summary.out.string()},
               {"meshes_written", summary.meshes_written}};
@@ -49,6 +53,12 @@ json HandsFitJson(const HandsFitSummary& summary) {
     out["pa_mpvpe_mm"] = e.has_mesh ? json(e.pa_mpvpe_mm) : json();
     out["contact_vertices"] = e.contact_vertices;
     if (e.contact_vertices > 0) out["contact_fraction"] = e.contact_fraction;
+    out["contact_fingertips"] = e.contact_fingertips;
+    if (e.contact_fingertips > 0) {
+      out["contact_fingertip_max_mm"] = e.contact_fingertip_max_mm;
+      out["contact_fingertip_median_mm"] = e.contact_fingertip_median_mm;
+      out["contact_fingertip_fraction"] = e.contact_fingertip_fraction;
+    }
   }
   return out;
 }

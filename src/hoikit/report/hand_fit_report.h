@@ -12,8 +12,13 @@ namespace hoikit {
 // "model", "fitted", "skipped", "iterations", "shape", "reprojection_px",
 // "keypoint3d_mm"}], with ground truth "evaluated_frames", "mpjpe_mm", "pa_mpjpe_mm",
 // "triangulated_mpjpe_mm", "oracle_mpjpe_mm", "mpjpe_over_oracle", and with mesh truth
-// "mpvpe_mm", "pa_mpvpe_mm" (null otherwise); "penetration_mm3" and "contact_fraction"
-// are null (no object in a session yet); "triangulation" (HandsTriangulateJson),
+// "mpvpe_mm", "pa_mpvpe_mm" (null otherwise); with an object "penetration_mm3",
+// "max_penetration_mm3", "object_hand_frames", and with mesh truth "contact_vertices",
+// "contact_fraction" (of the hand vertices within 2 mm of the surface in the truth, the
+// fraction the fit keeps within 2 mm), "contact_fingertips" (fingertip vertices among
+// them, over all hand-frames), "contact_fingertip_max_mm", "contact_fingertip_median_mm"
+// (the fitted tips' distances to the surface), "contact_fingertip_fraction" (within
+// 2 mm); null without; "triangulation" (HandsTriangulateJson),
 // "out", "meshes_written"}.
 nlohmann::json HandsFitJson(const HandsFitSummary& summary);
 

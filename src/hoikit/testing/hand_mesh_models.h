@@ -50,7 +50,7 @@ inline HandMeshArrays RandomManoSizedArrays(unsigned seed, int weights_per_verte
     a.skinning_weights.col(v) /= a.skinning_weights.col(v).sum();
   }
   a.shape_dirs = random(3 * kVertices, kShape, 0.003);
-  a.pose_dirs = random(3 * kVertices, kMeshPoseFeatures, 0.002);
+  a.pose_dirs = random(3 * kVertices, kMeshPoseFeatures, 0.002).cast<float>();  // float32
   a.pca_components = random(kMeshHandPoseDims, kMeshHandPoseDims, 0.3);
   a.pca_mean = random(kMeshHandPoseDims, 1, 0.2);
   a.tip_vertices = {744, 320, 443, 554, 671};

@@ -17,7 +17,12 @@ static_assert(std::endian::native == std::endian::little,
               "the .hkm reader and writer copy little-endian values as they are");
 static_assert(sizeof(int) == 4 && sizeof(double) == 8);
 
-constexpr std::uint8_t kFloat64 = 1, kInt32 = 2;
+constexpr std::uint8_t kFloat64 = 1, kInt32 = 2, kFloat32 = 3;
+
+std::uint64_t ValueSize(std::uint8_t type) { return type == kFloat64 ? 8 : 4; }
+std::string TypeText(std::uint8_t type) {
+  return type == kFloat64 ? "1 (float64)" : type == kInt32 ? "2 (int32)" : "3 (float32)";
+}
 constexpr std::uint32_t kFlagLeft = 1, kFlagMano = 2, kFlagLeftFixed = 4;
 constexpr std::uint32_t kKnownFlags = kFlagLeft | kFlagMano | kFlagLeftFixed;
 constexpr std::uint32_t kMaxDescription = 65536;
@@ -30,7 +35,7 @@ constexpr ArraySpec kArrays[] = {
     {"v_template", kFloat64},  {"faces", kInt32},
     {"J_regressor", kFloat64}, {"weights", kFloat64},
     {"parents", kInt32},       {"shapedirs", kFloat64},
-    {"posedirs", kFloat64},    {"hands_components", kFloat64},
+    {"posedirs", kFloat32},    {"hands_components", kFloat64},
     {"hands_mean", kFloat64},  {"tip_vertices", kInt32}};
 
 std::string DimsText(const std::vector<std::uint64_t>& dims) {
@@ -56,7 +61,7 @@ class Encoder {
       U32(static_cast<std::uint32_t>(d));
       count *= d;
     }
-    bytes_.append(static_cast<const char*>(data), count * (type == kFloat64 ? 8 : 4));
+    bytes_.append(static_cast<const char*>(data), count * ValueSize(type));
   }
   std::string& bytes() { return bytes_; }
 
@@ -137,7 +142,7 @@ std::string EncodeHandMeshFile(const HandMeshArrays& a) {
   e.Array("weights", kFloat64, {v, kMeshJoints}, a.skinning_weights.data());
   e.Array("parents", kInt32, {kMeshJoints}, a.parents.data());
   e.Array("shapedirs", kFloat64, {v, 3, s}, a.shape_dirs.data());
-  e.Array("posedirs", kFloat64, {v, 3, kMeshPoseFeatures}, a.pose_dirs.data());
+  e.Array("posedirs", kFloat32, {v, 3, kMeshPoseFeatures}, a.pose_dirs.data());
   e.Array("hands_components", kFloat64, {c, kMeshHandPoseDims}, a.pca_components.data());
   e.Array("hands_mean", kFloat64, {kMeshHandPoseDims}, a.pca_mean.data());
   e.Array("tip_vertices", kInt32, {kMeshTips}, a.tip_vertices.data());
@@ -186,9 +191,11 @@ HandMeshArrays DecodeHandMeshFile(std::string_view bytes,
     if (raw.count(name)) d.Fail("the array appears twice", name);
     RawArray r;
     r.type = d.U8("the type", name);
-    if (r.type != spec->type) {
-      d.Fail("type " + std::to_string(r.type) + ", expected " +
-                 (spec->type == kFloat64 ? "1 (float64)" : "2 (int32)"),
+    // posedirs written as float64 (files from before they became float32) are read
+    // rounded to float32, what an import makes of them today.
+    const bool legacy_posedirs = name == "posedirs" && r.type == kFloat64;
+    if (r.type != spec->type && !legacy_posedirs) {
+      d.Fail("type " + std::to_string(r.type) + ", expected " + TypeText(spec->type),
              name);
     }
     const std::uint8_t ndim = d.U8("the number of dimensions", name);
@@ -201,7 +208,7 @@ HandMeshArrays DecodeHandMeshFile(std::string_view bytes,
       }
       values *= r.dims.back();
     }
-    const std::uint64_t size = values * (r.type == kFloat64 ? 8 : 4);
+    const std::uint64_t size = values * ValueSize(r.type);
     r.data = d.Take(size, "the array (" + DimsText(r.dims) + ")", name);
     raw.emplace(name, std::move(r));
   }
@@ -254,7 +261,16 @@ HandMeshArrays DecodeHandMeshFile(std::string_view bytes,
   a.shape_dirs.resize(static_cast<Eigen::Index>(3 * v), static_cast<Eigen::Index>(s));
   CopyValues(shapedirs, a.shape_dirs.data());
   a.pose_dirs.resize(static_cast<Eigen::Index>(3 * v), kMeshPoseFeatures);
-  CopyValues(raw.at("posedirs"), a.pose_dirs.data());
+  const RawArray& posedirs = raw.at("posedirs");
+  if (posedirs.type == kFloat64) {
+    for (Eigen::Index i = 0; i < a.pose_dirs.size(); ++i) {
+      double value;
+      std::memcpy(&value, posedirs.data.data() + 8 * i, 8);
+      a.pose_dirs.data()[i] = static_cast<float>(value);
+    }
+  } else {
+    CopyValues(posedirs, a.pose_dirs.data());
+  }
   a.pca_components.resize(static_cast<Eigen::Index>(c), kMeshHandPoseDims);
   CopyValues(components, a.pca_components.data());
   a.pca_mean.resize(kMeshHandPoseDims);

@@ -13,7 +13,7 @@
 //   20      4     uint32 description length N (at most 65536)
 //   24      N     description, UTF-8 (free text: source file, tool)
 //   then each array: uint8 name length L, L bytes of ASCII name, uint8 type (1 =
-//   float64, 2 = int32), uint8 number of dimensions D (1..3), D x uint32 dimensions,
+//   float64, 2 = int32, 3 = float32), uint8 number of dimensions D (1..3), D x uint32 dimensions,
 //   then the values in C order (last index fastest). The file ends after the last one.
 //
 // The arrays, in any order, each exactly once (V vertices, F faces, S shape directions,
@@ -24,13 +24,18 @@
 //   weights           float64 (V, 16)      skinning weights
 //   parents           int32   (16)         kintree_table[0], -1 for the wrist: MANO's
 //   shapedirs         float64 (V, 3, S)    metres per unit beta
-//   posedirs          float64 (V, 3, 135)  metres per unit of (R_j - I)[a][b],
-//                                          column 9 (j - 1) + 3 a + b
+//   posedirs          float32 (V, 3, 135)  metres per unit of (R_j - I)[a][b],
+//                                          column 9 (j - 1) + 3 a + b; float32 as
+//                                          smplx and manotorch hold them (MANO's
+//                                          float64 rounded once on import: the bound
+//                                          is in hand/mesh_model.h). A float64
+//                                          posedirs (files written before) is read
+//                                          rounded to float32.
 //   hands_components  float64 (C, 45)      PCA pose basis, rows
 //   hands_mean        float64 (45)         mean hand pose, radians
 //   tip_vertices      int32   (5)          fingertip vertices, thumb..pinky
 //
-// Size: 2.96 MB for MANO (posedirs alone is 2.5 MB), 1.58 MB for the stand-in.
+// Size: 1.7 MB for MANO (posedirs alone is 1.26 MB), 0.9 MB for the stand-in.
 #pragma once
 
 #include <filesystem>

@@ -55,7 +55,7 @@ class RawFile {
     Add("weights", 1, {v, 16}, a.skinning_weights.data());
     Add("parents", 2, {16}, a.parents.data());
     Add("shapedirs", 1, {v, 3, 10}, a.shape_dirs.data());
-    Add("posedirs", 1, {v, 3, 135}, a.pose_dirs.data());
+    Add("posedirs", 3, {v, 3, 135}, a.pose_dirs.data());
     Add("hands_components", 1, {45, 45}, a.pca_components.data());
     Add("hands_mean", 1, {45}, a.pca_mean.data());
     Add("tip_vertices", 2, {5}, a.tip_vertices.data());
@@ -68,7 +68,7 @@ class RawFile {
   };
   void Add(const std::string& name, std::uint8_t type, std::vector<std::uint64_t> dims,
            const void* data) {
-    std::uint64_t n = type == 1 ? 8 : 4;
+    std::uint64_t n = type == 1 ? 8 : 4;  // 1 float64, 2 int32, 3 float32
     for (auto d : dims) n *= d;
     arrays.push_back(
         {name, type, std::move(dims), std::string(static_cast<const char*>(data), n)});
@@ -114,6 +114,23 @@ TEST(HandMeshFile, ReadsWhatTheFormatDescriptionSays) {
   EXPECT_EQ(EncodeHandMeshFile(read).size(), RawFile(arrays).Bytes().size());
 }
 
+// Files written before posedirs became float32 hold them as float64: read rounded.
+TEST(HandMeshFile, ReadsFloat64PosedirsRoundedToFloat32) {
+  const HandMeshArrays arrays = StandInHandArrays(HandSide::kRight);
+  RawFile raw(arrays);
+  RawFile::Array& posedirs = raw.Get("posedirs");
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> wide =
+      arrays.pose_dirs.cast<double>();
+  wide.array() += 1e-12;  // float64 values between floats
+  posedirs.type = 1;
+  posedirs.values.assign(reinterpret_cast<const char*>(wide.data()), 8 * wide.size());
+  const HandMeshArrays read = DecodeHandMeshFile(raw.Bytes(), "old.hkm");
+  EXPECT_EQ(read.pose_dirs, wide.cast<float>());
+  posedirs.type = 2;
+  EXPECT_NE(DecodeError(raw.Bytes()).find("posedirs: type 2, expected 3 (float32)"),
+            std::string::npos);
+}
+
 TEST(HandMeshFile, RefusesFilesThatAreNotHandModels) {
   EXPECT_NE(DecodeError("").find("bad.hkm"), std::string::npos);
   EXPECT_NE(DecodeError("").find("ends at byte 0 inside the magic bytes"),
@@ -138,7 +155,7 @@ TEST(HandMeshFile, NamesTheArrayWhoseSizeDoesNotAgree) {
     RawFile raw(arrays);
     RawFile::Array& posedirs = raw.Get("posedirs");
     posedirs.dims = {413, 3, 130};
-    posedirs.values.resize(413 * 3 * 130 * 8);
+    posedirs.values.resize(413 * 3 * 130 * 4);
     const std::string message = DecodeError(raw.Bytes());
     EXPECT_NE(message.find("bad.hkm"), std::string::npos);
     EXPECT_NE(message.find("posedirs: 413 x 3 x 130, expected 413 x 3 x 135"),
