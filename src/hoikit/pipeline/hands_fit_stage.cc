@@ -101,7 +101,8 @@ HandObjectSummary MeasureObject(
 
 // The hand vertices within kContactM of the object's surface in the truth, and (summed
 // into contact_fraction) those of them the fit keeps within kContactM; for the
-// fingertips (`tips`) among them, the fitted tip's distance to the surface, metres.
+// fingertips (`tips`) among them, the fitted tip's distance to the surface, metres, and
+// the largest amount by which it exceeds the true tip's.
 constexpr double kContactM = 0.002;
 void CountContacts(const TriangleMesh& placed, const ObjectSurface& surface,
                    const Eigen::Matrix3Xd& truth, const Eigen::Matrix3Xd& fitted,
@@ -115,6 +116,9 @@ void CountContacts(const TriangleMesh& placed, const ObjectSurface& surface,
     e->contact_fraction += distance <= kContactM;
     if (std::find(tips.begin(), tips.end(), p.hand_vertex) != tips.end()) {
       tip_distances_m->push_back(distance);
+      e->contact_fingertip_excess_max_mm =
+          std::max(e->contact_fingertip_excess_max_mm,
+                   1000.0 * (distance - DistanceToSurface(placed, truth.col(p.hand_vertex))));
     }
   }
 }

@@ -64,8 +64,11 @@ struct HandFitEvaluation {
   double contact_fraction = 0.0;
   // The fingertips among them (the model's 5 tip_vertices within 2 mm of the surface in
   // the truth): how many (over all hand-frames), the fitted tips' distances to the
-  // surface (max and median, mm) and the fraction within 2 mm.
+  // surface (max and median, mm), the fraction within 2 mm, and the largest excess of
+  // a fitted tip's distance over its true tip's (mm; what the fit adds: a true tip up
+  // to 2 mm away counts as in contact).
   int contact_fingertips = 0;
+  double contact_fingertip_excess_max_mm = 0.0;
   double contact_fingertip_max_mm = 0.0;
   double contact_fingertip_median_mm = 0.0;
   double contact_fingertip_fraction = 0.0;

@@ -37,6 +37,7 @@ json HandsFitJson(const HandsFitSummary& summary) {
               {"contact_fingertip_max_mm", nullptr},
               {"contact_fingertip_median_mm", nullptr},
               {"contact_fingertip_fraction", nullptr},
+              {"contact_fingertip_excess_max_mm", nullptr},
               {"triangulation", HandsTriangulateJson(summary.triangulate)},
               {"out", summary.out.string()},
               {"meshes_written", summary.meshes_written}};
@@ -58,6 +59,7 @@ json HandsFitJson(const HandsFitSummary& summary) {
       out["contact_fingertip_max_mm"] = e.contact_fingertip_max_mm;
       out["contact_fingertip_median_mm"] = e.contact_fingertip_median_mm;
       out["contact_fingertip_fraction"] = e.contact_fingertip_fraction;
+      out["contact_fingertip_excess_max_mm"] = e.contact_fingertip_excess_max_mm;
     }
   }
   return out;

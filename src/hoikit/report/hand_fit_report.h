@@ -18,8 +18,8 @@ namespace hoikit {
 // fraction the fit keeps within 2 mm), "contact_fingertips" (fingertip vertices among
 // them, over all hand-frames), "contact_fingertip_max_mm", "contact_fingertip_median_mm"
 // (the fitted tips' distances to the surface), "contact_fingertip_fraction" (within
-// 2 mm); null without; "triangulation" (HandsTriangulateJson),
-// "out", "meshes_written"}.
+// 2 mm), "contact_fingertip_excess_max_mm" (fitted minus true distance); null without;
+// "triangulation" (HandsTriangulateJson), "out", "meshes_written"}.
 nlohmann::json HandsFitJson(const HandsFitSummary& summary);
 
 // Frames fitted and speed, residuals per hand, errors against the truth, the file.
