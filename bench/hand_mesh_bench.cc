@@ -5,7 +5,8 @@
 //   BM_Keypoints      the skeleton and the 21 keypoints (5 tip vertices skinned)
 //   BM_Mesh           the skeleton and every vertex: what "the forward pass" means
 //                     (/0 dense weights, /2 four weights per vertex, /1 the stand-in)
-//   BM_MeshBatch      BM_Mesh's vertices for 4 or 16 hands per call (per_hand_us)
+//   BM_MeshKernels    BM_Mesh/2 with each kernel variant (AVX-512, AVX2, plain loops)
+//   BM_MeshBatch      BM_Mesh's vertices for 4 or 16 hands per call (divide by them)
 //   BM_PoseBlendOnly  the pose blend product alone as it was before mesh_blocks.h
 //                     (double 3V x 135 row-major times 135), for scale
 //   BM_StreamSum      summing 3V x 135 doubles or floats: the memory-bandwidth reference
@@ -23,6 +24,7 @@
 #include <vector>
 
 #include "hoikit/hand/keypoint_jacobian.h"
+#include "hoikit/hand/mesh_block_sums.h"
 #include "hoikit/hand/mesh_skinning.h"
 #include "hoikit/hand/standin_hand.h"
 #include "hoikit/testing/hand_mesh_models.h"
@@ -55,7 +57,8 @@ Eigen::Matrix<double, kParameters, 1> Parameters() {
 void Label(benchmark::State& state, const HandMeshModel& model) {
   state.SetLabel(std::to_string(model.num_vertices()) + " vertices, " +
                  fmt::format("{:.1f}", model.mean_weights_per_vertex()) +
-                 " weights per vertex");
+                 " weights per vertex, " + std::string(HandMeshBlockSumsVariant()) +
+                 " kernels");
 }
 
 void BM_Skeleton(benchmark::State& state) {
@@ -85,8 +88,8 @@ void BM_Keypoints(benchmark::State& state) {
 }
 BENCHMARK(BM_Keypoints)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 
-void BM_Mesh(benchmark::State& state) {
-  const HandMeshModel model = Model(static_cast<int>(state.range(0)));
+void MeshLoop(benchmark::State& state, int which) {
+  const HandMeshModel model = Model(which);
   const auto x = Parameters();
   for (auto _ : state) {
     const auto full = FullHandPose(model, HandPoseSpace{}, x.data(), x.data() + 3);
@@ -97,12 +100,27 @@ void BM_Mesh(benchmark::State& state) {
   }
   Label(state, model);
 }
+void BM_Mesh(benchmark::State& state) { MeshLoop(state, static_cast<int>(state.range(0))); }
 BENCHMARK(BM_Mesh)->Arg(0)->Arg(2)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// BM_Mesh/2 with each kernel variant the CPU runs (mesh_block_sums.h), 0 = the best.
+void BM_MeshKernels(benchmark::State& state) {
+  const auto variants = AvailableHandMeshBlockSumsVariants();
+  if (state.range(0) >= static_cast<int>(variants.size())) {
+    state.SkipWithError("not on this CPU");
+    return;
+  }
+  UseHandMeshBlockSumsVariant(variants[state.range(0)]);
+  MeshLoop(state, static_cast<int>(state.range(1)));
+  UseHandMeshBlockSumsVariant(variants.front());
+}
+BENCHMARK(BM_MeshKernels)->Args({0, 2})->Args({1, 2})->Args({2, 2})
+    ->Unit(benchmark::kMicrosecond);
+
 // Several hands per call (PosedHandVerticesBatch): the time per hand is the CPU time
-// divided by the argument (the counter per_hand_us).
+// divided by the first argument; the second chooses the model as BM_Mesh's.
 void BM_MeshBatch(benchmark::State& state) {
-  const HandMeshModel model = Model(0);
+  const HandMeshModel model = Model(static_cast<int>(state.range(1)));
   const int hands = static_cast<int>(state.range(0));
   std::vector<PosedHandSkeleton<double>> skeletons;
   Eigen::MatrixXd betas(model.num_shape(), hands);
@@ -118,12 +136,11 @@ void BM_MeshBatch(benchmark::State& state) {
     const auto vertices = PosedHandVerticesBatch(model, skeletons, betas);
     benchmark::DoNotOptimize(vertices.back().data());
   }
-  state.counters["per_hand_us"] = benchmark::Counter(
-      1e6 * hands, benchmark::Counter::kIsIterationInvariantRate |
-                       benchmark::Counter::kInvert);
+  state.counters["hands"] = hands;
   Label(state, model);
 }
-BENCHMARK(BM_MeshBatch)->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MeshBatch)->Args({4, 0})->Args({4, 2})->Args({16, 2})
+    ->Unit(benchmark::kMicrosecond);
 
 // The pose blend product as it was before the blocks (mesh_blocks.h): MANO's
 // row-major 3V x 135 layout in double precision, by Eigen's matrix-vector product.

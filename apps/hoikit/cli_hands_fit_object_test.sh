@@ -2,7 +2,7 @@
 # CLI test of `hoikit hands fit --object` on a short synthetic box session whose right
 # hand holds a sphere (simulate hands-multiview --held-object-radius): the penetration
 # volume with the penetration term (Eq. 11) is a small fraction of that without it, the
-# JSON has penetration_mm3 and contact_fraction; an object mesh that is not closed is
+# JSON has penetration_mm3, contact_fraction and the fingertip contact figures; an object mesh that is not closed is
 # bad input naming the file, --object without --object-poses a usage error.
 # Usage: cli_hands_fit_object_test.sh HOIKIT TMPDIR
 set -u
@@ -31,6 +31,10 @@ awk -v a="$with" -v b="$without" 'BEGIN { exit !(b > 0 && a <= 0.1 * b) }' ||
   fail "penetration $with mm^3 with Eq. 11 is not at most 10 % of $without mm^3"
 awk -v c="$contact" 'BEGIN { exit !(c > 0.5 && c <= 1) }' ||
   fail "contact fraction $contact"
+for key in contact_fingertips contact_fingertip_max_mm contact_fingertip_median_mm \
+  contact_fingertip_fraction contact_fingertip_excess_max_mm; do
+  grep -q "\"$key\"" "$tmp/with.json" || fail "no $key in the JSON"
+done
 
 # An open mesh: the object's PLY without its last face.
 awk 'BEGIN { faces = 0 } /^element face/ { n = $3; $3 = n - 1 } { print }' \
