@@ -27,20 +27,20 @@ BlockView View(const HandMeshBlocks& blocks, int block) {
   return {blocks.rest_of(block), blocks.pose_dirs_of(block), blocks.num_shape};
 }
 
+// acc += scale * d over a block's 48 rows. Not inlined: inside the loop over the
+// features GCC interchanged the two loops into strided scalar code (4x slower).
+template <typename Scalar>
+[[gnu::noinline]] void AddRows(double* acc, double scale, const Scalar* d) {
+  for (int r = 0; r < kRows; ++r) acc[r] += scale * static_cast<double>(d[r]);
+}
+
 void SumGeneric(const BlockView& b, const double* betas, const double* features,
                 const int* active, int num_active, double* sums) {
-  double acc[kRows];
-  for (int r = 0; r < kRows; ++r) acc[r] = b.rest[r];
-  for (int s = 0; s < b.num_shape; ++s) {
-    const double* d = b.rest + (1 + s) * kRows;
-    for (int r = 0; r < kRows; ++r) acc[r] += betas[s] * d[r];
-  }
+  for (int r = 0; r < kRows; ++r) sums[r] = b.rest[r];
+  for (int s = 0; s < b.num_shape; ++s) AddRows(sums, betas[s], b.rest + (1 + s) * kRows);
   for (int n = 0; n < num_active; ++n) {
-    const float* d = b.pose + active[n] * kRows;
-    const double f = features[active[n]];
-    for (int r = 0; r < kRows; ++r) acc[r] += f * static_cast<double>(d[r]);
+    AddRows(sums, features[active[n]], b.pose + active[n] * kRows);
   }
-  for (int r = 0; r < kRows; ++r) sums[r] = acc[r];
 }
 
 void SumFourGeneric(const BlockView& b, const double* const betas[kHands],
