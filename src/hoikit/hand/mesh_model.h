@@ -19,13 +19,13 @@
 // pickle has float64, rounded once on import (hoikit hand-model import), a relative
 // change of at most 2^-24 = 6e-8 per value. A vertex's pose offset sum_p posedirs_vp f_p
 // then moves by at most 2^-24 sum_p |posedirs_vp| |f_p| <= 2^-23 sum_p |posedirs_vp|
-// (|f_p| <= 2: entries of R - I); the importer prints that bound for the file (a random
-// model with MANO's sizes and 2 mm blend shapes: 26 nm in the worst case, rounding
-// errors of random sign give ~1 nm). The forward pass multiplies them in double
-// precision (each float converts to a double exactly), so it agrees with MANO's
-// formulas on the model's arrays to ~1e-16 m (tools/mano/lbs_reference.py reads the
-// same float32 values). Half the bytes is what makes the 778-vertex forward pass fast:
-// 1.26 MB instead of 2.5 MB streamed per pass (mesh_blocks.h).
+// (|f_p| <= 2: entries of R - I); the importer prints that bound for the file
+// (docs/hand_model.md: 0.25 um for a random pickle with 1 cm blend shapes, whose pose
+// with features within +-0.3 moves by at most 1.9 nm). The forward pass multiplies
+// them in double precision (each float converts to a double exactly), so it agrees
+// with MANO's formulas on the model's arrays to ~1e-16 m (tools/mano/lbs_reference.py
+// reads the same float32 values). Half the bytes is what makes the 778-vertex forward
+// pass fast: 1.26 MB instead of 2.5 MB streamed per pass (mesh_blocks.h).
 #pragma once
 
 #include <Eigen/Core>

@@ -19,12 +19,12 @@
 // global rotation (3), the hand pose (45 axis-angles or C PCA coefficients), the shape
 // (S betas) and the translation (3).
 //
-// Cost (bench/hand_mesh_bench.cc, one core, MANO's sizes, median CPU time on a shared
-// machine; docs/hand_model.md): skeleton 1.1 us, the 21 keypoints 2.4 us (464 us with
-// Jets of all 61 parameters), the full 778-vertex mesh 94-118 us, of which the pose
-// blend product is 53-67 us: posedirs is 2.5 MB of doubles, read once per pass, so a
-// fit should evaluate only the vertices it needs (PosedHandVertex). The keypoints with
-// their derivatives in closed form: keypoint_jacobian.h (11-18 us).
+// Cost (bench/hand_mesh_bench.cc, one core, MANO's sizes, median CPU time on a loaded
+// machine; docs/hand_model.md "Speed"): skeleton ~1 us, the 21 keypoints ~2 us (351 us
+// with Jets of all 61 parameters), the full 778-vertex mesh 28-38 us (1.05-1.15x the
+// time to stream its 1.26 MB of float32 posedirs once), 14 us per hand batched by four;
+// a fit should evaluate only the vertices it needs (PosedHandVertex). The keypoints
+// with their derivatives in closed form: keypoint_jacobian.h (11-16 us).
 #pragma once
 
 #include <Eigen/Core>
