@@ -101,6 +101,11 @@ struct HandFitOptions {
   // (box, 40 frames, a 3 cm sphere held): 0.5 mm leaves 25 % of the penetration
   // volume without Eq. 11, 0.1 mm 2.3 % (MPVPE 1.33 -> 1.49 mm).
   double penetration_sigma_m = 0.0001;
+  // Fingertips (hands fit --json contact_fingertip_*; box, 40 frames, a 3 cm sphere,
+  // seeds 1-3; seed 0's hand touches it with no tip): of the tips within 2 mm of the
+  // surface in the truth, 96-100 % stay within 2 mm, medians 0.23-1.16 mm, maxima
+  // 0.91-2.20 mm; a fitted tip is at most 0.53-0.77 mm farther than its true tip (the
+  // maxima over 2 mm are tips already 1.6-1.9 mm away in the truth).
   double attraction_sigma_m = 0.005;
   double attraction_radius_m = 0.01;  // seed 003's around_3D threshold
   double contact_search_m = 0.02;     // pairs farther than this are ignored
