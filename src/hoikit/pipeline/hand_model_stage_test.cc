@@ -40,7 +40,7 @@ TEST(HandModelStage, WritesAndDescribesTheStandIn) {
   EXPECT_TRUE(read.closed);
   EXPECT_EQ(read.vertices, 413);
   EXPECT_EQ(read.file_bytes, written.file_bytes);
-  EXPECT_GT(read.file_bytes, 1'000'000);
+  EXPECT_GT(read.file_bytes, 413 * 3 * 135 * 4);  // posedirs alone (float32)
   EXPECT_NEAR(read.wrist_to_middle_tip, 0.183, 0.001);
   EXPECT_LT(read.weights_sum_error, 1e-12);
 }
