@@ -5,7 +5,11 @@
 //   BM_Keypoints      the skeleton and the 21 keypoints (5 tip vertices skinned)
 //   BM_Mesh           the skeleton and every vertex: what "the forward pass" means
 //                     (/0 dense weights, /2 four weights per vertex, /1 the stand-in)
-//   BM_PoseBlendOnly  the pose blend product alone (3V x 135 times 135), for scale
+//   BM_MeshKernels    BM_Mesh/2 with each kernel variant (AVX-512, AVX2, plain loops)
+//   BM_MeshBatch      BM_Mesh's vertices for 4 or 16 hands per call (divide by them)
+//   BM_PoseBlendOnly  the pose blend product alone as it was before mesh_blocks.h
+//                     (double 3V x 135 row-major times 135), for scale
+//   BM_StreamSum      summing 3V x 135 doubles or floats: the memory-bandwidth reference
 //   BM_KeypointsJet   BM_Keypoints with ceres::Jet<double, 61> (every parameter)
 //   BM_KeypointDerivatives  the 21 keypoints with their closed-form derivatives by all
 //                     61 parameters (hand/keypoint_jacobian.h): what BM_KeypointsJet
@@ -17,8 +21,10 @@
 
 #include <array>
 #include <fmt/format.h>
+#include <vector>
 
 #include "hoikit/hand/keypoint_jacobian.h"
+#include "hoikit/hand/mesh_block_sums.h"
 #include "hoikit/hand/mesh_skinning.h"
 #include "hoikit/hand/standin_hand.h"
 #include "hoikit/testing/hand_mesh_models.h"
@@ -51,7 +57,8 @@ Eigen::Matrix<double, kParameters, 1> Parameters() {
 void Label(benchmark::State& state, const HandMeshModel& model) {
   state.SetLabel(std::to_string(model.num_vertices()) + " vertices, " +
                  fmt::format("{:.1f}", model.mean_weights_per_vertex()) +
-                 " weights per vertex");
+                 " weights per vertex, " + std::string(HandMeshBlockSumsVariant()) +
+                 " kernels");
 }
 
 void BM_Skeleton(benchmark::State& state) {
@@ -81,8 +88,8 @@ void BM_Keypoints(benchmark::State& state) {
 }
 BENCHMARK(BM_Keypoints)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 
-void BM_Mesh(benchmark::State& state) {
-  const HandMeshModel model = Model(static_cast<int>(state.range(0)));
+void MeshLoop(benchmark::State& state, int which) {
+  const HandMeshModel model = Model(which);
   const auto x = Parameters();
   for (auto _ : state) {
     const auto full = FullHandPose(model, HandPoseSpace{}, x.data(), x.data() + 3);
@@ -93,20 +100,85 @@ void BM_Mesh(benchmark::State& state) {
   }
   Label(state, model);
 }
+void BM_Mesh(benchmark::State& state) { MeshLoop(state, static_cast<int>(state.range(0))); }
 BENCHMARK(BM_Mesh)->Arg(0)->Arg(2)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// BM_Mesh/2 with each kernel variant the CPU runs (mesh_block_sums.h), 0 = the best.
+void BM_MeshKernels(benchmark::State& state) {
+  const auto variants = AvailableHandMeshBlockSumsVariants();
+  if (state.range(0) >= static_cast<int>(variants.size())) {
+    state.SkipWithError("not on this CPU");
+    return;
+  }
+  UseHandMeshBlockSumsVariant(variants[state.range(0)]);
+  MeshLoop(state, static_cast<int>(state.range(1)));
+  UseHandMeshBlockSumsVariant(variants.front());
+}
+BENCHMARK(BM_MeshKernels)->Args({0, 2})->Args({1, 2})->Args({2, 2})
+    ->Unit(benchmark::kMicrosecond);
+
+// Several hands per call (PosedHandVerticesBatch): the time per hand is the CPU time
+// divided by the first argument; the second chooses the model as BM_Mesh's.
+void BM_MeshBatch(benchmark::State& state) {
+  const HandMeshModel model = Model(static_cast<int>(state.range(1)));
+  const int hands = static_cast<int>(state.range(0));
+  std::vector<PosedHandSkeleton<double>> skeletons;
+  Eigen::MatrixXd betas(model.num_shape(), hands);
+  for (int h = 0; h < hands; ++h) {
+    auto x = Parameters();
+    x.head<48>() *= 1.0 + 0.1 * h;  // different poses
+    betas.col(h) = x.segment(48, model.num_shape());
+    const auto full = FullHandPose(model, HandPoseSpace{}, x.data(), x.data() + 3);
+    skeletons.push_back(
+        PoseHandSkeleton(model, full.data(), betas.col(h).data(), x.data() + 58));
+  }
+  for (auto _ : state) {
+    const auto vertices = PosedHandVerticesBatch(model, skeletons, betas);
+    benchmark::DoNotOptimize(vertices.back().data());
+  }
+  state.counters["hands"] = hands;
+  Label(state, model);
+}
+BENCHMARK(BM_MeshBatch)->Args({4, 0})->Args({4, 2})->Args({16, 2})
+    ->Unit(benchmark::kMicrosecond);
+
+// The pose blend product as it was before the blocks (mesh_blocks.h): MANO's
+// row-major 3V x 135 layout in double precision, by Eigen's matrix-vector product.
 void BM_PoseBlendOnly(benchmark::State& state) {
   const HandMeshModel model = Model(0);
+  const RowMatrixXd pose_dirs = model.arrays().pose_dirs.cast<double>();
   const Eigen::Matrix<double, kMeshPoseFeatures, 1> feature =
       Eigen::Matrix<double, kMeshPoseFeatures, 1>::Random();
   Eigen::VectorXd offsets(3 * model.num_vertices());
   for (auto _ : state) {
-    offsets.noalias() = model.arrays().pose_dirs * feature;
+    offsets.noalias() = pose_dirs * feature;
     benchmark::DoNotOptimize(offsets.data());
   }
   Label(state, model);
 }
 BENCHMARK(BM_PoseBlendOnly)->Unit(benchmark::kMicrosecond);
+
+// The memory-bandwidth reference: summing an array of 3V x 135 values (MANO's
+// posedirs' size) as doubles (/64, 2.5 MB) or floats (/32, 1.26 MB), nothing else.
+// On a loaded machine the ratio BM_Mesh / BM_StreamSum is what carries over.
+template <typename Scalar>
+void StreamSum(benchmark::State& state) {
+  const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> values =
+      Eigen::Matrix<Scalar, Eigen::Dynamic, 1>::Random(3 * 778 * kMeshPoseFeatures);
+  for (auto _ : state) {
+    Scalar sum = values.sum();
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetBytesProcessed(state.iterations() * values.size() * sizeof(Scalar));
+}
+void BM_StreamSum(benchmark::State& state) {
+  if (state.range(0) == 64) {
+    StreamSum<double>(state);
+  } else {
+    StreamSum<float>(state);
+  }
+}
+BENCHMARK(BM_StreamSum)->Arg(64)->Arg(32)->Unit(benchmark::kMicrosecond);
 
 void BM_KeypointsJet(benchmark::State& state) {
   using Jet = ceres::Jet<double, kParameters>;
