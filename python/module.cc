@@ -22,6 +22,7 @@ void BindObjectMetrics(py::module_& m);
 void BindFields(py::module_& m);
 void BindSimHands(py::module_& m);
 void BindSimBox(py::module_& m);
+void BindSimHandsMono(py::module_& m);
 void BindBoards(py::module_& m);
 void BindIntrinsics(py::module_& m);
 void BindHandFit(py::module_& m);
@@ -48,6 +49,7 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindFields(m);
   hp::BindSimHands(m);
   hp::BindSimBox(m);
+  hp::BindSimHandsMono(m);
   hp::BindBoards(m);
   hp::BindIntrinsics(m);
   hp::BindHandFit(m);

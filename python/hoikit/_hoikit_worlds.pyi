@@ -144,3 +144,55 @@ def hands_multiview_world(**options: Any) -> SimpleNamespace:
     per camera name, frames (F,), t (F,), offset_s, first_true_frame, pixels
     (F, 2, 21, 2) NaN where not detected, scores (F, 2, 21), hand_scores (F, 2), labels
     (F, 2, 21) bytes '.', '-', 'd', 'f', 'h'."""
+
+# sim/hands_mono.h, hands_mono_detector.h
+class EulerIntrinsicZYX:
+    yaw: float  # rad, about z, first
+    pitch: float  # rad, about the new y
+    roll: float  # rad, about the newest x, last
+
+class DetectorModel:
+    sigma_px: float  # 0.5 px
+    sigma_crop_px: float  # 0.8 crop px
+    crop_size: float  # 224
+    crop_scale: float  # 3
+    finger_factor: float  # 1.5
+    bias_px: float  # 3.5 px
+    bias_rel: float  # 0.03
+    world_sigma: float  # 0.004 m
+    min_score: float  # 0.86
+    max_score: float  # 0.98
+
+class HandsMonoOptions:
+    seed: int  # 0
+    subjects: int  # 4
+    frames_per_sequence: int  # 20
+    distances_cm: list[int]  # [20, 30, ..., 100]
+    size_spread: float  # 0.15
+    bone_jitter: float  # 0.03
+    complex_fraction: float  # 0.3
+    fit_subjects: int  # 6
+    fit_frames: int  # 600
+    fit_min_distance: float  # 0.15 m
+    fit_max_distance: float  # 1.10 m
+    calibration_frames: int  # 90
+    calibration_distance: float  # 0.40 m
+    fps: float  # 30
+    width: int  # 1280
+    height: int  # 960
+    focal: float  # 800 px
+    k1: float  # -0.03
+    k2: float  # 0.01
+    device: EulerIntrinsicZYX  # world_from_cam (0, 0.07, 0.21) rad
+    camera_height: float  # 0.75 m
+    indoor: DetectorModel
+    outdoor: DetectorModel
+
+def hands_mono_world(**options: Any) -> SimpleNamespace:
+    """seed, camera, device, world_from_cam (3, 3), camera_height, calibration_distance,
+    distances_cm, frames_per_sequence, subjects [id, side, size, calibration], test, fit;
+    each frame set: frame, t, right, hand_score, pixels (F, 21, 2), scores (F, 21),
+    world_landmarks (F, 21, 3), sequence, subject, distance_cm, outdoor, occluded, pose,
+    complex, distance, palm_in_cam (F, 3), keypoints_in_cam (F, 21, 3), noise_px,
+    occluded_keypoints, keypoint_noise_px (F, 21), world_noise_m (F, 21), palm_tilt.
+    Keywords: HandsMonoOptions; device_*, indoor_*, outdoor_* the nested fields."""
