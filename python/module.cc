@@ -23,6 +23,7 @@ void BindFields(py::module_& m);
 void BindSimHands(py::module_& m);
 void BindSimBox(py::module_& m);
 void BindSimHandsMono(py::module_& m);
+void BindSimSurfaceMarkers(py::module_& m);
 void BindBoards(py::module_& m);
 void BindIntrinsics(py::module_& m);
 void BindHandFit(py::module_& m);
@@ -50,6 +51,7 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindSimHands(m);
   hp::BindSimBox(m);
   hp::BindSimHandsMono(m);
+  hp::BindSimSurfaceMarkers(m);
   hp::BindBoards(m);
   hp::BindIntrinsics(m);
   hp::BindHandFit(m);

@@ -196,3 +196,19 @@ def hands_mono_world(**options: Any) -> SimpleNamespace:
     complex, distance, palm_in_cam (F, 3), keypoints_in_cam (F, 21, 3), noise_px,
     occluded_keypoints, keypoint_noise_px (F, 21), world_noise_m (F, 21), palm_tilt.
     Keywords: HandsMonoOptions; device_*, indoor_*, outdoor_* the nested fields."""
+
+# sim/surface_markers_world.h
+class SurfaceMarkersWorldOptions:
+    shape: str  # blob (blob | tool | box)
+    markers: int  # 14
+    noise: float  # 0.0005 m
+    marker_radius: float  # 0.004 m
+    seed: int  # 1
+
+def object_shape_names() -> list[str]: ...
+def object_shape_mesh(shape: str) -> tuple[Array, Array]:
+    """vertices (V, 3) metres, faces (F, 3) int32."""
+
+def surface_markers_world(**options: Any) -> SimpleNamespace:
+    """vertices (V, 3), faces (F, 3), object_from_body (Rigid3), in_object (M, 3),
+    in_body (M, 3); metres. Keywords: SurfaceMarkersWorldOptions."""
