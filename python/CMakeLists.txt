@@ -21,7 +21,7 @@ pybind11_add_module(hoikit_python NO_EXTRAS
   triangulation.cc robust_triangulation.cc smoothing.cc markers.cc body_pose.cc
   sync.cc ranging.cc metrics.cc hand.cc object_metrics.cc fields.cc ranging_paper.cc
   hand_detections.cc sim_hands.cc sim_box.cc sim_hands_mono.cc
-  sim_surface_markers.cc boards.cc intrinsics.cc hand_fit.cc)
+  sim_surface_markers.cc sim_board_rig.cc boards.cc intrinsics.cc hand_fit.cc)
 # The rig, intrinsics and hand model files are compiled into the module from io/calibration/ rather
 # than linked from hoikit_io: that library links every algorithm library (its formats
 # store their types), which would all have to be compiled -fPIC (below) for four files.
@@ -43,7 +43,8 @@ target_sources(hoikit_python PRIVATE
   ${HOIKIT_SRC}/sim/grasp_forces.cc ${HOIKIT_SRC}/sim/mass_model.cc ${HOIKIT_SRC}/sim/scene.cc
   ${HOIKIT_SRC}/sim/wide_camera.cc ${HOIKIT_SRC}/sim/visible_corners.cc
   ${HOIKIT_SRC}/sim/hands_mono.cc ${HOIKIT_SRC}/sim/hands_mono_detector.cc
-  ${HOIKIT_SRC}/sim/surface_markers_world.cc
+  ${HOIKIT_SRC}/sim/surface_markers_world.cc ${HOIKIT_SRC}/sim/board_rig_world.cc
+  ${HOIKIT_SRC}/sim/calib_views.cc ${HOIKIT_SRC}/sim/board_texture.cc
   ${HOIKIT_SRC}/detect/board_detection.cc ${HOIKIT_SRC}/detect/chessboard_detection.cc
   ${HOIKIT_SRC}/calib/intrinsics.cc ${HOIKIT_SRC}/calib/intrinsics_init.cc
   ${HOIKIT_SRC}/calib/coverage.cc ${HOIKIT_SRC}/calib/projection_uncertainty.cc)
@@ -99,7 +100,7 @@ foreach(name camera cv2 calibration_io boards intrinsics triangulation smoothing
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV}")
 endforeach()
 # The bindings against the CLI's own output, on files the test writes.
-foreach(name cli sim_hands_mono sim_surface_markers)
+foreach(name cli sim_hands_mono sim_surface_markers sim_board_rig)
   add_test(NAME python.${name}
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES

@@ -24,6 +24,7 @@ void BindSimHands(py::module_& m);
 void BindSimBox(py::module_& m);
 void BindSimHandsMono(py::module_& m);
 void BindSimSurfaceMarkers(py::module_& m);
+void BindSimBoardRig(py::module_& m);
 void BindBoards(py::module_& m);
 void BindIntrinsics(py::module_& m);
 void BindHandFit(py::module_& m);
@@ -52,6 +53,7 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindSimBox(m);
   hp::BindSimHandsMono(m);
   hp::BindSimSurfaceMarkers(m);
+  hp::BindSimBoardRig(m);
   hp::BindBoards(m);
   hp::BindIntrinsics(m);
   hp::BindHandFit(m);

@@ -212,3 +212,44 @@ def object_shape_mesh(shape: str) -> tuple[Array, Array]:
 def surface_markers_world(**options: Any) -> SimpleNamespace:
     """vertices (V, 3), faces (F, 3), object_from_body (Rigid3), in_object (M, 3),
     in_body (M, 3); metres. Keywords: SurfaceMarkersWorldOptions."""
+
+# sim/board_rig_world.h, wide_camera.h, calib_views.h
+class WideCameraOptions:
+    width: int  # 1920 px
+    height: int  # 1080 px
+    focal_over_width: float  # 0.47
+    k1: float  # -0.25
+    k2: float  # 0.065
+    k3: float  # -0.005
+    variation: float  # 0.03
+    principal_offset: float  # 0.008
+    tangential: float  # 4e-4
+
+class CalibViewsOptions:
+    board_margin_m: float  # 0.02 m
+    views: int  # 24
+    min_distance_m: float  # 0.3 m (board rig)
+    max_distance_m: float  # 0.65 m (board rig)
+    max_tilt_rad: float  # 0.7
+    max_obliquity_rad: float  # 1.05
+    edge_margin_px: float  # 4
+
+class BoardRigWorldOptions:
+    seed: int  # 1
+    cameras: int  # 4 (2..8)
+    moments: int  # 48
+    lens: WideCameraOptions
+    arc_radius_m: float  # 0.8
+    arc_span_rad: float  # 0.9
+    volume_half_x_m: float  # 0.22
+    volume_half_y_m: float  # 0.12
+    volume_half_z_m: float  # 0.15
+    shared_max_tilt_rad: float  # 0.45
+    board: CalibViewsOptions
+    target: Optional[CalibrationBoard]  # None: the 9 x 6 x 30 mm chessboard
+
+def board_rig_world(**options: Any) -> SimpleNamespace:
+    """rig, board, ref_from_stage, valid_radius (C,), ref_from_board (N, 4, 4),
+    target_camera (N,) (-1 shared), full_view (N, C), corners_in_ref (N, K, 3), pixels
+    (N, C, K, 2) NaN where not visible, visible (N, C, K). Keywords:
+    BoardRigWorldOptions; lens_*, board_* the nested fields."""
