@@ -21,7 +21,7 @@ pybind11_add_module(hoikit_python NO_EXTRAS
   triangulation.cc robust_triangulation.cc smoothing.cc markers.cc body_pose.cc
   sync.cc ranging.cc metrics.cc hand.cc object_metrics.cc fields.cc ranging_paper.cc
   hand_detections.cc sim_hands.cc sim_box.cc sim_hands_mono.cc
-  sim_surface_markers.cc sim_board_rig.cc boards.cc intrinsics.cc hand_fit.cc)
+  sim_surface_markers.cc sim_board_rig.cc sim_handover.cc boards.cc intrinsics.cc hand_fit.cc)
 # The rig, intrinsics and hand model files are compiled into the module from io/calibration/ rather
 # than linked from hoikit_io: that library links every algorithm library (its formats
 # store their types), which would all have to be compiled -fPIC (below) for four files.
@@ -34,7 +34,9 @@ target_sources(hoikit_python PRIVATE
 # Likewise the pieces of sim/ (the hands-multiview and box worlds), detect/ (boards) and
 # calib/ (intrinsics) that the bindings use: those libraries link many others (sim
 # links object_pose, interaction, multiview, ...), about 90 files that would all have to
-# be compiled -fPIC again, against 18 compiled here.
+# be compiled -fPIC again, against the few compiled here. The handover world needs
+# interaction/ and object_pose/ (18 files, no further hoikit dependencies), so those two
+# are linked (and compiled -fPIC, below) rather than listed.
 set(HOIKIT_SRC ${PROJECT_SOURCE_DIR}/src/hoikit)
 target_sources(hoikit_python PRIVATE
   ${HOIKIT_SRC}/sim/hands_multiview_world.cc ${HOIKIT_SRC}/sim/hand_motion.cc
@@ -45,12 +47,15 @@ target_sources(hoikit_python PRIVATE
   ${HOIKIT_SRC}/sim/hands_mono.cc ${HOIKIT_SRC}/sim/hands_mono_detector.cc
   ${HOIKIT_SRC}/sim/surface_markers_world.cc ${HOIKIT_SRC}/sim/board_rig_world.cc
   ${HOIKIT_SRC}/sim/calib_views.cc ${HOIKIT_SRC}/sim/board_texture.cc
+  ${HOIKIT_SRC}/sim/handover_world.cc ${HOIKIT_SRC}/sim/handover_scene.cc
+  ${HOIKIT_SRC}/sim/handover_detector.cc ${HOIKIT_SRC}/sim/handover_render.cc
   ${HOIKIT_SRC}/detect/board_detection.cc ${HOIKIT_SRC}/detect/chessboard_detection.cc
   ${HOIKIT_SRC}/calib/intrinsics.cc ${HOIKIT_SRC}/calib/intrinsics_init.cc
   ${HOIKIT_SRC}/calib/coverage.cc ${HOIKIT_SRC}/calib/projection_uncertainty.cc)
 target_link_libraries(hoikit_python PRIVATE hoikit_io_base hoikit_multiview hoikit_tracking
                       hoikit_sync hoikit_hand hoikit_ranging hoikit_metrics hoikit_handfit
-                      hoikit_physics Ceres::ceres ${OpenCV_LIBS})
+                      hoikit_physics hoikit_interaction hoikit_object_pose Ceres::ceres
+                      ${OpenCV_LIBS})
 # The symbols of hoikit's static libraries stay inside the module, which exports only
 # its init function.
 target_link_options(hoikit_python PRIVATE -Wl,--exclude-libs,ALL)
@@ -100,7 +105,7 @@ foreach(name camera cv2 calibration_io boards intrinsics triangulation smoothing
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${HOIKIT_PYTHON_TEST_ENV}")
 endforeach()
 # The bindings against the CLI's own output, on files the test writes.
-foreach(name cli sim_hands_mono sim_surface_markers sim_board_rig)
+foreach(name cli sim_hands_mono sim_surface_markers sim_board_rig sim_handover)
   add_test(NAME python.${name}
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES

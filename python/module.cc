@@ -25,6 +25,7 @@ void BindSimBox(py::module_& m);
 void BindSimHandsMono(py::module_& m);
 void BindSimSurfaceMarkers(py::module_& m);
 void BindSimBoardRig(py::module_& m);
+void BindSimHandover(py::module_& m);
 void BindBoards(py::module_& m);
 void BindIntrinsics(py::module_& m);
 void BindHandFit(py::module_& m);
@@ -54,6 +55,7 @@ PYBIND11_MODULE(_hoikit, m) {
   hp::BindSimHandsMono(m);
   hp::BindSimSurfaceMarkers(m);
   hp::BindSimBoardRig(m);
+  hp::BindSimHandover(m);
   hp::BindBoards(m);
   hp::BindIntrinsics(m);
   hp::BindHandFit(m);

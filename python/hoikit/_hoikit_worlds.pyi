@@ -253,3 +253,32 @@ def board_rig_world(**options: Any) -> SimpleNamespace:
     target_camera (N,) (-1 shared), full_view (N, C), corners_in_ref (N, K, 3), pixels
     (N, C, K, 2) NaN where not visible, visible (N, C, K). Keywords:
     BoardRigWorldOptions; lens_*, board_* the nested fields."""
+
+# sim/handover_world.h, handover_detector.h
+class HandoverDetectorOptions:
+    hand: DetectorModel
+    hand_miss_probability: float  # 0.02
+    hand_box_pad: float  # 0.12
+    box_noise: float  # 0.02
+    object_miss_probability: float  # 0.02
+    min_visible_fraction: float  # 0.15
+    keypoint_noise: float  # 0.02 (of the box diagonal)
+    outlier_probability: float  # 0.1
+    hidden_depth_m: float  # 0.02 m
+
+class HandoverWorldOptions:
+    seed: int  # 0
+    sequences: int  # 3
+    fps: float  # 30
+    distractors: int  # 3
+    target_classes: list[str]  # ['cup', 'bottle', 'box', 'mug', 'can']
+    depth_drop_probability: float  # 0.01
+    contact_margin_m: float  # 0.02 m
+    detector: HandoverDetectorOptions
+
+def handover_world(sequence: int = 0, **options: Any) -> SimpleNamespace:
+    """name, target_class, camera, object_ids, object_classes, object_size_m (O, 3), and
+    per frame: t, state, gate, target, hand_visible, palm_in_cam (F, 3),
+    hand_object_distance_m, hand_object_gap_m, gripper_in_cam (F, 3), contact,
+    cam_from_object (F, O, 4, 4), object_boxes (F, O, 4), object_visible (F, O).
+    Keywords: HandoverWorldOptions; detector_* the nested fields."""
