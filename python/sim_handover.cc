@@ -64,11 +64,13 @@ void BindSimHandover(py::module_& m) {
                                   std::to_string(sequence));
           }
           std::vector<HandoverSimFrame> frames;
+          std::vector<bool> delivered;
           HandoverSequenceInfo info;
           {
             py::gil_scoped_release release;
             info = SimulateHandoverSequence(options, sequence, [&](HandoverSimFrame&& f) {
-              f.depth.reset();  // keep only whether it was delivered (below)
+              delivered.push_back(f.depth.has_value());
+              f.depth.reset();  // keep only whether it was delivered
               frames.push_back(std::move(f));
             });
           }
@@ -76,7 +78,7 @@ void BindSimHandover(py::module_& m) {
           const py::ssize_t o = static_cast<py::ssize_t>(info.scene.objects.size());
           Array t = NewArray({f}), palm = NewArray({f, 3}), gripper = NewArray({f, 3});
           Array distance = NewArray({f}), gap = NewArray({f}), boxes = NewArray({f, o, 4});
-          py::array_t<bool> hand_visible(f), contact(f), visible({f, o});
+          py::array_t<bool> hand_visible(f), contact(f), visible({f, o}), depth(f);
           py::array_t<std::int32_t> target(f);
           py::list state, gate;
           std::vector<Rigid3d> poses;
@@ -89,6 +91,7 @@ void BindSimHandover(py::module_& m) {
             gap.mutable_data()[i] = fr.hand_object_gap_m;
             hand_visible.mutable_data()[i] = fr.hand_visible;
             contact.mutable_data()[i] = fr.contact;
+            depth.mutable_data()[i] = delivered[i];
             target.mutable_data()[i] = fr.target;
             state.append(std::string(HandoverStateName(fr.state)));
             gate.append(std::string(GateDecisionName(fr.gate)));
@@ -124,6 +127,7 @@ void BindSimHandover(py::module_& m) {
           d["hand_object_gap_m"] = gap;
           d["gripper_in_cam"] = gripper;
           d["contact"] = contact;
+          d["depth_delivered"] = depth;
           d["cam_from_object"] = Matrices(poses, f, o);
           d["object_boxes"] = boxes;
           d["object_visible"] = visible;
@@ -141,7 +145,8 @@ name, target_class, camera, object_ids, object_classes, object_size_m (O, 3) (ob
 is the target), and per frame (F): t, state, gate, target (0 while hand_object, else
 -1), hand_visible, palm_in_cam (F, 3), hand_object_distance_m (palm to the nearest
 object centre), hand_object_gap_m (nearest hand keypoint to the target's box),
-gripper_in_cam (F, 3), contact, cam_from_object (F, O, 4, 4), object_boxes (F, O, 4)
+gripper_in_cam (F, 3), contact, depth_delivered (False: a dropped depth frame),
+cam_from_object (F, O, 4, 4), object_boxes (F, O, 4)
 true image boxes x0, y0, x1, y1 in pixels, object_visible (F, O).)doc");
 }
 

@@ -280,5 +280,5 @@ def handover_world(sequence: int = 0, **options: Any) -> SimpleNamespace:
     """name, target_class, camera, object_ids, object_classes, object_size_m (O, 3), and
     per frame: t, state, gate, target, hand_visible, palm_in_cam (F, 3),
     hand_object_distance_m, hand_object_gap_m, gripper_in_cam (F, 3), contact,
-    cam_from_object (F, O, 4, 4), object_boxes (F, O, 4), object_visible (F, O).
+    depth_delivered, cam_from_object (F, O, 4, 4), object_boxes (F, O, 4), object_visible (F, O).
     Keywords: HandoverWorldOptions; detector_* the nested fields."""

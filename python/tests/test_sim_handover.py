@@ -64,7 +64,9 @@ class HandoverWorldTest(unittest.TestCase):
             self.assertEqual(done.returncode, 0, done.stderr)
             with open(os.path.join(out, "ground_truth", "seq000.jsonl")) as f:
                 truth = [json.loads(line) for line in f if line.strip()]
+            depth = sorted(os.listdir(os.path.join(out, "depth", "seq000")))
         self.assertEqual(len(truth), len(w.t))
+        self.assertEqual(len(depth), w.depth_delivered.sum())
         self.assertEqual([r["state"] for r in truth], list(w.state))
         self.assertEqual([r["gate"] for r in truth], list(w.gate))
         np.testing.assert_array_equal([r["target"] for r in truth], w.target)
