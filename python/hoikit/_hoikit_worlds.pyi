@@ -144,3 +144,141 @@ def hands_multiview_world(**options: Any) -> SimpleNamespace:
     per camera name, frames (F,), t (F,), offset_s, first_true_frame, pixels
     (F, 2, 21, 2) NaN where not detected, scores (F, 2, 21), hand_scores (F, 2), labels
     (F, 2, 21) bytes '.', '-', 'd', 'f', 'h'."""
+
+# sim/hands_mono.h, hands_mono_detector.h
+class EulerIntrinsicZYX:
+    yaw: float  # rad, about z, first
+    pitch: float  # rad, about the new y
+    roll: float  # rad, about the newest x, last
+
+class DetectorModel:
+    sigma_px: float  # 0.5 px
+    sigma_crop_px: float  # 0.8 crop px
+    crop_size: float  # 224
+    crop_scale: float  # 3
+    finger_factor: float  # 1.5
+    bias_px: float  # 3.5 px
+    bias_rel: float  # 0.03
+    world_sigma: float  # 0.004 m
+    min_score: float  # 0.86
+    max_score: float  # 0.98
+
+class HandsMonoOptions:
+    seed: int  # 0
+    subjects: int  # 4
+    frames_per_sequence: int  # 20
+    distances_cm: list[int]  # [20, 30, ..., 100]
+    size_spread: float  # 0.15
+    bone_jitter: float  # 0.03
+    complex_fraction: float  # 0.3
+    fit_subjects: int  # 6
+    fit_frames: int  # 600
+    fit_min_distance: float  # 0.15 m
+    fit_max_distance: float  # 1.10 m
+    calibration_frames: int  # 90
+    calibration_distance: float  # 0.40 m
+    fps: float  # 30
+    width: int  # 1280
+    height: int  # 960
+    focal: float  # 800 px
+    k1: float  # -0.03
+    k2: float  # 0.01
+    device: EulerIntrinsicZYX  # world_from_cam (0, 0.07, 0.21) rad
+    camera_height: float  # 0.75 m
+    indoor: DetectorModel
+    outdoor: DetectorModel
+
+def hands_mono_world(**options: Any) -> SimpleNamespace:
+    """seed, camera, device, world_from_cam (3, 3), camera_height, calibration_distance,
+    distances_cm, frames_per_sequence, subjects [id, side, size, calibration], test, fit;
+    each frame set: frame, t, right, hand_score, pixels (F, 21, 2), scores (F, 21),
+    world_landmarks (F, 21, 3), sequence, subject, distance_cm, outdoor, occluded, pose,
+    complex, distance, palm_in_cam (F, 3), keypoints_in_cam (F, 21, 3), noise_px,
+    occluded_keypoints, keypoint_noise_px (F, 21), world_noise_m (F, 21), palm_tilt.
+    Keywords: HandsMonoOptions; device_*, indoor_*, outdoor_* the nested fields."""
+
+# sim/surface_markers_world.h
+class SurfaceMarkersWorldOptions:
+    shape: str  # blob (blob | tool | box)
+    markers: int  # 14
+    noise: float  # 0.0005 m
+    marker_radius: float  # 0.004 m
+    seed: int  # 1
+
+def object_shape_names() -> list[str]: ...
+def object_shape_mesh(shape: str) -> tuple[Array, Array]:
+    """vertices (V, 3) metres, faces (F, 3) int32."""
+
+def surface_markers_world(**options: Any) -> SimpleNamespace:
+    """vertices (V, 3), faces (F, 3), object_from_body (Rigid3), in_object (M, 3),
+    in_body (M, 3); metres. Keywords: SurfaceMarkersWorldOptions."""
+
+# sim/board_rig_world.h, wide_camera.h, calib_views.h
+class WideCameraOptions:
+    width: int  # 1920 px
+    height: int  # 1080 px
+    focal_over_width: float  # 0.47
+    k1: float  # -0.25
+    k2: float  # 0.065
+    k3: float  # -0.005
+    variation: float  # 0.03
+    principal_offset: float  # 0.008
+    tangential: float  # 4e-4
+
+class CalibViewsOptions:
+    board_margin_m: float  # 0.02 m
+    views: int  # 24
+    min_distance_m: float  # 0.3 m (board rig)
+    max_distance_m: float  # 0.65 m (board rig)
+    max_tilt_rad: float  # 0.7
+    max_obliquity_rad: float  # 1.05
+    edge_margin_px: float  # 4
+
+class BoardRigWorldOptions:
+    seed: int  # 1
+    cameras: int  # 4 (2..8)
+    moments: int  # 48
+    lens: WideCameraOptions
+    arc_radius_m: float  # 0.8
+    arc_span_rad: float  # 0.9
+    volume_half_x_m: float  # 0.22
+    volume_half_y_m: float  # 0.12
+    volume_half_z_m: float  # 0.15
+    shared_max_tilt_rad: float  # 0.45
+    board: CalibViewsOptions
+    target: Optional[CalibrationBoard]  # None: the 9 x 6 x 30 mm chessboard
+
+def board_rig_world(**options: Any) -> SimpleNamespace:
+    """rig, board, ref_from_stage, valid_radius (C,), ref_from_board (N, 4, 4),
+    target_camera (N,) (-1 shared), full_view (N, C), corners_in_ref (N, K, 3), pixels
+    (N, C, K, 2) NaN where not visible, visible (N, C, K). Keywords:
+    BoardRigWorldOptions; lens_*, board_* the nested fields."""
+
+# sim/handover_world.h, handover_detector.h
+class HandoverDetectorOptions:
+    hand: DetectorModel
+    hand_miss_probability: float  # 0.02
+    hand_box_pad: float  # 0.12
+    box_noise: float  # 0.02
+    object_miss_probability: float  # 0.02
+    min_visible_fraction: float  # 0.15
+    keypoint_noise: float  # 0.02 (of the box diagonal)
+    outlier_probability: float  # 0.1
+    hidden_depth_m: float  # 0.02 m
+
+class HandoverWorldOptions:
+    seed: int  # 0
+    sequences: int  # 3
+    fps: float  # 30
+    distractors: int  # 3
+    target_classes: list[str]  # ['cup', 'bottle', 'box', 'mug', 'can']
+    depth_drop_probability: float  # 0.01
+    contact_margin_m: float  # 0.02 m
+    detector: HandoverDetectorOptions
+
+def handover_world(sequence: int = 0, **options: Any) -> SimpleNamespace:
+    """name, target_class, camera, object_ids, object_classes, object_size_m (O, 3), and
+    per frame: t, state, gate, target, hand_visible, palm_in_cam (F, 3),
+    hand_object_distance_m, hand_object_gap_m, gripper_in_cam (F, 3), contact,
+    depth_delivered, cam_from_object (F, O, 4, 4), object_boxes (F, O, 4), object_visible (F, O).
+    Keywords: HandoverWorldOptions; detector_* the nested fields."""
