@@ -87,7 +87,8 @@ HandMeshArrays ArraysFromDict(const py::dict& a, const std::string& side, bool m
   out.joint_regressor = Matrix(a, "J_regressor", {kMeshJoints, nv}, "(16, V)", kMeshJoints);
   out.skinning_weights = Matrix(a, "weights", {nv, kMeshJoints}, "(V, 16)", nv).transpose();
   out.shape_dirs = Matrix(a, "shapedirs", {nv, 3, -1}, "(V, 3, S)", 3 * nv);
-  out.pose_dirs = Matrix(a, "posedirs", {nv, 3, 135}, "(V, 3, 135)", 3 * nv);
+  // Held as float32, as .hkm files and smplx hold them (docs/hand_model.md).
+  out.pose_dirs = Matrix(a, "posedirs", {nv, 3, 135}, "(V, 3, 135)", 3 * nv).cast<float>();
   if (!a.contains("hands_components")) throw py::value_error("hands_components: missing");
   const py::ssize_t nc =
       AsArray(a["hands_components"], "hands_components", {-1, 45}, "(C, 45)").shape(0);
@@ -115,7 +116,7 @@ py::dict ArraysToDict(const HandMeshArrays& a) {
   d["J_regressor"] = rows(a.joint_regressor, {kMeshJoints, nv});
   d["weights"] = rows(a.skinning_weights.transpose(), {nv, kMeshJoints});
   d["shapedirs"] = rows(a.shape_dirs, {nv, 3, a.num_shape()});
-  d["posedirs"] = rows(a.pose_dirs, {nv, 3, 135});
+  d["posedirs"] = rows(a.pose_dirs.cast<double>(), {nv, 3, 135});
   d["hands_components"] = rows(a.pca_components, {a.num_pca_components(), 45});
   d["hands_mean"] = rows(a.pca_mean.transpose(), {45});
   d["parents"] = std::vector<int>(a.parents.begin(), a.parents.end());
@@ -153,7 +154,8 @@ The stand-in model for `side`. pca_components 0: the hand pose is 45 axis-angle 
 A model from MANO's arrays by their pickle names (v_template (V, 3), faces (F, 3),
 J_regressor (16, V) dense, weights (V, 16), shapedirs (V, 3, S), posedirs (V, 3, 135),
 hands_components (C, 45), hands_mean (45,), tip_vertices (5,), parents (16,)
-optional), e.g. from a MANO pickle the user loaded. mano=True marks them MANO's
+optional), e.g. from a MANO pickle the user loaded; posedirs is held rounded to float32
+(as .hkm files hold it). mano=True marks them MANO's
 (MANO's licence applies). A missing or misshapen array is ValueError; arrays that do
 not fit MANO's structure are BadInputError naming the array.)doc")
       .def("arrays", [](const PyHandModel& h) { return ArraysToDict(h.model->arrays()); },

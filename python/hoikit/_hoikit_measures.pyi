@@ -37,7 +37,8 @@ class HandModel:
         """MANO's arrays by their pickle names: v_template (V, 3), faces (F, 3),
         J_regressor (16, V) dense, weights (V, 16), shapedirs (V, 3, S), posedirs
         (V, 3, 135), hands_components (C, 45), hands_mean (45,), tip_vertices (5,),
-        parents (16,) optional. mano=True: MANO's licence applies."""
+        parents (16,) optional; posedirs is held rounded to float32 (as .hkm files
+        hold it). mano=True: MANO's licence applies."""
     def arrays(self) -> dict[str, Any]: """The arrays by MANO's names (from_arrays' input)."""
     def save(self, path: str) -> None: """Writes a .hkm file atomically."""
 

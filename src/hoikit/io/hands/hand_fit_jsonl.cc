@@ -6,6 +6,7 @@
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/input_file.h"
+#include "hoikit/io/base/json_lines.h"
 #include "hoikit/io/base/json_value.h"
 #include "hoikit/io/hands/hand_json.h"
 
@@ -53,16 +54,8 @@ void WriteHandFitJsonl(const fs::path& path, const std::vector<FittedRow>& rows)
 
 std::vector<FittedRow> ReadHandFitJsonl(const fs::path& path) {
   RequireInputFile(path, "run hoikit hands fit first");
-  std::ifstream in(path);
-  if (!in) ThrowCannotRead(path);
   std::vector<FittedRow> rows;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    const ErrorLocation at(path.string(), number);
-    const json object = JsonObject(ParseJsonText(line, at), at);
+  ForEachJsonLine(path, [&](const json& object, const ErrorLocation& at) {
     FittedRow row;
     row.frame = JsonInteger(JsonMember(object, "frame", at), JsonKey(at, "frame"),
                             INT64_MIN, INT64_MAX);
@@ -121,7 +114,7 @@ std::vector<FittedRow> ReadHandFitJsonl(const fs::path& path) {
       row.hands.push_back(std::move(h));
     }
     rows.push_back(std::move(row));
-  }
+  });
   return rows;
 }
 

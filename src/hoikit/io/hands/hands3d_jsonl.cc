@@ -5,6 +5,7 @@
 
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/input_file.h"
+#include "hoikit/io/base/json_lines.h"
 #include "hoikit/io/base/json_value.h"
 
 namespace hoikit {
@@ -112,16 +113,8 @@ Hand3dRecord ReadHand(const json& hand, const ErrorLocation& at) {
 
 std::vector<Hands3dRow> ReadHands3dJsonl(const std::filesystem::path& path) {
   RequireInputFile(path, "run hoikit hands triangulate first");
-  std::ifstream in(path);
-  if (!in) ThrowCannotRead(path);
   std::vector<Hands3dRow> rows;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    const ErrorLocation at(path.string(), number);
-    const json object = JsonObject(ParseJsonText(line, at), at);
+  ForEachJsonLine(path, [&](const json& object, const ErrorLocation& at) {
     Hands3dRow row;
     row.frame = JsonInteger(JsonMember(object, "frame", at), JsonKey(at, "frame"),
                             INT64_MIN, INT64_MAX);
@@ -131,8 +124,7 @@ std::vector<Hands3dRow> ReadHands3dJsonl(const std::filesystem::path& path) {
     for (std::size_t i = 0; i < hands.size(); ++i)
       row.hands.push_back(ReadHand(hands[i], JsonIndex(hands_at, i)));
     rows.push_back(std::move(row));
-  }
-  if (in.bad()) ThrowCannotRead(path);
+  });
   return rows;
 }
 

@@ -8,6 +8,7 @@
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/input_file.h"
+#include "hoikit/io/base/json_lines.h"
 #include "hoikit/io/base/json_value.h"
 #include "hoikit/io/hands/hand_json.h"
 
@@ -57,16 +58,8 @@ bool HasMeshTruth(const fs::path& session) {
 
 MeshTruthFrames ReadMeshTruthJsonl(const fs::path& session) {
   const fs::path path = MeshTruthPath(session);
-  std::ifstream in(path);
-  if (!in) ThrowCannotRead(path, "cannot read the true hand meshes");
   MeshTruthFrames frames;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    const ErrorLocation at(path.string(), number);
-    const json object = JsonObject(ParseJsonText(line, at), at);
+  ForEachJsonLine(path, [&](const json& object, const ErrorLocation& at) {
     std::array<std::optional<MeshHandTruth>, 2> hands;
     const ErrorLocation hands_at = JsonKey(at, "hands");
     const json& list = JsonArray(JsonMember(object, "hands", at), hands_at);
@@ -98,7 +91,7 @@ MeshTruthFrames ReadMeshTruthJsonl(const fs::path& session) {
       hands[side == "left" ? 0 : 1] = std::move(h);
     }
     frames.push_back(std::move(hands));
-  }
+  });
   return frames;
 }
 
