@@ -32,6 +32,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "bench_main.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/parallel.h"
 #include "hoikit/pipeline/calibrate_images_stage.h"
@@ -204,10 +205,5 @@ int Main(int argc, char** argv) {
 }  // namespace hoikit
 
 int main(int argc, char** argv) {
-  try {
-    return hoikit::Main(argc, argv);
-  } catch (const hoikit::Error& e) {
-    std::fprintf(stderr, "%s\n", hoikit::FormatError(e).c_str());
-    return e.exit_code();
-  }
+  return hoikit::RunBenchmarkProgram(hoikit::Main, argc, argv);
 }

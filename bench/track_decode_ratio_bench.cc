@@ -30,6 +30,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "bench_main.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/base/image_file.h"
 #include "hoikit/io/session/session.h"
@@ -152,10 +153,5 @@ int Run(int argc, char** argv) {
 }  // namespace hoikit
 
 int main(int argc, char** argv) {
-  try {
-    return hoikit::Run(argc, argv);
-  } catch (const hoikit::Error& e) {
-    std::fprintf(stderr, "%s\n", hoikit::FormatError(e).c_str());
-    return e.exit_code();
-  }
+  return hoikit::RunBenchmarkProgram(hoikit::Run, argc, argv);
 }

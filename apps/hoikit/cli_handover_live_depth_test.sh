@@ -63,10 +63,7 @@ sed 's/"size": 61/"size": 62/' "$tmp/hand.json" >"$tmp/hand62.json"
   --camera-model "$tmp/cam.yaml" --hand-network "$tmp/hand.json" --json \
   >"$tmp/live.jsonl" 2>"$tmp/live.err"
 rc=$?
-if grep -q "model not found" "$tmp/live.err"; then
-  echo "skipped: models not found"
-  exit 77
-fi
+skip_without_models "model not found" "$tmp/live.err"
 [ "$rc" -eq 0 ] || fail "handover --depth exited $rc: $(cat "$tmp/live.err")"
 grep -q -F "$tmp/depth/000002.png" "$tmp/live.err" || fail "bad depth not named: $(cat "$tmp/live.err")"
 /usr/bin/python3 - "$tmp" <<'PY' || fail "handover --depth --hand-network output"

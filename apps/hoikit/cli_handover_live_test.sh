@@ -31,10 +31,7 @@ err_has "are 300x200"
 
 "$hoikit" handover --video "$tmp/cup.avi" --min-object-score 0.4 --json >"$tmp/live.jsonl" 2>"$tmp/live.err"
 rc=$?
-if grep -q "model not found" "$tmp/live.err"; then
-  echo "skipped: models not found"
-  exit 77
-fi
+skip_without_models "model not found" "$tmp/live.err"
 [ "$rc" -eq 0 ] || fail "handover --video exited $rc: $(cat "$tmp/live.err")"
 /usr/bin/python3 - "$tmp/live.jsonl" "$tmp/live.err" <<'PY' || fail "handover --video output"
 import json, sys

@@ -43,3 +43,11 @@ distortion_coefficients: !!opencv-matrix
    data: [ 0., 0., 0., 0., 0. ]
 YAML
 }
+
+skip_without_models() {  # skip_without_models TEXT FILE: exit 77 (skipped) when FILE, a
+  # command's stderr, says TEXT (e.g. "model not found": `make models` not run)
+  if grep -q -F -- "$1" "$2"; then
+    echo "skipped: $1"
+    exit 77
+  fi
+}

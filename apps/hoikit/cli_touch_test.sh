@@ -45,10 +45,7 @@ err_has "no image files"
 "$hoikit" touch --video "$tmp/hand.avi" --camera-model "$tmp/cam.yaml" --json \
   >"$tmp/touch.jsonl" 2>"$tmp/touch.err"
 rc=$?
-if grep -q "hand model not found" "$tmp/touch.err"; then
-  echo "skipped: hand model not found"
-  exit 77
-fi
+skip_without_models "hand model not found" "$tmp/touch.err"
 [ "$rc" -eq 0 ] || fail "touch --video exited $rc: $(cat "$tmp/touch.err")"
 [ "$(wc -l <"$tmp/touch.jsonl")" -eq 10 ] || fail "expected 10 lines: $(cat "$tmp/touch.jsonl")"
 /usr/bin/python3 - "$tmp/touch.jsonl" "$tmp/touch.err" <<'PY' || fail "touch output"
