@@ -17,6 +17,7 @@
 //
 //   hoikit_track_decode_ratio_bench [SESSION] [--rig RIG.yaml] [--repeat N]
 //                                   [--max-search-width PX]  (0: full-size search)
+//                                   [--whole-image-search]  (no region search)
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -84,7 +85,9 @@ int Run(int argc, char** argv) {
   int repeat = 3;
   TrackStageOptions options;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--max-search-width") && i + 1 < argc) {
+    if (!std::strcmp(argv[i], "--whole-image-search")) {
+      options.region_search.enabled = false;
+    } else if (!std::strcmp(argv[i], "--max-search-width") && i + 1 < argc) {
       options.aruco.max_search_width = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--rig") && i + 1 < argc) {
       rig = argv[++i];
@@ -132,6 +135,8 @@ int Run(int argc, char** argv) {
   out["images"] = images;
   out["repeat"] = repeat;
   out["max_search_width"] = options.aruco.max_search_width;
+  out["region_search"] = options.region_search.enabled;
+  out["whole_image_searches"] = summary.whole_image_searches;
   out["decode_single_thread_s"] = decode_s;
   out["track_s"] = track_s;
   out["track_detect_s"] = detect_s;

@@ -226,26 +226,47 @@ bool AlreadyFound(const std::vector<MarkerDetection>& detections, const Found& f
 
 }  // namespace
 
+namespace {
+
+// What every search of DetectArucoMarkers* needs: the dictionary, ArUco's parameters
+// and the edge refinement's options for them.
+struct SearchSetup {
+  cv::Ptr<cv::aruco::Dictionary> dictionary;
+  cv::Ptr<cv::aruco::DetectorParameters> params;
+  MarkerEdgeRefinementOptions edges;
+  bool subpix_by_aruco = false;  // ArUco runs cornerSubPix itself
+};
+
+SearchSetup MakeSearchSetup(const ArucoDetectionOptions& options, bool coarse) {
+  options.Check();
+  SearchSetup setup;
+  setup.dictionary = cv::aruco::getPredefinedDictionary(
+      static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(
+          ArucoDictionaryId(options.dictionary)));
+  setup.params = cv::aruco::DetectorParameters::create();
+  // kEdges starts from the contour polygon's corners: cornerSubPix's can be pulled
+  // by pixels towards clutter near a corner, which is what kEdges avoids.
+  setup.subpix_by_aruco = !coarse && options.refinement == CornerRefinement::kSubpix;
+  setup.params->cornerRefinementMethod = setup.subpix_by_aruco
+                                             ? cv::aruco::CORNER_REFINE_SUBPIX
+                                             : cv::aruco::CORNER_REFINE_NONE;
+  setup.params->cornerRefinementWinSize = options.refine_half_window;
+  setup.params->cornerRefinementMaxIterations = options.refine_max_iterations;
+  setup.params->cornerRefinementMinAccuracy = options.refine_min_accuracy_px;
+  setup.edges = options.edges;
+  setup.edges.cells = setup.dictionary->markerSize + 2 * setup.params->markerBorderBits;
+  return setup;
+}
+
+}  // namespace
+
 std::vector<MarkerDetection> DetectArucoMarkers(const cv::Mat& gray,
                                                 const ArucoDetectionOptions& options,
                                                 const Camera* camera) {
-  options.Check();
-  const cv::Ptr<cv::aruco::Dictionary> dictionary = cv::aruco::getPredefinedDictionary(
-      static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(
-          ArucoDictionaryId(options.dictionary)));
   const bool coarse = options.refinement != CornerRefinement::kNone &&
                       options.max_search_width > 0 && gray.cols > options.max_search_width;
-  cv::Ptr<cv::aruco::DetectorParameters> params = cv::aruco::DetectorParameters::create();
-  // kEdges starts from the contour polygon's corners: cornerSubPix's can be pulled
-  // by pixels towards clutter near a corner, which is what kEdges avoids.
-  const bool subpix_by_aruco = !coarse && options.refinement == CornerRefinement::kSubpix;
-  params->cornerRefinementMethod =
-      subpix_by_aruco ? cv::aruco::CORNER_REFINE_SUBPIX : cv::aruco::CORNER_REFINE_NONE;
-  params->cornerRefinementWinSize = options.refine_half_window;
-  params->cornerRefinementMaxIterations = options.refine_max_iterations;
-  params->cornerRefinementMinAccuracy = options.refine_min_accuracy_px;
-  MarkerEdgeRefinementOptions edges = options.edges;
-  edges.cells = dictionary->markerSize + 2 * params->markerBorderBits;
+  const SearchSetup setup = MakeSearchSetup(options, coarse);
+  const auto& [dictionary, params, edges, subpix_by_aruco] = setup;
 
   std::vector<Quad> recheck;
   std::vector<Found> found;
@@ -272,6 +293,37 @@ std::vector<MarkerDetection> DetectArucoMarkers(const cv::Mat& gray,
     }
   }
   return detections;
+}
+
+std::vector<MarkerDetection> DetectArucoMarkersInWindow(const cv::Mat& gray,
+                                                        const cv::Rect& window,
+                                                        const ArucoDetectionOptions& options,
+                                                        const Camera* camera) {
+  const cv::Rect inside = window & cv::Rect(0, 0, gray.cols, gray.rows);
+  if (inside.area() == 0) return {};
+  // At full resolution whatever max_search_width says: a window is small already.
+  const SearchSetup setup = MakeSearchSetup(options, false);
+  std::vector<MarkerDetection> detections;
+  for (const Found& f : SearchWindows(gray, setup.dictionary, *setup.params, {inside})) {
+    detections.push_back(
+        Refine(gray, camera, f, options, setup.edges, setup.subpix_by_aruco));
+  }
+  return detections;
+}
+
+std::vector<MarkerDetection> LocateArucoMarkersCoarsely(const cv::Mat& gray, int max_width,
+                                                        const ArucoDetectionOptions& options) {
+  HOIKIT_CHECK_OPTION(LocateArucoMarkersCoarsely, max_width, max_width >= 160);
+  const SearchSetup setup = MakeSearchSetup(options, true);
+  std::vector<Quad> unread;
+  std::vector<MarkerDetection> located;
+  for (const Found& f :
+       CoarseSearch(gray, setup.dictionary, setup.params, max_width, &unread)) {
+    MarkerDetection& d = located.emplace_back();
+    d.id = f.id;
+    for (int k = 0; k < 4; ++k) d.corners_px[k] = Eigen::Vector2d(f.corners[k].x, f.corners[k].y);
+  }
+  return located;
 }
 
 }  // namespace hoikit

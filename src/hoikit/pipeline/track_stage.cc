@@ -71,6 +71,7 @@ void RequireSameFingers(const std::vector<std::string>& listed, const MarkerMap&
 void TrackStageOptions::Check() const {
   track.Check();
   aruco.Check();
+  region_search.Check();
   contact.Check();
 }
 
@@ -87,7 +88,8 @@ std::string TrackStageSummary::BriefReport() const {
   for (std::size_t f = 0; f < fingers.size(); ++f) {
     report += fmt::format(", {} at {}", fingers[f], result.FingerStepsTracked(f));
   }
-  report += fmt::format("; {} markers detected", detections);
+  report += fmt::format("; {} markers detected ({} image{} searched whole)", detections,
+                        whole_image_searches, whole_image_searches == 1 ? "" : "s");
   if (!missing_images.empty()) {
     report += fmt::format(", {} image{} missing", missing_images.size(),
                           missing_images.size() == 1 ? "" : "s");
@@ -142,7 +144,9 @@ TrackStageSummary TrackSession(const fs::path& session,
   }
   RequireCaptureImages(layout, spec.num_steps, summary.cameras);
 
-  // Detection, parallel over every (step, camera) image.
+  // Detection, parallel over the cameras, each camera's steps in order: each image is
+  // searched where the previous step's markers of interest were, the whole image when
+  // that may miss one (detect/marker_region_search.h).
   const std::size_t num_cameras = input.rig.cameras.size();
   const std::size_t num_steps = static_cast<std::size_t>(spec.num_steps);
   input.steps.resize(num_steps);
@@ -150,23 +154,40 @@ TrackStageSummary TrackSession(const fs::path& session,
     input.steps[s].step = static_cast<int>(s);
     input.steps[s].cameras.resize(num_cameras);
   }
+  std::vector<std::vector<int>> bodies(1 + input.fingers.size());
+  for (const Marker& m : input.object_markers) bodies[0].push_back(m.id);
+  for (std::size_t f = 0; f < input.fingers.size(); ++f) {
+    for (const Marker& m : input.fingertip_markers.Part(input.fingers[f])) {
+      bodies[1 + f].push_back(m.id);
+    }
+  }
   std::vector<CaptureImageRecord> records(num_steps * num_cameras);
+  std::vector<int> whole_image_searches(num_cameras, 0);
   {
     Progress progress("track markers", num_steps * num_cameras);
-    ParallelFor(0, num_steps * num_cameras, [&](std::size_t j) {
-      const std::size_t s = j / num_cameras, c = j % num_cameras;
-      progress.Tick();
-      const fs::path path =
-          layout.CaptureImage(static_cast<int>(s), input.rig.cameras[c].name);
-      const cv::Mat gray = ReadCaptureImage(path, input.rig.cameras[c].name,
-                                            input.rig.cameras[c].camera, &records[j]);
-      if (gray.empty()) return;
-      // With the camera, the marker sides are fitted as straight lines in
-      // undistorted coordinates (marker_edge_refinement.h).
-      input.steps[s].cameras[c] =
-          DetectArucoMarkers(gray, options.aruco, &input.rig.cameras[c].camera);
+    ParallelFor(0, num_cameras, [&](std::size_t c) {
+      const RigCamera& camera = input.rig.cameras[c];
+      std::vector<MarkerDetection> previous;  // this camera's previous step's
+      for (std::size_t s = 0; s < num_steps; ++s) {
+        progress.Tick();
+        const fs::path path = layout.CaptureImage(static_cast<int>(s), camera.name);
+        const cv::Mat gray = ReadCaptureImage(path, camera.name, camera.camera,
+                                              &records[s * num_cameras + c]);
+        if (gray.empty()) {
+          previous.clear();  // the next image is searched whole
+          continue;
+        }
+        // With the camera, the marker sides are fitted as straight lines in
+        // undistorted coordinates (marker_edge_refinement.h).
+        MarkerRegionSearch search = DetectArucoMarkersNear(
+            gray, previous, bodies, options.region_search, options.aruco, &camera.camera);
+        whole_image_searches[c] += search.whole_image;
+        previous = search.markers;
+        input.steps[s].cameras[c] = std::move(search.markers);
+      }
     });
   }
+  for (int n : whole_image_searches) summary.whole_image_searches += n;
   for (std::size_t s = 0; s < num_steps; ++s) {
     for (std::size_t c = 0; c < num_cameras; ++c) {
       const auto& detections = input.steps[s].cameras[c];

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "hoikit/detect/aruco_detection.h"
+#include "hoikit/detect/marker_region_search.h"
 #include "hoikit/io/tracking/track_summary_json.h"
 #include "hoikit/tracking/contacts.h"
 #include "hoikit/tracking/track_sequence.h"
@@ -34,6 +35,10 @@ namespace hoikit {
 struct TrackStageOptions {
   TrackOptions track;
   ArucoDetectionOptions aruco;  // `dictionary` is replaced by the session's
+  // Each image searched where the markers of the object and the fingertips were at the
+  // camera's previous step (detect/marker_region_search.h); `enabled = false`: every
+  // image searched whole.
+  MarkerRegionSearchOptions region_search;
   ContactOptions contact;
   // The rig to track with; empty: SESSION/results/rig.yaml.
   std::filesystem::path rig;
@@ -51,6 +56,8 @@ struct TrackStageSummary : TrackRunRecord {
   // For stderr: the skipped capture images with their reasons, and capture images
   // whose size differs from session.yaml's (pipeline/capture_images.h).
   std::vector<std::string> warnings;
+  // Images searched whole (the others only around the previous step's markers).
+  int whole_image_searches = 0;
 
   // Steps at which the object has no pose (the step's images are missing or show
   // too few of its markers).
