@@ -28,10 +28,17 @@ int RunTrack(int argc, char** argv) {
   app.add_option("--pad", options.contact.pad_m,
                  "Silicone pad thickness over each fingertip sensor, metres")
       ->capture_default_str();
+  bool whole_image_search = false;
+  app.add_flag("--whole-image-search", whole_image_search,
+               "Search every capture image whole for markers (default: after each "
+               "camera's first step, only around where the object's and the fingertips' "
+               "markers were at its previous step, the whole image when that may miss "
+               "one; the same poses, about half the detection time)");
   app.add_flag("--json", json, "Print a JSON summary on stdout");
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
     options.rig = rig;
+    options.region_search.enabled = !whole_image_search;
     const TrackStageSummary summary = TrackSession(session, options);
     PrintTrackReport(summary, json, stdout, stderr);
     // Steps without an object pose are reported, not an error (`hoikit run` counts

@@ -41,9 +41,10 @@ class TrackStageTest : public ::testing::Test {
   static void TearDownTestSuite() { delete source_; }
   void SetUp() override { fs::copy(source_->path(), dir_, fs::copy_options::recursive); }
 
-  TrackStageSummary Track() {
+  TrackStageSummary Track(bool region_search = true) {
     TrackStageOptions options;
     options.rig = SessionLayout(dir_).GroundTruth().Rig();
+    options.region_search.enabled = region_search;
     return TrackSession(dir_, options);
   }
 
@@ -127,6 +128,31 @@ TEST_F(TrackStageTest, EdgeRefinedCornersMatchTheTrueCorners) {
   };
   EXPECT_LT(median(edges), 0.1);
   EXPECT_LT(median(edges), median(subpix));
+}
+
+// The region search (after each camera's first step) finds the object's and the
+// fingertips' markers at the corners the whole-image search finds: the same poses.
+TEST_F(TrackStageTest, TheRegionSearchGivesTheWholeImageSearchsPoses) {
+  const TrackStageSummary region = Track(true);
+  const TrackStageSummary whole = Track(false);
+  EXPECT_EQ(whole.whole_image_searches, 12);
+  EXPECT_LT(region.whole_image_searches, 12);
+  EXPECT_GE(region.whole_image_searches, 4);  // each camera's first step
+  EXPECT_LT(region.detections, whole.detections);  // most box markers never searched
+  ASSERT_EQ(region.result.steps.size(), whole.result.steps.size());
+  for (std::size_t s = 0; s < region.result.steps.size(); ++s) {
+    const StepTrack& a = region.result.steps[s];
+    const StepTrack& b = whole.result.steps[s];
+    ASSERT_TRUE(a.object.ok && b.object.ok) << "step " << s;
+    EXPECT_LT(RotationDistance(a.object.ref_from_body, b.object.ref_from_body), 1e-9);
+    EXPECT_LT(TranslationDistance(a.object.ref_from_body, b.object.ref_from_body), 1e-9);
+    for (std::size_t f = 0; f < a.fingers.size(); ++f) {
+      ASSERT_EQ(a.fingers[f].ok, b.fingers[f].ok) << "step " << s << " finger " << f;
+      if (!a.fingers[f].ok) continue;
+      EXPECT_LT(RotationDistance(a.fingers[f].ref_from_body, b.fingers[f].ref_from_body),
+                1e-9);
+    }
+  }
 }
 
 TEST_F(TrackStageTest, AMissingImageIsTrackedFromTheOtherCameras) {
