@@ -75,12 +75,10 @@ std::string RegionShortfall(const std::vector<MarkerDetection>& previous,
                             const cv::Rect& region, const cv::Size& size, int guard_px) {
   // Each body's mean corner shift over its markers found in both images.
   std::vector<Eigen::Vector2d> shift(num_bodies, Eigen::Vector2d::Zero());
-  std::vector<int> common(num_bodies, 0), seen_before(num_bodies, 0),
-      seen_now(num_bodies, 0);
+  std::vector<int> common(num_bodies, 0);
   for (const MarkerDetection& d : found) {
     const auto body = body_of_id.find(d.id);
     if (body == body_of_id.end()) continue;
-    ++seen_now[body->second];
     for (const Eigen::Vector2d& p : d.corners_px) {
       if (NearRegionSide(p, region, size, guard_px)) {
         return "marker " + std::to_string(d.id) + " at the region's side";
@@ -96,7 +94,6 @@ std::string RegionShortfall(const std::vector<MarkerDetection>& previous,
   for (const MarkerDetection& d : previous) {
     const auto body = body_of_id.find(d.id);
     if (body == body_of_id.end()) continue;
-    ++seen_before[body->second];
     if (FindId(found, d.id) != nullptr || common[body->second] == 0) continue;
     const Eigen::Vector2d moved = shift[body->second] / common[body->second];
     for (const Eigen::Vector2d& p : d.corners_px) {
@@ -127,10 +124,9 @@ bool BodyMissing(const std::vector<MarkerDetection>& previous,
   return false;
 }
 
-// The markers of interest outside `region`: located on the whole image at reduced
+// The markers of interest that *markers lacks: located on the whole image at reduced
 // size, then searched for at full resolution in a window around each (grown as the
-// region is), and added to *markers unless their id is there already. Returns how
-// many were added.
+// region is), and added to *markers. Returns how many were added.
 int LookOut(const cv::Mat& gray, const std::map<int, int>& body_of_id,
             const MarkerRegionSearchOptions& region_options,
             const ArucoDetectionOptions& options, const Camera* camera,
