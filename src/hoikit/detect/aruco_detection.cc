@@ -264,7 +264,8 @@ std::vector<MarkerDetection> DetectArucoMarkers(const cv::Mat& gray,
                                                 const ArucoDetectionOptions& options,
                                                 const Camera* camera) {
   const bool coarse = options.refinement != CornerRefinement::kNone &&
-                      options.max_search_width > 0 && gray.cols > options.max_search_width;
+                      options.max_search_width > 0 &&
+                      gray.cols > options.max_search_width;
   const SearchSetup setup = MakeSearchSetup(options, coarse);
   const auto& [dictionary, params, edges, subpix_by_aruco] = setup;
 
@@ -295,10 +296,9 @@ std::vector<MarkerDetection> DetectArucoMarkers(const cv::Mat& gray,
   return detections;
 }
 
-std::vector<MarkerDetection> DetectArucoMarkersInWindow(const cv::Mat& gray,
-                                                        const cv::Rect& window,
-                                                        const ArucoDetectionOptions& options,
-                                                        const Camera* camera) {
+std::vector<MarkerDetection> DetectArucoMarkersInWindow(
+    const cv::Mat& gray, const cv::Rect& window, const ArucoDetectionOptions& options,
+    const Camera* camera) {
   const cv::Rect inside = window & cv::Rect(0, 0, gray.cols, gray.rows);
   if (inside.area() == 0) return {};
   // At full resolution whatever max_search_width says: a window is small already.
@@ -311,8 +311,8 @@ std::vector<MarkerDetection> DetectArucoMarkersInWindow(const cv::Mat& gray,
   return detections;
 }
 
-std::vector<MarkerDetection> LocateArucoMarkersCoarsely(const cv::Mat& gray, int max_width,
-                                                        const ArucoDetectionOptions& options) {
+std::vector<MarkerDetection> LocateArucoMarkersCoarsely(
+    const cv::Mat& gray, int max_width, const ArucoDetectionOptions& options) {
   HOIKIT_CHECK_OPTION(LocateArucoMarkersCoarsely, max_width, max_width >= 160);
   const SearchSetup setup = MakeSearchSetup(options, true);
   std::vector<Quad> unread;
@@ -321,7 +321,8 @@ std::vector<MarkerDetection> LocateArucoMarkersCoarsely(const cv::Mat& gray, int
        CoarseSearch(gray, setup.dictionary, setup.params, max_width, &unread)) {
     MarkerDetection& d = located.emplace_back();
     d.id = f.id;
-    for (int k = 0; k < 4; ++k) d.corners_px[k] = Eigen::Vector2d(f.corners[k].x, f.corners[k].y);
+    for (int k = 0; k < 4; ++k)
+      d.corners_px[k] = Eigen::Vector2d(f.corners[k].x, f.corners[k].y);
   }
   return located;
 }

@@ -59,17 +59,16 @@ std::vector<MarkerDetection> DetectArucoMarkers(const cv::Mat& gray,
 // (ArUco's largest adaptive-threshold half-window, 11 px) inside the window is found
 // with the same corners as by the whole-image search; one that the window cuts is not
 // found. ArUco's size limits stay those of the whole image.
-std::vector<MarkerDetection> DetectArucoMarkersInWindow(const cv::Mat& gray,
-                                                        const cv::Rect& window,
-                                                        const ArucoDetectionOptions& options,
-                                                        const Camera* camera = nullptr);
+std::vector<MarkerDetection> DetectArucoMarkersInWindow(
+    const cv::Mat& gray, const cv::Rect& window, const ArucoDetectionOptions& options,
+    const Camera* camera = nullptr);
 
 // Where the markers are, roughly: ArUco's search on a copy of `gray` halved
 // (cv::pyrDown) until it is no wider than max_width (pixels, >= 160), the corners
 // mapped back to `gray`'s pixels and not refined (about a pixel off at half size);
 // for choosing where to search at full resolution. Markers whose border merges with a
 // dark neighbour at the reduced size are not found.
-std::vector<MarkerDetection> LocateArucoMarkersCoarsely(const cv::Mat& gray, int max_width,
-                                                        const ArucoDetectionOptions& options);
+std::vector<MarkerDetection> LocateArucoMarkersCoarsely(
+    const cv::Mat& gray, int max_width, const ArucoDetectionOptions& options);
 
 }  // namespace hoikit

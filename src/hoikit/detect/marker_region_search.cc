@@ -41,21 +41,22 @@ cv::Rect SearchRegion(const std::vector<MarkerDetection>& previous,
             top = static_cast<int>(std::floor(y0 - grow)),
             right = static_cast<int>(std::ceil(x1 + grow)) + 1,
             bottom = static_cast<int>(std::ceil(y1 + grow)) + 1;
-  return cv::Rect(left, top, right - left, bottom - top) & cv::Rect(cv::Point(0, 0), size);
+  return cv::Rect(left, top, right - left, bottom - top) &
+         cv::Rect(cv::Point(0, 0), size);
 }
 
 // Whether `p` is in the image but not well inside the region: within guard_px of a
 // region side that is not the image's border, or beyond it.
-bool NearRegionSide(const Eigen::Vector2d& p, const cv::Rect& region, const cv::Size& size,
-                    int guard_px) {
+bool NearRegionSide(const Eigen::Vector2d& p, const cv::Rect& region,
+                    const cv::Size& size, int guard_px) {
   if (p.x() < 0 || p.y() < 0 || p.x() > size.width - 1 || p.y() > size.height - 1) {
     return false;  // out of view: no search would find it
   }
   const double guard = guard_px;
   const bool left_ok = region.x == 0 || p.x() >= region.x + guard;
   const bool top_ok = region.y == 0 || p.y() >= region.y + guard;
-  const bool right_ok =
-      region.x + region.width == size.width || p.x() <= region.x + region.width - 1 - guard;
+  const bool right_ok = region.x + region.width == size.width ||
+                        p.x() <= region.x + region.width - 1 - guard;
   const bool bottom_ok = region.y + region.height == size.height ||
                          p.y() <= region.y + region.height - 1 - guard;
   return !(left_ok && top_ok && right_ok && bottom_ok);
@@ -113,7 +114,8 @@ bool BodyMissing(const std::vector<MarkerDetection>& previous,
                  bool seen_before) {
   std::vector<char> before(num_bodies, !seen_before), now(num_bodies, 0);
   for (const MarkerDetection& d : previous) {
-    if (const auto b = body_of_id.find(d.id); b != body_of_id.end()) before[b->second] = 1;
+    if (const auto b = body_of_id.find(d.id); b != body_of_id.end())
+      before[b->second] = 1;
   }
   for (const MarkerDetection& d : markers) {
     if (const auto b = body_of_id.find(d.id); b != body_of_id.end()) now[b->second] = 1;
@@ -186,8 +188,8 @@ MarkerRegionSearch DetectArucoMarkersNear(const cv::Mat& gray,
     if (search.reason.empty() && region_options.lookout_width > 0 &&
         BodyMissing(previous, search.markers, body_of_id, bodies.size(), false)) {
       search.looked_out = true;
-      search.found_outside = LookOut(gray, body_of_id, region_options,
-                                     options, camera, &search.markers);
+      search.found_outside =
+          LookOut(gray, body_of_id, region_options, options, camera, &search.markers);
     } else if (search.reason.empty() &&
                BodyMissing(previous, search.markers, body_of_id, bodies.size(), true)) {
       search.reason = "a body of the previous image not in the region";

@@ -31,7 +31,8 @@ cv::Mat RenderPasted(const std::vector<PastedMarker>& markers) {
     cv::Mat drawn;
     cv::aruco::drawMarker(dictionary, m.id, kRegionTestSidePx, drawn, 1);
     cv::Mat dark = drawn * (170.0 / 255.0) + 25.0;  // 25 black, 195 white
-    dark.copyTo(image(cv::Rect(m.top_left, cv::Size(kRegionTestSidePx, kRegionTestSidePx))));
+    dark.copyTo(
+        image(cv::Rect(m.top_left, cv::Size(kRegionTestSidePx, kRegionTestSidePx))));
   }
   cv::GaussianBlur(image, image, cv::Size(0, 0), 0.7);
   return image;
@@ -128,7 +129,8 @@ TEST_F(MarkerRegionSearchTest, AFingertipThatJumpsOutOfTheRegionIsFoundByTheLook
 TEST_F(MarkerRegionSearchTest, WithoutTheLookoutAJumpSendsTheSearchToTheWholeImage) {
   region_.lookout_width = 0;
   const std::vector<MarkerDetection> previous =
-      DetectArucoMarkersNear(RenderPasted(SceneAt(2)), {}, bodies_, region_, aruco_).markers;
+      DetectArucoMarkersNear(RenderPasted(SceneAt(2)), {}, bodies_, region_, aruco_)
+          .markers;
   const std::vector<PastedMarker> jumped = SceneAt(3, cv::Point(500, 60));
   const MarkerRegionSearch search =
       DetectArucoMarkersNear(RenderPasted(jumped), previous, bodies_, region_, aruco_);
@@ -139,7 +141,8 @@ TEST_F(MarkerRegionSearchTest, WithoutTheLookoutAJumpSendsTheSearchToTheWholeIma
 
 TEST_F(MarkerRegionSearchTest, AnObjectLeavingTheRegionSendsTheSearchToTheWholeImage) {
   const std::vector<MarkerDetection> previous =
-      DetectArucoMarkersNear(RenderPasted(SceneAt(0)), {}, bodies_, region_, aruco_).markers;
+      DetectArucoMarkersNear(RenderPasted(SceneAt(0)), {}, bodies_, region_, aruco_)
+          .markers;
   // The whole scene moved by 110 px to the right: marker 101 is cut by the region's
   // right side (64 px beyond the previous markers), 100 lies close to it.
   std::vector<PastedMarker> moved = SceneAt(0);
@@ -156,7 +159,8 @@ TEST_F(MarkerRegionSearchTest, AnObjectLeavingTheRegionSendsTheSearchToTheWholeI
 TEST_F(MarkerRegionSearchTest, OffOrWithoutPreviousMarkersTheWholeImageIsSearched) {
   const std::vector<PastedMarker> scene = SceneAt(1);
   const cv::Mat gray = RenderPasted(scene);
-  const MarkerRegionSearch first = DetectArucoMarkersNear(gray, {}, bodies_, region_, aruco_);
+  const MarkerRegionSearch first =
+      DetectArucoMarkersNear(gray, {}, bodies_, region_, aruco_);
   EXPECT_TRUE(first.whole_image);
   EXPECT_TRUE(first.region.empty());
   EXPECT_NE(Find(first.markers, kBoxMarker), nullptr);

@@ -48,6 +48,7 @@ TrackStageSummary ThreeStepTrack() {
   summary.fingers = {"thumb"};
   summary.steps_total = 3;
   summary.detections = 120;
+  summary.whole_image_searches = 2;
   summary.missing_images = {"s/capture/step_001/left.png"};
   for (int step = 0; step < 3; ++step) {
     StepTrack& s = summary.result.steps.emplace_back();
@@ -85,7 +86,8 @@ TEST(BriefReport, Track) {
   EXPECT_EQ(summary.NumStepsWithoutObjectPose(), 1);
   EXPECT_EQ(summary.BriefReport(),
             "Track: the object posed at 2 of 3 steps (1 single-view), thumb at 3; "
-            "120 markers detected, 1 image missing; object reprojection RMS 0.500 px; "
+            "120 markers detected (2 images searched whole), 1 image missing; object "
+            "reprojection RMS 0.500 px; "
             "3.00 s (detection 2.00 s, solve 0.75 s, write 0.25 s).");
 }
 
