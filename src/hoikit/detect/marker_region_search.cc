@@ -127,8 +127,8 @@ bool BodyMissing(const std::vector<MarkerDetection>& previous,
 }
 
 // The markers of interest that *markers lacks: located on the whole image at reduced
-// size, then searched for at full resolution in a window around each (grown as the
-// region is), and added to *markers. Returns how many were added.
+// size, then searched for at full resolution in a window around each body's (grown as
+// the region is), and added to *markers. Returns how many were added.
 int LookOut(const cv::Mat& gray, const std::map<int, int>& body_of_id,
             const MarkerRegionSearchOptions& region_options,
             const ArucoDetectionOptions& options, const Camera* camera,
@@ -139,10 +139,14 @@ int LookOut(const cv::Mat& gray, const std::map<int, int>& body_of_id,
        LocateArucoMarkersCoarsely(gray, region_options.lookout_width, options)) {
     if (body_of_id.contains(d.id) && !known(d.id)) outside.push_back(d);
   }
+  // One window per body, around all of its markers located (a window around each alone
+  // could cut its neighbours).
+  std::map<int, std::vector<MarkerDetection>> by_body;
+  for (const MarkerDetection& d : outside) by_body[body_of_id.at(d.id)].push_back(d);
   int added = 0;
-  for (const MarkerDetection& d : outside) {
-    if (known(d.id)) continue;  // found in an earlier window
-    const cv::Rect window = SearchRegion({d}, body_of_id, region_options, gray.size());
+  for (const auto& [body, located] : by_body) {
+    const cv::Rect window =
+        SearchRegion(located, body_of_id, region_options, gray.size());
     for (MarkerDetection& m : DetectArucoMarkersInWindow(gray, window, options, camera)) {
       if (!body_of_id.contains(m.id) || known(m.id)) continue;
       markers->push_back(std::move(m));

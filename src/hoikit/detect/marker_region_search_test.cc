@@ -126,6 +126,22 @@ TEST_F(MarkerRegionSearchTest, AFingertipThatJumpsOutOfTheRegionIsFoundByTheLook
   ExpectTrue(search.markers, jumped);
 }
 
+TEST_F(MarkerRegionSearchTest, AnObjectThatJumpsOutOfTheRegionIsFoundByTheLookout) {
+  region_.lookout_width = 320;
+  const std::vector<MarkerDetection> previous =
+      DetectArucoMarkersNear(RenderPasted(SceneAt(2)), {}, bodies_, region_, aruco_)
+          .markers;
+  std::vector<PastedMarker> jumped = SceneAt(3);
+  jumped[0].top_left = cv::Point(380, 300);  // both object markers, side by side
+  jumped[1].top_left = cv::Point(460, 300);
+  const MarkerRegionSearch search =
+      DetectArucoMarkersNear(RenderPasted(jumped), previous, bodies_, region_, aruco_);
+  EXPECT_FALSE(search.whole_image) << search.reason;
+  EXPECT_FALSE(search.region.contains(jumped[0].top_left));
+  EXPECT_EQ(search.found_outside, 2);
+  ExpectTrue(search.markers, jumped);
+}
+
 TEST_F(MarkerRegionSearchTest, WithoutTheLookoutAJumpSendsTheSearchToTheWholeImage) {
   region_.lookout_width = 0;
   const std::vector<MarkerDetection> previous =
