@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "hoikit/core/error.h"
 
@@ -40,14 +42,14 @@ cv::Mat RenderPasted(const std::vector<PastedMarker>& markers) {
 
 // True corners (ArUco order) in OpenCV pixels: a pixel's centre is its integer position,
 // so the marker's outer edge lies half a pixel before its first pixel.
-std::array<Eigen::Vector2d, 4> TrueCorners(const PastedMarker& m) {
+std::array<Eigen::Vector2d, 4> PastedTrueCorners(const PastedMarker& m) {
   const double x0 = m.top_left.x - 0.5, y0 = m.top_left.y - 0.5;
   const double x1 = x0 + kRegionTestSidePx, y1 = y0 + kRegionTestSidePx;
   return {Eigen::Vector2d(x0, y0), Eigen::Vector2d(x1, y0), Eigen::Vector2d(x1, y1),
           Eigen::Vector2d(x0, y1)};
 }
 
-const MarkerDetection* Find(const std::vector<MarkerDetection>& markers, int id) {
+const MarkerDetection* FindDetected(const std::vector<MarkerDetection>& markers, int id) {
   for (const MarkerDetection& d : markers) {
     if (d.id == id) return &d;
   }
@@ -76,10 +78,10 @@ class MarkerRegionSearchTest : public ::testing::Test {
                   const std::vector<PastedMarker>& scene) {
     for (const PastedMarker& m : scene) {
       if (m.id == kBoxMarker) continue;
-      const MarkerDetection* d = Find(found, m.id);
+      const MarkerDetection* d = FindDetected(found, m.id);
       ASSERT_NE(d, nullptr) << "marker " << m.id;
       for (int k = 0; k < 4; ++k) {
-        EXPECT_LT((d->corners_px[k] - TrueCorners(m)[k]).norm(), 0.1)
+        EXPECT_LT((d->corners_px[k] - PastedTrueCorners(m)[k]).norm(), 0.1)
             << "marker " << m.id << " corner " << k;
       }
     }
@@ -96,11 +98,12 @@ TEST_F(MarkerRegionSearchTest, SameCornersAsTheWholeImageSearchAlongASequence) {
     EXPECT_EQ(search.whole_image, i == 0) << "image " << i << ": " << search.reason;
     ExpectTrue(search.markers, scene);
     // The box marker lies outside the region after the first image.
-    EXPECT_EQ(Find(search.markers, kBoxMarker) != nullptr, i == 0) << "image " << i;
+    EXPECT_EQ(FindDetected(search.markers, kBoxMarker) != nullptr, i == 0)
+        << "image " << i;
     const std::vector<MarkerDetection> whole = DetectArucoMarkers(gray, aruco_);
     for (int id : {kObjectA, kObjectB, kFingertip}) {
-      const MarkerDetection* a = Find(search.markers, id);
-      const MarkerDetection* b = Find(whole, id);
+      const MarkerDetection* a = FindDetected(search.markers, id);
+      const MarkerDetection* b = FindDetected(whole, id);
       ASSERT_TRUE(a != nullptr && b != nullptr) << "image " << i << " marker " << id;
       for (int k = 0; k < 4; ++k) {
         EXPECT_LT((a->corners_px[k] - b->corners_px[k]).norm(), 1e-9)
@@ -179,7 +182,7 @@ TEST_F(MarkerRegionSearchTest, OffOrWithoutPreviousMarkersTheWholeImageIsSearche
       DetectArucoMarkersNear(gray, {}, bodies_, region_, aruco_);
   EXPECT_TRUE(first.whole_image);
   EXPECT_TRUE(first.region.empty());
-  EXPECT_NE(Find(first.markers, kBoxMarker), nullptr);
+  EXPECT_NE(FindDetected(first.markers, kBoxMarker), nullptr);
   ExpectTrue(first.markers, scene);
   region_.enabled = false;
   const MarkerRegionSearch off =
