@@ -2,13 +2,16 @@
 """Opens a hoikit report page in headless Chromium and checks what it rendered.
 
 Usage: cli_report_browser.py PAGE.html OUT_DIR [EXPECTED_CAMERAS] [--charts ID,...]
-                             [--hands] [--meshes] [--and PAGE.html OUT_DIR ...]
+                             [--shots ID,...] [--hands] [--meshes]
+                             [--and PAGE.html OUT_DIR ...]
 
 --and: more pages, each with its own options, opened one after the other in the same
 browser (its start is most of the run time on a loaded machine).
 --charts: these charts (data-chart ids) must be on the page (and, with the self-check
-ok, drawn); --hands / --meshes: the 3D view must draw hand bones / mesh triangles at
-its first step.
+ok, drawn); a wanted chart that is a value heat map (it has data-max, e.g. the
+projection's 1-sigma) must also fill its cells with at least 3 different colours;
+--shots: save a screenshot of each of these charts as OUT_DIR/ID.png; --hands /
+--meshes: the 3D view must draw hand bones / mesh triangles at its first step.
 
 Drives Chromium over --remote-debugging-pipe (the DevTools protocol, no network
 port): loads the page, waits for its self-check (#selfcheck, web/report/report.js),
@@ -101,15 +104,44 @@ def console_errors(events):
 
 def parse_job(args):
     """PAGE OUT_DIR [CAMERAS] [--charts ID,...] [--hands] [--meshes]"""
-    wanted_charts, want_hands, want_meshes = [], "--hands" in args, "--meshes" in args
-    if "--charts" in args:
-        at = args.index("--charts")
-        wanted_charts = args[at + 1].split(",")
-        args = args[:at] + args[at + 2:]
+    want_hands, want_meshes = "--hands" in args, "--meshes" in args
+    lists = {}
+    for flag in ("--charts", "--shots"):
+        lists[flag] = []
+        if flag in args:
+            at = args.index(flag)
+            lists[flag] = args[at + 1].split(",")
+            args = args[:at] + args[at + 2:]
     args = [a for a in args if a not in ("--hands", "--meshes")]
     return {"page": os.path.abspath(args[0]), "out_dir": args[1],
             "cameras": int(args[2]) if len(args) > 2 else None,
-            "charts": wanted_charts, "hands": want_hands, "meshes": want_meshes}
+            "charts": lists["--charts"], "shots": lists["--shots"], "hands": want_hands,
+            "meshes": want_meshes}
+
+
+# Per value heat map (an svg.chart with data-max): the distinct fills of its cells.
+HEATMAP_FILLS_JS = (
+    "(function(){var out={};document.querySelectorAll('svg.chart[data-max]')"
+    ".forEach(function(s){var f={};s.querySelectorAll('.mark').forEach(function(m){"
+    "f[getComputedStyle(m).fill]=1;});out[s.dataset.chart]=Object.keys(f).length;});"
+    "return out;})()")
+
+
+def save_chart_shot(browser, session, chart, path):
+    """A screenshot of one chart (its <figure>); False when it is not on the page."""
+    rect = evaluate(browser, session,
+                    "(function(){var s=document.querySelector('svg.chart[data-chart=\"%s\"]');"
+                    "if(!s)return null;s.scrollIntoView();var r=s.getBoundingClientRect();"
+                    "return {x:r.x+scrollX,y:r.y+scrollY,width:r.width,height:r.height};})()"
+                    % chart)
+    if not rect:
+        return False
+    shot = browser.call("Page.captureScreenshot", {
+        "format": "png", "captureBeyondViewport": True, "clip": dict(rect, scale=1)},
+        session=session)
+    with open(path, "wb") as f:
+        f.write(base64.b64decode(shot["data"]))
+    return True
 
 
 def evaluate(browser, session, expression):
@@ -146,6 +178,7 @@ def open_page(browser, job):
     charts_on_page = evaluate(browser, session,
                               "Array.from(document.querySelectorAll('svg.chart'))"
                               ".map(function(s){return s.dataset.chart;})")
+    heatmap_fills = evaluate(browser, session, HEATMAP_FILLS_JS) or {}
     shot = browser.call("Page.captureScreenshot",
                         {"format": "png", "captureBeyondViewport": True}, session=session)
     with open(os.path.join(job["out_dir"], "report.png"), "wb") as f:
@@ -160,7 +193,12 @@ def open_page(browser, job):
             "clip": dict(rect, scale=1)}, session=session)
         with open(os.path.join(job["out_dir"], "scene.png"), "wb") as f:
             f.write(base64.b64decode(shot["data"]))
-    failures = console_errors(browser.events)
+    failures = []
+    for chart in job["shots"]:
+        if not save_chart_shot(browser, session, chart,
+                               os.path.join(job["out_dir"], chart + ".png")):
+            failures.append("no chart %s to take a screenshot of" % chart)
+    failures += console_errors(browser.events)
     browser.call("Target.closeTarget", {"targetId": target})
     if check.get("status") != "ok":
         failures.append("self-check: " + check.get("text", status))
@@ -170,6 +208,8 @@ def open_page(browser, job):
     for chart in job["charts"]:
         if chart not in charts_on_page:
             failures.append("chart %s is not on the page" % chart)
+        elif chart in heatmap_fills and heatmap_fills[chart] < 3:
+            failures.append("heat map %s has %d colours" % (chart, heatmap_fills[chart]))
     if job["hands"] and int(check.get("handBones", "0")) == 0:
         failures.append("the 3D view drew no hand bones")
     if job["meshes"] and int(check.get("handTriangles", "0")) == 0:

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "hoikit/geometry/pose_block.h"
@@ -17,6 +18,16 @@
 
 namespace hoikit {
 namespace {
+
+// One marker id's corner errors in one camera, as they are summed.
+struct MarkerTally {
+  int observations = 0, rejected = 0;
+  double sum_sq = 0.0, max_px = 0.0;
+  MarkerResiduals Residuals(int id) const {
+    return {id, observations, rejected,
+            observations > 0 ? std::sqrt(sum_sq / (4.0 * observations)) : 0.0, max_px};
+  }
+};
 
 // One camera's matched observations and its state during the refinement.
 struct CameraState {
@@ -150,23 +161,31 @@ ExtrinsicsSummary LocateCameras(const std::vector<CameraMarkerViews>& cameras,
     const CameraState& state = states[i];
     result.cam_from_box = state.pose.ToRigid3d();
     std::vector<double> errors;
-    std::set<int> ids;
+    std::map<int, MarkerTally> by_id;
     for (std::size_t m = 0; m < state.markers.size(); ++m) {
+      MarkerTally& tally = by_id[state.markers[m].id];
       if (!state.used[m]) {
         ++result.outlier_detections;
+        ++tally.rejected;
         continue;
       }
       ++result.num_markers;
-      ids.insert(state.markers[m].id);
+      ++tally.observations;
       for (int k = 0; k < 4; ++k) {
         const Eigen::Vector3d x_in_cam =
             result.cam_from_box * state.markers[m].corners_in_world[k];
-        errors.push_back(
+        const double e =
             (cameras[i].camera.ImgFromCam(x_in_cam) - state.markers[m].corners_px[k])
-                .norm());
+                .norm();
+        errors.push_back(e);
+        tally.sum_sq += e * e;
+        tally.max_px = std::max(tally.max_px, e);
       }
     }
-    result.num_distinct_markers = static_cast<int>(ids.size());
+    for (const auto& [id, tally] : by_id) {
+      result.num_distinct_markers += tally.observations > 0;
+      result.markers.push_back(tally.Residuals(id));
+    }
     if (result.num_markers < options.min_markers) {
       result.ok = false;
       result.failure = "only " + std::to_string(result.num_markers) +

@@ -44,6 +44,17 @@ struct ExtrinsicsOptions {
   void Check() const;
 };
 
+// One marker id's reprojection residuals in one camera at the refined pose (seed 004
+// Table 6.2, per marker): over its inlier observations (one per image it was detected
+// and kept in), each with its 4 corners.
+struct MarkerResiduals {
+  int id = 0;
+  int observations = 0;  // inlier observations
+  int rejected = 0;      // observations rejected as outliers (not in the figures)
+  double rms_px = 0.0;   // corner RMS (pixels); 0 when observations is 0
+  double max_px = 0.0;   // largest corner error (pixels); 0 when observations is 0
+};
+
 struct CameraExtrinsics {
   std::string name;
   bool ok = false;  // false: `failure` says why; cam_from_box is meaningless
@@ -61,6 +72,7 @@ struct CameraExtrinsics {
   int unknown_id_detections = 0;  // detections whose id the map lacks (ignored)
   std::vector<int> unknown_ids;   // those ids, ascending, each once
   int outlier_detections = 0;     // known ids rejected as outliers
+  std::vector<MarkerResiduals> markers;  // per box-map id it detected, ascending id
 };
 
 struct ExtrinsicsSummary {

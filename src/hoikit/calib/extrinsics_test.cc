@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "hoikit/calib/camera_error.h"
@@ -140,6 +142,50 @@ TEST(LocateCameras, IgnoresAndCountsUnknownIdsAndOutliers) {
   const PoseError error = ComparePoses(scene.truth[0], left.cam_from_box);
   EXPECT_LE(error.rot_err_deg, 0.05);
   EXPECT_LE(error.trans_err_mm, 0.5);
+  // The outlier is counted against its marker, whose other 4 observations stay.
+  const int off_id = scene.cameras[0].images[1][2].id;
+  const auto off = std::find_if(left.markers.begin(), left.markers.end(),
+                                [&](const MarkerResiduals& m) { return m.id == off_id; });
+  ASSERT_NE(off, left.markers.end());
+  EXPECT_EQ(off->rejected, 1);
+  EXPECT_EQ(off->observations, 4);
+}
+
+// One marker detected 1 px to the right of where it is in every image, the others
+// exactly: its residuals are the shift (less what the pose absorbs), the others' near 0,
+// and the markers' figures add up to the camera's.
+TEST(LocateCameras, PerMarkerResidualsShowTheShiftedMarker) {
+  Scene scene = MakeScene(1e-6, 5);
+  const int shifted_id = scene.cameras[1].images[0][3].id;
+  for (auto& image : scene.cameras[1].images) {
+    for (MarkerDetection& d : image) {
+      if (d.id != shifted_id) continue;
+      for (auto& corner : d.corners_px) corner.x() += 1.0;
+    }
+  }
+  const ExtrinsicsSummary summary = LocateCameras(scene.cameras, scene.map, {});
+  const CameraExtrinsics& right = summary.cameras[1];
+  ASSERT_TRUE(right.ok);
+  ASSERT_EQ(static_cast<int>(right.markers.size()), right.num_distinct_markers);
+  double sum_sq = 0.0;
+  int observations = 0;
+  for (std::size_t m = 0; m < right.markers.size(); ++m) {
+    const MarkerResiduals& r = right.markers[m];
+    if (m > 0) EXPECT_LT(right.markers[m - 1].id, r.id);
+    EXPECT_EQ(r.observations, 5) << r.id;
+    EXPECT_EQ(r.rejected, 0) << r.id;
+    EXPECT_GE(r.max_px, r.rms_px) << r.id;
+    if (r.id == shifted_id) {
+      EXPECT_GT(r.rms_px, 0.85);
+      EXPECT_LT(r.rms_px, 1.0);
+    } else {
+      EXPECT_LT(r.rms_px, 0.1) << r.id;
+    }
+    sum_sq += r.rms_px * r.rms_px * 4 * r.observations;
+    observations += r.observations;
+  }
+  EXPECT_EQ(observations, right.num_markers);
+  EXPECT_NEAR(std::sqrt(sum_sq / (4 * observations)), right.stats.rms_px, 1e-12);
 }
 
 TEST(LocateCameras, CameraWithoutMarkersFailsAlone) {

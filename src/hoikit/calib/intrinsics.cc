@@ -213,8 +213,9 @@ IntrinsicsSummary CalibrateIntrinsics(const std::vector<BoardView>& views, int w
   // the image corners (calib/projection_uncertainty.h).
   Eigen::MatrixXd camera_covariance;
   Refine(views, summary.views, options, &camera, &poses, &camera_covariance);
-  if (camera_covariance.size() > 0) {
+  if (camera_covariance.size() > 0 && camera_covariance.allFinite()) {
     summary.corner_sigma_px = ImageCornerSigmaPx(camera, camera_covariance);
+    summary.params_covariance = 0.5 * (camera_covariance + camera_covariance.transpose());
   }
   summary.camera = camera;
   std::vector<double> all_errors;

@@ -63,6 +63,11 @@ struct IntrinsicsSummary {
   int views_used = 0;
   int views_rejected = 0;
   CoverageSummary coverage;  // of the used views' corners
+  // The covariance of camera.params at the solution (their order: fx, fy, cx, cy, then
+  // the distortion coefficients; px² for fx..cy), scaled by the residuals' a-posteriori
+  // variance; empty when the problem was singular. Its 1σ over the image is
+  // calib/projection_uncertainty.h's MapProjectionSigma.
+  Eigen::MatrixXd params_covariance;
   // 1-sigma (pixels) of the projection at the image's corner pixels, where the
   // distortion is extrapolated (calib/projection_uncertainty.h); 0 when unknown.
   double corner_sigma_px = 0.0;

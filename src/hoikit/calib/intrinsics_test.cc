@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include "hoikit/calib/camera_error.h"
 #include "hoikit/calib/synthetic_views.h"
 #include "hoikit/core/error.h"
@@ -52,6 +54,15 @@ TEST(CalibrateIntrinsics, RecoversWideAngleRadialTangential) {
   EXPECT_EQ(summary.stats.count, 30 * kBoard.NumCorners());
   EXPECT_TRUE(summary.converged);
   EXPECT_GT(summary.coverage.fraction, 0.5);
+  // The parameters' covariance against the truth: the estimate's error, whitened by
+  // it, is chi-square with 9 degrees of freedom (99.9 % below 27.9). A covariance too
+  // small by 3x in sigma would put it near 9 x 9 = 81 (its mean, 9, times 9).
+  ASSERT_EQ(summary.params_covariance.rows(), 9);
+  Eigen::VectorXd error(9);
+  for (int k = 0; k < 9; ++k) error[k] = summary.camera.params[k] - truth.params[k];
+  const double chi_square = error.dot(summary.params_covariance.ldlt().solve(error));
+  EXPECT_LT(chi_square, 27.9);
+  EXPECT_GT(chi_square, 0.0);
 }
 
 TEST(CalibrateIntrinsics, RecoversFisheye) {
@@ -71,9 +82,9 @@ TEST(CalibrateIntrinsics, RejectsAnOutlierView) {
   synth.noise_px = 4.0;
   synth.num_views = 1;
   synth.seed = 99;
-  auto blurred = MakeSyntheticViews(truth, kBoard, synth);
-  blurred[0].name = "blurred";
-  views.insert(views.begin() + 5, blurred[0]);
+  BoardView blurred = MakeSyntheticViews(truth, kBoard, synth).at(0);
+  blurred.name = "blurred";
+  views.insert(views.begin() + 5, std::move(blurred));
   const IntrinsicsSummary summary = CalibrateIntrinsics(views, 1920, 1080, {});
   EXPECT_EQ(summary.views_rejected, 1);
   EXPECT_FALSE(summary.views[5].used);

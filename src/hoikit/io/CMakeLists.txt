@@ -9,6 +9,7 @@ hoikit_library(io LAYER 6
   SOURCES calibration/camera_yaml.cc calibration/intrinsics_yaml.cc
           calibration/rig_yaml.cc calibration/marker_map_csv.cc calibration/corners_csv.cc
           calibration/board_visibility_csv.cc calibration/surveyed_points_csv.cc
+          calibration/marker_residuals_csv.cc
           calibration/board_print.cc calibration/colmap_rig.cc calibration/kalibr_camchain.cc
           calibration/mccalib_yaml.cc calibration/opencv_stereo_yaml.cc calibration/anipose_toml.cc
           calibration/rig_formats.cc
@@ -47,6 +48,7 @@ target_link_libraries(hoikit_io PRIVATE simdjson::simdjson)
 hoikit_test(io
   SOURCES calibration/intrinsics_yaml_test.cc calibration/rig_yaml_test.cc
           calibration/marker_map_csv_test.cc calibration/corners_csv_test.cc
+          calibration/marker_residuals_csv_test.cc
           calibration/rig_formats_test.cc calibration/board_print_test.cc
           tracking/pose_yaml_test.cc tracking/track_files_test.cc
           tracking/track_summary_json_test.cc

@@ -16,7 +16,7 @@ namespace {
 
 void WriteIntrinsics(const fs::path& path, const CameraCalibrationResult& c) {
   const CalibrationStats stats = ToCalibrationStats(c);
-  WriteIntrinsicsYaml(path, c.intrinsics.camera, &stats);
+  WriteIntrinsicsYaml(path, c.intrinsics.camera, &stats, &c.intrinsics.params_covariance);
 }
 
 constexpr const char* kLeftOutReason =
@@ -50,6 +50,7 @@ void UseJointIntrinsics(const BoardRigSummary& rig, const CoverageOptions& cover
     IntrinsicsSummary& s = c.intrinsics;
     s.camera = joint->camera;
     s.stats = joint->stats;
+    s.params_covariance.resize(0, 0);  // the joint adjustment computes none
     s.views_used = 0;
     s.views_rejected = 0;
     std::vector<Eigen::Vector2d> used_corners;

@@ -321,7 +321,8 @@ CalibrateSummary CalibrateSession(const fs::path& session,
     if (!result.ok) continue;
     result.output = layout.Results().Intrinsics(result.name);
     const CalibrationStats stats = ToCalibrationStats(result);
-    WriteIntrinsicsYaml(result.output, result.intrinsics.camera, &stats);
+    WriteIntrinsicsYaml(result.output, result.intrinsics.camera, &stats,
+                        &result.intrinsics.params_covariance);
   }
   return summary;
 }

@@ -13,6 +13,7 @@
 #include "hoikit/io/calibration/corners_csv.h"
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/io/calibration/marker_map_csv.h"
+#include "hoikit/io/calibration/marker_residuals_csv.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/calibrate_stage.h"
@@ -190,6 +191,15 @@ LocateSummary LocateSession(const fs::path& session, const LocateOptions& option
   if (!rig.rig.cameras.empty()) {
     summary.output = layout.Results().Rig();
     WriteRigYaml(summary.output, rig);
+    std::vector<MarkerResidualsRow> residuals;
+    for (const CameraLocateResult& result : summary.cameras) {
+      if (!result.ok) continue;
+      for (const MarkerResiduals& m : result.extrinsics.markers) {
+        residuals.push_back({result.name, m});
+      }
+    }
+    summary.marker_residuals = MarkerResidualsCsvPath(layout.Results().dir);
+    WriteMarkerResidualsCsv(summary.marker_residuals, residuals);
   }
   summary.seconds = SecondsSince(start);
   return summary;

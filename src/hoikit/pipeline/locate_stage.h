@@ -6,7 +6,8 @@
 // and capture/step_NNN/<camera>.png. Markers of the object and fingertip maps are set
 // aside (they move); any other id the box map lacks is ignored and counted. A camera
 // without intrinsics or without enough markers fails alone; the others are written.
-// Detected marker corners go to results/capture/step_NNN/<camera>.csv. A capture image
+// Detected marker corners go to results/capture/step_NNN/<camera>.csv, the residuals
+// per camera and box marker to results/marker_residuals.csv. A capture image
 // that is missing, empty, not decodable or of another size than the camera's
 // intrinsics is skipped with a warning (pipeline/capture_images.h); a camera with no
 // usable image fails; a session without any capture image is Error(kBadInput).
@@ -42,6 +43,9 @@ struct CameraLocateResult {
 struct LocateSummary {
   std::vector<CameraLocateResult> cameras;  // session order
   std::filesystem::path output;             // results/rig.yaml, empty when none written
+  // results/marker_residuals.csv (io/calibration/marker_residuals_csv.h): each located
+  // camera's residuals per box marker; written with the rig, empty when none is.
+  std::filesystem::path marker_residuals;
   // For stderr: the skipped capture images with their reasons, and capture images
   // whose size differs from session.yaml's (pipeline/capture_images.h).
   std::vector<std::string> warnings;

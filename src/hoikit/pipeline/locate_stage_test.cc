@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
 
 #include "hoikit/core/error.h"
+#include "hoikit/io/calibration/marker_residuals_csv.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/simulate_box_stage.h"
 #include "hoikit/testing/temp_dir.h"
@@ -102,6 +104,20 @@ TEST_F(LocateImagesTest, SkippedImagesAreWarnedAboutAndACameraWithoutImagesFails
   EXPECT_NE(result.failure.find("none of its 2 capture images"), std::string::npos)
       << result.failure;
   EXPECT_EQ(result.unreadable.size(), 2u);
+  // The residuals per marker: the located cameras' only, adding up to their markers.
+  ASSERT_EQ(summary.marker_residuals, layout_.Results().dir / "marker_residuals.csv");
+  std::map<std::string, int> observations;
+  for (const MarkerResidualsRow& row : ReadMarkerResidualsCsv(summary.marker_residuals)) {
+    observations[row.camera] += row.marker.observations;
+  }
+  EXPECT_EQ(observations.count(camera), 0u);
+  int located = 0;
+  for (const CameraLocateResult& c : summary.cameras) {
+    if (!c.ok) continue;
+    ++located;
+    EXPECT_EQ(observations[c.name], c.extrinsics.num_markers) << c.name;
+  }
+  EXPECT_GT(located, 0);
 }
 
 TEST_F(LocateImagesTest, ASessionWithoutCaptureImagesIsBadInput) {

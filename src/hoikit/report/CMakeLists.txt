@@ -10,7 +10,8 @@ hoikit_library(report LAYER 8
           locate_points_report.cc interaction_report.cc batch_report.cc
           object_register_report.cc eval_actions_report.cc eval_motion_report.cc
           eval_grasp_report.cc
-          html_text.cc html_svg.cc html_session_data.cc html_corner_errors.cc
+          html_text.cc html_svg.cc html_svg_heatmap.cc html_session_data.cc
+          html_corner_errors.cc
           html_track_summary.cc html_overview.cc html_calibration.cc
           html_camera_poses.cc html_tracking.cc html_physics.cc html_scene.cc
           html_report.cc html_hands_data.cc html_hands.cc html_ranging.cc

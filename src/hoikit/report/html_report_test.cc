@@ -119,6 +119,38 @@ TEST_F(HtmlSectionsTest, Table62HoldsEachCamerasLocateFiguresAndCentre) {
   EXPECT_TRUE(Has(html, "data-chart=\"marker-detect-error\" data-marks=\"2\""));
 }
 
+// The left camera's file has the intrinsics' covariance (cx, cy: 1σ 2 px and 1 px, no
+// other term), the right one's not: the left map is 2 px in every cell (largest axis).
+TEST_F(HtmlSectionsTest, ProjectionSigmaIsDrawnWhereTheCovarianceExists) {
+  Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(9, 9);
+  covariance(2, 2) = 4.0;
+  covariance(3, 3) = 1.0;
+  data_.intrinsics["left"].value->params_covariance = covariance;
+  const std::string html = CalibrationSection(data_);
+  // 640 x 480: 32 x 24 cells, every one a mark, the largest 2 px.
+  EXPECT_TRUE(Has(html, "data-chart=\"projection-sigma-left\" data-marks=\"768\" "
+                        "data-max=\"2.000\""));
+  EXPECT_TRUE(Has(html, "semi-major axis"));  // the page says what is drawn
+  EXPECT_FALSE(Has(html, "data-chart=\"projection-sigma-right\""));
+  EXPECT_TRUE(Has(html, "Absent: right: the intrinsics&#39; covariance is absent"));
+}
+
+TEST_F(HtmlSectionsTest, Table62PerMarkerFromTheLocateFile) {
+  std::string html = CameraPosesSection(data_);
+  EXPECT_TRUE(Has(html, "Absent: residuals per marker: "));
+  data_.marker_residuals.value = std::vector<MarkerResidualsRow>{
+      {"left", {3, 5, 0, 0.25, 0.5}},
+      {"left", {4, 0, 2, 0.0, 0.0}},  // only rejected: in the table, not the charts
+      {"right", {3, 4, 1, 0.75, 1.25}}};
+  html = CameraPosesSection(data_);
+  EXPECT_TRUE(Has(Row(html, "table-6-2-markers", "right"),
+                  "<td>3</td><td>4</td><td>1</td><td>0.750</td><td>1.250</td>"));
+  EXPECT_TRUE(Has(html, "data-chart=\"marker-rms-left\" data-marks=\"1\""));
+  EXPECT_TRUE(Has(html, "data-chart=\"marker-rms-right\" data-marks=\"1\""));
+  EXPECT_TRUE(Has(html, "data-chart=\"marker-rms-box\" data-marks=\"2\""));
+  EXPECT_TRUE(Has(html, "(3 rows)"));
+}
+
 TEST_F(HtmlSectionsTest, TrackingTablesAndEllipses) {
   const std::string html = TrackingSection(data_);
   EXPECT_TRUE(Has(Row(html, "table-6-3", "left"), "<td>5</td><td>20</td><td>0.432</td>"));

@@ -16,11 +16,13 @@ namespace hoikit {
 // What the session is, what the page holds and lacks, and the files it could not read.
 std::string OverviewSection(const SessionReportData& data);
 // Seed 004 Table 6.1 per camera (with the intrinsics' errors against the truth), the
-// corners' coverage of each image, the per-view residuals (histogram and box plots)
-// and the detected corners' errors against the true ones.
+// corners' coverage of each image, the per-view residuals (histogram and box plots),
+// the projection's 1-sigma over each image (from the intrinsics' covariance) and the
+// detected corners' errors against the true ones.
 std::string CalibrationSection(const SessionReportData& data);
-// Seed 004 Table 6.2 per camera with the pose's error against the truth, and the
-// marker corners' detection errors.
+// Seed 004 Table 6.2 per camera with the pose's error against the truth, the residuals
+// per box marker (table, box plot by camera, bars per camera), and the marker corners'
+// detection errors.
 std::string CameraPosesSection(const SessionReportData& data);
 // Seed 004 Tables 6.3-6.5, per-step pose errors with 1 sigma against the truth, the
 // error-direction scatter with 1-sigma ellipses (Figs. 6.5/6.7), the rigid-grasp

@@ -30,6 +30,10 @@ SessionReportData LoadSessionReportData(const fs::path& session) {
                                        problems, ReadSessionSpec);
   d.rig = LoadReportPart<RigFile>(results.Rig(), "run `hoikit locate`", problems,
                                   ReadRigYaml);
+  d.marker_residuals = LoadReportPart<std::vector<MarkerResidualsRow>>(
+      MarkerResidualsCsvPath(results.dir),
+      "run `hoikit locate`; sessions located before it was written have none", problems,
+      ReadMarkerResidualsCsv);
   d.true_rig = LoadReportPart<RigFile>(truth.Rig(), "synthetic sessions only", problems,
                                        ReadRigYaml);
   for (const std::string& camera : d.Cameras()) {

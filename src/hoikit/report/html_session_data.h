@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hoikit/io/calibration/intrinsics_yaml.h"
+#include "hoikit/io/calibration/marker_residuals_csv.h"
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/physics/contact_forces_csv.h"
 #include "hoikit/io/physics/forces_csv.h"
@@ -44,6 +45,8 @@ struct SessionReportData {
   ReportPart<SessionSpec> spec;                         // session.yaml
   std::map<std::string, ReportPart<Intrinsics>> intrinsics;  // results/intrinsics
   ReportPart<RigFile> rig;                              // results/rig.yaml
+  // results/marker_residuals.csv (hoikit locate), per camera and box marker.
+  ReportPart<std::vector<MarkerResidualsRow>> marker_residuals;
   ReportPart<RigFile> true_rig;                         // ground_truth/rig.yaml
   ReportPart<MarkerMap> box_markers, object_markers, fingertip_markers;  // markers/
   ReportPart<PoseSequence> object_poses, true_object_poses;        // box_from_object

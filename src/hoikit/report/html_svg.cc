@@ -1,32 +1,18 @@
 #include "hoikit/report/html_svg.h"
 
-#include <algorithm>
-#include <cmath>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "hoikit/core/median.h"
+#include "hoikit/report/html_svg_frame.h"
 #include "hoikit/report/html_text.h"
 
 namespace hoikit {
-namespace {
 
-constexpr double kWidth = 440, kHeight = 270;
-constexpr double kLeft = 56, kRight = 12, kTop = 26, kBottom = 40;
+namespace svg_frame {
 
-// Maps data ranges onto the plot area; a degenerate range is widened.
-struct Axes {
-  double x0, x1, y0, y1;
-  Axes(double xa, double xb, double ya, double yb) : x0(xa), x1(xb), y0(ya), y1(yb) {
-    if (!(x1 > x0)) x1 = x0 + 1.0;
-    if (!(y1 > y0)) y1 = y0 + 1.0;
-  }
-  double X(double x) const { return kLeft + (x - x0) / (x1 - x0) * (kWidth - kLeft - kRight); }
-  double Y(double y) const {
-    return kHeight - kBottom - (y - y0) / (y1 - y0) * (kHeight - kTop - kBottom);
-  }
-};
-
-// Round tick values covering [lo, hi], about five of them.
 std::vector<double> Ticks(double lo, double hi) {
   const double raw = (hi - lo) / 5.0;
   const double power = std::pow(10.0, std::floor(std::log10(raw)));
@@ -55,31 +41,65 @@ std::string Open(const std::string& id, const std::string& title, int marks) {
 
 std::string Close() { return "</svg></figure>\n"; }
 
+}  // namespace svg_frame
+
+namespace {
+
+using svg_frame::Close;
+using svg_frame::kBottom;
+using svg_frame::kHeight;
+using svg_frame::kLeft;
+using svg_frame::kRight;
+using svg_frame::kTop;
+using svg_frame::kWidth;
+using svg_frame::Open;
+using svg_frame::TickLabel;
+using svg_frame::Ticks;
+
+// Maps data ranges onto the plot area; a degenerate range is widened.
+struct Axes {
+  double x0, x1, y0, y1;
+  Axes(double xa, double xb, double ya, double yb) : x0(xa), x1(xb), y0(ya), y1(yb) {
+    if (!(x1 > x0)) x1 = x0 + 1.0;
+    if (!(y1 > y0)) y1 = y0 + 1.0;
+  }
+  double X(double x) const {
+    return kLeft + (x - x0) / (x1 - x0) * (kWidth - kLeft - kRight);
+  }
+  double Y(double y) const {
+    return kHeight - kBottom - (y - y0) / (y1 - y0) * (kHeight - kTop - kBottom);
+  }
+};
+
 // The frame, ticks and labels of `axes`.
 // Without x ticks for a box plot, whose x positions are its groups' names.
 std::string Frame(const Axes& a, const std::string& x_label, const std::string& y_label,
                   bool x_ticks = true) {
   std::string out = fmt::format(
-      "<rect class=\"frame\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\"/>",
+      "<rect class=\"frame\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
+      "height=\"{:.1f}\"/>",
       kLeft, kTop, kWidth - kLeft - kRight, kHeight - kTop - kBottom);
   for (const double t : x_ticks ? Ticks(a.x0, a.x1) : std::vector<double>{}) {
-    out += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" "
-                       "text-anchor=\"middle\">{}</text>",
-                       a.X(t), kHeight - kBottom + 14, TickLabel(t));
+    out += fmt::format(
+        "<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" "
+        "text-anchor=\"middle\">{}</text>",
+        a.X(t), kHeight - kBottom + 14, TickLabel(t));
   }
   for (const double t : Ticks(a.y0, a.y1)) {
-    out += fmt::format("<line class=\"grid\" x1=\"{:.1f}\" x2=\"{:.1f}\" y1=\"{:.1f}\" "
-                       "y2=\"{:.1f}\"/><text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" "
-                       "text-anchor=\"end\">{}</text>",
-                       kLeft, kWidth - kRight, a.Y(t), a.Y(t), kLeft - 4, a.Y(t) + 4,
-                       TickLabel(t));
+    out += fmt::format(
+        "<line class=\"grid\" x1=\"{:.1f}\" x2=\"{:.1f}\" y1=\"{:.1f}\" "
+        "y2=\"{:.1f}\"/><text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" "
+        "text-anchor=\"end\">{}</text>",
+        kLeft, kWidth - kRight, a.Y(t), a.Y(t), kLeft - 4, a.Y(t) + 4, TickLabel(t));
   }
-  out += fmt::format("<text class=\"label\" x=\"{:.1f}\" y=\"{:.1f}\" "
-                     "text-anchor=\"middle\">{}</text>",
-                     (kLeft + kWidth - kRight) / 2, kHeight - 6, HtmlEscape(x_label));
-  out += fmt::format("<text class=\"label\" transform=\"translate(14 {:.1f}) rotate(-90)\" "
-                     "text-anchor=\"middle\">{}</text>",
-                     (kTop + kHeight - kBottom) / 2, HtmlEscape(y_label));
+  out += fmt::format(
+      "<text class=\"label\" x=\"{:.1f}\" y=\"{:.1f}\" "
+      "text-anchor=\"middle\">{}</text>",
+      (kLeft + kWidth - kRight) / 2, kHeight - 6, HtmlEscape(x_label));
+  out += fmt::format(
+      "<text class=\"label\" transform=\"translate(14 {:.1f}) rotate(-90)\" "
+      "text-anchor=\"middle\">{}</text>",
+      (kTop + kHeight - kBottom) / 2, HtmlEscape(y_label));
   return out;
 }
 
@@ -87,10 +107,10 @@ std::string Legend(const std::vector<std::pair<std::string, std::string>>& items
   std::string out;
   double y = kTop + 12;
   for (const auto& [name, colour] : items) {
-    out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"10\" height=\"10\" "
-                       "fill=\"{}\"/><text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\">{}</text>",
-                       kWidth - kRight - 120, y - 9, colour, kWidth - kRight - 106, y,
-                       HtmlEscape(name));
+    out += fmt::format(
+        "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"10\" height=\"10\" "
+        "fill=\"{}\"/><text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\">{}</text>",
+        kWidth - kRight - 120, y - 9, colour, kWidth - kRight - 106, y, HtmlEscape(name));
     y += 14;
   }
   return out;
@@ -126,10 +146,10 @@ std::string SvgHistogram(const std::string& id, const std::string& title,
   for (int b = 0; b < bins; ++b) {
     const double x0 = lo + (hi - lo) * b / bins, x1 = lo + (hi - lo) * (b + 1) / bins;
     const int n = counts[static_cast<std::size_t>(b)];
-    out += fmt::format("<rect class=\"mark bar\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
-                       "height=\"{:.1f}\"><title>{}</title></rect>",
-                       a.X(x0), a.Y(n), std::max(0.5, a.X(x1) - a.X(x0) - 1), a.Y(0) - a.Y(n),
-                       n);
+    out += fmt::format(
+        "<rect class=\"mark bar\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
+        "height=\"{:.1f}\"><title>{}</title></rect>",
+        a.X(x0), a.Y(n), std::max(0.5, a.X(x1) - a.X(x0) - 1), a.Y(0) - a.Y(n), n);
   }
   return out + Close();
 }
@@ -145,13 +165,15 @@ std::string SvgBoxPlot(const std::string& id, const std::string& title,
     }
   }
   const Axes a(-0.5, static_cast<double>(groups.size()) - 0.5, 0.0, hi * 1.05);
-  std::string out = Open(id, title, static_cast<int>(groups.size())) + Frame(a, "", y_label, false);
+  std::string out =
+      Open(id, title, static_cast<int>(groups.size())) + Frame(a, "", y_label, false);
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const BoxGroup& g = groups[i];
     const double x = a.X(static_cast<double>(i));
-    out += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">"
-                       "{}</text>",
-                       x, kHeight - kBottom + 26, HtmlEscape(g.name));
+    out += fmt::format(
+        "<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">"
+        "{}</text>",
+        x, kHeight - kBottom + 26, HtmlEscape(g.name));
     if (g.values.empty()) continue;
     const double q1 = Quantile(g.values, 0.25), q3 = Quantile(g.values, 0.75);
     const double med = Median(g.values);
@@ -163,8 +185,10 @@ std::string SvgBoxPlot(const std::string& id, const std::string& title,
     }
     out += fmt::format(
         "<g class=\"mark box\"><line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1:.1f}\" "
-        "y2=\"{2:.1f}\"/><rect x=\"{3:.1f}\" y=\"{4:.1f}\" width=\"24\" height=\"{5:.1f}\"/>"
-        "<line class=\"median\" x1=\"{3:.1f}\" x2=\"{6:.1f}\" y1=\"{7:.1f}\" y2=\"{7:.1f}\"/>"
+        "y2=\"{2:.1f}\"/><rect x=\"{3:.1f}\" y=\"{4:.1f}\" width=\"24\" "
+        "height=\"{5:.1f}\"/>"
+        "<line class=\"median\" x1=\"{3:.1f}\" x2=\"{6:.1f}\" y1=\"{7:.1f}\" "
+        "y2=\"{7:.1f}\"/>"
         "<title>{8}: median {9:.3f}</title></g>",
         x, a.Y(lo), a.Y(top), x - 12, a.Y(q3), std::max(0.5, a.Y(q1) - a.Y(q3)), x + 12,
         a.Y(med), HtmlEscape(g.name), med);
@@ -177,24 +201,27 @@ std::string SvgBarChart(const std::string& id, const std::string& title,
   double hi = 0.0;
   for (const BarItem& b : bars) hi = std::max(hi, b.value);
   const Axes a(-0.5, static_cast<double>(bars.size()) - 0.5, 0.0, hi * 1.05);
-  std::string out = Open(id, title, static_cast<int>(bars.size())) + Frame(a, "", y_label, false);
+  std::string out =
+      Open(id, title, static_cast<int>(bars.size())) + Frame(a, "", y_label, false);
   const double width = std::max(1.0, a.X(1.0) - a.X(0.0) - 2.0);
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const double x = a.X(static_cast<double>(i)), v = std::max(0.0, bars[i].value);
-    out += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">"
-                       "{}</text>",
-                       x, kHeight - kBottom + 14, HtmlEscape(bars[i].name));
-    out += fmt::format("<rect class=\"mark bar\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
-                       "height=\"{:.1f}\"><title>{}: {:.3f}</title></rect>",
-                       x - width / 2, a.Y(v), width, std::max(0.5, a.Y(0) - a.Y(v)),
-                       HtmlEscape(bars[i].name), bars[i].value);
+    out += fmt::format(
+        "<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">"
+        "{}</text>",
+        x, kHeight - kBottom + 14, HtmlEscape(bars[i].name));
+    out += fmt::format(
+        "<rect class=\"mark bar\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
+        "height=\"{:.1f}\"><title>{}: {:.3f}</title></rect>",
+        x - width / 2, a.Y(v), width, std::max(0.5, a.Y(0) - a.Y(v)),
+        HtmlEscape(bars[i].name), bars[i].value);
   }
   return out + Close();
 }
 
 std::string SvgLineChart(const std::string& id, const std::string& title,
-                         const std::vector<LineSeries>& series, const std::string& x_label,
-                         const std::string& y_label) {
+                         const std::vector<LineSeries>& series,
+                         const std::string& x_label, const std::string& y_label) {
   double x0 = INFINITY, x1 = -INFINITY, y0 = 0.0, y1 = -INFINITY;
   int marks = 0;
   for (const LineSeries& s : series) {
@@ -223,13 +250,13 @@ std::string SvgLineChart(const std::string& id, const std::string& title,
     std::string points;
     for (std::size_t i = 0; i < s.x.size(); ++i)
       points += fmt::format("{:.1f},{:.1f} ", a.X(s.x[i]), a.Y(s.y[i]));
-    out += fmt::format("<polyline class=\"line\" stroke=\"{}\"{} points=\"{}\"/>", s.colour,
-                       s.dashed ? " stroke-dasharray=\"5 3\"" : "", points);
+    out += fmt::format("<polyline class=\"line\" stroke=\"{}\"{} points=\"{}\"/>",
+                       s.colour, s.dashed ? " stroke-dasharray=\"5 3\"" : "", points);
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-      out += fmt::format("<circle class=\"mark\" fill=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" "
-                         "r=\"2.5\"><title>{} {:g}: {:.4g}</title></circle>",
-                         s.colour, a.X(s.x[i]), a.Y(s.y[i]), HtmlEscape(s.name), s.x[i],
-                         s.y[i]);
+      out += fmt::format(
+          "<circle class=\"mark\" fill=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" "
+          "r=\"2.5\"><title>{} {:g}: {:.4g}</title></circle>",
+          s.colour, a.X(s.x[i]), a.Y(s.y[i]), HtmlEscape(s.name), s.x[i], s.y[i]);
     }
     legend.emplace_back(s.name, s.colour);
   }
@@ -238,8 +265,8 @@ std::string SvgLineChart(const std::string& id, const std::string& title,
 
 std::string SvgScatter(const std::string& id, const std::string& title,
                        const std::vector<ScatterSet>& sets,
-                       const std::vector<SvgEllipse>& ellipses, const std::string& x_label,
-                       const std::string& y_label) {
+                       const std::vector<SvgEllipse>& ellipses,
+                       const std::string& x_label, const std::string& y_label) {
   // Half-height of the view, the same scale on both axes: three times the largest
   // ellipse (a few far outliers would shrink the ellipses to dots), else the points'.
   double r = 0.0;
@@ -264,16 +291,18 @@ std::string SvgScatter(const std::string& id, const std::string& title,
         continue;
       }
       ++marks;
-      marks_svg += fmt::format("<circle class=\"mark\" fill=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" "
-                         "r=\"1.6\"/>",
-                               s.colour, a.X(p.x()), a.Y(p.y()));
+      marks_svg += fmt::format(
+          "<circle class=\"mark\" fill=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" "
+          "r=\"1.6\"/>",
+          s.colour, a.X(p.x()), a.Y(p.y()));
     }
   }
   std::string out = Open(id, title, marks) + Frame(a, x_label, y_label) + marks_svg;
   if (outside > 0) {
-    out += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\">{} points "
-                       "outside the view</text>",
-                       kLeft + 4, kHeight - kBottom - 4, outside);
+    out += fmt::format(
+        "<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\">{} points "
+        "outside the view</text>",
+        kLeft + 4, kHeight - kBottom - 4, outside);
   }
   std::vector<std::pair<std::string, std::string>> legend;
   for (const ScatterSet& s : sets) legend.emplace_back(s.name, s.colour);
@@ -281,40 +310,16 @@ std::string SvgScatter(const std::string& id, const std::string& title,
   for (const SvgEllipse& e : ellipses) {
     // The plot's y points up and SVG's down: an angle from x towards +y in the data is
     // a negative (anticlockwise) SVG rotation.
-    out += fmt::format("<ellipse class=\"mark ellipse\" stroke=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" "
-                       "rx=\"{:.2f}\" ry=\"{:.2f}\" transform=\"rotate({:.2f} {:.1f} {:.1f})\">"
-                       "<title>{}</title></ellipse>",
-                       e.colour, a.X(e.centre.x()), a.Y(e.centre.y()), e.major * px_per_unit,
-                       e.minor * px_per_unit, -e.angle_rad * 180.0 / M_PI, a.X(e.centre.x()),
-                       a.Y(e.centre.y()), HtmlEscape(e.name));
+    out += fmt::format(
+        "<ellipse class=\"mark ellipse\" stroke=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" "
+        "rx=\"{:.2f}\" ry=\"{:.2f}\" transform=\"rotate({:.2f} {:.1f} {:.1f})\">"
+        "<title>{}</title></ellipse>",
+        e.colour, a.X(e.centre.x()), a.Y(e.centre.y()), e.major * px_per_unit,
+        e.minor * px_per_unit, -e.angle_rad * 180.0 / M_PI, a.X(e.centre.x()),
+        a.Y(e.centre.y()), HtmlEscape(e.name));
     legend.emplace_back(e.name, e.colour);
   }
   return out + Legend(legend) + Close();
-}
-
-std::string SvgHeatmap(const std::string& id, const std::string& title,
-                       const std::vector<std::vector<int>>& counts, double aspect) {
-  const std::size_t rows = counts.size(), cols = rows ? counts[0].size() : 0;
-  int top = 1;
-  for (const auto& row : counts) {
-    for (const int n : row) top = std::max(top, n);
-  }
-  const double h = kHeight - kTop - kBottom, w = std::min(kWidth - kLeft - kRight, h * aspect);
-  const double ch = h / std::max<std::size_t>(rows, 1), cw = w / std::max<std::size_t>(cols, 1);
-  std::string out = Open(id, title, static_cast<int>(rows * cols));
-  for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t c = 0; c < cols; ++c) {
-      const int n = counts[r][c];
-      const int shade = 255 - static_cast<int>(std::lround(200.0 * n / top));
-      out += fmt::format("<rect class=\"mark cell\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
-                         "height=\"{:.1f}\" fill=\"rgb({},{},255)\"><title>{}</title></rect>",
-                         kLeft + cw * c, kTop + ch * r, cw, ch, shade, shade, n);
-    }
-  }
-  out += fmt::format("<rect class=\"frame\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
-                     "height=\"{:.1f}\"/>",
-                     kLeft, kTop, w, h);
-  return out + Close();
 }
 
 }  // namespace hoikit

@@ -70,4 +70,14 @@ std::string SvgScatter(const std::string& id, const std::string& title,
 std::string SvgHeatmap(const std::string& id, const std::string& title,
                        const std::vector<std::vector<int>>& counts, double aspect);
 
+// A grid of values over an image (row 0 at the top, rows x cols, `valid` the same
+// shape), drawn with the image's aspect in a perceptually ordered colour scale (viridis,
+// 0 dark violet to the largest value yellow) with a colour bar labelled `unit`. Cells
+// that are not valid are light grey; every cell is a mark. Each cell's value is its
+// tooltip; the chart carries data-max, the largest valid value as HtmlNumber writes it.
+std::string SvgValueHeatmap(const std::string& id, const std::string& title,
+                            const std::vector<std::vector<double>>& values,
+                            const std::vector<std::vector<bool>>& valid, double aspect,
+                            const std::string& unit);
+
 }  // namespace hoikit

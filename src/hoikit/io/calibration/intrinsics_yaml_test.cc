@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <opencv2/core.hpp>
 
@@ -64,6 +65,61 @@ TEST(IntrinsicsYaml, RoundTripIsBitExactForEveryModel) {
     EXPECT_EQ(read.stats->views[2].used, false);
     EXPECT_EQ(read.stats->views[2].reject_reason, "board not found");
   }
+}
+
+// A symmetric positive definite n x n matrix with awkward values.
+Eigen::MatrixXd AwkwardCovariance(int n) {
+  Eigen::MatrixXd a(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) a(i, j) = std::sin(1.0 + i + 7.0 * j) / 3.0;
+  }
+  return a * a.transpose() + Eigen::MatrixXd::Identity(n, n) * 1e-3;
+}
+
+TEST(IntrinsicsYaml, ParameterCovarianceRoundTripsAndOlderFilesHaveNone) {
+  TempDir dir;
+  for (CameraModel model :
+       {CameraModel::kOpenCV, CameraModel::kOpenCVRational, CameraModel::kFisheye}) {
+    const Camera camera = AwkwardCamera(model);
+    const CalibrationStats stats = SomeStats();
+    const Eigen::MatrixXd covariance = AwkwardCovariance(NumParams(model));
+    const auto path = dir / (std::string(CameraModelName(model)) + ".yaml");
+    WriteIntrinsicsYaml(path, camera, &stats, &covariance);
+    const Intrinsics read = ReadIntrinsicsYaml(path);
+    ASSERT_EQ(read.params_covariance.rows(), NumParams(model));
+    EXPECT_TRUE(read.params_covariance == covariance);  // exact ==
+    EXPECT_EQ(read.camera.params, camera.params);
+    WriteIntrinsicsYaml(path, camera, &stats);  // as before the key existed
+    EXPECT_EQ(ReadIntrinsicsYaml(path).params_covariance.size(), 0);
+  }
+}
+
+TEST(IntrinsicsYaml, BadParameterCovarianceIsNamed) {
+  TempDir dir;
+  const auto path = dir / "cov.yaml";
+  const Camera camera = AwkwardCamera(CameraModel::kOpenCV);
+  Eigen::MatrixXd covariance = AwkwardCovariance(9);
+  covariance(0, 8) += 1e-3;  // not symmetric
+  WriteIntrinsicsYaml(path, camera, nullptr, &covariance);
+  EXPECT_EQ(ErrorMessage([&] { ReadIntrinsicsYaml(path); }),
+            path.string() + ": parameter_covariance: not symmetric");
+
+  const Eigen::MatrixXd small = AwkwardCovariance(5);
+  EXPECT_EQ(ErrorMessage([&] { WriteIntrinsicsYaml(path, camera, nullptr, &small); },
+                         ErrorKind::kInternal),
+            path.string() +
+                ": parameter_covariance: refusing to write a parameter covariance that "
+                "is not 9 x 9 and finite");
+
+  // An older file with a hand-added key of the wrong size.
+  WriteIntrinsicsYaml(path, camera);
+  {
+    std::ofstream out(path, std::ios::app);
+    out << "parameter_covariance: !!opencv-matrix\n   rows: 2\n   cols: 2\n   dt: d\n"
+           "   data: [ 1., 0., 0., 1. ]\n";
+  }
+  EXPECT_EQ(ErrorMessage([&] { ReadIntrinsicsYaml(path); }),
+            path.string() + ": parameter_covariance: expected a 9x9 matrix, found 2x2");
 }
 
 TEST(IntrinsicsYaml, WithoutStatsThereAreNone) {
