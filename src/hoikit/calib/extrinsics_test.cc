@@ -171,7 +171,9 @@ TEST(LocateCameras, PerMarkerResidualsShowTheShiftedMarker) {
   int observations = 0;
   for (std::size_t m = 0; m < right.markers.size(); ++m) {
     const MarkerResiduals& r = right.markers[m];
-    if (m > 0) EXPECT_LT(right.markers[m - 1].id, r.id);
+    if (m > 0) {
+      EXPECT_LT(right.markers[m - 1].id, r.id);
+    }
     EXPECT_EQ(r.observations, 5) << r.id;
     EXPECT_EQ(r.rejected, 0) << r.id;
     EXPECT_GE(r.max_px, r.rms_px) << r.id;
