@@ -6,7 +6,10 @@
 # a corrupt result file is named on stderr and in the page (exit 3), the page still
 # written; a folder that does not exist is bad input. A small multi-view hands session
 # (triangulated, fitted with meshes) and a hands-mono session render their sections'
-# charts and the hands in the 3D view; a broken hands file is named, the rest written. Exit 77 (skipped) without
+# charts and the hands in the 3D view; a broken hands file is named, the rest written.
+# The box page must draw the projection's 1-sigma maps and the residuals per marker
+# (screenshots of both saved); an intrinsics file without the covariance and a session
+# without marker_residuals.csv get those parts named absent. Exit 77 (skipped) without
 # chromium. Usage: cli_report_test.sh HOIKIT TMPDIR
 set -u
 hoikit=$1
@@ -52,6 +55,8 @@ grep -q 'data-table="ranging-mre"' "$tmp/m/report.html" || fail "no ranging tabl
 # The three pages in one browser: every chart drawn, the sections' own charts present,
 # the hands' bones and meshes in the 3D view.
 /usr/bin/python3 "$here/cli_report_browser.py" "$page" "$tmp/browser" 4 \
+  --charts projection-sigma-left,projection-sigma-front,marker-rms-box,marker-rms-left \
+  --shots projection-sigma-left,marker-rms-box \
   --and "$tmp/h/report.html" "$tmp/browser-hands" 4 --charts hands-mpjpe,hands-validity \
   --hands --meshes \
   --and "$tmp/m/report.html" "$tmp/browser-mono" --charts ranging-mre-distance \
@@ -62,6 +67,13 @@ cat "$tmp/browser.txt"
 [ "$rc" -eq 0 ] || fail "a page did not render"
 [ -s "$tmp/browser/scene.png" ] || fail "no screenshot of the 3D view"
 [ -s "$tmp/browser-hands/scene.png" ] || fail "no screenshot of the hands' 3D view"
+[ -s "$tmp/browser/projection-sigma-left.png" ] || fail "no screenshot of the 1-sigma map"
+grep -q 'data-table="table-6-2-markers"' "$page" || fail "no Table 6.2 per marker"
+
+# An intrinsics file from before the covariance was stored, and no per-marker file: the
+# page says what is absent (with the corrupt file below, in one report).
+sed -i '/^parameter_covariance:/,$d' "$tmp/s/results/intrinsics/right.yaml"
+rm "$tmp/s/results/marker_residuals.csv"
 
 echo "not json" >"$tmp/s/results/track_summary.json"
 expect 3 "$hoikit" report "$tmp/s" --out "$tmp/corrupt.html"
@@ -69,6 +81,12 @@ err_has "$tmp/s/results/track_summary.json"
 grep -q "Files that could not be read" "$tmp/corrupt.html" || fail "the page does not list it"
 grep -q 'id="calibration" class="present"' "$tmp/corrupt.html" ||
   fail "the rest of the report is missing"
+grep -q "right: the intrinsics&#39; covariance is absent" "$tmp/corrupt.html" ||
+  fail "an intrinsics file without the covariance is not named"
+grep -q 'data-chart="projection-sigma-left"' "$tmp/corrupt.html" ||
+  fail "the other cameras' 1-sigma maps are missing"
+grep -q 'Absent: residuals per marker: [^<]*marker_residuals.csv not found' \
+  "$tmp/corrupt.html" || fail "the missing per-marker file is not named"
 
 echo '{"frame": 1, "hands": [' >"$tmp/h/hands/keypoints3d.jsonl"
 expect 3 "$hoikit" report "$tmp/h" --out "$tmp/hands-corrupt.html"

@@ -98,11 +98,14 @@ std::string SvgValueHeatmap(const std::string& id, const std::string& title,
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < cols; ++c) {
       const bool ok = valid[r][c] && std::isfinite(values[r][c]);
+      const std::string colour = ok ? Viridis(values[r][c] / scale) : "#ddd";
+      // Stroked in its own colour, so that anti-aliasing leaves no seams between cells.
       out += fmt::format(
           "<rect class=\"mark cell\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.2f}\" "
-          "height=\"{:.2f}\" fill=\"{}\"><title>{}</title></rect>",
-          kLeft + cw * c, kTop + ch * r, cw + 0.3, ch + 0.3,
-          ok ? Viridis(values[r][c] / scale) : "#ddd",
+          "height=\"{:.2f}\" fill=\"{}\" stroke=\"{}\" "
+          "stroke-width=\"0.6\"><title>{}</title>"
+          "</rect>",
+          kLeft + cw * c, kTop + ch * r, cw, ch, colour, colour,
           ok ? HtmlNumber(values[r][c]) + " " + HtmlEscape(unit) : std::string("no ray"));
     }
   }
