@@ -2,11 +2,12 @@
 """Opens a hoikit report page in headless Chromium and checks what it rendered.
 
 Usage: cli_report_browser.py PAGE.html OUT_DIR [EXPECTED_CAMERAS] [--charts ID,...]
-                             [--shots ID,...] [--hands] [--meshes]
+                             [--shots ID,...] [--hands] [--meshes] [--full-page]
                              [--and PAGE.html OUT_DIR ...]
 
 --and: more pages, each with its own options, opened one after the other in the same
-browser (its start is most of the run time on a loaded machine).
+browser and the same tab (the browser's start and a tab's first page are most of the
+run time on a loaded machine).
 --charts: these charts (data-chart ids) must be on the page (and, with the self-check
 ok, drawn); a wanted chart that is a value heat map (it has data-max, e.g. the
 projection's 1-sigma) must also fill its cells with at least 3 different colours;
@@ -15,8 +16,10 @@ projection's 1-sigma) must also fill its cells with at least 3 different colours
 
 Drives Chromium over --remote-debugging-pipe (the DevTools protocol, no network
 port): loads the page, waits for its self-check (#selfcheck, web/report/report.js),
-fails on any console error or uncaught exception, saves OUT_DIR/report.png (the whole
-page) and OUT_DIR/scene.png (the 3D view), and prints one line per page
+fails on any console error or uncaught exception, saves OUT_DIR/report.png (the top of
+the page, the 1280 x 900 window; the whole page with --full-page, which costs 1-4 s
+per page on a loaded machine) and OUT_DIR/scene.png (the 3D view), and prints one line
+per page
 "report page NAME: ok (...)". Exit 77 when chromium is not installed. The browser gets a
 private profile in OUT_DIR and is killed (its process group) at the end.
 """
@@ -105,6 +108,7 @@ def console_errors(events):
 def parse_job(args):
     """PAGE OUT_DIR [CAMERAS] [--charts ID,...] [--hands] [--meshes]"""
     want_hands, want_meshes = "--hands" in args, "--meshes" in args
+    full_page = "--full-page" in args
     lists = {}
     for flag in ("--charts", "--shots"):
         lists[flag] = []
@@ -112,11 +116,11 @@ def parse_job(args):
             at = args.index(flag)
             lists[flag] = args[at + 1].split(",")
             args = args[:at] + args[at + 2:]
-    args = [a for a in args if a not in ("--hands", "--meshes")]
+    args = [a for a in args if a not in ("--hands", "--meshes", "--full-page")]
     return {"page": os.path.abspath(args[0]), "out_dir": args[1],
             "cameras": int(args[2]) if len(args) > 2 else None,
             "charts": lists["--charts"], "shots": lists["--shots"], "hands": want_hands,
-            "meshes": want_meshes}
+            "meshes": want_meshes, "full_page": full_page}
 
 
 # Per value heat map (an svg.chart with data-max): the distinct fills of its cells.
@@ -149,23 +153,34 @@ def evaluate(browser, session, expression):
                         session=session)["result"].get("value")
 
 
-def open_page(browser, job):
-    """Opens one page in a new tab; returns (failures, summary line)."""
-    os.makedirs(job["out_dir"], exist_ok=True)
-    browser.events = []
-    target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
+def attach_tab(browser):
+    """The tab the browser opened with (a new one if it has none), attached."""
+    pages = [t for t in browser.call("Target.getTargets")["targetInfos"]
+             if t["type"] == "page"]
+    target = (pages[0]["targetId"] if pages else
+              browser.call("Target.createTarget", {"url": "about:blank"})["targetId"])
     session = browser.call("Target.attachToTarget",
                            {"targetId": target, "flatten": True})["sessionId"]
     for domain in ("Runtime.enable", "Log.enable", "Page.enable"):
         browser.call(domain, session=session)
+    return session
+
+
+def open_page(browser, session, job):
+    """Opens one page in the tab; returns (failures, summary line)."""
+    os.makedirs(job["out_dir"], exist_ok=True)
+    browser.events = []
+    url = "file://" + job["page"]
     start = time.monotonic()
-    browser.call("Page.navigate", {"url": "file://" + job["page"]}, session=session)
+    browser.call("Page.navigate", {"url": url}, session=session)
     status = "pending"
     while status == "pending" and time.monotonic() - start < TIMEOUT_S:
         time.sleep(0.1)
+        # This page's document, not the one before it in the tab.
         status = evaluate(browser, session,
-                          "document.readyState === 'complete' && "
-                          "document.getElementById('selfcheck').dataset.status") or "pending"
+                          "location.href === %s && document.readyState === 'complete' && "
+                          "document.getElementById('selfcheck').dataset.status"
+                          % json.dumps(url)) or "pending"
     opened_s = time.monotonic() - start
     # The page's own share: navigation start to the end of its load event (the
     # self-check runs in it), without the tab's and the protocol's overhead.
@@ -180,7 +195,8 @@ def open_page(browser, job):
                               ".map(function(s){return s.dataset.chart;})")
     heatmap_fills = evaluate(browser, session, HEATMAP_FILLS_JS) or {}
     shot = browser.call("Page.captureScreenshot",
-                        {"format": "png", "captureBeyondViewport": True}, session=session)
+                        {"format": "png", "captureBeyondViewport": job["full_page"]},
+                        session=session)
     with open(os.path.join(job["out_dir"], "report.png"), "wb") as f:
         f.write(base64.b64decode(shot["data"]))
     rect = evaluate(browser, session,
@@ -199,7 +215,6 @@ def open_page(browser, job):
                                os.path.join(job["out_dir"], chart + ".png")):
             failures.append("no chart %s to take a screenshot of" % chart)
     failures += console_errors(browser.events)
-    browser.call("Target.closeTarget", {"targetId": target})
     if check.get("status") != "ok":
         failures.append("self-check: " + check.get("text", status))
     cameras = job["cameras"]
@@ -239,8 +254,9 @@ def main():
     browser = Browser(executable, os.path.join(jobs[0]["out_dir"], "chromium-profile"))
     failed = False
     try:
+        session = attach_tab(browser)
         for job in jobs:
-            failures, line = open_page(browser, job)
+            failures, line = open_page(browser, session, job)
             if failures:
                 print("FAIL %s: %s" % (job["page"], "; ".join(failures)))
                 failed = True
