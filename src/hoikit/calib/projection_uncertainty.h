@@ -9,9 +9,10 @@
 // beyond the outermost calibration corner and its coefficients dominate.
 //
 // The first-order form is what a Monte-Carlo over θ ~ N(θ̂, Σ) gives while Σ is small
-// against the model's curvature in θ (projection_uncertainty_test.cc: within 3 % for a
-// wide-angle camera's 1σ of 0.3-3 px); for a pinhole with only fx, fy, cx, cy uncertain
-// it is exact (the projection is linear in them).
+// against the model's curvature in θ (projection_uncertainty_test.cc: within 4 %, the
+// bound a 4000-sample Monte-Carlo allows, on two wide-angle cameras); for a pinhole with
+// only fx, fy, cx, cy uncertain it is exact (the projection is linear in them). Each
+// cell costs one undistortion (CamFromImg) and one projection with 12-derivative Jets.
 #pragma once
 
 #include <Eigen/Core>
