@@ -1,6 +1,7 @@
 // Intrinsic calibration from corner arrays (calib/intrinsics.h, seed 004 §5.2.1): a
 // camera from views of a planar target, the views given as board points and pixels
 // (CalibrationBoard.corners_in_board and detect_board give them from images).
+#include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -66,6 +67,8 @@ py::object Summary(const IntrinsicsSummary& s) {
   d["coverage_fraction"] = s.coverage.fraction;
   d["coverage_outer_fraction"] = s.coverage.outer_fraction;
   d["corner_sigma_px"] = s.corner_sigma_px;
+  // (n, n) over camera.params' order (px^2 for fx..cy); (0, 0) when singular.
+  d["params_covariance"] = s.params_covariance;
   d["warnings"] = s.warnings;
   d["iterations"] = s.iterations;
   d["converged"] = s.converged;
@@ -112,7 +115,8 @@ are dropped and the rest refined again. points_in_board: per view (N, 3) metres
 IntrinsicsOptions (min_views=5, huber_px=1, ...). Returns a namespace: camera, rms_px,
 mean_px, max_px, init_rms_px, views (name, used, reject_reason, rms_px,
 cam_from_board), views_used, views_rejected, coverage fractions, corner_sigma_px,
-warnings, converged, report. BadInputError when fewer than min_views are usable.)doc");
+params_covariance ((n, n) of camera.params: fx, fy, cx, cy in px then the distortion;
+(0, 0) when singular), warnings, converged, report. BadInputError when fewer than min_views are usable.)doc");
 }
 
 }  // namespace hoikit::python

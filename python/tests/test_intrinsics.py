@@ -40,6 +40,13 @@ class CalibrationTest(unittest.TestCase):
         rays = np.array([[x, y, 1.0] for x in g for y in g])
         np.testing.assert_allclose(s.camera.project(rays), opencv_project(rays, TRUE_PARAMS),
                                    rtol=0, atol=1.0)
+        # The parameters' covariance: the estimate's error against the truth, whitened
+        # by it, is chi-square with 9 degrees of freedom (99.9 % below 27.9).
+        cov = np.asarray(s.params_covariance)
+        self.assertEqual(cov.shape, (9, 9))
+        np.testing.assert_allclose(cov, cov.T, rtol=0, atol=1e-12 * np.abs(cov).max())
+        error = params - TRUE_PARAMS
+        self.assertLess(error @ np.linalg.solve(cov, error), 27.9)
         if cv2 is not None:  # the same views through OpenCV's own calibration
             rms, k, dist, _, _ = cv2.calibrateCamera(
                 [p.astype(np.float32) for p in self.points],
