@@ -73,6 +73,7 @@ std::string LocateSummary::BriefReport() const {
   }
   report += tally.FailedClause();
   if (!output.empty()) report += "; wrote " + output.string();
+  if (!marker_residuals.empty()) report += " and " + marker_residuals.string();
   return report + fmt::format("; {:.2f} s (detection {:.2f} s, solve {:.2f} s).", seconds,
                               detect_s, solve_s);
 }

@@ -54,7 +54,8 @@ struct LocateSummary {
   double seconds = 0.0;
   int NumFailed() const;
   // One paragraph: cameras located, markers used, the range of the mean reprojection
-  // error, the cameras that failed and why, the rig written, the wall time.
+  // error, the cameras that failed and why, the rig and residuals written, the wall
+  // time.
   std::string BriefReport() const;
 };
 

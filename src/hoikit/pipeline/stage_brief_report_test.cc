@@ -35,6 +35,7 @@ LocateSummary OneCameraLocated() {
   left.extrinsics.num_markers = 40;
   left.extrinsics.stats.mean_px = 0.125;
   summary.output = "s/results/rig.yaml";
+  summary.marker_residuals = "s/results/marker_residuals.csv";
   summary.seconds = 2.0;
   summary.detect_s = 1.5;
   summary.solve_s = 0.5;
@@ -76,8 +77,8 @@ TEST(BriefReport, Calibrate) {
 TEST(BriefReport, Locate) {
   EXPECT_EQ(OneCameraLocated().BriefReport(),
             "Locate: 1 of 1 cameras located from 40 markers, mean reprojection error "
-            "0.125 px; wrote s/results/rig.yaml; 2.00 s (detection 1.50 s, solve "
-            "0.50 s).");
+            "0.125 px; wrote s/results/rig.yaml and s/results/marker_residuals.csv; "
+            "2.00 s (detection 1.50 s, solve 0.50 s).");
 }
 
 TEST(BriefReport, Track) {
