@@ -3,6 +3,7 @@
 # detector and 3D box keypoint models.
 hoikit_library(detect LAYER 4
   SOURCES aruco_detection.cc marker_edge_refinement.cc chessboard_detection.cc board_detection.cc
+          chessboard_detector_choice.cc
           crop_region.cc palm_decode.cc hand_region.cc model_files.cc palm_detector.cc
           landmark_model.cc hand_tracker.cc draw_hands.cc
           object_decode.cc object_detector.cc box_keypoint_model.cc object_model_files.cc
@@ -14,6 +15,7 @@ target_compile_definitions(hoikit_detect PRIVATE HOIKIT_MODELS_DIR="${PROJECT_BI
 
 hoikit_test(detect
   SOURCES crop_region_test.cc palm_decode_test.cc hand_region_test.cc
+          chessboard_detector_choice_test.cc
           model_conversion_test.cc hand_tracker_test.cc object_decode_test.cc
           keypoint_network_test.cc hand_network_test.cc
   DEPS detect testing)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <opencv2/aruco.hpp>
+#include <utility>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -156,6 +157,7 @@ BoardCorners DetectAprilGrid(const cv::Mat& gray, const AprilGrid& grid,
 
 void BoardDetectionOptions::Check() const {
   chessboard.Check();
+  chessboard_choice.Check();
   HOIKIT_CHECK_OPTION(BoardDetectionOptions, min_corners, min_corners >= 4);
   HOIKIT_CHECK_OPTION(BoardDetectionOptions, window_fraction,
                       window_fraction > 0.0 && window_fraction <= 1.0);
@@ -167,18 +169,30 @@ void BoardDetectionOptions::Check() const {
 
 std::optional<BoardCorners> DetectBoard(const cv::Mat& gray, const CalibrationBoard& board,
                                         const BoardDetectionOptions& options) {
-  BoardCorners corners;
+  return DetectBoardOutcome(gray, board, options).corners;
+}
+
+BoardOutcome DetectBoardOutcome(const cv::Mat& gray, const CalibrationBoard& board,
+                                const BoardDetectionOptions& options) {
+  BoardOutcome outcome;
   if (const Chessboard* chessboard = board.chessboard()) {
-    const auto pixels = DetectChessboard(gray, *chessboard, options.chessboard);
-    if (!pixels) return std::nullopt;
-    corners.pixels = *pixels;
-    for (std::size_t i = 0; i < pixels->size(); ++i) corners.ids.push_back(static_cast<int>(i));
-    return corners;
+    outcome.chessboard = DetectChessboardOutcome(gray, *chessboard, options.chessboard);
+    if (outcome.chessboard.corners) {
+      BoardCorners& corners = outcome.corners.emplace();
+      corners.pixels = std::move(*outcome.chessboard.corners);
+      outcome.chessboard.corners.reset();
+      for (std::size_t i = 0; i < corners.pixels.size(); ++i) {
+        corners.ids.push_back(static_cast<int>(i));
+      }
+    }
+    return outcome;
   }
-  corners = board.charuco() ? DetectCharuco(gray, *board.charuco(), options)
-                            : DetectAprilGrid(gray, *board.aprilgrid(), options);
-  if (static_cast<int>(corners.size()) < options.min_corners) return std::nullopt;
-  return corners;
+  BoardCorners corners = board.charuco() ? DetectCharuco(gray, *board.charuco(), options)
+                                         : DetectAprilGrid(gray, *board.aprilgrid(), options);
+  if (static_cast<int>(corners.size()) >= options.min_corners) {
+    outcome.corners = std::move(corners);
+  }
+  return outcome;
 }
 
 }  // namespace hoikit

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "hoikit/detect/chessboard_detection.h"
+#include "hoikit/detect/chessboard_detector_choice.h"
 #include "hoikit/markers/calibration_board.h"
 
 namespace hoikit {
@@ -44,6 +45,9 @@ struct BoardCorners {
 
 struct BoardDetectionOptions {
   ChessboardDetectionOptions chessboard;  // the chessboard kind
+  // kAuto over a camera's images: when it drops the classic try
+  // (chessboard_detector_choice.h; used by the callers that detect image sequences).
+  ChessboardChoiceOptions chessboard_choice;
   // A partial view (ChArUco, AprilGrid) is used with at least this many corners;
   // calibration needs 6 per view, and a few more keep its pose well determined.
   int min_corners = 8;
@@ -63,5 +67,14 @@ struct BoardDetectionOptions {
 // min_corners are found (or the chessboard is not found whole).
 std::optional<BoardCorners> DetectBoard(const cv::Mat& gray, const CalibrationBoard& board,
                                         const BoardDetectionOptions& options);
+
+// DetectBoard's corners and, for a chessboard, what its detectors did (`chessboard`'s
+// own `corners` are moved into `corners`).
+struct BoardOutcome {
+  std::optional<BoardCorners> corners;
+  ChessboardOutcome chessboard;
+};
+BoardOutcome DetectBoardOutcome(const cv::Mat& gray, const CalibrationBoard& board,
+                                const BoardDetectionOptions& options);
 
 }  // namespace hoikit

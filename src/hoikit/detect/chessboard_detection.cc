@@ -6,8 +6,10 @@
 #include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "hoikit/core/check.h"
+#include "hoikit/core/error.h"
 
 namespace hoikit {
 namespace {
@@ -32,10 +34,13 @@ void ToFullResolution(double scale, std::vector<cv::Point2f>* corners) {
   }
 }
 
+// `adaptive`: cv::findChessboardCorners' adaptive threshold (several block sizes and
+// dilations, seconds on a cut board); otherwise its one global threshold, which gives
+// up in milliseconds.
 bool FindClassic(const cv::Mat& search, double scale, const cv::Size& pattern,
-                 std::vector<cv::Point2f>* corners) {
-  const int flags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE |
-                    cv::CALIB_CB_FAST_CHECK;
+                 bool adaptive, std::vector<cv::Point2f>* corners) {
+  const int flags = (adaptive ? cv::CALIB_CB_ADAPTIVE_THRESH : 0) |
+                    cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK;
   if (!cv::findChessboardCorners(search, pattern, *corners, flags)) {
     return false;
   }
@@ -111,7 +116,67 @@ double SmallestSpacing(const std::vector<cv::Point2f>& corners, const Chessboard
   return spacing;
 }
 
+int HalfWindow(const std::vector<cv::Point2f>& corners, const Chessboard& board,
+               const ChessboardDetectionOptions& options) {
+  return std::clamp(static_cast<int>(std::lround(options.window_fraction *
+                                                 SmallestSpacing(corners, board))),
+                    options.min_half_window, options.max_half_window);
+}
+
+// cv::cornerSubPix at full resolution with a half-window of window_fraction x the
+// smallest spacing; once more when the refined corners' spacing gives another window,
+// so that the window does not depend on how far off the detector's start was.
+void Refine(const cv::Mat& gray, const Chessboard& board,
+            const ChessboardDetectionOptions& options, std::vector<cv::Point2f>* corners) {
+  const cv::TermCriteria until(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4);
+  int half = HalfWindow(*corners, board, options);
+  for (int pass = 0; pass < 2; ++pass) {
+    cv::cornerSubPix(gray, *corners, cv::Size(half, half), cv::Size(-1, -1), until);
+    const int refined_half = HalfWindow(*corners, board, options);
+    if (refined_half == half) {
+      break;
+    }
+    half = refined_half;
+  }
+}
+
+std::vector<Eigen::Vector2d> ToPixels(const std::vector<cv::Point2f>& corners) {
+  std::vector<Eigen::Vector2d> pixels;
+  pixels.reserve(corners.size());
+  for (const cv::Point2f& p : corners) {
+    pixels.emplace_back(p.x, p.y);
+  }
+  return pixels;
+}
+
 }  // namespace
+
+double ChessboardGridBend(const std::vector<Eigen::Vector2d>& corners,
+                          const Chessboard& board) {
+  if (corners.size() != static_cast<std::size_t>(board.NumCorners())) {
+    ThrowUsage("ChessboardGridBend: " + std::to_string(corners.size()) + " pixels for " +
+               std::to_string(board.NumCorners()) + " corners");
+  }
+  const auto at = [&](int r, int c) { return corners[r * board.cols + c]; };
+  std::vector<double> spacings;
+  double bend = 0.0;
+  for (int r = 0; r < board.rows; ++r) {
+    for (int c = 0; c < board.cols; ++c) {
+      if (c + 1 < board.cols) spacings.push_back((at(r, c + 1) - at(r, c)).norm());
+      if (r + 1 < board.rows) spacings.push_back((at(r + 1, c) - at(r, c)).norm());
+      if (c > 0 && c + 1 < board.cols) {
+        bend = std::max(bend, (at(r, c - 1) - 2 * at(r, c) + at(r, c + 1)).norm());
+      }
+      if (r > 0 && r + 1 < board.rows) {
+        bend = std::max(bend, (at(r - 1, c) - 2 * at(r, c) + at(r + 1, c)).norm());
+      }
+    }
+  }
+  std::nth_element(spacings.begin(), spacings.begin() + spacings.size() / 2,
+                   spacings.end());
+  const double median = spacings[spacings.size() / 2];
+  return median > 0.0 ? bend / median : std::numeric_limits<double>::infinity();
+}
 
 std::string_view ToString(ChessboardDetector detector) {
   switch (detector) {
@@ -147,47 +212,48 @@ void ChessboardDetectionOptions::Check() const {
   HOIKIT_CHECK_OPTION(ChessboardDetectionOptions, min_half_window, min_half_window >= 1);
   HOIKIT_CHECK_OPTION(ChessboardDetectionOptions, max_half_window,
                       max_half_window >= min_half_window);
+  HOIKIT_CHECK_OPTION(ChessboardDetectionOptions, max_grid_bend, max_grid_bend > 0.0);
 }
 
 std::optional<std::vector<Eigen::Vector2d>> DetectChessboard(
     const cv::Mat& gray, const Chessboard& board,
     const ChessboardDetectionOptions& options) {
+  return DetectChessboardOutcome(gray, board, options).corners;
+}
+
+ChessboardOutcome DetectChessboardOutcome(const cv::Mat& gray, const Chessboard& board,
+                                          const ChessboardDetectionOptions& options) {
   options.Check();
   const cv::Size pattern(board.cols, board.rows);
+  ChessboardOutcome outcome;
   std::vector<cv::Point2f> corners;
-  bool found = false;
-  if (options.detector == ChessboardDetector::kSectorBased) {
-    found = FindSectorBased(gray, options.max_sb_search_width, pattern, &corners);
-  } else {
+  if (options.detector != ChessboardDetector::kSectorBased) {
     double scale = 1.0;
     const cv::Mat search = Downscaled(gray, options.max_search_width, &scale);
-    if (options.detector == ChessboardDetector::kClassic) {
-      found = FindClassic(search, scale, pattern, &corners);
-    } else {
-      found = cv::checkChessboard(search, pattern) &&
-              FindClassic(search, scale, pattern, &corners);
-      if (!found) {
-        found = FindSectorBased(gray, options.max_sb_search_width, pattern, &corners);
+    outcome.classic_tried = true;
+    if (FindClassic(search, scale, pattern,
+                    options.detector == ChessboardDetector::kClassic, &corners)) {
+      OrderFromDarkSquare(gray, board, &corners);
+      Refine(gray, board, options, &corners);
+      outcome.classic_rejected = options.detector == ChessboardDetector::kAuto &&
+                                 ChessboardGridBend(ToPixels(corners), board) >
+                                     options.max_grid_bend;
+      if (!outcome.classic_rejected) {
+        outcome.found_by = ChessboardDetector::kClassic;
       }
     }
   }
-  if (!found) {
-    return std::nullopt;
+  if (!outcome.found_by && options.detector != ChessboardDetector::kClassic) {
+    if (FindSectorBased(gray, options.max_sb_search_width, pattern, &corners)) {
+      OrderFromDarkSquare(gray, board, &corners);
+      Refine(gray, board, options, &corners);
+      outcome.found_by = ChessboardDetector::kSectorBased;
+    }
   }
-  OrderFromDarkSquare(gray, board, &corners);
-  const int half =
-      std::clamp(static_cast<int>(std::lround(options.window_fraction *
-                                              SmallestSpacing(corners, board))),
-                 options.min_half_window, options.max_half_window);
-  cv::cornerSubPix(
-      gray, corners, cv::Size(half, half), cv::Size(-1, -1),
-      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
-  std::vector<Eigen::Vector2d> pixels;
-  pixels.reserve(corners.size());
-  for (const cv::Point2f& p : corners) {
-    pixels.emplace_back(p.x, p.y);
+  if (outcome.found_by) {
+    outcome.corners = ToPixels(corners);
   }
-  return pixels;
+  return outcome;
 }
 
 }  // namespace hoikit

@@ -184,6 +184,26 @@ TEST_F(ChessboardDetection, RejectsABoardCutByTheBorderAndAViewWithoutABoard) {
   }
 }
 
+// The grid check kAuto applies to classic's corners, on the true corners of the
+// rendered views (perspective and a wide lens: a true grid) and with one corner moved
+// by a third of the spacing.
+TEST_F(ChessboardDetection, GridBendIsSmallOnTrueGridsAndLargeWithOneCornerOff) {
+  const std::vector<Rigid3d> poses = Poses();
+  for (std::size_t v = 0; v < poses.size(); ++v) {
+    const View view = Render(poses[v], 51 + v);
+    std::vector<Eigen::Vector2d> grid;
+    for (const auto& p : view.truth) grid.push_back(*p);
+    const double bend = ChessboardGridBend(grid, calib.board);
+    EXPECT_LT(bend, 0.3) << "view " << v;
+    const double spacing = (grid[1] - grid[0]).norm();
+    grid[calib.board.cols + 4] += Eigen::Vector2d(spacing / 3, 0.0);
+    EXPECT_GT(ChessboardGridBend(grid, calib.board),
+              ChessboardDetectionOptions().max_grid_bend)
+        << "view " << v;
+  }
+  EXPECT_THROW(ChessboardGridBend({Eigen::Vector2d::Zero()}, calib.board), Error);
+}
+
 TEST(ChessboardDetectorNames, RoundTripAndRejectOthers) {
   for (const ChessboardDetector detector : kDetectors) {
     ChessboardDetector parsed = ChessboardDetector::kClassic;

@@ -32,6 +32,7 @@ struct ImageDetection {
   std::vector<std::string> warnings;  // the decoder's, for a readable image
   cv::Size size;
   std::optional<BoardCorners> corners;
+  ChessboardOutcome chessboard;  // what the chessboard detectors did
 };
 
 ImageDetection DetectInFile(const fs::path& path, const CalibrationBoard& board,
@@ -46,8 +47,49 @@ ImageDetection DetectInFile(const fs::path& path, const CalibrationBoard& board,
   detection.readable = true;
   detection.warnings = std::move(decoded.warnings);
   detection.size = gray.size();
-  detection.corners = DetectBoard(gray, board, options);
+  BoardOutcome outcome = DetectBoardOutcome(gray, board, options);
+  detection.corners = std::move(outcome.corners);
+  detection.chessboard = outcome.chessboard;
   return detection;
+}
+
+// Every image of every camera, in parallel, in batches per camera whose detector
+// chessboard_detector_choice.h picks from the camera's earlier batches.
+std::vector<std::vector<ImageDetection>> DetectInCameras(
+    const std::vector<std::pair<std::string, std::vector<fs::path>>>& cameras,
+    const CalibrationBoard& board, const BoardDetectionOptions& options,
+    std::vector<ChessboardDetectorChoice>* choices) {
+  std::vector<std::vector<ImageDetection>> detections(cameras.size());
+  std::size_t total = 0;
+  for (std::size_t c = 0; c < cameras.size(); ++c) {
+    detections[c].resize(cameras[c].second.size());
+    total += cameras[c].second.size();
+    choices->emplace_back(board.chessboard() ? options.chessboard.detector
+                                             : ChessboardDetector::kSectorBased,
+                          options.chessboard_choice);
+  }
+  Progress progress("boards", total);
+  std::vector<std::size_t> next(cameras.size(), 0);
+  for (;;) {
+    std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (camera, image)
+    std::vector<BoardDetectionOptions> batch_options(cameras.size(), options);
+    for (std::size_t c = 0; c < cameras.size(); ++c) {
+      const std::size_t n = (*choices)[c].NextBatch(cameras[c].second.size() - next[c]);
+      for (std::size_t i = next[c]; i < next[c] + n; ++i) jobs.emplace_back(c, i);
+      batch_options[c].chessboard.detector = (*choices)[c].Current();
+    }
+    if (jobs.empty()) break;
+    ParallelFor(0, jobs.size(), [&](std::size_t j) {
+      const auto [c, i] = jobs[j];
+      detections[c][i] = DetectInFile(cameras[c].second[i], board, batch_options[c]);
+      progress.Tick();
+    });
+    for (const auto& [c, i] : jobs) {  // in each camera's image order
+      (*choices)[c].Record(detections[c][i].chessboard);
+      next[c] = i + 1;
+    }
+  }
+  return detections;
 }
 
 // When the board is never found, looks for a board of a neighbouring size in a few
@@ -208,22 +250,9 @@ CalibrateSummary CalibrateCameras(
   }
   const auto start = std::chrono::steady_clock::now();
   const double start_cpu = ProcessCpuSeconds();
-  std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (camera, image)
-  for (std::size_t c = 0; c < cameras.size(); ++c) {
-    for (std::size_t i = 0; i < cameras[c].second.size(); ++i) jobs.emplace_back(c, i);
-  }
-  std::vector<std::vector<ImageDetection>> detections(cameras.size());
-  for (std::size_t c = 0; c < cameras.size(); ++c) {
-    detections[c].resize(cameras[c].second.size());
-  }
-  {
-    Progress progress("boards", jobs.size());
-    ParallelFor(0, jobs.size(), [&](std::size_t j) {
-      const auto [c, i] = jobs[j];
-      detections[c][i] = DetectInFile(cameras[c].second[i], board, options.detection);
-      progress.Tick();
-    });
-  }
+  std::vector<ChessboardDetectorChoice> choices;
+  const std::vector<std::vector<ImageDetection>> detections =
+      DetectInCameras(cameras, board, options.detection, &choices);
   const double detect_s = SecondsSince(start);
   CalibrateSummary summary;
   summary.detect_cpu_s = ProcessCpuSeconds() - start_cpu;
@@ -233,6 +262,11 @@ CalibrateSummary CalibrateCameras(
     result.name = cameras[c].first;
     result.images = cameras[c].second;
     result.detect_s = detect_s;
+    for (const ImageDetection& d : detections[c]) {
+      if (d.chessboard.found_by == ChessboardDetector::kClassic) ++result.boards_by_classic;
+      if (d.chessboard.found_by == ChessboardDetector::kSectorBased) ++result.boards_by_sb;
+    }
+    result.detector_switched = choices[c].Switched();
     Finish(board, options, detections[c], &result);
   });
   summary.seconds = SecondsSince(start);

@@ -53,6 +53,11 @@ struct CameraCalibrationResult {
   std::vector<std::vector<Eigen::Vector2d>> corners;
   std::vector<std::vector<int>> corner_ids;
   std::filesystem::path output;  // the file written, empty when none
+  // Chessboards: the boards each detector found (chessboard_detection.h), and whether
+  // kAuto dropped the classic try for this camera (chessboard_detector_choice.h).
+  int boards_by_classic = 0;
+  int boards_by_sb = 0;
+  bool detector_switched = false;
   double detect_s = 0.0;         // wall time of corner detection
   double solve_s = 0.0;          // wall time of the calibration
 };

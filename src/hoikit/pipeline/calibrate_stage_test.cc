@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/calibrate_images_stage.h"
@@ -103,6 +107,65 @@ TEST_F(CalibrateStageTest, MisPairedStereoFoldersWriteNoRig) {
   EXPECT_TRUE(paired.Complete());
   EXPECT_NEAR(paired.board_rig.rig.cameras[1].baseline_m, 0.06, 1e-3);
   EXPECT_TRUE(fs::exists(out));
+}
+
+// The default detector (kAuto) on two cameras: one sees the board clearly, the other
+// through a hard shadow (half the light) across the board, in which the
+// global-threshold classic search rarely finds it and SB nearly always does. The first stays
+// classic-first, the second switches to SB after its allowed misses (the batch that
+// reached them done with classic first too), and both calibrate to the true
+// intrinsics. Where both find a board the corners are SB's own to 1e-3 px (in either
+// order: a 7x5 board's colours do not fix it, chessboard_detection.h).
+TEST_F(CalibrateStageTest, ACameraWhoseClassicSearchFailsSwitchesToSbAndStillCalibrates) {
+  const int n = 12;
+  const std::vector<fs::path> clear = testing::WriteBoardViews(dir_ / "clear", board_, n, 0);
+  const std::vector<fs::path> shaded = testing::WriteBoardViews(dir_ / "shaded", board_, n, 1);
+  for (const fs::path& path : shaded) {
+    cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+    for (int y = 0; y < image.rows; ++y) {
+      for (int x = 0; x < image.cols; ++x) {
+        if (x + 0.3 * y < 380) image.at<std::uint8_t>(y, x) /= 2;  // the shadow
+      }
+    }
+    cv::imwrite(path.string(), image);
+  }
+  CalibrateOptions options;
+  ASSERT_EQ(options.detection.chessboard.detector, ChessboardDetector::kAuto);
+  const ChessboardChoiceOptions choice = options.detection.chessboard_choice;
+  const CalibrateSummary summary =
+      CalibrateCameras({{"clear", clear}, {"shaded", shaded}}, board_, options);
+  const CameraCalibrationResult& a = summary.cameras[0];
+  const CameraCalibrationResult& b = summary.cameras[1];
+  std::printf("boards by classic / sb: clear %d / %d, shaded %d / %d\n",
+              a.boards_by_classic, a.boards_by_sb, b.boards_by_classic, b.boards_by_sb);
+  ASSERT_TRUE(a.ok) << a.failure;
+  ASSERT_TRUE(b.ok) << b.failure;
+  EXPECT_FALSE(a.detector_switched);
+  EXPECT_EQ(a.boards_by_classic, n);
+  // Measured: classic 1, SB 10, one view found by neither.
+  EXPECT_TRUE(b.detector_switched);
+  EXPECT_LE(b.boards_by_classic, choice.batch_size);
+  EXPECT_GE(b.boards_by_classic + b.boards_by_sb, n - 2);
+  for (int camera = 0; camera < 2; ++camera) {
+    const Camera& estimate = summary.cameras[camera].intrinsics.camera;
+    const Eigen::Matrix3d truth = testing::StereoK(camera);
+    EXPECT_NEAR(estimate.fx() / truth(0, 0), 1.0, 5e-3) << camera;
+    EXPECT_NEAR(estimate.params[2], truth(0, 2), 2.0) << camera;
+    EXPECT_NEAR(estimate.params[3], truth(1, 2), 2.0) << camera;
+  }
+  options.detection.chessboard.detector = ChessboardDetector::kSectorBased;
+  const CameraCalibrationResult sb = CalibrateCameraImages("clear", clear, board_, options);
+  ASSERT_EQ(sb.corners.size(), a.corners.size());
+  for (std::size_t v = 0; v < sb.corners.size(); ++v) {
+    const std::vector<Eigen::Vector2d>& mine = a.corners[v];
+    ASSERT_EQ(sb.corners[v].size(), mine.size()) << v;
+    double same = 0.0, reversed = 0.0;
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+      same = std::max(same, (sb.corners[v][k] - mine[k]).norm());
+      reversed = std::max(reversed, (sb.corners[v][k] - mine[mine.size() - 1 - k]).norm());
+    }
+    EXPECT_LT(std::min(same, reversed), 1e-3) << "view " << v;
+  }
 }
 
 TEST(CheckCalibrationOutPath, AcceptsOnlyYamlNames) {
