@@ -87,11 +87,17 @@ int RunCalibrate(int argc, char** argv) {
                            "fisheye; or CAMERA=MODEL for one camera"),
             "CalibrateOptions::model_by_camera");
   app.add_option("--detector", detector,
-                 "Chessboard detector: sb (default; findChessboardCornersSB, the most "
-                 "boards found, gives up in well under a second), classic "
-                 "(findChessboardCorners: fastest on clean views, seconds per view "
-                 "without a whole board), auto (classic when a quick check sees a "
-                 "board, else sb). Corners are refined with cornerSubPix either way")
+                 "Chessboard detector: auto (default: per image findChessboardCorners "
+                 "with one global threshold, ~10 ms whether or not it finds the board, "
+                 "then findChessboardCornersSB where it finds none; a camera switches "
+                 "to sb alone after classic missed " +
+                     std::to_string(ChessboardChoiceOptions().max_classic_misses) +
+                     " boards that sb found; where both find a board the refined "
+                     "corners are the same), sb (findChessboardCornersSB "
+                 "only: the most boards, 0.1-0.6 s per image), classic "
+                 "(findChessboardCorners with an adaptive threshold only: fast on clean "
+                 "views, seconds per view whose board is cut by the border). Corners "
+                 "are refined with cornerSubPix either way. docs/calibration.md")
       ->check(CLI::IsMember({"sb", "classic", "auto"}));
   app.add_option("--disagree-factor", rig_options.max_view_rms_factor,
                  "Several cameras: a view disagrees with the others of its moment when it "

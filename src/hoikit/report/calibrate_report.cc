@@ -69,6 +69,12 @@ void PrintCalibrate(const CalibrateSummary& summary, FILE* out) {
                    c.name.c_str(), a.stats.rms_px, a.camera.fx(), a.camera.fy(),
                    a.camera.cx(), a.camera.cy());
     }
+    if (c.detector_switched) {
+      std::fprintf(out,
+                   "  %s: the classic chessboard search kept missing boards sb found; "
+                   "the rest went to sb alone (boards found: classic %d, sb %d)\n",
+                   c.name.c_str(), c.boards_by_classic, c.boards_by_sb);
+    }
     if (!c.ok && !c.hint.empty())
       std::fprintf(out, "  %s: hint: %s\n", c.name.c_str(), c.hint.c_str());
     if (!c.unreadable.empty()) {
@@ -120,7 +126,10 @@ nlohmann::json CalibrateJson(const CalibrateSummary& summary) {
                                {"dist", dist},
                                {"views_used", s.views_used},
                                {"views_rejected", s.views_rejected},
-                               {"intrinsics", c.alone ? "joint" : "alone"}};
+                               {"intrinsics", c.alone ? "joint" : "alone"},
+                               {"boards_by_classic", c.boards_by_classic},
+                               {"boards_by_sb", c.boards_by_sb},
+                               {"detector_switched", c.detector_switched}};
     if (c.alone) {
       const IntrinsicsSummary& a = *c.alone;
       nlohmann::json alone_dist = nlohmann::json::array();
