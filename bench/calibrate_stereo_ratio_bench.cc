@@ -10,7 +10,11 @@
 // decoding, detection, intrinsics, the shared-board rig, the rig file), all cores.
 // Alternating, `--repeat` times each; prints the medians, their ratio and both
 // tools' RMS (hoikit's per camera alone, as `hoikit calibrate` reports it, and
-// joint), as JSON. The process start-up of the CLI (~0.1 s) is not in it.
+// joint), as JSON, with where hoikit's time went (medians: detection with decoding,
+// the cameras' intrinsics, the rest: the shared-board rig, its checks and the file;
+// wall seconds) and the boards each detector found. The process start-up of the CLI
+// (~0.4 s of CPU: 267 shared libraries, most of them OpenCV's dependencies) is not in
+// it.
 //
 //   hoikit_calibrate_stereo_ratio_bench [--samples DIR] [--repeat N] [--detector NAME]
 //
@@ -148,7 +152,7 @@ int Run(int argc, char** argv) {
     folders.emplace_back(side, root / side);
   }
   const CalibrationBoard board = CalibrationBoard::Parse("chessboard:9x6:0.025");
-  std::vector<double> opencv_s, hoikit_s;
+  std::vector<double> opencv_s, hoikit_s, detect_s, intrinsics_s;
   OpenCvResult reference;
   CalibrateImagesSummary summary;
   for (int r = 0; r < repeat; ++r) {
@@ -158,6 +162,8 @@ int Run(int argc, char** argv) {
     start = Now();
     summary = CalibrateImageFolders(folders, board, root / "rig.yaml", options);
     hoikit_s.push_back(Now() - start);
+    detect_s.push_back(summary.calibration.cameras.at(0).detect_s);
+    intrinsics_s.push_back(summary.calibration.seconds - detect_s.back());
   }
   nlohmann::json out;
   out["samples"] = samples.string();
@@ -168,6 +174,10 @@ int Run(int argc, char** argv) {
   out["opencv_s_median"] = Median(opencv_s);
   out["hoikit_s_median"] = Median(hoikit_s);
   out["ratio_hoikit_to_opencv"] = Median(hoikit_s) / Median(opencv_s);
+  out["hoikit_phases_s"] = {
+      {"detection", Median(detect_s)},
+      {"intrinsics", Median(intrinsics_s)},
+      {"rig_and_file", Median(hoikit_s) - Median(detect_s) - Median(intrinsics_s)}};
   out["opencv"] = {{"pairs", reference.pairs},
                    {"rms_px", {reference.rms_px[0], reference.rms_px[1]}},
                    {"stereo_rms_px", reference.stereo_rms_px}};
@@ -177,6 +187,8 @@ int Run(int argc, char** argv) {
     j["views_used"] = c.intrinsics.views_used;
     j["rms_px_alone"] = c.alone ? c.alone->stats.rms_px : c.intrinsics.stats.rms_px;
     j["rms_px_joint"] = c.intrinsics.stats.rms_px;
+    j["boards_by_classic"] = c.boards_by_classic;
+    j["boards_by_sb"] = c.boards_by_sb;
   }
   out["hoikit"]["rig_ok"] = summary.has_board_rig && summary.board_rig.ok;
   std::printf("%s\n", out.dump(2).c_str());
