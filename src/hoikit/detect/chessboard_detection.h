@@ -12,9 +12,9 @@
 //   up on a view whose board is cut by the image border or too oblique (4 s on average
 //   at 960x540), and on small images (640x360) it finds fewer boards (107 of 163) with
 //   an occasional corner several pixels off (one view 1.4 px RMS). With one global
-//   threshold (kAuto's first try) it gives up in ~10 ms on every view and finds 120 of
-//   the 120 boards SB finds at 960x540, 102 of 151 at 640x360, 26 of 26 on OpenCV's
-//   stereo sample.
+//   threshold (kAuto's first try) it gives up in ~10-30 ms on every view and finds 148
+//   of the 163 whole boards at 960x540 (SB 150, both together 152), 102 at 640x360,
+//   26 of 26 on OpenCV's stereo sample.
 // - sector-based (SB), cv::findChessboardCornersSB: as many boards at 960x540 and
 //   1920x1080, many more at 640x360 (151 of 163, 0.072 px RMS), gives up in ~0.2-0.5
 //   s, and costs ~0.1-0.2 s per found board when it searches at most 640 px wide.
@@ -26,8 +26,8 @@
 // SB where it finds nothing or fails the check. Over a camera's images
 // chessboard_detector_choice.h drops the classic try once it keeps missing boards
 // that SB then finds. After refinement both detectors give the same corners (to
-// 1e-4 px on the rendered views) wherever both find the board, so the choice changes
-// the time, not the result.
+// 1e-3 px on the rendered views) wherever both find the board, so the choice changes
+// the time and which boards are found, not the corners.
 // The refinement's window follows the corner spacing; it is sized again from the
 // refined corners (and the corners refined once more when that changes it), so a
 // start a few tenths of a pixel off does not round it to another size (on 640x360

@@ -15,11 +15,13 @@
 // limit. The rule counts boards, not seconds, for the same reason: with a time budget
 // the corners written would depend on the machine's load.
 //
-// Measured (docs/calibration.md, "Corner detection"; 640x360 shared-board views, 4
-// cameras x 48): the classic try found 102 of the 151 boards SB finds; with the
-// default limit every camera switches within its first two batches, and the classic
-// tries cost 0.2 s of CPU in all against SB's ~14 s. At 960x540 it missed 1 of 120 and
-// no camera switches; on OpenCV's stereo sample it misses none.
+// Measured (docs/calibration.md, "Corner detection"; `hoikit calibrate` on the
+// board-rig sessions, 4 cameras x 48 views, against --detector sb): at 640x360 the
+// classic try finds 102 of the 151 boards, every camera switches (after 1-12 classic
+// boards), the corners and the rig are sb's own and the CPU time the same (9.5-11.3 s
+// against 10.4-13.0 s); at 960x540 only cam3 switches (after 17 boards), classic finds
+// 137 of the 151 boards used and one more than sb, at 7.5-7.8 s of CPU against
+// 10.8-14.7 s. On OpenCV's stereo sample classic finds all 26 boards.
 #pragma once
 
 #include <cstddef>
