@@ -152,7 +152,7 @@ int Run(int argc, char** argv) {
     folders.emplace_back(side, root / side);
   }
   const CalibrationBoard board = CalibrationBoard::Parse("chessboard:9x6:0.025");
-  std::vector<double> opencv_s, hoikit_s, detect_s, intrinsics_s;
+  std::vector<double> opencv_s, hoikit_s, detect_s, intrinsics_s, rest_s;
   OpenCvResult reference;
   CalibrateImagesSummary summary;
   for (int r = 0; r < repeat; ++r) {
@@ -164,6 +164,7 @@ int Run(int argc, char** argv) {
     hoikit_s.push_back(Now() - start);
     detect_s.push_back(summary.calibration.cameras.at(0).detect_s);
     intrinsics_s.push_back(summary.calibration.seconds - detect_s.back());
+    rest_s.push_back(hoikit_s.back() - summary.calibration.seconds);
   }
   nlohmann::json out;
   out["samples"] = samples.string();
@@ -177,7 +178,7 @@ int Run(int argc, char** argv) {
   out["hoikit_phases_s"] = {
       {"detection", Median(detect_s)},
       {"intrinsics", Median(intrinsics_s)},
-      {"rig_and_file", Median(hoikit_s) - Median(detect_s) - Median(intrinsics_s)}};
+      {"rig_and_file", Median(rest_s)}};
   out["opencv"] = {{"pairs", reference.pairs},
                    {"rms_px", {reference.rms_px[0], reference.rms_px[1]}},
                    {"stereo_rms_px", reference.stereo_rms_px}};
