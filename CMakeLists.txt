@@ -19,6 +19,16 @@ endif()
 if(HOIKIT_WERROR)
   add_compile_options(-Werror)
 endif()
+# Unity builds (scripts/setup.sh turns them on for a fresh build tree; docs/build.md):
+# each target's sources are compiled 16 to a translation unit, so names at file scope
+# must be unique within a target. GCC's -Wsubobject-linkage warns about a class whose
+# member has a type from an anonymous namespace when the class is defined in an
+# included file; in a unity translation unit every .cc is an included file, so the
+# pImpl structs (metrics/nearest_neighbor.cc, geometry/mesh_surface.cc) would trip it.
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-subobject-linkage)
+endif()
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 16 CACHE STRING "Sources per unity translation unit")
 # Sanitizer builds, each in its own build folder (Makefile: `make test-asan`, `make
 # fuzz`): HOIKIT_SANITIZE=address,undefined; any report aborts the program.
 set(HOIKIT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")

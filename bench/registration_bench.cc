@@ -14,6 +14,7 @@
 #include <numbers>
 #include <random>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/registration/global_registration.h"
 #include "hoikit/registration/object_registration.h"
 #include "hoikit/registration/registration_bound.h"
@@ -25,14 +26,13 @@ namespace {
 
 using namespace hoikit;  // NOLINT: a benchmark program
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kTrials = 20;
 
 template <bool kAdam>
 void BM_Register(benchmark::State& state) {
   const TriangleMesh mesh = testing::Blob({0.05, 0.03, 0.02}, 24, 32, 0.3);
   const MeshSurface surface(mesh);
-  const double angle = state.range(0) * kDeg;
+  const double angle = state.range(0) * kRadiansPerDegree;
   double rotation = 0.0, position = 0.0, ok = 0.0, trials = 0.0;
   for (auto _ : state) {
     std::mt19937 rng(42);
@@ -46,9 +46,9 @@ void BM_Register(benchmark::State& state) {
       const double p = (fit.object_from_body.Inverse().translation -
                         world.object_from_body.Inverse().translation)
                            .norm();
-      rotation += r / kDeg;
+      rotation += r / kRadiansPerDegree;
       position += p * 1e3;
-      ok += (r < 3 * kDeg && p < 0.002) ? 1.0 : 0.0;
+      ok += (r < 3 * kRadiansPerDegree && p < 0.002) ? 1.0 : 0.0;
       trials += 1.0;
     }
   }
@@ -96,7 +96,7 @@ void BM_Global(benchmark::State& state) {
       const GlobalRegistration g = RegisterObjectGlobally(surface, world.in_body, options);
       const RegistrationBound bound =
           ComputeRegistrationBound(surface, world.in_object, world_options.noise);
-      bound_rotation += std::pow(bound.rotation_rms / kDeg, 2);
+      bound_rotation += std::pow(bound.rotation_rms / kRadiansPerDegree, 2);
       bound_position += std::pow(bound.translation_rms * 1e3, 2);
       double r = RotationDistance(g.best.object_from_body, world.object_from_body);
       Rigid3d nearest = g.best.object_from_body;
@@ -106,13 +106,13 @@ void BM_Global(benchmark::State& state) {
       }
       const double p =
           (nearest.Inverse().translation - world.object_from_body.Inverse().translation).norm();
-      rotation += r / kDeg;
+      rotation += r / kRadiansPerDegree;
       position += p * 1e3;
-      ok += (r < 0.3 * kDeg && p < 0.0005) ? 1.0 : 0.0;
-      wrong += r > 10 * kDeg ? 1.0 : 0.0;
-      rotation2 += std::pow(r / kDeg, 2);
+      ok += (r < 0.3 * kRadiansPerDegree && p < 0.0005) ? 1.0 : 0.0;
+      wrong += r > 10 * kRadiansPerDegree ? 1.0 : 0.0;
+      rotation2 += std::pow(r / kRadiansPerDegree, 2);
       position2 += std::pow(p * 1e3, 2);
-      sigma += g.best.rotation_sigma / kDeg;
+      sigma += g.best.rotation_sigma / kRadiansPerDegree;
       alternatives += static_cast<double>(g.alternatives.size());
       trials += 1.0;
     }

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/geometry/rotation.h"
 #include "hoikit/testing/marker_box.h"
 #include "hoikit/tracking/body_pose.h"
@@ -37,7 +38,6 @@ namespace {
 
 using namespace hoikit;
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // Seed 004's SolveObjectPose: residuals of Eq. 5.3 for params (t, alpha, beta, gamma).
 class SeedObjectPose : public cv::LMSolver::Callback {
@@ -209,7 +209,7 @@ int main(int argc, char** argv) {
           m.seconds,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       for (int step = 0; step < steps; ++step) {
-        const double rot = RotationDistance(poses[step], s.box_from_object[step]) * kDeg;
+        const double rot = RotationDistance(poses[step], s.box_from_object[step]) * kDegreesPerRadian;
         const double trans =
             TranslationDistance(poses[step], s.box_from_object[step]) * 1e3;
         m.rot_max = std::max(m.rot_max, rot);

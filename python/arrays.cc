@@ -79,4 +79,8 @@ Rigid3d RigidFromRt(const Eigen::Matrix3d& r, const Eigen::Vector3d& t, const ch
   return Rigid3d(r, t);
 }
 
+py::object Namespace(py::dict fields) {
+  return py::module_::import("types").attr("SimpleNamespace")(**fields);
+}
+
 }  // namespace hoikit::python

@@ -21,6 +21,10 @@ namespace hoikit::python {
 
 namespace py = pybind11;
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using IntArray = py::array_t<int, py::array::c_style | py::array::forcecast>;
+
+// `fields` as a types.SimpleNamespace (how the simulators return their worlds).
+py::object Namespace(py::dict fields);
 
 // `obj` as a float64 C-ordered array whose shape matches `shape`, where -1 is any
 // size. `shape_text` is how the message spells it ("(N, 3)"). ValueError otherwise.

@@ -46,7 +46,6 @@ PyHandModel Checked(HandMeshArrays arrays, int pca_components, bool flat_hand_me
 }
 
 using RowsD = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
-using IntArray = py::array_t<int, py::array::c_style | py::array::forcecast>;
 
 // A float64 array of `dims` as a row-major (rows, cols) matrix, named as MANO names it.
 RowMatrixXd Matrix(const py::dict& a, const char* name, std::initializer_list<py::ssize_t> dims,

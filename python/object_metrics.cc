@@ -19,7 +19,6 @@
 namespace hoikit::python {
 namespace {
 
-using IntArray = py::array_t<int, py::array::c_style | py::array::forcecast>;
 
 // Records from ids (N, 3) [scene_id, image_id, object_id], rotations (N, 3, 3) and
 // translations (N, 3) metres, scores (N,) or None. `finite`: refuse NaN (the ground

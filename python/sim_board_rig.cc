@@ -15,9 +15,7 @@
 namespace hoikit::python {
 namespace {
 
-py::object Namespace(py::dict d) { return py::module_::import("types").attr("SimpleNamespace")(**d); }
-
-void BindOptions(py::module_& m) {
+void BindBoardRigOptions(py::module_& m) {
   using W = WideCameraOptions;
   py::class_<W>(m, "WideCameraOptions", "sim/wide_camera.h's nominal wide lens.")
       .def(py::init<>())
@@ -61,7 +59,7 @@ void BindOptions(py::module_& m) {
 }  // namespace
 
 void BindSimBoardRig(py::module_& m) {
-  BindOptions(m);
+  BindBoardRigOptions(m);
   m.def("board_rig_world", [](py::kwargs kwargs) {
           const auto options = OptionsFromKwargs<BoardRigWorldOptions>(
               kwargs, {{"lens_", "lens"}, {"board_", "board"}});

@@ -18,8 +18,6 @@
 namespace hoikit::python {
 namespace {
 
-py::object Namespace(py::dict d) { return py::module_::import("types").attr("SimpleNamespace")(**d); }
-
 // ids (M,), corners (M, 4, 3) metres in the body's (part's) frame, parts (M,) names.
 py::object MarkersOf(const MarkerMap& map) {
   const py::ssize_t n = static_cast<py::ssize_t>(map.size());

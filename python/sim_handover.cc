@@ -15,9 +15,7 @@
 namespace hoikit::python {
 namespace {
 
-py::object Namespace(py::dict d) { return py::module_::import("types").attr("SimpleNamespace")(**d); }
-
-void BindOptions(py::module_& m) {
+void BindHandoverOptions(py::module_& m) {
   using D = HandoverDetectorOptions;
   py::class_<D>(m, "HandoverDetectorOptions", "sim/handover_detector.h's detector model.")
       .def(py::init<>())
@@ -55,7 +53,7 @@ Array Matrices(const std::vector<Rigid3d>& poses, py::ssize_t f, py::ssize_t o) 
 }  // namespace
 
 void BindSimHandover(py::module_& m) {
-  BindOptions(m);
+  BindHandoverOptions(m);
   m.def("handover_world", [](int sequence, py::kwargs kwargs) {
           const auto options = OptionsFromKwargs<HandoverWorldOptions>(
               kwargs, {{"detector_", "detector"}});

@@ -15,8 +15,6 @@
 namespace hoikit::python {
 namespace {
 
-py::object Namespace(py::dict d) { return py::module_::import("types").attr("SimpleNamespace")(**d); }
-
 // One camera: frames (F,), t (F,) seconds in its clock, pixels (F, 2, 21, 2) with NaN
 // where no keypoint (side 0 left, 1 right), scores (F, 2, 21), hand_scores (F, 2) (0:
 // hand not detected), labels (F, 2, 21) ViewLabel characters as bytes.

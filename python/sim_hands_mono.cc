@@ -16,8 +16,6 @@
 namespace hoikit::python {
 namespace {
 
-py::object Namespace(py::dict d) { return py::module_::import("types").attr("SimpleNamespace")(**d); }
-
 template <typename T>
 py::array_t<T> NewOf(py::ssize_t n) {
   return py::array_t<T>(n);

@@ -14,8 +14,6 @@
 namespace hoikit::python {
 namespace {
 
-py::object Namespace(py::dict d) { return py::module_::import("types").attr("SimpleNamespace")(**d); }
-
 // vertices (V, 3) metres, faces (F, 3) int32 vertex indices.
 py::tuple MeshArrays(const TriangleMesh& mesh) {
   const py::ssize_t f = mesh.faces.cols();

@@ -3,7 +3,8 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 # The command-line program: one file per subcommand group, each parsing its options,
 # calling one pipeline stage and printing through report/.
 add_executable(hoikit
-  main.cc command_group.cc common.cc frame_source_options.cc option_checks.cc option_names.cc output_folder.cc version.cc
+  main.cc command_group.cc common.cc frame_source_options.cc option_checks.cc option_names.cc output_folder.cc
+  stop_signal.cc version.cc
   simulate.cc simulate_box.cc simulate_board_rig.cc simulate_hands_multiview.cc
   simulate_hands_mono.cc demo.cc
   batch.cc batch_sessions.cc

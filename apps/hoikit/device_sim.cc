@@ -2,29 +2,17 @@
 // answering docs/protocol.md on a pseudo-terminal (device/device_sim.h). Prints the
 // terminal's path on stdout first (and again after each injected disconnect), runs
 // until SIGINT or SIGTERM, then prints its summary.
-#include <csignal>
 #include <cstdio>
 
 #include "command.h"
 #include "common.h"
 #include "option_checks.h"
+#include "stop_signal.h"
 #include "hoikit/device/device_sim.h"
 #include "hoikit/report/device_sim_report.h"
 
 namespace hoikit::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void RequestStop(int) { g_stop.store(true); }
-
-void InstallStopHandlers() {
-  struct sigaction action {};
-  action.sa_handler = RequestStop;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 }  // namespace
 
@@ -86,9 +74,8 @@ int RunDeviceSim(int argc, char** argv) {
   app.add_flag("--json", json, "Print the summary at the end as JSON");
   return RunGuarded(app, argc, argv, [&] {
     ApplyCommonFlags(flags);
-    InstallStopHandlers();
     const DeviceSimSummary summary =
-        hoikit::RunDeviceSim(options, g_stop, [](const std::string& port) {
+        hoikit::RunDeviceSim(options, StopOnInterrupt(), [](const std::string& port) {
           std::printf("%s\n", port.c_str());
           std::fflush(stdout);
         });

@@ -19,7 +19,7 @@ HandSide ParseSideOption(const std::string& side) {
   return *parsed;
 }
 
-struct ImportArgs {
+struct ModelImportArgs {
   std::string pickle, out, side, python = "/usr/bin/python3", tools, tips = "smplx",
                                  right_model;
   bool keep_left_shapedirs = false, json = false;
@@ -28,7 +28,7 @@ struct ImportArgs {
 void AddImport(CLI::App& group, SubcommandAction* action, const std::string& exe_dir) {
   CLI::App* sub = group.add_subcommand(
       "import", "Convert a MANO model pickle (MANO_RIGHT.pkl / MANO_LEFT.pkl) to .hkm");
-  auto args = std::make_shared<ImportArgs>();
+  auto args = std::make_shared<ModelImportArgs>();
   sub->add_option("pickle", args->pickle, "MANO_RIGHT.pkl or MANO_LEFT.pkl (MANO v1.2)")
       ->required();
   sub->add_option("--out", args->out, "The .hkm file to write")->required();

@@ -4,8 +4,6 @@
 // proximity gate with its reasons, the gated object's pose from its 9 keypoints with
 // 1 sigma, the handover state and events, as JSON lines per frame; with ground truth,
 // the accuracy (pipeline/handover_stage.h; docs/handover.md).
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -14,6 +12,7 @@
 #include "common.h"
 #include "frame_source_options.h"
 #include "option_checks.h"
+#include "stop_signal.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/handover_live_stage.h"
 #include "hoikit/pipeline/handover_stage.h"
@@ -35,8 +34,6 @@ struct HandoverArgs {
   HandoverLiveOptions live;
 };
 
-std::atomic<bool> g_stop{false};
-extern "C" void OnHandoverSignal(int) { g_stop = true; }
 
 // hoikit handover --video | --images | --camera: JSON lines on stdout, the summary on
 // stderr.
@@ -64,9 +61,7 @@ int RunLive(HandoverArgs& a) {
   callbacks.on_warning = [&](const std::string& w) {
     if (!a.common.quiet) std::fprintf(stderr, "warning: %s\n", w.c_str());
   };
-  callbacks.stop = &g_stop;
-  std::signal(SIGINT, OnHandoverSignal);
-  std::signal(SIGTERM, OnHandoverSignal);
+  callbacks.stop = &StopOnInterrupt();
   const HandoverLiveSummary summary = RunHandoverLive(input, o, callbacks);
   if (a.json) {
     std::fprintf(stderr, "%s\n", HandoverLiveJson(summary).dump().c_str());

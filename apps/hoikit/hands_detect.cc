@@ -2,8 +2,6 @@
 // live camera or every camera of a capture session, with MediaPipe's palm detector
 // and landmark model, written as hoikit's keypoint JSON lines
 // (pipeline/hands_detect_stage.h).
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -11,6 +9,7 @@
 #include "command.h"
 #include "common.h"
 #include "option_checks.h"
+#include "stop_signal.h"
 #include "hoikit/core/error.h"
 #include "hoikit/core/logging.h"
 #include "hoikit/io/hands/keypoints_jsonl.h"
@@ -30,8 +29,6 @@ struct DetectArgs {
   double min_detection = 0.5, min_presence = 0.5;
 };
 
-std::atomic<bool> g_stop{false};
-extern "C" void OnSignal(int) { g_stop = true; }
 
 int RunDetect(const DetectArgs& args) {
   const int sources = !args.image.empty() + !args.images.empty() + !args.video.empty() +
@@ -76,9 +73,7 @@ int RunDetect(const DetectArgs& args) {
     std::fflush(stdout);
   };
   callbacks.on_unreadable = LogUnreadableImage;
-  callbacks.stop = &g_stop;
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  callbacks.stop = &StopOnInterrupt();
   const HandsDetectSummary summary = DetectHands(input, options, callbacks);
   // With the keypoints on stdout, the summary goes to stderr.
   FILE* where = summary.lines_to_callback ? stderr : stdout;

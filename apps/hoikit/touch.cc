@@ -3,8 +3,6 @@
 // the touch events in one process; a JSON line per frame with its latency (capture →
 // event) on stdout, the summary (latency median and 95th percentile, per-stage cost)
 // on stderr (pipeline/touch_stage.h; docs/ranging.md "Live touch").
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -13,6 +11,7 @@
 #include "common.h"
 #include "frame_source_options.h"
 #include "option_checks.h"
+#include "stop_signal.h"
 #include "hoikit/core/error.h"
 #include "hoikit/pipeline/touch_stage.h"
 #include "hoikit/report/touch_report.h"
@@ -29,8 +28,6 @@ struct TouchArgs {
   CommonFlags common;
 };
 
-std::atomic<bool> g_stop{false};
-extern "C" void OnTouchSignal(int) { g_stop = true; }
 
 int Run(TouchArgs& a) {
   ApplyCommonFlags(a.common);
@@ -52,9 +49,7 @@ int Run(TouchArgs& a) {
   callbacks.on_skipped_frame = [&](const Error& e) {
     if (!a.common.quiet) std::fprintf(stderr, "hoikit touch: %s; frame skipped\n", e.what());
   };
-  callbacks.stop = &g_stop;
-  std::signal(SIGINT, OnTouchSignal);
-  std::signal(SIGTERM, OnTouchSignal);
+  callbacks.stop = &StopOnInterrupt();
   const TouchStageSummary summary =
       hoikit::RunTouch(input, a.camera_model, a.calibration, o, callbacks);
   if (a.json) {

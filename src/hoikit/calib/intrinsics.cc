@@ -61,7 +61,7 @@ double Rms(const std::vector<double>& errors) {
 // Bundle adjustment of the camera and the poses of the used views.
 // With `camera_covariance`, also the covariance of camera->params at the solution,
 // scaled by the a-posteriori variance of the residuals (left empty when singular).
-ceres::Solver::Summary Refine(const std::vector<BoardView>& views,
+ceres::Solver::Summary RefineCalibration(const std::vector<BoardView>& views,
                               const std::vector<ViewResult>& results,
                               const IntrinsicsOptions& options, Camera* camera,
                               std::vector<PoseBlock>* poses,
@@ -179,7 +179,7 @@ IntrinsicsSummary CalibrateIntrinsics(const std::vector<BoardView>& views, int w
 
   for (int round = 0;; ++round) {
     const ceres::Solver::Summary solve =
-        Refine(views, summary.views, options, &camera, &poses);
+        RefineCalibration(views, summary.views, options, &camera, &poses);
     summary.iterations += static_cast<int>(solve.iterations.size());
     summary.converged = solve.termination_type == ceres::CONVERGENCE;
     std::vector<double> used_rms;
@@ -212,7 +212,7 @@ IntrinsicsSummary CalibrateIntrinsics(const std::vector<BoardView>& views, int w
   // The parameters' covariance at the final inliers, for the projection's 1-sigma at
   // the image corners (calib/projection_uncertainty.h).
   Eigen::MatrixXd camera_covariance;
-  Refine(views, summary.views, options, &camera, &poses, &camera_covariance);
+  RefineCalibration(views, summary.views, options, &camera, &poses, &camera_covariance);
   if (camera_covariance.size() > 0) {
     summary.corner_sigma_px = ImageCornerSigmaPx(camera, camera_covariance);
   }

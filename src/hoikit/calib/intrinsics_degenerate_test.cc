@@ -16,7 +16,7 @@
 namespace hoikit {
 namespace {
 
-const Chessboard kBoard{11, 8, 0.03};
+const Chessboard kDegenerateTestBoard{11, 8, 0.03};
 
 // Either an Error(kBadInput) naming why, or a camera whose every parameter is finite and
 // whose focal length is within 5 % of the truth (an answer that is not wrong).
@@ -33,10 +33,10 @@ void ExpectRefusedOrRight(const std::vector<BoardView>& views, const Camera& tru
 }
 
 TEST(IntrinsicsDegenerate, ABoardWithAllCornersOnALine) {
-  std::vector<BoardView> views = MakeSyntheticViews(testing::WideRadTan(), kBoard, {});
+  std::vector<BoardView> views = MakeSyntheticViews(testing::WideRadTan(), kDegenerateTestBoard, {});
   for (BoardView& v : views) {  // keep the first row: 11 collinear corners
-    v.points_in_board.resize(kBoard.cols);
-    v.pixels.resize(kBoard.cols);
+    v.points_in_board.resize(kDegenerateTestBoard.cols);
+    v.pixels.resize(kDegenerateTestBoard.cols);
   }
   ExpectRefusedOrRight(views, testing::WideRadTan());
 }
@@ -61,8 +61,8 @@ void EdgeOn(double noise_px) {
     const Rigid3d cam_from_board(r, Eigen::Vector3d(0, 0, 0.3) - 0.1 * y_axis);
     BoardView v;
     v.name = "edge_on_" + std::to_string(i);
-    for (int k = 0; k < kBoard.NumCorners(); ++k) {
-      v.points_in_board.push_back(kBoard.CornerInBoard(k));
+    for (int k = 0; k < kDegenerateTestBoard.NumCorners(); ++k) {
+      v.points_in_board.push_back(kDegenerateTestBoard.CornerInBoard(k));
       v.pixels.push_back(camera.ImgFromCam(cam_from_board * v.points_in_board.back()) +
                          Eigen::Vector2d(noise(rng), noise(rng)));
     }

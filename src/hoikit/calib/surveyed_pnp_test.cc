@@ -6,13 +6,13 @@
 #include <random>
 
 #include "hoikit/camera/camera_rigs.h"
+#include "hoikit/core/angles.h"
 #include "hoikit/core/error.h"
 #include "hoikit/testing/random.h"
 
 namespace hoikit {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // 12 surveyed points (seed 003 B.1's count) spread in the middle of the box.
 std::vector<SurveyedPoint> TwelvePoints(std::mt19937& rng, double spread = 0.15,
@@ -81,14 +81,14 @@ TEST(SurveyedPnpTest, TwelvePointsWithOnePixelNoise) {
   // refinement's spread, so the data's limit.
   std::mt19937 rng(19);
   const PoseErrors ring = LocateRig(RingRig(), 0.3, {0, 0, 0.15}, 1.0, 3, rng);
-  EXPECT_LT(ring.worst_rotation, 0.4 * kDeg);
+  EXPECT_LT(ring.worst_rotation, 0.4 * kRadiansPerDegree);
   EXPECT_LT(ring.worst_translation, 0.01);
   // Seed 004's box (520 px wide lenses, points within 0.3 m at 0.25 m): 1 px is ~2 mrad
   // per point, and the worst of 20 poses is a few tenths of a degree and ~2 mm (the
   // refinement is the maximum-likelihood pose on the pixels, so this is the data's
   // limit, not the solver's).
   const PoseErrors box = LocateRig(BoxRig(), 0.15, {0, 0, 0}, 1.0, 5, rng);
-  EXPECT_LT(box.worst_rotation, 0.6 * kDeg);
+  EXPECT_LT(box.worst_rotation, 0.6 * kRadiansPerDegree);
   EXPECT_LT(box.worst_translation, 0.003);
 }
 
@@ -105,7 +105,7 @@ TEST(SurveyedPnpTest, AMislabelledPointIsNamed) {
   EXPECT_EQ(pose.outlier_ids, (std::vector<int>{103, 107}));
   EXPECT_EQ(pose.unknown_ids, std::vector<int>{999});
   EXPECT_EQ(pose.inliers, 9);
-  EXPECT_LT(RotationDistance(pose.cam_from_world, cam.cam_from_rig), 0.2 * kDeg);
+  EXPECT_LT(RotationDistance(pose.cam_from_world, cam.cam_from_rig), 0.2 * kRadiansPerDegree);
 }
 
 TEST(SurveyedPnpTest, TooFewPointsFailTheCameraAndDuplicatesAreErrors) {

@@ -174,7 +174,7 @@ namespace {
 
 // Corners of `found` refined as options.refinement says (`subpix_done`: ArUco has
 // already run cornerSubPix).
-MarkerDetection Refine(const cv::Mat& gray, const Camera* camera, const Found& found,
+MarkerDetection RefineMarker(const cv::Mat& gray, const Camera* camera, const Found& found,
                        const ArucoDetectionOptions& options,
                        const MarkerEdgeRefinementOptions& edges, bool subpix_done) {
   MarkerDetection detection;
@@ -256,7 +256,7 @@ std::vector<MarkerDetection> DetectArucoMarkers(const cv::Mat& gray,
   }
   std::vector<MarkerDetection> detections;
   for (const Found& f : found) {
-    MarkerDetection d = Refine(gray, camera, f, options, edges, subpix_by_aruco);
+    MarkerDetection d = RefineMarker(gray, camera, f, options, edges, subpix_by_aruco);
     if (coarse && !ReadsAs(gray, d.corners_px, *dictionary, *params, d.id)) {
       recheck.push_back(f.corners);  // misread at half size, or not a marker
       continue;
@@ -268,7 +268,7 @@ std::vector<MarkerDetection> DetectArucoMarkers(const cv::Mat& gray,
         RecheckWindows(recheck, options.coarse_recheck_window, gray.size());
     for (const Found& f : SearchWindows(gray, dictionary, *params, windows)) {
       if (AlreadyFound(detections, f)) continue;
-      detections.push_back(Refine(gray, camera, f, options, edges, false));
+      detections.push_back(RefineMarker(gray, camera, f, options, edges, false));
     }
   }
   return detections;

@@ -50,7 +50,7 @@ struct Candidate {
 
 // Refines every candidate whose half-window is large enough with its own window, and
 // keeps those that stay near their prediction and inside the image.
-BoardCorners Refine(const cv::Mat& gray, const std::vector<Candidate>& candidates,
+BoardCorners RefineCorners(const cv::Mat& gray, const std::vector<Candidate>& candidates,
                     const BoardDetectionOptions& options) {
   std::map<int, std::vector<std::size_t>> by_window;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -129,7 +129,7 @@ BoardCorners DetectCharuco(const cv::Mat& gray, const CharucoBoard& board,
     cv::perspectiveTransform(corner, predicted, h);
     candidates.push_back({id, predicted[0], HalfWindow(gap_m * scale, options)});
   }
-  return Refine(gray, candidates, options);
+  return RefineCorners(gray, candidates, options);
 }
 
 BoardCorners DetectAprilGrid(const cv::Mat& gray, const AprilGrid& grid,
@@ -149,7 +149,7 @@ BoardCorners DetectAprilGrid(const cv::Mat& gray, const AprilGrid& grid,
       candidates.push_back({ids[k], px[k], h});
     }
   }
-  return Refine(gray, candidates, options);
+  return RefineCorners(gray, candidates, options);
 }
 
 }  // namespace

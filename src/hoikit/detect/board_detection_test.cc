@@ -19,7 +19,7 @@
 namespace hoikit {
 namespace {
 
-struct View {
+struct RenderedBoardView {
   cv::Mat image;
   std::map<int, Eigen::Vector2d> truth;  // visible corners by id
 };
@@ -67,9 +67,9 @@ class BoardDetection : public ::testing::Test {
   }
 
   // Six zone views and three with the board pushed partly out of the image.
-  static const std::vector<View>& Views(const CalibrationBoard& board) {
-    static std::map<std::string, std::vector<View>> cache;
-    std::vector<View>& views = cache[board.ToString()];
+  static const std::vector<RenderedBoardView>& Views(const CalibrationBoard& board) {
+    static std::map<std::string, std::vector<RenderedBoardView>> cache;
+    std::vector<RenderedBoardView>& views = cache[board.ToString()];
     if (!views.empty()) return views;
     const BoardProxy proxy = ChessboardProxy(board);
     CalibViewsOptions calib;
@@ -87,7 +87,7 @@ class BoardDetection : public ::testing::Test {
     for (std::size_t v = 0; v < poses.size(); ++v) {
       const Rigid3d cam_from_board = poses[v] * proxy.proxy_from_board;
       const Scene scene = MakeBoardScene(board, 0.01, cam_from_board);
-      View& view = views.emplace_back();
+      RenderedBoardView& view = views.emplace_back();
       view.image = RenderImage(scene, *rays_, Rigid3d(), RenderOptions(), 100 + v);
       const Eigen::Vector3d normal =
           cam_from_board.RotationMatrix() * board.FrontNormalInBoard();
@@ -105,7 +105,7 @@ class BoardDetection : public ::testing::Test {
   static Offsets Detect(const CalibrationBoard& board, int* partial_views) {
     Offsets offsets;
     *partial_views = 0;
-    for (const View& view : Views(board)) {
+    for (const RenderedBoardView& view : Views(board)) {
       const auto corners = DetectBoard(view.image, board, BoardDetectionOptions());
       if (!corners) continue;
       for (std::size_t i = 0; i < corners->size(); ++i) {
@@ -165,7 +165,7 @@ TEST_F(BoardDetection, OpenCvInterpolatedCharucoCornersAreOffsetByHalfAPixel) {
   const auto cv_board = cv::aruco::CharucoBoard::create(spec.cols, spec.rows,
                                                         spec.square_m, spec.marker_m, dictionary);
   Offsets o;
-  for (const View& view : Views(spec)) {
+  for (const RenderedBoardView& view : Views(spec)) {
     std::vector<std::vector<cv::Point2f>> marker_corners;
     std::vector<int> marker_ids;
     cv::aruco::detectMarkers(view.image, dictionary, marker_corners, marker_ids);

@@ -27,7 +27,7 @@ constexpr ChessboardDetector kDetectors[] = {ChessboardDetector::kSectorBased,
                                              ChessboardDetector::kAuto};
 
 // One rendered view and the true pixel of every corner (nullopt: not in the image).
-struct View {
+struct ChessboardView {
   cv::Mat image;
   std::vector<std::optional<Eigen::Vector2d>> truth;
   int NumVisible() const {
@@ -50,8 +50,8 @@ class ChessboardDetection : public ::testing::Test {
     calib.views = 9;  // one per zone: centre, four edges, four corners
   }
 
-  View Render(const Rigid3d& cam_from_board, std::uint64_t seed) const {
-    View view;
+  ChessboardView Render(const Rigid3d& cam_from_board, std::uint64_t seed) const {
+    ChessboardView view;
     const Scene scene = MakeCalibScene(calib, cam_from_board);
     view.image = RenderImage(scene, rays, Rigid3d(), RenderOptions(), seed);
     for (int i = 0; i < calib.board.NumCorners(); ++i) {
@@ -84,7 +84,7 @@ class ChessboardDetection : public ::testing::Test {
 };
 
 // RMS of detected against true corners, index by index (no reordering allowed).
-double RmsInTrueOrder(const std::vector<Eigen::Vector2d>& detected, const View& view) {
+double RmsInTrueOrder(const std::vector<Eigen::Vector2d>& detected, const ChessboardView& view) {
   double sum_sq = 0.0;
   for (std::size_t i = 0; i < detected.size(); ++i) {
     sum_sq += (detected[i] - *view.truth[i]).squaredNorm();
@@ -94,7 +94,7 @@ double RmsInTrueOrder(const std::vector<Eigen::Vector2d>& detected, const View& 
 
 TEST_F(ChessboardDetection, FindsWholeBoardsInTheTrueOrderWithinATenthOfAPixel) {
   const std::vector<Rigid3d> poses = Poses();
-  std::vector<View> views;
+  std::vector<ChessboardView> views;
   for (std::size_t v = 0; v < poses.size(); ++v) {
     views.push_back(Render(poses[v], 11 + v));
     ASSERT_TRUE(views.back().Whole()) << "view " << v;
@@ -127,7 +127,7 @@ TEST_F(ChessboardDetection, KeepsTheOrderOfTheColoursWhenTheImageIsTurned) {
   const std::vector<Rigid3d> poses = Poses();
   int found = 0;
   for (const std::size_t v : {0u, 3u, 6u}) {
-    View view = Render(poses[v], 31 + v);
+    ChessboardView view = Render(poses[v], 31 + v);
     cv::rotate(view.image, view.image, cv::ROTATE_180);
     for (auto& p : view.truth) {
       *p = Eigen::Vector2d(lens.width - 1 - p->x(), lens.height - 1 - p->y());
@@ -147,11 +147,11 @@ TEST_F(ChessboardDetection, KeepsTheOrderOfTheColoursWhenTheImageIsTurned) {
 
 TEST_F(ChessboardDetection, RejectsABoardCutByTheBorderAndAViewWithoutABoard) {
   const std::vector<Rigid3d> poses = Poses();
-  std::vector<View> views;
+  std::vector<ChessboardView> views;
   // The centre view brought to 0.3 m (squares ~25 px wide) and slid sideways, both
   // ways, until about half of its corners are outside the image.
   for (const double side : {-1.0, 1.0}) {
-    View view;
+    ChessboardView view;
     int visible = calib.board.NumCorners();
     for (double slide = 0.5; visible > calib.board.NumCorners() / 2; slide += 0.05) {
       Rigid3d cut = poses[0];

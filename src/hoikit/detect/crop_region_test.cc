@@ -8,20 +8,19 @@
 namespace hoikit {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 TEST(NormalizeRadians, WrapsIntoHalfOpenInterval) {
   for (double a = -10.0; a <= 10.0; a += 0.37) {
     const double n = NormalizeRadians(a);
-    EXPECT_GE(n, -kPi);
-    EXPECT_LT(n, kPi);
-    EXPECT_NEAR(std::remainder(n - a, 2 * kPi), 0.0, 1e-12);
+    EXPECT_GE(n, -std::numbers::pi);
+    EXPECT_LT(n, std::numbers::pi);
+    EXPECT_NEAR(std::remainder(n - a, 2 * std::numbers::pi), 0.0, 1e-12);
   }
-  EXPECT_DOUBLE_EQ(NormalizeRadians(kPi), -kPi);
+  EXPECT_DOUBLE_EQ(NormalizeRadians(std::numbers::pi), -std::numbers::pi);
 }
 
 TEST(ImageFromCrop, CornersAndCentreOfARotatedRegion) {
-  CropRegion r{Eigen::Vector2d(100, 50), 40, 20, kPi / 2};
+  CropRegion r{Eigen::Vector2d(100, 50), 40, 20, std::numbers::pi / 2};
   EXPECT_TRUE(ImageFromCrop(r, {0.5, 0.5}).isApprox(Eigen::Vector2d(100, 50)));
   // Rotated a quarter turn clockwise (y down): the crop's +x axis points down the image.
   EXPECT_TRUE(ImageFromCrop(r, {1.0, 0.5}).isApprox(Eigen::Vector2d(100, 70)));
@@ -42,7 +41,7 @@ TEST(CropToBlob, SamplesTheRegionWithRotationAndPixelCentres) {
   // sees it at the crop's centre cell whatever the rotation.
   cv::Mat rgb(64, 64, CV_8UC3, cv::Scalar::all(0));
   rgb.at<cv::Vec3b>(20, 30) = cv::Vec3b(255, 128, 0);
-  for (double rot : {0.0, kPi / 2, -kPi / 2, kPi}) {
+  for (double rot : {0.0, std::numbers::pi / 2, -std::numbers::pi / 2, std::numbers::pi}) {
     // Even size: the crop's centre falls between cells; put the pixel on cell (4, 4)'s
     // centre, i.e. a = 4.5 / 8.
     CropRegion r;
@@ -71,7 +70,7 @@ TEST(BoxIou, IdenticalDisjointAndHalfOverlap) {
   EXPECT_NEAR(BoxIou(a, b), 2.0 / 6.0, 1e-12);
   // A square turned 45 degrees has a larger axis-aligned box.
   b = a;
-  b.rotation = kPi / 4;
+  b.rotation = std::numbers::pi / 4;
   EXPECT_NEAR(BoxIou(a, b), 4.0 / 8.0, 1e-12);
 }
 

@@ -18,7 +18,7 @@
 namespace hoikit {
 namespace {
 
-constexpr int kSide = 8;
+constexpr int kHandInputSide = 8;
 
 // Known outputs: a bent hand (pose values up to 0.3 rad) and a shape.
 std::vector<float> ManoValues() {
@@ -35,7 +35,7 @@ class HandNetworkTest : public ::testing::Test {
     HandNetworkSpec spec;
     spec.source = "hand_spec.json";
     spec.model = model_;
-    spec.width = spec.height = kSide;
+    spec.width = spec.height = kHandInputSide;
     spec.outputs = std::move(outputs);
     spec.size = size;
     return spec;
@@ -57,7 +57,7 @@ class HandNetworkTest : public ::testing::Test {
 
   testing::TempDir dir_;
   std::filesystem::path model_ =
-      testing::WriteAffineOnnx(dir_.path() / "hand.onnx", 3, kSide, kSide,
+      testing::WriteAffineOnnx(dir_.path() / "hand.onnx", 3, kHandInputSide, kHandInputSide,
                                {{"mano", ManoValues(), {}}, {"cam", kCamera, {}}});
   HandMeshModelPair models_ = {
       std::make_shared<const HandMeshModel>(StandInHandArrays(HandSide::kLeft)),
@@ -136,7 +136,7 @@ TEST_F(HandNetworkTest, ALeftHandIsTheMirroredRightHand) {
 TEST_F(HandNetworkTest, ThreeDimensionalKeypointOutputsAreReorderedAndRootRelative) {
   std::vector<float> values(63);
   for (int i = 0; i < 63; ++i) values[i] = 0.01f * static_cast<float>(i);
-  const auto model = testing::WriteAffineOnnx(dir_.path() / "kp.onnx", 3, kSide, kSide,
+  const auto model = testing::WriteAffineOnnx(dir_.path() / "kp.onnx", 3, kHandInputSide, kHandInputSide,
                                               {{"joints", values, {}}});
   HandNetworkSpec spec = Spec({}, 63);
   spec.model = model;

@@ -7,14 +7,13 @@
 namespace hoikit {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 TEST(UprightRotation, FingerDirectionBecomesCropUp) {
   const Eigen::Vector2d wrist(100, 100);
   EXPECT_NEAR(UprightRotation(wrist, {100, 50}), 0.0, 1e-12);             // fingers up
-  EXPECT_NEAR(UprightRotation(wrist, {150, 100}), kPi / 2, 1e-12);        // right
-  EXPECT_NEAR(UprightRotation(wrist, {50, 100}), -kPi / 2, 1e-12);        // left
-  EXPECT_NEAR(std::abs(UprightRotation(wrist, {100, 150})), kPi, 1e-12);  // down
+  EXPECT_NEAR(UprightRotation(wrist, {150, 100}), std::numbers::pi / 2, 1e-12);        // right
+  EXPECT_NEAR(UprightRotation(wrist, {50, 100}), -std::numbers::pi / 2, 1e-12);        // left
+  EXPECT_NEAR(std::abs(UprightRotation(wrist, {100, 150})), std::numbers::pi, 1e-12);  // down
   // Property: the crop's up axis, R * (0, -1), points from wrist to fingers.
   for (double a = -3.0; a < 3.0; a += 0.4) {
     const Eigen::Vector2d dir(std::cos(a), std::sin(a));
@@ -31,7 +30,7 @@ TEST(HandRegionFromPalm, EnlargedSquareShiftedTowardsTheFingers) {
   palm.keypoints[kPalmWrist] = {180, 200};      // wrist on the left
   palm.keypoints[kPalmMiddleMcp] = {220, 200};  // fingers point right
   const CropRegion r = HandRegionFromPalm(palm);
-  EXPECT_NEAR(r.rotation, kPi / 2, 1e-12);
+  EXPECT_NEAR(r.rotation, std::numbers::pi / 2, 1e-12);
   EXPECT_DOUBLE_EQ(r.width, 2.6 * 50);
   EXPECT_DOUBLE_EQ(r.height, 2.6 * 50);
   // shift_y = -0.5 of the box height along the crop's y axis, i.e. towards the fingers.

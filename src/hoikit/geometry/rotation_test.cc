@@ -18,7 +18,6 @@ using testing::MaxAbsDiff;
 using testing::RandomRotation;
 using testing::Uniform;
 using testing::WrapAngle;
-constexpr double kPi = std::numbers::pi;
 // Matrix entries are O(1); a few units in the last place of 1.
 constexpr double kRound = 4e-15;
 
@@ -32,21 +31,21 @@ const Eigen::Vector3d kZ = Eigen::Vector3d::UnitZ();
 TEST(Euler, KnownQuarterTurns) {
   // A 90 degree yaw turns x into y; a 90 degree pitch turns z into x; a 90 degree roll
   // turns y into z (right-handed, active).
-  const Eigen::Matrix3d yaw = RotationFromEuler(EulerIntrinsicZYX{.yaw = kPi / 2});
+  const Eigen::Matrix3d yaw = RotationFromEuler(EulerIntrinsicZYX{.yaw = std::numbers::pi / 2});
   EXPECT_LT(MaxAbsDiff(yaw * kX, kY), kRound);
   EXPECT_LT(MaxAbsDiff(yaw * kY, -kX), kRound);
-  const Eigen::Matrix3d pitch = RotationFromEuler(EulerIntrinsicZYX{.pitch = kPi / 2});
+  const Eigen::Matrix3d pitch = RotationFromEuler(EulerIntrinsicZYX{.pitch = std::numbers::pi / 2});
   EXPECT_LT(MaxAbsDiff(pitch * kZ, kX), kRound);
-  const Eigen::Matrix3d roll = RotationFromEuler(EulerExtrinsicXYZ{.roll = kPi / 2});
+  const Eigen::Matrix3d roll = RotationFromEuler(EulerExtrinsicXYZ{.roll = std::numbers::pi / 2});
   EXPECT_LT(MaxAbsDiff(roll * kY, kZ), kRound);
   // Intrinsic yaw 90, then pitch 90 about the new y (the old -x): the body's x axis
   // ends up along the fixed -z and its z axis along the fixed y.
   const Eigen::Matrix3d yp =
-      RotationFromEuler(EulerIntrinsicZYX{.yaw = kPi / 2, .pitch = kPi / 2});
+      RotationFromEuler(EulerIntrinsicZYX{.yaw = std::numbers::pi / 2, .pitch = std::numbers::pi / 2});
   EXPECT_LT(MaxAbsDiff(yp * kX, -kZ), kRound);
   EXPECT_LT(MaxAbsDiff(yp * kZ, kY), kRound);
   const EulerIntrinsicZYX e = EulerIntrinsicZYXFromRotation(yaw);
-  EXPECT_NEAR(e.yaw, kPi / 2, 1e-15);
+  EXPECT_NEAR(e.yaw, std::numbers::pi / 2, 1e-15);
   EXPECT_NEAR(e.pitch, 0.0, 1e-15);
   EXPECT_NEAR(e.roll, 0.0, 1e-15);
 }
@@ -54,8 +53,8 @@ TEST(Euler, KnownQuarterTurns) {
 TEST(Euler, IntrinsicZYXRotatesAboutMovingAxes) {
   std::mt19937 rng(11);
   for (int i = 0; i < 2000; ++i) {
-    const EulerIntrinsicZYX e{Uniform(rng, -kPi, kPi), Uniform(rng, -kPi / 2, kPi / 2),
-                              Uniform(rng, -kPi, kPi)};
+    const EulerIntrinsicZYX e{Uniform(rng, -std::numbers::pi, std::numbers::pi), Uniform(rng, -std::numbers::pi / 2, std::numbers::pi / 2),
+                              Uniform(rng, -std::numbers::pi, std::numbers::pi)};
     // Build the body frame step by step: each turn is about an axis of the frame as it
     // is after the previous turns, expressed in the fixed frame.
     Eigen::Matrix3d frame = About(kZ, e.yaw);
@@ -68,8 +67,8 @@ TEST(Euler, IntrinsicZYXRotatesAboutMovingAxes) {
 TEST(Euler, ExtrinsicXYZRotatesAboutFixedAxes) {
   std::mt19937 rng(12);
   for (int i = 0; i < 2000; ++i) {
-    const EulerExtrinsicXYZ e{Uniform(rng, -kPi, kPi), Uniform(rng, -kPi / 2, kPi / 2),
-                              Uniform(rng, -kPi, kPi)};
+    const EulerExtrinsicXYZ e{Uniform(rng, -std::numbers::pi, std::numbers::pi), Uniform(rng, -std::numbers::pi / 2, std::numbers::pi / 2),
+                              Uniform(rng, -std::numbers::pi, std::numbers::pi)};
     const Eigen::Vector3d p = testing::RandomUnitVector(rng);
     // Turn the point about the fixed x, then the fixed y, then the fixed z.
     const Eigen::Vector3d moved =
@@ -83,8 +82,8 @@ TEST(Euler, ExtrinsicXYZRotatesAboutFixedAxes) {
 TEST(Euler, Seed000ExtrinsicXYZEqualsIntrinsicZYX) {
   std::mt19937 rng(13);
   for (int i = 0; i < 5000; ++i) {
-    const double alpha = Uniform(rng, -kPi, kPi), beta = Uniform(rng, -kPi, kPi),
-                 gamma = Uniform(rng, -kPi, kPi);
+    const double alpha = Uniform(rng, -std::numbers::pi, std::numbers::pi), beta = Uniform(rng, -std::numbers::pi, std::numbers::pi),
+                 gamma = Uniform(rng, -std::numbers::pi, std::numbers::pi);
     const EulerExtrinsicXYZ extrinsic{.roll = alpha, .pitch = beta, .yaw = gamma};
     const EulerIntrinsicZYX intrinsic{.yaw = gamma, .pitch = beta, .roll = alpha};
     EXPECT_LT(MaxAbsDiff(RotationFromEuler(extrinsic), RotationFromEuler(intrinsic)),
@@ -106,8 +105,8 @@ TEST(Euler, Seed000ExtrinsicXYZEqualsIntrinsicZYX) {
 TEST(Euler, Seed000PrintedEquationsAsDocumented) {
   std::mt19937 rng(14);
   for (int i = 0; i < 1000; ++i) {
-    const double a = Uniform(rng, -kPi, kPi), b = Uniform(rng, -1.5, 1.5),
-                 g = Uniform(rng, -kPi, kPi);
+    const double a = Uniform(rng, -std::numbers::pi, std::numbers::pi), b = Uniform(rng, -1.5, 1.5),
+                 g = Uniform(rng, -std::numbers::pi, std::numbers::pi);
     const Eigen::Matrix3d eq7 = About(kZ, g) * About(kY, b) * About(kX, a);
     EXPECT_LT(MaxAbsDiff(RotationFromEuler(EulerIntrinsicZYX{g, b, a}), eq7), 1e-14);
     EXPECT_LT(MaxAbsDiff(eq7.transpose(), About(kX, -a) * About(kY, -b) * About(kZ, -g)),
@@ -138,9 +137,9 @@ TEST(Euler, OutputIsARotation) {
 TEST(Euler, AnglesRoundTripAwayFromGimbalLock) {
   std::mt19937 rng(16);
   for (int i = 0; i < 10000; ++i) {
-    const EulerIntrinsicZYX e{Uniform(rng, -kPi, kPi),
-                              Uniform(rng, -kPi / 2 + 1e-3, kPi / 2 - 1e-3),
-                              Uniform(rng, -kPi, kPi)};
+    const EulerIntrinsicZYX e{Uniform(rng, -std::numbers::pi, std::numbers::pi),
+                              Uniform(rng, -std::numbers::pi / 2 + 1e-3, std::numbers::pi / 2 - 1e-3),
+                              Uniform(rng, -std::numbers::pi, std::numbers::pi)};
     const EulerIntrinsicZYX back = EulerIntrinsicZYXFromRotation(RotationFromEuler(e));
     EXPECT_NEAR(back.yaw, e.yaw, 1e-11);
     EXPECT_NEAR(back.pitch, e.pitch, 1e-11);
@@ -158,12 +157,12 @@ TEST(Euler, MatrixRoundTripAndRangesOverSO3) {
     const Eigen::Matrix3d r = RandomRotation(rng);
     const EulerIntrinsicZYX e = EulerIntrinsicZYXFromRotation(r);
     EXPECT_LT(MaxAbsDiff(RotationFromEuler(e), r), 1e-14);
-    EXPECT_GE(e.pitch, -kPi / 2);
-    EXPECT_LE(e.pitch, kPi / 2);
-    EXPECT_GT(e.yaw, -kPi);
-    EXPECT_LE(e.yaw, kPi);
-    EXPECT_GT(e.roll, -kPi);
-    EXPECT_LE(e.roll, kPi);
+    EXPECT_GE(e.pitch, -std::numbers::pi / 2);
+    EXPECT_LE(e.pitch, std::numbers::pi / 2);
+    EXPECT_GT(e.yaw, -std::numbers::pi);
+    EXPECT_LE(e.yaw, std::numbers::pi);
+    EXPECT_GT(e.roll, -std::numbers::pi);
+    EXPECT_LE(e.roll, std::numbers::pi);
     EXPECT_LT(MaxAbsDiff(RotationFromEuler(EulerExtrinsicXYZFromRotation(r)), r), 1e-14);
   }
 }
@@ -174,12 +173,12 @@ TEST(Euler, GimbalLockExact) {
   std::mt19937 rng(18);
   for (const double sign : {1.0, -1.0}) {
     for (int i = 0; i < 2000; ++i) {
-      const EulerIntrinsicZYX e{Uniform(rng, -kPi, kPi), sign * kPi / 2,
-                                Uniform(rng, -kPi, kPi)};
+      const EulerIntrinsicZYX e{Uniform(rng, -std::numbers::pi, std::numbers::pi), sign * std::numbers::pi / 2,
+                                Uniform(rng, -std::numbers::pi, std::numbers::pi)};
       const Eigen::Matrix3d r = RotationFromEuler(e);
       const EulerIntrinsicZYX back = EulerIntrinsicZYXFromRotation(r);
       EXPECT_EQ(back.roll, 0.0);
-      EXPECT_NEAR(back.pitch, sign * kPi / 2, 1e-15);
+      EXPECT_NEAR(back.pitch, sign * std::numbers::pi / 2, 1e-15);
       EXPECT_NEAR(WrapAngle(back.yaw - (e.yaw - sign * e.roll)), 0.0, 1e-14);
       EXPECT_LT(MaxAbsDiff(RotationFromEuler(back), r), 1e-14);
     }
@@ -190,7 +189,7 @@ TEST(Euler, GimbalLockExact) {
   const EulerIntrinsicZYX e = EulerIntrinsicZYXFromRotation(locked);
   EXPECT_EQ(e.roll, 0.0);
   EXPECT_EQ(e.yaw, 0.0);
-  EXPECT_EQ(e.pitch, kPi / 2);
+  EXPECT_EQ(e.pitch, std::numbers::pi / 2);
 }
 
 // Within 1e-9 (and closer) of the lock the individual angles are ill-conditioned, but
@@ -200,17 +199,17 @@ TEST(Euler, NearGimbalLock) {
   for (const double delta : {1e-6, 1e-9, -1e-9, 1e-12, 1e-13, 1e-15}) {
     for (const double sign : {1.0, -1.0}) {
       for (int i = 0; i < 500; ++i) {
-        const EulerIntrinsicZYX e{Uniform(rng, -kPi, kPi), sign * (kPi / 2 - delta),
-                                  Uniform(rng, -kPi, kPi)};
+        const EulerIntrinsicZYX e{Uniform(rng, -std::numbers::pi, std::numbers::pi), sign * (std::numbers::pi / 2 - delta),
+                                  Uniform(rng, -std::numbers::pi, std::numbers::pi)};
         const Eigen::Matrix3d r = RotationFromEuler(e);
         const EulerIntrinsicZYX back = EulerIntrinsicZYXFromRotation(r);
         // Inside the lock threshold, dropping roll costs up to kGimbalLockCosPitch.
         const double tolerance =
             std::abs(delta) < kGimbalLockCosPitch ? 2 * kGimbalLockCosPitch : kRound;
         EXPECT_LT(MaxAbsDiff(RotationFromEuler(back), r), tolerance) << delta;
-        EXPECT_LE(std::abs(back.pitch), kPi / 2);
+        EXPECT_LE(std::abs(back.pitch), std::numbers::pi / 2);
         // Beyond 90 degrees (delta < 0) the same rotation has pitch 90 - |delta|.
-        EXPECT_NEAR(back.pitch, sign * (kPi / 2 - std::abs(delta)), 1e-15) << delta;
+        EXPECT_NEAR(back.pitch, sign * (std::numbers::pi / 2 - std::abs(delta)), 1e-15) << delta;
       }
     }
   }
@@ -220,7 +219,7 @@ TEST(AngleAxis, MatchesEigenAndRoundTrips) {
   std::mt19937 rng(21);
   for (int i = 0; i < 10000; ++i) {
     const Eigen::Vector3d axis = testing::RandomUnitVector(rng);
-    const double angle = Uniform(rng, 0.0, kPi - 1e-6);
+    const double angle = Uniform(rng, 0.0, std::numbers::pi - 1e-6);
     const Eigen::Vector3d aa = axis * angle;
     const Eigen::Matrix3d r = RotationFromAngleAxis(aa);
     EXPECT_LT(MaxAbsDiff(r, About(axis, angle)), kRound);
@@ -236,7 +235,7 @@ TEST(AngleAxis, MatrixRoundTripOverSO3) {
   for (int i = 0; i < 10000; ++i) {
     const Eigen::Matrix3d r = RandomRotation(rng);
     const Eigen::Vector3d aa = AngleAxisFromRotation(r);
-    EXPECT_LE(aa.norm(), kPi + 1e-15);
+    EXPECT_LE(aa.norm(), std::numbers::pi + 1e-15);
     EXPECT_LT(MaxAbsDiff(RotationFromAngleAxis(aa), r), 1e-14);
   }
 }
@@ -259,9 +258,9 @@ TEST(AngleAxis, NearHalfTurn) {
   for (const double delta : {0.0, 1e-12, 1e-9, 1e-6}) {
     for (int i = 0; i < 500; ++i) {
       const Eigen::Vector3d axis = testing::RandomUnitVector(rng);
-      const Eigen::Matrix3d r = About(axis, kPi - delta);
+      const Eigen::Matrix3d r = About(axis, std::numbers::pi - delta);
       const Eigen::Vector3d aa = AngleAxisFromRotation(r);
-      EXPECT_NEAR(aa.norm(), kPi - delta, 1e-14) << delta;
+      EXPECT_NEAR(aa.norm(), std::numbers::pi - delta, 1e-14) << delta;
       // At pi the axis sign is arbitrary; the rotation is not.
       EXPECT_LT(MaxAbsDiff(RotationFromAngleAxis(aa), r), 1e-14) << delta;
       EXPECT_NEAR(std::abs(aa.normalized().dot(axis)), 1.0, 1e-12);

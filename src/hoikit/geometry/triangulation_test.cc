@@ -20,7 +20,6 @@ namespace {
 using testing::RandomUnitVector;
 using testing::Uniform;
 using Matrix34d = Eigen::Matrix<double, 3, 4>;
-constexpr double kPi = std::numbers::pi;
 
 // cam_from_world of an OpenCV camera at `centre` whose z axis points at `target`.
 Matrix34d LookAt(const Eigen::Vector3d& center, const Eigen::Vector3d& target,
@@ -79,7 +78,7 @@ TEST(TriangulatePoint, RecoversKnownPointsExactly) {
     EXPECT_THAT(r.point_in_world, testing::EigenNear(s.point, 1e-10));
     EXPECT_LT(r.rms_reprojection_error, 1e-11);
     EXPECT_GT(r.max_ray_angle, 0.0);
-    EXPECT_LE(r.max_ray_angle, kPi);
+    EXPECT_LE(r.max_ray_angle, std::numbers::pi);
   }
 }
 
@@ -326,7 +325,7 @@ TEST(TriangulatePoint, SmallRayAngle) {
   const TriangulationResult loose = TriangulatePoint(cams, obs);
   ASSERT_TRUE(loose.ok());
   EXPECT_NEAR(loose.max_ray_angle, std::atan2(0.01, 2.0), 1e-12);
-  ExpectFailure(TriangulatePoint(cams, obs, {.min_ray_angle = 1.5 * kPi / 180}),
+  ExpectFailure(TriangulatePoint(cams, obs, {.min_ray_angle = 1.5 * std::numbers::pi / 180}),
                 TriangulationStatus::kSmallRayAngle);
 }
 
@@ -348,9 +347,9 @@ TEST(TriangulatePoint, MisuseThrows) {
 }
 
 TEST(RayAngle, KnownValues) {
-  EXPECT_NEAR(RayAngle(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()), kPi / 2,
+  EXPECT_NEAR(RayAngle(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()), std::numbers::pi / 2,
               1e-15);
-  EXPECT_NEAR(RayAngle(Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-3, 0, 0)), kPi, 1e-15);
+  EXPECT_NEAR(RayAngle(Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-3, 0, 0)), std::numbers::pi, 1e-15);
   EXPECT_EQ(RayAngle(Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(0, 0, 5)), 0.0);
   EXPECT_EQ(RayAngle(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), 0.0);
   // Tiny angles to full relative precision (acos would give 0 below ~1e-8).
@@ -358,7 +357,7 @@ TEST(RayAngle, KnownValues) {
               1e-24);
   EXPECT_NEAR(TriangulationAngle(Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0),
                                  Eigen::Vector3d(0, 0, 1)),
-              kPi / 2, 1e-15);
+              std::numbers::pi / 2, 1e-15);
   std::mt19937 rng(61);
   for (int i = 0; i < 1000; ++i) {
     const Eigen::Vector3d a = RandomUnitVector(rng), b = RandomUnitVector(rng);

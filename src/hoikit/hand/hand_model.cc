@@ -7,8 +7,6 @@
 namespace hoikit {
 namespace {
 
-constexpr int kFingerBase[5] = {kThumbCmc, kIndexMcp, kMiddleMcp, kRingMcp, kPinkyMcp};
-
 }  // namespace
 
 HandShape AverageHandShape() {
@@ -99,7 +97,7 @@ std::array<Eigen::Vector3d, kNumHandKeypoints> HandKeypointsInHand(
   p[kThumbCmc] = shape.rest[kThumbCmc];
   const Eigen::Vector3d palmar = Eigen::Vector3d::UnitZ();
   for (int f = 0; f < 5; ++f) {
-    const int base = kFingerBase[f];
+    const int base = kFingerBaseKeypoint[f];
     // In-plane direction of the finger's proximal segment: for the fingers along the
     // metacarpal (wrist → MCP) turned by the abduction; the thumb leaves the CMC at
     // about 50° towards the radial side and 35° out of the palm (rest opposition).

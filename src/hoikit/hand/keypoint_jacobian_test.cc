@@ -13,18 +13,18 @@ namespace {
 // Full pose (48), betas (10), translation (3): the closed-form derivatives against
 // Ceres Jets through the templated forward pass (which a test of mesh_skinning_test.cc
 // checks against central differences).
-constexpr int kParameters = kMeshFullPoseDims + 10 + 3;
-using Jet = ceres::Jet<double, kParameters>;
+constexpr int kKeypointParameters = kMeshFullPoseDims + 10 + 3;
+using KeypointJet = ceres::KeypointJet<double, kKeypointParameters>;
 
 void ExpectDerivativesMatchJets(const HandMeshModel& model, double scale) {
   std::srand(11);
-  Eigen::Matrix<double, kParameters, 1> x =
-      scale * Eigen::Matrix<double, kParameters, 1>::Random();
+  Eigen::Matrix<double, kKeypointParameters, 1> x =
+      scale * Eigen::Matrix<double, kKeypointParameters, 1>::Random();
   x.tail<3>() << 0.05, -0.02, 0.3;
   x.segment<3>(3 * 5).setZero();  // one joint exactly at zero (the series branch)
-  std::array<Jet, kParameters> jets;
-  for (int i = 0; i < kParameters; ++i) jets[i] = Jet(x(i), i);
-  const PosedHandSkeleton<Jet> skeleton =
+  std::array<KeypointJet, kKeypointParameters> jets;
+  for (int i = 0; i < kKeypointParameters; ++i) jets[i] = KeypointJet(x(i), i);
+  const PosedHandSkeleton<KeypointJet> skeleton =
       PoseHandSkeleton(model, jets.data(), jets.data() + 48, jets.data() + 58);
   const auto expected = PosedHandKeypoints(model, skeleton, jets.data() + 48);
   const HandKeypointDerivatives d =
@@ -32,9 +32,9 @@ void ExpectDerivativesMatchJets(const HandMeshModel& model, double scale) {
   ASSERT_EQ(d.d_shape.cols(), 10);
   for (int k = 0; k < kNumHandKeypoints; ++k) {
     for (int c = 0; c < 3; ++c) {
-      const Jet& e = expected[k](c);
+      const KeypointJet& e = expected[k](c);
       ASSERT_NEAR(d.keypoints[k](c), e.a, 1e-15) << "keypoint " << k;
-      for (int i = 0; i < kParameters; ++i) {
+      for (int i = 0; i < kKeypointParameters; ++i) {
         const double got = i < 48    ? d.d_full_pose(3 * k + c, i)
                            : i < 58 ? d.d_shape(3 * k + c, i - 48)
                                     : (i - 58 == c ? 1.0 : 0.0);

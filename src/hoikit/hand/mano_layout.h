@@ -24,6 +24,11 @@ inline constexpr int kMeshPoseFeatures =
 inline constexpr int kMeshTips = 5;                             // thumb .. pinky
 inline constexpr int kMeshKeypoints = kMeshJoints + kMeshTips;  // 21
 
+// MANO joints of each finger in hoikit's finger order (0 thumb .. 4 pinky): its base,
+// middle and distal joint.
+inline constexpr int kManoJointsOfFinger[5][3] = {
+    {13, 14, 15}, {1, 2, 3}, {4, 5, 6}, {10, 11, 12}, {7, 8, 9}};
+
 // Parent of each MANO joint (-1 for the wrist): kintree_table[0] of MANO's files.
 inline constexpr std::array<int, kMeshJoints> kManoParents = {
     -1, 0, 1, 2, 0, 4, 5, 0, 7, 8, 0, 10, 11, 0, 13, 14};

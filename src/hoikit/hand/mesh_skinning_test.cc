@@ -153,8 +153,8 @@ TEST(MeshSkinning, RejectsSpacesAndParametersThatDoNotFit) {
 
 // Ceres Jets through the whole pass: the values are the double pass's, the derivatives
 // central differences'.
-constexpr int kParameters = 3 + 45 + 10 + 3;
-using Jet = ceres::Jet<double, kParameters>;
+constexpr int kSkinningParameters = 3 + 45 + 10 + 3;
+using SkinningJet = ceres::SkinningJet<double, kSkinningParameters>;
 
 template <typename T>
 std::array<Vector3T<T>, kNumHandKeypoints + 2> Evaluate(const HandMeshModel& model,
@@ -173,17 +173,17 @@ std::array<Vector3T<T>, kNumHandKeypoints + 2> Evaluate(const HandMeshModel& mod
 
 TEST(MeshSkinning, JetsMatchDoublesAndCentralDifferences) {
   const HandMeshModel model(StandInHandArrays(HandSide::kRight));
-  Eigen::Matrix<double, kParameters, 1> x =
-      0.4 * Eigen::Matrix<double, kParameters, 1>::Random();
+  Eigen::Matrix<double, kSkinningParameters, 1> x =
+      0.4 * Eigen::Matrix<double, kSkinningParameters, 1>::Random();
   x.tail<3>() << 0.05, -0.02, 0.3;
   const int vertex = 250;
-  std::array<Jet, kParameters> jets;
-  for (int i = 0; i < kParameters; ++i) jets[i] = Jet(x(i), i);
+  std::array<SkinningJet, kSkinningParameters> jets;
+  for (int i = 0; i < kSkinningParameters; ++i) jets[i] = SkinningJet(x(i), i);
   const auto with_jets = Evaluate(model, jets.data(), vertex);
   const auto with_doubles = Evaluate(model, x.data(), vertex);
   const double h = 1e-6;
-  for (int i = 0; i < kParameters; ++i) {
-    Eigen::Matrix<double, kParameters, 1> plus = x, minus = x;
+  for (int i = 0; i < kSkinningParameters; ++i) {
+    Eigen::Matrix<double, kSkinningParameters, 1> plus = x, minus = x;
     plus(i) += h;
     minus(i) -= h;
     const auto up = Evaluate(model, plus.data(), vertex);

@@ -5,25 +5,21 @@
 #include <vector>
 
 #include "hoikit/hand/hand_model.h"
+#include "hoikit/hand/mano_layout.h"
 
 namespace hoikit {
 namespace {
 
-constexpr int kBaseKeypoint[5] = {kThumbCmc, kIndexMcp, kMiddleMcp, kRingMcp, kPinkyMcp};
-// MANO joints of each finger (0 thumb .. 4 pinky): base, middle, distal joint.
-constexpr int kManoFinger[5][3] = {
-    {13, 14, 15}, {1, 2, 3}, {4, 5, 6}, {10, 11, 12}, {7, 8, 9}};
-
 // Moves finger f's four keypoints (base .. tip) by `offset`.
 void TranslateFinger(StandInGeometry* g, int f, const Eigen::Vector3d& offset) {
-  for (int i = 0; i < 4; ++i) g->joints[kBaseKeypoint[f] + i] += offset;
+  for (int i = 0; i < 4; ++i) g->joints[kFingerBaseKeypoint[f] + i] += offset;
 }
 
 // Scales finger f's keypoints beyond its base about the base.
 void ScaleFinger(StandInGeometry* g, int f, double s) {
-  const Eigen::Vector3d base = g->joints[kBaseKeypoint[f]];
+  const Eigen::Vector3d base = g->joints[kFingerBaseKeypoint[f]];
   for (int i = 1; i < 4; ++i) {
-    Eigen::Vector3d& p = g->joints[kBaseKeypoint[f] + i];
+    Eigen::Vector3d& p = g->joints[kFingerBaseKeypoint[f] + i];
     p = base + s * (p - base);
   }
 }
@@ -54,9 +50,9 @@ RowMatrixXd PcaBasis(const StandInFrames& frames) {
   Eigen::VectorXd& close = synergy();
   for (int f = 1; f <= 4; ++f) {
     const Eigen::Vector3d a = FlexionAxis(frames, f);
-    AddRotation(&close, kManoFinger[f][0], a, 1.0);
-    AddRotation(&close, kManoFinger[f][1], a, 1.1);
-    AddRotation(&close, kManoFinger[f][2], a, 0.7);
+    AddRotation(&close, kManoJointsOfFinger[f][0], a, 1.0);
+    AddRotation(&close, kManoJointsOfFinger[f][1], a, 1.1);
+    AddRotation(&close, kManoJointsOfFinger[f][2], a, 0.7);
   }
   AddRotation(&close, 13, FlexionAxis(frames, 0), 0.3);
   AddRotation(&close, 14, FlexionAxis(frames, 0), 0.5);
@@ -64,7 +60,7 @@ RowMatrixXd PcaBasis(const StandInFrames& frames) {
   Eigen::VectorXd& spread = synergy();
   const double spread_amount[5] = {0.0, 1.0, 0.0, -0.6, -1.2};
   for (int f = 1; f <= 4; ++f) {
-    AddRotation(&spread, kManoFinger[f][0], towards_thumb, spread_amount[f]);
+    AddRotation(&spread, kManoJointsOfFinger[f][0], towards_thumb, spread_amount[f]);
   }
   Eigen::VectorXd& oppose = synergy();
   AddRotation(&oppose, 13, FlexionAxis(frames, 0), 0.8);
@@ -73,19 +69,19 @@ RowMatrixXd PcaBasis(const StandInFrames& frames) {
   Eigen::VectorXd& point = synergy();
   for (int f = 1; f <= 4; ++f) {
     for (int j = 0; j < 3; ++j) {
-      AddRotation(&point, kManoFinger[f][j], FlexionAxis(frames, f), f == 1 ? -1.0 : 1.0);
+      AddRotation(&point, kManoJointsOfFinger[f][j], FlexionAxis(frames, f), f == 1 ? -1.0 : 1.0);
     }
   }
   Eigen::VectorXd& pinch = synergy();
   for (int j = 0; j < 3; ++j) {
-    AddRotation(&pinch, kManoFinger[0][j], FlexionAxis(frames, 0), 0.6);
-    AddRotation(&pinch, kManoFinger[1][j], FlexionAxis(frames, 1), j == 1 ? 0.9 : 0.6);
+    AddRotation(&pinch, kManoJointsOfFinger[0][j], FlexionAxis(frames, 0), 0.6);
+    AddRotation(&pinch, kManoJointsOfFinger[1][j], FlexionAxis(frames, 1), j == 1 ? 0.9 : 0.6);
   }
   Eigen::VectorXd& hook = synergy();
   for (int f = 1; f <= 4; ++f) {
-    AddRotation(&hook, kManoFinger[f][0], FlexionAxis(frames, f), -0.4);
-    AddRotation(&hook, kManoFinger[f][1], FlexionAxis(frames, f), 1.2);
-    AddRotation(&hook, kManoFinger[f][2], FlexionAxis(frames, f), 1.0);
+    AddRotation(&hook, kManoJointsOfFinger[f][0], FlexionAxis(frames, f), -0.4);
+    AddRotation(&hook, kManoJointsOfFinger[f][1], FlexionAxis(frames, f), 1.2);
+    AddRotation(&hook, kManoJointsOfFinger[f][2], FlexionAxis(frames, f), 1.0);
   }
   for (int i = 0; i < kMeshHandPoseDims; ++i) {
     rows.push_back(Eigen::VectorXd::Unit(kMeshHandPoseDims, i));
@@ -106,9 +102,9 @@ Eigen::VectorXd RelaxedMean(const StandInFrames& frames) {
   Eigen::VectorXd mean = Eigen::VectorXd::Zero(kMeshHandPoseDims);
   for (int f = 1; f <= 4; ++f) {
     const double more = 0.05 * (f - 1);  // the ulnar fingers curl a little more
-    AddRotation(&mean, kManoFinger[f][0], FlexionAxis(frames, f), 0.25 + more);
-    AddRotation(&mean, kManoFinger[f][1], FlexionAxis(frames, f), 0.35 + more);
-    AddRotation(&mean, kManoFinger[f][2], FlexionAxis(frames, f), 0.2 + more);
+    AddRotation(&mean, kManoJointsOfFinger[f][0], FlexionAxis(frames, f), 0.25 + more);
+    AddRotation(&mean, kManoJointsOfFinger[f][1], FlexionAxis(frames, f), 0.35 + more);
+    AddRotation(&mean, kManoJointsOfFinger[f][2], FlexionAxis(frames, f), 0.2 + more);
   }
   AddRotation(&mean, 13, FlexionAxis(frames, 0), 0.15);
   AddRotation(&mean, 14, FlexionAxis(frames, 0), 0.2);
@@ -175,14 +171,14 @@ StandInGeometry ShapedStandInGeometry(const StandInGeometry& base, int direction
     }
     case 1:  // palm width: the finger bases move sideways, the palm widens
       for (int f = 0; f < 5; ++f) {
-        TranslateFinger(&g, f, {0.05 * amount * base.joints[kBaseKeypoint[f]].x(), 0, 0});
+        TranslateFinger(&g, f, {0.05 * amount * base.joints[kFingerBaseKeypoint[f]].x(), 0, 0});
       }
       g.wrist_half_width *= 1.0 + 0.05 * amount;
       g.knuckle_half_width *= 1.0 + 0.05 * amount;
       break;
     case 2:  // palm length: the finger bases move distally
       for (int f = 0; f < 5; ++f) {
-        TranslateFinger(&g, f, {0, 0.05 * amount * base.joints[kBaseKeypoint[f]].y(), 0});
+        TranslateFinger(&g, f, {0, 0.05 * amount * base.joints[kFingerBaseKeypoint[f]].y(), 0});
       }
       break;
     case 3:

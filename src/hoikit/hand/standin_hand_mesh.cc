@@ -21,11 +21,6 @@ constexpr int kUlnar = 13;
 constexpr int Palmar(int i) { return 26 - i; }
 constexpr int kRadial = 27;
 
-// MANO joints of each finger (0 thumb .. 4 pinky): base, middle, distal joint.
-constexpr int kManoFinger[5][3] = {
-    {13, 14, 15}, {1, 2, 3}, {4, 5, 6}, {10, 11, 12}, {7, 8, 9}};
-// hoikit keypoint of each finger's base (thumb CMC, finger MCPs); +1..+3 follow it.
-constexpr int kBaseKeypoint[5] = {kThumbCmc, kIndexMcp, kMiddleMcp, kRingMcp, kPinkyMcp};
 
 StandInVertexRole Bone(int joint) {
   StandInVertexRole role;
@@ -123,7 +118,7 @@ void KnuckleRing(const StandInGeometry& g, const StandInFrames& frames,
       columns[4].second = 213.75;
       columns.insert(columns.begin() + 4, {kUlnar, 180.0});
     }
-    const Eigen::Vector3d& mcp = g.joints[kBaseKeypoint[f]];
+    const Eigen::Vector3d& mcp = g.joints[kFingerBaseKeypoint[f]];
     for (const auto& [column, angle] : columns) {
       (*position)[column] += RingPoint(frames, f, mcp, g.knuckle_half_width,
                                        g.knuckle_half_thickness, angle);
@@ -136,7 +131,7 @@ void KnuckleRing(const StandInGeometry& g, const StandInFrames& frames,
     (*role)[c] = Blend(0, -1, 0.0);
   }
   for (int f = 1; f <= 4; ++f) {
-    const int mcp_joint = kManoFinger[f][0];
+    const int mcp_joint = kManoJointsOfFinger[f][0];
     for (int c : (*finger_columns)[f]) {
       StandInVertexRole& r = (*role)[c];
       if (shared[c] == 1) {
@@ -200,7 +195,7 @@ StandInFrames StandInFramesOf(const StandInGeometry& g) {
   StandInFrames frames;
   for (int f = 0; f < 5; ++f) {
     const Eigen::Vector3d d =
-        (g.joints[kBaseKeypoint[f] + 3] - g.joints[kBaseKeypoint[f]]).normalized();
+        (g.joints[kFingerBaseKeypoint[f] + 3] - g.joints[kFingerBaseKeypoint[f]]).normalized();
     frames.distal[f] = d;
     if (f == 0) {  // the thumb: first axis towards the fingers (+y)
       const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
@@ -239,7 +234,7 @@ StandInMesh BuildStandInMesh(const StandInGeometry& g, const StandInFrames& fram
         const double t = kStation[s - 2];
         p = (1.0 - t) * wrist + t * knuckle[c];
         if (c == Dorsal(0) || c == Palmar(0) || c == kRadial) {
-          role = Blend(0, kManoFinger[0][0], 0.3);
+          role = Blend(0, kManoJointsOfFinger[0][0], 0.3);
         }
       } else {
         p = knuckle[c];
@@ -260,8 +255,8 @@ StandInMesh BuildStandInMesh(const StandInGeometry& g, const StandInFrames& fram
   b.Regress(0, palm[1]);
 
   for (int f = 0; f < 5; ++f) {
-    const int* joint = kManoFinger[f];
-    const int k = kBaseKeypoint[f];
+    const int* joint = kManoJointsOfFinger[f];
+    const int k = kFingerBaseKeypoint[f];
     const Eigen::Vector3d& base = g.joints[k];
     const Eigen::Vector3d& middle = g.joints[k + 1];
     const Eigen::Vector3d& distal = g.joints[k + 2];

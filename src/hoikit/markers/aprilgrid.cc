@@ -11,7 +11,7 @@
 namespace hoikit {
 namespace {
 
-constexpr const char* kForm =
+constexpr const char* kAprilGridForm =
     "write aprilgrid:COLSxROWS:TAG_M:SPACING with COLSxROWS the tags, the tag side in "
     "metres and the gap between tags over the tag side (Kalibr's tagSpacing), e.g. "
     "aprilgrid:6x6:0.088:0.3";
@@ -68,9 +68,9 @@ AprilGrid AprilGrid::Parse(std::string_view text) {
                   ParseSpecSize(f[1], &grid.cols, &grid.rows) &&
                   ParseSpecPositive(f[2], &grid.tag_m) &&
                   ParseSpecPositive(f[3], &grid.spacing);
-  if (!ok) ThrowUsage("invalid board '" + std::string(text) + "'", kForm);
+  if (!ok) ThrowUsage("invalid board '" + std::string(text) + "'", kAprilGridForm);
   const auto [field, what] = FirstMistake(grid);
-  if (!field.empty()) ThrowUsage("board '" + std::string(text) + "': " + what, kForm);
+  if (!field.empty()) ThrowUsage("board '" + std::string(text) + "': " + what, kAprilGridForm);
   return grid;
 }
 

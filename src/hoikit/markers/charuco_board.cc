@@ -10,7 +10,7 @@
 namespace hoikit {
 namespace {
 
-constexpr const char* kForm =
+constexpr const char* kCharucoForm =
     "write charuco:COLSxROWS:SQUARE_M:MARKER_M:DICT[:legacy] with COLSxROWS the "
     "squares, the square and marker sides in metres and an OpenCV dictionary, e.g. "
     "charuco:9x7:0.06:0.045:DICT_6X6_1000";
@@ -105,11 +105,11 @@ CharucoBoard CharucoBoard::Parse(std::string_view text) {
                   f[0] == "charuco" && ParseSpecSize(f[1], &board.cols, &board.rows) &&
                   ParseSpecPositive(f[2], &board.square_m) &&
                   ParseSpecPositive(f[3], &board.marker_m) && !f[4].empty();
-  if (!ok) ThrowUsage("invalid board '" + std::string(text) + "'", kForm);
+  if (!ok) ThrowUsage("invalid board '" + std::string(text) + "'", kCharucoForm);
   board.dictionary = std::string(f[4]);
   board.legacy = f.size() == 6;
   const auto [field, what] = FirstMistake(board);
-  if (!field.empty()) ThrowUsage("board '" + std::string(text) + "': " + what, kForm);
+  if (!field.empty()) ThrowUsage("board '" + std::string(text) + "': " + what, kCharucoForm);
   return board;
 }
 

@@ -14,7 +14,7 @@
 namespace hoikit {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoMatch = std::numeric_limits<double>::infinity();  // no pair found yet
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using Key = std::tuple<int, int, int>;  // scene, image, object
@@ -29,7 +29,7 @@ std::string Describe(const Key& k) {
 InstanceResult Missing(const Key& k) {
   InstanceResult r;
   std::tie(r.scene_id, r.image_id, r.object_id) = k;
-  r.add = r.adds = kInf;
+  r.add = r.adds = kNoMatch;
   r.rotation_error = r.translation_error = kNaN;
   return r;
 }
@@ -151,7 +151,7 @@ ObjectEvalSummary EvaluateObjects(const std::vector<PoseRecord>& gt,
       // Greedy: the unmatched instance with the smallest ADD-S.
       std::size_t best = truths.size();
       if (truths.size() == 1) best = 0;
-      double best_adds = kInf;
+      double best_adds = kNoMatch;
       for (std::size_t t = 0; t < truths.size() && truths.size() > 1; ++t) {
         if (taken[t]) continue;
         const double e = AddSError(est->pose, truths[t]->pose, model);

@@ -15,7 +15,6 @@ using testing::Angles;
 using testing::GraspWorld;
 using testing::MakeGraspSteps;
 
-constexpr double kPi = std::numbers::pi;
 
 ComFromForcesOptions Model(ThumbShear along, ThumbShear across) {
   ComFromForcesOptions o;
@@ -29,7 +28,7 @@ ComFromForcesOptions Model(ThumbShear along, ThumbShear across) {
 // axes that are the object's (the fingers lie along x on the +z face).
 TEST(ComFromForces, ExactUnderItsContactModel) {
   GraspWorld w;
-  w.angles_rad = Angles(20, 2 * kPi);
+  w.angles_rad = Angles(20, 2 * std::numbers::pi);
   std::mt19937 rng(1);
   const ComFromForces e = EstimateComFromForces(
       MakeGraspSteps(w, &rng), Model(ThumbShear::kNone, ThumbShear::kNone));
@@ -54,7 +53,7 @@ TEST(ComFromForces, ExactUnderItsContactModel) {
 // With any friction at the thumb only the mass is determined.
 TEST(ComFromForces, ThumbShearHidesTheHeight) {
   GraspWorld w;
-  w.angles_rad = Angles(20, 2 * kPi);
+  w.angles_rad = Angles(20, 2 * std::numbers::pi);
   w.thumb_shear_share = 0.2;
   std::mt19937 rng(2);
   const std::vector<GraspStep> steps = MakeGraspSteps(w, &rng);
@@ -85,7 +84,7 @@ TEST(ComFromForces, ThumbShearHidesTheHeight) {
 TEST(ComFromForces, FingersInALineLeaveAcrossOpen) {
   GraspWorld w;
   w.fingers_in_line = true;
-  w.angles_rad = Angles(20, 2 * kPi);
+  w.angles_rad = Angles(20, 2 * std::numbers::pi);
   std::mt19937 rng(6);
   const std::vector<GraspStep> steps = MakeGraspSteps(w, &rng);
   const ComFromForces e =
@@ -121,7 +120,7 @@ TEST(ComFromForces, TooLittleRotationIsNotIdentifiable) {
   EXPECT_EQ(still.condition_number, 0.0);
   EXPECT_NE(still.components[3].reason.find("not determined"), std::string::npos);
 
-  w.angles_rad = Angles(4, 2 * kPi / 180);  // 1.5 degrees in all
+  w.angles_rad = Angles(4, 2 * std::numbers::pi / 180);  // 1.5 degrees in all
   const ComFromForces small = EstimateComFromForces(MakeGraspSteps(w, &rng), o);
   EXPECT_EQ(small.rank, still.rank + 1);  // the height is determined, if poorly
   EXPECT_GT(small.determined_condition_number, 20 * still.determined_condition_number)
@@ -139,7 +138,7 @@ TEST(ComFromForces, TooLittleRotationIsNotIdentifiable) {
 TEST(ComFromForces, CovarianceMatchesTheScatter) {
   GraspWorld w;
   w.noise_n = 0.02;
-  w.angles_rad = Angles(20, 2 * kPi);
+  w.angles_rad = Angles(20, 2 * std::numbers::pi);
   ComFromForcesOptions o = Model(ThumbShear::kNone, ThumbShear::kNone);
   o.contact_sigma_m = 0;  // the points are exact here
   o.normal_sigma_rad = 0;

@@ -12,7 +12,7 @@
 namespace hoikit {
 namespace {
 
-constexpr double kRel = 1e-12;
+constexpr double kClosedFormRel = 1e-12;
 
 // A cube of side a about one of its corners: I = m a^2 [2/3 on the diagonal, -1/4 off].
 TEST(MassProperties, ParallelAxisToACorner) {
@@ -22,7 +22,7 @@ TEST(MassProperties, ParallelAxisToACorner) {
   Eigen::Matrix3d truth = Eigen::Matrix3d::Constant(-0.25 * m * a * a);
   truth.diagonal().setConstant(2.0 / 3.0 * m * a * a);
   const Eigen::Matrix3d about_corner = InertiaAboutPoint(cube, Eigen::Vector3d::Zero());
-  EXPECT_LT((about_corner - truth).norm() / truth.norm(), kRel);
+  EXPECT_LT((about_corner - truth).norm() / truth.norm(), kClosedFormRel);
 }
 
 // ExpressIn moves the centre and rotates the tensor; its inverse brings both back,
@@ -39,14 +39,14 @@ TEST(MassProperties, FrameChangeRoundTrip) {
     EXPECT_LT((back.com_in_object - body.com_in_object).norm(), 1e-15);
     EXPECT_LT((back.inertia_about_com - body.inertia_about_com).norm() /
                   body.inertia_about_com.norm(),
-              kRel);
+              kClosedFormRel);
     const Eigen::Vector3d p_in_object(0.05, 0.0, -0.01);
     const Eigen::Matrix3d r = box_from_object.RotationMatrix();
     const Eigen::Matrix3d about_p_in_box =
         InertiaAboutPoint(in_box, box_from_object * p_in_object);
     const Eigen::Matrix3d expected =
         r * InertiaAboutPoint(body, p_in_object) * r.transpose();
-    EXPECT_LT((about_p_in_box - expected).norm() / expected.norm(), kRel);
+    EXPECT_LT((about_p_in_box - expected).norm() / expected.norm(), kClosedFormRel);
   }
 }
 
@@ -61,15 +61,15 @@ TEST(MassProperties, CompositeWithCavities) {
   const double mc = rho * a * a * a, mh = rho * std::numbers::pi * r * r * a;
   const double m = mc - mh;
   const double cx = -mh * dx / m;
-  EXPECT_LT(std::abs(body.mass_kg - m) / m, kRel);
-  EXPECT_LT((body.com_in_object - Eigen::Vector3d(cx, 0, 0)).norm(), kRel * std::abs(cx));
+  EXPECT_LT(std::abs(body.mass_kg - m) / m, kClosedFormRel);
+  EXPECT_LT((body.com_in_object - Eigen::Vector3d(cx, 0, 0)).norm(), kClosedFormRel * std::abs(cx));
   Eigen::Matrix3d truth = Eigen::Matrix3d::Zero();
   const double ic = mc * a * a / 6;  // cube about its centre, every axis
   truth(0, 0) = ic + mc * 0 - (mh * (3 * r * r + a * a) / 12);
   truth(1, 1) =
       ic + mc * cx * cx - (mh * (3 * r * r + a * a) / 12 + mh * (dx - cx) * (dx - cx));
   truth(2, 2) = ic + mc * cx * cx - (mh * r * r / 2 + mh * (dx - cx) * (dx - cx));
-  EXPECT_LT((body.inertia_about_com - truth).norm() / truth.norm(), kRel);
+  EXPECT_LT((body.inertia_about_com - truth).norm() / truth.norm(), kClosedFormRel);
 }
 
 TEST(MassProperties, CavityLargerThanTheBodyIsRefused) {
@@ -85,7 +85,7 @@ TEST(MassProperties, PrincipalAxesOfARotatedTensor) {
   const Eigen::Vector3d moments(1e-5, 3e-5, 3.5e-5);
   const Eigen::Matrix3d r = testing::RandomRotation(rng);
   const PrincipalInertia p = PrincipalAxes(r * moments.asDiagonal() * r.transpose());
-  EXPECT_LT((p.moments - moments).norm() / moments.norm(), kRel);
+  EXPECT_LT((p.moments - moments).norm() / moments.norm(), kClosedFormRel);
   EXPECT_NEAR(p.axes.determinant(), 1.0, 1e-12);
   for (int k = 0; k < 3; ++k)
     EXPECT_NEAR(std::abs(p.axes.col(k).dot(r.col(k))), 1.0, 1e-9);

@@ -11,7 +11,7 @@
 namespace hoikit {
 namespace {
 
-constexpr double kRel = 1e-12;
+constexpr double kModuleSumRel = 1e-12;
 
 ModularObjectConfig SeedObject() {
   ModularObjectConfig c;
@@ -59,10 +59,10 @@ TEST(ModularObject, WeighedShellWithBars) {
   const MassProperties truth = ByMomentsAboutOrigin(parts);
   EXPECT_NEAR(m.total.mass_kg, 0.085 + 6 * 7870 * 0.005 * 0.005 * 0.04, 1e-15);
   EXPECT_LT((m.total.com_in_object - truth.com_in_object).norm(),
-            kRel * truth.com_in_object.norm());
+            kModuleSumRel * truth.com_in_object.norm());
   EXPECT_LT((m.total.inertia_about_com - truth.inertia_about_com).norm() /
                 truth.inertia_about_com.norm(),
-            kRel);
+            kModuleSumRel);
   EXPECT_EQ(m.insert_mass_kg.size(), 6u);
   EXPECT_DOUBLE_EQ(m.shell_mass_kg, 0.085);
   // Cavity 0 is the corner at -x, -y.
@@ -105,9 +105,9 @@ TEST(ModularObject, VoidsAgreeWithTheMeshOfTheHollowShell) {
                      false});
   }
   const MassProperties truth = CombineParts(parts);
-  EXPECT_LT(std::abs(m.total.mass_kg - truth.mass_kg) / truth.mass_kg, kRel);
+  EXPECT_LT(std::abs(m.total.mass_kg - truth.mass_kg) / truth.mass_kg, kModuleSumRel);
   EXPECT_LT((m.total.com_in_object - truth.com_in_object).norm(),
-            kRel * truth.com_in_object.norm());
+            kModuleSumRel * truth.com_in_object.norm());
   EXPECT_LT((m.total.inertia_about_com - truth.inertia_about_com).norm() /
                 truth.inertia_about_com.norm(),
             1e-11);

@@ -8,6 +8,7 @@
 #include "hoikit/core/random.h"
 #include "hoikit/pipeline/acquire_session.h"
 #include "hoikit/pipeline/simulate_box_files.h"
+#include "hoikit/pipeline/simulate_box_stage.h"
 #include "hoikit/sim/calib_views.h"
 #include "hoikit/sim/render.h"
 
@@ -15,14 +16,6 @@ namespace hoikit {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The image seeds of `hoikit simulate box` (pipeline/simulate_box_stage.cc): one
-// stream per (kind, camera, index); the equality is tested.
-std::uint64_t ImageSeed(std::uint64_t seed, int kind, int camera, int index) {
-  return Mix64(seed * 1000003ULL + static_cast<std::uint64_t>(kind) * 7919ULL +
-               static_cast<std::uint64_t>(camera) * 104729ULL +
-               static_cast<std::uint64_t>(index));
-}
 
 const BoxSessionOptions& Checked(const BoxSessionOptions& options) {
   options.Check();
@@ -103,7 +96,7 @@ cv::Mat VirtualBox::Render(int camera, const FrameRequest& request) const {
     }
     const Scene scene = MakeCalibScene(options_.calib, board_poses_[camera][request.index]);
     return RenderImage(scene, rays_[camera], Rigid3d(), options_.render,
-                       ImageSeed(options_.world.seed, 1, camera, request.index));
+                       BoxImageSeed(options_.world.seed, 1, camera, request.index));
   }
   const int step = request.kind == FrameKind::kCapture
                        ? StepAt(request.position, request.steps_per_rev)
@@ -112,7 +105,7 @@ cv::Mat VirtualBox::Render(int camera, const FrameRequest& request) const {
   const int kind = request.kind == FrameKind::kCapture ? 2 : 3;
   const int index = request.kind == FrameKind::kCapture ? step : request.index;
   return RenderImage(world_.SceneAtStep(step), rays_[camera], cam.cam_from_rig,
-                     options_.render, ImageSeed(options_.world.seed, kind, camera, index));
+                     options_.render, BoxImageSeed(options_.world.seed, kind, camera, index));
 }
 
 SessionSpec VirtualBox::WriteTruth(const SessionLayout& layout, int calib_views) const {

@@ -4,8 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include "hoikit/core/error.h"
-#include "hoikit/io/base/whole_file.h"
+#include "hoikit/core/input_file.h"
 #include "hoikit/io/acquisition/forces_raw_csv.h"
+#include "hoikit/io/base/whole_file.h"
 #include "hoikit/io/physics/contact_forces_csv.h"
 #include "hoikit/io/physics/forces_csv.h"
 #include "hoikit/io/physics/mass_properties_yaml.h"
@@ -46,15 +47,11 @@ class FileList {
   std::vector<std::pair<fs::path, std::string>> files_;
 };
 
-void RequireFile(const fs::path& path, const std::string& hint) {
-  if (!fs::exists(path)) ThrowBadInput("missing file", {path.string()}, hint);
-}
-
 std::map<std::pair<int, std::string>, DatasetContact> ReadContacts(
     const SessionLayout& layout, bool truth, FileList* files) {
   std::map<std::pair<int, std::string>, DatasetContact> out;
   if (truth) {
-    RequireFile(layout.TrueContactForces(),
+    RequireInputFile(layout.TrueContactForces(),
                 "a synthetic session has it; leave out --truth");
     files->Add(layout.TrueContactForces());
     for (const ContactForceRow& r : ReadContactForcesCsv(layout.TrueContactForces())) {
@@ -63,7 +60,7 @@ std::map<std::pair<int, std::string>, DatasetContact> ReadContacts(
     return out;
   }
   const fs::path path = layout.Results().Contacts();
-  RequireFile(path, "run hoikit track first");
+  RequireInputFile(path, "run hoikit track first");
   files->Add(path);
   for (const ContactRow& r : ReadContactsCsv(path)) {
     out[{r.step, r.finger}] = {r.point_in_object, r.normal_in_object};
@@ -115,14 +112,14 @@ SessionSamples CollectSessionSamples(const fs::path& session, const std::string&
                                      bool use_truth) {
   const SessionLayout layout(session);
   FileList files(session, name);
-  RequireFile(layout.SessionYaml(), "not a session folder");
+  RequireInputFile(layout.SessionYaml(), "not a session folder");
   const SessionSpec spec = ReadSessionSpec(layout.SessionYaml());
   files.Add(layout.SessionYaml());
   for (const fs::path& map :
        {layout.BoxMarkers(), layout.ObjectMarkers(), layout.FingertipMarkers()}) {
     files.AddIfExists(map);
   }
-  RequireFile(layout.Forces(), "");
+  RequireInputFile(layout.Forces(), "");
   files.Add(layout.Forces());
   const ForceReadings readings = ReadForcesCsv(layout.Forces());
   // The sensors' raw counts, when the session was acquired with the box (hoikit acquire).
@@ -140,7 +137,7 @@ SessionSamples CollectSessionSamples(const fs::path& session, const std::string&
   }
 
   const SessionFiles poses = use_truth ? layout.GroundTruth() : layout.Results();
-  RequireFile(poses.ObjectPoses(), use_truth ? "" : "run hoikit track first");
+  RequireInputFile(poses.ObjectPoses(), use_truth ? "" : "run hoikit track first");
   files.Add(poses.ObjectPoses());
   const PoseSequence objects = ReadPosesYaml(poses.ObjectPoses());
   PoseSequence fingers;

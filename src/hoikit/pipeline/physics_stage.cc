@@ -7,6 +7,7 @@
 
 #include "hoikit/core/check.h"
 #include "hoikit/core/error.h"
+#include "hoikit/core/input_file.h"
 #include "hoikit/io/physics/contact_forces_csv.h"
 #include "hoikit/io/physics/forces_csv.h"
 #include "hoikit/io/physics/mass_properties_yaml.h"
@@ -26,20 +27,16 @@ struct ContactGeometry {
 };
 using ContactMap = std::map<std::pair<int, std::string>, ContactGeometry>;
 
-void RequireFile(const fs::path& path, const std::string& hint) {
-  if (!fs::exists(path)) ThrowBadInput("missing file", {path.string()}, hint);
-}
-
 ContactMap ReadContacts(const SessionLayout& layout, bool truth) {
   ContactMap out;
   if (truth) {
-    RequireFile(layout.TrueContactForces(), "a synthetic session has it; use results/");
+    RequireInputFile(layout.TrueContactForces(), "a synthetic session has it; use results/");
     for (const ContactForceRow& r : ReadContactForcesCsv(layout.TrueContactForces())) {
       out[{r.step, r.finger}] = {r.point_in_object, r.normal_in_object};
     }
   } else {
     const fs::path path = layout.Results().Contacts();
-    RequireFile(path, "run hoikit track first");
+    RequireInputFile(path, "run hoikit track first");
     for (const ContactRow& r : ReadContactsCsv(path)) {
       out[{r.step, r.finger}] = {r.point_in_object, r.normal_in_object};
     }
@@ -105,10 +102,10 @@ PhysicsStageSummary CheckSessionPhysics(const fs::path& session,
   summary.session = session;
   summary.poses = options.use_truth ? "ground_truth" : "results";
   ReadSessionSpec(layout.SessionYaml());  // a session, and a readable one
-  RequireFile(layout.Forces(), "");
+  RequireInputFile(layout.Forces(), "");
   const ForceReadings readings = ReadForcesCsv(layout.Forces());
   const SessionFiles files = options.use_truth ? layout.GroundTruth() : layout.Results();
-  RequireFile(files.ObjectPoses(), options.use_truth ? "" : "run hoikit track first");
+  RequireInputFile(files.ObjectPoses(), options.use_truth ? "" : "run hoikit track first");
   const PoseSequence objects = ReadPosesYaml(files.ObjectPoses());
   const ContactMap contacts = ReadContacts(layout, options.use_truth);
 

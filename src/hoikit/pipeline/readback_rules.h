@@ -14,6 +14,9 @@
 
 namespace hoikit::testing {
 
+// A camera name in a rule's pattern.
+inline constexpr char kCameraNamePattern[] = "[A-Za-z0-9_-]+";
+
 struct ReadbackRule {
   // Matched against the whole path relative to the folder, '/'-separated.
   std::string pattern;

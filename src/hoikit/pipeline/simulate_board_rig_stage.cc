@@ -16,6 +16,7 @@
 #include "hoikit/io/calibration/rig_yaml.h"
 #include "hoikit/io/session/board_rig_folder.h"
 #include "hoikit/io/tracking/pose_yaml.h"
+#include "hoikit/pipeline/stage_clock.h"
 #include "hoikit/sim/visible_corners.h"
 
 namespace hoikit {
@@ -23,10 +24,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
 
 BoardRigDescription Describe(const BoardRigWorld& world, const std::string& source) {
   const BoardRigWorldOptions& o = world.options;
@@ -102,7 +99,7 @@ BoardRigSessionSummary WriteBoardRigSession(const fs::path& root,
   }
   std::vector<Scene> scenes(moments);
   for (int k = 0; k < moments; ++k) scenes[k] = world.SceneAtMoment(k);
-  summary.seconds_world = Seconds(start);
+  summary.seconds_world = SecondsSince(start);
 
   const Clock::time_point t = Clock::now();
   const CalibrationBoard board = options.world.Target();
@@ -139,7 +136,7 @@ BoardRigSessionSummary WriteBoardRigSession(const fs::path& root,
     bytes += WritePng(folder.Image(cam.name, k), image, options.png_compression);
     if (options.on_image) options.on_image();
   });
-  summary.seconds_render = Seconds(t);
+  summary.seconds_render = SecondsSince(t);
 
   std::vector<BoardVisibilityRow> visibility;
   for (int k = 0; k < moments; ++k) {
@@ -155,7 +152,7 @@ BoardRigSessionSummary WriteBoardRigSession(const fs::path& root,
   summary.board_corners = corners_total;
   summary.partial_views = partial_views;
   summary.bytes_written = bytes;
-  summary.seconds_total = Seconds(start);
+  summary.seconds_total = SecondsSince(start);
   return summary;
 }
 

@@ -12,6 +12,7 @@
 #include "hoikit/io/calibration/corners_csv.h"
 #include "hoikit/io/session/session.h"
 #include "hoikit/pipeline/simulate_box_files.h"
+#include "hoikit/pipeline/stage_clock.h"
 #include "hoikit/sim/visible_corners.h"
 
 namespace hoikit {
@@ -19,19 +20,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
 
-// Seeds of the images: distinct streams per (kind, camera, index), so any image can
-// be re-rendered alone with the same noise.
-std::uint64_t ImageSeed(std::uint64_t seed, int kind, int camera, int index) {
+}  // namespace
+
+std::uint64_t BoxImageSeed(std::uint64_t seed, int kind, int camera, int index) {
   return Mix64(seed * 1000003ULL + static_cast<std::uint64_t>(kind) * 7919ULL +
                static_cast<std::uint64_t>(camera) * 104729ULL +
                static_cast<std::uint64_t>(index));
 }
-
-}  // namespace
 
 void BoxSessionOptions::Check() const {
   world.Check();
@@ -62,7 +58,7 @@ BoxSessionSummary WriteBoxSession(const std::filesystem::path& root,
       summary.min_normal_force_n = std::min(summary.min_normal_force_n, n);
     }
   }
-  summary.seconds_world = Seconds(start);
+  summary.seconds_world = SecondsSince(start);
 
   Clock::time_point t = Clock::now();
   std::vector<CameraRays> rays(num_cameras);
@@ -70,7 +66,7 @@ BoxSessionSummary WriteBoxSession(const std::filesystem::path& root,
     rays[c] = PrecomputeCameraRays(world.rig.cameras[c].camera, options.light,
                                    Mix64(options.world.seed + 17 * c));
   }
-  summary.seconds_rays = Seconds(t);
+  summary.seconds_rays = SecondsSince(t);
 
   std::atomic<std::size_t> bytes{0}, supersampled{0}, marker_corners{0}, board_corners{0};
   auto finish_image = [&](const std::filesystem::path& path, const cv::Mat& image,
@@ -96,7 +92,7 @@ BoxSessionSummary WriteBoxSession(const std::filesystem::path& root,
     const Scene scene = MakeCalibScene(options.calib, board_poses[c][v]);
     RenderStats stats;
     const cv::Mat image = RenderImage(scene, rays[c], Rigid3d(), options.render,
-                                      ImageSeed(options.world.seed, 1, c, v), &stats);
+                                      BoxImageSeed(options.world.seed, 1, c, v), &stats);
     std::vector<BoardCornerPx> corners;
     const Eigen::Vector3d normal = -board_poses[c][v].RotationMatrix().col(2);
     for (int i = 0; i < options.calib.board.NumCorners(); ++i) {
@@ -111,7 +107,7 @@ BoxSessionSummary WriteBoxSession(const std::filesystem::path& root,
     WriteBoardCornersCsv(layout.TrueCalibCorners(cam.name, v), corners);
     finish_image(layout.CalibImage(cam.name, v), image, stats);
   });
-  summary.seconds_calib = Seconds(t);
+  summary.seconds_calib = SecondsSince(t);
 
   // Capture: one image per step and camera.
   t = Clock::now();
@@ -125,7 +121,7 @@ BoxSessionSummary WriteBoxSession(const std::filesystem::path& root,
     RenderStats stats;
     const cv::Mat image =
         RenderImage(scenes[k], rays[c], cam.cam_from_rig, options.render,
-                    ImageSeed(options.world.seed, 2, c, k), &stats);
+                    BoxImageSeed(options.world.seed, 2, c, k), &stats);
     std::vector<CornerPixel> visible;
     const double valid = rays[c].valid_radius;
     AppendVisibleMarkerCorners(scenes[k], cam.cam_from_rig, cam.camera, valid,
@@ -144,14 +140,14 @@ BoxSessionSummary WriteBoxSession(const std::filesystem::path& root,
     WriteMarkerCornersCsv(layout.TrueCaptureCorners(k, cam.name), corners);
     finish_image(layout.CaptureImage(k, cam.name), image, stats);
   });
-  summary.seconds_capture = Seconds(t);
+  summary.seconds_capture = SecondsSince(t);
 
   summary.images = num_cameras * (views + steps);
   summary.bytes_written = bytes;
   summary.pixels_supersampled = supersampled;
   summary.marker_corners = marker_corners;
   summary.board_corners = board_corners;
-  summary.seconds_total = Seconds(start);
+  summary.seconds_total = SecondsSince(start);
   return summary;
 }
 

@@ -24,7 +24,7 @@ using testing::ReadbackRule;
 using testing::ReadEveryFile;
 using testing::TempDir;
 
-constexpr char kCam[] = "[A-Za-z0-9_-]+";
+using testing::kCameraNamePattern;
 
 // The capture of the camera named by the file's stem.
 const CameraCapture& CaptureOf(const HandsMultiviewWorld& world, const fs::path& path) {
@@ -52,7 +52,7 @@ TEST(SimulatedSessionsReadback, HandsMultiviewSession) {
            EXPECT_EQ(file.frame, "table");
            EXPECT_EQ(file.rig.Names(), world.rig.Names());
          }},
-        {std::string("timestamps/") + kCam + "\\.csv",
+        {std::string("timestamps/") + kCameraNamePattern + "\\.csv",
          [&](const fs::path& p) {
            const FrameTimes times = ReadTimestampsCsv(p, p.stem().string());
            EXPECT_EQ(times.frames, CaptureOf(world, p).times.frames);
@@ -60,7 +60,7 @@ TEST(SimulatedSessionsReadback, HandsMultiviewSession) {
          }},
         {"sync/events\\.csv",
          [&](const fs::path& p) { EXPECT_EQ(ReadEventsCsv(p), world.event_times); }},
-        {std::string("keypoints/") + kCam + "\\.jsonl",
+        {std::string("keypoints/") + kCameraNamePattern + "\\.jsonl",
          [&](const fs::path& p) {
            const KeypointFile file = ReadKeypointsJsonl(p);
            EXPECT_TRUE(file.skipped.empty());

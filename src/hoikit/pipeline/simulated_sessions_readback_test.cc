@@ -33,7 +33,7 @@ using testing::ReadbackRule;
 using testing::ReadEveryFile;
 using testing::TempDir;
 
-constexpr char kCam[] = "[A-Za-z0-9_-]+";
+using testing::kCameraNamePattern;
 constexpr char kNnn[] = "[0-9]{3,}";
 
 std::string P(std::initializer_list<std::string> parts) {
@@ -92,8 +92,8 @@ TEST(SimulatedSessionsReadback, BoxSession) {
        [&](const fs::path& p) {
          EXPECT_EQ(ReadMarkerMapCsv(p).Parts(), world.fingertip_markers.Parts());
        }},
-      {P({"calib/", kCam, "/", kNnn, "\\.png"}), ImageOf(width, height)},
-      {P({"capture/step_", kNnn, "/", kCam, "\\.png"}), ImageOf(width, height)},
+      {P({"calib/", kCameraNamePattern, "/", kNnn, "\\.png"}), ImageOf(width, height)},
+      {P({"capture/step_", kNnn, "/", kCameraNamePattern, "\\.png"}), ImageOf(width, height)},
       {"capture/forces\\.csv",
        [&](const fs::path& p) {
          const ForceReadings forces = ReadForcesCsv(p);
@@ -106,7 +106,7 @@ TEST(SimulatedSessionsReadback, BoxSession) {
            EXPECT_EQ(forces.steps[k].force_n, world.forces[k].reading_n);
          }
        }},
-      {P({"ground_truth/intrinsics/", kCam, "\\.yaml"}),
+      {P({"ground_truth/intrinsics/", kCameraNamePattern, "\\.yaml"}),
        [&](const fs::path& p) {
          const RigCamera* camera = world.rig.Find(p.stem().string());
          ASSERT_NE(camera, nullptr) << p;
@@ -158,16 +158,16 @@ TEST(SimulatedSessionsReadback, BoxSession) {
          EXPECT_EQ(rows[5].finger, world.contacts[1][1].finger);
          EXPECT_EQ(rows[5].force_in_object, world.forces[1].force_in_object[1]);
        }},
-      {P({"ground_truth/calib/", kCam, "/board_poses\\.yaml"}),
+      {P({"ground_truth/calib/", kCameraNamePattern, "/board_poses\\.yaml"}),
        [&](const fs::path& p) { EXPECT_EQ(ReadPosesYaml(p).poses.size(), 3u); }},
-      {P({"ground_truth/calib/", kCam, "/", kNnn, "\\.csv"}),
+      {P({"ground_truth/calib/", kCameraNamePattern, "/", kNnn, "\\.csv"}),
        [&](const fs::path& p) {
          for (const BoardCornerPx& c : ReadBoardCornersCsv(p)) {
            EXPECT_GE(c.index, 0);
            EXPECT_LT(c.index, options.calib.board.NumCorners());
          }
        }},
-      {P({"ground_truth/capture/step_", kNnn, "/", kCam, "\\.csv"}),
+      {P({"ground_truth/capture/step_", kNnn, "/", kCameraNamePattern, "\\.csv"}),
        [&](const fs::path& p) {
          for (const MarkerCornerPx& c : ReadMarkerCornersCsv(p)) {
            EXPECT_GE(c.pixel.x(), -0.5);
@@ -201,14 +201,14 @@ TEST(SimulatedSessionsReadback, BoardRigSession) {
          EXPECT_EQ(d.board.ToString(), options.world.board.board.ToString());
          EXPECT_EQ(d.source, "readback test");
        }},
-      {P({"images/", kCam, "/", kNnn, "\\.png"}), ImageOf(width, height)},
+      {P({"images/", kCameraNamePattern, "/", kNnn, "\\.png"}), ImageOf(width, height)},
       {"ground_truth/rig\\.yaml",
        [&](const fs::path& p) {
          const RigFile rig = ReadRigYaml(p);
          EXPECT_EQ(rig.frame, "ref");
          ExpectSameCamera(rig.rig.cameras[1].camera, world.rig.cameras[1].camera);
        }},
-      {P({"ground_truth/intrinsics/", kCam, "\\.yaml"}),
+      {P({"ground_truth/intrinsics/", kCameraNamePattern, "\\.yaml"}),
        [&](const fs::path& p) {
          const RigCamera* camera = world.rig.Find(p.stem().string());
          ASSERT_NE(camera, nullptr) << p;
@@ -221,7 +221,7 @@ TEST(SimulatedSessionsReadback, BoardRigSession) {
          EXPECT_NEAR(TranslationDistance(*poses.Find(3), world.moments[3].ref_from_board),
                      0.0, 1e-12);
        }},
-      {P({"ground_truth/calib/", kCam, "/", kNnn, "\\.csv"}),
+      {P({"ground_truth/calib/", kCameraNamePattern, "/", kNnn, "\\.csv"}),
        [&](const fs::path& p) { EXPECT_FALSE(ReadBoardCornersCsv(p).empty()); }},
       {"ground_truth/visibility\\.csv",
        [&](const fs::path& p) {

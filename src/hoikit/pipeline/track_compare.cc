@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/core/error.h"
 #include "hoikit/geometry/rigid3.h"
 #include "hoikit/io/physics/contact_forces_csv.h"
@@ -19,7 +20,6 @@ namespace hoikit {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 BodyTrackComparison CompareBody(const PoseSequence& truth, const PoseSequence& estimate,
                                 const std::string& part) {
@@ -31,7 +31,7 @@ BodyTrackComparison CompareBody(const PoseSequence& truth, const PoseSequence& e
     const Rigid3d* pose = estimate.Find(key.first, part);
     if (pose == nullptr) continue;
     ++c.steps_tracked;
-    const double rot = RotationDistance(*pose, true_pose) * kDeg;
+    const double rot = RotationDistance(*pose, true_pose) * kDegreesPerRadian;
     const double trans = TranslationDistance(*pose, true_pose) * 1e3;
     c.rot_err_deg_max = std::max(c.rot_err_deg_max, rot);
     c.trans_err_mm_max = std::max(c.trans_err_mm_max, trans);

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/base/csv.h"
 #include "hoikit/io/calibration/rig_yaml.h"
@@ -24,7 +25,6 @@ namespace hoikit {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 class TrackStageTest : public ::testing::Test {
  protected:
@@ -64,7 +64,7 @@ TEST_F(TrackStageTest, TracksEveryStepAndWritesTheResults) {
   const PoseSequence poses = ReadPosesYaml(layout.Results().ObjectPoses());
   for (int step = 0; step < 3; ++step) {
     ASSERT_NE(poses.Find(step), nullptr);
-    EXPECT_LT(RotationDistance(*poses.Find(step), *truth.Find(step)) * kDeg, 0.5);
+    EXPECT_LT(RotationDistance(*poses.Find(step), *truth.Find(step)) * kDegreesPerRadian, 0.5);
     EXPECT_LT(TranslationDistance(*poses.Find(step), *truth.Find(step)), 2e-3);
     ASSERT_NE(poses.FindQuality(step), nullptr);
     EXPECT_GE(poses.FindQuality(step)->num_cameras, 1);
@@ -72,7 +72,7 @@ TEST_F(TrackStageTest, TracksEveryStepAndWritesTheResults) {
     const PoseQuality& q = *poses.FindQuality(step);
     EXPECT_GT(q.rot_sigma_deg, 0.0);
     EXPECT_GT(q.trans_sigma_mm, 0.0);
-    EXPECT_LT(RotationDistance(*poses.Find(step), *truth.Find(step)) * kDeg,
+    EXPECT_LT(RotationDistance(*poses.Find(step), *truth.Find(step)) * kDegreesPerRadian,
               4.0 * q.rot_sigma_deg + 0.01);
   }
   EXPECT_EQ(ReadPosesYaml(layout.Results().FingertipPoses()).parts.size(), 4u);

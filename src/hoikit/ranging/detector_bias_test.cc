@@ -10,12 +10,11 @@
 
 #include "hoikit/core/error.h"
 #include "hoikit/ranging/palm_pnp_ranging.h"
+#include "hoikit/testing/cameras.h"
 
 namespace hoikit {
 namespace {
 
-const Camera kCamera =
-    Camera::Pinhole(CameraModel::kOpenCV, 1280, 960, 800, 800, 639.5, 479.5);
 
 struct FitData {
   std::vector<PalmObservation> frames;
@@ -52,7 +51,7 @@ FitData MakeFitData(int hands, int frames_per_hand, double contraction_px,
       std::array<Eigen::Vector2d, 5> px;
       Eigen::Vector2d c = Eigen::Vector2d::Zero();
       for (int j = 0; j < 5; ++j) {
-        px[j] = kCamera.ImgFromCam(r * layout[j] + t);
+        px[j] = testing::RangingPinhole().ImgFromCam(r * layout[j] + t);
         c += px[j] / 5.0;
       }
       std::array<Eigen::Vector3d, kNumHandKeypoints> w;
@@ -66,7 +65,7 @@ FitData MakeFitData(int hands, int frames_per_hand, double contraction_px,
         w[kPalmKeypoints[j]] = r * layout[j] / size;  // the detector's average-size hand
       }
       if (world) det.world = w;
-      data.frames.push_back(ObservePalm(det, kCamera));
+      data.frames.push_back(ObservePalm(det, testing::RangingPinhole()));
       data.distances.push_back(distance);
       data.hands.push_back(100 + h);
     }

@@ -10,21 +10,20 @@
 
 #include "hoikit/ranging/palm_pnp_ranging.h"
 #include "hoikit/ranging/virtual_hand.h"
+#include "hoikit/testing/cameras.h"
 
 namespace hoikit {
 namespace {
 
-const Camera kCamera =
-    Camera::Pinhole(CameraModel::kOpenCV, 1280, 960, 800, 800, 639.5, 479.5);
-constexpr double kDistance = 0.4;  // metres, the calibration plane
+constexpr double kCalibrationDistance = 0.4;  // metres, the calibration plane
 
-// The subject's true palm in the camera frame, frontal and flat at kDistance, shifted
+// The subject's true palm in the camera frame, frontal and flat at kCalibrationDistance, shifted
 // in its plane by `shift` (metres).
 std::array<Eigen::Vector3d, 5> TruePalm(const Eigen::Vector2d& shift) {
   std::array<Eigen::Vector3d, 5> palm;
   const auto layout = AveragePalmLayout(HandSide::kRight);
   for (int j = 0; j < 5; ++j) {
-    palm[j] = {layout[j].x() + shift.x(), -layout[j].y() + shift.y(), kDistance};
+    palm[j] = {layout[j].x() + shift.x(), -layout[j].y() + shift.y(), kCalibrationDistance};
   }
   return palm;
 }
@@ -54,13 +53,13 @@ TEST(InformationBound, CalibratedScaleSpreadMatchesTheBound) {
       det.score = 0.95;
       // Fingers: the palm's reflection through the image centre, so the keypoints' box
       // is centred and Algorithm 1 records every frame.
-      const Eigen::Vector2d centre(kCamera.cx(), kCamera.cy());
+      const Eigen::Vector2d centre(testing::RangingPinhole().cx(), testing::RangingPinhole().cy());
       for (int i = 0; i < kNumHandKeypoints; ++i) {
-        det.keypoints[i] = {2.0 * centre - kCamera.ImgFromCam(palm[i % 5]), 0.9};
+        det.keypoints[i] = {2.0 * centre - testing::RangingPinhole().ImgFromCam(palm[i % 5]), 0.9};
       }
       for (int j = 0; j < 5; ++j) {
         det.keypoints[kPalmKeypoints[j]].pixel =
-            kCamera.ImgFromCam(palm[j]) + kSigmaPx * Eigen::Vector2d(n(rng), n(rng));
+            testing::RangingPinhole().ImgFromCam(palm[j]) + kSigmaPx * Eigen::Vector2d(n(rng), n(rng));
       }
       sequence.push_back(det);
       if (trial == 0) {
@@ -70,7 +69,7 @@ TEST(InformationBound, CalibratedScaleSpreadMatchesTheBound) {
         bound_frames.push_back(b);
       }
     }
-    const PalmCalibration cal = CalibratePalm(sequence, kCamera, kDistance);
+    const PalmCalibration cal = CalibratePalm(sequence, testing::RangingPinhole(), kCalibrationDistance);
     ASSERT_EQ(cal.frames, kFrames);
     const double scale = RmsRadius(cal.layout) / true_radius;
     sum += scale;
@@ -78,12 +77,12 @@ TEST(InformationBound, CalibratedScaleSpreadMatchesTheBound) {
   }
   const double mean = sum / kTrials;
   const double spread = std::sqrt((sum2 - kTrials * mean * mean) / (kTrials - 1));
-  const std::optional<double> crb = CalibrationScaleCrb(bound_frames, kCamera);
+  const std::optional<double> crb = CalibrationScaleCrb(bound_frames, testing::RangingPinhole());
   ASSERT_TRUE(crb.has_value());
   // The spread of a sample standard deviation is σ / sqrt(2 (n - 1)): 3.5 % here.
   EXPECT_NEAR(spread / *crb, 1.0, 0.12) << "spread " << spread << " bound " << *crb;
   // Closed form for equal σ: 1 / sqrt(Σ_frames Σ_i r_i² / σ²), r_i in pixels.
-  const double r_px = true_radius * 800.0 / kDistance;
+  const double r_px = true_radius * 800.0 / kCalibrationDistance;
   EXPECT_NEAR(*crb, kSigmaPx / std::sqrt(kFrames * 5.0 * r_px * r_px), 0.02 * *crb);
 }
 

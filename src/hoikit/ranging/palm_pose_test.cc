@@ -10,12 +10,11 @@
 
 #include "hoikit/ranging/palm_pnp_ranging.h"
 #include "hoikit/ranging/ranging_bound.h"
+#include "hoikit/testing/cameras.h"
 
 namespace hoikit {
 namespace {
 
-const Camera kCamera =
-    Camera::Pinhole(CameraModel::kOpenCV, 1280, 960, 800, 800, 639.5, 479.5);
 
 struct Scene {
   std::array<Eigen::Vector3d, 5> layout;
@@ -38,7 +37,7 @@ Scene MakeScene(std::mt19937& rng, double distance, double tilt, HandSide side,
   s.det.side = side;
   s.det.score = 0.95;
   for (int j = 0; j < 5; ++j) {
-    const Eigen::Vector2d px = kCamera.ImgFromCam(s.cam_from_palm * s.layout[j]);
+    const Eigen::Vector2d px = testing::RangingPinhole().ImgFromCam(s.cam_from_palm * s.layout[j]);
     const double nx = n(rng), ny = n(rng);
     s.det.keypoints[kPalmKeypoints[j]] = {px + Eigen::Vector2d(nx, ny), 0.9};
   }
@@ -51,7 +50,7 @@ TEST(PalmPose, ExactOnExactDataForAnyTiltAndSide) {
     const double tilt = 1.22 * (i % 20) / 19.0;  // up to 70°
     const HandSide side = i % 2 ? HandSide::kLeft : HandSide::kRight;
     const Scene s = MakeScene(rng, 0.2 + 0.8 * (i % 7) / 6.0, tilt, side);
-    const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
+    const PalmPose p = SolvePalmPose(ObservePalm(s.det, testing::RangingPinhole()), s.layout);
     ASSERT_EQ(p.status, RangeStatus::kOk);
     EXPECT_NEAR(p.distance, s.cam_from_palm.translation.norm(), 1e-7) << i;
   }
@@ -66,7 +65,7 @@ TEST(PalmPose, RejectsAGrossOutlierAndNeedsThreeKeypoints) {
     s.det.keypoints[kPalmKeypoints[1 + i % 4]].pixel += Eigen::Vector2d(25.0, -18.0);
     PalmPoseOptions loo;
     loo.leave_one_out = true;  // the absorbed-outlier case needs the subsets
-    const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout, loo);
+    const PalmPose p = SolvePalmPose(ObservePalm(s.det, testing::RangingPinhole()), s.layout, loo);
     ASSERT_EQ(p.status, RangeStatus::kOk);
     EXPECT_NEAR(p.distance / 0.5, 1.0, 0.03) << i;
   }
@@ -75,14 +74,14 @@ TEST(PalmPose, RejectsAGrossOutlierAndNeedsThreeKeypoints) {
     Scene w = MakeScene(rng, 0.5, 0.4, HandSide::kRight, 0.5);
     w.det.keypoints[kWrist].pixel += Eigen::Vector2d(25.0, -18.0);
     w.det.keypoints[kWrist].score = 0.3;
-    const PalmPose p = SolvePalmPose(ObservePalm(w.det, kCamera), w.layout);
+    const PalmPose p = SolvePalmPose(ObservePalm(w.det, testing::RangingPinhole()), w.layout);
     EXPECT_NEAR(p.distance / 0.5, 1.0, 0.02);
   }
   Scene s = MakeScene(rng, 0.5, 0.4, HandSide::kRight);
   s.det.keypoints[kIndexMcp].score = 0.1;
   s.det.keypoints[kRingMcp].score = 0.0;
   s.det.keypoints[kWrist].pixel.x() = NAN;
-  const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
+  const PalmPose p = SolvePalmPose(ObservePalm(s.det, testing::RangingPinhole()), s.layout);
   EXPECT_EQ(p.status, RangeStatus::kTooFewKeypoints);
   EXPECT_EQ(p.used, 2);
 }
@@ -107,7 +106,7 @@ TEST(PalmPose, SameOptimumAsCeres) {
   std::mt19937 rng(5);
   for (int i = 0; i < 20; ++i) {
     const Scene s = MakeScene(rng, 0.6, 0.5, HandSide::kRight, 1.5);
-    const PalmObservation obs = ObservePalm(s.det, kCamera);
+    const PalmObservation obs = ObservePalm(s.det, testing::RangingPinhole());
     PalmPoseOptions options;
     options.robust_scale_rel = 0.0;  // a fixed Cauchy scale, as in the Ceres problem
     options.max_iterations = 50;     // to convergence (the default stops at ~1e-5)
@@ -156,10 +155,10 @@ TEST(PalmPose, NearTheCramerRaoBound) {
   const int n = 3000;
   for (int i = 0; i < n; ++i) {
     const Scene s = MakeScene(rng, 0.6, 0.3, HandSide::kRight, sigma);
-    const PalmPose p = SolvePalmPose(ObservePalm(s.det, kCamera), s.layout);
+    const PalmPose p = SolvePalmPose(ObservePalm(s.det, testing::RangingPinhole()), s.layout);
     const double d = s.cam_from_palm.translation.norm();
     sum2 += std::pow(p.distance - d, 2);
-    crb2 += std::pow(*DistanceCrbStd(BoundFrame(s, sigma), kCamera), 2);
+    crb2 += std::pow(*DistanceCrbStd(BoundFrame(s, sigma), testing::RangingPinhole()), 2);
   }
   const double ratio = std::sqrt(sum2 / crb2);
   EXPECT_GT(ratio, 0.9);  // nobody beats the bound (up to Monte Carlo noise)
@@ -168,18 +167,18 @@ TEST(PalmPose, NearTheCramerRaoBound) {
   const Scene s = MakeScene(rng, 0.6, 0.3, HandSide::kRight);
   PalmBoundFrame f1 = BoundFrame(s, 1.0);
   EXPECT_NEAR(s.cam_from_palm.translation.norm(), f1.Centre().norm(), 1e-12);
-  EXPECT_NEAR(*DistanceCrbStd(BoundFrame(s, 2.0), kCamera),
-              2.0 * *DistanceCrbStd(f1, kCamera), 1e-9);
+  EXPECT_NEAR(*DistanceCrbStd(BoundFrame(s, 2.0), testing::RangingPinhole()),
+              2.0 * *DistanceCrbStd(f1, testing::RangingPinhole()), 1e-9);
   PalmBoundFrame with_world = f1;
   with_world.world_noise_m.fill(0.004);
-  EXPECT_LT(*DistanceCrbStd(with_world, kCamera), *DistanceCrbStd(f1, kCamera));
+  EXPECT_LT(*DistanceCrbStd(with_world, testing::RangingPinhole()), *DistanceCrbStd(f1, testing::RangingPinhole()));
   // Two informative keypoints: no bound from the image alone, one with the world
   // landmarks' orientation (4 image coordinates for the 3 translation parameters).
   f1.noise_px = {1.0, 1.0, 0.0, 0.0, 0.0};
-  EXPECT_FALSE(DistanceCrbStd(f1, kCamera).has_value());
+  EXPECT_FALSE(DistanceCrbStd(f1, testing::RangingPinhole()).has_value());
   with_world.noise_px = f1.noise_px;
-  EXPECT_TRUE(DistanceCrbStd(with_world, kCamera).has_value());
-  EXPECT_FALSE(DistanceCrbStd(with_world, kCamera, {.with_world_landmarks = false}));
+  EXPECT_TRUE(DistanceCrbStd(with_world, testing::RangingPinhole()).has_value());
+  EXPECT_FALSE(DistanceCrbStd(with_world, testing::RangingPinhole(), {.with_world_landmarks = false}));
 }
 
 }  // namespace

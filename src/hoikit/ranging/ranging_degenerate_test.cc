@@ -10,12 +10,11 @@
 #include "hoikit/ranging/palm_pnp_ranging.h"
 #include "hoikit/ranging/palm_pose.h"
 #include "hoikit/ranging/triangle_ranging.h"
+#include "hoikit/testing/cameras.h"
 
 namespace hoikit {
 namespace {
 
-const Camera kCamera =
-    Camera::Pinhole(CameraModel::kOpenCV, 1280, 960, 800, 800, 639.5, 479.5);
 constexpr double kDistance = 0.5;  // metres
 
 // A right hand facing the camera at kDistance, palm keypoints projected exactly.
@@ -27,7 +26,7 @@ HandDetection FacingHand(const Eigen::Matrix3d& cam_from_palm_rotation) {
   for (int j = 0; j < 5; ++j) {
     const Eigen::Vector3d x =
         cam_from_palm_rotation * layout[j] + Eigen::Vector3d(0, 0, kDistance);
-    det.keypoints[kPalmKeypoints[j]] = {kCamera.ImgFromCam(x), 0.9};
+    det.keypoints[kPalmKeypoints[j]] = {testing::RangingPinhole().ImgFromCam(x), 0.9};
   }
   return det;
 }
@@ -37,7 +36,7 @@ const Eigen::Matrix3d kFacing = Eigen::Vector3d(1, -1, -1).asDiagonal();
 PaperRangingParams Params(const HandDetection& calibration) {
   PaperRangingParams params;
   params.population = AveragePalmTriangle();
-  params.subject = CalibratePalm({calibration}, kCamera, kDistance);
+  params.subject = CalibratePalm({calibration}, testing::RangingPinhole(), kDistance);
   return params;
 }
 
@@ -55,7 +54,7 @@ void ExpectRightOrFailed(RangeStatus status, double distance, double tolerance,
 
 void ExpectEveryModelRightOrFailed(const HandDetection& det, const PaperRangingParams& p,
                                    double tolerance) {
-  const PalmObservation obs = ObservePalm(det, kCamera);
+  const PalmObservation obs = ObservePalm(det, testing::RangingPinhole());
   const PalmCalibration subject = *p.subject;
   const HoikitRange h = RangeHoikit(obs, &subject);
   ExpectRightOrFailed(h.status, h.distance, tolerance, "hoikit");
@@ -79,7 +78,7 @@ TEST(RangingDegenerate, ThreePalmKeypoints) {
   HandDetection three = full;  // the wrist, the index and the little finger's MCPs
   three.keypoints[kMiddleMcp].score = 0.0;
   three.keypoints[kRingMcp].score = 0.0;
-  ASSERT_EQ(ObservePalm(three, kCamera).NumUsablePalmKeypoints(), 3);
+  ASSERT_EQ(ObservePalm(three, testing::RangingPinhole()).NumUsablePalmKeypoints(), 3);
   ExpectEveryModelRightOrFailed(three, params, 0.05);
 }
 
@@ -93,7 +92,7 @@ TEST(RangingDegenerate, PalmSeenEdgeOn) {
   ExpectEveryModelRightOrFailed(det, params, 0.05);
   // The paper's models measure the palm by its image triangle's mean edge, which an
   // edge-on palm no longer shows (they once said 0.68 m and 0.41 m for 0.5 m).
-  const PalmObservation obs = ObservePalm(det, kCamera);
+  const PalmObservation obs = ObservePalm(det, testing::RangingPinhole());
   for (int m = 1; m <= 4; ++m) {
     const PaperRange r = RangePaperModel(static_cast<PaperModel>(m), obs, params);
     EXPECT_EQ(r.status, RangeStatus::kNoSolution) << "model" << m;
@@ -104,7 +103,7 @@ TEST(RangingDegenerate, EveryKeypointAtOnePixel) {
   const PaperRangingParams params = Params(FacingHand(kFacing));
   HandDetection det = FacingHand(kFacing);
   for (auto& k : det.keypoints) k.pixel = {700.0, 500.0};
-  const PalmObservation obs = ObservePalm(det, kCamera);
+  const PalmObservation obs = ObservePalm(det, testing::RangingPinhole());
   const HoikitRange h = RangeHoikit(obs, &*params.subject);
   EXPECT_NE(h.status, RangeStatus::kOk);
   EXPECT_EQ(h.distance, 0.0);

@@ -16,7 +16,6 @@
 namespace hoikit {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 TEST(PolynomialFit, RecoversACubicAndCrossValidationChoosesItsDegree) {
   std::vector<double> x, y;
@@ -141,7 +140,7 @@ TEST(VirtualHand, ForeshortenedPalmIsCompensatedByThePerimeterRatio) {
                                                Eigen::Vector2d(0.024, 0.017),
                                                Eigen::Vector2d(-0.027, 0.017)};
   std::array<Eigen::Vector2d, 3> tilted = flat;
-  for (auto& p : tilted) p.y() = 0.017 + (p.y() - 0.017) * std::cos(kPi / 3);
+  for (auto& p : tilted) p.y() = 0.017 + (p.y() - 0.017) * std::cos(std::numbers::pi / 3);
   const PalmTriangle phys = Edges(flat);
   const double scale = 1000.0;  // px per metre
   PalmTriangle px = Edges(tilted);

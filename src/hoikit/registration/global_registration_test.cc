@@ -4,13 +4,13 @@
 
 #include <numbers>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/core/error.h"
 #include "hoikit/sim/surface_markers_world.h"
 
 namespace hoikit {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 SurfaceMarkersWorld World(const std::string& shape, int markers, double noise,
                           std::uint64_t seed) {
@@ -77,7 +77,7 @@ TEST(GlobalRegistrationTest, FindsTheTrueBasinWithNoise) {
     const SurfaceMarkersWorld world = World("tool", 14, 0.0005, seed);
     const GlobalRegistration g =
         RegisterObjectGlobally(MeshSurface(world.mesh), world.in_body, WithRadius());
-    EXPECT_LT(RotationDistance(g.best.object_from_body, world.object_from_body), 8 * kDeg)
+    EXPECT_LT(RotationDistance(g.best.object_from_body, world.object_from_body), 8 * kRadiansPerDegree)
         << "tool seed " << seed;
     EXPECT_LT(PositionError(g.best.object_from_body, world.object_from_body), 0.003);
   }
@@ -86,7 +86,7 @@ TEST(GlobalRegistrationTest, FindsTheTrueBasinWithNoise) {
     const GlobalRegistration g =
         RegisterObjectGlobally(MeshSurface(world.mesh), world.in_body, WithRadius());
     EXPECT_GE(g.alternatives.size(), 3u) << "box seed " << seed;
-    EXPECT_LT(BestRotationError(g, world.object_from_body), 8 * kDeg) << "box seed " << seed;
+    EXPECT_LT(BestRotationError(g, world.object_from_body), 8 * kRadiansPerDegree) << "box seed " << seed;
   }
 }
 

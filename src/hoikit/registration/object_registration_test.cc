@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/core/error.h"
 #include "hoikit/testing/meshes.h"
 #include "hoikit/testing/surface_markers.h"
@@ -12,7 +13,6 @@
 namespace hoikit {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 using testing::Blob;
 using testing::MakeSurfaceMarkers;
@@ -37,16 +37,16 @@ TEST(ObjectRegistrationTest, RecoversThePoseOfFourteenNoisyMarkers) {
     constexpr int kTrials = 6;
     for (int trial = 0; trial < kTrials; ++trial) {
       const auto world = MakeSurfaceMarkers(meshes[i], 14, 0.0005, rng);
-      const Rigid3d init = PerturbPose(world.object_from_body, 10 * kDeg, 0.005, rng);
+      const Rigid3d init = PerturbPose(world.object_from_body, 10 * kRadiansPerDegree, 0.005, rng);
       const ObjectRegistration fit = RegisterObject(surface, world.in_body, init);
       rotation += RotationDistance(fit.object_from_body, world.object_from_body) / kTrials;
       position += PositionError(fit, world.object_from_body) / kTrials;
       EXPECT_EQ(fit.used_markers, 14);
       EXPECT_TRUE(fit.determined) << fit.undetermined_reason;
-      EXPECT_GT(fit.rotation_sigma, 0.1 * kDeg);
-      EXPECT_LT(fit.rotation_sigma, 5 * kDeg);
+      EXPECT_GT(fit.rotation_sigma, 0.1 * kRadiansPerDegree);
+      EXPECT_LT(fit.rotation_sigma, 5 * kRadiansPerDegree);
     }
-    EXPECT_LT(rotation, 3 * kDeg) << "mesh " << i;
+    EXPECT_LT(rotation, 3 * kRadiansPerDegree) << "mesh " << i;
     EXPECT_LT(position, 0.0015) << "mesh " << i;
   }
 }
@@ -56,9 +56,9 @@ TEST(ObjectRegistrationTest, AdamReachesTheSameMinimum) {
   const MeshSurface surface(mesh);
   std::mt19937 rng(5);
   const auto world = MakeSurfaceMarkers(mesh, 14, 0.0, rng);
-  const Rigid3d init = PerturbPose(world.object_from_body, 5 * kDeg, 0.003, rng);
+  const Rigid3d init = PerturbPose(world.object_from_body, 5 * kRadiansPerDegree, 0.003, rng);
   const ObjectRegistration adam = RegisterObjectAdam(surface, world.in_body, init);
-  EXPECT_LT(RotationDistance(adam.object_from_body, world.object_from_body), 0.1 * kDeg);
+  EXPECT_LT(RotationDistance(adam.object_from_body, world.object_from_body), 0.1 * kRadiansPerDegree);
   EXPECT_LT(PositionError(adam, world.object_from_body), 0.0002);
 }
 
@@ -68,7 +68,7 @@ TEST(ObjectRegistrationTest, NoiselessMarkersGiveTheExactPose) {
   std::mt19937 rng(11);
   const auto world = MakeSurfaceMarkers(mesh, 14, 0.0, rng);
   const ObjectRegistration fit = RegisterObject(
-      surface, world.in_body, PerturbPose(world.object_from_body, 8 * kDeg, 0.004, rng));
+      surface, world.in_body, PerturbPose(world.object_from_body, 8 * kRadiansPerDegree, 0.004, rng));
   EXPECT_LT(RotationDistance(fit.object_from_body, world.object_from_body), 1e-6);
   EXPECT_LT(TranslationDistance(fit.object_from_body, world.object_from_body), 1e-8);
   EXPECT_LT(fit.objective, 1e-8);
@@ -78,7 +78,7 @@ TEST(ObjectRegistrationTest, NoiselessMarkersGiveTheExactPose) {
   const auto on_box = MakeSurfaceMarkers(box, 14, 0.0, rng);
   const ObjectRegistration box_fit = RegisterObject(
       MeshSurface(box), on_box.in_body,
-      PerturbPose(on_box.object_from_body, 3 * kDeg, 0.002, rng));
+      PerturbPose(on_box.object_from_body, 3 * kRadiansPerDegree, 0.002, rng));
   EXPECT_LT(RotationDistance(box_fit.object_from_body, on_box.object_from_body), 1e-6);
   EXPECT_LT(PositionError(box_fit, on_box.object_from_body), 1e-8);
 }

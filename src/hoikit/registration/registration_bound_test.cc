@@ -4,6 +4,7 @@
 
 #include <numbers>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/core/error.h"
 #include "hoikit/registration/object_registration.h"
 #include "hoikit/sim/surface_markers_world.h"
@@ -12,7 +13,6 @@
 namespace hoikit {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 SurfaceMarkersWorld World(const std::string& shape, double noise, std::uint64_t seed) {
   SurfaceMarkersWorldOptions options;
@@ -59,7 +59,7 @@ TEST(RegistrationBoundTest, FourteenMarkersAtHalfAMillimetre) {
       ASSERT_TRUE(bound.determined);
       sum += bound.rotation_rms;
     }
-    EXPECT_GT(sum / 10, 0.8 * kDeg) << shape;
+    EXPECT_GT(sum / 10, 0.8 * kRadiansPerDegree) << shape;
   }
 }
 

@@ -2,14 +2,10 @@
 
 #include <string>
 
+#include "hoikit/report/report_values.h"
+
 namespace hoikit {
 namespace {
-
-std::string StepList(const std::vector<int>& steps) {
-  std::string text;
-  for (const int k : steps) text += (text.empty() ? "" : ", ") + std::to_string(k);
-  return text;
-}
 
 }  // namespace
 

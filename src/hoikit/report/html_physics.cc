@@ -9,13 +9,13 @@
 namespace hoikit {
 namespace {
 
-const char* const kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"};
+const char* const kFingerColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"};
 
 std::string ForcesChart(const SessionReportData& d) {
   std::vector<LineSeries> series;
   for (std::size_t f = 0; f < d.forces->fingers.size(); ++f) {
     const std::string& finger = d.forces->fingers[f];
-    const char* colour = kColours[f % std::size(kColours)];
+    const char* colour = kFingerColours[f % std::size(kFingerColours)];
     LineSeries& s = series.emplace_back(LineSeries{finger + " sensor", {}, {}, {}, colour});
     for (std::size_t row = 0; row < d.forces->steps.size(); ++row) {
       s.x.push_back(d.forces->steps[row].step);

@@ -20,7 +20,7 @@ constexpr const char* kTitles[6] = {
     "model4: model3 + hand pose calibration + virtual-hand compensation (Eq. 15-24)",
     "hoikit: robust PnP of the calibrated palm, detector bias removed",
     "limit: Cram\u00e9r-Rao bound of the palm pose on hoikit's frames (expected MRE)"};
-const char* const kColours[6] = {"#1f77b4", "#ff7f0e", "#2ca02c",
+const char* const kModelColours[6] = {"#1f77b4", "#ff7f0e", "#2ca02c",
                                  "#9467bd", "#d62728", "#555555"};
 
 // One model's table: the mean measured distance (cm) per cell, or for the limit its
@@ -85,7 +85,7 @@ std::string RangingSection(const SessionReportData& d) {
     row.push_back(HtmlPercent(e->all.Mre(), 2));
     summary.rows.push_back(std::move(row));
     LineSeries& s =
-        series.emplace_back(LineSeries{kModels[m], {}, {}, {}, kColours[m], m == 5});
+        series.emplace_back(LineSeries{kModels[m], {}, {}, {}, kModelColours[m], m == 5});
     for (const auto& [cm, cell] : e->by_distance) {
       if (cell.frames == 0) continue;
       s.x.push_back(cm);

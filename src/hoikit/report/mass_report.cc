@@ -5,13 +5,14 @@
 #include <map>
 #include <string>
 
+#include "hoikit/report/report_values.h"
+
 namespace hoikit {
 namespace {
 
-nlohmann::json Vector(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 nlohmann::json Rows(const Eigen::Matrix3d& m) {
-  return {Vector(m.row(0)), Vector(m.row(1)), Vector(m.row(2))};
+  return {Vector3Json(m.row(0)), Vector3Json(m.row(1)), Vector3Json(m.row(2))};
 }
 
 std::string FillingText(const Filling& f) {
@@ -26,9 +27,9 @@ nlohmann::json MassJson(const MassStageSummary& s) {
   nlohmann::json j;
   j["config"] = s.config.string();
   j["mass_kg"] = m.mass_kg;
-  j["com_in_object"] = Vector(m.com_in_object);
+  j["com_in_object"] = Vector3Json(m.com_in_object);
   j["inertia_about_com"] = Rows(m.inertia_about_com);
-  j["principal_moments"] = Vector(s.principal.moments);
+  j["principal_moments"] = Vector3Json(s.principal.moments);
   j["principal_axes"] = Rows(s.principal.axes.transpose());
   j["shell_mass_kg"] = s.mass.shell_mass_kg;
   j["shell_density_kg_m3"] = s.mass.shell_density_kg_m3;

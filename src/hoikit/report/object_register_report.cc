@@ -4,12 +4,12 @@
 #include <numbers>
 #include <string>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/report/report_values.h"
 
 namespace hoikit {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // Where the object's origin sits in the body frame (metres).
 Eigen::Vector3d Origin(const Rigid3d& object_from_body) {
@@ -20,7 +20,7 @@ void PrintPose(const char* label, const Rigid3d& pose, FILE* out) {
   const Eigen::AngleAxisd turn(pose.rotation);
   const Eigen::Vector3d t = pose.translation * 1e3;
   std::fprintf(out, "%s: rotation %.3f deg about (%.4f, %.4f, %.4f), translation (%.3f, %.3f, %.3f) mm\n",
-               label, turn.angle() * kDeg, turn.axis().x(), turn.axis().y(),
+               label, turn.angle() * kDegreesPerRadian, turn.axis().x(), turn.axis().y(),
                turn.axis().z(), t.x(), t.y(), t.z());
 }
 
@@ -38,7 +38,7 @@ void PrintObjectRegister(const ObjectRegisterSummary& summary, FILE* out) {
   PrintPose("object_from_body", best.object_from_body, out);
   if (best.determined) {
     std::fprintf(out, "1 sigma: rotation %.3f deg, translation %.3f mm\n",
-                 best.rotation_sigma * kDeg, best.translation_sigma * 1e3);
+                 best.rotation_sigma * kDegreesPerRadian, best.translation_sigma * 1e3);
   } else {
     std::fprintf(out, "NOT DETERMINED: %s\n", best.undetermined_reason.c_str());
   }
@@ -58,7 +58,7 @@ void PrintObjectRegister(const ObjectRegisterSummary& summary, FILE* out) {
     for (std::size_t i = 0; i < g.alternatives.size(); ++i) {
       const Rigid3d& pose = g.alternatives[i].object_from_body;
       std::fprintf(out, "  %zu: %.2f deg from the best, origin %.2f mm away, score %+.3g mm^2\n",
-                   i + 1, RotationDistance(pose, best.object_from_body) * kDeg,
+                   i + 1, RotationDistance(pose, best.object_from_body) * kDegreesPerRadian,
                    (Origin(pose) - Origin(best.object_from_body)).norm() * 1e3,
                    (g.alternative_scores[i] - g.score) * 1e6);
     }
@@ -74,7 +74,7 @@ nlohmann::json ObjectRegisterJson(const ObjectRegisterSummary& summary) {
   json["determined"] = best.determined;
   json["undetermined_reason"] = best.undetermined_reason;
   json["rotation_sigma_deg"] =
-      best.determined ? JsonNumberOrNull(best.rotation_sigma * kDeg) : nlohmann::json();
+      best.determined ? JsonNumberOrNull(best.rotation_sigma * kDegreesPerRadian) : nlohmann::json();
   json["translation_sigma_mm"] =
       best.determined ? JsonNumberOrNull(best.translation_sigma * 1e3) : nlohmann::json();
   json["objective_m"] = JsonNumberOrNull(best.objective);
@@ -99,7 +99,7 @@ nlohmann::json ObjectRegisterJson(const ObjectRegisterSummary& summary) {
     alternatives.push_back(
         {{"object_from_body", RowMajorJson(pose.ToMatrix4())},
          {"rotation_from_best_deg",
-          JsonNumberOrNull(RotationDistance(pose, best.object_from_body) * kDeg)},
+          JsonNumberOrNull(RotationDistance(pose, best.object_from_body) * kDegreesPerRadian)},
          {"origin_from_best_mm",
           JsonNumberOrNull((Origin(pose) - Origin(best.object_from_body)).norm() * 1e3)},
          {"score_m2", JsonNumberOrNull(g.alternative_scores[i])}});

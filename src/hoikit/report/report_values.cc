@@ -27,4 +27,12 @@ std::string JoinShortened(const std::vector<std::string>& items, std::size_t max
   return out;
 }
 
+std::string StepList(const std::vector<int>& steps) {
+  std::string s;
+  for (int step : steps) s += (s.empty() ? "" : " ") + std::to_string(step);
+  return s.empty() ? "-" : s;
+}
+
+nlohmann::json Vector3Json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
 }  // namespace hoikit

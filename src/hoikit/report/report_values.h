@@ -13,8 +13,14 @@ namespace hoikit {
 // JSON has no NaN: a value that could not be computed is null.
 nlohmann::json JsonNumberOrNull(double value);
 
+// [x, y, z].
+nlohmann::json Vector3Json(const Eigen::Vector3d& v);
+
 // A 4x4 matrix as a list of 16 numbers, row-major.
 nlohmann::json RowMajorJson(const Eigen::Matrix4d& m);
+
+// Step numbers separated by spaces, "-" for none.
+std::string StepList(const std::vector<int>& steps);
 
 // "a, b, c" with at most `max_items`, then ", ... (N in all)".
 std::string JoinShortened(const std::vector<std::string>& items,

@@ -4,15 +4,10 @@
 #include <string>
 
 #include "hoikit/io/tracking/track_summary_json.h"
+#include "hoikit/report/report_values.h"
 
 namespace hoikit {
 namespace {
-
-std::string StepList(const std::vector<int>& steps) {
-  std::string s;
-  for (int step : steps) s += (s.empty() ? "" : " ") + std::to_string(step);
-  return s.empty() ? "-" : s;
-}
 
 void PrintTable(const BodyErrorTable& t, FILE* out) {
   std::fprintf(out, "%s - reprojection error (px)\n", t.body.c_str());

@@ -10,7 +10,6 @@
 namespace hoikit {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 Eigen::Matrix3d Rot(const Eigen::Vector3d& axis, double angle) {
   return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
@@ -44,11 +43,11 @@ Motion RandomMotion(Rng& rng) {
   Motion m;
   m.amp_h = rng.Uniform(0.08, 0.35);
   m.amp_v = rng.Uniform(0.05, 0.25);
-  m.phase_h = rng.Uniform(0, 2 * kPi);
-  m.phase_v = rng.Uniform(0, 2 * kPi);
+  m.phase_h = rng.Uniform(0, 2 * std::numbers::pi);
+  m.phase_v = rng.Uniform(0, 2 * std::numbers::pi);
   m.wobble = rng.Uniform(0.05, 0.15);
-  for (double& p : m.phase_w) p = rng.Uniform(0, 2 * kPi);
-  m.tilt_axis_angle = rng.Uniform(0, 2 * kPi);
+  for (double& p : m.phase_w) p = rng.Uniform(0, 2 * std::numbers::pi);
+  m.tilt_axis_angle = rng.Uniform(0, 2 * std::numbers::pi);
   return m;
 }
 
@@ -57,8 +56,8 @@ Motion RandomMotion(Rng& rng) {
 // turns by 180° over the segment, so every segment covers the whole range of tilts
 // and directions (a hand rolling over while it closes or points).
 Eigen::Matrix3d ComplexTilt(const Motion& m, double u) {
-  const double a = m.tilt_axis_angle + kPi * u;
-  return Rot({std::cos(a), std::sin(a), 0.0}, (45.0 + 25.0 * u) * kPi / 180.0);
+  const double a = m.tilt_axis_angle + std::numbers::pi * u;
+  return Rot({std::cos(a), std::sin(a), 0.0}, (45.0 + 25.0 * u) * std::numbers::pi / 180.0);
 }
 
 struct Placement {
@@ -171,7 +170,7 @@ HandsMonoSession SimulateHandsMono(const HandsMonoOptions& options) {
     HandsMonoSubject& subject = session.subjects[s];
     const HandArticulation art = PresetArticulation(HandPosePreset::kOpen, 0.03, normal);
     const auto in_hand = HandKeypointsInHand(shapes[s], art, subject.side);
-    const double a0 = rng.Uniform(0, 2 * kPi);
+    const double a0 = rng.Uniform(0, 2 * std::numbers::pi);
     const int settle = options.calibration_frames * 3 / 10;
     for (int f = 0; f < options.calibration_frames; ++f) {
       const double drift = f < settle ? 0.18 * (1.0 - f / double(settle)) : 0.0;
@@ -247,16 +246,16 @@ HandsMonoSession SimulateHandsMono(const HandsMonoOptions& options) {
                         : Eigen::Matrix3d::Identity();
             const Eigen::Matrix3d world_from_hand =
                 kWorldFromHandFacing * tilt *
-                Rot({1, 0, 0}, m.wobble * std::sin(2 * kPi * 0.31 * t + m.phase_w[0])) *
-                Rot({0, 1, 0}, m.wobble * std::sin(2 * kPi * 0.27 * t + m.phase_w[1])) *
-                Rot({0, 0, 1}, m.wobble * std::sin(2 * kPi * 0.19 * t + m.phase_w[2]));
+                Rot({1, 0, 0}, m.wobble * std::sin(2 * std::numbers::pi * 0.31 * t + m.phase_w[0])) *
+                Rot({0, 1, 0}, m.wobble * std::sin(2 * std::numbers::pi * 0.27 * t + m.phase_w[1])) *
+                Rot({0, 0, 1}, m.wobble * std::sin(2 * std::numbers::pi * 0.19 * t + m.phase_w[2]));
             double shrink = 1.0;
             std::array<Eigen::Vector3d, kNumHandKeypoints> pts;
             for (int attempt = 0; attempt < 12; ++attempt, shrink *= 0.75) {
               const double th =
-                  shrink * m.amp_h * std::sin(2 * kPi * 0.23 * t + m.phase_h);
+                  shrink * m.amp_h * std::sin(2 * std::numbers::pi * 0.23 * t + m.phase_h);
               const double tv =
-                  shrink * m.amp_v * std::sin(2 * kPi * 0.17 * t + m.phase_v);
+                  shrink * m.amp_v * std::sin(2 * std::numbers::pi * 0.17 * t + m.phase_v);
               // Around the optical axis: the user keeps the hand in view.
               const Eigen::Vector3d dir_cam =
                   Eigen::Vector3d(std::tan(th), std::tan(tv), 1.0).normalized();

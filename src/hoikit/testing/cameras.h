@@ -14,4 +14,9 @@ Camera WideRational();
 // Kannala-Brandt fisheye.
 Camera WideFisheye();
 
+// The ranging tests' camera: a distortion-free 1280 x 960 pinhole, f = 800 px.
+inline Camera RangingPinhole() {
+  return Camera::Pinhole(CameraModel::kOpenCV, 1280, 960, 800, 800, 639.5, 479.5);
+}
+
 }  // namespace hoikit::testing

@@ -50,6 +50,12 @@ MATCHER_P3(IsNearRigid, expected, max_rotation_rad, max_translation_m,
   return rotation < max_rotation_rad && translation < max_translation_m;
 }
 
+// For files that store a pose's 4x4 matrix exactly: the poses agree to 1e-15, what
+// Rigid3d's own quaternion <-> matrix conversion can move.
+inline void ExpectSamePose(const Rigid3d& a, const Rigid3d& b) {
+  EXPECT_LT((a.ToMatrix4() - b.ToMatrix4()).cwiseAbs().maxCoeff(), 1e-15);
+}
+
 // Radians of `degrees`, for tolerances written in degrees.
 constexpr double Degrees(double degrees) { return degrees * std::numbers::pi / 180.0; }
 

@@ -4,6 +4,7 @@
 
 #include <numbers>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/core/error.h"
 #include "hoikit/testing/marker_box.h"
 #include "hoikit/testing/matchers.h"
@@ -12,7 +13,6 @@
 namespace hoikit {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::vector<BodyView> ObjectViews(const testing::TestSequence& s, int step) {
   return MakeBodyViews(s.rig, s.steps[step], s.object_markers, Rigid3d());
@@ -78,7 +78,7 @@ TEST(BodyPose, AWrongGuessAndAMisdetectedCameraCannotWin) {
       Eigen::Vector3d(0.1, 0.0, 0.0));
   const BodyPoseResult r = EstimateBodyPose(views, {wrong}, BodyPoseOptions());
   ASSERT_TRUE(r.ok);
-  EXPECT_LT(RotationDistance(r.ref_from_body, s.box_from_object[0]) * kDeg, 0.1);
+  EXPECT_LT(RotationDistance(r.ref_from_body, s.box_from_object[0]) * kDegreesPerRadian, 0.1);
   EXPECT_GE(r.num_outliers, static_cast<int>(views[0].markers.size()));
   EXPECT_GE(r.num_candidates, 4);
 }
@@ -106,7 +106,7 @@ TEST(BodyPose, CovariancePredictsTheErrorScatter) {
     const testing::TestSequence s = testing::MakeTestSequence(1, 0.3, 100 + seed);
     const BodyPoseResult r = EstimateBodyPose(ObjectViews(s, 0), {}, options);
     ASSERT_TRUE(r.ok && r.has_covariance());
-    rot_sq += std::pow(RotationDistance(r.ref_from_body, s.box_from_object[0]) * kDeg, 2);
+    rot_sq += std::pow(RotationDistance(r.ref_from_body, s.box_from_object[0]) * kDegreesPerRadian, 2);
     trans_sq +=
         std::pow(TranslationDistance(r.ref_from_body, s.box_from_object[0]) * 1e3, 2);
     rot_sigma_sq += std::pow(r.rot_sigma_deg(), 2);
@@ -134,7 +134,7 @@ TEST(BodyPose, APulledCornerIsLeftOutNotItsMarker) {
   EXPECT_EQ(r.num_corner_outliers, 1);
   EXPECT_EQ(r.num_markers, clean.num_markers);
   EXPECT_FALSE(r.corner_inlier[0][0][2]);
-  EXPECT_LT(RotationDistance(r.ref_from_body, clean.ref_from_body) * kDeg, 0.005);
+  EXPECT_LT(RotationDistance(r.ref_from_body, clean.ref_from_body) * kDegreesPerRadian, 0.005);
 }
 
 // Markers seen beyond max_obliquity_deg are left out (unless nothing else is left).
@@ -152,7 +152,7 @@ TEST(BodyPose, ObliqueMarkersAreLeftOut) {
   ASSERT_TRUE(strict.ok);
   EXPECT_GT(strict.num_oblique, 0);
   EXPECT_EQ(strict.num_markers + strict.num_oblique, all.num_markers);
-  EXPECT_LT(RotationDistance(strict.ref_from_body, s.box_from_object[1]) * kDeg, 0.2);
+  EXPECT_LT(RotationDistance(strict.ref_from_body, s.box_from_object[1]) * kDegreesPerRadian, 0.2);
   options.max_obliquity_deg = 1.0;  // every marker is oblique: all kept
   const BodyPoseResult none_left = EstimateBodyPose(views, {}, options);
   ASSERT_TRUE(none_left.ok);

@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <numbers>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/testing/marker_box.h"
 
 namespace hoikit {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 TrackInput MakeInput(const testing::TestSequence& s) {
   TrackInput input;
@@ -34,7 +34,7 @@ MaxErrors Errors(const testing::TestSequence& s, const TrackResult& r) {
   for (const StepTrack& t : r.steps) {
     if (!t.object.ok) continue;
     const double rot =
-        RotationDistance(t.object.ref_from_body, s.box_from_object[t.step]) * kDeg;
+        RotationDistance(t.object.ref_from_body, s.box_from_object[t.step]) * kDegreesPerRadian;
     const double trans =
         TranslationDistance(t.object.ref_from_body, s.box_from_object[t.step]);
     e.object_rot_deg_rms += rot * rot;
@@ -42,7 +42,7 @@ MaxErrors Errors(const testing::TestSequence& s, const TrackResult& r) {
     ++n;
     e.object_rot_deg = std::max(
         e.object_rot_deg,
-        RotationDistance(t.object.ref_from_body, s.box_from_object[t.step]) * kDeg);
+        RotationDistance(t.object.ref_from_body, s.box_from_object[t.step]) * kDegreesPerRadian);
     e.object_trans_m =
         std::max(e.object_trans_m,
                  TranslationDistance(t.object.ref_from_body, s.box_from_object[t.step]));
@@ -50,7 +50,7 @@ MaxErrors Errors(const testing::TestSequence& s, const TrackResult& r) {
       if (!t.fingers[f].ok || t.fingers[f].num_cameras < 2) continue;
       e.finger_rot_deg = std::max(
           e.finger_rot_deg,
-          RotationDistance(t.fingers[f].ref_from_body, s.object_from_finger[f]) * kDeg);
+          RotationDistance(t.fingers[f].ref_from_body, s.object_from_finger[f]) * kDegreesPerRadian);
       e.finger_trans_m = std::max(
           e.finger_trans_m,
           TranslationDistance(t.fingers[f].ref_from_body, s.object_from_finger[f]));
@@ -77,7 +77,7 @@ TEST(TrackSequence, TracksObjectAndFingertipsOfARotation) {
     ASSERT_TRUE(g.joint.ok) << g.finger << ": " << g.joint.failure;
     EXPECT_TRUE(g.rigid);
     // Joint over all steps: better than any single step.
-    EXPECT_LT(RotationDistance(g.joint.ref_from_body, s.object_from_finger[f]) * kDeg,
+    EXPECT_LT(RotationDistance(g.joint.ref_from_body, s.object_from_finger[f]) * kDegreesPerRadian,
               0.1);
     EXPECT_LT(TranslationDistance(g.joint.ref_from_body, s.object_from_finger[f]), 2e-4);
     EXPECT_GT(g.rot_dev_deg_max, 0.0);

@@ -15,7 +15,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kFormat = "hoikit-capture";
+constexpr const char* kManifestFormat = "hoikit-capture";
 constexpr int kFormatVersion = 1;
 
 class LineReader {
@@ -96,7 +96,7 @@ void WriteCaptureManifest(const std::filesystem::path& path,
                           const CaptureManifest& manifest) {
   const CaptureManifestHeader& h = manifest.header;
   std::string text =
-      json{{"format", kFormat},           {"format_version", kFormatVersion},
+      json{{"format", kManifestFormat},           {"format_version", kFormatVersion},
            {"steps", h.steps},            {"steps_per_rev", h.steps_per_rev},
            {"cameras", h.cameras},        {"sensors", h.sensors},
            {"device_serial", h.device_serial}, {"device_firmware", h.device_firmware},
@@ -136,7 +136,7 @@ CaptureManifest ReadCaptureManifest(const std::filesystem::path& path) {
     }
     const LineReader r(object, file, number);
     if (!header_read) {
-      if (r.String("format") != kFormat) ThrowBadInput("not a hoikit capture manifest", {file, number, "format"});
+      if (r.String("format") != kManifestFormat) ThrowBadInput("not a hoikit capture manifest", {file, number, "format"});
       if (r.Integer("format_version") != kFormatVersion) {
         ThrowBadInput("unsupported version (this hoikit reads 1)", {file, number, "format_version"});
       }

@@ -9,6 +9,10 @@
 
 namespace hoikit {
 
+// The largest decoded image either decoder accepts, bytes (1 GiB): a header that claims
+// more is refused before any allocation.
+inline constexpr double kMaxDecodedImageBytes = 1024.0 * 1024.0 * 1024.0;
+
 // `bytes` begins with the PNG signature. Fills out->image, or out->problem.
 void DecodePng(const std::string& bytes, ImageColour colour, DecodedImage* out);
 

@@ -21,8 +21,6 @@
 namespace hoikit {
 namespace {
 
-constexpr double kMaxImageBytes = 1024.0 * 1024.0 * 1024.0;
-
 struct JpegErrors {
   jpeg_error_mgr manager;  // first, so that cinfo->err casts to JpegErrors
   std::jmp_buf jump;
@@ -112,7 +110,7 @@ bool DecodeJpeg(const std::string& bytes, ImageColour colour, DecodedImage* out)
   jpeg_start_decompress(&cinfo);
   const int channels = colour == ImageColour::kGray ? 1 : 3;
   if (static_cast<double>(cinfo.output_width) * cinfo.output_height * channels >
-      kMaxImageBytes) {
+      kMaxDecodedImageBytes) {
     std::snprintf(errors.problem, sizeof(errors.problem),
                   "the image is too large to decode (over 1 GiB of pixels)");
     std::longjmp(errors.jump, 1);

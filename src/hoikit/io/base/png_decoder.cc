@@ -15,8 +15,6 @@
 namespace hoikit {
 namespace {
 
-constexpr double kMaxImageBytes = 1024.0 * 1024.0 * 1024.0;
-
 struct PngReader {
   const unsigned char* data = nullptr;
   std::size_t size = 0;
@@ -116,7 +114,7 @@ void DecodePng(const std::string& bytes, ImageColour colour, DecodedImage* out) 
       png_get_rowbytes(png, info) != static_cast<png_size_t>(width) * channels) {
     png_error(png, "unexpected sample layout");
   }
-  if (static_cast<double>(width) * height * channels > kMaxImageBytes) {
+  if (static_cast<double>(width) * height * channels > kMaxDecodedImageBytes) {
     png_error(png, "the image is too large to decode (over 1 GiB of pixels)");
   }
   out->image.create(height, width, channels == 1 ? CV_8UC1 : CV_8UC3);

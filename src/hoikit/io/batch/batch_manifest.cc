@@ -8,7 +8,7 @@
 namespace hoikit {
 namespace {
 
-constexpr const char* kFormat = "hoikit-batch-manifest";
+constexpr const char* kBatchFormat = "hoikit-batch-manifest";
 
 StageStatus ParseStatus(const std::string& name, const ErrorLocation& where) {
   for (const StageStatus s : {StageStatus::kRunning, StageStatus::kOk, StageStatus::kFailed}) {
@@ -78,7 +78,7 @@ BatchManifest ReadBatchManifest(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) return manifest;
   const ErrorLocation where{path.string(), 0, ""};
   const nlohmann::json j = JsonObject(ParseJsonText(ReadWholeFile(path), where), where);
-  if (JsonString(JsonMember(j, "format", where), JsonKey(where, "format")) != kFormat) {
+  if (JsonString(JsonMember(j, "format", where), JsonKey(where, "format")) != kBatchFormat) {
     ThrowBadInput("not a hoikit batch manifest", JsonKey(where, "format"));
   }
   manifest.key = JsonString(JsonMember(j, "key", where), JsonKey(where, "key"));
@@ -111,7 +111,7 @@ void WriteBatchManifest(const std::filesystem::path& path, const BatchManifest& 
     files.push_back(
         {{"path", f.path}, {"bytes", f.bytes}, {"mtime_ns", f.mtime_ns}, {"sha256", f.sha256}});
   }
-  const nlohmann::json j = {{"format", kFormat}, {"version", 1},     {"key", manifest.key},
+  const nlohmann::json j = {{"format", kBatchFormat}, {"version", 1},     {"key", manifest.key},
                             {"stages", stages},  {"files", files}};
   CreateOutputFolder(path.parent_path());
   WriteFileAtomic(path, j.dump(1) + "\n");

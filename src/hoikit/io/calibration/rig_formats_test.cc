@@ -67,17 +67,17 @@ double MaxPixelDifference(const Rig& a, const Rig& b) {
   return worst;
 }
 
-struct Case {
+struct RigFormatCase {
   RigFormat format;
   CameraModel model;
   int cameras;
   const char* file;
 };
 
-class RigFormatRoundTrip : public ::testing::TestWithParam<Case> {};
+class RigFormatRoundTrip : public ::testing::TestWithParam<RigFormatCase> {};
 
 TEST_P(RigFormatRoundTrip, ProjectsTheSamePixels) {
-  const Case& c = GetParam();
+  const RigFormatCase& c = GetParam();
   const testing::TempDir temp;
   const Rig rig = MakeRig(c.model, c.cameras);
   const fs::path path = temp.path() / c.file;
@@ -98,20 +98,20 @@ TEST_P(RigFormatRoundTrip, ProjectsTheSamePixels) {
 
 INSTANTIATE_TEST_SUITE_P(
     Formats, RigFormatRoundTrip,
-    ::testing::Values(Case{RigFormat::kHoikit, CameraModel::kOpenCVRational, 3, "rig.yaml"},
-                      Case{RigFormat::kOpenCv, CameraModel::kOpenCVRational, 2, "stereo.yml"},
-                      Case{RigFormat::kOpenCv, CameraModel::kFisheye, 2, "stereo.yml"},
-                      Case{RigFormat::kKalibr, CameraModel::kOpenCV, 3, "camchain.yaml"},
-                      Case{RigFormat::kKalibr, CameraModel::kFisheye, 3, "camchain.yaml"},
-                      Case{RigFormat::kAnipose, CameraModel::kOpenCV, 3, "calibration.toml"},
-                      Case{RigFormat::kAnipose, CameraModel::kFisheye, 3, "calibration.toml"},
-                      Case{RigFormat::kMcCalib, CameraModel::kOpenCV, 3,
+    ::testing::Values(RigFormatCase{RigFormat::kHoikit, CameraModel::kOpenCVRational, 3, "rig.yaml"},
+                      RigFormatCase{RigFormat::kOpenCv, CameraModel::kOpenCVRational, 2, "stereo.yml"},
+                      RigFormatCase{RigFormat::kOpenCv, CameraModel::kFisheye, 2, "stereo.yml"},
+                      RigFormatCase{RigFormat::kKalibr, CameraModel::kOpenCV, 3, "camchain.yaml"},
+                      RigFormatCase{RigFormat::kKalibr, CameraModel::kFisheye, 3, "camchain.yaml"},
+                      RigFormatCase{RigFormat::kAnipose, CameraModel::kOpenCV, 3, "calibration.toml"},
+                      RigFormatCase{RigFormat::kAnipose, CameraModel::kFisheye, 3, "calibration.toml"},
+                      RigFormatCase{RigFormat::kMcCalib, CameraModel::kOpenCV, 3,
                            "calibrated_cameras_data.yml"},
-                      Case{RigFormat::kMcCalib, CameraModel::kFisheye, 3,
+                      RigFormatCase{RigFormat::kMcCalib, CameraModel::kFisheye, 3,
                            "calibrated_cameras_data.yml"},
-                      Case{RigFormat::kColmap, CameraModel::kOpenCV, 3, "sparse"},
-                      Case{RigFormat::kColmap, CameraModel::kOpenCVRational, 3, "sparse"},
-                      Case{RigFormat::kColmap, CameraModel::kFisheye, 3, "sparse"}));
+                      RigFormatCase{RigFormat::kColmap, CameraModel::kOpenCV, 3, "sparse"},
+                      RigFormatCase{RigFormat::kColmap, CameraModel::kOpenCVRational, 3, "sparse"},
+                      RigFormatCase{RigFormat::kColmap, CameraModel::kFisheye, 3, "sparse"}));
 
 class RigFormatFiles : public ::testing::Test {
  protected:

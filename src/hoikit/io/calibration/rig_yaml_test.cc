@@ -8,10 +8,13 @@
 
 #include "hoikit/io/calibration/intrinsics_yaml.h"
 #include "hoikit/testing/errors.h"
+#include "hoikit/testing/matchers.h"
 #include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
+
+using testing::ExpectSamePose;
 
 using testing::ErrorMessage;
 using testing::ReadText;
@@ -41,12 +44,6 @@ RigFile SomeRig() {
   calib.views_used = 20;
   file.calibration["top"] = calib;
   return file;
-}
-
-void ExpectSamePose(const Rigid3d& a, const Rigid3d& b) {
-  // The file holds the 4x4 matrix exactly; only the quaternion <-> matrix conversion
-  // of Rigid3d itself can move the last bits.
-  EXPECT_LT((a.ToMatrix4() - b.ToMatrix4()).cwiseAbs().maxCoeff(), 1e-15);
 }
 
 TEST(RigYaml, RoundTripKeepsOrderIntrinsicsPosesAndStatistics) {

@@ -14,7 +14,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kFormat = "Handover session";
+constexpr const char* kSessionFormat = "Handover session";
 
 double Score(const json& v, const JsonWhere& w, const std::string& field) {
   const double s = FiniteNumber(v, w, field);
@@ -81,7 +81,7 @@ std::string DetectionsToJson(const HandoverDetections& d) {
 
 HandoverDetections ParseDetectionsLine(std::string_view line, const std::string& source,
                                        int line_number) {
-  const JsonWhere w{source, line_number, kFormat};
+  const JsonWhere w{source, line_number, kSessionFormat};
   const json j = ParseJsonLine(line, w);
   HandoverDetections d;
   d.frame = Integer(RequiredField(j, "frame", w), w, "frame");

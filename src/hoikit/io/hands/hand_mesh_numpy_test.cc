@@ -21,12 +21,12 @@ namespace {
 
 constexpr const char* kPython = "/usr/bin/python3";
 
-struct Case {
+struct NumpyCase {
   HandPoseSpace space;
   HandMeshParameters parameters;
 };
 
-std::vector<Case> RandomCases(const HandMeshModel& model, unsigned seed) {
+std::vector<NumpyCase> RandomCases(const HandMeshModel& model, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   const auto vector = [&](int n, double scale) {
@@ -34,10 +34,10 @@ std::vector<Case> RandomCases(const HandMeshModel& model, unsigned seed) {
     for (int i = 0; i < n; ++i) v(i) = scale * normal(rng);
     return v;
   };
-  std::vector<Case> cases;
+  std::vector<NumpyCase> cases;
   for (const int pca : {0, 6, 45, 0}) {
     for (const bool flat : {false, true}) {
-      Case c;
+      NumpyCase c;
       c.space.pca_components = pca;
       c.space.flat_hand_mean = flat;
       c.parameters.global_rotation = vector(3, 1.2);
@@ -50,12 +50,12 @@ std::vector<Case> RandomCases(const HandMeshModel& model, unsigned seed) {
   return cases;
 }
 
-nlohmann::json CasesJson(const std::vector<Case>& cases) {
+nlohmann::json CasesJson(const std::vector<NumpyCase>& cases) {
   nlohmann::json list = nlohmann::json::array();
   const auto values = [](const auto& v) {
     return std::vector<double>(v.data(), v.data() + v.size());
   };
-  for (const Case& c : cases) {
+  for (const NumpyCase& c : cases) {
     list.push_back({{"global_rotation", values(c.parameters.global_rotation)},
                     {"hand_pose", values(c.parameters.hand_pose)},
                     {"pca_components", c.space.pca_components},
@@ -108,7 +108,7 @@ TEST_P(HandMeshNumpyTest, SkinningAgreesWithNumpyToAPicometre) {
   const HandMeshModel model(arrays);
   const testing::TempDir dir;
   WriteHandMeshFile(dir / "model.hkm", arrays);
-  const std::vector<Case> cases = RandomCases(model, 11 + GetParam());
+  const std::vector<NumpyCase> cases = RandomCases(model, 11 + GetParam());
   std::ofstream(dir / "cases.json") << CasesJson(cases).dump();
   const std::string command =
       std::string(kPython) + " " + script_.string() + " " + (dir / "model.hkm").string() +

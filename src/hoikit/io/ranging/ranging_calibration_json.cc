@@ -13,7 +13,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kFormat = "hoikit-ranging-calibration";
+constexpr const char* kRangingFormat = "hoikit-ranging-calibration";
 
 double Get(const json& j, const char* key, const std::string& source,
            const std::string& at) {
@@ -47,7 +47,7 @@ std::vector<double> GetArray(const json& j, const char* key, const std::string& 
 
 std::string RangingCalibrationToJson(const RangingCalibrationFile& file) {
   json j;
-  j["format"] = kFormat;
+  j["format"] = kRangingFormat;
   j["version"] = 1;
   if (file.subject) {
     const PalmCalibration& s = *file.subject;
@@ -99,9 +99,9 @@ RangingCalibrationFile ParseRangingCalibration(const std::string& text,
                                                const std::string& source) {
   const json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) ThrowBadInput("not a JSON object", {source});
-  if (!j.contains("format") || j["format"] != kFormat) {
+  if (!j.contains("format") || j["format"] != kRangingFormat) {
     ThrowBadInput(
-        std::string("not a ranging calibration (format must be \"") + kFormat + "\")",
+        std::string("not a ranging calibration (format must be \"") + kRangingFormat + "\")",
         {source, 0, "format"}, "write it with hoikit range calibrate");
   }
   RangingCalibrationFile file;

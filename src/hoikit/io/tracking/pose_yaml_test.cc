@@ -8,10 +8,13 @@
 #include <random>
 
 #include "hoikit/testing/errors.h"
+#include "hoikit/testing/matchers.h"
 #include "hoikit/testing/temp_dir.h"
 
 namespace hoikit {
 namespace {
+
+using testing::ExpectSamePose;
 
 using testing::ErrorMessage;
 using testing::ReadText;
@@ -22,10 +25,6 @@ Rigid3d RandomPose(std::mt19937_64& rng) {
   std::normal_distribution<double> n;
   return Rigid3d(Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized(),
                  Eigen::Vector3d(n(rng), n(rng), n(rng)) * 0.1);
-}
-
-void ExpectSamePose(const Rigid3d& a, const Rigid3d& b) {
-  EXPECT_LT((a.ToMatrix4() - b.ToMatrix4()).cwiseAbs().maxCoeff(), 1e-15);
 }
 
 TEST(PosesYaml, SingleBodyRoundTripWithMissingSteps) {

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "hoikit/core/angles.h"
 #include "hoikit/core/atomic_file.h"
 #include "hoikit/core/error.h"
 #include "hoikit/io/base/json_value.h"
@@ -11,7 +12,6 @@ namespace hoikit {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::vector<double> RowMajor(const Eigen::Matrix4d& m) {
   std::vector<double> v;
@@ -82,7 +82,7 @@ nlohmann::json BodyErrorTableJson(const BodyErrorTable& table) {
                               {"ellipse_1sigma",
                                {{"major_px", d.sigma_major_px},
                                 {"minor_px", d.sigma_minor_px},
-                                {"major_angle_deg", d.major_angle_rad * kDeg}}}};
+                                {"major_angle_deg", d.major_angle_rad * kDegreesPerRadian}}}};
   return {{"body", table.body}, {"rows", rows}, {"error_direction", direction}};
 }
 
