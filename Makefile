@@ -59,7 +59,8 @@ ASAN_DIR ?= build-asan
 ASAN_ENV = ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
 .PHONY: test-asan-ci
 test-asan:
-	cmake -S . -B $(ASAN_DIR) -G Ninja $(DEBUG_FLAGS) -DHOIKIT_SANITIZE=address,undefined
+	cmake -S . -B $(ASAN_DIR) -G Ninja $(DEBUG_FLAGS) -DCMAKE_UNITY_BUILD=ON \
+	  -DHOIKIT_SANITIZE=address,undefined
 	ninja -C $(ASAN_DIR) -j $(JOBS)
 	cd $(ASAN_DIR) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS)
 
@@ -74,6 +75,7 @@ ASAN_CI_DIR ?= build-asan-ci
 test-asan-ci:
 	cmake -S . -B $(ASAN_CI_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g1 -DNDEBUG" \
-	  $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache) -DHOIKIT_SANITIZE=address,undefined
+	  $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache) -DCMAKE_UNITY_BUILD=ON \
+	  -DHOIKIT_SANITIZE=address,undefined
 	ninja -C $(ASAN_CI_DIR) -j $(JOBS) hoikit_sanitizer_ci
 	cd $(ASAN_CI_DIR) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -L sanitizer_ci

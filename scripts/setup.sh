@@ -64,9 +64,17 @@ command -v ccache >/dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # build tree configured for the demo is switched back on by the full setup.
 PYTHON=ON
 [ "$SETUP_FOR" = demo ] && PYTHON=OFF
+# Unity builds (16 sources to a translation unit) cost about half the CPU of a cold build
+# but recompile a file's 15 neighbours with it, so they are for build trees that are
+# built once: the demo's and CI's. UNITY=ON or OFF chooses for a new build tree.
+UNITY=${UNITY:-}
+if [ -z "$UNITY" ]; then
+  UNITY=OFF
+  { [ "$SETUP_FOR" = demo ] || [ -n "${CI:-}" ]; } && UNITY=ON
+fi
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DHOIKIT_WERROR="$WERROR" \
-    -DHOIKIT_PYTHON="$PYTHON" "${LAUNCHER[@]}"
+    -DHOIKIT_PYTHON="$PYTHON" -DCMAKE_UNITY_BUILD="$UNITY" "${LAUNCHER[@]}"
 elif [ "$PYTHON" = ON ] && grep -q '^HOIKIT_PYTHON:BOOL=OFF' "$BUILD_DIR/CMakeCache.txt"; then
   cmake "$BUILD_DIR" -DHOIKIT_PYTHON=ON
 fi

@@ -79,14 +79,14 @@ std::vector<MarkerDetection> Detect(const Camera& camera, const Rigid3d& cam_fro
   return detections;
 }
 
-struct Scene {
+struct ExtrinsicsScene {
   MarkerMap map = BoxMap();
   std::vector<Rigid3d> truth;
   std::vector<CameraMarkerViews> cameras;
 };
 
-Scene MakeScene(double noise_px, int steps) {
-  Scene scene;
+ExtrinsicsScene MakeScene(double noise_px, int steps) {
+  ExtrinsicsScene scene;
   std::mt19937 rng(5);
   const Eigen::Vector3d target(0, 0, 0.2);
   const std::pair<const char*, Eigen::Vector3d> placements[] = {
@@ -107,7 +107,7 @@ Scene MakeScene(double noise_px, int steps) {
 }
 
 TEST(LocateCameras, RecoversPosesWithRealisticNoise) {
-  const Scene scene = MakeScene(0.3, 20);
+  const ExtrinsicsScene scene = MakeScene(0.3, 20);
   const ExtrinsicsSummary summary = LocateCameras(scene.cameras, scene.map, {});
   ASSERT_EQ(summary.cameras.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
@@ -124,7 +124,7 @@ TEST(LocateCameras, RecoversPosesWithRealisticNoise) {
 }
 
 TEST(LocateCameras, IgnoresAndCountsUnknownIdsAndOutliers) {
-  Scene scene = MakeScene(0.3, 5);
+  ExtrinsicsScene scene = MakeScene(0.3, 5);
   // An id the map lacks, twice, and a known marker detected 25 px off in one image.
   MarkerDetection stranger = scene.cameras[0].images[0][0];
   stranger.id = 999;
@@ -143,7 +143,7 @@ TEST(LocateCameras, IgnoresAndCountsUnknownIdsAndOutliers) {
 }
 
 TEST(LocateCameras, CameraWithoutMarkersFailsAlone) {
-  Scene scene = MakeScene(0.3, 3);
+  ExtrinsicsScene scene = MakeScene(0.3, 3);
   for (auto& image : scene.cameras[2].images) image.clear();
   const ExtrinsicsSummary summary = LocateCameras(scene.cameras, scene.map, {});
   EXPECT_FALSE(summary.cameras[2].ok);
@@ -153,7 +153,7 @@ TEST(LocateCameras, CameraWithoutMarkersFailsAlone) {
 }
 
 TEST(EstimatePoseFromMarkers, SingleMarkerAmbiguityIsResolvedByTheOthers) {
-  const Scene scene = MakeScene(0.5, 1);
+  const ExtrinsicsScene scene = MakeScene(0.5, 1);
   const CameraMarkerViews& views = scene.cameras[1];
   std::vector<MarkerCorrespondence> markers;
   for (const MarkerDetection& d : views.images[0]) {

@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kSide = 0.03;  // marker side, metres
 
-struct Scene {
+struct EdgeScene {
   Camera camera;
   Rigid3d cam_from_marker;  // marker frame: x right, y down, z into the marker
   // A dark square occluder in the marker plane (marker frame, metres), or none.
@@ -35,7 +35,7 @@ std::array<Eigen::Vector3d, 4> Corners() {
 
 // Grey level of the plane point (x, y) of the marker frame: id 7's bits in a 6x6
 // cell grid, a white surround, the optional dark clutter.
-double Texture(const cv::Mat& bits, const Scene& scene, double x, double y) {
+double Texture(const cv::Mat& bits, const EdgeScene& scene, double x, double y) {
   if (scene.clutter && x >= scene.clutter_min.x() && x <= scene.clutter_max.x() &&
       y >= scene.clutter_min.y() && y <= scene.clutter_max.y()) {
     return 30.0;
@@ -48,7 +48,7 @@ double Texture(const cv::Mat& bits, const Scene& scene, double x, double y) {
 // Render through the camera: 8x8 jittered samples per pixel (the ray map linearised
 // within the pixel), Gaussian blur (0.7 px), noise. Regular supersampling would
 // quantise an axis-aligned edge to the sample grid.
-cv::Mat Render(const Scene& scene, double noise_grey, unsigned seed) {
+cv::Mat Render(const EdgeScene& scene, double noise_grey, unsigned seed) {
   cv::Mat bits;
   cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_250), 7, 6,
                         bits, 1);
@@ -88,7 +88,7 @@ cv::Mat Render(const Scene& scene, double noise_grey, unsigned seed) {
   return gray;
 }
 
-std::array<Eigen::Vector2d, 4> TrueCorners(const Scene& scene) {
+std::array<Eigen::Vector2d, 4> TrueCorners(const EdgeScene& scene) {
   std::array<Eigen::Vector2d, 4> px;
   const auto corners = Corners();
   for (int k = 0; k < 4; ++k)
@@ -103,8 +103,8 @@ double MaxError(const std::array<Eigen::Vector2d, 4>& a,
   return e;
 }
 
-Scene TiltedMarker(const Camera& camera, const Eigen::Vector3d& at) {
-  Scene s;
+EdgeScene TiltedMarker(const Camera& camera, const Eigen::Vector3d& at) {
+  EdgeScene s;
   s.camera = camera;
   s.cam_from_marker = Rigid3d(Eigen::Quaterniond(Eigen::AngleAxisd(
                                   0.5, Eigen::Vector3d(0.3, 1.0, 0.1).normalized())),
@@ -115,7 +115,7 @@ Scene TiltedMarker(const Camera& camera, const Eigen::Vector3d& at) {
 TEST(MarkerEdgeRefinement, CornersOfACleanMarkerAreExact) {
   const Camera camera =
       Camera::Pinhole(CameraModel::kOpenCV, 320, 240, 600, 600, 159.5, 119.5);
-  const Scene scene = TiltedMarker(camera, Eigen::Vector3d(0.004, -0.003, 0.22));
+  const EdgeScene scene = TiltedMarker(camera, Eigen::Vector3d(0.004, -0.003, 0.22));
   const cv::Mat gray = Render(scene, 1.0, 1);
   const auto truth = TrueCorners(scene);
   std::array<Eigen::Vector2d, 4> start = truth;
@@ -137,7 +137,7 @@ TEST(MarkerEdgeRefinement, CornersOfACleanMarkerAreExact) {
 TEST(MarkerEdgeRefinement, ClutterNextToACornerDoesNotPullIt) {
   const Camera camera =
       Camera::Pinhole(CameraModel::kOpenCV, 320, 240, 600, 600, 159.5, 119.5);
-  Scene scene = TiltedMarker(camera, Eigen::Vector3d(0.0, 0.0, 0.22));
+  EdgeScene scene = TiltedMarker(camera, Eigen::Vector3d(0.0, 0.0, 0.22));
   scene.clutter = true;  // beyond the bottom-right corner, ~1.5 mm (4 px) away
   scene.clutter_min = Eigen::Vector2d(kSide / 2 + 0.0015, kSide / 2 + 0.0015);
   scene.clutter_max = Eigen::Vector2d(kSide, kSide);
@@ -163,7 +163,7 @@ TEST(MarkerEdgeRefinement, DistortedSidesAreFittedInUndistortedCoordinates) {
   Camera camera = Camera::Pinhole(CameraModel::kOpenCV, 400, 300, 190, 190, 199.5, 149.5);
   camera.SetDistortion({-0.25, 0.065, 0.0, 0.0, -0.005});
   // Large and far off-centre, where the bending is strongest.
-  const Scene scene = TiltedMarker(camera, Eigen::Vector3d(0.085, 0.05, 0.11));
+  const EdgeScene scene = TiltedMarker(camera, Eigen::Vector3d(0.085, 0.05, 0.11));
   const cv::Mat gray = Render(scene, 1.0, 3);
   const auto truth = TrueCorners(scene);
   const std::vector<MarkerDetection> with_camera =
@@ -183,7 +183,7 @@ TEST(MarkerEdgeRefinement, DistortedSidesAreFittedInUndistortedCoordinates) {
 TEST(MarkerEdgeRefinement, CoarseSearchKeepsFullResolutionCorners) {
   Camera camera = Camera::Pinhole(CameraModel::kOpenCV, 400, 300, 190, 190, 199.5, 149.5);
   camera.SetDistortion({-0.25, 0.065, 0.0, 0.0, -0.005});
-  Scene scene = TiltedMarker(camera, Eigen::Vector3d(0.085, 0.05, 0.11));
+  EdgeScene scene = TiltedMarker(camera, Eigen::Vector3d(0.085, 0.05, 0.11));
   scene.clutter = true;  // beyond the bottom-right corner, ~1 mm away
   scene.clutter_min = Eigen::Vector2d(kSide / 2 + 0.001, kSide / 2 + 0.001);
   scene.clutter_max = Eigen::Vector2d(kSide, kSide);

@@ -25,7 +25,9 @@ struct LinkFaultOptions {
   void Check() const;
 };
 
-struct LinkCounters {
+// What the simulated link did to the device's lines (device-sim's summary; the host's
+// own count is acquire/device_types.h's LinkCounters).
+struct SimulatedLinkCounters {
   std::uint64_t lines = 0;     // lines the device wrote
   std::uint64_t replies = 0;   // of which replies (SEQ != 0)
   std::uint64_t garbled = 0;   // replies sent with one byte changed
@@ -51,7 +53,7 @@ class DeviceLink {
   // Microseconds until the next queued line is due; `limit_us` when none is.
   std::uint64_t MicrosUntilDue(std::uint64_t now_us, std::uint64_t limit_us) const;
 
-  const LinkCounters& counters() const { return counters_; }
+  const SimulatedLinkCounters& counters() const { return counters_; }
 
  private:
   struct Pending {
@@ -64,7 +66,7 @@ class DeviceLink {
   Rng rng_;
   std::deque<Pending> queue_;
   std::size_t queued_bytes_ = 0;
-  LinkCounters counters_;
+  SimulatedLinkCounters counters_;
 };
 
 }  // namespace hoikit

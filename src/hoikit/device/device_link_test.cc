@@ -67,7 +67,7 @@ TEST(DeviceLink, RatesAreWhatWasAskedAndTheSeedRepeatsThem) {
     const std::string reply = Framed("17 OK 1 2 3");
     std::string pattern;
     for (int i = 0; i < 20000; ++i) {
-      const LinkCounters before = link.counters();
+      const SimulatedLinkCounters before = link.counters();
       link.Queue(reply.data(), reply.size(), 0);
       link.DiscardQueued();
       pattern += link.counters().dropped > before.dropped   ? 'd'

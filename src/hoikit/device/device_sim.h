@@ -60,7 +60,7 @@ struct DeviceTrigger {
 struct DeviceSimSummary {
   std::vector<std::string> ports;     // every terminal opened, in order
   firmware::DeviceCounters device;    // lines, requests, replays, frame errors, motions
-  LinkCounters link;                  // replies garbled, dropped; lines lost
+  SimulatedLinkCounters link;                  // replies garbled, dropped; lines lost
   int disconnects = 0;
   std::uint64_t stalls = 0;
   std::vector<DeviceTrigger> triggers;

@@ -43,7 +43,7 @@ Eigen::Vector2d Project(const Matrix34d& cam_from_world, const Eigen::Vector3d& 
   return x.head<2>() / x.z();
 }
 
-struct Scene {
+struct TriangulationScene {
   std::vector<Matrix34d> cams_from_world;
   std::vector<Eigen::Vector2d> observations;
   Eigen::Vector3d point;
@@ -51,9 +51,9 @@ struct Scene {
 
 // n cameras 1-3 m from `origin`, in a cone of half-angle 60 degrees around +z seen
 // from the point, all looking at the origin; a point within 0.2 m of it.
-Scene RandomScene(std::mt19937& rng, int n, const Eigen::Vector3d& origin,
+TriangulationScene RandomScene(std::mt19937& rng, int n, const Eigen::Vector3d& origin,
                   double noise = 0.0) {
-  Scene scene;
+  TriangulationScene scene;
   std::normal_distribution<double> gauss(0.0, 1.0);
   scene.point = origin + RandomUnitVector(rng) * Uniform(rng, 0.0, 0.2);
   for (int i = 0; i < n; ++i) {
@@ -72,7 +72,7 @@ Scene RandomScene(std::mt19937& rng, int n, const Eigen::Vector3d& origin,
 TEST(TriangulatePoint, RecoversKnownPointsExactly) {
   std::mt19937 rng(51);
   for (int trial = 0; trial < 3000; ++trial) {
-    const Scene s = RandomScene(rng, 2 + trial % 7, Eigen::Vector3d::Zero());
+    const TriangulationScene s = RandomScene(rng, 2 + trial % 7, Eigen::Vector3d::Zero());
     const TriangulationResult r = TriangulatePoint(s.cams_from_world, s.observations);
     ASSERT_TRUE(r.ok()) << ToString(r.status);
     EXPECT_THAT(r.point_in_world, testing::EigenNear(s.point, 1e-10));
@@ -86,7 +86,7 @@ TEST(TriangulatePoint, ConditionedFarFromTheOrigin) {
   std::mt19937 rng(52);
   const Eigen::Vector3d far(1e4, -2e4, 5e3);  // a rig 20 km from the world origin
   for (int trial = 0; trial < 500; ++trial) {
-    const Scene s = RandomScene(rng, 2 + trial % 4, far);
+    const TriangulationScene s = RandomScene(rng, 2 + trial % 4, far);
     const TriangulationResult r = TriangulatePoint(s.cams_from_world, s.observations);
     ASSERT_TRUE(r.ok()) << ToString(r.status);
     EXPECT_THAT(r.point_in_world, testing::EigenNear(s.point, 1e-7));
@@ -95,7 +95,7 @@ TEST(TriangulatePoint, ConditionedFarFromTheOrigin) {
 
 // sigma^2 (J^T J)^-1: the covariance of the maximum-likelihood point (the Cramer-Rao
 // bound) for isotropic noise sigma on the normalised coordinates.
-Eigen::Matrix3d PointCovariance(const Scene& s, double sigma) {
+Eigen::Matrix3d PointCovariance(const TriangulationScene& s, double sigma) {
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
   for (const Matrix34d& p : s.cams_from_world) {
     const Eigen::Vector3d x = p.leftCols<3>() * s.point + p.col(3);
@@ -116,7 +116,7 @@ TEST(TriangulatePoint, NoisyObservationsNearTheCramerRaoBound) {
   constexpr int kTrials = 1000, kViews = 4;
   double efficiency = 0, plain_efficiency = 0, reprojection2 = 0, error2 = 0;
   for (int trial = 0; trial < kTrials; ++trial) {
-    const Scene s = RandomScene(rng, kViews, Eigen::Vector3d::Zero(), kSigma);
+    const TriangulationScene s = RandomScene(rng, kViews, Eigen::Vector3d::Zero(), kSigma);
     const TriangulationResult r = TriangulatePoint(s.cams_from_world, s.observations);
     ASSERT_TRUE(r.ok()) << ToString(r.status);
     const double e2 = (r.point_in_world - s.point).squaredNorm();
@@ -149,7 +149,7 @@ TEST(TriangulatePoint, NormalEquationsRecoverKnownPointsExactly) {
   std::mt19937 rng(63);
   const TriangulationOptions options{.method = LinearTriangulationMethod::kNormalEquations};
   for (int trial = 0; trial < 3000; ++trial) {
-    const Scene s = RandomScene(rng, 2 + trial % 7, Eigen::Vector3d::Zero());
+    const TriangulationScene s = RandomScene(rng, 2 + trial % 7, Eigen::Vector3d::Zero());
     const TriangulationResult r =
         TriangulatePoint(s.cams_from_world, s.observations, options);
     ASSERT_TRUE(r.ok()) << ToString(r.status);
@@ -167,7 +167,7 @@ TEST(TriangulatePoint, NormalEquationsWithNoise) {
   const TriangulationOptions options{.method = LinearTriangulationMethod::kNormalEquations};
   double efficiency = 0;
   for (int trial = 0; trial < kTrials; ++trial) {
-    const Scene s = RandomScene(rng, kViews, Eigen::Vector3d::Zero(), kSigma);
+    const TriangulationScene s = RandomScene(rng, kViews, Eigen::Vector3d::Zero(), kSigma);
     const TriangulationResult r =
         TriangulatePoint(s.cams_from_world, s.observations, options);
     ASSERT_TRUE(r.ok()) << ToString(r.status);
@@ -186,7 +186,7 @@ TEST(TriangulateLinearPoint, GivesTriangulatePointsPointAndStatus) {
        {LinearTriangulationMethod::kConditionedDlt,
         LinearTriangulationMethod::kNormalEquations}) {
     for (int trial = 0; trial < 200; ++trial) {
-      const Scene s = RandomScene(rng, 2 + trial % 5, Eigen::Vector3d::Zero(), 1e-3);
+      const TriangulationScene s = RandomScene(rng, 2 + trial % 5, Eigen::Vector3d::Zero(), 1e-3);
       const TriangulationOptions options{.method = method};
       const TriangulationResult full =
           TriangulatePoint(s.cams_from_world, s.observations, options);
@@ -197,7 +197,7 @@ TEST(TriangulateLinearPoint, GivesTriangulatePointsPointAndStatus) {
     }
   }
   // A failure leaves the point untouched: too few views, and behind every camera.
-  const Scene s = RandomScene(rng, 2, Eigen::Vector3d::Zero());
+  const TriangulationScene s = RandomScene(rng, 2, Eigen::Vector3d::Zero());
   Eigen::Vector3d point = Eigen::Vector3d::Constant(7.0);
   EXPECT_EQ(TriangulateLinearPoint(std::span(s.cams_from_world).first(1),
                                    std::span(s.observations).first(1), {}, &point),
@@ -212,7 +212,7 @@ TEST(TriangulateLinearPoint, GivesTriangulatePointsPointAndStatus) {
 
 TEST(TriangulatePoint, RigidOverloadMatches) {
   std::mt19937 rng(54);
-  const Scene s = RandomScene(rng, 3, Eigen::Vector3d::Zero());
+  const TriangulationScene s = RandomScene(rng, 3, Eigen::Vector3d::Zero());
   std::vector<Rigid3d> rigids;
   for (const Matrix34d& p : s.cams_from_world) {
     rigids.push_back(Rigid3d::FromMatrix(p));
@@ -231,7 +231,7 @@ void ExpectFailure(const TriangulationResult& r, TriangulationStatus status) {
 
 TEST(TriangulatePoint, TooFewViews) {
   std::mt19937 rng(55);
-  const Scene s = RandomScene(rng, 1, Eigen::Vector3d::Zero());
+  const TriangulationScene s = RandomScene(rng, 1, Eigen::Vector3d::Zero());
   ExpectFailure(TriangulatePoint(s.cams_from_world, s.observations),
                 TriangulationStatus::kTooFewViews);
   ExpectFailure(
@@ -241,7 +241,7 @@ TEST(TriangulatePoint, TooFewViews) {
 
 TEST(TriangulatePoint, NonFiniteInput) {
   std::mt19937 rng(56);
-  Scene s = RandomScene(rng, 3, Eigen::Vector3d::Zero());
+  TriangulationScene s = RandomScene(rng, 3, Eigen::Vector3d::Zero());
   s.observations[1].x() = std::numeric_limits<double>::quiet_NaN();
   ExpectFailure(TriangulatePoint(s.cams_from_world, s.observations),
                 TriangulationStatus::kInvalidInput);
@@ -297,7 +297,7 @@ TEST(TriangulatePoint, NormalEquationsDegenerate) {
 TEST(TriangulatePoint, BehindCamera) {
   std::mt19937 rng(58);
   for (int trial = 0; trial < 200; ++trial) {
-    Scene s = RandomScene(rng, 3, Eigen::Vector3d::Zero());
+    TriangulationScene s = RandomScene(rng, 3, Eigen::Vector3d::Zero());
     // The point mirrored through the first camera's centre projects to the same
     // normalised coordinates there but lies behind it; in the others it is elsewhere.
     const Eigen::Vector3d c = CameraCenterInWorld(s.cams_from_world[0]);
@@ -309,7 +309,7 @@ TEST(TriangulatePoint, BehindCamera) {
                   TriangulationStatus::kBehindCamera);
   }
   // min_depth: a point about 1-3 m away is rejected when 5 m is required.
-  const Scene s = RandomScene(rng, 2, Eigen::Vector3d::Zero());
+  const TriangulationScene s = RandomScene(rng, 2, Eigen::Vector3d::Zero());
   ExpectFailure(TriangulatePoint(s.cams_from_world, s.observations, {.min_depth = 5.0}),
                 TriangulationStatus::kBehindCamera);
 }
@@ -331,7 +331,7 @@ TEST(TriangulatePoint, SmallRayAngle) {
 
 TEST(TriangulatePoint, MisuseThrows) {
   std::mt19937 rng(60);
-  const Scene s = RandomScene(rng, 3, Eigen::Vector3d::Zero());
+  const TriangulationScene s = RandomScene(rng, 3, Eigen::Vector3d::Zero());
   const std::vector<Eigen::Vector2d> two(s.observations.begin(),
                                          s.observations.begin() + 2);
   try {

@@ -14,7 +14,7 @@ namespace {
 // Ceres Jets through the templated forward pass (which a test of mesh_skinning_test.cc
 // checks against central differences).
 constexpr int kKeypointParameters = kMeshFullPoseDims + 10 + 3;
-using KeypointJet = ceres::KeypointJet<double, kKeypointParameters>;
+using KeypointJet = ceres::Jet<double, kKeypointParameters>;
 
 void ExpectDerivativesMatchJets(const HandMeshModel& model, double scale) {
   std::srand(11);

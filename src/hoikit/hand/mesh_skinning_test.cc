@@ -154,7 +154,7 @@ TEST(MeshSkinning, RejectsSpacesAndParametersThatDoNotFit) {
 // Ceres Jets through the whole pass: the values are the double pass's, the derivatives
 // central differences'.
 constexpr int kSkinningParameters = 3 + 45 + 10 + 3;
-using SkinningJet = ceres::SkinningJet<double, kSkinningParameters>;
+using SkinningJet = ceres::Jet<double, kSkinningParameters>;
 
 template <typename T>
 std::array<Vector3T<T>, kNumHandKeypoints + 2> Evaluate(const HandMeshModel& model,

@@ -82,7 +82,7 @@ TEST(MakeCameras, AReplayedSessionIsAcquiredAgainToTheSameImagesAndTruth) {
   AutoAcquireOptions auto_options;
   auto_options.steps = 4;
   const AcquireSummary s =
-      AcquireAuto(dir / "again", *client, setup.cameras, setup.files, auto_options);
+      hoikit::AcquireAuto(dir / "again", *client, setup.cameras, setup.files, auto_options);
   EXPECT_TRUE(s.complete);
   for (const char* part : {"capture/step_001", "capture/step_003", "ground_truth/rig.yaml",
                            "markers"}) {

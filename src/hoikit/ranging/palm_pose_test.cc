@@ -16,15 +16,15 @@ namespace hoikit {
 namespace {
 
 
-struct Scene {
+struct PalmScene {
   std::array<Eigen::Vector3d, 5> layout;
   Rigid3d cam_from_palm;
   HandDetection det;
 };
 
-Scene MakeScene(std::mt19937& rng, double distance, double tilt, HandSide side,
+PalmScene MakeScene(std::mt19937& rng, double distance, double tilt, HandSide side,
                 double noise_px = 0.0) {
-  Scene s;
+  PalmScene s;
   s.layout = AveragePalmLayout(side);
   std::uniform_real_distribution<double> u(-1, 1);
   const Eigen::Vector3d axis(u(rng), u(rng), 0.0);
@@ -49,7 +49,7 @@ TEST(PalmPose, ExactOnExactDataForAnyTiltAndSide) {
   for (int i = 0; i < 200; ++i) {
     const double tilt = 1.22 * (i % 20) / 19.0;  // up to 70°
     const HandSide side = i % 2 ? HandSide::kLeft : HandSide::kRight;
-    const Scene s = MakeScene(rng, 0.2 + 0.8 * (i % 7) / 6.0, tilt, side);
+    const PalmScene s = MakeScene(rng, 0.2 + 0.8 * (i % 7) / 6.0, tilt, side);
     const PalmPose p = SolvePalmPose(ObservePalm(s.det, testing::RangingPinhole()), s.layout);
     ASSERT_EQ(p.status, RangeStatus::kOk);
     EXPECT_NEAR(p.distance, s.cam_from_palm.translation.norm(), 1e-7) << i;
@@ -59,7 +59,7 @@ TEST(PalmPose, ExactOnExactDataForAnyTiltAndSide) {
 TEST(PalmPose, RejectsAGrossOutlierAndNeedsThreeKeypoints) {
   std::mt19937 rng(4);
   for (int i = 0; i < 50; ++i) {
-    Scene s = MakeScene(rng, 0.5, 0.4, HandSide::kRight, 0.5);
+    PalmScene s = MakeScene(rng, 0.5, 0.4, HandSide::kRight, 0.5);
     // An MCP far off. (A displaced wrist cannot be told from a tilt about the nearly
     // collinear MCPs by the palm alone: there the detector's score has to say it.)
     s.det.keypoints[kPalmKeypoints[1 + i % 4]].pixel += Eigen::Vector2d(25.0, -18.0);
@@ -71,13 +71,13 @@ TEST(PalmPose, RejectsAGrossOutlierAndNeedsThreeKeypoints) {
   }
   {
     // The same displaced wrist with a low score is down-weighted and harmless.
-    Scene w = MakeScene(rng, 0.5, 0.4, HandSide::kRight, 0.5);
+    PalmScene w = MakeScene(rng, 0.5, 0.4, HandSide::kRight, 0.5);
     w.det.keypoints[kWrist].pixel += Eigen::Vector2d(25.0, -18.0);
     w.det.keypoints[kWrist].score = 0.3;
     const PalmPose p = SolvePalmPose(ObservePalm(w.det, testing::RangingPinhole()), w.layout);
     EXPECT_NEAR(p.distance / 0.5, 1.0, 0.02);
   }
-  Scene s = MakeScene(rng, 0.5, 0.4, HandSide::kRight);
+  PalmScene s = MakeScene(rng, 0.5, 0.4, HandSide::kRight);
   s.det.keypoints[kIndexMcp].score = 0.1;
   s.det.keypoints[kRingMcp].score = 0.0;
   s.det.keypoints[kWrist].pixel.x() = NAN;
@@ -105,7 +105,7 @@ struct ReprojectionCost {
 TEST(PalmPose, SameOptimumAsCeres) {
   std::mt19937 rng(5);
   for (int i = 0; i < 20; ++i) {
-    const Scene s = MakeScene(rng, 0.6, 0.5, HandSide::kRight, 1.5);
+    const PalmScene s = MakeScene(rng, 0.6, 0.5, HandSide::kRight, 1.5);
     const PalmObservation obs = ObservePalm(s.det, testing::RangingPinhole());
     PalmPoseOptions options;
     options.robust_scale_rel = 0.0;  // a fixed Cauchy scale, as in the Ceres problem
@@ -139,7 +139,7 @@ TEST(PalmPose, SameOptimumAsCeres) {
 
 // The truth and the applied noise of a scene, for the bound: the palm centre is the
 // layout's origin.
-PalmBoundFrame BoundFrame(const Scene& s, double sigma) {
+PalmBoundFrame BoundFrame(const PalmScene& s, double sigma) {
   PalmBoundFrame f;
   for (int j = 0; j < 5; ++j) {
     f.palm_in_cam[j] = s.cam_from_palm * s.layout[j];
@@ -154,7 +154,7 @@ TEST(PalmPose, NearTheCramerRaoBound) {
   double sum2 = 0.0, crb2 = 0.0;
   const int n = 3000;
   for (int i = 0; i < n; ++i) {
-    const Scene s = MakeScene(rng, 0.6, 0.3, HandSide::kRight, sigma);
+    const PalmScene s = MakeScene(rng, 0.6, 0.3, HandSide::kRight, sigma);
     const PalmPose p = SolvePalmPose(ObservePalm(s.det, testing::RangingPinhole()), s.layout);
     const double d = s.cam_from_palm.translation.norm();
     sum2 += std::pow(p.distance - d, 2);
@@ -164,7 +164,7 @@ TEST(PalmPose, NearTheCramerRaoBound) {
   EXPECT_GT(ratio, 0.9);  // nobody beats the bound (up to Monte Carlo noise)
   EXPECT_LT(ratio, 1.15);
   // The bound scales with the noise; a world-landmark orientation only lowers it.
-  const Scene s = MakeScene(rng, 0.6, 0.3, HandSide::kRight);
+  const PalmScene s = MakeScene(rng, 0.6, 0.3, HandSide::kRight);
   PalmBoundFrame f1 = BoundFrame(s, 1.0);
   EXPECT_NEAR(s.cam_from_palm.translation.norm(), f1.Centre().norm(), 1e-12);
   EXPECT_NEAR(*DistanceCrbStd(BoundFrame(s, 2.0), testing::RangingPinhole()),

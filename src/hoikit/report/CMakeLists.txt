@@ -27,6 +27,9 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cc
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${html_assets} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding the HTML report's web assets" VERBATIM)
+# Generated, and rebuilt whenever a web asset changes: compiled alone in a unity build.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/html_assets.cc
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 hoikit_test(report
   SOURCES report_test.cc acquire_report_test.cc

@@ -17,7 +17,7 @@ nlohmann::json DeviceSimJson(const DeviceSimSummary& summary) {
                         {"world_step", t.world_step}});
   }
   const firmware::DeviceCounters& d = summary.device;
-  const LinkCounters& l = summary.link;
+  const SimulatedLinkCounters& l = summary.link;
   return {{"ports", summary.ports},
           {"run_s", summary.run_s},
           {"lines", d.lines},
@@ -40,7 +40,7 @@ nlohmann::json DeviceSimJson(const DeviceSimSummary& summary) {
 
 void PrintDeviceSim(const DeviceSimSummary& summary, FILE* out) {
   const firmware::DeviceCounters& d = summary.device;
-  const LinkCounters& l = summary.link;
+  const SimulatedLinkCounters& l = summary.link;
   std::fprintf(out, "device-sim: %.1f s on %s\n", summary.run_s,
                JoinShortened(summary.ports).c_str());
   std::fprintf(out,
