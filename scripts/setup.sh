@@ -64,13 +64,15 @@ command -v ccache >/dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # build tree configured for the demo is switched back on by the full setup.
 PYTHON=ON
 [ "$SETUP_FOR" = demo ] && PYTHON=OFF
-# Unity builds (16 sources to a translation unit) cost about half the CPU of a cold build
-# but recompile a file's 15 neighbours with it, so they are for build trees that are
-# built once: the demo's and CI's. UNITY=ON or OFF chooses for a new build tree.
+# Unity builds (16 sources to a translation unit, docs/build.md) cut a cold build's CPU
+# but recompile a file's 15 neighbours with it, and ccache cannot share their objects
+# between clones (the unity files name the sources by absolute path). So they are for a
+# build tree that is built once, from nothing: the demo's. UNITY=ON or OFF chooses for
+# a new build tree.
 UNITY=${UNITY:-}
 if [ -z "$UNITY" ]; then
   UNITY=OFF
-  { [ "$SETUP_FOR" = demo ] || [ -n "${CI:-}" ]; } && UNITY=ON
+  [ "$SETUP_FOR" = demo ] && UNITY=ON
 fi
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DHOIKIT_WERROR="$WERROR" \
