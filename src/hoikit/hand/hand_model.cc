@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hoikit/hand/finger_keypoints.h"
+
 namespace hoikit {
 namespace {
 

@@ -35,11 +35,6 @@ enum HandKeypoint : int {
   kPinkyTip = 20,
 };
 
-// The first keypoint of each finger (0 thumb .. 4 pinky): the thumb's CMC, the fingers'
-// MCPs; the finger's other three keypoints follow it (base + 1 .. base + 3, the tip last).
-inline constexpr std::array<int, 5> kFingerBaseKeypoint = {kThumbCmc, kIndexMcp, kMiddleMcp,
-                                                           kRingMcp, kPinkyMcp};
-
 // The nearly rigid palm points: wrist and the four finger MCPs (the metacarpals move
 // little against each other), used as a rigid structure by the ranging models.
 inline constexpr std::array<int, 5> kPalmKeypoints = {kWrist, kIndexMcp, kMiddleMcp,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "hoikit/hand/finger_keypoints.h"
 #include "hoikit/hand/hand_model.h"
 #include "hoikit/hand/mano_layout.h"
 

@@ -8,6 +8,8 @@
 #include <numeric>
 #include <utility>
 
+#include "hoikit/hand/finger_keypoints.h"
+
 namespace hoikit {
 namespace {
 

@@ -7,8 +7,8 @@
 #include "hoikit/core/error.h"
 #include "hoikit/core/random.h"
 #include "hoikit/pipeline/acquire_session.h"
+#include "hoikit/pipeline/box_image_seed.h"
 #include "hoikit/pipeline/simulate_box_files.h"
-#include "hoikit/pipeline/simulate_box_stage.h"
 #include "hoikit/sim/calib_views.h"
 #include "hoikit/sim/render.h"
 

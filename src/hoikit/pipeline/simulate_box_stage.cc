@@ -11,6 +11,7 @@
 #include "hoikit/io/base/png_file.h"
 #include "hoikit/io/calibration/corners_csv.h"
 #include "hoikit/io/session/session.h"
+#include "hoikit/pipeline/box_image_seed.h"
 #include "hoikit/pipeline/simulate_box_files.h"
 #include "hoikit/pipeline/stage_clock.h"
 #include "hoikit/sim/visible_corners.h"

@@ -48,11 +48,6 @@ struct BoxSessionSummary {
   double seconds_total = 0.0;
 };
 
-// The seed of one image of the session: a distinct noise stream per (kind, camera,
-// index), kind 1 = calibration view, 2 = capture step, so any image can be re-rendered
-// alone with the same noise (the acquisition's simulated cameras do).
-std::uint64_t BoxImageSeed(std::uint64_t seed, int kind, int camera, int index);
-
 // Writes the session under `root` (created if missing; existing files with the same
 // names are replaced). Throws Error(kIo) naming the path when it cannot be written.
 BoxSessionSummary WriteBoxSession(const std::filesystem::path& root,
