@@ -12,7 +12,7 @@ namespace {
 
 
 nlohmann::json Rows(const Eigen::Matrix3d& m) {
-  return {Vector3Json(m.row(0)), Vector3Json(m.row(1)), Vector3Json(m.row(2))};
+  return {JsonVector(m.row(0)), JsonVector(m.row(1)), JsonVector(m.row(2))};
 }
 
 std::string FillingText(const Filling& f) {
@@ -27,9 +27,9 @@ nlohmann::json MassJson(const MassStageSummary& s) {
   nlohmann::json j;
   j["config"] = s.config.string();
   j["mass_kg"] = m.mass_kg;
-  j["com_in_object"] = Vector3Json(m.com_in_object);
+  j["com_in_object"] = JsonVector(m.com_in_object);
   j["inertia_about_com"] = Rows(m.inertia_about_com);
-  j["principal_moments"] = Vector3Json(s.principal.moments);
+  j["principal_moments"] = JsonVector(s.principal.moments);
   j["principal_axes"] = Rows(s.principal.axes.transpose());
   j["shell_mass_kg"] = s.mass.shell_mass_kg;
   j["shell_density_kg_m3"] = s.mass.shell_density_kg_m3;

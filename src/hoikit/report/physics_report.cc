@@ -29,8 +29,8 @@ nlohmann::json EquilibriumJson(const PhysicsStageSummary& s) {
   j["steps"] = nlohmann::json::array();
   for (const StepEquilibrium& step : e.steps) {
     j["steps"].push_back({{"step", step.step},
-                          {"residual_force_n", Vector3Json(step.residual_force_n)},
-                          {"residual_torque_nm", Vector3Json(step.residual_torque_nm)},
+                          {"residual_force_n", JsonVector(step.residual_force_n)},
+                          {"residual_torque_nm", JsonVector(step.residual_torque_nm)},
                           {"residual_sigma", step.residual_sigma},
                           {"friction_needed", step.friction_needed},
                           {"max_friction_needed", step.max_friction_needed},
@@ -59,10 +59,10 @@ nlohmann::json PhysicsJson(const PhysicsStageSummary& s) {
       {"covariance_scale", e.covariance_scale},
       {"rotation_span_rad", e.rotation_span_rad},
       {"finger_axes",
-       {{"along", Vector3Json(e.finger_axes.col(0))},
-        {"across", Vector3Json(e.finger_axes.col(1))},
-        {"height", Vector3Json(e.finger_axes.col(2))}}},
-      {"finger_origin", Vector3Json(e.finger_origin)}};
+       {{"along", JsonVector(e.finger_axes.col(0))},
+        {"across", JsonVector(e.finger_axes.col(1))},
+        {"height", JsonVector(e.finger_axes.col(2))}}},
+      {"finger_origin", JsonVector(e.finger_origin)}};
   est["components"] = nlohmann::json::array();
   for (std::size_t j = 0; j < e.components.size(); ++j) {
     const EstimatedComponent& c = e.components[j];
@@ -85,11 +85,11 @@ nlohmann::json PhysicsJson(const PhysicsStageSummary& s) {
         {e.covariance(r, 0), e.covariance(r, 1), e.covariance(r, 2), e.covariance(r, 3)});
   }
   const auto com = e.ComInObject();
-  est["com_in_object"] = com ? Vector3Json(*com) : nlohmann::json();
+  est["com_in_object"] = com ? JsonVector(*com) : nlohmann::json();
   if (com) {
     const Eigen::Matrix3d c = e.ComCovarianceInObject();
-    est["com_covariance_in_object"] = {Vector3Json(c.row(0)), Vector3Json(c.row(1)),
-                                       Vector3Json(c.row(2))};
+    est["com_covariance_in_object"] = {JsonVector(c.row(0)), JsonVector(c.row(1)),
+                                       JsonVector(c.row(2))};
   } else {
     est["com_covariance_in_object"] = nullptr;
   }

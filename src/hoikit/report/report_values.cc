@@ -33,6 +33,6 @@ std::string StepList(const std::vector<int>& steps) {
   return s.empty() ? "-" : s;
 }
 
-nlohmann::json Vector3Json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json JsonVector(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace hoikit

@@ -14,7 +14,7 @@ namespace hoikit {
 nlohmann::json JsonNumberOrNull(double value);
 
 // [x, y, z].
-nlohmann::json Vector3Json(const Eigen::Vector3d& v);
+nlohmann::json JsonVector(const Eigen::Vector3d& v);
 
 // A 4x4 matrix as a list of 16 numbers, row-major.
 nlohmann::json RowMajorJson(const Eigen::Matrix4d& m);
