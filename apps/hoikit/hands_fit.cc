@@ -23,7 +23,7 @@ struct FitArgs {
   bool smooth = false, meshes = false, json = false;
   bool no_2d = false, no_3d = false, no_angles = false, no_temporal = false;
   bool fixed_shape = false, no_joint = false;
-  bool no_penetration = false, no_attraction = false;
+  bool no_penetration = false, no_attraction = false, no_tip_contact = false;
   std::string object_mesh, object_poses;
   HandFitOptions fit;
 };
@@ -55,6 +55,7 @@ int Fit(const FitArgs& args) {
   options.object_poses = args.object_poses;
   options.fit.use_penetration = !args.no_penetration;
   options.fit.use_attraction = !args.no_attraction;
+  options.fit.use_tip_contact = !args.no_tip_contact;
   if (args.object_mesh.empty() != args.object_poses.empty()) {
     ThrowUsage("--object and --object-poses go together");
   }
@@ -134,6 +135,16 @@ void AddHandsFit(CLI::App& group, SubcommandAction* action) {
                   "With --object: attraction offset per sigma (Eq. 10), metres")
       ->capture_default_str()
       ->check(AtLeast(1e-9));
+  sub->add_option("--tip-contact-sigma", o.tip_contact_sigma_m,
+                  "With --object: a fingertip's distance to the object's surface per "
+                  "sigma in the fingertip contact term, metres")
+      ->capture_default_str()
+      ->check(AtLeast(1e-9));
+  sub->add_option("--tip-contact-radius", o.tip_contact_radius_m,
+                  "With --object: fingertips within this distance of the surface are "
+                  "pulled onto it (Tukey cut-off; farther ones are not), metres")
+      ->capture_default_str()
+      ->check(AtLeast(1e-9));
   sub->add_option("--contact-rounds", o.contact_rounds,
                   "With --object: rounds of contact pairs found again and solved")
       ->capture_default_str()
@@ -142,6 +153,8 @@ void AddHandsFit(CLI::App& group, SubcommandAction* action) {
                 "With --object: without the penetration term (Eq. 11)");
   sub->add_flag("--no-attraction", args->no_attraction,
                 "With --object: without the attraction term (Eq. 10)");
+  sub->add_flag("--no-tip-contact", args->no_tip_contact,
+                "With --object: without the fingertip contact term (point to surface)");
   sub->add_flag("--no-2d", args->no_2d, "Without the 2D term (Eq. 6)");
   sub->add_flag("--no-3d", args->no_3d, "Without the 3D term (Eq. 7)");
   sub->add_flag("--no-angle-limits", args->no_angles, "Without the angle limits (Eq. 8)");

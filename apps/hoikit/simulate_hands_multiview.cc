@@ -19,6 +19,7 @@ struct Args {
   HandsMultiviewOptions options;
   bool json = false, force = false, keypoint_hands = false;
   std::string left_model, right_model;
+  std::string grip = "fingers";
 };
 
 int Simulate(const Args& args) {
@@ -27,6 +28,8 @@ int Simulate(const Args& args) {
   options.world.mesh_hands = !args.keypoint_hands;
   options.left_model = args.left_model;
   options.right_model = args.right_model;
+  options.world.held_object_grip =
+      args.grip == "touch" ? HeldObjectGrip::kTouch : HeldObjectGrip::kFingers;
   if (args.rig == "ring") {
     options.world.rig = RigKind::kRing;
   } else if (args.rig == "box") {
@@ -106,6 +109,18 @@ void AddSimulateHandsMultiview(CLI::App& group, SubcommandAction* action) {
                   "object/object.ply and object/poses.csv")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.2));
+  sub->add_option("--held-object-grip", args->grip,
+                  "How the right hand holds it: fingers (closes each finger until it "
+                  "touches the sphere, fingertips on its surface as in a grasp) or touch "
+                  "(the sphere touches the open hand's nearest vertex only)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fingers", "touch"}));
+  sub->add_option("--grasp-palm-gap", o.grasp_palm_gap_m,
+                  "With --held-object-grip fingers: the gap between the open hand's "
+                  "palm side and the sphere before the fingers close, metres (< 0: the one of 0, "
+                  "5, .., 40 mm at which most fingertips touch it)")
+      ->capture_default_str()
+      ->check(CLI::Range(-1.0, 0.1));
   sub->add_flag("--json", args->json, "Print a JSON summary on stdout");
   sub->callback([action, args] { *action = [args] { return Simulate(*args); }; });
 }

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "hoikit/core/error.h"
+#include "hoikit/geometry/mesh_surface.h"
 
 namespace hoikit {
 
@@ -28,7 +29,24 @@ ObjectSurface PlaceObjectSurface(const TriangleMesh& mesh, const Eigen::Matrix3d
     normals.col(v) = n > 0.0 ? Eigen::Vector3d(normals.col(v) / n) : Eigen::Vector3d::UnitZ();
   }
   surface.normals = std::move(normals);
+  surface.faces = mesh.faces;
   return surface;
+}
+
+std::vector<TipContact> FindTipContacts(const Eigen::Matrix3Xd& hand_vertices,
+                                        const std::array<int, kMeshTips>& tips,
+                                        const ObjectSurface& object, double radius) {
+  std::vector<TipContact> contacts;
+  if (object.faces.cols() == 0) return contacts;
+  const MeshSurface surface(TriangleMesh{object.vertices, object.faces});
+  for (const int v : tips) {
+    const SurfacePoint closest = surface.Closest(hand_vertices.col(v));
+    if (closest.distance > radius) continue;
+    // The signed distance's gradient: the face normal inside a face, the pseudo-normal
+    // on an edge or a vertex (mesh_surface.h).
+    contacts.push_back({v, closest.point, closest.direction});
+  }
+  return contacts;
 }
 
 std::vector<ContactPair> FindContactPairs(const Eigen::Matrix3Xd& hand_vertices,

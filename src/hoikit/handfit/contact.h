@@ -12,16 +12,20 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "hoikit/geometry/triangle_mesh.h"
+#include "hoikit/hand/mano_layout.h"
 
 namespace hoikit {
 
-// An object surface in the rig frame for one frame: vertices and unit vertex normals.
+// An object surface in the rig frame for one frame: vertices, unit vertex normals and
+// the mesh's faces (for the closest points of the fingertip term).
 struct ObjectSurface {
   Eigen::Matrix3Xd vertices;
   Eigen::Matrix3Xd normals;
+  Eigen::Matrix3Xi faces;
 };
 
 // `mesh` (object frame) placed by rig_from_object (rotation, translation in metres).
@@ -43,6 +47,24 @@ struct ContactPair {
 std::vector<ContactPair> FindContactPairs(const Eigen::Matrix3Xd& hand_vertices,
                                           const ObjectSurface& object, double max_distance,
                                           double attraction_radius);
+
+// A fingertip near the object for the fit's fingertip contact term (hand_fit.h): the
+// closest point of the object's surface (on its triangles, not only its vertices) and
+// the unit gradient of the signed distance there (the triangle's outward normal, or the
+// pseudo-normal on an edge or vertex: geometry/mesh_surface.h). The term's residual is
+// the tip's offset along it (point to plane), metres: the signed distance to first
+// order, held fixed while Ceres solves and found again each contact round.
+struct TipContact {
+  int hand_vertex = 0;
+  Eigen::Vector3d surface_point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d surface_normal = Eigen::Vector3d::UnitZ();
+};
+
+// The hand vertices of `tips` (the model's tip_vertices) within `radius` metres of the
+// object's surface (none for a surface without faces).
+std::vector<TipContact> FindTipContacts(const Eigen::Matrix3Xd& hand_vertices,
+                                        const std::array<int, kMeshTips>& tips,
+                                        const ObjectSurface& object, double radius);
 
 // Eq. 11 summed over the pairs at `hand_vertices` (metres; 0 without penetration).
 double PenetrationSum(const Eigen::Matrix3Xd& hand_vertices,

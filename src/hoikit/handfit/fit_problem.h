@@ -30,6 +30,7 @@ struct FitState {
   std::vector<bool> fitted;         // frames with parameters
   std::array<double, kFitShape> shape{};
   std::vector<std::vector<ContactPair>> pairs;  // per frame; empty without objects
+  std::vector<std::vector<TipContact>> tips;    // per frame; empty without objects
   // Per frame: which observations and triangulated keypoints the data terms use.
   std::vector<std::vector<char>> use_2d;
   std::vector<std::array<char, kNumHandKeypoints>> use_3d;

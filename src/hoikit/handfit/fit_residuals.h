@@ -135,4 +135,28 @@ struct ContactResidual {
   }
 };
 
+// The fingertip contact term (hand_fit.h use_tip_contact) for one frame with fixed
+// contacts: per tip the signed distance to its surface triangle's plane, metres /
+// sigma_m (its robust cut-off is the residual block's Tukey loss).
+struct TipContactResidual {
+  const HandMeshModel* model = nullptr;
+  HandPoseSpace space;
+  const std::vector<TipContact>* contacts = nullptr;
+  double sigma_m = 0.001;
+
+  template <typename T>
+  bool operator()(const T* rotation, const T* pose, const T* shape, const T* translation,
+                  T* residuals) const {
+    const auto full = FullHandPose(*model, space, rotation, pose);
+    const PosedHandSkeleton<T> skeleton =
+        PoseHandSkeleton(*model, full.data(), shape, translation);
+    for (std::size_t i = 0; i < contacts->size(); ++i) {
+      const TipContact& c = (*contacts)[i];
+      const Vector3T<T> v = PosedHandVertex(*model, skeleton, shape, c.hand_vertex);
+      residuals[i] = c.surface_normal.cast<T>().dot(v - c.surface_point.cast<T>()) / sigma_m;
+    }
+    return true;
+  }
+};
+
 }  // namespace hoikit

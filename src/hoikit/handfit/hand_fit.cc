@@ -39,6 +39,8 @@ void HandFitOptions::Check() const {
   HOIKIT_CHECK_OPTION(HandFitOptions, contact_search_m,
                       contact_search_m >= attraction_radius_m);
   HOIKIT_CHECK_OPTION(HandFitOptions, contact_rounds, contact_rounds >= 0);
+  HOIKIT_CHECK_OPTION(HandFitOptions, tip_contact_sigma_m, tip_contact_sigma_m > 0.0);
+  HOIKIT_CHECK_OPTION(HandFitOptions, tip_contact_radius_m, tip_contact_radius_m > 0.0);
   HOIKIT_CHECK_OPTION(HandFitOptions, threads, threads >= 1);
 }
 
@@ -138,6 +140,21 @@ int SolveFrames(FitState& s, const std::vector<int>& free_frames, bool shape_fre
                                           kMeshHandPoseDims, kFitShape, 3>(
               contact, contact->NumResiduals()),
           nullptr, RotationBlock(b), PoseBlock(b), s.shape.data(), TranslationBlock(b));
+    }
+    if (o.use_tip_contact && !s.tips.empty() && !s.tips[i].empty()) {
+      auto* tip = new TipContactResidual;
+      tip->model = s.model;
+      tip->space = o.space;
+      tip->contacts = &s.tips[i];
+      tip->sigma_m = o.tip_contact_sigma_m;
+      // Tukey's biweight: the pull fades to zero at the radius, so a tip that is not in
+      // contact (or leaves the band while solving) is not pulled.
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<TipContactResidual, ceres::DYNAMIC, 3,
+                                          kMeshHandPoseDims, kFitShape, 3>(
+              tip, static_cast<int>(s.tips[i].size())),
+          new ceres::TukeyLoss(o.tip_contact_radius_m / o.tip_contact_sigma_m),
+          RotationBlock(b), PoseBlock(b), s.shape.data(), TranslationBlock(b));
     }
   }
   if (o.use_temporal) {

@@ -101,15 +101,24 @@ struct HandFitOptions {
   // (box, 40 frames, a 3 cm sphere held): 0.5 mm leaves 25 % of the penetration
   // volume without Eq. 11, 0.1 mm 2.3 % (MPVPE 1.33 -> 1.49 mm).
   double penetration_sigma_m = 0.0001;
-  // Fingertips (hands fit --json contact_fingertip_*; box, 40 frames, a 3 cm sphere,
-  // seeds 1-3; seed 0's hand touches it with no tip): of the tips within 2 mm of the
-  // surface in the truth, 96-100 % stay within 2 mm, medians 0.23-1.16 mm, maxima
-  // 0.91-2.20 mm; a fitted tip is at most 0.53-0.77 mm farther than its true tip (the
-  // maxima over 2 mm are tips already 1.6-1.9 mm away in the truth).
   double attraction_sigma_m = 0.005;
   double attraction_radius_m = 0.01;  // seed 003's around_3D threshold
   double contact_search_m = 0.02;     // pairs farther than this are ignored
   int contact_rounds = 2;
+  // Fingertips in contact: each of the model's tip_vertices that the fit puts within
+  // tip_contact_radius_m of the object's surface (at the start of a contact round) is
+  // pulled onto it: its signed distance to the closest surface triangle's plane (point
+  // to plane, not to the nearest object vertex as Eq. 10) per tip_contact_sigma_m,
+  // with Tukey's biweight cut off at the radius, so the pull fades to zero there and a
+  // tip farther out is not pulled at all. How the values were chosen (not tuned on a
+  // world): the sigma is the fitted tips' own error without the term (MPJPE 0.6-1.3 mm
+  // on the simulated sessions), so a tip in contact is drawn about halfway from where
+  // the keypoints alone put it; the radius is the 2 mm band that counts as contact plus
+  // twice that error, where a tip in contact almost never is beyond.
+  // Measured: docs/hand_model.md "Fingertips in contact".
+  bool use_tip_contact = true;
+  double tip_contact_sigma_m = 0.001;   // metres per sigma
+  double tip_contact_radius_m = 0.004;  // metres; the Tukey cut-off
   int threads = 1;  // Ceres threads
 
   // Throws hoikit::Error (kUsage) naming the first bad option.

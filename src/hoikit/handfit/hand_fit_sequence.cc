@@ -244,15 +244,21 @@ HandFit FitHandSequence(const HandMeshModel& model, const std::vector<FitCamera>
   // Step 5: with the object.
   if (!objects.empty() && !fitted.empty()) {
     s.pairs.resize(frames.size());
+    s.tips.resize(frames.size());
     for (int round = 0; round < options.contact_rounds; ++round) {
       for (const int i : fitted) {
         s.pairs[i].clear();
+        s.tips[i].clear();
         if (!objects[i]) continue;
         const PosedHandMesh mesh =
             PoseFittedHand(model, options.space, ShapeVector(s), Unpack(s, i));
         s.pairs[i] =
             FindContactPairs(mesh.vertices, *objects[i], options.contact_search_m,
                              options.attraction_radius_m);
+        if (options.use_tip_contact) {
+          s.tips[i] = FindTipContacts(mesh.vertices, model.arrays().tip_vertices,
+                                      *objects[i], options.tip_contact_radius_m);
+        }
       }
       if (options.joint) {
         fit.summary.iterations +=

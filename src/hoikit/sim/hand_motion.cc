@@ -149,8 +149,8 @@ MeshHandMotion MeshHandTrajectory(const HandMotionOptions& options,
     const double g = 0.5 - 0.5 * std::cos(grasp_omega * t + grasp_phase);
     HandMeshParameters p;
     p.shape = motion.shape;
-    p.hand_pose = (options.close_min + (options.close_max - options.close_min) * g) *
-                  a.pca_components.row(0).transpose();
+    const double closure = options.close_min + (options.close_max - options.close_min) * g;
+    p.hand_pose = closure * a.pca_components.row(0).transpose();
     for (std::size_t c = 0; c < synergies.size(); ++c) {
       p.hand_pose += synergies[c](t) * a.pca_components.row(c + 1).transpose();
     }
@@ -160,6 +160,7 @@ MeshHandMotion MeshHandTrajectory(const HandMotionOptions& options,
     p.translation = wrist.Centre(options, t) - rotation * (palm - j0) - j0;
     motion.keypoints.push_back(PoseHandMesh(model, HandPoseSpace{}, p).keypoints);
     motion.parameters.push_back(std::move(p));
+    motion.closure.push_back(closure);
   }
   return motion;
 }

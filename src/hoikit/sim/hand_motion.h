@@ -41,6 +41,9 @@ std::vector<std::array<Eigen::Vector3d, kNumHandKeypoints>> HandTrajectory(
 struct MeshHandMotion {
   Eigen::VectorXd shape;                       // the subject's betas
   std::vector<HandMeshParameters> parameters;  // per time: 45 axis-angles (HandPoseSpace{})
+  // Per time: the coefficient of the first PCA component (the closing synergy) in
+  // parameters' hand_pose, between close_min and close_max.
+  std::vector<double> closure;
   std::vector<std::array<Eigen::Vector3d, kNumHandKeypoints>> keypoints;  // rig frame
 };
 

@@ -60,6 +60,8 @@ void HandsMultiviewOptions::Check() const {
   const bool held_object_needs_mesh_hands = held_object_radius == 0.0 || mesh_hands;
   HOIKIT_CHECK_OPTION(HandsMultiviewOptions, held_object_needs_mesh_hands,
                       held_object_needs_mesh_hands);
+  HOIKIT_CHECK_OPTION(HandsMultiviewOptions, grasp_palm_gap_m,
+                      grasp_palm_gap_m < 0.1);
 }
 
 HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options) {
@@ -95,6 +97,15 @@ HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options
                                ? options.hand_models[s]
                                : std::make_shared<const HandMeshModel>(StandInHandArrays(side));
     MeshHandMotion mesh = MeshHandTrajectory(motion, *world.hand_models[s], world.true_time);
+    if (s == 1 && options.held_object_radius > 0.0 &&
+        options.held_object_grip == HeldObjectGrip::kFingers) {
+      GraspOptions grasp;
+      grasp.radius = options.held_object_radius;
+      grasp.palm_gap_m = options.grasp_palm_gap_m;
+      grasp.open_closure = motion.close_min;
+      grasp.max_closure = motion.close_max;
+      world.held_object = GraspHeldObject(grasp, *world.hand_models[s], &mesh);
+    }
     hands[s] = std::move(mesh.keypoints);
     world.mesh_truth.resize(options.num_frames);
     for (int k = 0; k < options.num_frames; ++k) {
@@ -104,7 +115,7 @@ HandsMultiviewWorld MakeHandsMultiviewWorld(const HandsMultiviewOptions& options
   world.truth.resize(options.num_frames);
   for (int k = 0; k < options.num_frames; ++k)
     world.truth[k] = {hands[0][k], hands[1][k]};
-  if (options.held_object_radius > 0.0) {
+  if (options.held_object_radius > 0.0 && options.held_object_grip == HeldObjectGrip::kTouch) {
     std::vector<Eigen::Matrix3Xd> vertices;
     std::vector<Eigen::Matrix3d> rotations;
     for (int k = 0; k < options.num_frames; ++k) {

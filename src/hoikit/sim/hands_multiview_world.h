@@ -61,6 +61,12 @@ struct HandsMultiviewOptions {
   // > 0 (with mesh_hands): the right hand holds a sphere of this radius, metres
   // (sim/held_object.h).
   double held_object_radius = 0.0;
+  // How the right hand holds it: closed on it (kFingers: fingertips and pads on its
+  // surface, as in a grasp), or only touching its nearest vertex (kTouch).
+  HeldObjectGrip held_object_grip = HeldObjectGrip::kFingers;
+  // kFingers: the open hand's palm to the sphere, metres; < 0: chosen so that most
+  // fingertips touch it (GraspOptions::palm_gap_m).
+  double grasp_palm_gap_m = -1.0;
 
   // Throws hoikit::Error (kUsage) naming the violated constraint.
   void Check() const;
