@@ -4,12 +4,14 @@
 //   BM_Skeleton       full pose from 45 axis-angles, rest joints, rigid transforms
 //   BM_Keypoints      the skeleton and the 21 keypoints (5 tip vertices skinned)
 //   BM_Mesh           the skeleton and every vertex: what "the forward pass" means
-//                     (/0 dense weights, /2 four weights per vertex, /1 the stand-in)
+//                     (/0 dense weights, /2 four weights per vertex, /1 the stand-in,
+//                     all with half-precision posedirs; /3 as /2 with float32 ones)
 //   BM_MeshKernels    BM_Mesh/2 with each kernel variant (AVX-512, AVX2, plain loops)
 //   BM_MeshBatch      BM_Mesh's vertices for 4 or 16 hands per call (divide by them)
 //   BM_PoseBlendOnly  the pose blend product alone as it was before mesh_blocks.h
 //                     (double 3V x 135 row-major times 135), for scale
-//   BM_StreamSum      summing 3V x 135 doubles or floats: the memory-bandwidth reference
+//   BM_StreamSum      summing 3V x 135 doubles, floats or 16-bit values: the memory-
+//                     bandwidth reference
 //   BM_KeypointsJet   BM_Keypoints with ceres::Jet<double, 61> (every parameter)
 //   BM_KeypointDerivatives  the 21 keypoints with their closed-form derivatives by all
 //                     61 parameters (hand/keypoint_jacobian.h): what BM_KeypointsJet
@@ -20,6 +22,7 @@
 #include <ceres/jet.h>
 
 #include <array>
+#include <cstdint>
 #include <fmt/format.h>
 #include <vector>
 
@@ -34,13 +37,17 @@ namespace {
 
 constexpr int kParameters = 3 + 45 + 10 + 3;
 
-// 0: MANO's sizes, dense weights; 1: the stand-in; 2: MANO's sizes, 4 weights per vertex.
+// 0: MANO's sizes, dense weights; 1: the stand-in; 2: MANO's sizes, 4 weights per vertex
+// (these three with half-precision posedirs, pose_dirs_half.h, the default); 3: as 2
+// with float32 posedirs (the float kernels).
 HandMeshModel Model(int which) {
   switch (which) {
     case 1:
       return HandMeshModel(StandInHandArrays(HandSide::kRight));
     case 2:
       return HandMeshModel(testing::RandomManoSizedArrays(1, 4));
+    case 3:
+      return HandMeshModel(testing::RandomManoSizedArrays(1, 4, true));
     default:
       return HandMeshModel(testing::RandomManoSizedArrays(1));
   }
@@ -101,7 +108,7 @@ void MeshLoop(benchmark::State& state, int which) {
   Label(state, model);
 }
 void BM_Mesh(benchmark::State& state) { MeshLoop(state, static_cast<int>(state.range(0))); }
-BENCHMARK(BM_Mesh)->Arg(0)->Arg(2)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Mesh)->Arg(0)->Arg(2)->Arg(1)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 // BM_Mesh/2 with each kernel variant the CPU runs (mesh_block_sums.h), 0 = the best.
 void BM_MeshKernels(benchmark::State& state) {
@@ -115,7 +122,7 @@ void BM_MeshKernels(benchmark::State& state) {
   UseHandMeshBlockSumsVariant(variants.front());
 }
 BENCHMARK(BM_MeshKernels)->Args({0, 2})->Args({1, 2})->Args({2, 2})
-    ->Unit(benchmark::kMicrosecond);
+    ->Args({0, 3})->Args({1, 3})->Args({2, 3})->Unit(benchmark::kMicrosecond);
 
 // Several hands per call (PosedHandVerticesBatch): the time per hand is the CPU time
 // divided by the first argument; the second chooses the model as BM_Mesh's.
@@ -159,7 +166,8 @@ void BM_PoseBlendOnly(benchmark::State& state) {
 BENCHMARK(BM_PoseBlendOnly)->Unit(benchmark::kMicrosecond);
 
 // The memory-bandwidth reference: summing an array of 3V x 135 values (MANO's
-// posedirs' size) as doubles (/64, 2.5 MB) or floats (/32, 1.26 MB), nothing else.
+// posedirs' size) as doubles (/64, 2.5 MB), floats (/32, 1.26 MB) or 16-bit values
+// (/16, 0.63 MB: the halves' size), nothing else.
 // On a loaded machine the ratio BM_Mesh / BM_StreamSum is what carries over.
 template <typename Scalar>
 void StreamSum(benchmark::State& state) {
@@ -174,11 +182,13 @@ void StreamSum(benchmark::State& state) {
 void BM_StreamSum(benchmark::State& state) {
   if (state.range(0) == 64) {
     StreamSum<double>(state);
-  } else {
+  } else if (state.range(0) == 32) {
     StreamSum<float>(state);
+  } else {
+    StreamSum<std::uint16_t>(state);  // unsigned: the sum wraps, defined
   }
 }
-BENCHMARK(BM_StreamSum)->Arg(64)->Arg(32)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StreamSum)->Arg(64)->Arg(32)->Arg(16)->Unit(benchmark::kMicrosecond);
 
 void BM_KeypointsJet(benchmark::State& state) {
   using Jet = ceres::Jet<double, kParameters>;

@@ -1,5 +1,6 @@
 #include "hoikit/hand/mesh_block_sums.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,17 @@ struct BlockView {
   const double* rest;  // (1 + S) x 48
   const float* pose;   // 135 x 48
   int num_shape;
+  const std::uint16_t* half = nullptr;  // 135 x 48 halves, or null
+  const double* scale = nullptr;        // 135: half's power of two per feature
 };
 
 BlockView View(const HandMeshBlocks& blocks, int block) {
-  return {blocks.rest_of(block), blocks.pose_dirs_of(block), blocks.num_shape};
+  BlockView view{blocks.rest_of(block), blocks.pose_dirs_of(block), blocks.num_shape};
+  if (blocks.has_half()) {
+    view.half = blocks.pose_half_of(block);
+    view.scale = blocks.pose_scale_of(block);
+  }
+  return view;
 }
 
 // acc += scale * d over a block's 48 rows. Not inlined: inside the loop over the
@@ -156,6 +164,94 @@ __attribute__((target("avx2,fma"))) void SumAvx2(const BlockView& b, const doubl
   for (int i = 0; i < kV; ++i) _mm256_storeu_pd(sums + 4 * i, acc[i]);
 }
 
+// Feature p's 48 halves times features[p] (and the group's scale), in float32, added
+// to three vectors of 16 floats.
+__attribute__((target("avx512f"), always_inline)) inline void AddHalves(
+    const BlockView& b, const double* features, int p, __m512* part) {
+  const std::uint16_t* d = b.half + p * kRows;
+  const __m512 x = _mm512_set1_ps(static_cast<float>(features[p] * b.scale[p]));
+  for (int i = 0; i < kRows / 16; ++i) {
+    part[i] = _mm512_fmadd_ps(
+        x, _mm512_cvtph_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(d + 16 * i))),
+        part[i]);
+  }
+}
+
+// AVX-512 on the halves, with each joint's nine features summed in float32 first
+// (sixteen per instruction, no conversion to double per feature) and that sum added to
+// the double accumulators once per joint: what makes it twice as fast as converting
+// every half to a double. The cost is float32 rounding of the products and of the
+// nine-term sums: at most 11 2^-24 sum_p |f_p posedirs_vp| per coordinate (f_p rounded
+// to float, the product and up to nine additions, each a relative 2^-24), below 3e-7 m for
+// MANO-sized random 2 mm blend shapes and ~1e-9 m as measured (mesh_vertices_test.cc).
+__attribute__((target("avx512f"))) void SumAvx512Half(const BlockView& b,
+                                                      const double* betas,
+                                                      const double* features,
+                                                      const int* active, int num_active,
+                                                      double* sums) {
+  constexpr int kV = kRows / 8;
+  __m512d acc[kV];
+  for (int i = 0; i < kV; ++i) acc[i] = _mm512_loadu_pd(b.rest + 8 * i);
+  for (int s = 0; s < b.num_shape; ++s) {
+    const double* d = b.rest + (1 + s) * kRows;
+    const __m512d x = _mm512_set1_pd(betas[s]);
+    for (int i = 0; i < kV; ++i) acc[i] = _mm512_fmadd_pd(x, _mm512_loadu_pd(d + 8 * i), acc[i]);
+  }
+  for (int n = 0; n < num_active;) {
+    const int joint = active[n] / 9;  // features 9 j .. 9 j + 8: joint j + 1's R - I
+    int end = n;
+    while (end < num_active && active[end] / 9 == joint) ++end;
+    // Two sets of accumulators, alternate features: six independent chains of
+    // multiply-adds hide their latency (three stalled the loop).
+    __m512 even[kV / 2], odd[kV / 2];
+    for (int i = 0; i < kV / 2; ++i) even[i] = odd[i] = _mm512_setzero_ps();
+    for (; n + 1 < end; n += 2) {
+      AddHalves(b, features, active[n], even);
+      AddHalves(b, features, active[n + 1], odd);
+    }
+    if (n < end) AddHalves(b, features, active[n++], even);
+    for (int i = 0; i < kV / 2; ++i) {
+      const __m512 part = _mm512_add_ps(even[i], odd[i]);
+      const __m256 lo = _mm512_castps512_ps256(part);
+      const __m256 hi = _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(part), 1));
+      acc[2 * i] = _mm512_add_pd(acc[2 * i], _mm512_cvtps_pd(lo));
+      acc[2 * i + 1] = _mm512_add_pd(acc[2 * i + 1], _mm512_cvtps_pd(hi));
+    }
+  }
+  for (int i = 0; i < kV; ++i) _mm512_storeu_pd(sums + 8 * i, acc[i]);
+}
+
+// AVX2 on the halves (F16C): each half converts to a float and then a double exactly,
+// and the feature is multiplied by the group's power of two (exactly), so the sums are
+// SumAvx2's to the last bit.
+__attribute__((target("avx2,fma,f16c"))) void SumAvx2Half(const BlockView& b,
+                                                         const double* betas,
+                                                         const double* features,
+                                                         const int* active,
+                                                         int num_active, double* sums) {
+  constexpr int kV = kRows / 4;
+  __m256d acc[kV];
+  for (int i = 0; i < kV; ++i) acc[i] = _mm256_loadu_pd(b.rest + 4 * i);
+  for (int s = 0; s < b.num_shape; ++s) {
+    const double* d = b.rest + (1 + s) * kRows;
+    const __m256d x = _mm256_set1_pd(betas[s]);
+    for (int i = 0; i < kV; ++i) acc[i] = _mm256_fmadd_pd(x, _mm256_loadu_pd(d + 4 * i), acc[i]);
+  }
+  for (int n = 0; n < num_active; ++n) {
+    const int p = active[n];
+    const std::uint16_t* d = b.half + p * kRows;
+    const __m256d x = _mm256_set1_pd(features[p] * b.scale[p]);
+    for (int i = 0; i < kV / 2; ++i) {
+      const __m256 f =
+          _mm256_cvtph_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(d + 8 * i)));
+      acc[2 * i] = _mm256_fmadd_pd(x, _mm256_cvtps_pd(_mm256_castps256_ps128(f)), acc[2 * i]);
+      acc[2 * i + 1] =
+          _mm256_fmadd_pd(x, _mm256_cvtps_pd(_mm256_extractf128_ps(f, 1)), acc[2 * i + 1]);
+    }
+  }
+  for (int i = 0; i < kV; ++i) _mm256_storeu_pd(sums + 4 * i, acc[i]);
+}
+
 // Four hands, all 48 rows at once: 24 accumulators and 6 converted vectors of the 32
 // AVX-512 registers.
 __attribute__((target("avx512f"))) void SumFourAvx512(
@@ -197,6 +293,7 @@ using SkinFunction = void (*)(const HandMeshSkinningTransforms&, const int*, con
 
 struct Variant {
   SumFunction sum = SumGeneric;
+  SumFunction sum_half = SumGeneric;  // on the halves when the blocks have them
   SumFourFunction four = SumFourGeneric;
   SkinFunction skin = SkinGeneric;
   std::string_view name = "generic";
@@ -209,9 +306,13 @@ std::vector<Variant> Available() {
   __builtin_cpu_init();
   const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   if (avx2 && __builtin_cpu_supports("avx512f")) {
-    variants.push_back({SumAvx512, SumFourAvx512, SkinAvx2, "avx512"});
+    variants.push_back({SumAvx512, SumAvx512Half, SumFourAvx512, SkinAvx2, "avx512"});
   }
-  if (avx2) variants.push_back({SumAvx2, SumFourGeneric, SkinAvx2, "avx2"});
+  if (avx2) {
+    const bool f16c = __builtin_cpu_supports("f16c");
+    variants.push_back(
+        {SumAvx2, f16c ? SumAvx2Half : SumAvx2, SumFourGeneric, SkinAvx2, "avx2"});
+  }
 #endif
   variants.push_back(Variant{});
   return variants;
@@ -227,7 +328,9 @@ Variant& Chosen() {
 void SumHandMeshBlock(const HandMeshBlocks& blocks, int block, const double* betas,
                       const double* features, const int* active, int num_active,
                       double* sums) {
-  Chosen().sum(View(blocks, block), betas, features, active, num_active, sums);
+  const BlockView view = View(blocks, block);
+  (view.half ? Chosen().sum_half : Chosen().sum)(view, betas, features, active, num_active,
+                                                 sums);
 }
 
 void SumHandMeshBlockFour(const HandMeshBlocks& blocks, int block,

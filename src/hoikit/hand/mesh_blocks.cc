@@ -1,8 +1,50 @@
 #include "hoikit/hand/mesh_blocks.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "hoikit/hand/mesh_model.h"
+#include "hoikit/hand/pose_dirs_half.h"
 
 namespace hoikit {
+namespace {
+
+// The halves of one block's feature p with scale `scale`, or false when a value is not
+// exactly scale times a half.
+bool EncodeGroup(const float* values, double scale, std::uint16_t* bits) {
+  for (int r = 0; r < kHandMeshBlockRows; ++r) {
+    if (!EncodeHalf(values[r] / scale, bits + r)) return false;
+  }
+  return true;
+}
+
+// Fills pose_half and pose_scale when every group of 48 floats is a power of two times
+// halves: the scale from the group's largest magnitude 2^e as RoundPoseDirsToHalf
+// chose it (2^(e - 14)), or half that (when rounding carried the largest up to 2^(e+1)).
+void EncodeHalfBlocks(HandMeshBlocks* b) {
+  b->pose_half.assign(b->pose_dirs.size(), 0);
+  b->pose_scale.assign(static_cast<std::size_t>(b->num_blocks) * kMeshPoseFeatures, 1.0);
+  for (std::size_t g = 0; g < b->pose_scale.size(); ++g) {
+    const float* values = b->pose_dirs.data() + g * kHandMeshBlockRows;
+    std::uint16_t* bits = b->pose_half.data() + g * kHandMeshBlockRows;
+    double largest = 0.0;
+    for (int r = 0; r < kHandMeshBlockRows; ++r)
+      largest = std::max(largest, std::fabs(static_cast<double>(values[r])));
+    if (largest == 0.0) continue;  // zeros, scale 1
+    const double scale = std::ldexp(1.0, std::ilogb(largest) - 14);
+    if (EncodeGroup(values, scale, bits)) {
+      b->pose_scale[g] = scale;
+    } else if (EncodeGroup(values, 0.5 * scale, bits)) {
+      b->pose_scale[g] = 0.5 * scale;
+    } else {
+      b->pose_half.clear();
+      b->pose_scale.clear();
+      return;
+    }
+  }
+}
+
+}  // namespace
 
 HandMeshBlocks BlockHandMeshArrays(const HandMeshArrays& a) {
   HandMeshBlocks b;
@@ -30,6 +72,7 @@ HandMeshBlocks BlockHandMeshArrays(const HandMeshArrays& a) {
       }
     }
   }
+  EncodeHalfBlocks(&b);
   return b;
 }
 

@@ -3,12 +3,14 @@
 // the arrays in their file order), and the batched pass against the single one.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string_view>
 #include <vector>
 
 #include "hoikit/core/error.h"
 #include "hoikit/hand/mesh_block_sums.h"
 #include "hoikit/hand/mesh_skinning.h"
+#include "hoikit/hand/pose_dirs_half.h"
 #include "hoikit/hand/standin_hand.h"
 #include "hoikit/testing/hand_mesh_models.h"
 
@@ -40,15 +42,31 @@ double MaxDifferenceToPerVertex(const HandMeshModel& model,
   return worst;
 }
 
+// How far a kernel may be from the per-vertex formulas: ~1e-16 m of fused multiply-add
+// rounding, and for AVX-512 on halves (mesh_block_sums.cc SumAvx512Half) the float32
+// sums per joint, at most 11 2^-24 sum_p |f_p posedirs_vp| per coordinate.
+double KernelTolerance(const HandMeshModel& model, const PosedHandSkeleton<double>& skeleton,
+                       std::string_view variant) {
+  if (variant != "avx512" || !model.blocks().has_half()) return 1e-15;
+  const Eigen::VectorXd per_coordinate =
+      0x1p-24 * 11.0 *
+      (model.arrays().pose_dirs.cast<double>().cwiseAbs() * skeleton.pose_feature.cwiseAbs());
+  return per_coordinate.maxCoeff() + 1e-15;
+}
+
 class MeshVerticesTest : public ::testing::TestWithParam<int> {
  protected:
-  // 0: MANO's sizes, dense weights; 1: MANO's sizes, 4 weights; 2: the stand-in.
+  // 0: MANO's sizes, dense weights; 1: MANO's sizes, 4 weights; 2: the stand-in (all
+  // three with half-precision posedirs: the half kernels); 3: MANO's sizes, 4 weights,
+  // float32 posedirs (the float kernels).
   HandMeshModel Model() const {
     switch (GetParam()) {
       case 0:
         return HandMeshModel(testing::RandomManoSizedArrays(2));
       case 1:
         return HandMeshModel(testing::RandomManoSizedArrays(2, 4));
+      case 3:
+        return HandMeshModel(testing::RandomManoSizedArrays(2, 4, true));
       default:
         return HandMeshModel(StandInHandArrays(HandSide::kRight));
     }
@@ -69,9 +87,10 @@ TEST_P(MeshVerticesTest, WholeMeshEqualsVertexByVertex) {
       const auto skeleton = Skeleton(model, x);
       const Eigen::Matrix3Xd vertices =
           PosedHandVertices(model, skeleton, x.data() + 48);
-      EXPECT_LT(MaxDifferenceToPerVertex(model, skeleton, x.data() + 48, vertices),
-                1e-15)
-          << variant;
+      const double difference =
+          MaxDifferenceToPerVertex(model, skeleton, x.data() + 48, vertices);
+      EXPECT_LE(difference, KernelTolerance(model, skeleton, variant)) << variant;
+      if (seed == 0) std::printf("%s: %.3g m from the formulas\n", variant.data(), difference);
     }
     const std::vector<PosedHandSkeleton<double>> four(
         4, Skeleton(model, Parameters(9, model.num_shape())));
@@ -96,7 +115,8 @@ TEST_P(MeshVerticesTest, SkippedZeroFeaturesChangeNothing) {
   const auto skeleton = Skeleton(model, x);
   EXPECT_EQ((skeleton.pose_feature.array() != 0.0).count(), 9);
   const Eigen::Matrix3Xd vertices = PosedHandVertices(model, skeleton, x.data() + 48);
-  EXPECT_LT(MaxDifferenceToPerVertex(model, skeleton, x.data() + 48, vertices), 1e-15);
+  EXPECT_LE(MaxDifferenceToPerVertex(model, skeleton, x.data() + 48, vertices),
+            KernelTolerance(model, skeleton, HandMeshBlockSumsVariant()));
 }
 
 TEST_P(MeshVerticesTest, BatchEqualsOneHandAtATime) {
@@ -115,12 +135,31 @@ TEST_P(MeshVerticesTest, BatchEqualsOneHandAtATime) {
   for (int h = 0; h < hands; ++h) {
     const Eigen::Matrix3Xd one =
         PosedHandVertices(model, skeletons[h], betas.col(h).data());
-    EXPECT_LT((batch[h] - one).cwiseAbs().maxCoeff(), 1e-15) << "hand " << h;
+    // The batch always sums in double (SumHandMeshBlockFour).
+    EXPECT_LE((batch[h] - one).cwiseAbs().maxCoeff(),
+              KernelTolerance(model, skeletons[h], HandMeshBlockSumsVariant()))
+        << "hand " << h;
   }
   EXPECT_THROW(PosedHandVerticesBatch(model, skeletons, betas.leftCols(5)), Error);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, MeshVerticesTest, ::testing::Values(0, 1, 2));
+// The blocks' halves times their scales are the model's floats, exactly.
+TEST_P(MeshVerticesTest, HalvesHoldTheModelsFloats) {
+  const HandMeshModel model = Model();
+  const HandMeshBlocks& blocks = model.blocks();
+  ASSERT_EQ(blocks.has_half(), GetParam() != 3);
+  if (!blocks.has_half()) return;
+  for (std::size_t g = 0; g < blocks.pose_scale.size(); ++g) {
+    for (int r = 0; r < kHandMeshBlockRows; ++r) {
+      const std::size_t i = g * kHandMeshBlockRows + r;
+      std::uint16_t bits = 0;
+      ASSERT_TRUE(EncodeHalf(blocks.pose_dirs[i] / blocks.pose_scale[g], &bits));
+      ASSERT_EQ(bits, blocks.pose_half[i]) << "group " << g << " row " << r;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, MeshVerticesTest, ::testing::Values(0, 1, 2, 3));
 
 }  // namespace
 }  // namespace hoikit

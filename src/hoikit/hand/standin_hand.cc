@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hoikit/hand/hand_model.h"
+#include "hoikit/hand/pose_dirs_half.h"
 
 namespace hoikit {
 namespace {
@@ -221,7 +222,7 @@ HandMeshArrays StandInHandArrays(HandSide side) {
     for (const auto& [v, w] : mesh.regressor[j]) a.joint_regressor(j, v) += w;
   }
   a.skinning_weights.setZero(kMeshJoints, num_vertices);
-  a.pose_dirs = RowMatrixXf::Zero(3 * num_vertices, kMeshPoseFeatures);
+  RowMatrixXd pose_dirs = RowMatrixXd::Zero(3 * num_vertices, kMeshPoseFeatures);
   for (int v = 0; v < num_vertices; ++v) {
     const StandInVertexRole& role = mesh.roles[v];
     for (int i = 0; i < 3; ++i) {
@@ -232,12 +233,14 @@ HandMeshArrays StandInHandArrays(HandSide side) {
       const Eigen::Vector3d outwards = (mesh.vertices[v] - centre).normalized();
       for (int k = 0; k < 3; ++k) {
         for (int d = 0; d < 3; ++d) {  // the diagonal entries (d, d) of R_j - I
-          a.pose_dirs(3 * v + k, 9 * (role.bulge_joint - 1) + 4 * d) =
+          pose_dirs(3 * v + k, 9 * (role.bulge_joint - 1) + 4 * d) =
               -kStandInBulge * outwards(k);
         }
       }
     }
   }
+  // In half precision, as MANO's import does by default (pose_dirs_half.h).
+  a.pose_dirs = RoundPoseDirsToHalf(pose_dirs);
   const int num_shape = static_cast<int>(kStandInShapeNames.size());
   a.shape_dirs.resize(3 * num_vertices, num_shape);
   for (int s = 0; s < num_shape; ++s) {

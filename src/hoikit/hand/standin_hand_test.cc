@@ -167,9 +167,10 @@ TEST(StandInHand, JointRingsBulgeAsTheJointBends) {
         a.pose_dirs.middleRows<3>(3 * v).cast<double>() * feature;
     if (offset.norm() == 0.0) continue;
     ++bulging;
-    // posedirs are float32 (mesh_model.h): each value within a relative 2^-24.
+    // posedirs are rounded to half precision (pose_dirs_half.h): each value within
+    // 2^-12 of its group's binade, so within a relative 2^-11 of the bulge.
     const double bulge = 2.0 * kStandInBulge * (1.0 - std::cos(theta));
-    EXPECT_NEAR(offset.norm(), bulge, 4.0 * 0x1p-24 * bulge + 1e-18);
+    EXPECT_NEAR(offset.norm(), bulge, 4.0 * 0x1p-11 * bulge + 1e-18);
     const Eigen::Vector3d centre = model.joint_template().col(pip);
     EXPECT_GT(offset.dot(a.template_vertices.col(v) - centre), 0.0);  // outwards
   }

@@ -8,12 +8,16 @@
 #include <random>
 
 #include "hoikit/hand/mesh_model.h"
+#include "hoikit/hand/pose_dirs_half.h"
 
 namespace hoikit::testing {
 
 // `weights_per_vertex` nonzero skinning weights per vertex (16: dense; a skinned hand
 // mesh has a few per vertex).
-inline HandMeshArrays RandomManoSizedArrays(unsigned seed, int weights_per_vertex = 16) {
+// posedirs rounded to half precision (pose_dirs_half.h, the default of imported MANO
+// models) unless float32_pose_dirs.
+inline HandMeshArrays RandomManoSizedArrays(unsigned seed, int weights_per_vertex = 16,
+                                            bool float32_pose_dirs = false) {
   constexpr int kVertices = 778, kFaces = 1538, kShape = 10;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -50,7 +54,9 @@ inline HandMeshArrays RandomManoSizedArrays(unsigned seed, int weights_per_verte
     a.skinning_weights.col(v) /= a.skinning_weights.col(v).sum();
   }
   a.shape_dirs = random(3 * kVertices, kShape, 0.003);
-  a.pose_dirs = random(3 * kVertices, kMeshPoseFeatures, 0.002).cast<float>();  // float32
+  const RowMatrixXd pose_dirs = random(3 * kVertices, kMeshPoseFeatures, 0.002);
+  a.pose_dirs = float32_pose_dirs ? RowMatrixXf(pose_dirs.cast<float>())
+                                  : RoundPoseDirsToHalf(pose_dirs);
   a.pca_components = random(kMeshHandPoseDims, kMeshHandPoseDims, 0.3);
   a.pca_mean = random(kMeshHandPoseDims, 1, 0.2);
   a.tip_vertices = {744, 320, 443, 554, 671};

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "hoikit/hand/mesh_block_sums.h"
 #include "hoikit/hand/mesh_skinning.h"
 #include "hoikit/hand/standin_hand.h"
 #include "hoikit/io/hands/hand_mesh_file.h"
@@ -117,6 +118,11 @@ TEST_P(HandMeshNumpyTest, SkinningAgreesWithNumpyToAPicometre) {
   const nlohmann::json out =
       nlohmann::json::parse(testing::ReadText(dir / "out.json"))["cases"];
   ASSERT_EQ(out.size(), cases.size());
+  // The formulas in double precision (the plain-loop kernels); the faster kernels are
+  // held to them in hand/mesh_vertices_test.cc (AVX-512's float32 sums on
+  // half-precision blend shapes differ by ~1e-9 m).
+  const std::string_view best = HandMeshBlockSumsVariant();
+  UseHandMeshBlockSumsVariant("generic");
   double worst = 0.0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const PosedHandMesh posed = PoseHandMesh(model, cases[i].space, cases[i].parameters);
@@ -124,6 +130,7 @@ TEST_P(HandMeshNumpyTest, SkinningAgreesWithNumpyToAPicometre) {
                       MaxDifference(out[i]["joints"], Columns(posed.joints)),
                       MaxDifference(out[i]["keypoints"], Columns(posed.keypoints))});
   }
+  UseHandMeshBlockSumsVariant(best);
   RecordProperty("max_difference_m", std::to_string(worst));
   EXPECT_LT(worst, 1e-12) << "largest difference " << worst << " m";
   std::printf("largest difference from numpy: %.3g m over %zu poses\n", worst,
