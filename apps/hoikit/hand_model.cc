@@ -21,7 +21,7 @@ HandSide ParseSideOption(const std::string& side) {
 
 struct ImportArgs {
   std::string pickle, out, side, python = "/usr/bin/python3", tools, tips = "smplx",
-                                 right_model;
+                                 right_model, posedirs = "auto";
   bool keep_left_shapedirs = false, json = false;
 };
 
@@ -46,6 +46,13 @@ void AddImport(CLI::App& group, SubcommandAction* action, const std::string& exe
                   "Fingertip vertices: smplx (744,320,443,554,671; HaMeR), manotorch, "
                   "or five comma-separated ids")
       ->capture_default_str();
+  sub->add_option("--posedirs", args->posedirs,
+                  "Pose blend shapes' precision: half (11 bits with a power-of-two scale "
+                  "per 16 vertices and feature: the fast forward pass; the summary bounds "
+                  "how far it moves a vertex), float32, or auto (half when that bound is "
+                  "at most 10 um, else float32)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "half", "float32"}));
   sub->add_option("--python", args->python, "Python 3 with numpy that runs the converter")
       ->capture_default_str();
   sub->add_option("--tools", args->tools,
@@ -62,6 +69,7 @@ void AddImport(CLI::App& group, SubcommandAction* action, const std::string& exe
       options.keep_left_shapedirs = args->keep_left_shapedirs;
       options.right_model = args->right_model;
       options.tips = args->tips;
+      options.posedirs = args->posedirs;
       const HandModelImportSummary summary =
           ImportManoModel(args->pickle, args->out, options);
       if (args->json) {

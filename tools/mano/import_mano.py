@@ -3,14 +3,20 @@ mano.is.tue.mpg.de) into hoikit's hand mesh model file (.hkm), with numpy only.
 
   usage: import_mano.py MODEL.pkl OUT.hkm --side right|left [--right MANO_RIGHT.pkl]
                         [--keep-left-shapedirs] [--tips smplx|manotorch|I,I,I,I,I]
+                        [--posedirs auto|half|float32]
 
 `hoikit hand-model import` runs this with Debian's /usr/bin/python3, then reads OUT.hkm
 back with hoikit's own reader (which checks everything again) and writes the final
 file. What is converted (MANO's key -> .hkm array):
   v_template, weights, shapedirs, hands_components, hands_mean: as they are; posedirs
-  rounded to float32 (as smplx and manotorch hold them; each value within a relative
-  2^-24; the summary's posedirs_rounding_bound_m, from 2^-23 sum_p |posedirs_vkp| per
-  coordinate, bounds how far that moves any vertex for any pose, since |R - I| <= 2);
+  rounded to half precision with a power-of-two scale per block of 16 vertices and pose
+  feature (--posedirs half: src/hoikit/hand/pose_dirs_half.h, what makes the forward
+  pass fast), or to float32 (--posedirs float32, as smplx and manotorch hold them), or
+  (auto, the default) half when that moves no vertex by more than 10 um for any pose,
+  else float32; stored as float32 values either way; the summary's posedirs_rounding_bound_m,
+  2 sum_p |stored - exact| per coordinate (|R - I| <= 2), the norm over a vertex's 3
+  coordinates, the largest over vertices, bounds how far that moves any vertex for any
+  pose;
   f -> faces; J_regressor (scipy sparse) -> dense; kintree_table[0] -> parents (the
   root's 2^32 - 1 becomes -1); --tips -> tip_vertices.
   J, bs_style ("lbs"), bs_type ("lrotmin"), hands_coeffs are not needed and are left out.
@@ -99,6 +105,35 @@ def left_fix(side, keep_left_shapedirs, shapedirs, right_path):
     return False, f"already mirrored against MANO_RIGHT (sum |difference| {difference:.3g})"
 
 
+# --posedirs auto: half precision when it moves no vertex by more than this for any
+# pose (metres): the 0.01 mm to which hoikit prints mesh errors.
+AUTO_HALF_BOUND_M = 1e-5
+
+
+def rounding_bound(stored, exact):
+    """The largest movement of a vertex by stored instead of exact posedirs, any pose."""
+    per_coordinate = 2.0 * np.abs(stored - exact).sum(axis=2)
+    return float(np.sqrt((per_coordinate**2).sum(axis=1)).max())
+
+
+def round_posedirs_to_half(posedirs):
+    """posedirs (V, 3, 135) rounded as hand/pose_dirs_half.h: per 48 rows (16 vertices x
+    3 coordinates, rows 3 v + k) and feature, the scale 2^(e - 14) for the largest
+    magnitude in [2^e, 2^(e+1)), each value the scale times an IEEE half (to nearest,
+    ties to even). Exactly representable as float32; returned as float64."""
+    v = posedirs.shape[0]
+    rows = posedirs.reshape(3 * v, -1)
+    blocks = -(-rows.shape[0] // 48)
+    padded = np.zeros((blocks * 48, rows.shape[1]))
+    padded[:rows.shape[0]] = rows
+    groups = padded.reshape(blocks, 48, -1)
+    largest = np.abs(groups).max(axis=1, keepdims=True)
+    _, exponent = np.frexp(largest)  # largest = m 2^exponent, m in [0.5, 1)
+    scale = np.where(largest > 0, np.ldexp(1.0, exponent - 1 - 14), 1.0)
+    rounded = (groups / scale).astype(np.float16).astype(np.float64) * scale
+    return rounded.reshape(-1, rows.shape[1])[:rows.shape[0]].reshape(posedirs.shape)
+
+
 def convert(model, side, keep_left_shapedirs, tips, right_path=None):
     missing = [k for k in REQUIRED if k not in model]
     if missing:
@@ -147,6 +182,7 @@ def main():
     parser.add_argument("--keep-left-shapedirs", action="store_true")
     parser.add_argument("--right", help="MANO_RIGHT.pkl of the same release (left only)")
     parser.add_argument("--tips", default="smplx")
+    parser.add_argument("--posedirs", choices=["auto", "half", "float32"], default="auto")
     args = parser.parse_args()
     try:
         model = mano_pickle.load_mano_pickle(args.model)
@@ -161,17 +197,24 @@ def main():
     description = (f"{os.path.basename(args.model)}: MANO model ({args.side} hand) "
                    "imported by hoikit hand-model import; MANO's licence applies "
                    "(mano.is.tue.mpg.de)")
+    exact = arrays["posedirs"]
+    half = round_posedirs_to_half(exact)
+    precision = args.posedirs
+    if precision == "auto":
+        precision = "half" if rounding_bound(half, exact) <= AUTO_HALF_BOUND_M else "float32"
+    arrays["posedirs"] = (half if precision == "half"
+                          else exact.astype(np.float32).astype(np.float64))
     try:
         hkm.write_hkm(args.out, arrays, flags, description)
     except OSError as e:
         sys.stderr.write(f"{args.out}: cannot write the file: {e.strerror}\n")
         return 4
-    # Each coordinate's pose offset changes by at most 2^-24 sum_p |posedirs_vkp| |f_p|
-    # <= 2^-23 sum_p |posedirs_vkp|; the vertex by the norm over its 3 coordinates, and
+    # Each coordinate's pose offset changes by at most sum_p |stored - exact| |f_p| <=
+    # 2 sum_p |stored - exact|; the vertex by the norm over its 3 coordinates, and
     # skinning (a blend of rotations, norm <= 1) does not enlarge it.
-    per_coordinate = 2.0**-23 * np.abs(arrays["posedirs"]).sum(axis=2)
-    bound = float(np.sqrt((per_coordinate**2).sum(axis=1)).max())
+    bound = rounding_bound(arrays["posedirs"], exact)
     print(json.dumps({"vertices": int(arrays["v_template"].shape[0]),
+                      "posedirs": precision,
                       "posedirs_rounding_bound_m": bound,
                       "faces": int(arrays["faces"].shape[0]),
                       "shape": int(arrays["shapedirs"].shape[2]),

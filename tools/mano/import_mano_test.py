@@ -149,6 +149,13 @@ def check(condition, what):
         print("FAIL:", what)
 
 
+def rotation(w):
+    """Rodrigues: the rotation matrix of axis-angle w."""
+    angle = np.linalg.norm(w)
+    k = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]]) / angle
+    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
+
+
 def run(hoikit, *args):
     return subprocess.run([hoikit, "hand-model", "import", *args],
                           capture_output=True, text=True)
@@ -168,6 +175,10 @@ def main():
     out = os.path.join(work, "right.hkm")
     result = run(hoikit, right_pkl, "--out", out, "--json")
     check(result.returncode == 0, f"import exits 0 ({result.returncode}: {result.stderr})")
+    auto = json.loads(result.stdout) if result.returncode == 0 else {}
+    # ... and --posedirs half rounds them.
+    result = run(hoikit, right_pkl, "--out", out, "--json", "--posedirs", "half")
+    check(result.returncode == 0, f"import exits 0 ({result.returncode}: {result.stderr})")
     if result.returncode == 0:
         model = hkm.read_hkm(out)
         for name, source in (("v_template", "v_template"), ("J_regressor", "J_regressor"),
@@ -175,20 +186,53 @@ def main():
                              ("hands_components", "hands_components"),
                              ("hands_mean", "hands_mean")):
             check(np.array_equal(model[name], arrays[source]), f"{name} converted exactly")
-        # posedirs are float32 in a .hkm (hand/mesh_model.h): rounded once, to nearest.
-        check(model["posedirs"].dtype == np.float32 and
-              np.array_equal(model["posedirs"], arrays["posedirs"].astype(np.float32)),
-              "posedirs converted exactly to float32")
-        relative = np.abs(model["posedirs"] - arrays["posedirs"]) / np.abs(arrays["posedirs"])
-        check(relative.max() <= 2.0**-24, f"posedirs within 2^-24 ({relative.max():.3g})")
-        # The summary's bound holds for a pose with every feature at its extreme, +-2.
+        # posedirs: by default rounded to half precision with a power-of-two scale per
+        # 16 vertices and feature (hand/pose_dirs_half.h), stored as float32.
+        exact = arrays["posedirs"]
+        stored = model["posedirs"].astype(np.float64)
+        check(model["posedirs"].dtype == np.float32, "posedirs stored as float32")
+        rows = exact.reshape(-1, 135)
+        changes = (stored - exact).reshape(-1, 135)
+        within = True
+        for first in range(0, rows.shape[0], 48):
+            group = np.abs(rows[first:first + 48])
+            binade = 2.0 ** np.floor(np.log2(group.max(axis=0)))
+            within &= bool((np.abs(changes[first:first + 48]) <= binade * 2.0**-11).all())
+            # 11 significant bits at most: the value over its group's ulp is an integer.
+            ulp = binade * 2.0**-14 * 2.0**-24  # half's subnormal spacing times the scale
+            within &= bool((np.abs(stored.reshape(-1, 135)[first:first + 48] / ulp) % 1 == 0).all())
+        check(within, "posedirs each within half an ulp of its group's half precision")
+        # auto: half only when it moves no vertex by more than 10 um; these 1 cm dense
+        # random blend shapes (far larger than a hand model's) stay float32 ...
+        check(auto.get("posedirs") == "float32", "auto keeps float32 for these")
         summary = json.loads(result.stdout)
+        check(summary.get("posedirs") == "half", "--posedirs half says so")
+        # The summary's bound holds for a pose with every feature at its extreme, +-2,
+        # and for many random poses (features of random rotations).
         bound = summary.get("posedirs_rounding_bound_m", 0.0)
-        feature = 2.0 * np.sign(model["posedirs"] - arrays["posedirs"])  # worst signs
-        moved = np.einsum("vkp,vkp->vk", model["posedirs"] - arrays["posedirs"], feature)
-        worst = np.linalg.norm(moved, axis=1).max()
-        check(0.0 < worst <= bound < 1e-6,
+        feature = 2.0 * np.sign(stored - exact)  # worst signs
+        worst = np.linalg.norm(np.einsum("vkp,vkp->vk", stored - exact, feature), axis=1).max()
+        rng = np.random.default_rng(8)
+        random_worst = 0.0
+        for _ in range(200):
+            features = np.concatenate([(rotation(rng.uniform(-1, 1, 3)) - np.eye(3)).ravel()
+                                       for _ in range(15)])
+            moved = np.einsum("vkp,p->vk", stored - exact, features)
+            random_worst = max(random_worst, float(np.linalg.norm(moved, axis=1).max()))
+        print(f"half posedirs (1 cm random blend shapes): bound {bound:.3g} m, worst pose "
+              f"{worst:.3g} m, 200 random poses {random_worst:.3g} m")
+        check(0.0 < random_worst <= worst <= bound < 2e-3,
               f"posedirs rounding bound {bound:.3g} m >= {worst:.3g} m for the worst pose")
+        # --posedirs float32: rounded once to float32, to nearest.
+        out32 = os.path.join(work, "right32.hkm")
+        result32 = run(hoikit, right_pkl, "--out", out32, "--json", "--posedirs", "float32")
+        check(result32.returncode == 0, f"float32 import exits 0 ({result32.stderr})")
+        if result32.returncode == 0:
+            model32 = hkm.read_hkm(out32)
+            check(np.array_equal(model32["posedirs"], exact.astype(np.float32)),
+                  "--posedirs float32 rounds to float32")
+            bound32 = json.loads(result32.stdout).get("posedirs_rounding_bound_m", 1.0)
+            check(0.0 < bound32 < 1e-6, f"float32 bound {bound32:.3g} m")
         check(np.array_equal(model["faces"], arrays["f"].astype(np.int32)), "faces exactly")
         check(model["parents"].tolist() == [-1, 0, 1, 2, 0, 4, 5, 0, 7, 8, 0, 10, 11, 0, 13, 14],
               "parents from kintree_table, root -1")

@@ -120,6 +120,9 @@ HandModelInfo MakeStandInModel(HandSide side, const std::filesystem::path& out) 
 
 void HandModelImportOptions::Check() const {
   if (python.empty()) ThrowUsage("--python is empty", "give the path of python3");
+  if (posedirs != "auto" && posedirs != "half" && posedirs != "float32") {
+    ThrowUsage("--posedirs " + posedirs + " is not auto, half or float32");
+  }
   if (tips != "smplx" && tips != "manotorch" && !IsFiveIds(tips)) {
     ThrowUsage("--tips " + tips + " is not smplx, manotorch or five vertex ids",
                "e.g. --tips 744,320,443,554,671");
@@ -129,8 +132,8 @@ void HandModelImportOptions::Check() const {
 std::string HandModelImportSummary::BriefReport() const {
   return fmt::format(
       "{} -> {}: {} hand, {} vertices, {} faces ({}), {} shape directions, {} PCA "
-      "components, fingertip vertices {}{}; posedirs rounded to float32 (a vertex moves "
-      "by at most {:.2g} nm). MANO's licence applies to the file.",
+      "components, fingertip vertices {}{}; posedirs rounded to {} (a vertex moves "
+      "by at most {:.3g} um). MANO's licence applies to the file.",
       input.filename().string(), model.path.string(), HandSideName(model.side),
       model.vertices, model.faces, model.closed ? "closed" : "open", model.shape,
       model.pca_components, fmt::join(model.tip_vertices, " "),
@@ -140,7 +143,7 @@ std::string HandModelImportSummary::BriefReport() const {
                                                        : "kept, ") +
                 left_shapedirs_reason
           : std::string(),
-      1e9 * posedirs_rounding_bound_m);
+      half_pose_dirs ? "half precision" : "float32", 1e6 * posedirs_rounding_bound_m);
 }
 
 std::optional<HandSide> HandSideFromFileName(const std::filesystem::path& path) {
@@ -182,7 +185,8 @@ HandModelImportSummary ImportManoModel(const std::filesystem::path& pickle,
       ("." + out.filename().string() + ".import-" + std::to_string(::getpid()));
   std::vector<std::string> arguments = {
       summary.script.string(),          pickle.string(), converted.string(), "--side",
-      std::string(HandSideName(*side)), "--tips",        options.tips};
+      std::string(HandSideName(*side)), "--tips",        options.tips,
+      "--posedirs",                     options.posedirs};
   if (options.keep_left_shapedirs) arguments.push_back("--keep-left-shapedirs");
   if (*side == HandSide::kLeft && !options.keep_left_shapedirs) {
     summary.right_model =
@@ -228,6 +232,7 @@ HandModelImportSummary ImportManoModel(const std::filesystem::path& pickle,
     const auto converter = nlohmann::json::parse(LastLine(run.standard_output));
     summary.left_shapedirs_reason = converter.value("left_shapedirs_reason", "");
     summary.posedirs_rounding_bound_m = converter.value("posedirs_rounding_bound_m", 0.0);
+    summary.half_pose_dirs = converter.value("posedirs", std::string()) == "half";
   } catch (const nlohmann::json::exception&) {
     // the reason is informative only; the file itself carries the flag
   }

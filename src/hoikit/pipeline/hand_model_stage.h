@@ -58,6 +58,9 @@ struct HandModelImportOptions {
   // Fingertip vertices: "smplx" (744, 320, 443, 554, 671; HaMeR), "manotorch", or five
   // comma-separated vertex ids.
   std::string tips = "smplx";
+  // posedirs rounded to "half" precision (hand/pose_dirs_half.h: the fast forward
+  // pass), to "float32", or "auto": half when it moves no vertex by more than 10 um.
+  std::string posedirs = "auto";
 
   // Throws hoikit::Error (kUsage) naming the option: an empty --python, --tips that is
   // neither smplx, manotorch nor five ids.
@@ -71,9 +74,11 @@ struct HandModelImportSummary {
   std::filesystem::path script;
   std::filesystem::path right_model;  // compared with for a left import, if any
   std::string left_shapedirs_reason;  // why they were negated or not (the converter's)
-  // posedirs are rounded to float32 on import (hand/mesh_model.h): the largest change
-  // of any vertex this can make for any pose, metres (the converter's bound from
-  // 2^-23 sum_p |posedirs_vkp| per coordinate).
+  // posedirs are rounded on import, to half precision (hand/pose_dirs_half.h) or to
+  // float32 (half_pose_dirs, the converter's choice): the largest change of any vertex
+  // this can make for any pose, metres (the converter's 2 sum_p |stored - exact| per
+  // coordinate).
+  bool half_pose_dirs = false;
   double posedirs_rounding_bound_m = 0.0;
   double seconds = 0.0;
 

@@ -59,6 +59,7 @@ nlohmann::ordered_json HandModelImportJson(const HandModelImportSummary& s) {
           {"script", s.script.string()},
           {"right_model", s.right_model.string()},
           {"left_shapedirs_reason", s.left_shapedirs_reason},
+          {"posedirs", s.half_pose_dirs ? "half" : "float32"},
           {"posedirs_rounding_bound_m", s.posedirs_rounding_bound_m},
           {"seconds", s.seconds},
           {"model", HandModelInfoJson(s.model)}};
