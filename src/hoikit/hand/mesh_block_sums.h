@@ -3,7 +3,11 @@
 //
 //   sums[r] = rest[r] + sum_s betas[s] shape[s][r] + sum_p features[p] pose_dirs[p][r],
 //
-// in double precision (each float blend shape converts to a double exactly). This is
+// in double precision (each float blend shape converts to a double exactly); on a
+// model with half-precision posedirs (pose_dirs_half.h) the AVX2 and AVX-512 kernels
+// read the blocks' halves instead (F16C), AVX-512 summing each joint's nine features in
+// float32 first (within 11 2^-24 sum_p |f_p posedirs_vp| of the double sums, ~1e-9 m
+// measured; tools/mano/lbs_reference.py's agreement test runs the plain loops). This is
 // where a pass spends its time: it streams the block's 26 KB of float pose blend shapes
 // once. Then the skinning of its vertices. Written for three instruction sets, chosen once per process from what the CPU has: AVX-512
 // (eight doubles per instruction), AVX2 with FMA (four), and plain loops for any other

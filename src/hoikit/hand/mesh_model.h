@@ -25,7 +25,10 @@
 // them in double precision (each float converts to a double exactly), so it agrees
 // with MANO's formulas on the model's arrays to ~1e-16 m (tools/mano/lbs_reference.py
 // reads the same float32 values). Half the bytes is what makes the 778-vertex forward
-// pass fast: 1.26 MB instead of 2.5 MB streamed per pass (mesh_blocks.h).
+// pass fast: 1.26 MB instead of 2.5 MB streamed per pass (mesh_blocks.h). posedirs may
+// also hold values rounded to half precision (pose_dirs_half.h: the stand-in's, and an
+// import's with --posedirs half or auto when its bound is small); they are still
+// float32 values, which the whole-mesh pass then reads as 16-bit halves.
 #pragma once
 
 #include <Eigen/Core>

@@ -16,13 +16,23 @@
 // What it costs: a pose offset sum_p posedirs_vkp f_p moves by at most
 // 2 sum_p |rounded_vkp - exact_vkp| per coordinate (|f_p| <= 2: entries of R - I); the
 // importer prints that bound, over the vertices, as posedirs_rounding_bound_m
-// (PoseDirsRoundingBound). Measured against the float64 arrays (hand_model.md
-// "Accuracy and speed"; pose_dirs_half_test.cc): MANO-sized random blend shapes (2 mm
-// per unit feature, every entry nonzero, the least favourable case) bound @B1, the
-// largest movement over 2000 random poses and shapes @M1; the stand-in bound @B2.
-// The model's own accuracy is millimetres (MANO's registration to scans), and the
-// metrics are printed to 0.01 mm, so the default is half (`hoikit hand-model import
-// --posedirs float32` keeps 24 bits).
+// (PoseDirsRoundingBound). Measured against the float64 arrays (pose_dirs_half_test.cc,
+// tools/mano/import_mano_test.py), on dense random blend shapes, the least favourable
+// case (every vertex moved by every feature, unlike a hand model's local ones):
+//   2 mm per unit feature (MANO-sized): bound 156 um; largest movement over 1000 random
+//     poses 4.6 um (every axis-angle component within +-0.3 rad), 11.7 um (+-1 rad);
+//   1 cm per unit feature: bound 0.79 mm; 200 random poses 62 um.
+// Against the model's own accuracy (MANO fits scans to millimetres) that is small, but
+// not against the 0.01 mm to which hoikit prints mesh errors, so half precision is not
+// imposed: `hoikit hand-model import --posedirs auto` (the default) rounds to half
+// only when the bound is at most 10 um and keeps float32 otherwise (--posedirs half or
+// float32 force one). The stand-in (standin_hand.h) is defined with half-precision
+// posedirs: its few, local blend shapes are its own, the halves are the model.
+//
+// The forward pass on halves (mesh_block_sums.h, bench/hand_mesh_bench.cc, load ~10 on
+// 2 cores): BM_Mesh/2 24-26 us against 28-31 us on float32 and 25.6-26.3 us for
+// BM_StreamSum/32 (reading 1.26 MB of floats) in the same runs; no longer bound by
+// memory but by the conversions and multiply-adds.
 #pragma once
 
 #include <cstdint>

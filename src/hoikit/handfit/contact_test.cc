@@ -67,6 +67,37 @@ TEST(Contact, PenetrationDepthAndAttractionOnASphere) {
   EXPECT_TRUE(FindContactPairs(points, object, 0.001, 0.001).empty());
 }
 
+// The fingertip contacts: the closest point on the triangles (not the nearest vertex)
+// and the outward gradient, for tips within the radius only.
+TEST(Contact, FingertipContactsAreOnTheSurfaceWithinTheRadius) {
+  const TriangleMesh sphere = Sphere(0.03, Eigen::Vector3d::Zero(), 3);
+  const ObjectSurface object =
+      PlaceObjectSurface(sphere, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+  Eigen::Matrix3Xd hand = Eigen::Matrix3Xd::Zero(3, 6);
+  const Eigen::Vector3d direction = Eigen::Vector3d(1.0, 2.0, 3.0).normalized();
+  hand.col(1) = 0.032 * direction;                                // 2 mm out
+  hand.col(3) = 0.0285 * Eigen::Vector3d(0.0, 1.0, 1.0).normalized();  // inside
+  hand.col(5) = 0.036 * Eigen::Vector3d::UnitX();                // 6 mm out
+  const std::array<int, kMeshTips> tips = {1, 3, 5, 0, 0};
+  const std::vector<TipContact> contacts = FindTipContacts(hand, tips, object, 0.004);
+  ASSERT_EQ(contacts.size(), 2u);  // the 6 mm tip and the hand's centre are too far
+  for (const TipContact& c : contacts) {
+    const Eigen::Vector3d tip = hand.col(c.hand_vertex);
+    EXPECT_NEAR(DistanceToSurface(sphere, tip), (tip - c.surface_point).norm(), 1e-12);
+    // On a fine sphere the gradient is nearly radial and points out.
+    EXPECT_GT(c.surface_normal.dot(c.surface_point.normalized()), 0.99);
+    EXPECT_NEAR(c.surface_normal.norm(), 1.0, 1e-12);
+  }
+  EXPECT_EQ(contacts[0].hand_vertex, 1);
+  EXPECT_GT(contacts[0].surface_normal.dot(hand.col(1) - contacts[0].surface_point), 0.0);
+  EXPECT_EQ(contacts[1].hand_vertex, 3);
+  EXPECT_LT(contacts[1].surface_normal.dot(hand.col(3) - contacts[1].surface_point), 0.0);
+  // A surface without faces has no fingertip contacts.
+  ObjectSurface no_faces = object;
+  no_faces.faces.resize(3, 0);
+  EXPECT_TRUE(FindTipContacts(hand, tips, no_faces, 0.004).empty());
+}
+
 // A flat 2 cm x 2 cm patch of hand surface 1 mm behind a flat object surface: the
 // penetration volume is its area x 1 mm, 400 mm^3; in front of it, none.
 TEST(Contact, PenetrationVolumeOfAFlatPatch) {

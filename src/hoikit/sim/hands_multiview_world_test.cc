@@ -121,5 +121,37 @@ TEST(HandsMultiviewWorldTest, LongSessionsKeepTheLateStart) {
   EXPECT_LE(latest, 5);
 }
 
+// The grasp (sim/held_object.h): the sphere never inside the hand's true mesh, and
+// several fingertips on its surface in most frames.
+TEST(HandsMultiviewWorldTest, TheHeldSphereIsGraspedByFingertips) {
+  HandsMultiviewOptions options;
+  options.seed = 2;
+  options.rig = RigKind::kBox;
+  options.num_frames = 8;
+  options.held_object_radius = 0.03;
+  const HandsMultiviewWorld world = MakeHandsMultiviewWorld(options);
+  ASSERT_TRUE(world.held_object.has_value());
+  const HandMeshModel& model = *world.hand_models[1];
+  int frames_with_three_tips = 0;
+  for (int k = 0; k < options.num_frames; ++k) {
+    const Eigen::Vector3d centre = world.held_object->rig_from_object[k].translation;
+    const Eigen::Matrix3Xd vertices =
+        PoseHandMesh(model, HandPoseSpace{}, world.mesh_truth[k][1]).vertices;
+    const Eigen::VectorXd distance =
+        (vertices.colwise() - centre).colwise().norm().array() - options.held_object_radius;
+    EXPECT_GE(distance.minCoeff(), 0.0) << "frame " << k;  // touching, never inside
+    int tips = 0;
+    for (const int v : model.arrays().tip_vertices) tips += distance(v) <= 0.0005;
+    frames_with_three_tips += tips >= 3;
+    // The keypoints are the grasping hand's.
+    EXPECT_LT((PoseHandMesh(model, HandPoseSpace{}, world.mesh_truth[k][1]).keypoints[8] -
+               world.truth[k][1][8]).norm(), 1e-12);
+  }
+  EXPECT_GE(frames_with_three_tips, options.num_frames - 1);
+  // The old placement touches the open hand's nearest vertex only.
+  options.held_object_grip = HeldObjectGrip::kTouch;
+  EXPECT_TRUE(MakeHandsMultiviewWorld(options).held_object.has_value());
+}
+
 }  // namespace
 }  // namespace hoikit
