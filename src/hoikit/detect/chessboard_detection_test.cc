@@ -190,7 +190,7 @@ TEST_F(ChessboardDetection, RejectsABoardCutByTheBorderAndAViewWithoutABoard) {
 TEST_F(ChessboardDetection, GridBendIsSmallOnTrueGridsAndLargeWithOneCornerOff) {
   const std::vector<Rigid3d> poses = Poses();
   for (std::size_t v = 0; v < poses.size(); ++v) {
-    const View view = Render(poses[v], 51 + v);
+    const ChessboardView view = Render(poses[v], 51 + v);
     std::vector<Eigen::Vector2d> grid;
     for (const auto& p : view.truth) grid.push_back(*p);
     const double bend = ChessboardGridBend(grid, calib.board);
