@@ -155,7 +155,7 @@ TEST(LocateCameras, IgnoresAndCountsUnknownIdsAndOutliers) {
 // exactly: its residuals are the shift (less what the pose absorbs), the others' near 0,
 // and the markers' figures add up to the camera's.
 TEST(LocateCameras, PerMarkerResidualsShowTheShiftedMarker) {
-  Scene scene = MakeScene(1e-6, 5);
+  ExtrinsicsScene scene = MakeScene(1e-6, 5);
   const int shifted_id = scene.cameras[1].images[0][3].id;
   for (auto& image : scene.cameras[1].images) {
     for (MarkerDetection& d : image) {
