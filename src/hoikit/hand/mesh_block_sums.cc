@@ -112,6 +112,34 @@ __attribute__((target("avx2,fma"))) void SkinAvx2(
   }
 }
 
+// The rest vertices plus the shape blend, the sums' start: 48 rows = 6 vectors of 8.
+__attribute__((target("avx512f"), always_inline)) inline void StartAvx512(const BlockView& b,
+                                                                          const double* betas,
+                                                                          __m512d* acc) {
+  for (int i = 0; i < kRows / 8; ++i) acc[i] = _mm512_loadu_pd(b.rest + 8 * i);
+  for (int s = 0; s < b.num_shape; ++s) {
+    const double* d = b.rest + (1 + s) * kRows;
+    const __m512d x = _mm512_set1_pd(betas[s]);
+    for (int i = 0; i < kRows / 8; ++i) {
+      acc[i] = _mm512_fmadd_pd(x, _mm512_loadu_pd(d + 8 * i), acc[i]);
+    }
+  }
+}
+
+// The same start in 12 vectors of 4.
+__attribute__((target("avx2,fma"), always_inline)) inline void StartAvx2(const BlockView& b,
+                                                                         const double* betas,
+                                                                         __m256d* acc) {
+  for (int i = 0; i < kRows / 4; ++i) acc[i] = _mm256_loadu_pd(b.rest + 4 * i);
+  for (int s = 0; s < b.num_shape; ++s) {
+    const double* d = b.rest + (1 + s) * kRows;
+    const __m256d x = _mm256_set1_pd(betas[s]);
+    for (int i = 0; i < kRows / 4; ++i) {
+      acc[i] = _mm256_fmadd_pd(x, _mm256_loadu_pd(d + 4 * i), acc[i]);
+    }
+  }
+}
+
 // GCC 12's avx512fintrin.h starts _mm512_cvtps_pd from an undefined vector and warns
 // about it where it is inlined (GCC bug 105593; not our variable).
 #pragma GCC diagnostic push
@@ -125,12 +153,7 @@ __attribute__((target("avx512f"))) void SumAvx512(const BlockView& b,
                                                   double* sums) {
   constexpr int kV = kRows / 8;
   __m512d acc[kV];
-  for (int i = 0; i < kV; ++i) acc[i] = _mm512_loadu_pd(b.rest + 8 * i);
-  for (int s = 0; s < b.num_shape; ++s) {
-    const double* d = b.rest + (1 + s) * kRows;
-    const __m512d x = _mm512_set1_pd(betas[s]);
-    for (int i = 0; i < kV; ++i) acc[i] = _mm512_fmadd_pd(x, _mm512_loadu_pd(d + 8 * i), acc[i]);
-  }
+  StartAvx512(b, betas, acc);
   for (int n = 0; n < num_active; ++n) {
     const float* d = b.pose + active[n] * kRows;
     const __m512d x = _mm512_set1_pd(features[active[n]]);
@@ -148,12 +171,7 @@ __attribute__((target("avx2,fma"))) void SumAvx2(const BlockView& b, const doubl
                                                  double* sums) {
   constexpr int kV = kRows / 4;
   __m256d acc[kV];
-  for (int i = 0; i < kV; ++i) acc[i] = _mm256_loadu_pd(b.rest + 4 * i);
-  for (int s = 0; s < b.num_shape; ++s) {
-    const double* d = b.rest + (1 + s) * kRows;
-    const __m256d x = _mm256_set1_pd(betas[s]);
-    for (int i = 0; i < kV; ++i) acc[i] = _mm256_fmadd_pd(x, _mm256_loadu_pd(d + 4 * i), acc[i]);
-  }
+  StartAvx2(b, betas, acc);
   for (int n = 0; n < num_active; ++n) {
     const float* d = b.pose + active[n] * kRows;
     const __m256d x = _mm256_set1_pd(features[active[n]]);
@@ -191,12 +209,7 @@ __attribute__((target("avx512f"))) void SumAvx512Half(const BlockView& b,
                                                       double* sums) {
   constexpr int kV = kRows / 8;
   __m512d acc[kV];
-  for (int i = 0; i < kV; ++i) acc[i] = _mm512_loadu_pd(b.rest + 8 * i);
-  for (int s = 0; s < b.num_shape; ++s) {
-    const double* d = b.rest + (1 + s) * kRows;
-    const __m512d x = _mm512_set1_pd(betas[s]);
-    for (int i = 0; i < kV; ++i) acc[i] = _mm512_fmadd_pd(x, _mm512_loadu_pd(d + 8 * i), acc[i]);
-  }
+  StartAvx512(b, betas, acc);
   for (int n = 0; n < num_active;) {
     const int joint = active[n] / 9;  // features 9 j .. 9 j + 8: joint j + 1's R - I
     int end = n;
@@ -231,12 +244,7 @@ __attribute__((target("avx2,fma,f16c"))) void SumAvx2Half(const BlockView& b,
                                                          int num_active, double* sums) {
   constexpr int kV = kRows / 4;
   __m256d acc[kV];
-  for (int i = 0; i < kV; ++i) acc[i] = _mm256_loadu_pd(b.rest + 4 * i);
-  for (int s = 0; s < b.num_shape; ++s) {
-    const double* d = b.rest + (1 + s) * kRows;
-    const __m256d x = _mm256_set1_pd(betas[s]);
-    for (int i = 0; i < kV; ++i) acc[i] = _mm256_fmadd_pd(x, _mm256_loadu_pd(d + 4 * i), acc[i]);
-  }
+  StartAvx2(b, betas, acc);
   for (int n = 0; n < num_active; ++n) {
     const int p = active[n];
     const std::uint16_t* d = b.half + p * kRows;
@@ -259,16 +267,7 @@ __attribute__((target("avx512f"))) void SumFourAvx512(
     const double* const features[kHands], double* const sums[kHands]) {
   constexpr int kV = kRows / 8;
   __m512d acc[kHands][kV];
-  for (int h = 0; h < kHands; ++h) {
-    for (int i = 0; i < kV; ++i) acc[h][i] = _mm512_loadu_pd(b.rest + 8 * i);
-    for (int s = 0; s < b.num_shape; ++s) {
-      const double* d = b.rest + (1 + s) * kRows;
-      const __m512d x = _mm512_set1_pd(betas[h][s]);
-      for (int i = 0; i < kV; ++i) {
-        acc[h][i] = _mm512_fmadd_pd(x, _mm512_loadu_pd(d + 8 * i), acc[h][i]);
-      }
-    }
-  }
+  for (int h = 0; h < kHands; ++h) StartAvx512(b, betas[h], acc[h]);
   for (int p = 0; p < kMeshPoseFeatures; ++p) {
     __m512d d[kV];
     for (int i = 0; i < kV; ++i) d[i] = _mm512_cvtps_pd(_mm256_loadu_ps(b.pose + p * kRows + 8 * i));
