@@ -50,6 +50,7 @@ target_sources(hoikit_python PRIVATE
   ${HOIKIT_SRC}/sim/handover_world.cc ${HOIKIT_SRC}/sim/handover_scene.cc
   ${HOIKIT_SRC}/sim/handover_detector.cc ${HOIKIT_SRC}/sim/handover_render.cc
   ${HOIKIT_SRC}/detect/board_detection.cc ${HOIKIT_SRC}/detect/chessboard_detection.cc
+  ${HOIKIT_SRC}/detect/chessboard_detector_choice.cc
   ${HOIKIT_SRC}/calib/intrinsics.cc ${HOIKIT_SRC}/calib/intrinsics_init.cc
   ${HOIKIT_SRC}/calib/coverage.cc ${HOIKIT_SRC}/calib/projection_uncertainty.cc)
 target_link_libraries(hoikit_python PRIVATE hoikit_io_base hoikit_multiview hoikit_tracking

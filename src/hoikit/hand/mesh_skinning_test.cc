@@ -98,7 +98,10 @@ TEST(MeshSkinning, PoseFeatureIsRMinusIdentityRowMajor) {
       Eigen::AngleAxisd(axis_angle.norm(), axis_angle.normalized()).matrix();
   Eigen::Matrix3Xd expected = arrays.template_vertices;
   expected(coordinate, vertex) += r(a, b);
-  EXPECT_LT(MaxDifference(posed.vertices, expected), 1e-15);
+  // The AVX-512 kernel sums the pose features in float32 (its bound, mesh_block_sums.cc:
+  // 11 2^-24 |feature| here, < 1e-6 m); a wrong column would move the vertex by |r(a, b)|
+  // or move another one.
+  EXPECT_LT(MaxDifference(posed.vertices, expected), 1e-6);
 }
 
 TEST(MeshSkinning, PcaAndMeanComposeTheFullPose) {
