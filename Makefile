@@ -67,10 +67,9 @@ test-asan:
 # CI's sanitizer subset (.ci/run, after `make test`), in its own folder $(ASAN_CI_DIR): only
 # the target hoikit_sanitizer_ci (the libraries, their unit tests listed in
 # cmake/hoikit.cmake, the fuzz regression replay and the hoikit program) and the tests
-# labelled sanitizer_ci (those unit tests, the replay, the CLI's bad-input tests). At -O0:
-# the subset still compiles 542 of the build's 673 sources, and at -O1 a cold build of
-# them was estimated at ~48 min on 2 idle cores (13 sampled compile CPU times, mean
-# 10.7 s; docs/fuzzing.md), against ~6 min for the libraries at -O0 (issue measurement).
+# labelled sanitizer_ci (those unit tests, the replay, the CLI's bad-input tests). At -O0 and
+# as a unity build: measured cold, 44 CPU-minutes for the build and the tests
+# (docs/fuzzing.md).
 ASAN_CI_DIR ?= build-asan-ci
 test-asan-ci:
 	cmake -S . -B $(ASAN_CI_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
