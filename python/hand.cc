@@ -195,7 +195,7 @@ not fit MANO's structure are BadInputError naming the array.)doc")
              out["vertices"] = FromColumns(posed.vertices);
              out["keypoints"] = keypoints;
              out["joints"] = joints;
-             return py::module_::import("types").attr("SimpleNamespace")(**out);
+             return Namespace(out);
            },
            py::arg("global_rotation") = Eigen::Vector3d(0.0, 0.0, 0.0), py::arg("hand_pose") = py::none(),
            py::arg("shape") = py::none(), py::arg("translation") = Eigen::Vector3d(0.0, 0.0, 0.0), R"doc(

@@ -156,7 +156,7 @@ void BindHandFit(py::module_& m) {
           d["skipped"] = fit.summary.skipped;
           d["iterations"] = fit.summary.iterations;
           d["seconds"] = fit.summary.seconds;
-          return py::module_::import("types").attr("SimpleNamespace")(**d);
+          return Namespace(d);
         }, py::arg("model"), py::arg("rig"), py::arg("pixels"), py::arg("keypoints3d"),
         py::arg("scores") = py::none(), py::arg("valid") = py::none(), R"doc(
 Fits `model` (its pose space: axis-angles or PCA) to one hand over consecutive frames

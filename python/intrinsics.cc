@@ -52,7 +52,7 @@ py::object Summary(const IntrinsicsSummary& s) {
     d["reject_reason"] = v.reject_reason;
     d["rms_px"] = v.rms_px;
     d["cam_from_board"] = v.cam_from_board;
-    views.append(py::module_::import("types").attr("SimpleNamespace")(**d));
+    views.append(Namespace(d));
   }
   py::dict d;
   d["camera"] = s.camera;
@@ -73,7 +73,7 @@ py::object Summary(const IntrinsicsSummary& s) {
   d["iterations"] = s.iterations;
   d["converged"] = s.converged;
   d["report"] = s.BriefReport();
-  return py::module_::import("types").attr("SimpleNamespace")(**d);
+  return Namespace(d);
 }
 
 }  // namespace

@@ -107,7 +107,7 @@ py::object Instances(const std::vector<InstanceResult>& instances) {
   out["adds"] = adds;
   out["rotation_error"] = re;
   out["translation_error"] = te;
-  return py::module_::import("types").attr("SimpleNamespace")(**out);
+  return Namespace(out);
 }
 
 }  // namespace
@@ -155,7 +155,7 @@ void BindObjectMetrics(py::module_& m) {
           out["per_object"] = s.per_object;
           out["unknown_objects"] = s.unknown_objects;
           out["failures"] = s.failures;
-          return py::module_::import("types").attr("SimpleNamespace")(**out);
+          return Namespace(out);
         }, py::arg("gt_ids"), py::arg("gt_rotations"), py::arg("gt_translations"),
         py::arg("est_ids"), py::arg("est_rotations"), py::arg("est_translations"),
         py::arg("est_scores") = py::none(), py::arg("models") = py::dict(), R"doc(

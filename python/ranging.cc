@@ -75,7 +75,7 @@ void BindRanging(py::module_& m) {
           out["palm_in_cam"] = palm;
           out["status"] = status;
           out["ok"] = status.attr("__eq__")(0);
-          return py::module_::import("types").attr("SimpleNamespace")(**out);
+          return Namespace(out);
         }, py::arg("camera"), py::arg("keypoints_px"), py::arg("scores") = py::none(),
         py::arg("side") = "right", py::arg("model") = "hoikit", py::arg("alpha") = 0.0,
         py::arg("beta") = 0.0,

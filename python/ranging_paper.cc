@@ -121,7 +121,7 @@ known distance (metres, lens to palm plane along the optical axis); keypoints_px
           out["status"] = status;
           out["ok"] = status.attr("__eq__")(0);
           out["snn_refused"] = refused;
-          return py::module_::import("types").attr("SimpleNamespace")(**out);
+          return Namespace(out);
         }, py::arg("camera"), py::arg("keypoints_px"), py::arg("ranging"), py::arg("model"),
         py::arg("scores") = py::none(), py::arg("side") = "right",
         py::arg("min_keypoint_score") = ObservationOptions{}.min_keypoint_score, R"doc(

@@ -11,6 +11,7 @@
 #include "hoikit/camera/rig.h"
 #include "hoikit/multiview/observation.h"
 #include "hoikit/multiview/robust_point.h"
+#include "arrays.h"
 #include "options.h"
 #include "triangulation.h"
 
@@ -95,7 +96,7 @@ py::object RobustResult(const BatchTriangulation& result, const PixelObservation
   out["num_hypotheses"] = hypotheses;
   out["summary"] = result.summary;
   out["undistortion_failures"] = obs.undistortion_failures;
-  return py::module_::import("types").attr("SimpleNamespace")(**out);
+  return Namespace(out);
 }
 
 void BindRobust(py::module_& m) {
